@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(raycast VERSION 0.1 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RAYCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Warnings for everything we compile; the sanitizers, when asked, for everything we link.
+add_library(raycast_options INTERFACE)
+target_compile_options(raycast_options INTERFACE -Wall -Wextra)
+if(RAYCAST_SANITIZE)
+  target_compile_options(raycast_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                   -fno-omit-frame-pointer)
+  target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(RAYCAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+// The two runs without a window: --write (render once into files) and --time (the table).
+#pragma once
+
+#include "app/options.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+// Each returns the process exit status.
+int write_images(const Scene& scene, const Options& options);
+int print_timing(const Scene& scene, const Options& options);
+
+// The JSON record of one render: what render.json holds.
+std::string render_json(const Scene& scene, AccelKind accel, int width, int height, int threads,
+                        double build_ms, double render_ms, long long rays);
+
+}  // namespace raycast

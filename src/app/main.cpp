@@ -1,0 +1,50 @@
+// raycast: options -> scene -> window, files or timing table.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "app/batch.h"
+#include "app/options.h"
+#include "scene/scene_file.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;  // usage errors and unusable scene files
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  using namespace raycast;
+  Options options;
+  try {
+    options = parse_options(argc, argv, RAYCAST_DEFAULT_SCENE);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    return kExitBadInput;
+  }
+  if (options.help) {
+    std::fputs(usage_text("raycast", RAYCAST_DEFAULT_SCENE).c_str(), stdout);
+    return 0;
+  }
+
+  try {
+    std::vector<std::string> warnings;
+    Scene scene;
+    try {
+      scene = load_scene(options.scene_path, warnings);
+    } catch (const SceneError& error) {
+      for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      std::fprintf(stderr, "raycast: %s\n", error.what());
+      return kExitBadInput;
+    }
+    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+
+    if (options.time_passes) return print_timing(scene, options);
+    if (options.write_dir) return write_images(scene, options);
+    std::fprintf(stderr, "raycast: the window is not available in this build; use --write DIR to write the images\n");
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "raycast: internal error: %s\n", error.what());
+    return 1;
+  }
+}

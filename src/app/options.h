@@ -1,0 +1,36 @@
+// The command line: one table of options drives both the parser and --help.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "accel/accelerator.h"
+#include "render/image_mode.h"
+
+namespace raycast {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string scene_path;                // SCENE, or the default scene
+  AccelKind accel = AccelKind::kKdBvh;   // --accel
+  std::optional<int> width, height;      // --size WxH, overriding the scene's `screen`
+  int threads = 0;                       // --threads; 0 = all cores
+  DepthRange depth_range;                // --depth-range NEAR FAR
+  bool quiet = false;                    // --quiet: no progress bar or summary lines
+  bool help = false;                     // --help
+  std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
+  std::optional<int> time_passes;        // --time P: the linear-vs-KdBVH timing table
+  bool json = false;                     // --json: the timing as one JSON object
+};
+
+// Throws UsageError with a message naming the option and what it expects.
+Options parse_options(int argc, char* argv[], const std::string& default_scene);
+
+std::string usage_text(const std::string& program, const std::string& default_scene);
+
+}  // namespace raycast

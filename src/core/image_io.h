@@ -1,0 +1,36 @@
+// PNG and PFM files: writing the renderer's images, and reading them back (for tests).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace raycast {
+
+// 8-bit RGB, top row first, written atomically. Throws FileError.
+void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+
+// A portable float map: channels is 1 (grey, "Pf") or 3 (colour, "PF"); values are bottom row
+// first, as the format stores them, little-endian. Written atomically. Throws FileError.
+void write_pfm(const std::string& path, int width, int height, int channels,
+               const std::vector<float>& values);
+
+struct FloatImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  std::vector<float> values;  // bottom row first
+};
+
+struct ByteImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  std::vector<std::uint8_t> values;  // top row first
+};
+
+// Readers for tests and tools; throw FileError on anything malformed.
+FloatImage read_pfm(const std::string& path);
+ByteImage read_png(const std::string& path);
+
+}  // namespace raycast

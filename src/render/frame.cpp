@@ -1,0 +1,53 @@
+#include "render/frame.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace raycast {
+namespace {
+
+std::uint8_t to_byte(float value) {
+  const float clamped = std::clamp(value, 0.0f, 1.0f);
+  return static_cast<std::uint8_t>(std::lround(clamped * 255.0f));
+}
+
+Vec3f display_value(const Frame& frame, std::size_t i, ImageMode mode, const DepthRange& range) {
+  switch (mode) {
+    case ImageMode::kDiffuse: return frame.diffuse[i];
+    case ImageMode::kDepth: {
+      const float grey = float((frame.depth[i] - range.near_t) / (range.far_t - range.near_t));
+      return Vec3f::Constant(grey);
+    }
+    case ImageMode::kNormal: return (frame.normal[i] + Vec3f::Ones()) * 0.5f;
+  }
+  return Vec3f::Zero();
+}
+
+}  // namespace
+
+void Frame::resize(int new_width, int new_height) {
+  width = new_width;
+  height = new_height;
+  const std::size_t count = std::size_t(width) * height;
+  diffuse.assign(count, Vec3f::Zero());
+  depth.assign(count, 0.0f);
+  normal.assign(count, Vec3f::Zero());
+  hit.assign(count, 0);
+}
+
+std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& depth_range) {
+  std::vector<std::uint8_t> rgb(std::size_t(frame.width) * frame.height * 3, 0);
+  for (int y = 0; y < frame.height; ++y) {
+    const int row_from_top = frame.height - 1 - y;
+    for (int x = 0; x < frame.width; ++x) {
+      const std::size_t i = frame.index(x, y);
+      if (!frame.hit[i]) continue;
+      const Vec3f value = display_value(frame, i, mode, depth_range);
+      std::uint8_t* out = &rgb[(std::size_t(row_from_top) * frame.width + x) * 3];
+      for (int c = 0; c < 3; ++c) out[c] = to_byte(value[c]);
+    }
+  }
+  return rgb;
+}
+
+}  // namespace raycast

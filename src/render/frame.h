@@ -1,0 +1,29 @@
+// The renderer's output: the three images of one pass, as floats, bottom row first.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "render/image_mode.h"
+
+namespace raycast {
+
+struct Frame {
+  int width = 0;                  // pixels
+  int height = 0;                 // pixels
+  std::vector<Vec3f> diffuse;     // KD (or clamped light colour) of the closest shape; 0 on a miss
+  std::vector<float> depth;       // t of the closest hit (world units); 0 on a miss
+  std::vector<Vec3f> normal;      // unit world-space normal at the hit; 0 on a miss
+  std::vector<std::uint8_t> hit;  // 1 where the pixel's ray hit something
+
+  void resize(int new_width, int new_height);
+  std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }  // y = 0 is the bottom row
+};
+
+// One image of the frame as 8-bit RGB, top row first (as PNG files and textures want it).
+// Depth is grey (t - near) / (far - near) clamped to [0, 1]; normals map N to (N + 1) / 2;
+// pixels whose ray hit nothing are black in every mode.
+std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& depth_range);
+
+}  // namespace raycast

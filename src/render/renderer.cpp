@@ -1,0 +1,93 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace raycast {
+namespace {
+
+// Traces the ray of pixel (x, y) and stores its three values into the step x step block whose
+// lower-left corner it is (a 1 x 1 block for a full-resolution pass).
+void shade_block(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y,
+                 int step, Frame& frame) {
+  const Ray ray = camera.primary_ray(x, y, frame.width, frame.height);
+  const std::optional<SceneHit> closest = accelerator.closest_hit(ray, Interval{});
+  const int x_end = std::min(x + step, frame.width);
+  const int y_end = std::min(y + step, frame.height);
+  for (int by = y; by < y_end; ++by) {
+    for (int bx = x; bx < x_end; ++bx) {
+      const std::size_t i = frame.index(bx, by);
+      if (!closest) {
+        frame.diffuse[i] = Vec3f::Zero();
+        frame.depth[i] = 0.0f;
+        frame.normal[i] = Vec3f::Zero();
+        frame.hit[i] = 0;
+        continue;
+      }
+      frame.diffuse[i] = scene.material_of(closest->shape_index).display_color();
+      frame.depth[i] = float(closest->hit.t);
+      frame.normal[i] = closest->hit.normal.cast<float>();
+      frame.hit[i] = 1;
+    }
+  }
+}
+
+}  // namespace
+
+int resolve_thread_count(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
+                   int height, Frame& frame, const RenderOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  frame.resize(width, height);
+  const int step = std::max(1, options.preview_step);
+  const int rows_total = (height + step - 1) / step;  // rows of blocks
+
+  std::atomic<int> next_row{0};
+  std::atomic<int> rows_done{0};
+  std::atomic<long long> rays{0};
+  std::mutex mutex;                    // guards workers_running
+  std::condition_variable all_done;    // wakes the caller as soon as the last worker ends
+  RenderStats stats;
+  stats.threads = std::min(resolve_thread_count(options.threads), std::max(1, rows_total));
+  int workers_running = stats.threads;
+  auto worker = [&] {
+    long long traced = 0;
+    for (int row = next_row++; row < rows_total; row = next_row++) {
+      if (options.cancel && options.cancel->load()) break;
+      for (int x = 0; x < width; x += step) shade_block(scene, camera, accelerator, x, row * step, step, frame);
+      traced += (width + step - 1) / step;
+      ++rows_done;
+    }
+    rays += traced;
+    std::lock_guard<std::mutex> lock(mutex);
+    --workers_running;
+    all_done.notify_all();
+  };
+
+  std::vector<std::thread> workers;
+  for (int i = 0; i < stats.threads; ++i) workers.emplace_back(worker);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!all_done.wait_for(lock, std::chrono::milliseconds(50), [&] { return workers_running == 0; })) {
+      if (options.progress) options.progress(rows_done.load(), rows_total);
+    }
+  }
+  for (std::thread& t : workers) t.join();
+  if (options.progress) options.progress(rows_done.load(), rows_total);
+
+  stats.rays = rays.load();
+  stats.cancelled = rows_done.load() < rows_total;
+  stats.render_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace raycast

@@ -1,0 +1,326 @@
+#include "scene/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <utility>
+
+#include "scene/mesh_loader.h"
+#include "scene/orientation.h"
+#include "scene/scene_tokens.h"
+#include "shapes/box.h"
+#include "shapes/cylinder.h"
+#include "shapes/sphere.h"
+
+namespace raycast {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMaxImageSide = 16384;  // pixels; 16384^2 already costs gigabytes per image
+constexpr std::size_t kListedLines = 10;  // a warning names at most this many line numbers
+
+// The lines where one kind of tolerated oddity happened, reported together in one warning.
+struct LineTally {
+  std::size_t count = 0;           // how many times it happened
+  std::size_t line_count = 0;      // on how many distinct lines
+  std::vector<std::size_t> lines;  // the first kListedLines of those lines
+  std::size_t last_line = 0;       // the latest line added, 0 before any
+  std::size_t warning = 0;         // index of its warning, rewritten as lines are added
+
+  void add(std::size_t line) {
+    if (line != last_line) {
+      last_line = line;
+      ++line_count;
+      if (lines.size() < kListedLines) lines.push_back(line);
+    }
+    ++count;
+  }
+  std::string line_list() const {
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i) text += (i ? "," : "") + std::to_string(lines[i]);
+    return line_count > lines.size() ? text + ",..." : text;
+  }
+};
+
+class SceneReader {
+ public:
+  SceneReader(const std::string& path, std::vector<std::string>& warnings)
+      : warnings_(warnings), folder_(fs::path(path).parent_path()) {
+    scene_.path = path;
+  }
+
+  Scene read();
+
+ private:
+  using Command = void (SceneReader::*)(LineReader&);
+
+  void read_line(const std::string& text, std::size_t line);
+  void note_unknown(const std::string& name, std::size_t line);
+  void finish(std::size_t last_line);
+
+  void screen(LineReader& reader);
+  void camera(LineReader& reader);
+  void ambient(LineReader& reader);
+  void brdf(LineReader& reader);
+  void light(LineReader& reader);
+  void sphere(LineReader& reader);
+  void box(LineReader& reader);
+  void cylinder(LineReader& reader);
+  void mesh(LineReader& reader);
+
+  std::size_t current_material(const LineReader& reader);
+  void add_shape(std::unique_ptr<Shape> shape, const LineReader& reader);
+  void skip_degenerate(const std::string& kind, std::size_t count, std::size_t line);
+  std::optional<fs::path> resolve(const std::string& file) const;
+
+  Scene scene_;
+  std::vector<std::string>& warnings_;
+  fs::path folder_;                        // the scene file's folder, where meshes are looked for first
+  std::optional<std::size_t> material_;    // index of the current material, none before brdf/light
+  bool has_camera_ = false;
+  std::map<std::string, LineTally> unknown_;  // unknown command name -> where it appeared
+  std::vector<std::pair<std::string, std::size_t>> degenerate_;  // kind -> how many skipped
+  LineTally degenerate_lines_;
+};
+
+int read_image_side(LineReader& reader, const std::string& what) {
+  const std::string token = reader.at_end() ? std::string() : reader.peek();
+  const double side = reader.next_number(what);
+  if (!(side >= 1 && side <= kMaxImageSide) || side != std::floor(side)) {
+    reader.fail("expected " + what + " (a whole number of pixels from 1 to 16384), found " +
+                quoted(token));
+  }
+  return static_cast<int>(side);
+}
+
+Scene SceneReader::read() {
+  const std::string& path = scene_.path;
+  std::error_code error;
+  if (!fs::exists(path, error)) throw SceneError(path + ":0: cannot open the scene file: no such file");
+  if (!fs::is_regular_file(path, error)) {
+    throw SceneError(path + ":0: cannot open the scene file: not a regular file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ":0: cannot open the scene file: it cannot be read");
+
+  std::string text;
+  std::size_t line = 0;
+  while (std::getline(in, text)) read_line(text, ++line);
+  if (in.bad()) throw SceneError(path + ":" + std::to_string(line) + ": read error in the scene file");
+  finish(line);
+  return std::move(scene_);
+}
+
+void SceneReader::read_line(const std::string& text, std::size_t line) {
+  static const std::map<std::string, Command> kCommands = {
+      {"screen", &SceneReader::screen}, {"camera", &SceneReader::camera},
+      {"ambient", &SceneReader::ambient}, {"brdf", &SceneReader::brdf},
+      {"light", &SceneReader::light},   {"sphere", &SceneReader::sphere},
+      {"box", &SceneReader::box},       {"cylinder", &SceneReader::cylinder},
+      {"mesh", &SceneReader::mesh},
+  };
+  std::vector<std::string> tokens = split_tokens(text);
+  if (tokens.empty() || tokens[0][0] == '#') return;
+  const auto command = kCommands.find(tokens[0]);
+  if (command == kCommands.end()) {
+    note_unknown(tokens[0], line);
+    return;
+  }
+  LineReader reader(scene_.path, line, std::move(tokens), warnings_);
+  (this->*command->second)(reader);
+}
+
+// Course files carry commands of later projects; one warning per name keeps the list short.
+void SceneReader::note_unknown(const std::string& name, std::size_t line) {
+  LineTally& tally = unknown_[name];
+  if (tally.count == 0) {
+    tally.warning = warnings_.size();
+    warnings_.emplace_back();
+  }
+  tally.add(line);
+  warnings_[tally.warning] = scene_.path + ":" + tally.line_list() +
+                             ": unknown command " + quoted(name) + " skipped";
+}
+
+void SceneReader::finish(std::size_t last_line) {
+  if (!has_camera_) {
+    throw SceneError(scene_.path + ":" + std::to_string(last_line) +
+                     ": no camera command (expected 'camera X Y Z RY ORIENT...' in the file)");
+  }
+  if (degenerate_.empty()) return;
+  std::size_t total = 0;
+  std::string kinds;
+  for (const auto& [kind, count] : degenerate_) {
+    total += count;
+    kinds += (kinds.empty() ? "" : ", ") + kind + ": " + std::to_string(count);
+  }
+  warnings_.push_back(scene_.path + ":" + degenerate_lines_.line_list() +
+                      ": skipped " + std::to_string(total) + " degenerate shapes (" + kinds + ")");
+}
+
+void SceneReader::screen(LineReader& reader) {
+  reader.require(2, "2 numbers");
+  scene_.width = read_image_side(reader, "width");
+  scene_.height = read_image_side(reader, "height");
+  reader.ignore_rest();
+}
+
+void SceneReader::camera(LineReader& reader) {
+  reader.require(4, "at least 4 numbers");
+  scene_.camera.eye = reader.next_vec3("eye");
+  const std::string ry_token = reader.peek();
+  scene_.camera.ry = reader.next_number("ry");
+  if (!(scene_.camera.ry > 0)) reader.fail("expected ry (a positive number), found " + quoted(ry_token));
+  scene_.camera.orientation = parse_orientation(reader);
+  has_camera_ = true;
+}
+
+void SceneReader::ambient(LineReader& reader) {
+  reader.require(3, "3 numbers");
+  scene_.ambient = reader.next_color("ambient");
+  reader.ignore_rest();
+}
+
+void SceneReader::brdf(LineReader& reader) {
+  reader.require(7, "at least 7 numbers");
+  Material material;
+  material.kd = reader.next_color("kd");
+  material.ks = reader.next_color("ks");
+  material.alpha = reader.next_float("alpha");
+  if (reader.numbers_ahead() >= 4) {
+    material.kt = reader.next_color("kt");
+    material.ior = reader.next_float("ior");
+  }
+  // A file name may start with a digit ("8ball.png"); only a token that is all number is not one.
+  if (!reader.at_end() && !reader.next_is_whole_number()) material.texture = reader.next_word();
+  reader.ignore_rest();
+  material_ = scene_.materials.size();
+  scene_.materials.push_back(material);
+}
+
+void SceneReader::light(LineReader& reader) {
+  reader.require(3, "3 numbers");
+  Material material;
+  material.is_light = true;
+  material.emission = reader.next_color("light");
+  reader.ignore_rest();
+  material_ = scene_.materials.size();
+  scene_.materials.push_back(material);
+}
+
+void SceneReader::sphere(LineReader& reader) {
+  reader.require(4, "4 numbers");
+  const Vec3 center = reader.next_vec3("centre");
+  const double radius = reader.next_number("radius");
+  reader.ignore_rest();
+  if (!(radius > 0)) {
+    skip_degenerate("spheres with radius <= 0", 1, reader.line());
+    return;
+  }
+  add_shape(std::make_unique<Sphere>(center, radius), reader);
+}
+
+void SceneReader::box(LineReader& reader) {
+  reader.require(6, "6 numbers");
+  const Vec3 corner = reader.next_vec3("corner");
+  const Vec3 diagonal = reader.next_vec3("diagonal");
+  reader.ignore_rest();
+  if ((diagonal.array() == 0).any()) {
+    skip_degenerate("boxes with zero volume", 1, reader.line());
+    return;
+  }
+  add_shape(std::make_unique<Box>(corner, diagonal), reader);
+}
+
+void SceneReader::cylinder(LineReader& reader) {
+  reader.require(7, "7 numbers");
+  const Vec3 base = reader.next_vec3("base");
+  const Vec3 axis = reader.next_vec3("axis");
+  const double radius = reader.next_number("radius");
+  reader.ignore_rest();
+  if (!(radius > 0) || !(axis.stableNorm() > 0)) {
+    skip_degenerate("cylinders with radius <= 0 or a zero axis", 1, reader.line());
+    return;
+  }
+  add_shape(std::make_unique<Cylinder>(base, axis, radius), reader);
+}
+
+void SceneReader::mesh(LineReader& reader) {
+  reader.require(5, "a file name and 4 numbers");
+  const std::string file = reader.next_word();
+  // A NUL byte would silently cut the name short when it reaches the file system.
+  if (file.find('\0') != std::string::npos) reader.fail("expected a file name, found " + quoted(file));
+  const Vec3 translation = reader.next_vec3("translation");
+  const double scale = reader.next_number("scale");
+  const Quat orientation = parse_orientation(reader);
+
+  // world_from_file = Translate(T) * Scale(S) * Rotate(ORIENT); each call multiplies on the right.
+  Eigen::Affine3d world_from_file = Eigen::Affine3d::Identity();
+  world_from_file.translate(translation);
+  world_from_file.scale(scale);
+  world_from_file.rotate(orientation.toRotationMatrix());
+
+  const std::optional<fs::path> found = resolve(file);
+  if (!found) {
+    reader.fail("expected a mesh file, found no " + quoted(file) +
+                " beside the scene file or in the current directory");
+  }
+  LoadedMesh loaded;
+  try {
+    loaded = load_mesh(found->string(), world_from_file);
+  } catch (const MeshError& error) {
+    reader.fail(error.what());
+  }
+  if (loaded.degenerate_skipped > 0) {
+    skip_degenerate("zero-area mesh triangles", loaded.degenerate_skipped, reader.line());
+  }
+  for (auto& triangle : loaded.triangles) add_shape(std::move(triangle), reader);
+  scene_.triangle_count += loaded.triangles.size();
+}
+
+std::size_t SceneReader::current_material(const LineReader& reader) {
+  if (!material_) {
+    reader.warn("shapes before any brdf or light get the default grey material");
+    material_ = scene_.materials.size();
+    scene_.materials.emplace_back();
+  }
+  return *material_;
+}
+
+void SceneReader::add_shape(std::unique_ptr<Shape> shape, const LineReader& reader) {
+  scene_.material_of_shape.push_back(current_material(reader));
+  scene_.shapes.push_back(std::move(shape));
+}
+
+void SceneReader::skip_degenerate(const std::string& kind, std::size_t count, std::size_t line) {
+  auto entry = degenerate_.begin();
+  while (entry != degenerate_.end() && entry->first != kind) ++entry;
+  if (entry == degenerate_.end()) entry = degenerate_.insert(entry, {kind, 0});
+  entry->second += count;
+  degenerate_lines_.add(line);
+}
+
+// Beside the scene file first, so a scene folder can be run from anywhere; then the
+// current directory, which older course files assume.
+std::optional<fs::path> SceneReader::resolve(const std::string& file) const {
+  const fs::path given(file);
+  std::error_code error;
+  if (!given.is_absolute()) {
+    const fs::path beside = folder_ / given;
+    if (fs::exists(beside, error)) return beside;
+  }
+  if (fs::exists(given, error)) return given;
+  return std::nullopt;
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, std::vector<std::string>& warnings) {
+  return SceneReader(path, warnings).read();
+}
+
+}  // namespace raycast

@@ -1,0 +1,22 @@
+// The reader of the course's .scn scene files.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace raycast {
+
+// A scene file that cannot be used. what() is "FILE:LINE: what was expected, what was found".
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads the scene at path. Tolerated oddities of real course files (see scenes/README.md)
+// add one line each to warnings, each starting with "FILE:LINE: ". Throws SceneError.
+Scene load_scene(const std::string& path, std::vector<std::string>& warnings);
+
+}  // namespace raycast

@@ -1,0 +1,140 @@
+#include "scene/scene_tokens.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+
+#include "scene/scene_file.h"
+
+namespace raycast {
+
+namespace {
+
+// Messages quote at most this many bytes of a token, so a megabyte of junk stays one line.
+constexpr std::size_t kQuotedLength = 40;
+
+// How many bytes of the token std::strtod reads as a number (0: none), and that number.
+std::size_t leading_number(const std::string& token, double& value) {
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  return static_cast<std::size_t>(end - begin);
+}
+
+}  // namespace
+
+std::vector<std::string> split_tokens(const std::string& line) {
+  std::vector<std::string> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > start) tokens.push_back(line.substr(start, i - start));
+  }
+  return tokens;
+}
+
+std::string quoted(const std::string& token) {
+  std::string text = token.substr(0, kQuotedLength);
+  for (char& c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) c = '?';
+  }
+  return "'" + text + (token.size() > kQuotedLength ? "...'" : "'");
+}
+
+LineReader::LineReader(std::string file, std::size_t line, std::vector<std::string> tokens,
+                       std::vector<std::string>& warnings)
+    : file_(std::move(file)), line_(line), tokens_(std::move(tokens)), warnings_(&warnings) {
+  if (tokens_.empty()) tokens_.emplace_back();
+}
+
+std::string LineReader::where() const { return file_ + ":" + std::to_string(line_); }
+
+void LineReader::require(std::size_t count, const std::string& what) const {
+  if (remaining() < count) fail("expected " + what + ", found " + std::to_string(remaining()));
+}
+
+std::string LineReader::next_word() { return tokens_[next_++]; }
+
+double LineReader::next_number(const std::string& what) {
+  if (at_end()) fail("expected " + what + " (a number), found end of line");
+  const std::string& token = tokens_[next_];
+  double value = 0;
+  const std::size_t used = leading_number(token, value);
+  if (used == 0) fail("expected " + what + " (a number), found " + quoted(token));
+  // strtod turns "nan", "inf" and overflow such as 1e999 into non-finite values.
+  if (!std::isfinite(value)) fail("expected " + what + " (a finite number), found " + quoted(token));
+  if (used < token.size()) {
+    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " +
+         quoted(token.substr(used)) + ")");
+  }
+  ++next_;
+  return value;
+}
+
+float LineReader::next_float(const std::string& what) {
+  const std::string token = at_end() ? std::string() : peek();
+  const double value = next_number(what);
+  // Converting a double beyond FLT_MAX to float is undefined behaviour, so refuse it here.
+  if (std::abs(value) > FLT_MAX) {
+    fail("expected " + what + " (a number within float range), found " + quoted(token));
+  }
+  return static_cast<float>(value);
+}
+
+Vec3 LineReader::next_vec3(const std::string& what) {
+  Vec3 v;
+  v.x() = next_number(what + " x");
+  v.y() = next_number(what + " y");
+  v.z() = next_number(what + " z");
+  return v;
+}
+
+Vec3f LineReader::next_color(const std::string& what) {
+  Vec3f c;
+  c.x() = next_float(what + " red");
+  c.y() = next_float(what + " green");
+  c.z() = next_float(what + " blue");
+  return c;
+}
+
+std::size_t LineReader::numbers_ahead() const {
+  std::size_t count = 0;
+  double value = 0;
+  while (next_ + count < tokens_.size() && leading_number(tokens_[next_ + count], value) > 0) {
+    ++count;
+  }
+  return count;
+}
+
+bool LineReader::next_is_whole_number() const {
+  if (at_end()) return false;
+  double value = 0;
+  return leading_number(peek(), value) == peek().size();
+}
+
+void LineReader::ignore_rest() {
+  if (at_end()) return;
+  std::string rest;
+  for (std::size_t i = next_; i < tokens_.size() && rest.size() <= kQuotedLength; ++i) {
+    rest += (i > next_ ? " " : "") + tokens_[i];
+  }
+  warn("ignored extra values " + quoted(rest));
+  next_ = tokens_.size();
+}
+
+void LineReader::fail(const std::string& message) const {
+  throw SceneError(where() + ": " + command() + ": " + message);
+}
+
+void LineReader::warn(const std::string& message) const {
+  warnings_->push_back(where() + ": " + command() + ": " + message);
+}
+
+}  // namespace raycast

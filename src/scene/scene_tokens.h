@@ -1,0 +1,60 @@
+// One line of a scene file split into tokens, read left to right with FILE:LINE diagnostics.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+
+namespace raycast {
+
+// The white-space separated tokens of a line (the same white space std::strtod skips).
+std::vector<std::string> split_tokens(const std::string& line);
+
+// A token made safe to quote in a message: unprintable bytes become '?', long ones are cut.
+std::string quoted(const std::string& token);
+
+// Reads the values of one command line. tokens[0] is the command; reading starts after it.
+// Errors throw SceneError "FILE:LINE: COMMAND: ..."; tolerated oddities append a warning.
+class LineReader {
+ public:
+  LineReader(std::string file, std::size_t line, std::vector<std::string> tokens,
+             std::vector<std::string>& warnings);
+
+  const std::string& command() const { return tokens_[0]; }
+  std::string where() const;  // "FILE:LINE"
+  std::size_t line() const { return line_; }
+  std::size_t remaining() const { return tokens_.size() - next_; }
+  bool at_end() const { return next_ == tokens_.size(); }
+  const std::string& peek() const { return tokens_[next_]; }  // only when !at_end()
+
+  // Throws unless at least count tokens remain: "COMMAND: expected WHAT, found N".
+  void require(std::size_t count, const std::string& what) const;
+  std::string next_word();  // only when !at_end()
+  // The next token's leading number, finite, or an error naming what was expected; trailing
+  // characters after the number are tolerated with a warning.
+  double next_number(const std::string& what);
+  float next_float(const std::string& what);  // as next_number, within float range
+  Vec3 next_vec3(const std::string& what);     // three numbers, "WHAT x", "WHAT y", "WHAT z"
+  Vec3f next_color(const std::string& what);   // three floats, "WHAT red", "WHAT green", "WHAT blue"
+  // How many of the next tokens in a row have a leading number (next_number reads them).
+  std::size_t numbers_ahead() const;
+  // Whether the next token is a number and nothing else.
+  bool next_is_whole_number() const;
+
+  // Warns about the tokens left over: the command takes no more values.
+  void ignore_rest();
+
+  [[noreturn]] void fail(const std::string& message) const;  // "FILE:LINE: COMMAND: message"
+  void warn(const std::string& message) const;                // the same, into warnings
+
+ private:
+  std::string file_;                    // scene file path as given, for messages
+  std::size_t line_;                    // 1-based line number in that file
+  std::vector<std::string> tokens_;     // the command and its values
+  std::size_t next_ = 1;                // index of the next token to read
+  std::vector<std::string>* warnings_;  // where tolerated oddities are reported
+};
+
+}  // namespace raycast

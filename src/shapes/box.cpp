@@ -1,0 +1,63 @@
+#include "shapes/box.h"
+
+#include <limits>
+#include <utility>
+
+namespace raycast {
+
+Box::Box(const Vec3& corner, const Vec3& diagonal)
+    : min_(corner.cwiseMin(corner + diagonal)), max_(corner.cwiseMax(corner + diagonal)) {}
+
+// The box is the intersection of three slabs min_i <= x_i <= max_i; along the ray each slab
+// is the t-range between its two planes, and the box is the overlap of the three ranges: it
+// starts at the largest entry and ends at the smallest exit (pbrt's slab test). A zero
+// direction component gives +-inf, or NaN (0 * inf) when the origin lies on that plane;
+// entries and exits are ordered by the sign of 1/d, not by comparing them, and updated only
+// by "is strictly better" comparisons, which are false for NaN, so such an axis never wins.
+// The face of the winning axis is the one crossed, entering (or leaving, from inside).
+std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) const {
+  double t_enter = -std::numeric_limits<double>::infinity();
+  double t_exit = std::numeric_limits<double>::infinity();
+  int enter_axis = -1;
+  int exit_axis = -1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double inv_d = 1.0 / ray.direction[axis];
+    double t_near = (min_[axis] - ray.origin[axis]) * inv_d;
+    double t_far = (max_[axis] - ray.origin[axis]) * inv_d;
+    if (inv_d < 0) std::swap(t_near, t_far);  // -0 gives -inf, so the sign of zero is honoured
+    if (t_near > t_enter) {
+      t_enter = t_near;
+      enter_axis = axis;
+    }
+    if (t_far < t_exit) {
+      t_exit = t_far;
+      exit_axis = axis;
+    }
+  }
+  if (t_enter > t_exit) return std::nullopt;
+
+  // Entering, the ray crosses the face it moves away from (min face if d > 0); leaving,
+  // the face it moves towards.
+  Hit hit;
+  int axis = enter_axis;
+  double outward = 0;
+  if (axis >= 0 && interval.contains(t_enter)) {
+    hit.t = t_enter;
+    outward = ray.direction[axis] > 0 ? -1.0 : 1.0;
+  } else if (exit_axis >= 0 && interval.contains(t_exit)) {
+    axis = exit_axis;
+    hit.t = t_exit;
+    outward = ray.direction[axis] > 0 ? 1.0 : -1.0;
+  } else {
+    return std::nullopt;
+  }
+  hit.point = ray.at(hit.t);
+  hit.normal = Vec3::Zero();
+  hit.normal[axis] = outward;
+  hit.shape = this;
+  return hit;
+}
+
+Box3 Box::bounds() const { return Box3(min_, max_); }
+
+}  // namespace raycast

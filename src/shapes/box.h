@@ -1,0 +1,22 @@
+// An axis-aligned box given by a corner and a diagonal vector.
+#pragma once
+
+#include "shapes/shape.h"
+
+namespace raycast {
+
+class Box final : public Shape {
+ public:
+  // The box spans corner and corner + diagonal; a negative diagonal component is allowed
+  // (the box then extends in the negative direction). Zero-volume boxes are skipped by the reader.
+  Box(const Vec3& corner, const Vec3& diagonal);
+
+  std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
+  Box3 bounds() const override;
+
+ private:
+  Vec3 min_;  // world space, component-wise minimum corner
+  Vec3 max_;  // world space, component-wise maximum corner
+};
+
+}  // namespace raycast

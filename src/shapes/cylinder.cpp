@@ -1,0 +1,88 @@
+#include "shapes/cylinder.h"
+
+#include <cmath>
+#include <utility>
+
+namespace raycast {
+
+namespace {
+
+// Below this value of |d_perp|^2 / |d|^2 (an angle of 1e-10 rad) the ray is treated as
+// parallel to the axis: its side hits, if any, lie ~1e10 radii away, beyond any scene.
+constexpr double kParallelTolerance = 1e-20;
+
+}  // namespace
+
+Cylinder::Cylinder(const Vec3& base, const Vec3& axis, double radius)
+    : base_(base), axis_(axis), radius_(radius), height_(axis.norm()), axis_unit_(axis / height_) {}
+
+// Split every vector into its part along the unit axis w and the part perpendicular to it.
+// The infinite side is |perp(o - B) + t perp(d)| = r, a quadratic solved like the sphere's,
+// and a side hit counts only if its axial coordinate (p - B).w lies in [0, |A|]. Each end
+// disc is the plane (p - B).w = 0 or |A|, met at t = (plane - (o - B).w) / d.w, and counts
+// within radius r of its centre. The solid's boundary is exactly these pieces, so the
+// nearest accepted candidate in the interval is the hit, from outside or inside alike.
+std::optional<Hit> Cylinder::intersect(const Ray& ray, const Interval& interval) const {
+  const Vec3 to_origin = ray.origin - base_;
+  const double origin_axial = to_origin.dot(axis_unit_);
+  const double direction_axial = ray.direction.dot(axis_unit_);
+
+  double best_t = interval.max;
+  bool found = false;
+  Vec3 best_normal = Vec3::Zero();
+  auto consider = [&](double t, const Vec3& normal) {
+    if (interval.contains(t) && t < best_t) {
+      best_t = t;
+      best_normal = normal;
+      found = true;
+    }
+  };
+
+  // Side.
+  const Vec3 origin_perp = to_origin - origin_axial * axis_unit_;
+  const Vec3 direction_perp = ray.direction - direction_axial * axis_unit_;
+  const double a = direction_perp.squaredNorm();
+  if (a > kParallelTolerance * ray.direction.squaredNorm()) {
+    const double half_b = origin_perp.dot(direction_perp);
+    const double c = origin_perp.squaredNorm() - radius_ * radius_;
+    const double closest = (origin_perp - (half_b / a) * direction_perp).norm();
+    const double discriminant = a * (radius_ - closest) * (radius_ + closest);
+    if (discriminant >= 0) {
+      const double q = -(half_b + std::copysign(std::sqrt(discriminant), half_b));
+      const double roots[2] = {q / a, q != 0 ? c / q : q / a};
+      for (double t : roots) {
+        const double axial = origin_axial + t * direction_axial;
+        if (axial >= 0 && axial <= height_) {
+          consider(t, (origin_perp + t * direction_perp).normalized());
+        }
+      }
+    }
+  }
+
+  // End discs.
+  if (direction_axial != 0) {
+    const double t_base = -origin_axial / direction_axial;
+    const double t_top = (height_ - origin_axial) / direction_axial;
+    const double radius_squared = radius_ * radius_;
+    if ((ray.at(t_base) - base_).squaredNorm() <= radius_squared) consider(t_base, -axis_unit_);
+    if ((ray.at(t_top) - base_ - axis_).squaredNorm() <= radius_squared) consider(t_top, axis_unit_);
+  }
+
+  if (!found) return std::nullopt;
+  Hit hit;
+  hit.t = best_t;
+  hit.point = ray.at(best_t);
+  hit.normal = best_normal;
+  hit.shape = this;
+  return hit;
+}
+
+Box3 Cylinder::bounds() const {
+  // The box of both end centres grown by r on every axis holds both discs, and so the
+  // whole cylinder; it is loose for tilted axes but never cuts anything off.
+  const Vec3 top = base_ + axis_;
+  const Vec3 extent = Vec3::Constant(std::abs(radius_));
+  return Box3(base_.cwiseMin(top) - extent, base_.cwiseMax(top) + extent);
+}
+
+}  // namespace raycast

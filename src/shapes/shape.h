@@ -1,0 +1,27 @@
+// The geometry interface every shape implements: intersection and bounds, nothing else.
+#pragma once
+
+#include <optional>
+
+#include "core/hit.h"
+#include "core/ray.h"
+
+namespace raycast {
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+
+  // The nearest hit with interval.min < t < interval.max, or nothing. A ray that starts
+  // inside a solid finds its far side. hit.shape is set to this shape.
+  virtual std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const = 0;
+
+  // A box containing every point of the shape (world space).
+  virtual Box3 bounds() const = 0;
+};
+
+// The shape's bounds rounded outwards to float, for Eigen's KdBVH<float, 3, Shape*>.
+// Declared here, in the shapes' namespace, so that Eigen finds it by argument-dependent lookup.
+Eigen::AlignedBox3f bounding_box(const Shape* shape);
+
+}  // namespace raycast

@@ -1,0 +1,48 @@
+#include "shapes/sphere.h"
+
+#include <cmath>
+#include <utility>
+
+namespace raycast {
+
+Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(radius) {}
+
+// |o + t d - C|^2 = r^2 is a quadratic a t^2 + 2 h t + c = 0 with a = d.d, h = (o - C).d
+// (the "half b") and c = |o - C|^2 - r^2, so t = (-h +- sqrt(h^2 - a c)) / a. h^2 - a c
+// equals a (r^2 - |f|^2), f being the vector from C to the line's closest point; computing
+// it that way avoids cancelling two large numbers for far rays. The root that adds two
+// same-signed terms, q = -(h + sign(h) sqrt), is exact, and the other is c / q (Vieta).
+// The near root comes first; if it lies outside the interval the ray may start inside.
+std::optional<Hit> Sphere::intersect(const Ray& ray, const Interval& interval) const {
+  const Vec3 to_origin = ray.origin - center_;
+  const double a = ray.direction.squaredNorm();
+  const double half_b = to_origin.dot(ray.direction);
+  const double c = to_origin.squaredNorm() - radius_ * radius_;
+  const double closest = (to_origin - (half_b / a) * ray.direction).norm();
+  const double discriminant = a * (radius_ - closest) * (radius_ + closest);
+  if (discriminant < 0) return std::nullopt;
+
+  const double q = -(half_b + std::copysign(std::sqrt(discriminant), half_b));
+  double t_near = q / a;
+  double t_far = q != 0 ? c / q : t_near;  // q = 0 only when both roots are 0
+  if (t_near > t_far) std::swap(t_near, t_far);
+
+  double t = t_near;
+  if (!interval.contains(t)) {
+    t = t_far;
+    if (!interval.contains(t)) return std::nullopt;
+  }
+  Hit hit;
+  hit.t = t;
+  hit.point = ray.at(t);
+  hit.normal = (hit.point - center_).normalized();
+  hit.shape = this;
+  return hit;
+}
+
+Box3 Sphere::bounds() const {
+  const Vec3 extent = Vec3::Constant(std::abs(radius_));
+  return Box3(center_ - extent, center_ + extent);
+}
+
+}  // namespace raycast

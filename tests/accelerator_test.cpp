@@ -1,0 +1,154 @@
+// Every accelerator must give the linear list's answer: same shape, same t, for every ray.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "accel/accelerator.h"
+#include "accel/ray_minimizer.h"
+#include "scene/scene_file.h"
+#include "shapes/box.h"
+#include "shapes/cylinder.h"
+#include "shapes/sphere.h"
+#include "shapes/triangle.h"
+
+using namespace raycast;
+
+namespace {
+
+#ifdef RAYCAST_SANITIZE
+constexpr int kDefaultSceneRays = 2000;  // the sanitizer build is ~20x slower
+#else
+constexpr int kDefaultSceneRays = 100000;
+#endif
+
+Vec3 random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Vec3 v;
+  do v = Vec3(normal(rng), normal(rng), normal(rng));
+  while (v.norm() < 1e-9);
+  return v.normalized();
+}
+
+Vec3 random_point(std::mt19937& rng, const Box3& box) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  return box.min() + Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.sizes());
+}
+
+// Compares kdbvh with linear on count rays from random points of region in random directions;
+// returns how many rays hit something (so a test can insist the rays were not all misses).
+int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count,
+                      unsigned seed) {
+  const auto linear = make_accelerator(AccelKind::kLinear, shapes);
+  const auto kdbvh = make_accelerator(AccelKind::kKdBvh, shapes);
+  std::mt19937 rng(seed);
+  int hits = 0;
+  for (int i = 0; i < count; ++i) {
+    const Ray ray{random_point(rng, region), random_unit(rng)};
+    const std::optional<SceneHit> expected = linear->closest_hit(ray, Interval{});
+    const std::optional<SceneHit> actual = kdbvh->closest_hit(ray, Interval{});
+    if (expected.has_value() != actual.has_value() ||
+        (expected && (expected->shape_index != actual->shape_index || expected->hit.t != actual->hit.t))) {
+      INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
+      INFO("linear: " << (expected ? std::to_string(expected->shape_index) + " at t=" + std::to_string(expected->hit.t)
+                                   : std::string("miss")));
+      INFO("kdbvh: " << (actual ? std::to_string(actual->shape_index) + " at t=" + std::to_string(actual->hit.t)
+                                : std::string("miss")));
+      FAIL("the accelerators disagree");
+    }
+    hits += expected.has_value();
+  }
+  return hits;
+}
+
+std::vector<std::unique_ptr<Shape>> random_shapes(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coordinate(-10, 10);
+  std::uniform_real_distribution<double> size(0.05, 1.0);
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < count; ++i) {
+    const Vec3 p(coordinate(rng), coordinate(rng), coordinate(rng));
+    switch (i % 4) {
+      case 0: shapes.push_back(std::make_unique<Sphere>(p, size(rng))); break;
+      case 1: shapes.push_back(std::make_unique<Box>(p, size(rng) * random_unit(rng) * 2)); break;
+      case 2: shapes.push_back(std::make_unique<Cylinder>(p, size(rng) * random_unit(rng) * 2, size(rng) * 0.5)); break;
+      default: {
+        const Vec3 b = p + random_unit(rng) * size(rng), c = p + random_unit(rng) * size(rng);
+        const Vec3 n = (b - p).cross(c - p).normalized();
+        shapes.push_back(std::make_unique<Triangle>(p, b, c, n, n, n));
+      }
+    }
+  }
+  return shapes;
+}
+
+}  // namespace
+
+TEST_CASE("Slab test: a ray starting exactly on a box face with zero direction components", "[accel][slab]") {
+  const Eigen::AlignedBox3f box(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1));
+  // The origin lies on the face x = 0 and the direction has no x or y component: the x slab
+  // gives (0 - 0) * inf = NaN, which must not drop the box. The ray is inside from t = 0.
+  const Ray on_face{Vec3(0, 0.5, -2), Vec3(0, 0, 1)};
+  const std::optional<double> entry = ray_box_entry(on_face, on_face.direction.cwiseInverse(), box, 100);
+  REQUIRE(entry.has_value());
+  REQUIRE(*entry == Approx(2.0));  // enters through the face z = 0 at distance 2
+
+  const Ray on_edge{Vec3(1, 1, 0.5), Vec3(0, 0, -1)};  // on the edge x = y = 1, inside in z
+  const std::optional<double> inside = ray_box_entry(on_edge, on_edge.direction.cwiseInverse(), box, 100);
+  REQUIRE(inside.has_value());
+  REQUIRE(*inside == 0.0);  // the origin is in the box: the lower bound is 0
+
+  const Ray beside{Vec3(1.5, 0.5, -2), Vec3(0, 0, 1)};  // parallel to the box, outside in x
+  REQUIRE_FALSE(ray_box_entry(beside, beside.direction.cwiseInverse(), box, 100).has_value());
+
+  const Ray away{Vec3(0.5, 0.5, -2), Vec3(0, 0, -1)};  // pointing away from the box
+  REQUIRE_FALSE(ray_box_entry(away, away.direction.cwiseInverse(), box, 100).has_value());
+
+  const Ray too_far{Vec3(0.5, 0.5, -2), Vec3(0, 0, 1)};  // the box starts beyond t_max = 1
+  REQUIRE_FALSE(ray_box_entry(too_far, too_far.direction.cwiseInverse(), box, 1.0).has_value());
+}
+
+TEST_CASE("Accelerators: an empty scene has no hits", "[accel]") {
+  const std::vector<std::unique_ptr<Shape>> none;
+  for (const AccelKind kind : {AccelKind::kLinear, AccelKind::kKdBvh}) {
+    const auto accel = make_accelerator(kind, none);
+    REQUIRE_FALSE(accel->closest_hit(Ray{Vec3::Zero(), Vec3::UnitX()}, Interval{}).has_value());
+  }
+}
+
+TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the scene wins", "[accel][ties]") {
+  // Eight copies of the same sphere, then the same triangle twice: every hit is an exact tie.
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < 8; ++i) shapes.push_back(std::make_unique<Sphere>(Vec3(0, 0, -5), 1.0));
+  const Vec3 n = Vec3::UnitZ();
+  for (int i = 0; i < 2; ++i)
+    shapes.push_back(std::make_unique<Triangle>(Vec3(3, -1, -4), Vec3(5, -1, -4), Vec3(4, 1, -4), n, n, n));
+  for (const AccelKind kind : {AccelKind::kLinear, AccelKind::kKdBvh}) {
+    const auto accel = make_accelerator(kind, shapes);
+    const std::optional<SceneHit> sphere = accel->closest_hit(Ray{Vec3::Zero(), -Vec3::UnitZ()}, Interval{});
+    REQUIRE(sphere.has_value());
+    CHECK(sphere->shape_index == 0);
+    CHECK(sphere->hit.t == Approx(4.0));  // |(0,0,-5)| - 1
+    const std::optional<SceneHit> triangle =
+        accel->closest_hit(Ray{Vec3(4, 0, 0), -Vec3::UnitZ()}, Interval{});
+    REQUIRE(triangle.has_value());
+    CHECK(triangle->shape_index == 8);
+    CHECK(triangle->hit.t == Approx(4.0));
+  }
+}
+
+TEST_CASE("Accelerators: kdbvh agrees with linear on random rays among random shapes", "[accel][oracle]") {
+  const auto shapes = random_shapes(2000, 7);
+  const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
+  const int hits = require_agreement(shapes, region, 20000, 11);
+  REQUIRE(hits > 2000);  // enough rays hit something for the comparison to mean anything
+}
+
+TEST_CASE("Accelerators: kdbvh agrees with linear on random rays in the default scene", "[accel][oracle][scene]") {
+  std::vector<std::string> warnings;
+  const Scene scene = load_scene(RAYCAST_SOURCE_DIR "/scenes/testscene.scn", warnings);
+  REQUIRE(scene.shapes.size() > 10000);
+  Box3 region;
+  for (const auto& shape : scene.shapes) region.extend(shape->bounds());
+  const int hits = require_agreement(scene.shapes, region, kDefaultSceneRays, 2024);
+  REQUIRE(hits > kDefaultSceneRays / 2);
+}

@@ -1,0 +1,92 @@
+// PNG and PFM files read back exactly as they were written; writes are atomic.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+#include "core/image_io.h"
+#include "render/frame.h"
+
+using namespace raycast;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("raycast_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("Images: a PNG reads back byte for byte, top row first", "[image]") {
+  const fs::path dir = fresh_dir("png");
+  const int width = 5, height = 3;
+  std::vector<std::uint8_t> rgb(width * height * 3);
+  for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = std::uint8_t(i * 37 % 256);
+  write_png((dir / "a.png").string(), width, height, rgb);
+  const ByteImage back = read_png((dir / "a.png").string());
+  REQUIRE(back.width == width);
+  REQUIRE(back.height == height);
+  REQUIRE(back.channels == 3);
+  REQUIRE(back.values == rgb);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: a PFM reads back bit for bit, grey and colour", "[image]") {
+  const fs::path dir = fresh_dir("pfm");
+  const std::vector<float> grey = {0.0f, 1.5f, -2.25f, 1e-7f, 3.0e8f, 7.0f};
+  write_pfm((dir / "g.pfm").string(), 3, 2, 1, grey);
+  const FloatImage g = read_pfm((dir / "g.pfm").string());
+  REQUIRE((g.width == 3 && g.height == 2 && g.channels == 1));
+  REQUIRE(g.values == grey);
+
+  std::vector<float> colour(2 * 2 * 3);
+  for (std::size_t i = 0; i < colour.size(); ++i) colour[i] = float(i) / 7.0f;
+  write_pfm((dir / "c.pfm").string(), 2, 2, 3, colour);
+  const FloatImage c = read_pfm((dir / "c.pfm").string());
+  REQUIRE((c.width == 2 && c.height == 2 && c.channels == 3));
+  REQUIRE(c.values == colour);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: an atomic write replaces the old file whole and leaves no temporary", "[image]") {
+  const fs::path dir = fresh_dir("atomic");
+  const std::string path = (dir / "x.txt").string();
+  write_file_atomically(path, "old");
+  write_file_atomically(path, "new contents");
+  REQUIRE(fs::file_size(path) == std::string("new contents").size());
+  REQUIRE(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+  REQUIRE_THROWS_AS(write_file_atomically((dir / "missing" / "x.txt").string(), "a"), FileError);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: the 8-bit mappings of diffuse, depth and normal", "[image][frame]") {
+  Frame frame;
+  frame.resize(2, 2);
+  // Pixel (0, 0) is the bottom-left one and becomes the first pixel of the bottom PNG row.
+  const std::size_t i = frame.index(0, 0);
+  frame.hit[i] = 1;
+  frame.diffuse[i] = Vec3f(1.0f, 0.5f, 0.0f);
+  frame.depth[i] = 7.0f;                          // (7 - 5) / (9 - 5) = 0.5 -> 128
+  frame.normal[i] = Vec3f(0.0f, -1.0f, 1.0f);     // (N + 1) / 2 = (0.5, 0, 1) -> 128, 0, 255
+  const std::size_t far = frame.index(1, 1);      // top right: beyond FAR clamps to white
+  frame.hit[far] = 1;
+  frame.depth[far] = 20.0f;
+  const DepthRange range;  // 5 .. 9
+  const std::size_t bottom_left = (1 * 2 + 0) * 3, top_right = (0 * 2 + 1) * 3;
+  const auto diffuse = to_rgb8(frame, ImageMode::kDiffuse, range);
+  CHECK((diffuse[bottom_left] == 255 && diffuse[bottom_left + 1] == 128 && diffuse[bottom_left + 2] == 0));
+  const auto depth = to_rgb8(frame, ImageMode::kDepth, range);
+  CHECK(depth[bottom_left] == 128);
+  CHECK(depth[top_right] == 255);
+  const auto normal = to_rgb8(frame, ImageMode::kNormal, range);
+  CHECK((normal[bottom_left] == 128 && normal[bottom_left + 1] == 0 && normal[bottom_left + 2] == 255));
+  // Pixels that hit nothing are black in all three.
+  const std::size_t top_left = 0;
+  for (const auto& image : {diffuse, depth, normal}) CHECK(image[top_left] + image[top_left + 1] + image[top_left + 2] == 0);
+}

@@ -1,0 +1,204 @@
+// End to end: the real raycast binary on real scene files, checked against analytic images.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/image_io.h"
+#include "core/math.h"
+
+using namespace raycast;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunResult {
+  int status = -1;     // exit status of raycast
+  std::string out;     // its stdout
+  std::string err;     // its stderr
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("raycast_e2e_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() +
+                              "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  RunResult result;
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.out = read_text(out);
+  result.err = read_text(err);
+  fs::remove(out);
+  fs::remove(err);
+  return result;
+}
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+}  // namespace
+
+TEST_CASE("raycast --write: the depth of a one-sphere scene is the analytic distance at every pixel", "[e2e]") {
+  const fs::path dir = fresh_dir("sphere");
+  write_text(dir / "sphere.scn",
+             "screen 64 48\n"
+             "camera 0.3 -0.2 0 0.4 q 1 0 0 0\n"
+             "brdf 0.8 0.4 0.2 0 0 0 1\n"
+             "sphere 0 0 -7 1.5\n");
+  const RunResult run = run_raycast("'" + (dir / "sphere.scn").string() + "' --write '" + (dir / "out").string() + "' --threads 2", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+
+  const FloatImage depth = read_pfm((dir / "out" / "depth.pfm").string());
+  REQUIRE((depth.width == 64 && depth.height == 48 && depth.channels == 1));
+  const ByteImage diffuse = read_png((dir / "out" / "diffuse.png").string());
+  const Vec3 eye(0.3, -0.2, 0), centre(0, 0, -7);
+  const double radius = 1.5, ry = 0.4, rx = ry * 64 / 48;
+  int hits = 0;
+  for (int y = 0; y < 48; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      // The course's ray through the pixel centre, then |o + t d - c| = r solved for the near t.
+      const double dx = 2 * (x + 0.5) / 64 - 1, dy = 2 * (y + 0.5) / 48 - 1;
+      const Vec3 d = Vec3(dx * rx, dy * ry, -1).normalized();
+      const Vec3 oc = eye - centre;
+      const double b = d.dot(oc), disc = b * b - (oc.squaredNorm() - radius * radius);
+      if (std::abs(disc) < 1e-6) continue;  // grazing pixels could round either way
+      const float t = depth.values[std::size_t(y) * 64 + x];
+      const std::uint8_t* png = &diffuse.values[(std::size_t(47 - y) * 64 + x) * 3];  // PNG is top row first
+      if (disc < 0) {
+        CHECK(t == 0.0f);
+        CHECK(png[0] + png[1] + png[2] == 0);
+      } else {
+        CHECK(std::abs(t - (-b - std::sqrt(disc))) < 1e-4);
+        CHECK((png[0] == 204 && png[1] == 102 && png[2] == 51));  // KD * 255, rounded
+        ++hits;
+      }
+    }
+  }
+  REQUIRE(hits > 200);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: the PNGs are the 8-bit mappings of the PFMs", "[e2e]") {
+  const fs::path dir = fresh_dir("mapping");
+  const fs::path out = dir / "out";
+  const RunResult run = run_raycast("--size 80x60 --quiet --write '" + out.string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const FloatImage depth = read_pfm((out / "depth.pfm").string());
+  const FloatImage normal = read_pfm((out / "normal.pfm").string());
+  const ByteImage depth_png = read_png((out / "depth.png").string());
+  const ByteImage normal_png = read_png((out / "normal.png").string());
+  REQUIRE((depth.width == 80 && depth.height == 60 && depth_png.width == 80 && depth_png.height == 60));
+  int hits = 0;
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 80; ++x) {
+      const std::size_t i = std::size_t(y) * 80 + x, p = (std::size_t(59 - y) * 80 + x) * 3;
+      const float t = depth.values[i];
+      if (t == 0.0f) continue;
+      ++hits;
+      const double grey = std::clamp((t - 5.0) / 4.0, 0.0, 1.0) * 255;
+      CHECK(std::abs(depth_png.values[p] - grey) <= 0.51);
+      const Eigen::Vector3f n(normal.values[3 * i], normal.values[3 * i + 1], normal.values[3 * i + 2]);
+      CHECK(std::abs(n.norm() - 1.0f) < 1e-4);
+      for (int c = 0; c < 3; ++c) CHECK(std::abs(normal_png.values[p + c] - (n[c] + 1) / 2 * 255) <= 0.51);
+    }
+  }
+  REQUIRE(hits > 80 * 60 / 2);
+  const std::string json = read_text(out / "render.json");
+  for (const char* key : {"\"scene\"", "\"width\": 80", "\"height\": 60", "\"accel\": \"kdbvh\"", "\"threads\"",
+                          "\"shapes\"", "\"triangles\"", "\"build_ms\"", "\"render_ms\"", "\"rays_per_s\""})
+    CHECK(json.find(key) != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: linear and kdbvh, one thread or three, give identical images", "[e2e][accel]") {
+  const fs::path dir = fresh_dir("agree");
+  const std::vector<std::string> runs = {"--accel kdbvh --threads 1", "--accel kdbvh --threads 3",
+                                         "--accel linear --threads 2"};
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunResult run = run_raycast("--size 40x30 --quiet " + runs[i] + " --write '" + (dir / std::to_string(i)).string() + "'", dir);
+    INFO(runs[i] << ": " << run.err);
+    REQUIRE(run.status == 0);
+  }
+  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm"}) {
+    const FloatImage reference = read_pfm((dir / "0" / name).string());
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+      INFO(name << " of '" << runs[i] << "'");
+      CHECK(read_pfm((dir / std::to_string(i) / name).string()).values == reference.values);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes nothing", "[e2e][errors]") {
+  const fs::path dir = fresh_dir("broken");
+  write_text(dir / "broken.scn", "screen 64 48\ncamera 0 0 0 0.4 q 1 0 0 0\nsphere 0 0 -7 abc\n");
+  fs::create_directories(dir / "out");
+  write_text(dir / "out" / "keep.txt", "an earlier file");
+  const RunResult run = run_raycast("'" + (dir / "broken.scn").string() + "' --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 2);
+  CHECK(run.err.find("broken.scn:3:") != std::string::npos);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir / "out")) left.push_back(entry.path().filename().string());
+  CHECK(left == std::vector<std::string>{"keep.txt"});
+  CHECK(read_text(dir / "out" / "keep.txt") == "an earlier file");
+
+  const RunResult missing = run_raycast("'" + (dir / "nothing.scn").string() + "' --write '" + (dir / "new").string() + "'", dir);
+  CHECK(missing.status == 2);
+  CHECK(missing.err.find("nothing.scn") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "new"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: bad options exit 2 with a message; --help lists every option", "[e2e][options]") {
+  const fs::path dir = fresh_dir("options");
+  const RunResult help = run_raycast("--help", dir);
+  CHECK(help.status == 0);
+  for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json",
+                             "--quiet", "--help"})
+    CHECK(help.out.find(option) != std::string::npos);
+  for (const char* bad : {"--accel octree", "--size 400", "--size 0x300", "--threads zero", "--depth-range 9 5",
+                          "--frobnicate", "--time"}) {
+    const RunResult run = run_raycast(std::string(bad) + " --write '" + (dir / "out").string() + "'", dir);
+    INFO(bad << ": " << run.err);
+    CHECK(run.status == 2);
+    CHECK(run.err.find("raycast: ") == 0);
+  }
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --time --json: one JSON object with the course table's numbers", "[e2e][timing]") {
+  const fs::path dir = fresh_dir("timing");
+  write_text(dir / "two.scn", "screen 32 24\ncamera 0 0 0 0.4 q 1 0 0 0\nsphere 0 0 -7 1.5\nsphere 1 0 -9 1\n");
+  const RunResult run = run_raycast("'" + (dir / "two.scn").string() + "' --time 2 --json", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  for (const char* key : {"\"scene\"", "\"width\": 32", "\"height\": 24", "\"threads\": 1", "\"passes\": 2",
+                          "\"linear_ms\": [", "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"",
+                          "\"speedup\"", "\"kdbvh_build_ms\""})
+    CHECK(run.out.find(key) != std::string::npos);
+  CHECK(run.out.front() == '{');
+  CHECK(run.out.find('}') == run.out.size() - 2);  // one object, then a newline
+  fs::remove_all(dir);
+}
