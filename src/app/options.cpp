@@ -65,6 +65,12 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const std::vector<std::string>& a) { o.time_passes = parse_int("--time", a[0], 1, 1000); }},
       {"--json", "", "with --time: print one JSON object instead of the table", 0,
        [](Options& o, const std::vector<std::string>&) { o.json = true; }},
+      {"--headless", "[=osmesa|egl]", "draw the window's frames without a window, into --write DIR (default out/)", 0,
+       [](Options& o, const std::vector<std::string>&) { o.headless = ""; }},
+      {"--keys", "SEQUENCE", "with --headless: feed these key presses to the key handler first", 1,
+       [](Options& o, const std::vector<std::string>& a) { o.keys = a[0]; }},
+      {"--overlay", "", "with --headless: draw the text overlay too", 0,
+       [](Options& o, const std::vector<std::string>&) { o.overlay = true; }},
       {"--quiet", "", "no progress bar and no summary lines", 0,
        [](Options& o, const std::vector<std::string>&) { o.quiet = true; }},
       {"--help", "", "show this help and exit", 0,
@@ -87,6 +93,13 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
       scene_given = true;
       continue;
     }
+    // --headless=BACKEND is the one option that takes its value after '='.
+    if (word.rfind("--headless=", 0) == 0) {
+      options.headless = word.substr(std::string("--headless=").size());
+      if (*options.headless != "osmesa" && *options.headless != "egl")
+        throw UsageError("--headless: expected osmesa or egl after '=', found '" + *options.headless + "'");
+      continue;
+    }
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& candidate : option_table())
       if (word == candidate.name) spec = &candidate;
@@ -98,6 +111,8 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
     i += spec->argument_count;
   }
   if (options.json && !options.time_passes) throw UsageError("--json: only goes with --time P");
+  if ((!options.keys.empty() || options.overlay) && !options.headless)
+    throw UsageError(std::string(options.overlay ? "--overlay" : "--keys") + ": only goes with --headless");
   return options;
 }
 
@@ -106,7 +121,9 @@ std::string usage_text(const std::string& program, const std::string& default_sc
                      "Casts one ray per pixel through SCENE (default " + default_scene +
                      ") and shows or writes\nits diffuse, depth and normal images.\n\noptions:\n";
   for (const OptionSpec& spec : option_table()) {
-    std::string left = std::string("  ") + spec.name + (*spec.arguments ? std::string(" ") + spec.arguments : "");
+    const std::string arguments = spec.arguments;
+    const std::string separator = arguments.empty() || arguments[0] == '[' ? "" : " ";
+    std::string left = std::string("  ") + spec.name + separator + arguments;
     left.resize(std::max<std::size_t>(left.size() + 2, 26), ' ');
     text += left + spec.help + "\n";
   }

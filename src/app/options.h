@@ -26,6 +26,9 @@ struct Options {
   std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
   std::optional<int> time_passes;        // --time P: the linear-vs-KdBVH timing table
   bool json = false;                     // --json: the timing as one JSON object
+  std::optional<std::string> headless;   // --headless[=osmesa|egl]: draw without a window ("" = default backend)
+  std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
+  bool overlay = false;                  // --overlay: headless frames include the text overlay
 };
 
 // Throws UsageError with a message naming the option and what it expects.

@@ -64,6 +64,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
       for (int x = 0; x < width; x += step) shade_block(scene, camera, accelerator, x, row * step, step, frame);
+      if (options.rows_ready) options.rows_ready(row * step, std::min(step, height - row * step));
       traced += (width + step - 1) / step;
       ++rows_done;
     }

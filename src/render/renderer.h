@@ -16,6 +16,9 @@ struct RenderOptions {
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their row
   // Called on the calling thread about every 50 ms with rows finished and rows in all.
   std::function<void(int rows_done, int rows_total)> progress;
+  // Called on a worker thread as soon as pixel rows [first_y, first_y + rows) of the frame are
+  // final, so a viewer can copy them out while other rows are still being traced.
+  std::function<void(int first_y, int rows)> rows_ready;
 };
 
 struct RenderStats {

@@ -1,0 +1,48 @@
+// Draws the ray caster's image as a texture on a full-screen triangle, plus a text overlay.
+// The only code besides the headless contexts that includes GL. The GLUT window and the
+// headless path both draw through it, so they show the same pixels.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace raycast {
+
+class DisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The folder holding display.vert and display.frag (and the overlay's shaders): next to the
+// executable (shaders/ beside it or one level up), then the source tree's shaders/. Throws
+// DisplayError naming every path tried.
+std::string find_shader_dir(const std::string& executable_path);
+
+class Display {
+ public:
+  // Needs a current OpenGL 3.3 core context with GLEW initialised. Reads and compiles the
+  // shaders in shader_dir; throws DisplayError with the compile or link log.
+  explicit Display(const std::string& shader_dir);
+  ~Display();
+  Display(const Display&) = delete;
+  Display& operator=(const Display&) = delete;
+
+  // Uploads an 8-bit RGB image, top row first (as to_rgb8 gives it).
+  void set_image(int width, int height, const std::vector<std::uint8_t>& rgb);
+
+  // Clears the viewport and draws the image over all of it, then the overlay lines (none when
+  // empty) in the top-left corner on a dark backing.
+  void draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines);
+
+  // The current framebuffer as 8-bit RGB, top row first (for headless output and tests).
+  static std::vector<std::uint8_t> read_pixels(int width, int height);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // GL object names, kept out of this header
+};
+
+}  // namespace raycast
