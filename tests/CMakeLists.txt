@@ -3,10 +3,11 @@ include(Catch)
 
 file(GLOB RAYCAST_TEST_SOURCES CONFIGURE_DEPENDS *_test.cpp)
 add_executable(raycast_tests test_main.cpp ${RAYCAST_TEST_SOURCES})
-target_link_libraries(raycast_tests PRIVATE raycast_core Catch2::Catch2)
+target_link_libraries(raycast_tests PRIVATE raycast_gl Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RAYCAST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   RAYCAST_BINARY="$<TARGET_FILE:raycast>")
 if(RAYCAST_SANITIZE)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_SANITIZE)
@@ -17,3 +18,15 @@ catch_discover_tests(raycast_tests)
 # GCC 12 warns inside libstdc++'s <regex>, which catch.hpp's runner instantiates, when the
 # sanitizers are on: a false positive in system headers, not in our code.
 set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# The report generator end to end on a tiny sweep, with this build's binaries (nothing is
+# rebuilt); it writes into a temporary folder and checks the committed report/ is untouched.
+add_test(NAME report_generate_tiny
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:raycast> $<TARGET_FILE:raycast_bench>)
+set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
+
+# The real window in an Xvfb server of its own (xdotool, xwd, ImageMagick); skipped, with a
+# message, where no X server can be started.
+add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>)
+set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)

@@ -21,6 +21,10 @@ class DisplayError : public std::runtime_error {
 // DisplayError naming every path tried.
 std::string find_shader_dir(const std::string& executable_path);
 
+// The first of candidate_dirs that holds display.vert and display.frag; throws DisplayError
+// listing every candidate. find_shader_dir's search, apart so tests can make it fail.
+std::string first_shader_dir(const std::vector<std::string>& candidate_dirs);
+
 class Display {
  public:
   // Needs a current OpenGL 3.3 core context with GLEW initialised. Reads and compiles the

@@ -1,10 +1,13 @@
 // raycast: options -> scene -> window, files or timing table.
 #include <cstdio>
 #include <exception>
+#include <utility>
 #include <vector>
 
 #include "app/batch.h"
+#include "app/headless_run.h"
 #include "app/options.h"
+#include "app/viewer.h"
 #include "scene/scene_file.h"
 
 namespace {
@@ -40,9 +43,9 @@ int main(int argc, char* argv[]) {
     for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
 
     if (options.time_passes) return print_timing(scene, options);
+    if (options.headless) return run_headless(scene, options, argv[0]);
     if (options.write_dir) return write_images(scene, options);
-    std::fprintf(stderr, "raycast: the window is not available in this build; use --write DIR to write the images\n");
-    return kExitBadInput;
+    return run_viewer(std::move(scene), options, argv[0], argc, argv);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raycast: internal error: %s\n", error.what());
     return 1;

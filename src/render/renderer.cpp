@@ -63,7 +63,13 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
-      for (int x = 0; x < width; x += step) shade_block(scene, camera, accelerator, x, row * step, step, frame);
+      // Cancel is checked per pixel too: one row of a linear-list pass can take most of a second.
+      bool cancelled = false;
+      for (int x = 0; x < width && !cancelled; x += step) {
+        shade_block(scene, camera, accelerator, x, row * step, step, frame);
+        cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
+      }
+      if (cancelled) break;  // an unfinished row is neither counted nor handed out
       if (options.rows_ready) options.rows_ready(row * step, std::min(step, height - row * step));
       traced += (width + step - 1) / step;
       ++rows_done;

@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""Merges one run's raw outputs and the machine's description into results.json (stdout).
+
+Called by report/generate; reads bench.json, timing_one.json, timing_all.json and
+images/render.json from --work. Python 3 standard library only.
+"""
+import argparse
+import datetime
+import json
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+# The course report's own figures, quoted beside ours and always labelled as theirs.
+COURSE = {
+    "source": "the course's \"Ray casting - Project 1\" report",
+    "linear_ms": 21776,
+    "kdbvh_ms": 147,
+    "speedup": 148,
+    "crossover_objects": 31,
+    "crossover_quote": "only started to show effect after 31 objects",
+}
+
+
+def run(args, cwd=None):
+    """A command's stdout, stripped, or "" when it cannot run."""
+    try:
+        return subprocess.run(args, cwd=cwd, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+
+
+def cpu_model():
+    for line in run(["lscpu"]).splitlines():
+        if line.startswith("Model name:"):
+            return line.split(":", 1)[1].strip()
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
+def caches():
+    """lscpu's cache lines, e.g. {"L2": "4 MiB (2 instances)"}."""
+    found = {}
+    for line in run(["lscpu"]).splitlines():
+        match = re.match(r"^(L[0-9][a-z]?) cache:\s*(.+)$", line)
+        if match:
+            found[match.group(1)] = match.group(2).strip()
+    return found
+
+
+def find_build_dir(binary):
+    """The CMake build folder a binary was built in: the nearest parent with a CMakeCache.txt."""
+    for folder in pathlib.Path(binary).resolve().parents:
+        if (folder / "CMakeCache.txt").is_file():
+            return folder
+    return None
+
+
+def cmake_cache(build_dir):
+    values = {}
+    for line in (build_dir / "CMakeCache.txt").read_text().splitlines():
+        match = re.match(r"^([A-Za-z_0-9]+):[A-Z]+=(.*)$", line)
+        if match:
+            values[match.group(1)] = match.group(2)
+    return values
+
+
+def build_description(binary):
+    """Compiler and the flags the renderer library was really compiled with."""
+    build_dir = find_build_dir(binary)
+    if build_dir is None:
+        version = run(["g++", "--version"]).splitlines()
+        return {"build_dir": None, "build_type": "unknown", "cxx_flags": "unknown",
+                "flags_source": "no CMakeCache.txt above " + str(binary),
+                "compiler": version[0] if version else "unknown", "compiler_path": "g++"}
+    cache = cmake_cache(build_dir)
+    build_type = cache.get("CMAKE_BUILD_TYPE", "")
+    # The Makefile generator writes the exact compile line's flags per target; the tracing code
+    # lives in raycast_core, so its flags are the ones that matter for the timings.
+    flags_make = build_dir / "src" / "CMakeFiles" / "raycast_core.dir" / "flags.make"
+    flags, source = None, None
+    if flags_make.is_file():
+        for line in flags_make.read_text().splitlines():
+            if line.startswith("CXX_FLAGS = "):
+                flags, source = line[len("CXX_FLAGS = "):].strip(), "raycast_core's flags.make"
+    if flags is None:
+        parts = [cache.get("CMAKE_CXX_FLAGS", ""), cache.get("CMAKE_CXX_FLAGS_" + build_type.upper(), "")]
+        flags, source = " ".join(p for p in parts if p), "CMakeCache.txt (CMAKE_CXX_FLAGS and CMAKE_CXX_FLAGS_%s)" % build_type.upper()
+    compiler = cache.get("CMAKE_CXX_COMPILER", "c++")
+    version = run([compiler, "--version"]).splitlines()
+    return {"build_dir": str(build_dir), "build_type": build_type, "cxx_flags": flags, "flags_source": source,
+            "compiler": version[0] if version else compiler, "compiler_path": compiler}
+
+
+def git_description(root):
+    commit = run(["git", "rev-parse", "HEAD"], cwd=root) or "unknown"
+    # The report's own files change when it is regenerated; anything else changed is worth saying.
+    changes = run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!report"], cwd=root)
+    return commit, bool(changes)
+
+
+def scene_lines(root, scene):
+    """The scene file's screen and camera lines, quoted in the report as written."""
+    lines = {}
+    for line in (pathlib.Path(root) / scene).read_text().splitlines():
+        words = line.split()
+        if words and words[0] in ("screen", "camera") and words[0] not in lines:
+            lines[words[0]] = " ".join(words)
+    return lines
+
+
+def ray_epsilon(root):
+    text = (pathlib.Path(root) / "src" / "core" / "math.h").read_text()
+    match = re.search(r"kRayEpsilon\s*=\s*([0-9.eE+-]+)", text)
+    return float(match.group(1)) if match else None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--mode", choices=["full", "tiny"], required=True)
+    parser.add_argument("--command", required=True)
+    parser.add_argument("--bench", required=True)
+    parser.add_argument("--raycast", required=True)
+    parser.add_argument("--scene", required=True)
+    parser.add_argument("--threads-all", type=int, required=True)
+    parser.add_argument("--depth-range", type=float, nargs=2, required=True)
+    args = parser.parse_args()
+
+    work = pathlib.Path(args.work)
+    load = lambda name: json.loads((work / name).read_text())
+    commit, dirty = git_description(args.root)
+    results = {
+        "report": {
+            "mode": args.mode,
+            "command": args.command,
+            "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "commit": commit,
+            "uncommitted_changes": dirty,
+        },
+        "machine": dict(cpu_model=cpu_model(), cores=os.cpu_count(), nproc=args.threads_all, caches=caches(),
+                        **build_description(args.bench)),
+        "scene": dict(path=args.scene, **scene_lines(args.root, args.scene)),
+        "ray_epsilon": ray_epsilon(args.root),
+        "bench": load("bench.json"),
+        "timing_one_thread": load("timing_one.json"),
+        "timing_all_threads": load("timing_all.json"),
+        "images": {
+            "render": load("images/render.json"),
+            "depth_range": args.depth_range,
+            "files": ["diffuse.png", "depth.png", "normal.png"],
+        },
+        "course": COURSE,
+    }
+    json.dump(results, sys.stdout, indent=1)
+    sys.stdout.write("\n")
+
+
+if __name__ == "__main__":
+    main()

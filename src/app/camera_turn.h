@@ -1,0 +1,14 @@
+// Turning the view with the mouse: a drag yaws about the world's up and pitches about the
+// camera's own right axis, so the horizon stays level however long the drag goes on.
+#pragma once
+
+#include "core/math.h"
+
+namespace raycast {
+
+// The orientation after turning yaw radians about world +z (the scenes are z-up; positive
+// turns the view to the left) and pitch radians about the camera's right axis (positive looks
+// up). Both are unit rotations, so an unnormalised orientation keeps its norm.
+Quat turned_orientation(const Quat& orientation, double yaw_radians, double pitch_radians);
+
+}  // namespace raycast

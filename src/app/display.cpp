@@ -1,0 +1,279 @@
+#include "app/display.h"
+
+#include <GL/glew.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+// Header-only with static functions; this file uses only some of them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb/stb_easy_font.h>
+#pragma GCC diagnostic pop
+
+namespace raycast {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr float kLineHeight = 12;   // font pixels from one stb_easy_font line to the next
+constexpr float kPadding = 4;       // font pixels between the backing's edge and the text
+constexpr std::uint8_t kBackingAlpha = 170;  // dark enough to read white text over any image
+constexpr float kMaxOverlayShare = 0.6f;     // widest part of the viewport a doubled overlay may cover
+
+// One vertex as stb_easy_font writes it: position in font pixels, y down, and RGBA bytes.
+struct OverlayVertex {
+  float x, y, z;
+  std::uint8_t rgba[4];
+};
+static_assert(sizeof(OverlayVertex) == 16, "stb_easy_font writes 16-byte vertices");
+
+bool holds_shaders(const fs::path& dir) {
+  std::error_code error;
+  return fs::is_regular_file(dir / "display.vert", error) && fs::is_regular_file(dir / "display.frag", error);
+}
+
+std::string read_shader_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DisplayError("cannot read shader " + path.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Deletes a shader object however compiling and linking end.
+struct ShaderObject {
+  GLuint name = 0;
+  ~ShaderObject() {
+    if (name != 0) glDeleteShader(name);
+  }
+};
+
+void compile_shader(ShaderObject& shader, GLenum type, const fs::path& path) {
+  const std::string source = read_shader_file(path);
+  shader.name = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader.name, 1, &text, nullptr);
+  glCompileShader(shader.name);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader.name, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return;
+  GLint log_length = 0;
+  glGetShaderiv(shader.name, GL_INFO_LOG_LENGTH, &log_length);
+  std::string log(std::max(log_length, 1), '\0');
+  glGetShaderInfoLog(shader.name, GLsizei(log.size()), nullptr, log.data());
+  throw DisplayError("shader " + path.string() + " does not compile:\n" + log.c_str());
+}
+
+// Compiles dir/<stem>.vert and dir/<stem>.frag into a program.
+GLuint build_program(const fs::path& dir, const std::string& stem) {
+  ShaderObject vertex, fragment;
+  compile_shader(vertex, GL_VERTEX_SHADER, dir / (stem + ".vert"));
+  compile_shader(fragment, GL_FRAGMENT_SHADER, dir / (stem + ".frag"));
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vertex.name);
+  glAttachShader(program, fragment.name);
+  glLinkProgram(program);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok == GL_TRUE) return program;
+  GLint log_length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &log_length);
+  std::string log(std::max(log_length, 1), '\0');
+  glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+  glDeleteProgram(program);
+  throw DisplayError("shaders " + (dir / stem).string() + ".{vert,frag} do not link:\n" + log.c_str());
+}
+
+// stb_easy_font indexes a table by character - 32 and knows only printable ASCII.
+std::string printable(const std::string& line) {
+  std::string text = line;
+  for (char& c : text)
+    if (c < 32 || c > 126) c = c == '\t' ? ' ' : '?';
+  return text;
+}
+
+void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1, std::uint8_t alpha) {
+  const OverlayVertex corners[4] = {
+      {x0, y0, 0, {0, 0, 0, alpha}}, {x1, y0, 0, {0, 0, 0, alpha}},
+      {x1, y1, 0, {0, 0, 0, alpha}}, {x0, y1, 0, {0, 0, 0, alpha}}};
+  for (int i : {0, 1, 2, 0, 2, 3}) out.push_back(corners[i]);
+}
+
+// The overlay as triangles in font pixels: the backing first, then every glyph quad split in two.
+std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, float& width) {
+  std::vector<OverlayVertex> triangles;
+  std::vector<std::string> texts;
+  width = 0;
+  for (const std::string& line : lines) {
+    texts.push_back(printable(line));
+    width = std::max(width, float(stb_easy_font_width(texts.back().data())));
+  }
+  add_rectangle(triangles, 0, 0, width + 2 * kPadding, lines.size() * kLineHeight + 2 * kPadding, kBackingAlpha);
+
+  unsigned char white[4] = {255, 255, 255, 255};
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    // Each glyph is a few quads of four vertices; ~270 bytes a character, so 512 is ample.
+    std::vector<OverlayVertex> quads(texts[i].size() * 512 / sizeof(OverlayVertex) + 4);
+    const int quad_count = stb_easy_font_print(kPadding, kPadding + i * kLineHeight, texts[i].data(), white,
+                                               quads.data(), int(quads.size() * sizeof(OverlayVertex)));
+    for (int q = 0; q < quad_count; ++q)
+      for (int corner : {0, 1, 2, 0, 2, 3}) triangles.push_back(quads[std::size_t(q) * 4 + corner]);
+  }
+  return triangles;
+}
+
+}  // namespace
+
+std::string first_shader_dir(const std::vector<std::string>& candidate_dirs) {
+  std::string tried;
+  for (const std::string& dir : candidate_dirs) {
+    if (holds_shaders(dir)) return dir;
+    tried += "\n  " + dir;
+  }
+  throw DisplayError("cannot find display.vert and display.frag; tried:" + tried);
+}
+
+std::string find_shader_dir(const std::string& executable_path) {
+  fs::path exe_dir = fs::path(executable_path).parent_path();
+  if (exe_dir.empty()) {
+    // Started through PATH: argv[0] names no folder, but the kernel knows where the file is.
+    std::error_code error;
+    const fs::path self = fs::read_symlink("/proc/self/exe", error);
+    exe_dir = error ? fs::current_path() : self.parent_path();
+  }
+  std::vector<std::string> candidates;
+  for (const char* relative : {"shaders", "../shaders", "../../shaders"})
+    candidates.push_back((exe_dir / relative).lexically_normal().string());
+  candidates.push_back(RAYCAST_SHADER_SOURCE_DIR);
+  return first_shader_dir(candidates);
+}
+
+struct Display::Impl {
+  GLuint image_program = 0;    // display.vert + display.frag
+  GLuint overlay_program = 0;  // overlay.vert + overlay.frag
+  GLuint empty_vao = 0;        // the full-screen triangle needs no buffers, but core GL needs a VAO
+  GLuint texture = 0;          // the image, GL_RGB8, row 0 = top row
+  GLuint overlay_vao = 0;
+  GLuint overlay_vbo = 0;      // OverlayVertex triangles, refilled every draw
+  int image_width = 0;         // pixels; 0 until set_image
+  int image_height = 0;
+  GLint viewport_uniform = -1;
+  GLint scale_uniform = -1;
+
+  ~Impl() {
+    glDeleteBuffers(1, &overlay_vbo);
+    glDeleteVertexArrays(1, &overlay_vao);
+    glDeleteTextures(1, &texture);
+    glDeleteVertexArrays(1, &empty_vao);
+    glDeleteProgram(overlay_program);
+    glDeleteProgram(image_program);
+  }
+
+  void draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines);
+};
+
+Display::Display(const std::string& shader_dir) : impl_(std::make_unique<Impl>()) {
+  impl_->image_program = build_program(shader_dir, "display");
+  impl_->overlay_program = build_program(shader_dir, "overlay");
+  glUseProgram(impl_->image_program);
+  glUniform1i(glGetUniformLocation(impl_->image_program, "image"), 0);
+  impl_->viewport_uniform = glGetUniformLocation(impl_->overlay_program, "viewport");
+  impl_->scale_uniform = glGetUniformLocation(impl_->overlay_program, "scale");
+  glUseProgram(0);
+
+  glGenVertexArrays(1, &impl_->empty_vao);
+  glGenTextures(1, &impl_->texture);
+  glBindTexture(GL_TEXTURE_2D, impl_->texture);
+  // Nearest texels: at the image's own size every pixel shows exactly its CPU value.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  glGenVertexArrays(1, &impl_->overlay_vao);
+  glGenBuffers(1, &impl_->overlay_vbo);
+  glBindVertexArray(impl_->overlay_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, impl_->overlay_vbo);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), nullptr);
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(OverlayVertex),
+                        reinterpret_cast<const void*>(offsetof(OverlayVertex, rgba)));
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+Display::~Display() = default;
+
+void Display::set_image(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != std::size_t(width) * height * 3)
+    throw DisplayError("set_image: " + std::to_string(rgb.size()) + " bytes is not a " + std::to_string(width) +
+                       "x" + std::to_string(height) + " RGB image");
+  glBindTexture(GL_TEXTURE_2D, impl_->texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 3 * width bytes, not padded to 4
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  impl_->image_width = width;
+  impl_->image_height = height;
+}
+
+void Display::draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines) {
+  glViewport(0, 0, viewport_width, viewport_height);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (impl_->image_width > 0) {
+    glUseProgram(impl_->image_program);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, impl_->texture);
+    glBindVertexArray(impl_->empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  if (!overlay_lines.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay_lines);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
+}
+
+void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines) {
+  float text_width = 0;
+  const std::vector<OverlayVertex> triangles = overlay_triangles(lines, text_width);
+  // Twice the font's size reads comfortably, but only in a window wide enough that the overlay
+  // still leaves most of the image in view; the font's own size is legible everywhere else.
+  const float scale = (text_width + 2 * kPadding) * 2 <= kMaxOverlayShare * viewport_width ? 2.0f : 1.0f;
+
+  glBindVertexArray(overlay_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(OverlayVertex)), triangles.data(),
+               GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(overlay_program);
+  glUniform2f(viewport_uniform, float(viewport_width), float(viewport_height));
+  glUniform1f(scale_uniform, scale);
+  // Blending only here: the image itself must reach the screen unchanged.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(triangles.size()));
+  glDisable(GL_BLEND);
+}
+
+std::vector<std::uint8_t> Display::read_pixels(int width, int height) {
+  std::vector<std::uint8_t> bottom_up(std::size_t(width) * height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  // glReadPixels gives the bottom row first; images here are top row first.
+  std::vector<std::uint8_t> rgb(bottom_up.size());
+  const std::size_t row_bytes = std::size_t(width) * 3;
+  for (int y = 0; y < height; ++y)
+    std::memcpy(&rgb[std::size_t(y) * row_bytes], &bottom_up[std::size_t(height - 1 - y) * row_bytes], row_bytes);
+  return rgb;
+}
+
+}  // namespace raycast

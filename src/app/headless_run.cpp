@@ -1,0 +1,170 @@
+#include "app/headless_run.h"
+
+#include <GL/glew.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "app/batch.h"
+#include "app/display.h"
+#include "app/headless_context.h"
+#include "app/overlay_text.h"
+#include "app/progress_bar.h"
+#include "app/viewer_state.h"
+#include "core/atomic_file.h"
+#include "core/image_io.h"
+#include "core/json_writer.h"
+#include "render/frame_files.h"
+#include "render/renderer.h"
+
+namespace raycast {
+namespace {
+
+constexpr const char* kDefaultWriteDir = "out";
+
+std::string key_name(unsigned char key) {
+  if (key == '\t') return "Tab";
+  if (key == 27) return "Esc";
+  if (key < 32 || key > 126) return "code " + std::to_string(int(key));
+  return std::string(1, char(key));
+}
+
+// Feeds keys to the window's handler. The render happens once, after every key, so keys that
+// re-render or move the camera simply shape that one render. Keys that act on the world outside
+// the frame say what they do here instead; a quit key ends the sequence.
+void apply_keys(ViewerState& state, const std::string& keys) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const unsigned char key = static_cast<unsigned char>(keys[i]);
+    const std::string name = key_name(key);
+    switch (handle_key(state, key, /*busy=*/false)) {
+      case ViewerAction::kNone:
+        std::fprintf(stderr, "raycast: --keys: '%s' is not a key; ignored\n", name.c_str());
+        break;
+      case ViewerAction::kRedraw:
+      case ViewerAction::kRender:
+      case ViewerAction::kMoveRender:
+      case ViewerAction::kCancel:  // nothing is running before the one render
+        break;
+      case ViewerAction::kTime:
+        std::fprintf(stderr, "raycast: --keys: '%s' (timing) is ignored headlessly; use --time\n", name.c_str());
+        break;
+      case ViewerAction::kWrite:
+        std::fprintf(stderr, "raycast: --keys: '%s' (write): --headless writes the images anyway\n", name.c_str());
+        break;
+      case ViewerAction::kReload:
+        std::fprintf(stderr, "raycast: --keys: '%s' (reload): the scene was just read; ignored\n", name.c_str());
+        break;
+      case ViewerAction::kQuit:
+        if (i + 1 < keys.size())
+          std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n",
+                       name.c_str(), keys.size() - i - 1);
+        return;
+    }
+  }
+}
+
+std::string window_json(const ViewerState& state, const std::string& backend, int width, int height) {
+  return JsonObject()
+             .add("mode", image_mode_name(state.mode))
+             .add("accel", accel_name(state.accel))
+             .add("backend", backend)
+             .add("width", width)
+             .add("height", height)
+             .str() +
+         "\n";
+}
+
+// The one render of a headless run, with the accelerator's build time apart from the trace.
+struct HeadlessRender {
+  Frame frame;
+  RenderStats stats;
+  double build_ms = 0;
+};
+
+HeadlessRender render_once(const Scene& scene, const ViewerState& state, const Options& options, int width,
+                           int height) {
+  HeadlessRender result;
+  const auto build_start = std::chrono::steady_clock::now();
+  const std::unique_ptr<Accelerator> accelerator = make_accelerator(state.accel, scene.shapes);
+  result.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
+  ProgressBar bar(!options.quiet);
+  RenderOptions render_options;
+  render_options.threads = options.threads;
+  render_options.progress = [&](int done, int total) { bar.update(double(done) / total, "rendering"); };
+  result.stats = render(scene, state.camera, *accelerator, width, height, result.frame, render_options);
+  return result;
+}
+
+// Draws every image mode through the display, as the window would show it after 1, 2 or 3, and
+// writes what the framebuffer holds as dir/window-<mode>.png.
+void write_window_images(Display& display, const Scene& scene, const ViewerState& state,
+                         const HeadlessRender& result, const DepthRange& depth_range, const std::string& dir) {
+  const Frame& frame = result.frame;
+  const double rays_per_s = result.stats.render_ms > 0 ? result.stats.rays / (result.stats.render_ms / 1000.0) : 0;
+  const std::string scene_name = std::filesystem::path(scene.path).filename().string();
+  for (ImageMode mode : kImageModes) {
+    ViewerState shown = state;
+    shown.mode = mode;
+    std::vector<std::string> lines;
+    if (shown.overlay) {
+      lines = overlay_lines(scene_name, shown, result.stats.render_ms, rays_per_s, "");
+      if (shown.help)
+        for (const std::string& line : key_help_lines()) lines.push_back(line);
+    }
+    display.set_image(frame.width, frame.height, to_rgb8(frame, mode, depth_range));
+    display.draw(frame.width, frame.height, lines);
+    write_png((std::filesystem::path(dir) / ("window-" + image_mode_name(mode) + ".png")).string(), frame.width,
+              frame.height, Display::read_pixels(frame.width, frame.height));
+  }
+}
+
+}  // namespace
+
+int run_headless(const Scene& scene, const Options& options, const std::string& executable_path) {
+  const int width = options.width.value_or(scene.width);
+  const int height = options.height.value_or(scene.height);
+  const std::string dir = options.write_dir.value_or(kDefaultWriteDir);
+
+  ViewerState state;
+  state.accel = options.accel;
+  state.camera = scene.camera;
+  state.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
+  apply_keys(state, options.keys);
+
+  try {
+    // The context first: if there is none, say so before spending time on the render.
+    const std::unique_ptr<HeadlessContext> context =
+        make_headless_context(options.headless.value_or(""), width, height);
+    Display display(find_shader_dir(executable_path));
+
+    const HeadlessRender result = render_once(scene, state, options, width, height);
+    write_frame_files(dir, result.frame, options.depth_range,
+                      render_json(scene, state.accel, width, height, result.stats.threads, result.build_ms,
+                                  result.stats.render_ms, result.stats.rays));
+    write_window_images(display, scene, state, result, options.depth_range, dir);
+    write_file_atomically((std::filesystem::path(dir) / "window.json").string(),
+                          window_json(state, context->name(), width, height));
+
+    if (!options.quiet)
+      std::fprintf(stderr, "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms -> %s\n",
+                   context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), width, height,
+                   image_mode_name(state.mode).c_str(), accel_name(state.accel).c_str(), result.stats.render_ms,
+                   dir.c_str());
+  } catch (const HeadlessError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    return 1;
+  } catch (const DisplayError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    return 1;
+  } catch (const FileError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace raycast

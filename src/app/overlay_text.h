@@ -1,0 +1,17 @@
+// The lines of the on-screen overlay, shared by the window and --headless --overlay.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/viewer_state.h"
+
+namespace raycast {
+
+// Scene name, the image mode and accelerator beside the keys that change them, the last
+// render's time and speed, status (progress or timing results; nothing when empty) and the
+// hint that h lists the keys. The caller appends key_help_lines() when state.help is set.
+std::vector<std::string> overlay_lines(const std::string& scene_name, const ViewerState& state, double render_ms,
+                                       double rays_per_s, const std::string& status);
+
+}  // namespace raycast

@@ -1,0 +1,162 @@
+#include "app/render_job.h"
+
+#include <algorithm>
+
+namespace raycast {
+namespace {
+
+// Copies rows [first_y, first_y + rows) of every buffer of from into to (same size).
+void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
+  const std::size_t begin = from.index(0, first_y);
+  const std::size_t end = from.index(0, first_y + rows);
+  std::copy(from.diffuse.begin() + begin, from.diffuse.begin() + end, to.diffuse.begin() + begin);
+  std::copy(from.depth.begin() + begin, from.depth.begin() + end, to.depth.begin() + begin);
+  std::copy(from.normal.begin() + begin, from.normal.begin() + end, to.normal.begin() + begin);
+  std::copy(from.hit.begin() + begin, from.hit.begin() + end, to.hit.begin() + begin);
+}
+
+// Answers "no hit" as soon as the job is cancelled. The renderer looks at the cancel flag only
+// between rows, and a row of the linear list over the default scene's 81,006 shapes takes
+// half a second; with this, the row in progress finishes within one ray. Rows finished after
+// the flag was set are therefore not trusted and never copied out.
+class CancellableAccelerator : public Accelerator {
+ public:
+  CancellableAccelerator(const Accelerator& inner, const std::atomic<bool>& cancel)
+      : inner_(inner), cancel_(cancel) {}
+  std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override {
+    if (cancel_.load(std::memory_order_relaxed)) return std::nullopt;
+    return inner_.closest_hit(ray, interval);
+  }
+  std::string name() const override { return inner_.name(); }
+
+ private:
+  const Accelerator& inner_;
+  const std::atomic<bool>& cancel_;
+};
+
+}  // namespace
+
+void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
+                      int height, int preview_step) {
+  cancel();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_.reset();
+    // A pass at the same size draws over the last one, so the picture never flashes black.
+    if (shown_.width != width || shown_.height != height) shown_.resize(width, height);
+  }
+  const int step = std::max(1, preview_step);
+  rows_done_ = 0;
+  rows_total_ = (height + step - 1) / step;
+  cancel_ = false;
+  running_ = true;
+  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step] {
+    run(scene, camera, accelerator, width, height, step);
+  });
+}
+
+void RenderJob::cancel() {
+  cancel_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height,
+                    int preview_step) {
+  RenderOptions options;
+  options.threads = threads_;
+  options.preview_step = preview_step;
+  options.cancel = &cancel_;
+  // Rows handed over are final and no worker writes them again, so reading them from
+  // working_ while other workers fill other rows is safe.
+  options.rows_ready = [this](int first_y, int rows) {
+    if (cancel_) return;  // the row may hold misses the cancelled accelerator made up
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      copy_rows(working_, shown_, first_y, rows);
+    }
+    ++rows_done_;
+    dirty_ = true;
+  };
+  PassResult result;
+  const CancellableAccelerator cancellable(accelerator, cancel_);
+  result.stats = render(scene, camera, cancellable, width, height, working_, options);
+  result.stats.cancelled = result.stats.cancelled || cancel_;  // the last rows may be made-up misses
+  result.width = width;
+  result.height = height;
+  result.preview_step = preview_step;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_ = result;
+  }
+  running_ = false;
+}
+
+RgbImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return RgbImage{shown_.width, shown_.height, to_rgb8(shown_, mode, depth_range)};
+}
+
+Frame RenderJob::frame() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return shown_;
+}
+
+std::optional<PassResult> RenderJob::take_finished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<PassResult> result;
+  result.swap(finished_);
+  return result;
+}
+
+void TimingJob::start(const Scene& scene, int width, int height, int passes, int threads) {
+  cancel();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fraction_ = 0;
+    stage_ = "starting";
+    finished_.reset();
+  }
+  cancel_ = false;
+  running_ = true;
+  thread_ = std::thread([this, &scene, width, height, passes, threads] {
+    TimingOptions options;
+    options.passes = passes;
+    options.threads = threads;
+    options.cancel = &cancel_;
+    options.progress = [this](double fraction, const std::string& stage) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      fraction_ = fraction;
+      stage_ = stage;
+    };
+    TimingResult result = run_timing(scene, width, height, options);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = std::move(result);
+    }
+    running_ = false;
+  });
+}
+
+void TimingJob::cancel() {
+  cancel_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+double TimingJob::fraction() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return fraction_;
+}
+
+std::string TimingJob::stage() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stage_;
+}
+
+std::optional<TimingResult> TimingJob::take_finished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<TimingResult> result;
+  result.swap(finished_);
+  return result;
+}
+
+}  // namespace raycast

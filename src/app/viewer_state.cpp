@@ -1,0 +1,131 @@
+#include "app/viewer_state.h"
+
+#include <cctype>
+#include <cstdio>
+#include <cstring>
+
+namespace raycast {
+namespace {
+
+constexpr unsigned char kEsc = 27;
+
+// One row of the key table: the codes that trigger it, how help shows it, and what it does.
+// handle_key, key_table and key_help_lines all read this one list, so they cannot disagree.
+struct KeyRule {
+  const char* codes;  // GLUT ASCII codes, letters in lower case (upper case matches too)
+  KeyBinding binding;
+  ViewerAction (*apply)(ViewerState& state, unsigned char key, bool busy);
+};
+
+// Moves the eye by move_step along direction (normalised, since orientations are used
+// unnormalised as the scene file wrote them).
+ViewerAction move_eye(ViewerState& state, const Vec3& direction) {
+  const double length = direction.norm();
+  if (length == 0) return ViewerAction::kNone;
+  state.camera.eye += state.move_step * direction / length;
+  return ViewerAction::kMoveRender;
+}
+
+ViewerAction set_mode(ViewerState& state, unsigned char key, bool) {
+  state.mode = kImageModes[std::size_t(key - '1')];
+  return ViewerAction::kRedraw;
+}
+
+ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
+  const std::size_t current = std::size_t(state.mode);
+  state.mode = kImageModes[(current + 1) % kImageModes.size()];
+  return ViewerAction::kRedraw;
+}
+
+ViewerAction switch_accel(ViewerState& state, unsigned char, bool) {
+  state.accel = state.accel == AccelKind::kLinear ? AccelKind::kKdBvh : AccelKind::kLinear;
+  return ViewerAction::kRender;
+}
+
+// The course framework's keys: w/s along the view, a/d sideways, e/c along the camera's up.
+ViewerAction move(ViewerState& state, unsigned char key, bool) {
+  const Quat& q = state.camera.orientation;
+  const Vec3 forward = -(q * Vec3::UnitZ());
+  const Vec3 right = q * Vec3::UnitX();
+  const Vec3 up = q * Vec3::UnitY();
+  switch (key) {
+    case 'w': return move_eye(state, forward);
+    case 's': return move_eye(state, -forward);
+    case 'a': return move_eye(state, -right);
+    case 'd': return move_eye(state, right);
+    case 'e': return move_eye(state, up);
+    case 'c': return move_eye(state, -up);
+  }
+  return ViewerAction::kNone;
+}
+
+ViewerAction toggle_overlay(ViewerState& state, unsigned char, bool) {
+  state.overlay = !state.overlay;
+  return ViewerAction::kRedraw;
+}
+
+ViewerAction toggle_help(ViewerState& state, unsigned char, bool) {
+  state.help = !state.help;
+  return ViewerAction::kRedraw;
+}
+
+ViewerAction quit(ViewerState&, unsigned char key, bool busy) {
+  return key == kEsc && busy ? ViewerAction::kCancel : ViewerAction::kQuit;
+}
+
+const std::vector<KeyRule>& key_rules() {
+  static const std::vector<KeyRule> rules = {
+      {"123", {"1 2 3", "show the diffuse, depth or normal image"}, set_mode},
+      {"m\t", {"m Tab", "next image mode"}, next_mode},
+      {"b", {"b", "switch linear <-> kdbvh; prints the render time"}, switch_accel},
+      {"t", {"t", "time linear vs kdbvh, 5 passes each (table)"},
+       [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
+      {"wasdec", {"w a s d e c", "move forward, left, back, right, up, down"}, move},
+      {"p", {"p", "write the images into out/, as --write does"},
+       [](ViewerState&, unsigned char, bool) { return ViewerAction::kWrite; }},
+      {"r", {"r", "reload the scene (an error keeps the old one)"},
+       [](ViewerState&, unsigned char, bool) { return ViewerAction::kReload; }},
+      {"o", {"o", "overlay on/off"}, toggle_overlay},
+      {"h", {"h", "list the keys (here and in the overlay)"}, toggle_help},
+      {"q\x1b", {"q Esc", "quit; Esc first cancels a render or timing"}, quit},
+  };
+  return rules;
+}
+
+// Not a key, so not in the table, but help should list it beside the keys.
+constexpr const char* kDragKeys = "left drag";
+constexpr const char* kDragDescription = "turn the view";
+
+std::string help_line(const std::string& keys, const std::string& description) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%-11s %s", keys.c_str(), description.c_str());
+  return line;
+}
+
+}  // namespace
+
+const std::vector<KeyBinding>& key_table() {
+  static const std::vector<KeyBinding> table = [] {
+    std::vector<KeyBinding> bindings;
+    for (const KeyRule& rule : key_rules()) bindings.push_back(rule.binding);
+    return bindings;
+  }();
+  return table;
+}
+
+ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
+  if (key == 0) return ViewerAction::kNone;  // strchr would match the terminator
+  const unsigned char code = std::isupper(key) ? static_cast<unsigned char>(std::tolower(key)) : key;
+  for (const KeyRule& rule : key_rules())
+    if (std::strchr(rule.codes, code)) return rule.apply(state, code, busy);
+  return ViewerAction::kNone;
+}
+
+std::vector<std::string> key_help_lines() {
+  std::vector<std::string> lines;
+  for (const KeyBinding& binding : key_table()) lines.push_back(help_line(binding.keys, binding.description));
+  lines.push_back(help_line(kDragKeys, kDragDescription));
+  return lines;
+}
+
+}  // namespace raycast

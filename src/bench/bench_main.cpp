@@ -1,0 +1,87 @@
+// raycast_bench: the crossover sweeps and the KdBVH statistics the report is made from.
+// Validate, then time: every N is checked pixel by pixel against the linear list first.
+#include <cstdio>
+#include <exception>
+
+#include "bench/bench_options.h"
+#include "bench/bvh_stats.h"
+#include "bench/crossover.h"
+#include "bench/json_fields.h"
+#include "bench/sweep_report.h"
+#include "core/atomic_file.h"
+#include "scene/scene_file.h"
+
+namespace {
+
+constexpr int kExitWriteFailed = 1;
+constexpr int kExitBadInput = 2;     // usage errors and unusable scene files
+constexpr int kExitDisagreement = 3; // the two structures gave different answers
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  using namespace raycast;
+  BenchOptions options;
+  try {
+    options = parse_bench_options(argc, argv);
+  } catch (const BenchUsageError& error) {
+    std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+    return kExitBadInput;
+  }
+  if (options.help) {
+    std::fputs(bench_usage_text().c_str(), stdout);
+    return 0;
+  }
+
+  // Sweeps: each row is printed as soon as it is measured, since a full sweep takes minutes.
+  std::vector<std::string> sweeps_json;
+  try {
+    for (SweepKind kind : options.sweeps) {
+      std::fputs(sweep_table_header(kind, options.sweep).c_str(), stdout);
+      std::vector<SweepPoint> points;
+      for (std::size_t n : sweep_counts(options.max_n, options.points_per_decade)) {
+        points.push_back(measure_sweep_point(kind, n, options.sweep));
+        std::fputs(sweep_table_row(points.back()).c_str(), stdout);
+        std::fflush(stdout);
+      }
+      const Crossover crossover = find_crossover(points);
+      std::fputs((crossover_line(kind, crossover) + "\n").c_str(), stdout);
+      sweeps_json.push_back(sweep_json(kind, points, crossover, options.sweep.seed));
+    }
+  } catch (const ValidationError& error) {
+    std::fprintf(stderr, "raycast_bench: linear and kdbvh disagree: %s\n", error.what());
+    return kExitDisagreement;
+  }
+
+  std::string bvh_json = "null";
+  if (options.bvh_stats_scene) {
+    try {
+      const BvhReport report = bvh_report(*options.bvh_stats_scene, options.builds);
+      std::fputs(bvh_report_table(report).c_str(), stdout);
+      bvh_json = bvh_report_json(report);
+    } catch (const SceneError& error) {
+      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      return kExitBadInput;
+    } catch (const std::runtime_error& error) {
+      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      return kExitDisagreement;
+    }
+  }
+
+  if (options.json_path) {
+    const std::string json = JsonFields()
+                                 .add("program", "raycast_bench")
+                                 .add_raw("settings", sweep_settings_json(options.sweep, options.max_n,
+                                                                          options.points_per_decade))
+                                 .add_raw("sweeps", json_array(sweeps_json))
+                                 .add_raw("bvh_stats", bvh_json)
+                                 .str();
+    try {
+      write_file_atomically(*options.json_path, json + "\n");
+    } catch (const FileError& error) {
+      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      return kExitWriteFailed;
+    }
+  }
+  return 0;
+}

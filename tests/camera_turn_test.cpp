@@ -1,0 +1,50 @@
+// Turning the view with the mouse, checked on the `x 90` camera (forward +y, right +x, up +z).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "app/camera_turn.h"
+
+using namespace raycast;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const Quat kLookAlongY(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
+
+Vec3 forward_of(const Quat& q) { return -(q * Vec3::UnitZ()); }
+Vec3 up_of(const Quat& q) { return q * Vec3::UnitY(); }
+
+void require_vector(const Vec3& actual, const Vec3& expected) {
+  INFO("actual " << actual.transpose() << ", expected " << expected.transpose());
+  REQUIRE((actual - expected).norm() < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("Camera turn: a positive yaw turns the view left about world z", "[viewer][camera]") {
+  // A quarter turn counter-clockwise seen from above takes +y to -x; z stays up.
+  const Quat q = turned_orientation(kLookAlongY, kPi / 2, 0);
+  require_vector(forward_of(q), Vec3(-1, 0, 0));
+  require_vector(up_of(q), Vec3(0, 0, 1));
+}
+
+TEST_CASE("Camera turn: a positive pitch tilts the view up about the camera's right", "[viewer][camera]") {
+  // 30 degrees up from +y: forward (0, cos 30, sin 30), up (0, -sin 30, cos 30); right stays +x.
+  const Quat q = turned_orientation(kLookAlongY, 0, kPi / 6);
+  require_vector(forward_of(q), Vec3(0, std::sqrt(3.0) / 2, 0.5));
+  require_vector(up_of(q), Vec3(0, -0.5, std::sqrt(3.0) / 2));
+  require_vector(q * Vec3::UnitX(), Vec3(1, 0, 0));
+}
+
+TEST_CASE("Camera turn: yaw after pitch keeps the right axis horizontal", "[viewer][camera]") {
+  // Pitch first, then yaw about world z: the camera's right (q x) must have no z part.
+  const Quat q = turned_orientation(turned_orientation(kLookAlongY, 0, 0.4), 0.7, 0);
+  REQUIRE(std::abs((q * Vec3::UnitX()).z()) < 1e-12);
+}
+
+TEST_CASE("Camera turn: an unnormalised orientation keeps its norm", "[viewer][camera]") {
+  const Quat course(0.7, 0.7, 0.1, 0.0);  // norm 0.99499, as non-unit as course files get and more
+  REQUIRE(std::abs(turned_orientation(course, 0.3, -0.2).norm() - course.norm()) < 1e-12);
+}

@@ -1,0 +1,262 @@
+// The display module in every headless context this build has: what the shaders draw must be
+// the CPU image, pixel for pixel; plus the overlay, the shader search and shader errors, and
+// the real binary's --headless output.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "accel/accelerator.h"
+#include "app/display.h"
+#include "app/headless_context.h"
+#include "core/image_io.h"
+#include "render/frame.h"
+#include "render/renderer.h"
+#include "scene/scene_file.h"
+
+using namespace raycast;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("raycast_display_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A sphere high on the left and a box low on the right: nothing is symmetric, so an image drawn
+// upside down or mirrored cannot pass for the right one. Depths span the default range 5..9.
+constexpr const char* kTinyScene =
+    "screen 64 48\n"
+    "camera 0 0 0 0.3\n"
+    "brdf 0.8 0.4 0.2 0 0 0 1\n"
+    "sphere -0.7 0.5 -6 1.0\n"
+    "brdf 0.2 0.6 0.9 0 0 0 1\n"
+    "box 0.2 -1.6 -8.5 1.8 1.3 1.0\n";
+
+Frame render_tiny_scene(const fs::path& dir) {
+  write_text(dir / "tiny.scn", kTinyScene);
+  std::vector<std::string> warnings;
+  const Scene scene = load_scene((dir / "tiny.scn").string(), warnings);
+  const std::unique_ptr<Accelerator> accelerator = make_accelerator(AccelKind::kLinear, scene.shapes);
+  Frame frame;
+  render(scene, scene.camera, *accelerator, scene.width, scene.height, frame);
+  return frame;
+}
+
+int largest_channel_difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  int largest = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, std::abs(int(a[i]) - int(b[i])));
+  return largest;
+}
+
+// Shader files copied from the source tree, so a test can break one of them.
+void copy_shaders(const fs::path& to) {
+  for (const char* name : {"display.vert", "display.frag", "overlay.vert", "overlay.frag"})
+    fs::copy_file(fs::path(RAYCAST_SHADER_DIR) / name, to / name, fs::copy_options::overwrite_existing);
+}
+
+int run_raycast(const std::string& arguments, const fs::path& scratch, std::string& err) {
+  const fs::path err_path = scratch / "stderr.txt";
+  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >/dev/null 2>'" +
+                              err_path.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  err = read_text(err_path);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("Display: every backend is listed, and an unknown one is refused by name", "[display]") {
+  const std::vector<std::string> backends = headless_backends();
+  REQUIRE(!backends.empty());
+#ifdef RAYCAST_HAVE_OSMESA
+  CHECK(backends.front() == "osmesa");  // OSMesa is the default where it exists
+#endif
+  REQUIRE_THROWS_WITH(make_headless_context("vulkan", 8, 8), Catch::Contains("vulkan"));
+}
+
+TEST_CASE("Display: a synthetic image comes back pixel for pixel, top row first", "[display]") {
+  // Pixel (x, y), y counted from the top, is (4x, 5y, 77): every pixel differs from its
+  // neighbours, so a flip, a shift or filtering across texels changes some value.
+  const int width = 37, height = 23;  // odd sizes: rows of 111 bytes are not 4-byte aligned
+  std::vector<std::uint8_t> image;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) image.insert(image.end(), {std::uint8_t(4 * x), std::uint8_t(5 * y), 77});
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
+    CHECK(context->name() == backend);
+    Display display(RAYCAST_SHADER_DIR);
+    display.set_image(width, height, image);
+    display.draw(width, height, {});
+    CHECK(Display::read_pixels(width, height) == image);
+  }
+}
+
+TEST_CASE("Display: each image mode drawn through the shaders equals the CPU image within 1", "[display]") {
+  const fs::path dir = fresh_dir("modes");
+  const Frame frame = render_tiny_scene(dir);
+  for (const std::string& backend : headless_backends()) {
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, frame.width, frame.height);
+    Display display(RAYCAST_SHADER_DIR);
+    for (ImageMode mode : kImageModes) {
+      INFO("backend " << backend << ", mode " << image_mode_name(mode));
+      const std::vector<std::uint8_t> expected = to_rgb8(frame, mode, DepthRange{});
+      // The image must have content, or matching it would prove nothing.
+      REQUIRE(std::count(expected.begin(), expected.end(), 0) < long(expected.size()) * 3 / 4);
+      display.set_image(frame.width, frame.height, expected);
+      display.draw(frame.width, frame.height, {});
+      const std::vector<std::uint8_t> drawn = Display::read_pixels(frame.width, frame.height);
+      REQUIRE(drawn.size() == expected.size());
+      REQUIRE(largest_channel_difference(drawn, expected) <= 1);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Display: the overlay darkens and writes in the top-left corner and leaves the rest alone",
+          "[display][overlay]") {
+  const int width = 200, height = 150;
+  const std::vector<std::uint8_t> grey(std::size_t(width) * height * 3, 128);
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
+    Display display(RAYCAST_SHADER_DIR);
+    display.set_image(width, height, grey);
+    display.draw(width, height, {"scene.scn", "mode depth"});
+    const std::vector<std::uint8_t> drawn = Display::read_pixels(width, height);
+    auto at = [&](int x, int y) { return drawn[(std::size_t(y) * width + x) * 3]; };
+
+    // The backing's corner is darker than the grey; some text pixel inside it is near white.
+    CHECK(at(1, 1) < 100);
+    int white = 0;
+    for (int y = 0; y < 30; ++y)
+      for (int x = 0; x < 80; ++x) white += at(x, y) > 200;
+    CHECK(white > 20);
+    // Two short lines with their backing take about 70 x 32 font pixels, twice that if doubled:
+    // everything right of x = 150 or below y = 70 is untouched.
+    int changed = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        if (x >= 150 || y >= 70) changed += at(x, y) != 128;
+    CHECK(changed == 0);
+  }
+}
+
+TEST_CASE("Display: find_shader_dir prefers shaders/ beside the executable, then one level up, then the source",
+          "[display][shaders]") {
+  const fs::path dir = fresh_dir("search");
+  fs::create_directories(dir / "bin" / "shaders");
+  copy_shaders(dir / "bin" / "shaders");
+  CHECK(fs::equivalent(find_shader_dir((dir / "bin" / "raycast").string()), dir / "bin" / "shaders"));
+
+  fs::create_directories(dir / "build" / "src");
+  fs::create_directories(dir / "build" / "shaders");
+  copy_shaders(dir / "build" / "shaders");
+  CHECK(fs::equivalent(find_shader_dir((dir / "build" / "src" / "raycast").string()), dir / "build" / "shaders"));
+
+  // Nothing near the executable: the source tree's folder.
+  CHECK(fs::equivalent(find_shader_dir((dir / "nowhere" / "raycast").string()), RAYCAST_SHADER_DIR));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Display: with no shader folder anywhere, the error names every path tried", "[display][shaders]") {
+  const fs::path dir = fresh_dir("missing");
+  fs::create_directories(dir / "empty");
+  write_text(dir / "display.vert", "");  // display.vert without display.frag does not count
+  const std::vector<std::string> candidates = {(dir / "empty").string(), dir.string(), "/no/such/folder"};
+  try {
+    first_shader_dir(candidates);
+    FAIL("first_shader_dir found a folder among three that hold no shaders");
+  } catch (const DisplayError& error) {
+    for (const std::string& candidate : candidates) CHECK_THAT(error.what(), Catch::Contains(candidate));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Display: a shader that does not compile throws DisplayError carrying the compiler's log",
+          "[display][shaders]") {
+  const fs::path dir = fresh_dir("broken");
+  copy_shaders(dir);
+  // An undeclared name: every GLSL compiler rejects it and names it in the log.
+  write_text(dir / "display.frag",
+             "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(undeclared_value); }\n");
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, 8, 8);
+    try {
+      Display display(dir.string());
+      FAIL("Display accepted a fragment shader using an undeclared name");
+    } catch (const DisplayError& error) {
+      CHECK_THAT(error.what(), Catch::Contains("display.frag"));
+      CHECK_THAT(error.what(), Catch::Contains("undeclared_value"));  // from the compiler's log
+    }
+  }
+  copy_shaders(dir);
+  fs::remove(dir / "overlay.frag");
+  for (const std::string& backend : headless_backends()) {
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, 8, 8);
+    REQUIRE_THROWS_WITH(Display(dir.string()), Catch::Contains("overlay.frag"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.png within 1, for every backend",
+          "[display][e2e]") {
+  const fs::path dir = fresh_dir("e2e");
+  write_text(dir / "tiny.scn", kTinyScene);
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const fs::path out = dir / backend;
+    std::string err;
+    const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
+    const int status =
+        run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir, err);
+    INFO(err);
+    REQUIRE(status == 0);
+    for (ImageMode mode : kImageModes) {
+      INFO("mode " << image_mode_name(mode));
+      const ByteImage renderer = read_png((out / (image_mode_name(mode) + ".png")).string());
+      const ByteImage window = read_png((out / ("window-" + image_mode_name(mode) + ".png")).string());
+      REQUIRE((window.width == 64 && window.height == 48 && window.channels == renderer.channels));
+      REQUIRE(largest_channel_difference(window.values, renderer.values) <= 1);
+    }
+    CHECK_THAT(read_text(out / "window.json"), Catch::Contains("\"backend\": \"" + backend + "\""));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --headless --keys 2b: the key handler picks the depth mode and the linear list", "[display][e2e]") {
+  const fs::path dir = fresh_dir("keys");
+  write_text(dir / "tiny.scn", kTinyScene);
+  std::string err;
+  // The default accelerator is kdbvh, so one b switches it to linear.
+  const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
+  const int status =
+      run_raycast(scene + " --headless --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir, err);
+  INFO(err);
+  REQUIRE(status == 0);
+  const std::string window = read_text(dir / "out" / "window.json");
+  CHECK_THAT(window, Catch::Contains("\"mode\": \"depth\""));
+  CHECK_THAT(window, Catch::Contains("\"accel\": \"linear\""));
+  CHECK_THAT(read_text(dir / "out" / "render.json"), Catch::Contains("\"accel\": \"linear\""));
+  fs::remove_all(dir);
+}

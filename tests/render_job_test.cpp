@@ -1,0 +1,216 @@
+// The window's background render and timing jobs: same pixels as a direct render, and
+// cancellation that actually stops the work.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "accel/accelerator.h"
+#include "app/render_job.h"
+#include "scene/scene_file.h"
+
+using namespace raycast;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A few shapes with their own colours in front of a camera looking down -z.
+constexpr const char* kSmallScene =
+    "screen 64 48\n"
+    "camera 0 0 10 0.5\n"
+    "brdf 0.9 0.1 0.1 0 0 0 1\n"
+    "sphere -1.5 0 0 1\n"
+    "brdf 0.1 0.8 0.1 0 0 0 1\n"
+    "sphere 1.5 0 0 1\n"
+    "brdf 0.2 0.3 0.9 0 0 0 1\n"
+    "box -3 -3 -2 6 1 1\n";
+
+// Many spheres in a grid, so that the linear list is slow (every ray tests all of them): a
+// 200 x 800 image of 50 x 50 spheres is 4e8 ray-sphere tests, yet one row is only 5e5, so a
+// cancelled pass stops soon after the flag is set. The view (half-height 40 * 0.1 = 4,
+// half-width 1) lies inside the grid (+-7.5), so every row has hits.
+constexpr int kManyWidth = 200, kManyHeight = 800, kManySpheres = 50 * 50;
+std::string many_spheres_scene() {
+  std::ostringstream text;
+  text << "screen 200 800\ncamera 0 0 40 0.1\nbrdf 0.5 0.5 0.5 0 0 0 1\n";
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) text << "sphere " << (i - 25) * 0.3 << ' ' << (j - 25) * 0.3 << " 0 0.12\n";
+  return text.str();
+}
+
+Scene load_text(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / ("raycast_job_" + name + "_" + std::to_string(::getpid()) + ".scn");
+  std::ofstream(path) << text;
+  std::vector<std::string> warnings;
+  Scene scene = load_scene(path.string(), warnings);
+  fs::remove(path);
+  return scene;
+}
+
+template <typename Job>
+void wait_until_idle(const Job& job) {
+  while (job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
+void require_same_frame(const Frame& a, const Frame& b) {
+  REQUIRE(a.width == b.width);
+  REQUIRE(a.height == b.height);
+  REQUIRE(a.diffuse == b.diffuse);
+  REQUIRE(a.depth == b.depth);
+  REQUIRE(a.normal == b.normal);
+  REQUIRE(a.hit == b.hit);
+}
+
+}  // namespace
+
+TEST_CASE("Render job: a finished job shows the same pixels as a direct render", "[viewer][job]") {
+  const Scene scene = load_text("small", kSmallScene);
+  const auto kdbvh = make_accelerator(AccelKind::kKdBvh, scene.shapes);
+  Frame direct;
+  const RenderStats direct_stats = render(scene, scene.camera, *kdbvh, 64, 48, direct, RenderOptions{});
+
+  RenderJob job(2);
+  job.start(scene, scene.camera, *kdbvh, 64, 48);
+  wait_until_idle(job);
+  const std::optional<PassResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE_FALSE(result->stats.cancelled);
+  REQUIRE(result->stats.rays == 64 * 48);
+  REQUIRE(result->stats.threads == 2);
+  REQUIRE(result->width == 64);
+  REQUIRE(result->preview_step == 1);
+  REQUIRE(job.rows_done() == 48);
+  REQUIRE(job.rows_total() == 48);
+  REQUIRE_FALSE(job.take_finished());  // reported once
+  REQUIRE(job.take_dirty());
+  REQUIRE_FALSE(job.take_dirty());
+
+  require_same_frame(job.frame(), direct);
+  // The sanity of the scene itself: the direct render hit something.
+  REQUIRE(direct_stats.rays == 64 * 48);
+  REQUIRE(std::count(direct.hit.begin(), direct.hit.end(), 1) > 0);
+  // Every mode's snapshot comes from the same pass: switching modes needs no new render.
+  const DepthRange range{8, 12};
+  for (const ImageMode mode : kImageModes) {
+    const RgbImage image = job.snapshot(mode, range);
+    REQUIRE(image.width == 64);
+    REQUIRE(image.height == 48);
+    REQUIRE(image.rgb == to_rgb8(direct, mode, range));
+  }
+}
+
+TEST_CASE("Render job: a preview pass fills blocks as the renderer's preview does", "[viewer][job]") {
+  const Scene scene = load_text("preview", kSmallScene);
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  Frame direct;
+  RenderOptions options;
+  options.preview_step = 4;
+  render(scene, scene.camera, *linear, 64, 48, direct, options);
+
+  RenderJob job(2);
+  job.start(scene, scene.camera, *linear, 64, 48, 4);
+  wait_until_idle(job);
+  const std::optional<PassResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE(result->preview_step == 4);
+  REQUIRE(result->stats.rays == 16 * 12);  // one ray per 4 x 4 block
+  REQUIRE(job.rows_total() == 12);
+  require_same_frame(job.frame(), direct);
+}
+
+TEST_CASE("Render job: cancel stops a long linear render before it completes", "[viewer][job][cancel]") {
+  const Scene scene = load_text("many", many_spheres_scene());
+  REQUIRE(scene.shapes.size() == std::size_t(kManySpheres));
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+
+  RenderJob job(2);
+  job.start(scene, scene.camera, *linear, kManyWidth, kManyHeight);
+  REQUIRE(job.running());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  job.cancel();  // returns once the pass's thread has been joined
+  REQUIRE_FALSE(job.running());
+  const std::optional<PassResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE(result->stats.cancelled);
+  REQUIRE(job.rows_done() < job.rows_total());
+  REQUIRE(result->stats.rays < (long long)kManyWidth * kManyHeight);
+}
+
+TEST_CASE("Render job: a cancelled pass hands over only rows it really traced", "[viewer][job][cancel]") {
+  // kdbvh and linear agree on every pixel (the accelerator tests), so after a full kdbvh pass
+  // a cancelled linear pass over the same view may replace rows only by identical ones; a row
+  // the cancellation cut short (its last rays answered "no hit") would show as a difference.
+  const Scene scene = load_text("handover", many_spheres_scene());
+  const auto kdbvh = make_accelerator(AccelKind::kKdBvh, scene.shapes);
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  RenderJob job(2);
+  job.start(scene, scene.camera, *kdbvh, kManyWidth, kManyHeight);
+  wait_until_idle(job);
+  REQUIRE_FALSE(job.take_finished()->stats.cancelled);
+  const Frame full = job.frame();
+  REQUIRE(std::count(full.hit.begin(), full.hit.end(), 1) > 1000);
+
+  job.start(scene, scene.camera, *linear, kManyWidth, kManyHeight);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  job.cancel();
+  REQUIRE(job.take_finished()->stats.cancelled);
+  require_same_frame(job.frame(), full);
+}
+
+TEST_CASE("Render job: starting a new pass cancels the old one, which is never reported", "[viewer][job][cancel]") {
+  const Scene many = load_text("many2", many_spheres_scene());
+  const Scene small = load_text("small2", kSmallScene);
+  const auto slow = make_accelerator(AccelKind::kLinear, many.shapes);
+  const auto fast = make_accelerator(AccelKind::kKdBvh, small.shapes);
+
+  RenderJob job(2);
+  job.start(many, many.camera, *slow, kManyWidth, kManyHeight);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  job.start(small, small.camera, *fast, 64, 48);
+  wait_until_idle(job);
+
+  const std::optional<PassResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE_FALSE(result->stats.cancelled);
+  REQUIRE(result->width == 64);
+  REQUIRE(result->height == 48);
+  REQUIRE_FALSE(job.take_finished());  // the cut-short pass left nothing behind
+
+  Frame direct;
+  render(small, small.camera, *fast, 64, 48, direct, RenderOptions{});
+  require_same_frame(job.frame(), direct);
+}
+
+TEST_CASE("Timing job: runs the linear-vs-kdbvh passes in the background", "[viewer][job][timing]") {
+  const Scene scene = load_text("timing", kSmallScene);
+  TimingJob job;
+  job.start(scene, 32, 24, 2, 1);
+  wait_until_idle(job);
+  const std::optional<TimingResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE_FALSE(result->cancelled);
+  REQUIRE(result->linear_ms.size() == 2);
+  REQUIRE(result->kdbvh_ms.size() == 2);
+  REQUIRE(result->width == 32);
+  REQUIRE(job.fraction() == Approx(1.0));
+  REQUIRE_FALSE(job.take_finished());
+}
+
+TEST_CASE("Timing job: cancel stops it and reports it cancelled", "[viewer][job][timing][cancel]") {
+  const Scene scene = load_text("timing_many", many_spheres_scene());
+  TimingJob job;
+  job.start(scene, kManyWidth, kManyHeight, 5, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  job.cancel();
+  REQUIRE_FALSE(job.running());
+  const std::optional<TimingResult> result = job.take_finished();
+  REQUIRE(result);
+  REQUIRE(result->cancelled);
+  REQUIRE(result->linear_ms.size() < 5);
+}

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# report/generate end to end on a tiny sweep: it runs, writes a well-formed page, results.json
+# and figures into a temporary folder, and leaves the committed report/ untouched.
+#
+#   tests/report_test.sh REPO_ROOT [RAYCAST RAYCAST_BENCH]
+#
+# With the two binaries (CTest passes this build's), nothing is rebuilt; without them the
+# generator builds its own Release copy in the temporary folder.
+set -euo pipefail
+
+root=$(cd "$1" && pwd)
+raycast=${2:-}
+bench=${3:-}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/report-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+out="$tmp/report"
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+checksums() { (cd "$root/report" && find . -type f ! -path '*/__pycache__/*' -print0 | sort -z | xargs -0 sha256sum); }
+before=$(checksums)
+
+args=(--tiny --out "$out")
+if [[ -n "$raycast" ]]; then args+=(--raycast "$raycast" --bench "$bench"); else args+=(--build-dir "$tmp/build"); fi
+if ! "$root/report/generate" "${args[@]}" >"$tmp/log" 2>&1; then
+  cat "$tmp/log" >&2
+  echo "FAIL: report/generate ${args[*]} exited with an error" >&2
+  exit 1
+fi
+
+page="$out/README.md"
+[[ -s "$page" ]] || { echo "FAIL: no README.md in $out" >&2; exit 1; }
+
+# Every section the issue asks for.
+for heading in "# Ray casting — Project 1: the lab report" "## How it was made" "## Ray casting" \
+               "## Intersection detection" "## The BVH" "## Timing: the linear list against the KdBVH" \
+               "## The crossover" "## The images" "## Discussion"; do
+  grep -qxF "$heading" "$page" || fail "README.md has no heading '$heading'"
+done
+grep -qF "A tiny run" "$page" || fail "a tiny run's page does not say it is one"
+grep -qF "theirs" "$page" || fail "the course report's numbers are not labelled as theirs"
+grep -qE "KdBVH is faster|no crossover" "$page" || fail "no crossover sentence"
+
+# No template leftovers: placeholders, braces, missing numbers.
+if grep -nE '[{}$]' "$page"; then fail "README.md has template leftovers ({, } or \$)"; fi
+if grep -niwE 'nan|none|null|todo|inf' "$page"; then fail "README.md has a missing number or a TODO"; fi
+
+# The figures and images exist, are non-empty and are what their names say.
+for image in crossover.png diffuse.png depth.png normal.png; do
+  if [[ ! -s "$out/$image" ]]; then fail "$image is missing or empty"; continue; fi
+  [[ "$(head -c 8 "$out/$image" | od -An -tx1 | tr -d ' \n')" == 89504e470d0a1a0a ]] || fail "$image is not a PNG"
+done
+[[ -s "$out/crossover.svg" ]] && grep -q "<svg" "$out/crossover.svg" || fail "crossover.svg is missing or not SVG"
+for link in $(grep -oE '\]\([a-z_]+\.(png|svg|json)\)' "$page" | tr -d '])('); do
+  [[ -s "$out/$link" ]] || fail "README.md links to $link, which is not beside it"
+done
+
+# results.json parses and holds every number the page is made from.
+python3 - "$out/results.json" <<'PY' || fail "results.json is not well formed"
+import json, sys
+r = json.load(open(sys.argv[1]))
+def need(obj, *path):
+    for key in path:
+        if not isinstance(obj, dict) or key not in obj:
+            sys.exit("results.json lacks " + ".".join(path))
+        obj = obj[key]
+    return obj
+for path in [("report", "commit"), ("report", "date_utc"), ("machine", "cpu_model"), ("machine", "cxx_flags"),
+             ("machine", "compiler"), ("bench", "settings", "width"), ("bench", "bvh_stats", "nodes"),
+             ("bench", "bvh_stats", "depth"), ("bench", "bvh_stats", "build_median_ms"),
+             ("timing_one_thread", "linear_ms"), ("timing_one_thread", "kdbvh_ms"), ("timing_one_thread", "speedup"),
+             ("timing_all_threads", "threads"), ("images", "render", "shapes"), ("images", "depth_range"),
+             ("course", "linear_ms")]:
+    need(r, *path)
+assert need(r, "report", "mode") == "tiny", "mode is not tiny"
+assert need(r, "timing_one_thread", "threads") == 1, "the first table is not single-threaded"
+kinds = [s["kind"] for s in need(r, "bench", "sweeps")]
+assert kinds == ["spheres", "triangles"], "sweeps are %s" % kinds
+for sweep in r["bench"]["sweeps"]:
+    assert len(sweep["points"]) >= 3, "fewer than three N in the %s sweep" % sweep["kind"]
+    assert sweep["crossover"]["status"] in ("between", "at_first", "not_reached")
+    for p in sweep["points"]:
+        assert p["validated"] and p["kdbvh_ms"] > 0 and p["nodes"] == max(p["n"] - 1, 0), p
+PY
+
+after=$(checksums)
+[[ "$before" == "$after" ]] || fail "the committed report/ changed"
+
+if [[ $failures -gt 0 ]]; then
+  echo "$failures check(s) failed; the generator's output was:" >&2
+  cat "$tmp/log" >&2
+  exit 1
+fi
+echo "report_test: the tiny report is well formed and the committed one is untouched"

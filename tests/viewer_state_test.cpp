@@ -1,0 +1,218 @@
+// The key handler as a plain function of state and key: every key of the table, checked
+// against the state change and the action the window must take.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+#include "app/viewer_state.h"
+
+using namespace raycast;
+
+namespace {
+
+constexpr unsigned char kTab = 9;
+constexpr unsigned char kEsc = 27;
+constexpr double kPi = 3.14159265358979323846;
+
+// The `x 90` orientation of a scene file: a quarter turn about x, so the camera looks along
+// +y (forward = -(q z) = -(0, -1, 0)), its right is +x (q x = x) and its up is +z (q y = z).
+ViewerState looking_along_y() {
+  ViewerState state;
+  state.camera.eye = Vec3(1, 2, 3);
+  state.camera.orientation = Quat(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
+  state.move_step = 0.5;
+  return state;
+}
+
+bool same_state(const ViewerState& a, const ViewerState& b) {
+  return a.mode == b.mode && a.accel == b.accel && a.overlay == b.overlay && a.help == b.help &&
+         a.camera.eye == b.camera.eye && a.camera.orientation.coeffs() == b.camera.orientation.coeffs() &&
+         a.camera.ry == b.camera.ry && a.move_step == b.move_step;
+}
+
+void require_eye(const ViewerState& state, const Vec3& expected) {
+  INFO("eye " << state.camera.eye.transpose() << ", expected " << expected.transpose());
+  REQUIRE((state.camera.eye - expected).norm() < 1e-12);
+}
+
+// The GLUT codes of one KeyBinding::keys word: a single character, "Tab" or "Esc".
+unsigned char code_of(const std::string& word) {
+  if (word == "Tab") return kTab;
+  if (word == "Esc") return kEsc;
+  REQUIRE(word.size() == 1);
+  return static_cast<unsigned char>(word[0]);
+}
+
+}  // namespace
+
+TEST_CASE("Keys: 1 2 3 choose the diffuse, depth and normal image and only redraw", "[viewer][keys]") {
+  ViewerState state;
+  state.mode = ImageMode::kNormal;
+  ViewerState expected = state;
+
+  REQUIRE(handle_key(state, '1', false) == ViewerAction::kRedraw);
+  expected.mode = ImageMode::kDiffuse;
+  REQUIRE(same_state(state, expected));
+
+  REQUIRE(handle_key(state, '2', false) == ViewerAction::kRedraw);
+  expected.mode = ImageMode::kDepth;
+  REQUIRE(same_state(state, expected));
+
+  REQUIRE(handle_key(state, '3', true) == ViewerAction::kRedraw);
+  expected.mode = ImageMode::kNormal;
+  REQUIRE(same_state(state, expected));
+}
+
+TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> diffuse", "[viewer][keys]") {
+  for (const unsigned char key : {static_cast<unsigned char>('m'), kTab}) {
+    ViewerState state;
+    REQUIRE(state.mode == ImageMode::kDiffuse);
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
+    REQUIRE(state.mode == ImageMode::kDepth);
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
+    REQUIRE(state.mode == ImageMode::kNormal);
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
+    REQUIRE(state.mode == ImageMode::kDiffuse);
+  }
+}
+
+TEST_CASE("Keys: b switches kdbvh <-> linear and asks for a render", "[viewer][keys]") {
+  ViewerState state;
+  REQUIRE(state.accel == AccelKind::kKdBvh);
+  ViewerState expected = state;
+  REQUIRE(handle_key(state, 'b', false) == ViewerAction::kRender);
+  expected.accel = AccelKind::kLinear;
+  REQUIRE(same_state(state, expected));
+  REQUIRE(handle_key(state, 'b', true) == ViewerAction::kRender);
+  expected.accel = AccelKind::kKdBvh;
+  REQUIRE(same_state(state, expected));
+}
+
+TEST_CASE("Keys: t, p and r ask for the timing, a write and a reload without changing the state",
+          "[viewer][keys]") {
+  const ViewerState before = looking_along_y();
+  ViewerState state = before;
+  REQUIRE(handle_key(state, 't', false) == ViewerAction::kTime);
+  REQUIRE(handle_key(state, 'p', false) == ViewerAction::kWrite);
+  REQUIRE(handle_key(state, 'r', false) == ViewerAction::kReload);
+  REQUIRE(same_state(state, before));
+}
+
+TEST_CASE("Keys: w a s d e c move the eye by move_step along the camera's axes", "[viewer][keys][camera]") {
+  // looking_along_y: eye (1, 2, 3), step 0.5, forward +y, right +x, up +z.
+  struct Move {
+    unsigned char key;
+    Vec3 eye;
+  };
+  const Move moves[] = {
+      {'w', Vec3(1, 2.5, 3)},  // forward: + 0.5 y
+      {'s', Vec3(1, 1.5, 3)},  // back: - 0.5 y
+      {'a', Vec3(0.5, 2, 3)},  // left: - 0.5 x
+      {'d', Vec3(1.5, 2, 3)},  // right: + 0.5 x
+      {'e', Vec3(1, 2, 3.5)},  // up: + 0.5 z
+      {'c', Vec3(1, 2, 2.5)},  // down: - 0.5 z
+  };
+  for (const Move& move : moves) {
+    INFO("key " << move.key);
+    ViewerState state = looking_along_y();
+    ViewerState expected = state;
+    REQUIRE(handle_key(state, move.key, false) == ViewerAction::kMoveRender);
+    require_eye(state, move.eye);
+    expected.camera.eye = state.camera.eye;  // nothing else changes
+    REQUIRE(same_state(state, expected));
+  }
+}
+
+TEST_CASE("Keys: a move is exactly move_step long even for a course file's non-unit quaternion",
+          "[viewer][keys][camera]") {
+  // testscene-like quaternions have norm 0.9996; q * v then scales v by about 0.9992, which
+  // the handler must not pass on to the step.
+  ViewerState state;
+  state.camera.orientation = Quat(0.7, 0.7, 0.1, 0.0);  // norm sqrt(0.49 + 0.49 + 0.01) = 0.99499
+  state.move_step = 0.25;
+  for (const unsigned char key : {'w', 'a', 's', 'd', 'e', 'c'}) {
+    const Vec3 before = state.camera.eye;
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kMoveRender);
+    REQUIRE(std::abs((state.camera.eye - before).norm() - 0.25) < 1e-12);
+  }
+}
+
+TEST_CASE("Keys: o and h toggle the overlay and the key list, and only redraw", "[viewer][keys]") {
+  ViewerState state;
+  REQUIRE(state.overlay);
+  REQUIRE_FALSE(state.help);
+  ViewerState expected = state;
+
+  REQUIRE(handle_key(state, 'o', false) == ViewerAction::kRedraw);
+  expected.overlay = false;
+  REQUIRE(same_state(state, expected));
+  REQUIRE(handle_key(state, 'o', false) == ViewerAction::kRedraw);
+  expected.overlay = true;
+  REQUIRE(same_state(state, expected));
+
+  REQUIRE(handle_key(state, 'h', false) == ViewerAction::kRedraw);
+  expected.help = true;
+  REQUIRE(same_state(state, expected));
+  REQUIRE(handle_key(state, 'h', true) == ViewerAction::kRedraw);
+  expected.help = false;
+  REQUIRE(same_state(state, expected));
+}
+
+TEST_CASE("Keys: q quits; Esc cancels while busy and quits when idle", "[viewer][keys]") {
+  const ViewerState before;
+  ViewerState state = before;
+  REQUIRE(handle_key(state, 'q', false) == ViewerAction::kQuit);
+  REQUIRE(handle_key(state, 'q', true) == ViewerAction::kQuit);
+  REQUIRE(handle_key(state, kEsc, true) == ViewerAction::kCancel);
+  REQUIRE(handle_key(state, kEsc, false) == ViewerAction::kQuit);
+  REQUIRE(same_state(state, before));
+}
+
+TEST_CASE("Keys: upper-case letters act like lower-case ones", "[viewer][keys]") {
+  ViewerState lower = looking_along_y(), upper = looking_along_y();
+  for (const char key : std::string("mbwasdecohtprq")) {
+    INFO("key " << key);
+    const ViewerAction lower_action = handle_key(lower, static_cast<unsigned char>(key), false);
+    const ViewerAction upper_action = handle_key(upper, static_cast<unsigned char>(std::toupper(key)), false);
+    REQUIRE(lower_action != ViewerAction::kNone);
+    REQUIRE(upper_action == lower_action);
+    REQUIRE(same_state(upper, lower));
+  }
+}
+
+TEST_CASE("Keys: an unbound key changes nothing", "[viewer][keys]") {
+  const ViewerState before = looking_along_y();
+  const int unbound[] = {'z', 'x', 'Z', ' ', '0', '4', '\r', 0, 127, 200, 255};
+  for (const int key : unbound) {
+    INFO("key " << key);
+    ViewerState state = before;
+    REQUIRE(handle_key(state, static_cast<unsigned char>(key), true) == ViewerAction::kNone);
+    REQUIRE(same_state(state, before));
+  }
+}
+
+TEST_CASE("Keys: every key the table lists is bound, and help shows every row", "[viewer][keys]") {
+  const std::vector<std::string> help = key_help_lines();
+  REQUIRE(help.size() >= key_table().size());
+  int keys_checked = 0;
+  for (std::size_t row = 0; row < key_table().size(); ++row) {
+    const KeyBinding& binding = key_table()[row];
+    INFO("row " << binding.keys);
+    REQUIRE_FALSE(binding.description.empty());
+    REQUIRE(help[row].find(binding.keys) != std::string::npos);
+    REQUIRE(help[row].find(binding.description) != std::string::npos);
+    std::size_t begin = 0;
+    while (begin < binding.keys.size()) {
+      const std::size_t end = std::min(binding.keys.find(' ', begin), binding.keys.size());
+      ViewerState state = looking_along_y();
+      REQUIRE(handle_key(state, code_of(binding.keys.substr(begin, end - begin)), false) != ViewerAction::kNone);
+      ++keys_checked;
+      begin = end + 1;
+    }
+  }
+  // 1 2 3, m Tab, b, t, w a s d e c, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 2 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 2);
+}

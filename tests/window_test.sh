@@ -1,0 +1,180 @@
+#!/bin/bash
+# The real window end to end: raycast in an Xvfb server, driven by xdotool, captured with xwd.
+# Checks that the window shows the same pixels --write produces for each image mode, that the
+# title names the accelerator after b, that a resize renders again at the new size, that a
+# drag turns the view, and that q exits with status 0.
+# Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
+set -u
+RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
+
+skip() { echo "SKIP: $*"; exit 77; }
+fail() { echo "FAIL: $*"; exit 1; }
+pass() { echo "ok: $*"; }
+now_ms() { echo $(($(date +%s%N) / 1000000)); }
+
+for tool in Xvfb xdotool xwd convert compare identify; do
+  command -v "$tool" >/dev/null || skip "$tool is not installed (Debian: xvfb xdotool x11-apps imagemagick)"
+done
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/raycast_window.XXXXXX")
+XVFB_PID=""
+RAYCAST_PID=""
+cleanup() {
+  [ -n "$RAYCAST_PID" ] && kill "$RAYCAST_PID" 2>/dev/null
+  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null
+  wait 2>/dev/null
+  rm -rf "$TMP"
+}
+trap cleanup EXIT
+
+# ---- an X server of our own: -displayfd picks a free display number and reports it ----
+# -noreset: without it the server resets whenever its last client leaves (each xdotool call
+# here), and drops connections made meanwhile.
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>"$TMP/display" 2>"$TMP/xvfb.log" &
+XVFB_PID=$!
+for _ in $(seq 50); do
+  [ -s "$TMP/display" ] && break
+  kill -0 "$XVFB_PID" 2>/dev/null || break
+  sleep 0.1
+done
+[ -s "$TMP/display" ] || skip "Xvfb could not start: $(head -c 300 "$TMP/xvfb.log")"
+export DISPLAY=":$(head -n1 "$TMP/display")"
+echo "Xvfb on $DISPLAY"
+
+# ---- a small scene and the images --write makes of it, the reference for every capture ----
+cat >"$TMP/small.scn" <<'EOF'
+screen 160 120
+camera 0 0 10 0.4
+brdf 0.9 0.1 0.1 0 0 0 1
+sphere -1.5 0.6 0 1
+brdf 0.1 0.8 0.1 0 0 0 1
+sphere 1.5 0.6 0 1
+brdf 0.2 0.3 0.9 0 0 0 1
+box -3 -2.5 -1 6 1.2 1
+EOF
+RANGE=(--depth-range 8 12)  # the spheres' fronts are 9 away, the box 10..11
+"$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 --quiet --write "$TMP/ref" || fail "raycast --write failed"
+"$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 --quiet --size 240x120 --write "$TMP/ref_wide" ||
+  fail "raycast --write --size failed"
+
+# differing_pixels A B: how many pixels differ by more than a little (the shaders may round).
+differing_pixels() { compare -metric AE -fuzz 1% "$1" "$2" null: 2>&1 | cut -d' ' -f1; }
+
+[ "$(differing_pixels "$TMP/ref/diffuse.png" "$TMP/ref/depth.png")" -gt 1000 ] ||
+  fail "the reference diffuse and depth images are too alike for the test to tell them apart"
+
+# ---- the window ----
+# In a sanitizer build, leak checking is off for the window process only: Mesa's GLX driver
+# leaves ~1 KB that LeakSanitizer reports from the driver after it was unloaded ("<unknown
+# module>"), so no suppression can name it; a bare freeglut program shows the same leaks.
+# Memory errors still abort, and the --write runs above keep leak checking.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+  "$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
+RAYCAST_PID=$!
+WID=$(timeout 10 xdotool search --sync --name '^raycast' | head -n1)
+[ -n "$WID" ] || fail "no raycast window appeared within 10 s; stderr: $(cat "$TMP/stderr.txt")"
+# No window manager places it: freeglut's "anywhere" is (-1, -1), a pixel off screen, where
+# xwd would crop it.
+xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
+xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
+
+title() { xdotool getwindowname "$WID"; }
+# wait_title REGEX SECONDS: until the title matches.
+wait_title() {
+  local deadline=$(($(now_ms) + $2 * 1000))
+  while [ "$(now_ms)" -lt "$deadline" ]; do
+    title | grep -Eq "$1" && return 0
+    sleep 0.05
+  done
+  fail "the title '$(title)' did not match /$1/ within $2 s"
+}
+capture() { xwd -id "$WID" -silent | convert xwd:- "png:$1"; }
+# wait_image REFERENCE WHAT: capture until the window shows REFERENCE; prints how long it took.
+wait_image() {
+  local start deadline diff=unknown
+  start=$(now_ms)
+  deadline=$((start + 5000))
+  while [ "$(now_ms)" -lt "$deadline" ]; do
+    capture "$TMP/shot.png"
+    diff=$(differing_pixels "$TMP/shot.png" "$1")
+    if [ "$diff" = 0 ]; then
+      pass "$2 (shown $(($(now_ms) - start)) ms after the key, capture included)"
+      return 0
+    fi
+    sleep 0.02
+  done
+  cp "$TMP/shot.png" "${KEEP_SHOTS:-$TMP}/failed_shot.png" 2>/dev/null
+  fail "$2: $diff pixels differ from $(basename "$1") after 5 s ($(identify -format '%wx%h' "$TMP/shot.png") capture)"
+}
+keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; return 0; }
+
+wait_title ' ms$' 15
+title | grep -q 'diffuse' || fail "the title '$(title)' does not name the diffuse mode"
+title | grep -q 'kdbvh' || fail "the title '$(title)' does not name kdbvh"
+pass "the first render finished: '$(title)'"
+
+capture "$TMP/shot.png"
+keep overlay
+[ "$(identify -format '%wx%h' "$TMP/shot.png")" = 160x120 ] || fail "the window is not the scene's 160x120"
+[ "$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")" -gt 0 ] || fail "the overlay is not drawn"
+pass "the window is 160x120 and the overlay is drawn over the image"
+
+xdotool key o
+wait_image "$TMP/ref/diffuse.png" "o hides the overlay: the window shows diffuse.png exactly"
+keep diffuse
+xdotool key 2
+wait_image "$TMP/ref/depth.png" "2: the window shows depth.png"
+keep depth
+title | grep -q 'depth' || fail "the title '$(title)' does not name the depth mode"
+xdotool key 3
+wait_image "$TMP/ref/normal.png" "3: the window shows normal.png"
+keep normal
+xdotool key 1
+wait_image "$TMP/ref/diffuse.png" "1: back to diffuse.png"
+
+xdotool key b
+wait_title 'linear' 5
+wait_title 'linear .* ms$' 15
+pass "b: the title names the new accelerator: '$(title)'"
+grep -q '^b: linear: 160x120 in' "$TMP/stdout.txt" || fail "b did not print the linear render's time"
+pass "b printed: $(grep '^b: linear' "$TMP/stdout.txt")"
+capture "$TMP/shot.png"
+[ "$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")" = 0 ] || fail "the linear render differs from kdbvh's"
+pass "the linear render shows the same pixels"
+
+xdotool windowsize "$WID" 240 120
+wait_image "$TMP/ref_wide/diffuse.png" "a resize to 240x120 renders again at that size (rx follows)"
+keep resized
+
+# A drag turns the view: the picture must change, then settle to a full render again.
+xdotool mousemove --window "$WID" 120 60 mousedown 1
+for x in 110 100 90 80; do xdotool mousemove --window "$WID" "$x" 60; sleep 0.05; done
+xdotool mouseup 1
+sleep 0.1
+capture "$TMP/shot.png"
+[ "$(differing_pixels "$TMP/shot.png" "$TMP/ref_wide/diffuse.png")" -gt 100 ] || fail "a drag did not turn the view"
+# The coarse previews of the drag are refined by one full render once the mouse rests.
+for _ in $(seq 100); do
+  [ "$(grep -c '^linear: 240x120' "$TMP/stdout.txt")" -ge 2 ] && break
+  sleep 0.05
+done
+[ "$(grep -c '^linear: 240x120' "$TMP/stdout.txt")" -ge 2 ] || fail "no full render followed the drag within 5 s"
+capture "$TMP/shot.png"
+keep dragged
+pass "a left-button drag turns the view, then a full render follows: '$(title)'"
+
+xdotool key q
+start=$(now_ms)
+for _ in $(seq 100); do
+  kill -0 "$RAYCAST_PID" 2>/dev/null || break
+  sleep 0.05
+done
+kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 5 s after q"
+wait "$RAYCAST_PID"
+status=$?
+RAYCAST_PID=""
+[ "$status" = 0 ] || fail "raycast exited with status $status after q; stderr: $(cat "$TMP/stderr.txt")"
+pass "q: raycast exited with status 0 after $(($(now_ms) - start)) ms"
+echo "stdout of the window:"
+sed 's/^/  /' "$TMP/stdout.txt"
+exit 0
