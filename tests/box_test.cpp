@@ -4,15 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "shape_test_support.h"
+
 namespace raycast {
 namespace {
 
-Approx exactly(double x) { return Approx(x).epsilon(1e-12).margin(1e-12); }
-
-void check_vec(const Vec3& actual, const Vec3& expected) {
-  INFO("actual " << actual.transpose() << ", expected " << expected.transpose());
-  for (int i = 0; i < 3; ++i) CHECK(actual[i] == exactly(expected[i]));
-}
 
 const Box kBox(Vec3(1, 2, 3), Vec3(2, 4, 6));
 

@@ -3,17 +3,13 @@
 #include "shapes/cylinder.h"
 
 #include <catch2/catch.hpp>
+
+#include "shape_test_support.h"
 #include <cmath>
 
 namespace raycast {
 namespace {
 
-Approx exactly(double x) { return Approx(x).epsilon(1e-12).margin(1e-12); }
-
-void check_vec(const Vec3& actual, const Vec3& expected) {
-  INFO("actual " << actual.transpose() << ", expected " << expected.transpose());
-  for (int i = 0; i < 3; ++i) CHECK(actual[i] == exactly(expected[i]));
-}
 
 const Cylinder kCylinder(Vec3(0, 0, 0), Vec3(0, 0, 2), 1);
 

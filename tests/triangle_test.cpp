@@ -4,17 +4,13 @@
 #include "shapes/triangle.h"
 
 #include <catch2/catch.hpp>
+
+#include "shape_test_support.h"
 #include <cmath>
 
 namespace raycast {
 namespace {
 
-Approx exactly(double x) { return Approx(x).epsilon(1e-12).margin(1e-12); }
-
-void check_vec(const Vec3& actual, const Vec3& expected) {
-  INFO("actual " << actual.transpose() << ", expected " << expected.transpose());
-  for (int i = 0; i < 3; ++i) CHECK(actual[i] == exactly(expected[i]));
-}
 
 const Vec3 kUp(0, 0, 1);
 const Triangle kTriangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), kUp, kUp, kUp);
