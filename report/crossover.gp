@@ -11,7 +11,7 @@ set format y "10^{%L}"
 set xlabel "N, shapes in the scene"
 set ylabel "ms per frame, one thread"
 set grid xtics ytics mxtics mytics lc rgb "#dddddd"
-set key top left box opaque
+set key bottom right box opaque
 set style line 1 lc rgb "#c0392b" lw 2 pt 7 ps 0.6
 set style line 2 lc rgb "#2471a3" lw 2 pt 5 ps 0.6
 
