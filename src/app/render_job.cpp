@@ -15,25 +15,6 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
   std::copy(from.hit.begin() + begin, from.hit.begin() + end, to.hit.begin() + begin);
 }
 
-// Answers "no hit" as soon as the job is cancelled. The renderer looks at the cancel flag only
-// between rows, and a row of the linear list over the default scene's 81,006 shapes takes
-// half a second; with this, the row in progress finishes within one ray. Rows finished after
-// the flag was set are therefore not trusted and never copied out.
-class CancellableAccelerator : public Accelerator {
- public:
-  CancellableAccelerator(const Accelerator& inner, const std::atomic<bool>& cancel)
-      : inner_(inner), cancel_(cancel) {}
-  std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override {
-    if (cancel_.load(std::memory_order_relaxed)) return std::nullopt;
-    return inner_.closest_hit(ray, interval);
-  }
-  std::string name() const override { return inner_.name(); }
-
- private:
-  const Accelerator& inner_;
-  const std::atomic<bool>& cancel_;
-};
-
 }  // namespace
 
 void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
@@ -69,7 +50,7 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   // Rows handed over are final and no worker writes them again, so reading them from
   // working_ while other workers fill other rows is safe.
   options.rows_ready = [this](int first_y, int rows) {
-    if (cancel_) return;  // the row may hold misses the cancelled accelerator made up
+    if (cancel_) return;  // a cancelled pass no longer changes the picture
     {
       std::lock_guard<std::mutex> lock(mutex_);
       copy_rows(working_, shown_, first_y, rows);
@@ -78,9 +59,8 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
     dirty_ = true;
   };
   PassResult result;
-  const CancellableAccelerator cancellable(accelerator, cancel_);
-  result.stats = render(scene, camera, cancellable, width, height, working_, options);
-  result.stats.cancelled = result.stats.cancelled || cancel_;  // the last rows may be made-up misses
+  result.stats = render(scene, camera, accelerator, width, height, working_, options);
+  result.stats.cancelled = result.stats.cancelled || cancel_;
   result.width = width;
   result.height = height;
   result.preview_step = preview_step;

@@ -88,9 +88,8 @@ class TimingJob {
   // Cancels and joins any running timing, then starts one. scene must outlive it.
   void start(const Scene& scene, int width, int height, int passes, int threads);
   void cancel();  // stops the running timing (if any) and joins it
-  // Asks the running timing to stop without waiting: the renderer only looks at the flag
-  // between rows, and one row of the linear list over 81,006 shapes takes half a second on one
-  // thread, which the GUI thread should not spend blocked. running() turns false when it has.
+  // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
+  // running() turns false once the pass in progress has seen the flag.
   void request_cancel() { cancel_ = true; }
 
   bool running() const { return running_.load(); }

@@ -437,18 +437,9 @@ int run_viewer(Scene scene, const Options& options, const std::string& executabl
   request_render(v, 1);
   glutMainLoop();
 
-  // Clean-up: the jobs stop before the scene they read goes away. The render job stops within
-  // a ray; the timing's renderer looks at its flag only between rows (half a second each for
-  // the linear list over the default scene), so rather than keep the user waiting, a timing
-  // still running after 100 ms is left behind by ending the process at once.
+  // Clean-up: the jobs stop before the scene they read goes away. The renderer looks at its
+  // cancel flag after every pixel, so even a linear-list pass stops within milliseconds.
   v.job.cancel();
-  v.timing.request_cancel();
-  for (int i = 0; i < 10 && v.timing.running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (v.timing.running()) {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    std::_Exit(0);
-  }
   v.timing.cancel();
   g_viewer = nullptr;
   return 0;
