@@ -36,8 +36,7 @@ Vec3 random_point(std::mt19937& rng, const Box3& box) {
 
 // Compares kdbvh with linear on count rays from random points of region in random directions;
 // returns how many rays hit something (so a test can insist the rays were not all misses).
-int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count,
-                      unsigned seed) {
+int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count, unsigned seed) {
   const auto linear = make_accelerator(AccelKind::kLinear, shapes);
   const auto kdbvh = make_accelerator(AccelKind::kKdBvh, shapes);
   std::mt19937 rng(seed);
@@ -128,8 +127,7 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
     REQUIRE(sphere.has_value());
     CHECK(sphere->shape_index == 0);
     CHECK(sphere->hit.t == Approx(4.0));  // |(0,0,-5)| - 1
-    const std::optional<SceneHit> triangle =
-        accel->closest_hit(Ray{Vec3(4, 0, 0), -Vec3::UnitZ()}, Interval{});
+    const std::optional<SceneHit> triangle = accel->closest_hit(Ray{Vec3(4, 0, 0), -Vec3::UnitZ()}, Interval{});
     REQUIRE(triangle.has_value());
     CHECK(triangle->shape_index == 8);
     CHECK(triangle->hit.t == Approx(4.0));

@@ -9,7 +9,6 @@
 namespace raycast {
 namespace {
 
-
 const Box kBox(Vec3(1, 2, 3), Vec3(2, 4, 6));
 
 // The unit direction (2, 3, 6) / 7 (4 + 9 + 36 = 49), so no slab is entered by accident.

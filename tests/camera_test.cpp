@@ -57,7 +57,7 @@ TEST_CASE("Camera: a non-unit quaternion is used as written, not normalised", "[
   // own quaternion-vector product to it as it stands, like the course's code did.
   const Quat q(0.7071, 0.7071, 0, 0);
   camera.orientation = q;
-  const Vec3 expected = -(q * Vec3::UnitZ()) + (-2.0 / 3) * 0.5 * (q * Vec3::UnitX()) +
-                        (-2.0 / 3) * 0.5 * (q * Vec3::UnitY());
+  const Vec3 expected =
+      -(q * Vec3::UnitZ()) + (-2.0 / 3) * 0.5 * (q * Vec3::UnitX()) + (-2.0 / 3) * 0.5 * (q * Vec3::UnitY());
   require_direction(camera.primary_ray(0, 0, 3, 3).direction, expected);
 }

@@ -4,12 +4,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "shape_test_support.h"
 #include <cmath>
+#include "shape_test_support.h"
 
 namespace raycast {
 namespace {
-
 
 const Cylinder kCylinder(Vec3(0, 0, 0), Vec3(0, 0, 2), 1);
 

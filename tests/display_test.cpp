@@ -75,8 +75,8 @@ void copy_shaders(const fs::path& to) {
 
 int run_raycast(const std::string& arguments, const fs::path& scratch, std::string& err) {
   const fs::path err_path = scratch / "stderr.txt";
-  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >/dev/null 2>'" +
-                              err_path.string() + "' </dev/null";
+  const std::string command =
+      std::string("'") + RAYCAST_BINARY + "' " + arguments + " >/dev/null 2>'" + err_path.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   err = read_text(err_path);
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -72,9 +72,9 @@ TEST_CASE("Images: the 8-bit mappings of diffuse, depth and normal", "[image][fr
   const std::size_t i = frame.index(0, 0);
   frame.hit[i] = 1;
   frame.diffuse[i] = Vec3f(1.0f, 0.5f, 0.0f);
-  frame.depth[i] = 7.0f;                          // (7 - 5) / (9 - 5) = 0.5 -> 128
-  frame.normal[i] = Vec3f(0.0f, -1.0f, 1.0f);     // (N + 1) / 2 = (0.5, 0, 1) -> 128, 0, 255
-  const std::size_t far = frame.index(1, 1);      // top right: beyond FAR clamps to white
+  frame.depth[i] = 7.0f;                       // (7 - 5) / (9 - 5) = 0.5 -> 128
+  frame.normal[i] = Vec3f(0.0f, -1.0f, 1.0f);  // (N + 1) / 2 = (0.5, 0, 1) -> 128, 0, 255
+  const std::size_t far = frame.index(1, 1);   // top right: beyond FAR clamps to white
   frame.hit[far] = 1;
   frame.depth[far] = 20.0f;
   const DepthRange range;  // 5 .. 9
@@ -88,5 +88,6 @@ TEST_CASE("Images: the 8-bit mappings of diffuse, depth and normal", "[image][fr
   CHECK((normal[bottom_left] == 128 && normal[bottom_left + 1] == 0 && normal[bottom_left + 2] == 255));
   // Pixels that hit nothing are black in all three.
   const std::size_t top_left = 0;
-  for (const auto& image : {diffuse, depth, normal}) CHECK(image[top_left] + image[top_left + 1] + image[top_left + 2] == 0);
+  for (const auto& image : {diffuse, depth, normal})
+    CHECK(image[top_left] + image[top_left + 1] + image[top_left + 2] == 0);
 }

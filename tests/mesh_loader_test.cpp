@@ -116,8 +116,7 @@ TEST_CASE("Mesh loader: a file without normals gets smooth unit normals", "[scen
   require_near(middle->normal, (0.3 * n1 + 0.3 * n2 + 0.4 * n3).normalized(), 1e-6);
 }
 
-TEST_CASE("Mesh loader: file normals follow the inverse transpose of a non-uniform scale",
-          "[scene][mesh]") {
+TEST_CASE("Mesh loader: file normals follow the inverse transpose of a non-uniform scale", "[scene][mesh]") {
   // slanted_normals.obj: the face (0,0,0) (1,-1,0) (0,0,1) with normals (1,1,0)/sqrt(2).
   // Scaling x by 2 gives (0,0,0) (2,-1,0) (0,0,1), whose face normal is
   // (2,-1,0) x (0,0,1) = (-1,-2,0), so +-(1,2,0)/sqrt(5); the inverse transpose
@@ -140,8 +139,7 @@ TEST_CASE("Mesh loader: zero-area faces are skipped and counted, lines are not f
   require_near(bounds_of(mesh).max(), Vec3(1, 1, 0));
 }
 
-TEST_CASE("Mesh loader: a transform that flattens the mesh makes every face degenerate",
-          "[scene][mesh]") {
+TEST_CASE("Mesh loader: a transform that flattens the mesh makes every face degenerate", "[scene][mesh]") {
   const Eigen::Affine3d flatten(Eigen::Scaling(1.0, 1.0, 0.0));
   // Projected onto z = 0 the bottom and slanted faces keep their area; the two side faces,
   // x = 0 and y = 0, collapse onto lines.

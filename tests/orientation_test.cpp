@@ -61,14 +61,12 @@ TEST_CASE("Orientation: items compose left to right, q = q * item", "[scene][ori
 
 TEST_CASE("Orientation: a mixed spec equals Eigen's own product of its items", "[scene][orientation]") {
   const Quat expected = Quat(Eigen::AngleAxisd(90 * kDegree, Vec3::UnitX())) *
-                        Quat(Eigen::AngleAxisd(30 * kDegree, Vec3::UnitY())) *
-                        Quat(0.7071, 0.7071, 0, 0) *
+                        Quat(Eigen::AngleAxisd(30 * kDegree, Vec3::UnitY())) * Quat(0.7071, 0.7071, 0, 0) *
                         Quat(Eigen::AngleAxisd(45 * kDegree, Vec3(1, 1, 0).normalized()));
   require_same_coefficients(orientation_of("x 90 y 30 q 0.7071 0.7071 0 0 a 45 1 1 0"), expected);
 }
 
-TEST_CASE("Orientation: q takes w x y z in Eigen's constructor order and is not normalised",
-          "[scene][orientation]") {
+TEST_CASE("Orientation: q takes w x y z in Eigen's constructor order and is not normalised", "[scene][orientation]") {
   require_same_coefficients(orientation_of("q 0.9 0.1 0.2 0.3"), Quat(0.9, 0.1, 0.2, 0.3));
   // Course files carry norms like 0.9996; it must survive, also through a product with a
   // unit item (a unit factor keeps the norm, so 0.9996 * 1).
@@ -97,12 +95,10 @@ TEST_CASE("Orientation: malformed specs are errors at the line", "[scene][orient
   REQUIRE_THROWS_WITH(orientation_of("x"),
                       "orient.scn:7: camera: expected an angle in degrees after 'x' (a number), "
                       "found end of line");
-  REQUIRE_THROWS_WITH(orientation_of("q 1 0 0"),
-                      Catch::StartsWith("orient.scn:7: camera: expected z after 'q'"));
-  REQUIRE_THROWS_WITH(orientation_of("y abc"),
-                      Catch::StartsWith("orient.scn:7: ") && Catch::Contains("'abc'"));
-  REQUIRE_THROWS_WITH(orientation_of("a 30 0 0 0"), Catch::StartsWith("orient.scn:7: ") &&
-                                                         Catch::Contains("non-zero axis"));
+  REQUIRE_THROWS_WITH(orientation_of("q 1 0 0"), Catch::StartsWith("orient.scn:7: camera: expected z after 'q'"));
+  REQUIRE_THROWS_WITH(orientation_of("y abc"), Catch::StartsWith("orient.scn:7: ") && Catch::Contains("'abc'"));
+  REQUIRE_THROWS_WITH(orientation_of("a 30 0 0 0"),
+                      Catch::StartsWith("orient.scn:7: ") && Catch::Contains("non-zero axis"));
   REQUIRE_THROWS_AS(orientation_of("z nan"), raycast::SceneError);
   // A number where a letter belongs is not a letter either.
   REQUIRE_THROWS_AS(orientation_of("x 90 45"), raycast::SceneError);

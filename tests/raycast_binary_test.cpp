@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RunResult {
-  int status = -1;     // exit status of raycast
-  std::string out;     // its stdout
-  std::string err;     // its stderr
+  int status = -1;  // exit status of raycast
+  std::string out;  // its stdout
+  std::string err;  // its stderr
 };
 
 std::string read_text(const fs::path& path) {
@@ -41,8 +41,8 @@ fs::path fresh_dir(const std::string& name) {
 
 RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() +
-                              "' 2>'" + err.string() + "' </dev/null";
+  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" +
+                              err.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   RunResult result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -64,7 +64,8 @@ TEST_CASE("raycast --write: the depth of a one-sphere scene is the analytic dist
              "camera 0.3 -0.2 0 0.4 q 1 0 0 0\n"
              "brdf 0.8 0.4 0.2 0 0 0 1\n"
              "sphere 0 0 -7 1.5\n");
-  const RunResult run = run_raycast("'" + (dir / "sphere.scn").string() + "' --write '" + (dir / "out").string() + "' --threads 2", dir);
+  const RunResult run =
+      run_raycast("'" + (dir / "sphere.scn").string() + "' --write '" + (dir / "out").string() + "' --threads 2", dir);
   INFO(run.err);
   REQUIRE(run.status == 0);
 
@@ -136,7 +137,8 @@ TEST_CASE("raycast --write: linear and kdbvh, one thread or three, give identica
   const std::vector<std::string> runs = {"--accel kdbvh --threads 1", "--accel kdbvh --threads 3",
                                          "--accel linear --threads 2"};
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunResult run = run_raycast("--size 40x30 --quiet " + runs[i] + " --write '" + (dir / std::to_string(i)).string() + "'", dir);
+    const RunResult run =
+        run_raycast("--size 40x30 --quiet " + runs[i] + " --write '" + (dir / std::to_string(i)).string() + "'", dir);
     INFO(runs[i] << ": " << run.err);
     REQUIRE(run.status == 0);
   }
@@ -155,7 +157,8 @@ TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes n
   write_text(dir / "broken.scn", "screen 64 48\ncamera 0 0 0 0.4 q 1 0 0 0\nsphere 0 0 -7 abc\n");
   fs::create_directories(dir / "out");
   write_text(dir / "out" / "keep.txt", "an earlier file");
-  const RunResult run = run_raycast("'" + (dir / "broken.scn").string() + "' --write '" + (dir / "out").string() + "'", dir);
+  const RunResult run =
+      run_raycast("'" + (dir / "broken.scn").string() + "' --write '" + (dir / "out").string() + "'", dir);
   CHECK(run.status == 2);
   CHECK(run.err.find("broken.scn:3:") != std::string::npos);
   std::vector<std::string> left;
@@ -163,7 +166,8 @@ TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes n
   CHECK(left == std::vector<std::string>{"keep.txt"});
   CHECK(read_text(dir / "out" / "keep.txt") == "an earlier file");
 
-  const RunResult missing = run_raycast("'" + (dir / "nothing.scn").string() + "' --write '" + (dir / "new").string() + "'", dir);
+  const RunResult missing =
+      run_raycast("'" + (dir / "nothing.scn").string() + "' --write '" + (dir / "new").string() + "'", dir);
   CHECK(missing.status == 2);
   CHECK(missing.err.find("nothing.scn") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "new"));
@@ -174,8 +178,8 @@ TEST_CASE("raycast: bad options exit 2 with a message; --help lists every option
   const fs::path dir = fresh_dir("options");
   const RunResult help = run_raycast("--help", dir);
   CHECK(help.status == 0);
-  for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json",
-                             "--quiet", "--help"})
+  for (const char* option :
+       {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json", "--quiet", "--help"})
     CHECK(help.out.find(option) != std::string::npos);
   for (const char* bad : {"--accel octree", "--size 400", "--size 0x300", "--threads zero", "--depth-range 9 5",
                           "--frobnicate", "--time"}) {
@@ -194,9 +198,9 @@ TEST_CASE("raycast --time --json: one JSON object with the course table's number
   const RunResult run = run_raycast("'" + (dir / "two.scn").string() + "' --time 2 --json", dir);
   INFO(run.err);
   REQUIRE(run.status == 0);
-  for (const char* key : {"\"scene\"", "\"width\": 32", "\"height\": 24", "\"threads\": 1", "\"passes\": 2",
-                          "\"linear_ms\": [", "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"",
-                          "\"speedup\"", "\"kdbvh_build_ms\""})
+  for (const char* key :
+       {"\"scene\"", "\"width\": 32", "\"height\": 24", "\"threads\": 1", "\"passes\": 2", "\"linear_ms\": [",
+        "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"", "\"speedup\"", "\"kdbvh_build_ms\""})
     CHECK(run.out.find(key) != std::string::npos);
   CHECK(run.out.front() == '{');
   CHECK(run.out.find('}') == run.out.size() - 2);  // one object, then a newline

@@ -11,14 +11,14 @@
 namespace {
 
 namespace fs = std::filesystem;
+using Catch::Contains;
+using Catch::StartsWith;
 using raycast::Box3;
 using raycast::Ray;
 using raycast::Scene;
 using raycast::SceneError;
 using raycast::Vec3;
 using raycast::Vec3f;
-using Catch::Contains;
-using Catch::StartsWith;
 
 const std::string kData = RAYCAST_TEST_DATA_DIR;
 
@@ -50,9 +50,7 @@ class TempFolder {
 // Changes the current directory for the lifetime of the guard.
 class CurrentDirectory {
  public:
-  explicit CurrentDirectory(const fs::path& path) : previous_(fs::current_path()) {
-    fs::current_path(path);
-  }
+  explicit CurrentDirectory(const fs::path& path) : previous_(fs::current_path()) { fs::current_path(path); }
   ~CurrentDirectory() { fs::current_path(previous_); }
 
  private:
@@ -125,16 +123,14 @@ TEST_CASE("Scene file: a sphere spans its centre plus or minus its radius", "[sc
   REQUIRE(scene.triangle_count == 0);
 }
 
-TEST_CASE("Scene file: a box spans its corner and corner + diagonal, whatever the signs",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: a box spans its corner and corner + diagonal, whatever the signs", "[scene][scene_file]") {
   // Corner (1,2,3) plus diagonal (-1,2,-3) is (0,4,0): x in [0,1], y in [2,4], z in [0,3].
   const Scene scene = load_text(kCamera + kBrdf + "box 1 2 3 -1 2 -3\n");
   REQUIRE(scene.shapes.size() == 1);
   require_box(scene.shapes[0]->bounds(), Vec3(0, 2, 0), Vec3(1, 4, 3));
 }
 
-TEST_CASE("Scene file: a cylinder runs from its base along its axis with its radius",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: a cylinder runs from its base along its axis with its radius", "[scene][scene_file]") {
   const Scene scene = load_text(kCamera + kBrdf + "cylinder 0 0 0 0 0 2 0.5\n");
   REQUIRE(scene.shapes.size() == 1);
   const raycast::Shape& cylinder = *scene.shapes[0];
@@ -153,15 +149,15 @@ TEST_CASE("Scene file: a cylinder runs from its base along its axis with its rad
 
 TEST_CASE("Scene file: brdf sets the material of the shapes that follow, with optional KT IOR and texture",
           "[scene][scene_file]") {
-  SceneText file(kCamera +                                           // 1
-                 "brdf 0.1 0.2 0.3 0.4 0.5 0.6 20\n"                 // 2: material 0
-                 "sphere 0 0 0 1\n"                                  // 3
-                 "brdf 0.7 0.8 0.9 0 0 0 1 0.25 0.5 0.75 1.5\n"      // 4: material 1, KT and IOR
-                 "sphere 0 0 0 1\n"                                  // 5
-                 "box 0 0 0 1 1 1\n"                                 // 6
-                 "brdf 0.5 0.5 0.5 0 0 0 1 wood.png\n"               // 7: material 2, texture
+  SceneText file(kCamera +                                               // 1
+                 "brdf 0.1 0.2 0.3 0.4 0.5 0.6 20\n"                     // 2: material 0
+                 "sphere 0 0 0 1\n"                                      // 3
+                 "brdf 0.7 0.8 0.9 0 0 0 1 0.25 0.5 0.75 1.5\n"          // 4: material 1, KT and IOR
+                 "sphere 0 0 0 1\n"                                      // 5
+                 "box 0 0 0 1 1 1\n"                                     // 6
+                 "brdf 0.5 0.5 0.5 0 0 0 1 wood.png\n"                   // 7: material 2, texture
                  "brdf 0.5 0.5 0.5 0 0 0 1 0.1 0.1 0.1 1.3 8ball.png\n"  // 8: material 3, both
-                 "cylinder 0 0 0 0 1 0 1\n");                        // 9
+                 "cylinder 0 0 0 0 1 0 1\n");                            // 9
   const Scene scene = file.load();
   REQUIRE(file.warnings.empty());
   REQUIRE(scene.materials.size() == 4);
@@ -189,8 +185,7 @@ TEST_CASE("Scene file: brdf sets the material of the shapes that follow, with op
   REQUIRE(&scene.material_of(3) == &scene.materials[3]);
 }
 
-TEST_CASE("Scene file: light makes the shapes that follow emitters of its colour",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: light makes the shapes that follow emitters of its colour", "[scene][scene_file]") {
   const Scene scene = load_text(kCamera + kBrdf + "sphere 0 0 0 1\nlight 1 0.9 0.8\nsphere 0 3 0 1\n");
   REQUIRE(scene.materials.size() == 2);
   REQUIRE(scene.material_of_shape == std::vector<std::size_t>{0, 1});
@@ -217,8 +212,7 @@ TEST_CASE("Scene file: the default material exists only when a shape uses it", "
 }
 
 TEST_CASE("Scene file: comments and blank lines are skipped", "[scene][scene_file]") {
-  SceneText file("# a comment\n\n   \t\n  #sphere 0 0 0 1 (an indented comment)\n" + kCamera +
-                 "#box 0 0 0 1 1 1\r\n");
+  SceneText file("# a comment\n\n   \t\n  #sphere 0 0 0 1 (an indented comment)\n" + kCamera + "#box 0 0 0 1 1 1\r\n");
   const Scene scene = file.load();
   REQUIRE(scene.shapes.empty());
   REQUIRE(file.warnings.empty());
@@ -243,8 +237,7 @@ TEST_CASE("Scene file: a number with trailing characters reads as its leading nu
   REQUIRE_THAT(file.warnings[0], StartsWith(file.path + ":3: ") && Contains("'2.900874b'"));
 }
 
-TEST_CASE("Scene file: values after those a command takes are ignored, with a warning",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: values after those a command takes are ignored, with a warning", "[scene][scene_file]") {
   SceneText file("screen 10 20 30\n" + kCamera + kBrdf + "sphere 1 2 3 0.5 0\n");
   const Scene scene = file.load();
   REQUIRE(scene.width == 10);
@@ -256,8 +249,7 @@ TEST_CASE("Scene file: values after those a command takes are ignored, with a wa
   REQUIRE_THAT(file.warnings[1], StartsWith(file.path + ":4: sphere: ") && Contains("'0'"));
 }
 
-TEST_CASE("Scene file: an unknown command is skipped with one warning listing all its lines",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: an unknown command is skipped with one warning listing all its lines", "[scene][scene_file]") {
   SceneText file(kCamera + "foo 1\nbar\nfoo\nfoo 2 3\n");
   const Scene scene = file.load();
   REQUIRE(scene.shapes.empty());
@@ -266,15 +258,14 @@ TEST_CASE("Scene file: an unknown command is skipped with one warning listing al
   REQUIRE(file.warnings[1] == file.path + ":3: unknown command 'bar' skipped");
 }
 
-TEST_CASE("Scene file: degenerate shapes are skipped and counted in one warning at the end",
-          "[scene][scene_file]") {
-  SceneText file(kCamera + kBrdf +                // 1, 2
-                 "sphere 0 0 0 0\n"               // 3: no radius
-                 "sphere 0 0 0 -1\n"              // 4: negative radius
-                 "box 0 0 0 1 0 1\n"              // 5: flat box
-                 "cylinder 0 0 0 0 0 0 1\n"       // 6: no axis
-                 "cylinder 0 0 0 0 0 1 0\n"       // 7: no radius
-                 "sphere 0 0 0 1\n");             // 8: the one real shape
+TEST_CASE("Scene file: degenerate shapes are skipped and counted in one warning at the end", "[scene][scene_file]") {
+  SceneText file(kCamera + kBrdf +           // 1, 2
+                 "sphere 0 0 0 0\n"          // 3: no radius
+                 "sphere 0 0 0 -1\n"         // 4: negative radius
+                 "box 0 0 0 1 0 1\n"         // 5: flat box
+                 "cylinder 0 0 0 0 0 0 1\n"  // 6: no axis
+                 "cylinder 0 0 0 0 0 1 0\n"  // 7: no radius
+                 "sphere 0 0 0 1\n");        // 8: the one real shape
   const Scene scene = file.load();
   REQUIRE(scene.shapes.size() == 1);
   REQUIRE(scene.material_of_shape.size() == 1);
@@ -290,8 +281,7 @@ TEST_CASE("Scene file: a value that is not a number is an error naming line, exp
   REQUIRE_THROWS_WITH(file.load(), file.path + ":3: sphere: expected radius (a number), found 'abc'");
 }
 
-TEST_CASE("Scene file: too few values is an error saying how many were expected and found",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: too few values is an error saying how many were expected and found", "[scene][scene_file]") {
   SceneText sphere(kCamera + kBrdf + "sphere 0 0 0\n");
   REQUIRE_THROWS_WITH(sphere.load(), sphere.path + ":3: sphere: expected 4 numbers, found 3");
   SceneText brdf(kCamera + "brdf 1 1 1 0 0\n");
@@ -306,8 +296,8 @@ TEST_CASE("Scene file: NaN, infinity and overflowing numbers are errors", "[scen
   for (const std::string token : {"nan", "inf", "-infinity", "1e999", "-1e999"}) {
     SceneText file(kCamera + kBrdf + "sphere 0 " + token + " 0 1\n");
     CAPTURE(token);
-    REQUIRE_THROWS_WITH(file.load(), file.path + ":3: sphere: expected centre y (a finite number), found '" +
-                                         token + "'");
+    REQUIRE_THROWS_WITH(file.load(),
+                        file.path + ":3: sphere: expected centre y (a finite number), found '" + token + "'");
   }
   // 1e39 is a finite double but no float can hold it, and colours are floats.
   SceneText colour(kCamera + "brdf 1e39 0 0 0 0 0 1\n");
@@ -321,8 +311,7 @@ TEST_CASE("Scene file: a scene without a camera is an error at its last line", "
   REQUIRE_THROWS_WITH(empty.load(), StartsWith(empty.path + ":0: no camera command"));
 }
 
-TEST_CASE("Scene file: an image side must be a whole number of pixels from 1 to 16384",
-          "[scene][scene_file]") {
+TEST_CASE("Scene file: an image side must be a whole number of pixels from 1 to 16384", "[scene][scene_file]") {
   for (const std::string size : {"0 100", "100 -5", "16385 100", "100 1e9", "100.5 100"}) {
     SceneText file("screen " + size + "\n" + kCamera);
     CAPTURE(size);
@@ -346,8 +335,7 @@ TEST_CASE("Scene file: a bad orientation is an error at its line", "[scene][scen
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
   const std::string missing = kData + "/no_such_scene.scn";
-  REQUIRE_THROWS_WITH(raycast::load_scene(missing, warnings),
-                      StartsWith(missing + ":0: ") && Contains("no such file"));
+  REQUIRE_THROWS_WITH(raycast::load_scene(missing, warnings), StartsWith(missing + ":0: ") && Contains("no such file"));
   REQUIRE_THROWS_WITH(raycast::load_scene(kData, warnings),
                       StartsWith(kData + ":0: ") && Contains("not a regular file"));
 }
@@ -396,12 +384,10 @@ TEST_CASE("Scene file: a mesh command naming a file that is not a mesh is an err
   SceneText prose(kCamera + "mesh " + kData + "/not_a_mesh.obj 0 0 0 1\n");
   REQUIRE_THROWS_WITH(prose.load(), StartsWith(prose.path + ":2: mesh: ") && Contains("not_a_mesh.obj"));
   SceneText folder(kCamera + "mesh " + kData + " 0 0 0 1\n");
-  REQUIRE_THROWS_WITH(folder.load(),
-                      StartsWith(folder.path + ":2: mesh: ") && Contains("not a regular file"));
+  REQUIRE_THROWS_WITH(folder.load(), StartsWith(folder.path + ":2: mesh: ") && Contains("not a regular file"));
 }
 
-TEST_CASE("Scene file: zero-area mesh triangles join the degenerate shapes warning",
-          "[scene][scene_file][mesh]") {
+TEST_CASE("Scene file: zero-area mesh triangles join the degenerate shapes warning", "[scene][scene_file][mesh]") {
   SceneText file(kCamera + kBrdf + "mesh " + kData + "/degenerate_face.obj 0 0 0 1\nsphere 0 0 0 0\n");
   const Scene scene = file.load();
   REQUIRE(scene.triangle_count == 1);
@@ -444,15 +430,14 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
     REQUIRE(loads(kCamera + std::string(1 << 20, ' ') + "\n"));
   }
   SECTION("huge, tiny and odd numbers") {
-    for (const std::string token : {"1e308", "-1e308", "1e-400", "0x1p1023", "1e99999999999", "nan(1)",
-                                    "infinity", "-0", "+5", ".", "-", "e5", "0x", "1e", "\x01"}) {
+    for (const std::string token : {"1e308", "-1e308", "1e-400", "0x1p1023", "1e99999999999", "nan(1)", "infinity",
+                                    "-0", "+5", ".", "-", "e5", "0x", "1e", "\x01"}) {
       CAPTURE(token);
       CHECK_NOTHROW(loads(kCamera + kBrdf + "sphere " + token + " 0 0 1\n"));
       CHECK_NOTHROW(loads("screen " + token + " 10\n" + kCamera));
       CHECK_NOTHROW(loads("camera 0 0 0 1 a " + token + " 1 " + token + " 0\n"));
       CHECK_NOTHROW(loads(kCamera + "brdf " + token + " 0 0 0 0 0 " + token + " 1 1 1 " + token + "\n"));
-      CHECK_NOTHROW(loads(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 " + token + " q " + token +
-                          " 0 0 0\n"));
+      CHECK_NOTHROW(loads(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 " + token + " q " + token + " 0 0 0\n"));
     }
   }
   SECTION("a mesh command pointing at non-meshes") {
@@ -463,10 +448,35 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
     REQUIRE_FALSE(loads(kCamera + "mesh " + std::string("a\0b", 3) + " 0 0 0 1\n"));
   }
   SECTION("random lines of plausible tokens") {
-    const std::vector<std::string> pool = {
-        "screen", "camera", "ambient", "brdf", "light", "sphere", "box", "cylinder", "mesh", "#",
-        "x", "y", "z", "q", "a", "0", "1", "-1", "0.5", "1e999", "nan", "2.9b", "abc", "16385",
-        kData + "/tetrahedron.obj", kData + "/not_a_mesh.obj", "scene.scn", "\xff\xfe", ""};
+    const std::vector<std::string> pool = {"screen",
+                                           "camera",
+                                           "ambient",
+                                           "brdf",
+                                           "light",
+                                           "sphere",
+                                           "box",
+                                           "cylinder",
+                                           "mesh",
+                                           "#",
+                                           "x",
+                                           "y",
+                                           "z",
+                                           "q",
+                                           "a",
+                                           "0",
+                                           "1",
+                                           "-1",
+                                           "0.5",
+                                           "1e999",
+                                           "nan",
+                                           "2.9b",
+                                           "abc",
+                                           "16385",
+                                           kData + "/tetrahedron.obj",
+                                           kData + "/not_a_mesh.obj",
+                                           "scene.scn",
+                                           "\xff\xfe",
+                                           ""};
     std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1), length(0, 12);
     int loaded = 0;
     for (int scene = 0; scene < 300; ++scene) {

@@ -27,9 +27,9 @@ constexpr double kPi = 3.14159265358979323846;
 struct SurfaceCase {
   std::string name;
   std::unique_ptr<Shape> shape;
-  std::function<Vec3(std::mt19937&)> sample;             // a point of the surface, world space
+  std::function<Vec3(std::mt19937&)> sample;            // a point of the surface, world space
   std::function<double(const Vec3&)> surface_distance;  // 0 on the surface, world units
-  bool solid;                                            // closed surface with outward normals
+  bool solid;                                           // closed surface with outward normals
 };
 
 double uniform(std::mt19937& rng, double lo = 0, double hi = 1) {
@@ -95,8 +95,8 @@ SurfaceCase cylinder_case(const Vec3& base, const Vec3& axis, double radius) {
     const double angle = uniform(rng, 0, 2 * kPi);
     const Vec3 radial = std::cos(angle) * u + std::sin(angle) * v;
     switch (std::uniform_int_distribution<int>(0, 2)(rng)) {
-      case 0: return base + uniform(rng) * axis + radius * radial;           // side
-      case 1: return base + radius * std::sqrt(uniform(rng)) * radial;        // base disc
+      case 0: return base + uniform(rng) * axis + radius * radial;              // side
+      case 1: return base + radius * std::sqrt(uniform(rng)) * radial;          // base disc
       default: return base + axis + radius * std::sqrt(uniform(rng)) * radial;  // top disc
     }
   };
@@ -104,8 +104,7 @@ SurfaceCase cylinder_case(const Vec3& base, const Vec3& axis, double radius) {
     const double s = (p - base).dot(w);
     const double rho = ((p - base) - s * w).norm();
     const double outside = std::max({-s, s - height, rho - radius, 0.0});
-    const double to_boundary =
-        std::min({std::abs(rho - radius), std::abs(s), std::abs(s - height)});
+    const double to_boundary = std::min({std::abs(rho - radius), std::abs(s), std::abs(s - height)});
     return std::max(outside, to_boundary);
   };
   c.solid = true;
@@ -144,16 +143,16 @@ std::vector<SurfaceCase> all_cases() {
   cases.push_back(sphere_case(Vec3(-10, 20, 5), 7.3));
   cases.push_back(sphere_case(Vec3(1000, 0, 0), 1e-3));
   cases.push_back(box_case(Vec3(0, 0, 0), Vec3(1, 1, 1)));
-  cases.push_back(box_case(Vec3(1, 2, 3), Vec3(-2, -4, -6)));    // all negative
-  cases.push_back(box_case(Vec3(-5, 0, 2), Vec3(3, -0.5, 7)));   // mixed signs
+  cases.push_back(box_case(Vec3(1, 2, 3), Vec3(-2, -4, -6)));        // all negative
+  cases.push_back(box_case(Vec3(-5, 0, 2), Vec3(3, -0.5, 7)));       // mixed signs
   cases.push_back(box_case(Vec3(10, 10, 10), Vec3(0.01, 5, -0.2)));  // a thin slab
   cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(0, 0, 2), 1));
-  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(0, -3, 0), 2));          // negative axis
-  cases.push_back(cylinder_case(Vec3(1, 1, 1), Vec3(2, 2, 0), 0.5));         // tilted in a plane
-  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(1, 2, 2), 1));           // tilted in 3D
-  cases.push_back(cylinder_case(Vec3(3, -1, 2), Vec3(-1, -0.5, -2), 0.3));   // tilted, negative
-  cases.push_back(cylinder_case(Vec3(-2, 1, 0), Vec3(0.001, 0, 5), 0.7));    // nearly aligned
-  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(4, 0.2, 0.1), 0.05));    // long and thin
+  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(0, -3, 0), 2));         // negative axis
+  cases.push_back(cylinder_case(Vec3(1, 1, 1), Vec3(2, 2, 0), 0.5));        // tilted in a plane
+  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(1, 2, 2), 1));          // tilted in 3D
+  cases.push_back(cylinder_case(Vec3(3, -1, 2), Vec3(-1, -0.5, -2), 0.3));  // tilted, negative
+  cases.push_back(cylinder_case(Vec3(-2, 1, 0), Vec3(0.001, 0, 5), 0.7));   // nearly aligned
+  cases.push_back(cylinder_case(Vec3(0, 0, 0), Vec3(4, 0.2, 0.1), 0.05));   // long and thin
   cases.push_back(triangle_case(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0)));
   cases.push_back(triangle_case(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)));
   cases.push_back(triangle_case(Vec3(1, -2, 3), Vec3(-4, 5, 0), Vec3(2, 1, -6)));

@@ -4,12 +4,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "shape_test_support.h"
 #include <cmath>
+#include "shape_test_support.h"
 
 namespace raycast {
 namespace {
-
 
 const Sphere kSphere(Vec3(1, 2, 3), 2);
 
@@ -91,9 +90,7 @@ TEST_CASE("Sphere: the interval bounds are respected", "[shapes][sphere]") {
     check_vec(hit->point, Vec3(1, 2, 5));
     check_vec(hit->normal, Vec3(0, 0, 1));
   }
-  SECTION("both roots outside the interval: nothing") {
-    CHECK_FALSE(kSphere.intersect(ray, Interval{10, 100}));
-  }
+  SECTION("both roots outside the interval: nothing") { CHECK_FALSE(kSphere.intersect(ray, Interval{10, 100})); }
 }
 
 TEST_CASE("Sphere: a ray starting on the surface does not find itself", "[shapes][sphere]") {

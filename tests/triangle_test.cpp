@@ -5,12 +5,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "shape_test_support.h"
 #include <cmath>
+#include "shape_test_support.h"
 
 namespace raycast {
 namespace {
-
 
 const Vec3 kUp(0, 0, 1);
 const Triangle kTriangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), kUp, kUp, kUp);
@@ -86,8 +85,7 @@ TEST_CASE("Triangle: the interval bounds are respected", "[shapes][triangle]") {
 TEST_CASE("Triangle: the normal is the barycentric blend of the vertex normals", "[shapes][triangle]") {
   // Normals a: +z, b: +x, c: +y. The point (0.5, 1, 0) = a + 0.25 (b - a) + 0.5 (c - a) has
   // weights (0.25, 0.25, 0.5) for (a, b, c): blend (0.25, 0.5, 0.25), i.e. (1, 2, 1)/sqrt(6).
-  const Triangle triangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0, 0, 1),
-                          Vec3(1, 0, 0), Vec3(0, 1, 0));
+  const Triangle triangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0));
   const auto hit = triangle.intersect(up_through(0.5, 1), Interval{});
   REQUIRE(hit);
   check_vec(hit->normal, Vec3(1, 2, 1) / std::sqrt(6.0));

@@ -91,8 +91,7 @@ TEST_CASE("Keys: b switches kdbvh <-> linear and asks for a render", "[viewer][k
   REQUIRE(same_state(state, expected));
 }
 
-TEST_CASE("Keys: t, p and r ask for the timing, a write and a reload without changing the state",
-          "[viewer][keys]") {
+TEST_CASE("Keys: t, p and r ask for the timing, a write and a reload without changing the state", "[viewer][keys]") {
   const ViewerState before = looking_along_y();
   ViewerState state = before;
   REQUIRE(handle_key(state, 't', false) == ViewerAction::kTime);

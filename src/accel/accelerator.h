@@ -32,11 +32,10 @@ class Accelerator {
 // The accelerators there are, in the order the `b` key cycles through them.
 enum class AccelKind { kLinear, kKdBvh };
 
-std::string accel_name(AccelKind kind);                     // "linear", "kdbvh"
+std::string accel_name(AccelKind kind);  // "linear", "kdbvh"
 std::optional<AccelKind> parse_accel_name(const std::string& name);
 
 // Builds the chosen accelerator over shapes (which must outlive it), in scene order.
-std::unique_ptr<Accelerator> make_accelerator(AccelKind kind,
-                                              const std::vector<std::unique_ptr<Shape>>& shapes);
+std::unique_ptr<Accelerator> make_accelerator(AccelKind kind, const std::vector<std::unique_ptr<Shape>>& shapes);
 
 }  // namespace raycast

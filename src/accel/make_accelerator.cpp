@@ -19,8 +19,7 @@ std::optional<AccelKind> parse_accel_name(const std::string& name) {
   return std::nullopt;
 }
 
-std::unique_ptr<Accelerator> make_accelerator(AccelKind kind,
-                                              const std::vector<std::unique_ptr<Shape>>& shapes) {
+std::unique_ptr<Accelerator> make_accelerator(AccelKind kind, const std::vector<std::unique_ptr<Shape>>& shapes) {
   switch (kind) {
     case AccelKind::kLinear: return std::make_unique<LinearList>(shapes);
     case AccelKind::kKdBvh: return std::make_unique<KdBvh>(shapes);

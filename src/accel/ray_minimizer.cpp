@@ -13,8 +13,8 @@ constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
 
 }  // namespace
 
-std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction,
-                                    const Eigen::AlignedBox3f& box, double t_max) {
+std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction, const Eigen::AlignedBox3f& box,
+                                    double t_max) {
   double t_enter = 0.0;
   double t_exit = t_max;
   for (int axis = 0; axis < 3; ++axis) {

@@ -26,8 +26,7 @@ class RayMinimizer {
  public:
   using Scalar = float;
 
-  RayMinimizer(const Ray& ray, const Interval& interval,
-               const std::unordered_map<const Shape*, std::size_t>& index_of);
+  RayMinimizer(const Ray& ray, const Interval& interval, const std::unordered_map<const Shape*, std::size_t>& index_of);
 
   Scalar minimumOnVolume(const Eigen::AlignedBox3f& box) const;
   Scalar minimumOnObject(Shape* shape);
@@ -36,19 +35,19 @@ class RayMinimizer {
   std::size_t closest_index() const { return closest_index_; }
 
  private:
-  const Ray& ray_;                  // the query ray, world space
-  Vec3 inverse_direction_;          // 1 / direction per axis (+-inf for a zero component)
-  Interval interval_;               // the accepted t range of the query
+  const Ray& ray_;          // the query ray, world space
+  Vec3 inverse_direction_;  // 1 / direction per axis (+-inf for a zero component)
+  Interval interval_;       // the accepted t range of the query
   const std::unordered_map<const Shape*, std::size_t>& index_of_;  // scene order, for ties
-  std::optional<Hit> closest_;      // the closest hit so far
-  std::size_t closest_index_ = 0;   // its shape's position in the scene
+  std::optional<Hit> closest_;                                     // the closest hit so far
+  std::size_t closest_index_ = 0;                                  // its shape's position in the scene
 };
 
 // Entry distance of ray into box within [0, t_max], or nothing. pbrt's comparison form: a
 // zero direction component gives 0 * inf = NaN for a ray lying in a face plane, and a NaN
 // never wins a comparison, so that slab is simply not narrowed (cwiseMin/cwiseMax would
 // propagate the NaN and drop the box).
-std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction,
-                                    const Eigen::AlignedBox3f& box, double t_max);
+std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction, const Eigen::AlignedBox3f& box,
+                                    double t_max);
 
 }  // namespace raycast

@@ -18,8 +18,8 @@ int image_height(const Scene& scene, const Options& options) { return options.he
 
 }  // namespace
 
-std::string render_json(const Scene& scene, AccelKind accel, int width, int height, int threads,
-                        double build_ms, double render_ms, long long rays) {
+std::string render_json(const Scene& scene, AccelKind accel, int width, int height, int threads, double build_ms,
+                        double render_ms, long long rays) {
   return JsonObject()
       .add("scene", scene.path)
       .add("width", width)
@@ -54,9 +54,9 @@ int write_images(const Scene& scene, const Options& options) {
   }
 
   try {
-    write_frame_files(*options.write_dir, frame, options.depth_range,
-                      render_json(scene, options.accel, width, height, stats.threads, build_ms, stats.render_ms,
-                                  stats.rays));
+    write_frame_files(
+        *options.write_dir, frame, options.depth_range,
+        render_json(scene, options.accel, width, height, stats.threads, build_ms, stats.render_ms, stats.rays));
   } catch (const FileError& error) {
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

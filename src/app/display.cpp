@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr float kLineHeight = 12;   // font pixels from one stb_easy_font line to the next
-constexpr float kPadding = 4;       // font pixels between the backing's edge and the text
+constexpr float kLineHeight = 12;            // font pixels from one stb_easy_font line to the next
+constexpr float kPadding = 4;                // font pixels between the backing's edge and the text
 constexpr std::uint8_t kBackingAlpha = 170;  // dark enough to read white text over any image
 constexpr float kMaxOverlayShare = 0.6f;     // widest part of the viewport a doubled overlay may cover
 
@@ -98,9 +98,10 @@ std::string printable(const std::string& line) {
 }
 
 void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1, std::uint8_t alpha) {
-  const OverlayVertex corners[4] = {
-      {x0, y0, 0, {0, 0, 0, alpha}}, {x1, y0, 0, {0, 0, 0, alpha}},
-      {x1, y1, 0, {0, 0, 0, alpha}}, {x0, y1, 0, {0, 0, 0, alpha}}};
+  const OverlayVertex corners[4] = {{x0, y0, 0, {0, 0, 0, alpha}},
+                                    {x1, y0, 0, {0, 0, 0, alpha}},
+                                    {x1, y1, 0, {0, 0, 0, alpha}},
+                                    {x0, y1, 0, {0, 0, 0, alpha}}};
   for (int i : {0, 1, 2, 0, 2, 3}) out.push_back(corners[i]);
 }
 
@@ -159,8 +160,8 @@ struct Display::Impl {
   GLuint empty_vao = 0;        // the full-screen triangle needs no buffers, but core GL needs a VAO
   GLuint texture = 0;          // the image, GL_RGB8, row 0 = top row
   GLuint overlay_vao = 0;
-  GLuint overlay_vbo = 0;      // OverlayVertex triangles, refilled every draw
-  int image_width = 0;         // pixels; 0 until set_image
+  GLuint overlay_vbo = 0;  // OverlayVertex triangles, refilled every draw
+  int image_width = 0;     // pixels; 0 until set_image
   int image_height = 0;
   GLint viewport_uniform = -1;
   GLint scale_uniform = -1;
@@ -213,8 +214,8 @@ Display::~Display() = default;
 
 void Display::set_image(int width, int height, const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != std::size_t(width) * height * 3)
-    throw DisplayError("set_image: " + std::to_string(rgb.size()) + " bytes is not a " + std::to_string(width) +
-                       "x" + std::to_string(height) + " RGB image");
+    throw DisplayError("set_image: " + std::to_string(rgb.size()) + " bytes is not a " + std::to_string(width) + "x" +
+                       std::to_string(height) + " RGB image");
   glBindTexture(GL_TEXTURE_2D, impl_->texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 3 * width bytes, not padded to 4
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
@@ -251,8 +252,7 @@ void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const 
 
   glBindVertexArray(overlay_vao);
   glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(OverlayVertex)), triangles.data(),
-               GL_STREAM_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(OverlayVertex)), triangles.data(), GL_STREAM_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(overlay_program);
   glUniform2f(viewport_uniform, float(viewport_width), float(viewport_height));

@@ -1,8 +1,8 @@
 #include "app/egl_context.h"
 
-#include <GL/glew.h>
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <GL/glew.h>
 
 #include <cstdio>
 #include <string>
@@ -28,8 +28,8 @@ class EglHeadlessContext : public HeadlessContext {
 
   EGLDisplay display_ = EGL_NO_DISPLAY;  // Mesa's surfaceless platform: no window system at all
   EGLContext context_ = EGL_NO_CONTEXT;
-  GLuint framebuffer_ = 0;               // bound for drawing and reading, in place of a window
-  GLuint colour_ = 0;                    // its RGBA8 renderbuffer, width x height
+  GLuint framebuffer_ = 0;  // bound for drawing and reading, in place of a window
+  GLuint colour_ = 0;       // its RGBA8 renderbuffer, width x height
 };
 
 std::string egl_error(const std::string& call) {
@@ -74,9 +74,9 @@ void EglHeadlessContext::create_context() {
   }
   if (config_count == 0) throw HeadlessError("egl: no config renders desktop OpenGL");
 
-  const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                       EGL_NONE};
+  const EGLint context_attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attributes);
   if (context_ == EGL_NO_CONTEXT) throw HeadlessError(egl_error("eglCreateContext(OpenGL 3.3 core)"));
   if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))

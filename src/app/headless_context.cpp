@@ -49,9 +49,9 @@ std::string init_glew_headless(const std::string& backend) {
   // and up are not supported" under OSMesa (no glX* pointers) or "no GLX display" under EGL.
   const bool glx_only = result == GLEW_ERROR_NO_GLX_DISPLAY || result == GLEW_ERROR_GLX_VERSION_11_ONLY;
   if (result != GLEW_OK && !glx_only) throw HeadlessError(backend + ": glewInit failed: " + message);
-  const bool loaded = glCreateShader && glShaderSource && glCreateProgram && glGenVertexArrays &&
-                      glBindVertexArray && glGenBuffers && glBufferData && glVertexAttribPointer &&
-                      glUniform1f && glGenFramebuffers && glRenderbufferStorage;
+  const bool loaded = glCreateShader && glShaderSource && glCreateProgram && glGenVertexArrays && glBindVertexArray &&
+                      glGenBuffers && glBufferData && glVertexAttribPointer && glUniform1f && glGenFramebuffers &&
+                      glRenderbufferStorage;
   if (!loaded) throw HeadlessError(backend + ": glewInit (" + message + ") left OpenGL 3.3 entry points unloaded");
   return message;
 }

@@ -59,8 +59,8 @@ void apply_keys(ViewerState& state, const std::string& keys) {
         break;
       case ViewerAction::kQuit:
         if (i + 1 < keys.size())
-          std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n",
-                       name.c_str(), keys.size() - i - 1);
+          std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n", name.c_str(),
+                       keys.size() - i - 1);
         return;
     }
   }
@@ -89,8 +89,7 @@ HeadlessRender render_once(const Scene& scene, const ViewerState& state, const O
   HeadlessRender result;
   const auto build_start = std::chrono::steady_clock::now();
   const std::unique_ptr<Accelerator> accelerator = make_accelerator(state.accel, scene.shapes);
-  result.build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
+  result.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
   ProgressBar bar(!options.quiet);
   RenderOptions render_options;
   render_options.threads = options.threads;
@@ -101,8 +100,8 @@ HeadlessRender render_once(const Scene& scene, const ViewerState& state, const O
 
 // Draws every image mode through the display, as the window would show it after 1, 2 or 3, and
 // writes what the framebuffer holds as dir/window-<mode>.png.
-void write_window_images(Display& display, const Scene& scene, const ViewerState& state,
-                         const HeadlessRender& result, const DepthRange& depth_range, const std::string& dir) {
+void write_window_images(Display& display, const Scene& scene, const ViewerState& state, const HeadlessRender& result,
+                         const DepthRange& depth_range, const std::string& dir) {
   const Frame& frame = result.frame;
   const double rays_per_s = result.stats.render_ms > 0 ? result.stats.rays / (result.stats.render_ms / 1000.0) : 0;
   const std::string scene_name = std::filesystem::path(scene.path).filename().string();

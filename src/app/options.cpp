@@ -73,8 +73,7 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const std::vector<std::string>&) { o.overlay = true; }},
       {"--quiet", "", "no progress bar and no summary lines", 0,
        [](Options& o, const std::vector<std::string>&) { o.quiet = true; }},
-      {"--help", "", "show this help and exit", 0,
-       [](Options& o, const std::vector<std::string>&) { o.help = true; }},
+      {"--help", "", "show this help and exit", 0, [](Options& o, const std::vector<std::string>&) { o.help = true; }},
   };
   return table;
 }
@@ -104,8 +103,7 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
     for (const OptionSpec& candidate : option_table())
       if (word == candidate.name) spec = &candidate;
     if (!spec) throw UsageError("unknown option '" + word + "' (see --help)");
-    if (i + spec->argument_count >= argc)
-      throw UsageError(word + ": expected " + spec->arguments + " after it");
+    if (i + spec->argument_count >= argc) throw UsageError(word + ": expected " + spec->arguments + " after it");
     std::vector<std::string> arguments(argv + i + 1, argv + i + 1 + spec->argument_count);
     spec->apply(options, arguments);
     i += spec->argument_count;
@@ -117,9 +115,8 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
 }
 
 std::string usage_text(const std::string& program, const std::string& default_scene) {
-  std::string text = "usage: " + program + " [SCENE] [options]\n" +
-                     "Casts one ray per pixel through SCENE (default " + default_scene +
-                     ") and shows or writes\nits diffuse, depth and normal images.\n\noptions:\n";
+  std::string text = "usage: " + program + " [SCENE] [options]\n" + "Casts one ray per pixel through SCENE (default " +
+                     default_scene + ") and shows or writes\nits diffuse, depth and normal images.\n\noptions:\n";
   for (const OptionSpec& spec : option_table()) {
     const std::string arguments = spec.arguments;
     const std::string separator = arguments.empty() || arguments[0] == '[' ? "" : " ";

@@ -32,15 +32,21 @@ class OsMesaHeadlessContext : public HeadlessContext {
   std::vector<GLubyte> buffer_;  // width x height RGBA: the context's default framebuffer
 };
 
-OsMesaHeadlessContext::OsMesaHeadlessContext(int width, int height)
-    : buffer_(std::size_t(width) * height * 4) {
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 0,
-                            OSMESA_STENCIL_BITS, 0,
-                            OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                            OSMESA_CONTEXT_MINOR_VERSION, 3,
+OsMesaHeadlessContext::OsMesaHeadlessContext(int width, int height) : buffer_(std::size_t(width) * height * 4) {
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
                             0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (context_ == nullptr) throw HeadlessError("osmesa: OSMesaCreateContextAttribs gave no OpenGL 3.3 core context");

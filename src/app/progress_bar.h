@@ -14,7 +14,7 @@ class ProgressBar {
   ~ProgressBar() { finish(); }
 
   void update(double fraction, const std::string& label);  // fraction in [0, 1]
-  void finish();                                          // clears the line if one was drawn
+  void finish();                                           // clears the line if one was drawn
 
  private:
   bool enabled_;

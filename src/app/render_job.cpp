@@ -17,8 +17,8 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
 
 }  // namespace
 
-void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
-                      int height, int preview_step) {
+void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
+                      int preview_step) {
   cancel();
   {
     std::lock_guard<std::mutex> lock(mutex_);

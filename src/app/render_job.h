@@ -25,10 +25,10 @@ struct RgbImage {
 
 // How a pass that ended went.
 struct PassResult {
-  RenderStats stats;      // time, rays, threads, and whether it was cancelled
-  int width = 0;          // pixels
+  RenderStats stats;  // time, rays, threads, and whether it was cancelled
+  int width = 0;      // pixels
   int height = 0;
-  int preview_step = 1;   // 1 for a full-resolution pass
+  int preview_step = 1;  // 1 for a full-resolution pass
 };
 
 class RenderJob {
@@ -61,20 +61,19 @@ class RenderJob {
   std::optional<PassResult> take_finished();
 
  private:
-  void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height,
-           int preview_step);
+  void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step);
 
-  const int threads_;                    // render threads per pass
-  std::thread thread_;                   // the running pass, if joinable
-  std::atomic<bool> cancel_{false};      // tells the renderer to stop
-  std::atomic<bool> running_{false};     // a pass is running
-  std::atomic<bool> dirty_{false};       // rows arrived since take_dirty
+  const int threads_;                 // render threads per pass
+  std::thread thread_;                // the running pass, if joinable
+  std::atomic<bool> cancel_{false};   // tells the renderer to stop
+  std::atomic<bool> running_{false};  // a pass is running
+  std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
-  Frame working_;                        // the renderer's frame; only the pass's thread touches it
-  mutable std::mutex mutex_;             // guards shown_ and finished_
-  Frame shown_;                          // rows copied out of working_ as they finish
-  std::optional<PassResult> finished_;   // the last pass's result, until taken
+  Frame working_;                       // the renderer's frame; only the pass's thread touches it
+  mutable std::mutex mutex_;            // guards shown_ and finished_
+  Frame shown_;                         // rows copied out of working_ as they finish
+  std::optional<PassResult> finished_;  // the last pass's result, until taken
 };
 
 // The `t` key: run_timing (linear vs KdBVH, the --time table) on a background thread.
@@ -93,7 +92,7 @@ class TimingJob {
   void request_cancel() { cancel_ = true; }
 
   bool running() const { return running_.load(); }
-  double fraction() const;  // work done, in [0, 1]
+  double fraction() const;    // work done, in [0, 1]
   std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"
 
   // The result of the timing that ended since the last call, once (cancelled set if Esc).
@@ -103,7 +102,7 @@ class TimingJob {
   std::thread thread_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};
-  mutable std::mutex mutex_;              // guards the members below
+  mutable std::mutex mutex_;  // guards the members below
   double fraction_ = 0;
   std::string stage_;
   std::optional<TimingResult> finished_;

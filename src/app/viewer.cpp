@@ -3,8 +3,8 @@
 // rows they finished and keeps the title and overlay up to date.
 #include "app/viewer.h"
 
-#include <GL/glew.h>
 #include <GL/freeglut.h>
+#include <GL/glew.h>
 
 #include <algorithm>
 #include <cctype>
@@ -35,42 +35,42 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kExitNoDisplay = 2;
-constexpr int kTimerMs = 30;               // how often the jobs are polled
+constexpr int kTimerMs = 30;                                    // how often the jobs are polled
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
-constexpr int kPreviewStep = 4;            // a moving camera traces every 4th pixel of every 4th row
-constexpr double kTurnPerPixel = 0.004;    // radians of view turn per pixel of mouse drag
-constexpr int kTimingPasses = 5;           // as --time's default
+constexpr int kPreviewStep = 4;          // a moving camera traces every 4th pixel of every 4th row
+constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
+constexpr int kTimingPasses = 5;         // as --time's default
 
 struct Viewer {
   Scene scene;
   Options options;
   ViewerState state;
-  std::string scene_name;                                   // the scene's file name
-  std::unique_ptr<Accelerator> accelerators[2];             // by AccelKind, built on first use
-  double build_ms[2] = {0, 0};                              // their build times
+  std::string scene_name;                        // the scene's file name
+  std::unique_ptr<Accelerator> accelerators[2];  // by AccelKind, built on first use
+  double build_ms[2] = {0, 0};                   // their build times
   RenderJob job;
   TimingJob timing;
-  std::unique_ptr<Display> display;                         // null once quitting
-  int window_width = 0, window_height = 0;                  // the viewport, pixels
-  int render_width = 0, render_height = 0;                  // the size renders are made at
-  int pass_step = 1;                                        // preview_step of the running pass
-  bool render_wanted = false;                               // start a pass on the next tick
-  int wanted_step = 1;                                      // its preview_step
-  bool resize_pending = false;                              // the window size differs from render size
+  std::unique_ptr<Display> display;         // null once quitting
+  int window_width = 0, window_height = 0;  // the viewport, pixels
+  int render_width = 0, render_height = 0;  // the size renders are made at
+  int pass_step = 1;                        // preview_step of the running pass
+  bool render_wanted = false;               // start a pass on the next tick
+  int wanted_step = 1;                      // its preview_step
+  bool resize_pending = false;              // the window size differs from render size
   Clock::time_point last_resize;
-  bool refine_pending = false;                              // a preview awaits its full render
+  bool refine_pending = false;  // a preview awaits its full render
   Clock::time_point last_move;
-  bool dragging = false;                                    // the left button is down
-  int drag_x = 0, drag_y = 0;                               // its last position, pixels
-  bool print_next_time = false;                             // `b`: print the next render's time
-  bool write_pending = false;                               // `p` waits for a complete frame
-  bool resume_after_timing = false;                         // the timing interrupted a render
-  bool frame_complete = false;                              // the shown frame is one full pass
-  bool image_stale = true;                                  // upload a new snapshot before drawing
-  std::optional<PassResult> last_full;                      // the last complete full pass
-  std::string message;                                      // the overlay's status when idle
-  std::string title;                                        // what the title shows now
+  bool dragging = false;                // the left button is down
+  int drag_x = 0, drag_y = 0;           // its last position, pixels
+  bool print_next_time = false;         // `b`: print the next render's time
+  bool write_pending = false;           // `p` waits for a complete frame
+  bool resume_after_timing = false;     // the timing interrupted a render
+  bool frame_complete = false;          // the shown frame is one full pass
+  bool image_stale = true;              // upload a new snapshot before drawing
+  std::optional<PassResult> last_full;  // the last complete full pass
+  std::string message;                  // the overlay's status when idle
+  std::string title;                    // what the title shows now
   bool quitting = false;
 
   explicit Viewer(int threads) : job(threads) {}
@@ -112,18 +112,17 @@ void start_render(Viewer& v) {
   v.render_height = v.window_height;
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
-  v.job.start(v.scene, v.state.camera, accelerator(v, v.state.accel), v.render_width, v.render_height,
-              v.pass_step);
+  v.job.start(v.scene, v.state.camera, accelerator(v, v.state.accel), v.render_width, v.render_height, v.pass_step);
 }
 
 void write_images_now(Viewer& v) {
   const std::string dir = v.options.write_dir.value_or("out");
   const PassResult& pass = *v.last_full;
   try {
-    const std::vector<std::string> paths = write_frame_files(
-        dir, v.job.frame(), v.options.depth_range,
-        render_json(v.scene, v.state.accel, pass.width, pass.height, pass.stats.threads,
-                    v.build_ms[int(v.state.accel)], pass.stats.render_ms, pass.stats.rays));
+    const std::vector<std::string> paths =
+        write_frame_files(dir, v.job.frame(), v.options.depth_range,
+                          render_json(v.scene, v.state.accel, pass.width, pass.height, pass.stats.threads,
+                                      v.build_ms[int(v.state.accel)], pass.stats.render_ms, pass.stats.rays));
     std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", paths.size(), pass.width, pass.height,
                 accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
     v.message = "wrote " + dir + "/";
@@ -167,8 +166,8 @@ void start_timing(Viewer& v) {
     v.resume_after_timing = true;
   }
   const int threads = v.options.threads > 0 ? v.options.threads : 1;  // as --time: single-threaded
-  std::printf("t: timing linear vs kdbvh, %d passes each, %dx%d, %d thread%s...\n", kTimingPasses,
-              v.render_width, v.render_height, threads, threads == 1 ? "" : "s");
+  std::printf("t: timing linear vs kdbvh, %d passes each, %dx%d, %d thread%s...\n", kTimingPasses, v.render_width,
+              v.render_height, threads, threads == 1 ? "" : "s");
   v.timing.start(v.scene, v.render_width, v.render_height, kTimingPasses, threads);
 }
 
@@ -176,7 +175,7 @@ void quit(Viewer& v) {
   v.quitting = true;
   v.job.cancel();
   v.timing.request_cancel();  // run_viewer waits for it, briefly
-  v.display.reset();  // while the context is still current
+  v.display.reset();          // while the context is still current
   glutLeaveMainLoop();
 }
 
@@ -192,8 +191,8 @@ void pass_finished(Viewer& v, const PassResult& pass) {
   v.message.clear();
   if (!v.options.quiet || v.print_next_time)
     std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", v.print_next_time ? "b: " : "",
-                accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms,
-                pass.stats.threads, pass.stats.threads == 1 ? "" : "s", rays_per_s(pass.stats) / 1e6);
+                accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
+                pass.stats.threads == 1 ? "" : "s", rays_per_s(pass.stats) / 1e6);
   v.print_next_time = false;
   if (v.write_pending) {
     v.write_pending = false;
@@ -257,8 +256,7 @@ void on_display() {
   std::vector<std::string> lines;
   if (v.state.overlay) {
     const double ms = v.last_full ? v.last_full->stats.render_ms : 0;
-    lines = overlay_lines(v.scene_name, v.state, ms, v.last_full ? rays_per_s(v.last_full->stats) : 0,
-                          status_text(v));
+    lines = overlay_lines(v.scene_name, v.state, ms, v.last_full ? rays_per_s(v.last_full->stats) : 0, status_text(v));
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
@@ -321,8 +319,8 @@ void on_motion(int x, int y) {
   Viewer& v = *g_viewer;
   if (!v.dragging || v.quitting) return;
   // Dragging right turns the view right (a negative yaw about z); dragging up looks up.
-  v.state.camera.orientation = turned_orientation(v.state.camera.orientation, -(x - v.drag_x) * kTurnPerPixel,
-                                                  -(y - v.drag_y) * kTurnPerPixel);
+  v.state.camera.orientation =
+      turned_orientation(v.state.camera.orientation, -(x - v.drag_x) * kTurnPerPixel, -(y - v.drag_y) * kTurnPerPixel);
   v.drag_x = x;
   v.drag_y = y;
   request_render(v, kPreviewStep);

@@ -22,15 +22,15 @@ struct ViewerState {
 
 // What the caller must do after a key changed the state.
 enum class ViewerAction {
-  kNone,         // the key is not bound
-  kRedraw,       // draw again from the buffers already rendered (mode, overlay, help)
-  kRender,       // cancel any render in progress and render again (accelerator changed)
-  kMoveRender,   // the camera moved: cancel, render a coarse preview, then refine
-  kTime,         // run the linear-vs-KdBVH timing
-  kWrite,        // write the current images as --write would
-  kReload,       // read the scene file again
-  kCancel,       // Esc while busy: cancel the timing or render in progress
-  kQuit,         // leave the program
+  kNone,        // the key is not bound
+  kRedraw,      // draw again from the buffers already rendered (mode, overlay, help)
+  kRender,      // cancel any render in progress and render again (accelerator changed)
+  kMoveRender,  // the camera moved: cancel, render a coarse preview, then refine
+  kTime,        // run the linear-vs-KdBVH timing
+  kWrite,       // write the current images as --write would
+  kReload,      // read the scene file again
+  kCancel,      // Esc while busy: cancel the timing or render in progress
+  kQuit,        // leave the program
 };
 
 struct KeyBinding {

@@ -14,8 +14,8 @@
 namespace {
 
 constexpr int kExitWriteFailed = 1;
-constexpr int kExitBadInput = 2;     // usage errors and unusable scene files
-constexpr int kExitDisagreement = 3; // the two structures gave different answers
+constexpr int kExitBadInput = 2;      // usage errors and unusable scene files
+constexpr int kExitDisagreement = 3;  // the two structures gave different answers
 
 }  // namespace
 
@@ -69,13 +69,13 @@ int main(int argc, char* argv[]) {
   }
 
   if (options.json_path) {
-    const std::string json = JsonFields()
-                                 .add("program", "raycast_bench")
-                                 .add_raw("settings", sweep_settings_json(options.sweep, options.max_n,
-                                                                          options.points_per_decade))
-                                 .add_raw("sweeps", json_array(sweeps_json))
-                                 .add_raw("bvh_stats", bvh_json)
-                                 .str();
+    const std::string json =
+        JsonFields()
+            .add("program", "raycast_bench")
+            .add_raw("settings", sweep_settings_json(options.sweep, options.max_n, options.points_per_decade))
+            .add_raw("sweeps", json_array(sweeps_json))
+            .add_raw("bvh_stats", bvh_json)
+            .str();
     try {
       write_file_atomically(*options.json_path, json + "\n");
     } catch (const FileError& error) {

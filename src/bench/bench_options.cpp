@@ -51,10 +51,14 @@ const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
       {"--sweep", "spheres|triangles|both|none", "which crossover sweeps to run (default both)",
        [](BenchOptions& o, const std::string& v) {
-         if (v == "both") o.sweeps = {SweepKind::kSpheres, SweepKind::kTriangles};
-         else if (v == "none") o.sweeps.clear();
-         else if (std::optional<SweepKind> kind = parse_sweep_kind(v)) o.sweeps = {*kind};
-         else throw BenchUsageError("--sweep expects spheres, triangles, both or none, not '" + v + "'");
+         if (v == "both")
+           o.sweeps = {SweepKind::kSpheres, SweepKind::kTriangles};
+         else if (v == "none")
+           o.sweeps.clear();
+         else if (std::optional<SweepKind> kind = parse_sweep_kind(v))
+           o.sweeps = {*kind};
+         else
+           throw BenchUsageError("--sweep expects spheres, triangles, both or none, not '" + v + "'");
        }},
       {"--max-n", "N", "largest shape count of a sweep (default 100000)",
        [](BenchOptions& o, const std::string& v) { o.max_n = std::size_t(whole_number("--max-n", v, 1, 100000000)); }},
@@ -114,8 +118,10 @@ std::string bench_usage_text() {
       "the KdBVH agree on every pixel, times both (one thread), and prints the crossover N.\n\n";
   for (const OptionSpec& spec : option_table()) {
     std::string left = std::string("  ") + spec.name + (spec.value_name ? std::string(" ") + spec.value_name : "");
-    if (left.size() < 38) left.resize(38, ' ');
-    else left += "\n" + std::string(38, ' ');
+    if (left.size() < 38)
+      left.resize(38, ' ');
+    else
+      left += "\n" + std::string(38, ' ');
     text += left + spec.help + "\n";
   }
   return text;

@@ -18,13 +18,13 @@ class BenchUsageError : public std::runtime_error {
 
 struct BenchOptions {
   std::vector<SweepKind> sweeps = {SweepKind::kSpheres, SweepKind::kTriangles};  // --sweep
-  std::size_t max_n = 100000;                 // --max-n: the largest scene of a sweep
-  int points_per_decade = 5;                  // --points-per-decade
-  SweepSettings sweep;                        // --size, --passes, --min-pass-ms, --linear-max-n, --seed
-  std::optional<std::string> bvh_stats_scene; // --bvh-stats SCENE
-  int builds = 5;                             // --builds: KdBVH builds timed for --bvh-stats
-  std::optional<std::string> json_path;       // --json FILE
-  bool help = false;                          // --help
+  std::size_t max_n = 100000;                  // --max-n: the largest scene of a sweep
+  int points_per_decade = 5;                   // --points-per-decade
+  SweepSettings sweep;                         // --size, --passes, --min-pass-ms, --linear-max-n, --seed
+  std::optional<std::string> bvh_stats_scene;  // --bvh-stats SCENE
+  int builds = 5;                              // --builds: KdBVH builds timed for --bvh-stats
+  std::optional<std::string> json_path;        // --json FILE
+  bool help = false;                           // --help
 };
 
 // Throws BenchUsageError naming the option and what it expects.

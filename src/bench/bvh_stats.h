@@ -19,11 +19,11 @@ struct BvhShape {
 BvhShape bvh_shape(const KdBvh::Tree& tree);
 
 struct BvhReport {
-  std::string scene;                // the scene file
-  std::size_t shapes = 0;           // in the scene
-  std::size_t triangles = 0;        // of which mesh triangles
-  BvhShape shape;                   // of the tree built over them
-  std::vector<double> build_ms;     // each build, steady_clock, KdBvh's constructor whole
+  std::string scene;             // the scene file
+  std::size_t shapes = 0;        // in the scene
+  std::size_t triangles = 0;     // of which mesh triangles
+  BvhShape shape;                // of the tree built over them
+  std::vector<double> build_ms;  // each build, steady_clock, KdBvh's constructor whole
   double build_median_ms = 0;
 };
 

@@ -13,7 +13,7 @@ struct Crossover {
   // "between": kdbvh is slower at below_n and faster at above_n and every larger N measured;
   // "at_first": faster at every N measured; "not_reached": not faster at the largest N timed.
   std::string status;
-  std::optional<double> n;            // the interpolated N ("between"), or the first N ("at_first")
+  std::optional<double> n;             // the interpolated N ("between"), or the first N ("at_first")
   std::optional<std::size_t> below_n;  // the sweep points around it ("between")
   std::optional<std::size_t> above_n;
 };

@@ -16,9 +16,7 @@ JsonFields& JsonFields::add(const std::string& key, const std::string& value) {
 
 JsonFields& JsonFields::add(const std::string& key, double value) { return add_raw(key, json_number(value)); }
 
-JsonFields& JsonFields::add(const std::string& key, long long value) {
-  return add_raw(key, std::to_string(value));
-}
+JsonFields& JsonFields::add(const std::string& key, long long value) { return add_raw(key, std::to_string(value)); }
 
 JsonFields& JsonFields::add(const std::string& key, bool value) { return add_raw(key, value ? "true" : "false"); }
 

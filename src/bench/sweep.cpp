@@ -57,9 +57,9 @@ SweepPoint measure_sweep_point(SweepKind kind, std::size_t n, const SweepSetting
   const double kdbvh_estimate_ms = elapsed_ms(start);
   if (const std::optional<std::size_t> pixel = first_disagreement(expected, answers)) {
     const int x = int(*pixel % settings.width), y = int(*pixel / settings.width);
-    throw ValidationError(sweep_kind_name(kind) + " N=" + std::to_string(n) + ": pixel (" + std::to_string(x) +
-                          ", " + std::to_string(y) + "): linear finds " + describe(expected[*pixel]) +
-                          ", kdbvh finds " + describe(answers[*pixel]));
+    throw ValidationError(sweep_kind_name(kind) + " N=" + std::to_string(n) + ": pixel (" + std::to_string(x) + ", " +
+                          std::to_string(y) + "): linear finds " + describe(expected[*pixel]) + ", kdbvh finds " +
+                          describe(answers[*pixel]));
   }
   point.rays = static_cast<long long>(rays.size());
   point.hit_pixels = std::count_if(expected.begin(), expected.end(), [](const PixelAnswer& a) { return a.hit; });

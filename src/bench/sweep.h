@@ -22,16 +22,16 @@ struct SweepSettings {
 };
 
 struct SweepPoint {
-  std::size_t n = 0;                     // shapes in the scene
-  double size = 0;                       // world units: sphere radius or triangle spread
-  double build_ms = 0;                   // one KdBVH build, apart from the passes
-  BvhShape tree;                         // the KdBVH's boxes and depth
-  long long rays = 0;                    // rays per frame, one per pixel
-  long long hit_pixels = 0;              // rays of the frame that hit a shape
+  std::size_t n = 0;                        // shapes in the scene
+  double size = 0;                          // world units: sphere radius or triangle spread
+  double build_ms = 0;                      // one KdBVH build, apart from the passes
+  BvhShape tree;                            // the KdBVH's boxes and depth
+  long long rays = 0;                       // rays per frame, one per pixel
+  long long hit_pixels = 0;                 // rays of the frame that hit a shape
   int linear_frames = 0, kdbvh_frames = 0;  // frames per pass of each structure
-  std::vector<double> linear_pass_ms;    // ms per frame of each pass (empty when not timed)
+  std::vector<double> linear_pass_ms;       // ms per frame of each pass (empty when not timed)
   std::vector<double> kdbvh_pass_ms;
-  std::optional<double> linear_ms;       // median of the passes, ms per frame
+  std::optional<double> linear_ms;  // median of the passes, ms per frame
   double kdbvh_ms = 0;
 };
 

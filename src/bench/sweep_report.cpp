@@ -88,8 +88,7 @@ std::string sweep_settings_json(const SweepSettings& s, std::size_t max_n, int p
       .str();
 }
 
-std::string sweep_json(SweepKind kind, const std::vector<SweepPoint>& points, const Crossover& c,
-                       std::uint64_t seed) {
+std::string sweep_json(SweepKind kind, const std::vector<SweepPoint>& points, const Crossover& c, std::uint64_t seed) {
   const SweepScene probe = make_sweep_scene(kind, 1, seed);  // the scene at N = 1 shows the layout
   std::vector<std::string> items;
   for (const SweepPoint& p : points) items.push_back(point_json(p));
@@ -98,8 +97,9 @@ std::string sweep_json(SweepKind kind, const std::vector<SweepPoint>& points, co
       .add("n", c.n)
       .add_raw("below_n", c.below_n ? std::to_string(*c.below_n) : "null")
       .add_raw("above_n", c.above_n ? std::to_string(*c.above_n) : "null")
-      .add("method", "smallest N from which kdbvh is faster at every larger N timed; log(linear/kdbvh) "
-                     "interpolated linearly in log N between the two sweep points around it");
+      .add("method",
+           "smallest N from which kdbvh is faster at every larger N timed; log(linear/kdbvh) "
+           "interpolated linearly in log N between the two sweep points around it");
   JsonFields scene;
   scene.add("camera_eye", as_list(probe.camera.eye))
       .add("camera_ry", probe.camera.ry)

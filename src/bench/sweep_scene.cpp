@@ -69,8 +69,8 @@ SweepScene make_sweep_scene(SweepKind kind, std::size_t n, std::uint64_t seed) {
 
   // seed_seq keeps 32 bits of each value, so 64-bit ones go in as two halves.
   const std::uint64_t count = n;
-  std::seed_seq seeds{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(count),
-                      std::uint32_t(count >> 32), std::uint32_t(kind)};
+  std::seed_seq seeds{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(count), std::uint32_t(count >> 32),
+                      std::uint32_t(kind)};
   std::mt19937_64 random(seeds);
   scene.shapes.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {

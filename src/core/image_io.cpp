@@ -35,13 +35,12 @@ void write_png(const std::string& path, int width, int height, const std::vector
   write_file_atomically(path, bytes);
 }
 
-void write_pfm(const std::string& path, int width, int height, int channels,
-               const std::vector<float>& values) {
+void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& values) {
   if ((channels != 1 && channels != 3) || values.size() != std::size_t(width) * height * channels)
     throw FileError(path + ": image size mismatch");
   // A negative scale in the header declares little-endian floats, the machine's own order here.
-  std::string bytes = (channels == 3 ? "PF\n" : "Pf\n") + std::to_string(width) + " " +
-                      std::to_string(height) + "\n-1.0\n";
+  std::string bytes =
+      (channels == 3 ? "PF\n" : "Pf\n") + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n";
   const std::size_t header = bytes.size();
   bytes.resize(header + values.size() * sizeof(float));
   std::memcpy(&bytes[header], values.data(), values.size() * sizeof(float));

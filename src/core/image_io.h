@@ -12,8 +12,7 @@ void write_png(const std::string& path, int width, int height, const std::vector
 
 // A portable float map: channels is 1 (grey, "Pf") or 3 (colour, "PF"); values are bottom row
 // first, as the format stores them, little-endian. Written atomically. Throws FileError.
-void write_pfm(const std::string& path, int width, int height, int channels,
-               const std::vector<float>& values);
+void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& values);
 
 struct FloatImage {
   int width = 0;

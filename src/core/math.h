@@ -6,10 +6,10 @@
 
 namespace raycast {
 
-using Vec3 = Eigen::Vector3d;       // points and directions, world space
-using Vec3f = Eigen::Vector3f;      // colours and stored normals
-using Box3 = Eigen::AlignedBox3d;   // axis-aligned bounding box, world space
-using Quat = Eigen::Quaterniond;    // orientation, used exactly as written (never normalised)
+using Vec3 = Eigen::Vector3d;      // points and directions, world space
+using Vec3f = Eigen::Vector3f;     // colours and stored normals
+using Box3 = Eigen::AlignedBox3d;  // axis-aligned bounding box, world space
+using Quat = Eigen::Quaterniond;   // orientation, used exactly as written (never normalised)
 
 // A hit must lie at least this far along the ray. Without it, a ray leaving a surface
 // (or a rounding error at the eye) would find the surface it starts on again at t ~ 1e-15.

@@ -18,8 +18,8 @@ std::vector<float> flatten(const std::vector<Vec3f>& pixels) {
 
 }  // namespace
 
-std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame,
-                                           const DepthRange& depth_range, const std::string& render_json) {
+std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
+                                           const std::string& render_json) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error || !std::filesystem::is_directory(dir))

@@ -10,7 +10,7 @@ namespace raycast {
 
 // Creates dir if missing and writes diffuse/depth/normal .png and .pfm and render.json (whose
 // text is render_json), each atomically. Returns the paths written. Throws FileError.
-std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame,
-                                           const DepthRange& depth_range, const std::string& render_json);
+std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
+                                           const std::string& render_json);
 
 }  // namespace raycast

@@ -8,8 +8,7 @@ namespace raycast {
 
 enum class ImageMode { kDiffuse, kDepth, kNormal };
 
-constexpr std::array<ImageMode, 3> kImageModes = {ImageMode::kDiffuse, ImageMode::kDepth,
-                                                  ImageMode::kNormal};
+constexpr std::array<ImageMode, 3> kImageModes = {ImageMode::kDiffuse, ImageMode::kDepth, ImageMode::kNormal};
 
 inline std::string image_mode_name(ImageMode mode) {
   switch (mode) {

@@ -12,8 +12,8 @@ namespace {
 
 // Traces the ray of pixel (x, y) and stores its three values into the step x step block whose
 // lower-left corner it is (a 1 x 1 block for a full-resolution pass).
-void shade_block(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y,
-                 int step, Frame& frame) {
+void shade_block(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y, int step,
+                 Frame& frame) {
   const Ray ray = camera.primary_ray(x, y, frame.width, frame.height);
   const std::optional<SceneHit> closest = accelerator.closest_hit(ray, Interval{});
   const int x_end = std::min(x + step, frame.width);
@@ -43,8 +43,8 @@ int resolve_thread_count(int requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
-                   int height, Frame& frame, const RenderOptions& options) {
+RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
+                   Frame& frame, const RenderOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   frame.resize(width, height);
@@ -54,8 +54,8 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   std::atomic<int> next_row{0};
   std::atomic<int> rows_done{0};
   std::atomic<long long> rays{0};
-  std::mutex mutex;                    // guards workers_running
-  std::condition_variable all_done;    // wakes the caller as soon as the last worker ends
+  std::mutex mutex;                  // guards workers_running
+  std::condition_variable all_done;  // wakes the caller as soon as the last worker ends
   RenderStats stats;
   stats.threads = std::min(resolve_thread_count(options.threads), std::max(1, rows_total));
   int workers_running = stats.threads;

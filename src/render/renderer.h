@@ -11,8 +11,8 @@
 namespace raycast {
 
 struct RenderOptions {
-  int threads = 0;           // worker threads; 0 means one per hardware core
-  int preview_step = 1;      // > 1: trace every step-th pixel of every step-th row and fill the block
+  int threads = 0;                            // worker threads; 0 means one per hardware core
+  int preview_step = 1;                       // > 1: trace every step-th pixel of every step-th row and fill the block
   const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their row
   // Called on the calling thread about every 50 ms with rows finished and rows in all.
   std::function<void(int rows_done, int rows_total)> progress;
@@ -22,17 +22,17 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  double render_ms = 0;      // wall-clock time of the pass
-  long long rays = 0;        // primary rays traced
-  int threads = 0;           // worker threads actually used
-  bool cancelled = false;    // true if the pass stopped early; the frame is then incomplete
+  double render_ms = 0;    // wall-clock time of the pass
+  long long rays = 0;      // primary rays traced
+  int threads = 0;         // worker threads actually used
+  bool cancelled = false;  // true if the pass stopped early; the frame is then incomplete
 };
 
 // Renders scene as seen by camera into frame (resized to width x height). Rows are handed to
 // workers one at a time, and each pixel's value depends only on its own ray, so the result is
 // the same for any thread count.
-RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
-                   int height, Frame& frame, const RenderOptions& options = {});
+RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
+                   Frame& frame, const RenderOptions& options = {});
 
 // The thread count a RenderOptions::threads value stands for.
 int resolve_thread_count(int requested);

@@ -10,12 +10,12 @@
 namespace raycast {
 
 struct TimingResult {
-  std::string scene;               // scene file
-  int width = 0, height = 0;       // pixels
-  int threads = 1;                 // render threads of every pass
-  std::vector<double> linear_ms;   // one wall-clock time per pass
+  std::string scene;              // scene file
+  int width = 0, height = 0;      // pixels
+  int threads = 1;                // render threads of every pass
+  std::vector<double> linear_ms;  // one wall-clock time per pass
   std::vector<double> kdbvh_ms;
-  double kdbvh_build_ms = 0;       // building the tree, apart from the passes
+  double kdbvh_build_ms = 0;  // building the tree, apart from the passes
   bool cancelled = false;
 
   double linear_avg_ms() const;

@@ -6,9 +6,9 @@
 namespace raycast {
 
 struct Camera {
-  Vec3 eye = Vec3::Zero();            // world space
+  Vec3 eye = Vec3::Zero();              // world space
   Quat orientation = Quat::Identity();  // camera-to-world rotation, used exactly as written
-  double ry = 0.2;                    // half-height of the image plane at distance 1
+  double ry = 0.2;                      // half-height of the image plane at distance 1
 
   // The ray from the eye through the centre of pixel (x, y) of a width x height image,
   // with y = 0 the bottom row.

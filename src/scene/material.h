@@ -18,9 +18,7 @@ struct Material {
   Vec3f emission = Vec3f::Zero();      // light colour (only when is_light)
 
   // The colour the diffuse image shows: KD, or a light's colour clamped to [0, 1].
-  Vec3f display_color() const {
-    return is_light ? Vec3f(emission.cwiseMax(0.0f).cwiseMin(1.0f)) : kd;
-  }
+  Vec3f display_color() const { return is_light ? Vec3f(emission.cwiseMax(0.0f).cwiseMin(1.0f)) : kd; }
 };
 
 }  // namespace raycast

@@ -1,8 +1,8 @@
 #include "scene/mesh_loader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -19,8 +19,8 @@ namespace {
 // JoinIdenticalVertices lets those normals average across faces that share a position;
 // ValidateDataStructure rejects files whose indices point outside their vertex arrays.
 // No PreTransformVertices: the node hierarchy is walked below, so each node's transform is ours.
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                                  aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_ValidateDataStructure;
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   // aiMatrix4x4 is row-major and acts on column vectors (translation in a4, b4, c4).
@@ -35,8 +35,7 @@ Vec3 to_eigen(const aiVector3D& v) { return Vec3(v.x, v.y, v.z); }
 
 // A normal carried by a transform: the inverse transpose keeps it perpendicular to the face
 // under non-uniform scales. A zero or non-finite result falls back to the face normal.
-Vec3 world_normal(const Eigen::Matrix3d& normal_from_file, const aiVector3D& normal,
-                  const Vec3& face) {
+Vec3 world_normal(const Eigen::Matrix3d& normal_from_file, const aiVector3D& normal, const Vec3& face) {
   const Vec3 n = normal_from_file * to_eigen(normal);
   const double length = n.norm();
   if (!(length > 0) || !std::isfinite(length)) return face;
@@ -57,15 +56,13 @@ void add_triangles(const aiMesh& mesh, const Eigen::Affine3d& world_from_mesh, L
     const unsigned* index = face.mIndices;
     // Validation has checked the indices already; this keeps a bad file from reading memory
     // even if an importer slips past it.
-    if (index[0] >= mesh.mNumVertices || index[1] >= mesh.mNumVertices ||
-        index[2] >= mesh.mNumVertices) {
+    if (index[0] >= mesh.mNumVertices || index[1] >= mesh.mNumVertices || index[2] >= mesh.mNumVertices) {
       continue;
     }
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) p[k] = world_from_mesh * to_eigen(mesh.mVertices[index[k]]);
     // A vertex at infinity or NaN spans no usable area either.
-    if (!(p[0].allFinite() && p[1].allFinite() && p[2].allFinite()) ||
-        Triangle::is_degenerate(p[0], p[1], p[2])) {
+    if (!(p[0].allFinite() && p[1].allFinite() && p[2].allFinite()) || Triangle::is_degenerate(p[0], p[1], p[2])) {
       ++out.degenerate_skipped;
       continue;
     }
@@ -109,8 +106,8 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
   }
   if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const std::string reason = importer.GetErrorString();
-    throw MeshError("cannot read mesh '" + file_path + "': " +
-                    (reason.empty() ? std::string("not a mesh file Assimp can read") : reason));
+    throw MeshError("cannot read mesh '" + file_path +
+                    "': " + (reason.empty() ? std::string("not a mesh file Assimp can read") : reason));
   }
 
   // Depth first with an explicit stack, so a deeply nested file cannot exhaust the call stack.

@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxImageSide = 16384;  // pixels; 16384^2 already costs gigabytes per image
+constexpr double kMaxImageSide = 16384;   // pixels; 16384^2 already costs gigabytes per image
 constexpr std::size_t kListedLines = 10;  // a warning names at most this many line numbers
 
 // The lines where one kind of tolerated oddity happened, reported together in one warning.
@@ -79,10 +79,10 @@ class SceneReader {
 
   Scene scene_;
   std::vector<std::string>& warnings_;
-  fs::path folder_;                        // the scene file's folder, where meshes are looked for first
-  std::optional<std::size_t> material_;    // index of the current material, none before brdf/light
+  fs::path folder_;                      // the scene file's folder, where meshes are looked for first
+  std::optional<std::size_t> material_;  // index of the current material, none before brdf/light
   bool has_camera_ = false;
-  std::map<std::string, LineTally> unknown_;  // unknown command name -> where it appeared
+  std::map<std::string, LineTally> unknown_;                     // unknown command name -> where it appeared
   std::vector<std::pair<std::string, std::size_t>> degenerate_;  // kind -> how many skipped
   LineTally degenerate_lines_;
 };
@@ -91,8 +91,7 @@ int read_image_side(LineReader& reader, const std::string& what) {
   const std::string token = reader.at_end() ? std::string() : reader.peek();
   const double side = reader.next_number(what);
   if (!(side >= 1 && side <= kMaxImageSide) || side != std::floor(side)) {
-    reader.fail("expected " + what + " (a whole number of pixels from 1 to 16384), found " +
-                quoted(token));
+    reader.fail("expected " + what + " (a whole number of pixels from 1 to 16384), found " + quoted(token));
   }
   return static_cast<int>(side);
 }
@@ -117,11 +116,9 @@ Scene SceneReader::read() {
 
 void SceneReader::read_line(const std::string& text, std::size_t line) {
   static const std::map<std::string, Command> kCommands = {
-      {"screen", &SceneReader::screen}, {"camera", &SceneReader::camera},
-      {"ambient", &SceneReader::ambient}, {"brdf", &SceneReader::brdf},
-      {"light", &SceneReader::light},   {"sphere", &SceneReader::sphere},
-      {"box", &SceneReader::box},       {"cylinder", &SceneReader::cylinder},
-      {"mesh", &SceneReader::mesh},
+      {"screen", &SceneReader::screen}, {"camera", &SceneReader::camera},     {"ambient", &SceneReader::ambient},
+      {"brdf", &SceneReader::brdf},     {"light", &SceneReader::light},       {"sphere", &SceneReader::sphere},
+      {"box", &SceneReader::box},       {"cylinder", &SceneReader::cylinder}, {"mesh", &SceneReader::mesh},
   };
   std::vector<std::string> tokens = split_tokens(text);
   if (tokens.empty() || tokens[0][0] == '#') return;
@@ -142,8 +139,7 @@ void SceneReader::note_unknown(const std::string& name, std::size_t line) {
     warnings_.emplace_back();
   }
   tally.add(line);
-  warnings_[tally.warning] = scene_.path + ":" + tally.line_list() +
-                             ": unknown command " + quoted(name) + " skipped";
+  warnings_[tally.warning] = scene_.path + ":" + tally.line_list() + ": unknown command " + quoted(name) + " skipped";
 }
 
 void SceneReader::finish(std::size_t last_line) {
@@ -158,8 +154,8 @@ void SceneReader::finish(std::size_t last_line) {
     total += count;
     kinds += (kinds.empty() ? "" : ", ") + kind + ": " + std::to_string(count);
   }
-  warnings_.push_back(scene_.path + ":" + degenerate_lines_.line_list() +
-                      ": skipped " + std::to_string(total) + " degenerate shapes (" + kinds + ")");
+  warnings_.push_back(scene_.path + ":" + degenerate_lines_.line_list() + ": skipped " + std::to_string(total) +
+                      " degenerate shapes (" + kinds + ")");
 }
 
 void SceneReader::screen(LineReader& reader) {

@@ -71,8 +71,8 @@ double LineReader::next_number(const std::string& what) {
   // strtod turns "nan", "inf" and overflow such as 1e999 into non-finite values.
   if (!std::isfinite(value)) fail("expected " + what + " (a finite number), found " + quoted(token));
   if (used < token.size()) {
-    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " +
-         quoted(token.substr(used)) + ")");
+    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(token.substr(used)) +
+         ")");
   }
   ++next_;
   return value;

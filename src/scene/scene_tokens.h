@@ -19,8 +19,7 @@ std::string quoted(const std::string& token);
 // Errors throw SceneError "FILE:LINE: COMMAND: ..."; tolerated oddities append a warning.
 class LineReader {
  public:
-  LineReader(std::string file, std::size_t line, std::vector<std::string> tokens,
-             std::vector<std::string>& warnings);
+  LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, std::vector<std::string>& warnings);
 
   const std::string& command() const { return tokens_[0]; }
   std::string where() const;  // "FILE:LINE"
@@ -36,8 +35,8 @@ class LineReader {
   // characters after the number are tolerated with a warning.
   double next_number(const std::string& what);
   float next_float(const std::string& what);  // as next_number, within float range
-  Vec3 next_vec3(const std::string& what);     // three numbers, "WHAT x", "WHAT y", "WHAT z"
-  Vec3f next_color(const std::string& what);   // three floats, "WHAT red", "WHAT green", "WHAT blue"
+  Vec3 next_vec3(const std::string& what);    // three numbers, "WHAT x", "WHAT y", "WHAT z"
+  Vec3f next_color(const std::string& what);  // three floats, "WHAT red", "WHAT green", "WHAT blue"
   // How many of the next tokens in a row have a leading number (next_number reads them).
   std::size_t numbers_ahead() const;
   // Whether the next token is a number and nothing else.
@@ -47,7 +46,7 @@ class LineReader {
   void ignore_rest();
 
   [[noreturn]] void fail(const std::string& message) const;  // "FILE:LINE: COMMAND: message"
-  void warn(const std::string& message) const;                // the same, into warnings
+  void warn(const std::string& message) const;               // the same, into warnings
 
  private:
   std::string file_;                    // scene file path as given, for messages

@@ -14,11 +14,11 @@ class Cylinder final : public Shape {
   Box3 bounds() const override;
 
  private:
-  Vec3 base_;        // world space, centre of the first end disc
-  Vec3 axis_;        // world space, base to the centre of the second end disc
-  double radius_;    // world units
-  double height_;    // world units, |axis_|
-  Vec3 axis_unit_;   // world space, axis_ / height_, the direction the axial coordinate grows
+  Vec3 base_;       // world space, centre of the first end disc
+  Vec3 axis_;       // world space, base to the centre of the second end disc
+  double radius_;   // world units
+  double height_;   // world units, |axis_|
+  Vec3 axis_unit_;  // world space, axis_ / height_, the direction the axial coordinate grows
 };
 
 }  // namespace raycast

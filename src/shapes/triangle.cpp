@@ -11,8 +11,8 @@ constexpr double kDegenerateSine = 1e-12;
 
 }  // namespace
 
-Triangle::Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal_a,
-                   const Vec3& normal_b, const Vec3& normal_c)
+Triangle::Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal_a, const Vec3& normal_b,
+                   const Vec3& normal_c)
     : a_(a),
       b_(b),
       c_(c),
@@ -27,8 +27,7 @@ bool Triangle::is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   // Squared on both sides, so no square root; coincident points give 0 <= 0.
   const Vec3 e1 = b - a;
   const Vec3 e2 = c - a;
-  return e1.cross(e2).squaredNorm() <=
-         kDegenerateSine * kDegenerateSine * e1.squaredNorm() * e2.squaredNorm();
+  return e1.cross(e2).squaredNorm() <= kDegenerateSine * kDegenerateSine * e1.squaredNorm() * e2.squaredNorm();
 }
 
 // Möller–Trumbore: a point of the face is a + u e1 + v e2 (e1 = b - a, e2 = c - a), so a hit
@@ -63,8 +62,6 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, const Interval& interval)
   return hit;
 }
 
-Box3 Triangle::bounds() const {
-  return Box3(a_.cwiseMin(b_).cwiseMin(c_), a_.cwiseMax(b_).cwiseMax(c_));
-}
+Box3 Triangle::bounds() const { return Box3(a_.cwiseMin(b_).cwiseMin(c_), a_.cwiseMax(b_).cwiseMax(c_)); }
 
 }  // namespace raycast

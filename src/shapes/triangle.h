@@ -19,10 +19,10 @@ class Triangle final : public Shape {
   Box3 bounds() const override;
 
  private:
-  Vec3 a_, b_, c_;                          // vertices, world space
-  Vec3 normal_a_, normal_b_, normal_c_;     // unit vertex normals, world space
-  Vec3 edge_ab_, edge_ac_;                  // world space, b - a and c - a
-  bool degenerate_;                         // is_degenerate(a, b, c): intersect never divides
+  Vec3 a_, b_, c_;                       // vertices, world space
+  Vec3 normal_a_, normal_b_, normal_c_;  // unit vertex normals, world space
+  Vec3 edge_ab_, edge_ac_;               // world space, b - a and c - a
+  bool degenerate_;                      // is_degenerate(a, b, c): intersect never divides
 };
 
 }  // namespace raycast
