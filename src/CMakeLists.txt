@@ -1,7 +1,10 @@
 # The renderer library: everything but the window. It includes no OpenGL header.
-file(GLOB RAYCAST_CORE_SOURCES CONFIGURE_DEPENDS
-     core/*.cpp shapes/*.cpp accel/*.cpp scene/*.cpp render/*.cpp)
-add_library(raycast_core STATIC ${RAYCAST_CORE_SOURCES})
+add_library(raycast_core STATIC
+  core/atomic_file.cpp core/image_io.cpp core/json_writer.cpp
+  shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
+  accel/linear_list.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp accel/make_accelerator.cpp
+  scene/camera.cpp scene/orientation.cpp scene/scene_tokens.cpp scene/scene_file.cpp scene/mesh_loader.cpp
+  render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads
                                    PRIVATE assimp::assimp PkgConfig::STB)
@@ -46,6 +49,6 @@ target_compile_definitions(raycast PRIVATE
 target_compile_definitions(raycast_gl PRIVATE RAYCAST_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 # The benchmark the report is made from: crossover sweeps and KdBVH statistics. No GL.
-file(GLOB RAYCAST_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-add_executable(raycast_bench ${RAYCAST_BENCH_SOURCES})
+add_executable(raycast_bench
+  bench/bench_main.cpp bench/bench_options.cpp bench/bvh_stats.cpp bench/crossover.cpp bench/frame_trace.cpp bench/json_fields.cpp bench/statistics.cpp bench/sweep.cpp bench/sweep_report.cpp bench/sweep_scene.cpp)
 target_link_libraries(raycast_bench PRIVATE raycast_core)

@@ -1,8 +1,15 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB RAYCAST_TEST_SOURCES CONFIGURE_DEPENDS *_test.cpp)
-add_executable(raycast_tests test_main.cpp ${RAYCAST_TEST_SOURCES})
+add_executable(raycast_tests test_main.cpp
+  # core, shapes, accelerators
+  image_io_test.cpp sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp
+  accelerator_test.cpp
+  # scene files and meshes
+  camera_test.cpp orientation_test.cpp scene_file_test.cpp mesh_loader_test.cpp
+  # the application: keys, render jobs, the display, the real binary
+  viewer_state_test.cpp camera_turn_test.cpp render_job_test.cpp display_test.cpp glew_osmesa_test.cpp
+  raycast_binary_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_gl Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
