@@ -41,7 +41,7 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 # The executable: main and the GLUT window (the only file that includes GLUT).
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
-add_executable(raycast app/main.cpp app/viewer.cpp)
+add_executable(raycast app/main.cpp app/viewer.cpp app/viewer_session.cpp)
 target_link_libraries(raycast PRIVATE raycast_gl GLUT::GLUT X11::X11)
 target_compile_definitions(raycast PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -21,6 +21,7 @@
 #include "app/display.h"
 #include "app/overlay_text.h"
 #include "app/render_job.h"
+#include "app/viewer_session.h"
 #include "app/viewer_state.h"
 #include "core/atomic_file.h"
 #include "render/frame_files.h"
@@ -32,213 +33,21 @@
 namespace raycast {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr int kExitNoDisplay = 2;
 constexpr int kTimerMs = 30;                                    // how often the jobs are polled
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
 constexpr int kPreviewStep = 4;          // a moving camera traces every 4th pixel of every 4th row
 constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
-constexpr int kTimingPasses = 5;         // as --time's default
-
-struct Viewer {
-  Scene scene;
-  Options options;
-  ViewerState state;
-  std::string scene_name;                        // the scene's file name
-  std::unique_ptr<Accelerator> accelerators[2];  // by AccelKind, built on first use
-  double build_ms[2] = {0, 0};                   // their build times
-  RenderJob job;
-  TimingJob timing;
-  std::unique_ptr<Display> display;         // null once quitting
-  int window_width = 0, window_height = 0;  // the viewport, pixels
-  int render_width = 0, render_height = 0;  // the size renders are made at
-  int pass_step = 1;                        // preview_step of the running pass
-  bool render_wanted = false;               // start a pass on the next tick
-  int wanted_step = 1;                      // its preview_step
-  bool resize_pending = false;              // the window size differs from render size
-  Clock::time_point last_resize;
-  bool refine_pending = false;  // a preview awaits its full render
-  Clock::time_point last_move;
-  bool dragging = false;                // the left button is down
-  int drag_x = 0, drag_y = 0;           // its last position, pixels
-  bool print_next_time = false;         // `b`: print the next render's time
-  bool write_pending = false;           // `p` waits for a complete frame
-  bool resume_after_timing = false;     // the timing interrupted a render
-  bool frame_complete = false;          // the shown frame is one full pass
-  bool image_stale = true;              // upload a new snapshot before drawing
-  std::optional<PassResult> last_full;  // the last complete full pass
-  std::string message;                  // the overlay's status when idle
-  std::string title;                    // what the title shows now
-  bool quitting = false;
-
-  explicit Viewer(int threads) : job(threads) {}
-};
 
 Viewer* g_viewer = nullptr;  // the one pointer GLUT's plain-function callbacks need
-
-// ---- helpers (no GLUT) ----
-
-bool busy(const Viewer& v) { return v.job.running() || v.timing.running(); }
-
-const Accelerator& accelerator(Viewer& v, AccelKind kind) {
-  const int i = int(kind);
-  if (!v.accelerators[i]) {
-    const auto start = Clock::now();
-    v.accelerators[i] = make_accelerator(kind, v.scene.shapes);
-    v.build_ms[i] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  }
-  return *v.accelerators[i];
-}
-
-double rays_per_s(const RenderStats& stats) {
-  return stats.render_ms > 0 ? double(stats.rays) / (stats.render_ms / 1000.0) : 0.0;
-}
-
-void request_render(Viewer& v, int step) {
-  v.render_wanted = true;
-  v.wanted_step = step;
-}
-
-void start_render(Viewer& v) {
-  if (v.timing.running()) {
-    v.timing.request_cancel();
-    std::printf("timing cancelled: a new render started\n");
-    v.resume_after_timing = false;
-  }
-  v.render_wanted = false;
-  v.render_width = v.window_width;
-  v.render_height = v.window_height;
-  v.pass_step = v.wanted_step;
-  v.frame_complete = false;
-  v.job.start(v.scene, v.state.camera, accelerator(v, v.state.accel), v.render_width, v.render_height, v.pass_step);
-}
-
-void write_images_now(Viewer& v) {
-  const std::string dir = v.options.write_dir.value_or("out");
-  const PassResult& pass = *v.last_full;
-  try {
-    const std::vector<std::string> paths =
-        write_frame_files(dir, v.job.frame(), v.options.depth_range,
-                          render_json(v.scene, v.state.accel, pass.width, pass.height, pass.stats.threads,
-                                      v.build_ms[int(v.state.accel)], pass.stats.render_ms, pass.stats.rays));
-    std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", paths.size(), pass.width, pass.height,
-                accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
-    v.message = "wrote " + dir + "/";
-  } catch (const FileError& error) {
-    std::fprintf(stderr, "raycast: %s\n", error.what());
-    v.message = "write failed (see terminal)";
-  }
-}
-
-void write_images_when_ready(Viewer& v) {
-  if (v.frame_complete && !v.render_wanted && !v.refine_pending && v.last_full) return write_images_now(v);
-  v.write_pending = true;
-  if (!v.job.running() && !v.render_wanted) request_render(v, 1);
-  std::printf("p: the render is not finished; writing when it is\n");
-}
-
-void reload(Viewer& v) {
-  std::vector<std::string> warnings;
-  try {
-    Scene fresh = load_scene(v.scene.path, warnings);
-    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    v.job.cancel();  // the job and the accelerators point into the old scene
-    v.timing.cancel();
-    v.accelerators[0].reset();
-    v.accelerators[1].reset();
-    v.scene = std::move(fresh);
-    v.state.camera = v.scene.camera;
-    v.message = "reloaded";
-    std::printf("r: reloaded %s (%zu shapes)\n", v.scene.path.c_str(), v.scene.shapes.size());
-    request_render(v, 1);
-  } catch (const SceneError& error) {
-    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", error.what());
-    v.message = "reload failed (see terminal)";
-  }
-}
-
-void start_timing(Viewer& v) {
-  if (v.job.running()) {
-    v.job.cancel();
-    v.resume_after_timing = true;
-  }
-  const int threads = v.options.threads > 0 ? v.options.threads : 1;  // as --time: single-threaded
-  std::printf("t: timing linear vs kdbvh, %d passes each, %dx%d, %d thread%s...\n", kTimingPasses, v.render_width,
-              v.render_height, threads, threads == 1 ? "" : "s");
-  v.timing.start(v.scene, v.render_width, v.render_height, kTimingPasses, threads);
-}
 
 void quit(Viewer& v) {
   v.quitting = true;
   v.job.cancel();
-  v.timing.request_cancel();  // run_viewer waits for it, briefly
+  v.timing.request_cancel();  // run_viewer joins it once the main loop returns
   v.display.reset();          // while the context is still current
   glutLeaveMainLoop();
-}
-
-// A finished pass: remember it, print its time, and write images that `p` asked for.
-void pass_finished(Viewer& v, const PassResult& pass) {
-  if (pass.stats.cancelled) {
-    v.message = "render cancelled";
-    return;
-  }
-  if (pass.preview_step != 1) return;
-  v.last_full = pass;
-  v.frame_complete = true;
-  v.message.clear();
-  if (!v.options.quiet || v.print_next_time)
-    std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", v.print_next_time ? "b: " : "",
-                accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
-                pass.stats.threads == 1 ? "" : "s", rays_per_s(pass.stats) / 1e6);
-  v.print_next_time = false;
-  if (v.write_pending) {
-    v.write_pending = false;
-    write_images_now(v);
-  }
-}
-
-void timing_finished(Viewer& v, const TimingResult& result) {
-  if (result.cancelled) {
-    v.message = "timing cancelled";
-  } else {
-    std::fputs(timing_table(result).c_str(), stdout);
-    char line[160];
-    std::snprintf(line, sizeof line, "timing: linear %.1f ms, kdbvh %.1f ms, speedup %.1fx", result.linear_avg_ms(),
-                  result.kdbvh_avg_ms(), result.speedup());
-    v.message = line;
-  }
-  if (v.resume_after_timing) request_render(v, 1);
-  v.resume_after_timing = false;
-}
-
-std::string status_text(const Viewer& v) {
-  char text[160];
-  if (v.timing.running()) {
-    std::snprintf(text, sizeof text, "timing %.0f%% (%s), Esc cancels", 100 * v.timing.fraction(),
-                  v.timing.stage().c_str());
-    return text;
-  }
-  if (v.job.running()) {
-    const int total = std::max(1, v.job.rows_total());
-    std::snprintf(text, sizeof text, "%s %d%%", v.pass_step == 1 ? "rendering" : "preview",
-                  100 * v.job.rows_done() / total);
-    return text;
-  }
-  return v.message;
-}
-
-std::string title_text(const Viewer& v) {
-  std::string title = "raycast \xe2\x80\x94 " + v.scene_name + " \xe2\x80\x94 " + image_mode_name(v.state.mode) +
-                      " \xe2\x80\x94 " + accel_name(v.state.accel) + " \xe2\x80\x94 ";
-  char tail[64];
-  if (v.job.running() || v.render_wanted || !v.last_full)
-    std::snprintf(tail, sizeof tail, "rendering %d%%", 100 * v.job.rows_done() / std::max(1, v.job.rows_total()));
-  else
-    std::snprintf(tail, sizeof tail, "%.0f ms", v.last_full->stats.render_ms);
-  return title + tail;
 }
 
 // ---- GLUT callbacks ----

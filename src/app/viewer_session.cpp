@@ -1,0 +1,172 @@
+#include "app/viewer_session.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "app/batch.h"
+#include "core/atomic_file.h"
+#include "render/frame_files.h"
+#include "scene/scene_file.h"
+
+namespace raycast {
+
+bool busy(const Viewer& v) { return v.job.running() || v.timing.running(); }
+
+const Accelerator& accelerator(Viewer& v, AccelKind kind) {
+  const int i = int(kind);
+  if (!v.accelerators[i]) {
+    const auto start = Clock::now();
+    v.accelerators[i] = make_accelerator(kind, v.scene.shapes);
+    v.build_ms[i] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  }
+  return *v.accelerators[i];
+}
+
+double rays_per_s(const RenderStats& stats) {
+  return stats.render_ms > 0 ? double(stats.rays) / (stats.render_ms / 1000.0) : 0.0;
+}
+
+void request_render(Viewer& v, int step) {
+  v.render_wanted = true;
+  v.wanted_step = step;
+}
+
+void start_render(Viewer& v) {
+  if (v.timing.running()) {
+    v.timing.request_cancel();
+    std::printf("timing cancelled: a new render started\n");
+    v.resume_after_timing = false;
+  }
+  v.render_wanted = false;
+  v.render_width = v.window_width;
+  v.render_height = v.window_height;
+  v.pass_step = v.wanted_step;
+  v.frame_complete = false;
+  v.job.start(v.scene, v.state.camera, accelerator(v, v.state.accel), v.render_width, v.render_height, v.pass_step);
+}
+
+namespace {
+
+void write_images_now(Viewer& v) {
+  const std::string dir = v.options.write_dir.value_or("out");
+  const PassResult& pass = *v.last_full;
+  try {
+    const std::vector<std::string> paths =
+        write_frame_files(dir, v.job.frame(), v.options.depth_range,
+                          render_json(v.scene, v.state.accel, pass.width, pass.height, pass.stats.threads,
+                                      v.build_ms[int(v.state.accel)], pass.stats.render_ms, pass.stats.rays));
+    std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", paths.size(), pass.width, pass.height,
+                accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
+    v.message = "wrote " + dir + "/";
+  } catch (const FileError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    v.message = "write failed (see terminal)";
+  }
+}
+
+}  // namespace
+
+void write_images_when_ready(Viewer& v) {
+  if (v.frame_complete && !v.render_wanted && !v.refine_pending && v.last_full) return write_images_now(v);
+  v.write_pending = true;
+  if (!v.job.running() && !v.render_wanted) request_render(v, 1);
+  std::printf("p: the render is not finished; writing when it is\n");
+}
+
+void reload(Viewer& v) {
+  std::vector<std::string> warnings;
+  try {
+    Scene fresh = load_scene(v.scene.path, warnings);
+    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    v.job.cancel();  // the job and the accelerators point into the old scene
+    v.timing.cancel();
+    v.accelerators[0].reset();
+    v.accelerators[1].reset();
+    v.scene = std::move(fresh);
+    v.state.camera = v.scene.camera;
+    v.message = "reloaded";
+    std::printf("r: reloaded %s (%zu shapes)\n", v.scene.path.c_str(), v.scene.shapes.size());
+    request_render(v, 1);
+  } catch (const SceneError& error) {
+    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", error.what());
+    v.message = "reload failed (see terminal)";
+  }
+}
+
+void start_timing(Viewer& v) {
+  if (v.job.running()) {
+    v.job.cancel();
+    v.resume_after_timing = true;
+  }
+  const int threads = v.options.threads > 0 ? v.options.threads : 1;  // as --time: single-threaded
+  std::printf("t: timing linear vs kdbvh, %d passes each, %dx%d, %d thread%s...\n", kTimingPasses, v.render_width,
+              v.render_height, threads, threads == 1 ? "" : "s");
+  v.timing.start(v.scene, v.render_width, v.render_height, kTimingPasses, threads);
+}
+
+// A finished pass: remember it, print its time, and write images that `p` asked for.
+void pass_finished(Viewer& v, const PassResult& pass) {
+  if (pass.stats.cancelled) {
+    v.message = "render cancelled";
+    return;
+  }
+  if (pass.preview_step != 1) return;
+  v.last_full = pass;
+  v.frame_complete = true;
+  v.message.clear();
+  if (!v.options.quiet || v.print_next_time)
+    std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", v.print_next_time ? "b: " : "",
+                accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
+                pass.stats.threads == 1 ? "" : "s", rays_per_s(pass.stats) / 1e6);
+  v.print_next_time = false;
+  if (v.write_pending) {
+    v.write_pending = false;
+    write_images_now(v);
+  }
+}
+
+void timing_finished(Viewer& v, const TimingResult& result) {
+  if (result.cancelled) {
+    v.message = "timing cancelled";
+  } else {
+    std::fputs(timing_table(result).c_str(), stdout);
+    char line[160];
+    std::snprintf(line, sizeof line, "timing: linear %.1f ms, kdbvh %.1f ms, speedup %.1fx", result.linear_avg_ms(),
+                  result.kdbvh_avg_ms(), result.speedup());
+    v.message = line;
+  }
+  if (v.resume_after_timing) request_render(v, 1);
+  v.resume_after_timing = false;
+}
+
+std::string status_text(const Viewer& v) {
+  char text[160];
+  if (v.timing.running()) {
+    std::snprintf(text, sizeof text, "timing %.0f%% (%s), Esc cancels", 100 * v.timing.fraction(),
+                  v.timing.stage().c_str());
+    return text;
+  }
+  if (v.job.running()) {
+    const int total = std::max(1, v.job.rows_total());
+    std::snprintf(text, sizeof text, "%s %d%%", v.pass_step == 1 ? "rendering" : "preview",
+                  100 * v.job.rows_done() / total);
+    return text;
+  }
+  return v.message;
+}
+
+std::string title_text(const Viewer& v) {
+  std::string title = "raycast \xe2\x80\x94 " + v.scene_name + " \xe2\x80\x94 " + image_mode_name(v.state.mode) +
+                      " \xe2\x80\x94 " + accel_name(v.state.accel) + " \xe2\x80\x94 ";
+  char tail[64];
+  if (v.job.running() || v.render_wanted || !v.last_full)
+    std::snprintf(tail, sizeof tail, "rendering %d%%", 100 * v.job.rows_done() / std::max(1, v.job.rows_total()));
+  else
+    std::snprintf(tail, sizeof tail, "%.0f ms", v.last_full->stats.render_ms);
+  return title + tail;
+}
+
+}  // namespace raycast
