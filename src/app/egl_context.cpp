@@ -1,8 +1,10 @@
 #include "app/egl_context.h"
 
+// GLEW must come before every other GL header, and clang-format must not sort it after them.
+#include <GL/glew.h>
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-#include <GL/glew.h>
 
 #include <cstdio>
 #include <string>

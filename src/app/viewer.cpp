@@ -3,8 +3,10 @@
 // rows they finished and keeps the title and overlay up to date.
 #include "app/viewer.h"
 
-#include <GL/freeglut.h>
+// GLEW must come before every other GL header, and clang-format must not sort it after them.
 #include <GL/glew.h>
+
+#include <GL/freeglut.h>
 
 #include <algorithm>
 #include <cctype>
