@@ -19,18 +19,14 @@
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "scene/scene_file.h"
+#include "temp_dir.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("raycast_display_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_display", name); }
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -8,18 +8,14 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "render/frame.h"
+#include "temp_dir.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("raycast_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_test", name); }
 
 }  // namespace
 

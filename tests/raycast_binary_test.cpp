@@ -13,6 +13,7 @@
 
 #include "core/image_io.h"
 #include "core/math.h"
+#include "temp_dir.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
@@ -32,12 +33,7 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("raycast_e2e_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_e2e", name); }
 
 RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
