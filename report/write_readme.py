@@ -104,7 +104,7 @@ def timing_table(timing):
     median_factor = timing["linear_median_ms"] / timing["kdbvh_median_ms"]
     rows.append("")
     rows.append("Speed-up factor **%s** (of the averages; %s of the medians). KdBVH build %s ms, apart "
-                "from the passes." % (factor(timing["speedup"]), factor(median_factor), ms(timing["kdbvh_build_ms"])))
+                "from the passes." % (factor(timing["kdbvh_speedup"]), factor(median_factor), ms(timing["kdbvh_build_ms"])))
     return "\n".join(rows)
 
 
@@ -114,7 +114,7 @@ def course_table(one, everything, course):
     for timing in (one, everything):
         rows.append("| ours: %s, %s, average of %s | %s | %s | %s |" % (
             size, plural(timing["threads"], "thread"), plural(timing["passes"], "pass", "passes"),
-            ms(timing["linear_avg_ms"]), ms(timing["kdbvh_avg_ms"]), factor(timing["speedup"])))
+            ms(timing["linear_avg_ms"]), ms(timing["kdbvh_avg_ms"]), factor(timing["kdbvh_speedup"])))
     rows.append("| **theirs**: the course report | %s | %s | %s |" % (
         thousands(course["linear_ms"]), thousands(course["kdbvh_ms"]), thousands(course["speedup"])))
     return "\n".join(rows)
@@ -209,7 +209,7 @@ def discussion(r):
         "(%s rays × %s shapes), %.1f ns each on average, whatever the ray hits; the KdBVH spends %.1f µs per ray, "
         "opening only the boxes along it. Both columns include making the rays and storing the three values of "
         "each pixel, the same work for both." % (
-            ms(one["linear_avg_ms"]), ms(one["kdbvh_avg_ms"]), factor(one["speedup"]), count(shapes * rays),
+            ms(one["linear_avg_ms"]), ms(one["kdbvh_avg_ms"]), factor(one["kdbvh_speedup"]), count(shapes * rays),
             count(rays), count(shapes), per_test_ns, per_ray_kdbvh_us))
 
     build_ms = bench["bvh_stats"]["build_median_ms"]
@@ -237,8 +237,8 @@ def discussion(r):
         paragraphs.append(
             "**Threads.** With %d threads the linear list is %.2f times and the KdBVH %.2f times as fast as on "
             "one, %s. The factor between the two structures is %s with %d threads against %s on one." % (
-                threads, linear_scaling, kdbvh_scaling, verdict, factor(everything["speedup"]), threads,
-                factor(one["speedup"])))
+                threads, linear_scaling, kdbvh_scaling, verdict, factor(everything["kdbvh_speedup"]), threads,
+                factor(one["kdbvh_speedup"])))
     else:
         paragraphs.append("**Threads.** This machine has one core, so the second table repeats the first.")
 
@@ -310,7 +310,7 @@ def discussion(r):
         "the factors compare in order of magnitude only; what both show is that the linear list's time is set "
         "by the number of shapes, and the tree's by the few boxes each ray passes." % (
             thousands(course["speedup"]), thousands(course["linear_ms"]), thousands(course["kdbvh_ms"]),
-            one["width"], one["height"], factor(one["speedup"])))
+            one["width"], one["height"], factor(one["kdbvh_speedup"])))
     return "\n\n".join(paragraphs)
 
 

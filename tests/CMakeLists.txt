@@ -8,9 +8,9 @@ add_executable(raycast_tests test_main.cpp
   # scene files and meshes
   camera_test.cpp orientation_test.cpp scene_file_test.cpp mesh_loader_test.cpp
   # the application: keys, render jobs, the display, the real binary
-  viewer_state_test.cpp camera_turn_test.cpp render_job_test.cpp display_test.cpp glew_osmesa_test.cpp
+  key_table_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp display_test.cpp glew_osmesa_test.cpp
   raycast_binary_test.cpp)
-target_link_libraries(raycast_tests PRIVATE raycast_gl Catch2::Catch2)
+target_link_libraries(raycast_tests PRIVATE raycast_app Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -20,7 +20,9 @@ if(RAYCAST_SANITIZE)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_SANITIZE)
 endif()
 add_dependencies(raycast_tests raycast)
-catch_discover_tests(raycast_tests)
+# --warn NoTests: a CTest entry that matches no Catch test (a name split at a ";", say) fails
+# instead of passing having run nothing.
+catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
 
 # GCC 12 warns inside libstdc++'s <regex>, which catch.hpp's runner instantiates, when the
 # sanitizers are on: a false positive in system headers, not in our code.

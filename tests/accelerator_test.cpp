@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "accel/accelerator.h"
+#include "accel/accel_kinds.h"
 #include "accel/ray_minimizer.h"
 #include "scene/scene_file.h"
 #include "shapes/box.h"
@@ -15,10 +15,13 @@ using namespace raycast;
 
 namespace {
 
+// Each ray of the default scene costs the linear list 81,006 shape tests, so the rays are few
+// but aimed: half of them at a random shape's box (mostly mesh triangles, where the trees are
+// deep and hits are close together), half in random directions.
 #ifdef RAYCAST_SANITIZE
-constexpr int kDefaultSceneRays = 2000;  // the sanitizer build is ~20x slower
+constexpr int kDefaultSceneRays = 600;  // the sanitizer build is ~20x slower
 #else
-constexpr int kDefaultSceneRays = 100000;
+constexpr int kDefaultSceneRays = 6000;
 #endif
 
 Vec3 random_unit(std::mt19937& rng) {
@@ -34,25 +37,39 @@ Vec3 random_point(std::mt19937& rng, const Box3& box) {
   return box.min() + Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.sizes());
 }
 
-// Compares kdbvh with linear on count rays from random points of region in random directions;
-// returns how many rays hit something (so a test can insist the rays were not all misses).
-int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count, unsigned seed) {
+std::string describe(const std::optional<SceneHit>& hit) {
+  return hit ? "shape " + std::to_string(hit->shape_index) + " at t=" + std::to_string(hit->hit.t) : "miss";
+}
+
+// Compares every accelerator kind with the linear list on count rays from random points of
+// region: random directions, or (aimed) towards a random point of a random shape's box. Returns
+// how many rays hit something, so a test can insist the rays were not all misses.
+int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count, unsigned seed,
+                      bool aimed = false) {
   const auto linear = make_accelerator(AccelKind::kLinear, shapes);
-  const auto kdbvh = make_accelerator(AccelKind::kKdBvh, shapes);
+  std::vector<std::unique_ptr<Accelerator>> others;
+  for (const AccelInfo& info : accel_table())
+    if (info.kind != AccelKind::kLinear) others.push_back(info.make(shapes));
   std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> any_shape(0, shapes.empty() ? 0 : shapes.size() - 1);
   int hits = 0;
   for (int i = 0; i < count; ++i) {
-    const Ray ray{random_point(rng, region), random_unit(rng)};
+    const Vec3 origin = random_point(rng, region);
+    Vec3 direction = random_unit(rng);
+    if (aimed && i % 2 == 0) {
+      const Vec3 target = random_point(rng, shapes[any_shape(rng)]->bounds());
+      if ((target - origin).norm() > 1e-9) direction = (target - origin).normalized();
+    }
+    const Ray ray{origin, direction};
     const std::optional<SceneHit> expected = linear->closest_hit(ray, Interval{});
-    const std::optional<SceneHit> actual = kdbvh->closest_hit(ray, Interval{});
-    if (expected.has_value() != actual.has_value() ||
-        (expected && (expected->shape_index != actual->shape_index || expected->hit.t != actual->hit.t))) {
-      INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
-      INFO("linear: " << (expected ? std::to_string(expected->shape_index) + " at t=" + std::to_string(expected->hit.t)
-                                   : std::string("miss")));
-      INFO("kdbvh: " << (actual ? std::to_string(actual->shape_index) + " at t=" + std::to_string(actual->hit.t)
-                                : std::string("miss")));
-      FAIL("the accelerators disagree");
+    for (std::size_t k = 0; k < others.size(); ++k) {
+      const std::optional<SceneHit> actual = others[k]->closest_hit(ray, Interval{});
+      if (expected.has_value() != actual.has_value() ||
+          (expected && (expected->shape_index != actual->shape_index || expected->hit.t != actual->hit.t))) {
+        INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
+        INFO("linear: " << describe(expected) << ", " << accel_table()[k + 1].name << ": " << describe(actual));
+        FAIL("the accelerators disagree");
+      }
     }
     hits += expected.has_value();
   }
@@ -108,8 +125,8 @@ TEST_CASE("Slab test: a ray starting exactly on a box face with zero direction c
 
 TEST_CASE("Accelerators: an empty scene has no hits", "[accel]") {
   const std::vector<std::unique_ptr<Shape>> none;
-  for (const AccelKind kind : {AccelKind::kLinear, AccelKind::kKdBvh}) {
-    const auto accel = make_accelerator(kind, none);
+  for (const AccelInfo& info : accel_table()) {
+    const auto accel = info.make(none);
     REQUIRE_FALSE(accel->closest_hit(Ray{Vec3::Zero(), Vec3::UnitX()}, Interval{}).has_value());
   }
 }
@@ -121,8 +138,9 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
   const Vec3 n = Vec3::UnitZ();
   for (int i = 0; i < 2; ++i)
     shapes.push_back(std::make_unique<Triangle>(Vec3(3, -1, -4), Vec3(5, -1, -4), Vec3(4, 1, -4), n, n, n));
-  for (const AccelKind kind : {AccelKind::kLinear, AccelKind::kKdBvh}) {
-    const auto accel = make_accelerator(kind, shapes);
+  for (const AccelInfo& info : accel_table()) {
+    INFO(info.name);
+    const auto accel = info.make(shapes);
     const std::optional<SceneHit> sphere = accel->closest_hit(Ray{Vec3::Zero(), -Vec3::UnitZ()}, Interval{});
     REQUIRE(sphere.has_value());
     CHECK(sphere->shape_index == 0);
@@ -134,19 +152,20 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
   }
 }
 
-TEST_CASE("Accelerators: kdbvh agrees with linear on random rays among random shapes", "[accel][oracle]") {
+TEST_CASE("Accelerators: every kind agrees with linear on random rays among random shapes", "[accel][oracle]") {
   const auto shapes = random_shapes(2000, 7);
   const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
   const int hits = require_agreement(shapes, region, 20000, 11);
   REQUIRE(hits > 2000);  // enough rays hit something for the comparison to mean anything
 }
 
-TEST_CASE("Accelerators: kdbvh agrees with linear on random rays in the default scene", "[accel][oracle][scene]") {
+TEST_CASE("Accelerators: every kind agrees with linear on random and mesh-aimed rays in the default scene",
+          "[accel][oracle][scene]") {
   std::vector<std::string> warnings;
   const Scene scene = load_scene(RAYCAST_SOURCE_DIR "/scenes/testscene.scn", warnings);
-  REQUIRE(scene.shapes.size() > 10000);
+  REQUIRE(scene.triangle_count > 10000);
   Box3 region;
   for (const auto& shape : scene.shapes) region.extend(shape->bounds());
-  const int hits = require_agreement(scene.shapes, region, kDefaultSceneRays, 2024);
+  const int hits = require_agreement(scene.shapes, region, kDefaultSceneRays, 2024, /*aimed=*/true);
   REQUIRE(hits > kDefaultSceneRays / 2);
 }

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "app/camera_turn.h"
+#include "viewer/camera_turn.h"
 
 using namespace raycast;
 

@@ -12,9 +12,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "accel/accelerator.h"
-#include "app/display.h"
-#include "app/headless_context.h"
+#include "accel/accel_kinds.h"
+#include "gl/display.h"
+#include "gl/headless_context.h"
 #include "core/image_io.h"
 #include "render/frame.h"
 #include "render/renderer.h"

@@ -8,7 +8,7 @@
 #define GLAPI extern
 #include <GL/osmesa.h>
 
-#include "app/headless_context.h"
+#include "gl/headless_context.h"
 
 // The program's own definition (app/glew_osmesa.cpp), declared here without GLX's header.
 extern "C" void (*glXGetProcAddressARB(const unsigned char* name))();

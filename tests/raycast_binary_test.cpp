@@ -170,13 +170,18 @@ TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes n
   fs::remove_all(dir);
 }
 
-TEST_CASE("raycast: bad options exit 2 with a message; --help lists every option", "[e2e][options]") {
-  const fs::path dir = fresh_dir("options");
+TEST_CASE("raycast --help lists every option", "[e2e][options]") {
+  const fs::path dir = fresh_dir("help");
   const RunResult help = run_raycast("--help", dir);
   CHECK(help.status == 0);
-  for (const char* option :
-       {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json", "--quiet", "--help"})
-    CHECK(help.out.find(option) != std::string::npos);
+  for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json",
+                             "--headless", "--keys", "--overlay", "--quiet", "--help"})
+    CHECK(help.out.find("  " + std::string(option)) != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: bad options exit 2 with a message", "[e2e][options]") {
+  const fs::path dir = fresh_dir("options");
   for (const char* bad : {"--accel octree", "--size 400", "--size 0x300", "--threads zero", "--depth-range 9 5",
                           "--frobnicate", "--time"}) {
     const RunResult run = run_raycast(std::string(bad) + " --write '" + (dir / "out").string() + "'", dir);
@@ -196,7 +201,7 @@ TEST_CASE("raycast --time --json: one JSON object with the course table's number
   REQUIRE(run.status == 0);
   for (const char* key :
        {"\"scene\"", "\"width\": 32", "\"height\": 24", "\"threads\": 1", "\"passes\": 2", "\"linear_ms\": [",
-        "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"", "\"speedup\"", "\"kdbvh_build_ms\""})
+        "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"", "\"kdbvh_speedup\"", "\"kdbvh_build_ms\""})
     CHECK(run.out.find(key) != std::string::npos);
   CHECK(run.out.front() == '{');
   CHECK(run.out.find('}') == run.out.size() - 2);  // one object, then a newline

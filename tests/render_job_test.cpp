@@ -1,4 +1,4 @@
-// The window's background render and timing jobs: same pixels as a direct render, and
+// The window's background render job: same pixels as a direct render, and
 // cancellation that actually stops the work.
 #include <catch2/catch.hpp>
 
@@ -11,47 +11,15 @@
 
 #include <unistd.h>
 
-#include "accel/accelerator.h"
-#include "app/render_job.h"
+#include "accel/accel_kinds.h"
+#include "viewer/render_job.h"
 #include "scene/scene_file.h"
+#include "test_scenes.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
-
-// A few shapes with their own colours in front of a camera looking down -z.
-constexpr const char* kSmallScene =
-    "screen 64 48\n"
-    "camera 0 0 10 0.5\n"
-    "brdf 0.9 0.1 0.1 0 0 0 1\n"
-    "sphere -1.5 0 0 1\n"
-    "brdf 0.1 0.8 0.1 0 0 0 1\n"
-    "sphere 1.5 0 0 1\n"
-    "brdf 0.2 0.3 0.9 0 0 0 1\n"
-    "box -3 -3 -2 6 1 1\n";
-
-// Many spheres in a grid, so that the linear list is slow (every ray tests all of them): a
-// 200 x 800 image of 50 x 50 spheres is 4e8 ray-sphere tests, yet one row is only 5e5, so a
-// cancelled pass stops soon after the flag is set. The view (half-height 40 * 0.1 = 4,
-// half-width 1) lies inside the grid (+-7.5), so every row has hits.
-constexpr int kManyWidth = 200, kManyHeight = 800, kManySpheres = 50 * 50;
-std::string many_spheres_scene() {
-  std::ostringstream text;
-  text << "screen 200 800\ncamera 0 0 40 0.1\nbrdf 0.5 0.5 0.5 0 0 0 1\n";
-  for (int i = 0; i < 50; ++i)
-    for (int j = 0; j < 50; ++j) text << "sphere " << (i - 25) * 0.3 << ' ' << (j - 25) * 0.3 << " 0 0.12\n";
-  return text.str();
-}
-
-Scene load_text(const std::string& name, const std::string& text) {
-  const fs::path path = fs::temp_directory_path() / ("raycast_job_" + name + "_" + std::to_string(::getpid()) + ".scn");
-  std::ofstream(path) << text;
-  std::vector<std::string> warnings;
-  Scene scene = load_scene(path.string(), warnings);
-  fs::remove(path);
-  return scene;
-}
 
 template <typename Job>
 void wait_until_idle(const Job& job) {
@@ -98,10 +66,11 @@ TEST_CASE("Render job: a finished job shows the same pixels as a direct render",
   // Every mode's snapshot comes from the same pass: switching modes needs no new render.
   const DepthRange range{8, 12};
   for (const ImageMode mode : kImageModes) {
-    const RgbImage image = job.snapshot(mode, range);
+    const ByteImage image = job.snapshot(mode, range);
     REQUIRE(image.width == 64);
     REQUIRE(image.height == 48);
-    REQUIRE(image.rgb == to_rgb8(direct, mode, range));
+    REQUIRE(image.channels == 3);
+    REQUIRE(image.values == to_rgb8(direct, mode, range));
   }
 }
 
@@ -132,7 +101,10 @@ TEST_CASE("Render job: cancel stops a long linear render before it completes", "
   RenderJob job(2);
   job.start(scene, scene.camera, *linear, kManyWidth, kManyHeight);
   REQUIRE(job.running());
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Cancel in the middle of the pass, not before its first row: only then does the check below
+  // show that rows stopped arriving.
+  while (job.rows_done() == 0 && job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(job.rows_done() > 0);
   job.cancel();  // returns once the pass's thread has been joined
   REQUIRE_FALSE(job.running());
   const std::optional<PassResult> result = job.take_finished();
@@ -187,30 +159,3 @@ TEST_CASE("Render job: starting a new pass cancels the old one, which is never r
   require_same_frame(job.frame(), direct);
 }
 
-TEST_CASE("Timing job: runs the linear-vs-kdbvh passes in the background", "[viewer][job][timing]") {
-  const Scene scene = load_text("timing", kSmallScene);
-  TimingJob job;
-  job.start(scene, 32, 24, 2, 1);
-  wait_until_idle(job);
-  const std::optional<TimingResult> result = job.take_finished();
-  REQUIRE(result);
-  REQUIRE_FALSE(result->cancelled);
-  REQUIRE(result->linear_ms.size() == 2);
-  REQUIRE(result->kdbvh_ms.size() == 2);
-  REQUIRE(result->width == 32);
-  REQUIRE(job.fraction() == Approx(1.0));
-  REQUIRE_FALSE(job.take_finished());
-}
-
-TEST_CASE("Timing job: cancel stops it and reports it cancelled", "[viewer][job][timing][cancel]") {
-  const Scene scene = load_text("timing_many", many_spheres_scene());
-  TimingJob job;
-  job.start(scene, kManyWidth, kManyHeight, 5, 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  job.cancel();
-  REQUIRE_FALSE(job.running());
-  const std::optional<TimingResult> result = job.take_finished();
-  REQUIRE(result);
-  REQUIRE(result->cancelled);
-  REQUIRE(result->linear_ms.size() < 5);
-}

@@ -68,7 +68,7 @@ def need(obj, *path):
 for path in [("report", "commit"), ("report", "date_utc"), ("machine", "cpu_model"), ("machine", "cxx_flags"),
              ("machine", "compiler"), ("bench", "settings", "width"), ("bench", "bvh_stats", "nodes"),
              ("bench", "bvh_stats", "depth"), ("bench", "bvh_stats", "build_median_ms"),
-             ("timing_one_thread", "linear_ms"), ("timing_one_thread", "kdbvh_ms"), ("timing_one_thread", "speedup"),
+             ("timing_one_thread", "linear_ms"), ("timing_one_thread", "kdbvh_ms"), ("timing_one_thread", "kdbvh_speedup"),
              ("timing_all_threads", "threads"), ("images", "render", "shapes"), ("images", "depth_range"),
              ("course", "linear_ms")]:
     need(r, *path)

@@ -1,10 +1,7 @@
-// The closest-hit query every acceleration structure answers, and the factory that picks one.
+// The closest-hit query every acceleration structure answers (accel_kinds.h lists and builds them).
 #pragma once
 
-#include <memory>
 #include <optional>
-#include <string>
-#include <vector>
 
 #include "core/hit.h"
 #include "core/ray.h"
@@ -25,17 +22,6 @@ class Accelerator {
   // The hit with the smallest t inside interval; on an exact tie of t, the shape that comes
   // first in the scene. Every accelerator returns the same answer for the same ray.
   virtual std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const = 0;
-
-  virtual std::string name() const = 0;
 };
-
-// The accelerators there are, in the order the `b` key cycles through them.
-enum class AccelKind { kLinear, kKdBvh };
-
-std::string accel_name(AccelKind kind);  // "linear", "kdbvh"
-std::optional<AccelKind> parse_accel_name(const std::string& name);
-
-// Builds the chosen accelerator over shapes (which must outlive it), in scene order.
-std::unique_ptr<Accelerator> make_accelerator(AccelKind kind, const std::vector<std::unique_ptr<Shape>>& shapes);
 
 }  // namespace raycast

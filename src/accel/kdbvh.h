@@ -1,7 +1,8 @@
 // Eigen's KdBVH (median-split bounding volume hierarchy) over the scene's shapes.
 #pragma once
 
-#include <unordered_map>
+#include <memory>
+#include <vector>
 
 #include <unsupported/Eigen/BVH>
 
@@ -9,20 +10,29 @@
 
 namespace raycast {
 
+// What the tree holds per shape: the shape and its position in the scene, so that a hit knows
+// its scene index (for materials and exact ties) without a lookup.
+struct KdBvhObject {
+  const Shape* shape = nullptr;
+  std::size_t index = 0;  // position in the scene's shape list
+};
+
+// The object's box, found by Eigen through argument-dependent lookup.
+inline Eigen::AlignedBox3f bounding_box(const KdBvhObject& object) { return bounding_box(object.shape); }
+
 class KdBvh final : public Accelerator {
  public:
-  using Tree = Eigen::KdBVH<float, 3, Shape*>;
+  using Tree = Eigen::KdBVH<float, 3, KdBvhObject>;
 
   explicit KdBvh(const std::vector<std::unique_ptr<Shape>>& shapes);
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
-  std::string name() const override { return "kdbvh"; }
 
   const Tree& tree() const { return tree_; }
 
  private:
-  std::unordered_map<const Shape*, std::size_t> index_of_;  // shape -> position in the scene
-  Tree tree_;                                               // built once, read by many threads
+  bool empty_ = true;  // Eigen's tree of no objects cannot be searched
+  Tree tree_;          // built once, read by many threads
 };
 
 }  // namespace raycast

@@ -1,6 +1,9 @@
 // The brute-force accelerator: test every shape. The oracle every tree is checked against.
 #pragma once
 
+#include <memory>
+#include <vector>
+
 #include "accel/accelerator.h"
 
 namespace raycast {
@@ -10,7 +13,6 @@ class LinearList final : public Accelerator {
   explicit LinearList(const std::vector<std::unique_ptr<Shape>>& shapes) : shapes_(shapes) {}
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
-  std::string name() const override { return "linear"; }
 
  private:
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, in scene order

@@ -4,7 +4,7 @@
 #include <limits>
 #include <utility>
 
-#include "shapes/shape.h"
+#include "accel/kdbvh.h"
 
 namespace raycast {
 namespace {
@@ -28,9 +28,8 @@ std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_directio
   return t_enter;
 }
 
-RayMinimizer::RayMinimizer(const Ray& ray, const Interval& interval,
-                           const std::unordered_map<const Shape*, std::size_t>& index_of)
-    : ray_(ray), inverse_direction_(ray.direction.cwiseInverse()), interval_(interval), index_of_(index_of) {}
+RayMinimizer::RayMinimizer(const Ray& ray, const Interval& interval)
+    : ray_(ray), inverse_direction_(ray.direction.cwiseInverse()), interval_(interval) {}
 
 RayMinimizer::Scalar RayMinimizer::minimumOnVolume(const Eigen::AlignedBox3f& box) const {
   const double t_max = closest_ ? closest_->t : interval_.max;
@@ -43,15 +42,15 @@ RayMinimizer::Scalar RayMinimizer::minimumOnVolume(const Eigen::AlignedBox3f& bo
   return std::nextafter(bound, -kFloatInfinity);
 }
 
-RayMinimizer::Scalar RayMinimizer::minimumOnObject(Shape* shape) {
+RayMinimizer::Scalar RayMinimizer::minimumOnObject(const KdBvhObject& object) {
   // Accept a hit at exactly the current best t (the next double up is the open bound), so
   // that an exact tie can be settled by scene order rather than by traversal order.
   Interval search = interval_;
   if (closest_) search.max = std::nextafter(closest_->t, std::numeric_limits<double>::infinity());
-  const std::optional<Hit> hit = shape->intersect(ray_, search);
+  const std::optional<Hit> hit = object.shape->intersect(ray_, search);
   if (!hit) return kFloatInfinity;
 
-  const std::size_t index = index_of_.at(shape);
+  const std::size_t index = object.index;
   if (!closest_ || hit->t < closest_->t || index < closest_index_) {
     closest_ = hit;
     closest_index_ = index;

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <optional>
-#include <unordered_map>
 
 #include <Eigen/Geometry>
 
@@ -11,13 +10,13 @@
 
 namespace raycast {
 
-class Shape;
+struct KdBvhObject;
 
 // Eigen's contract, which BVMinimize relies on to prune:
 // - minimumOnVolume(box) is a lower bound on the t of any hit inside box: the ray's entry
 //   distance into it, 0 when the origin is inside, +inf when the ray misses it. Eigen skips a
 //   box whose value is not below the best minimumOnObject seen so far.
-// - minimumOnObject(shape) is the true t of the shape's hit (+inf when there is none); the
+// - minimumOnObject(object) is the true t of the shape's hit (+inf when there is none); the
 //   minimizer keeps the closest hit itself, so the answer is read from closest() afterwards.
 // Both are floats (the tree's scalar) while hits are doubles, so volumes round down one step
 // further and objects round up: a box that could hold a hit at exactly the best t (an exact
@@ -26,10 +25,10 @@ class RayMinimizer {
  public:
   using Scalar = float;
 
-  RayMinimizer(const Ray& ray, const Interval& interval, const std::unordered_map<const Shape*, std::size_t>& index_of);
+  RayMinimizer(const Ray& ray, const Interval& interval);
 
   Scalar minimumOnVolume(const Eigen::AlignedBox3f& box) const;
-  Scalar minimumOnObject(Shape* shape);
+  Scalar minimumOnObject(const KdBvhObject& object);
 
   const std::optional<Hit>& closest() const { return closest_; }
   std::size_t closest_index() const { return closest_index_; }
@@ -38,9 +37,8 @@ class RayMinimizer {
   const Ray& ray_;          // the query ray, world space
   Vec3 inverse_direction_;  // 1 / direction per axis (+-inf for a zero component)
   Interval interval_;       // the accepted t range of the query
-  const std::unordered_map<const Shape*, std::size_t>& index_of_;  // scene order, for ties
-  std::optional<Hit> closest_;                                     // the closest hit so far
-  std::size_t closest_index_ = 0;                                  // its shape's position in the scene
+  std::optional<Hit> closest_;      // the closest hit so far
+  std::size_t closest_index_ = 0;  // its shape's position in the scene
 };
 
 // Entry distance of ray into box within [0, t_max], or nothing. pbrt's comparison form: a

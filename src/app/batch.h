@@ -10,8 +10,4 @@ namespace raycast {
 int write_images(const Scene& scene, const Options& options);
 int print_timing(const Scene& scene, const Options& options);
 
-// The JSON record of one render: what render.json holds.
-std::string render_json(const Scene& scene, AccelKind accel, int width, int height, int threads, double build_ms,
-                        double render_ms, long long rays);
-
 }  // namespace raycast

@@ -2,23 +2,20 @@
 
 #include <GL/glew.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <vector>
 
-#include "app/batch.h"
-#include "app/display.h"
-#include "app/headless_context.h"
-#include "app/overlay_text.h"
-#include "app/progress_bar.h"
-#include "app/viewer_state.h"
+#include "app/render_once.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/json_writer.h"
+#include "gl/display.h"
+#include "gl/headless_context.h"
 #include "render/frame_files.h"
-#include "render/renderer.h"
+#include "viewer/key_table.h"
+#include "viewer/overlay_text.h"
 
 namespace raycast {
 namespace {
@@ -77,40 +74,19 @@ std::string window_json(const ViewerState& state, const std::string& backend, in
          "\n";
 }
 
-// The one render of a headless run, with the accelerator's build time apart from the trace.
-struct HeadlessRender {
-  Frame frame;
-  RenderStats stats;
-  double build_ms = 0;
-};
-
-HeadlessRender render_once(const Scene& scene, const ViewerState& state, const Options& options, int width,
-                           int height) {
-  HeadlessRender result;
-  const auto build_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<Accelerator> accelerator = make_accelerator(state.accel, scene.shapes);
-  result.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
-  ProgressBar bar(!options.quiet);
-  RenderOptions render_options;
-  render_options.threads = options.threads;
-  render_options.progress = [&](int done, int total) { bar.update(double(done) / total, "rendering"); };
-  result.stats = render(scene, state.camera, *accelerator, width, height, result.frame, render_options);
-  return result;
-}
-
 // Draws every image mode through the display, as the window would show it after 1, 2 or 3, and
 // writes what the framebuffer holds as dir/window-<mode>.png.
-void write_window_images(Display& display, const Scene& scene, const ViewerState& state, const HeadlessRender& result,
+void write_window_images(Display& display, const Scene& scene, const ViewerState& state, const RenderedFrame& result,
                          const DepthRange& depth_range, const std::string& dir) {
   const Frame& frame = result.frame;
-  const double rays_per_s = result.stats.render_ms > 0 ? result.stats.rays / (result.stats.render_ms / 1000.0) : 0;
+  const RenderStats& stats = result.record.stats;
   const std::string scene_name = std::filesystem::path(scene.path).filename().string();
   for (ImageMode mode : kImageModes) {
     ViewerState shown = state;
     shown.mode = mode;
     std::vector<std::string> lines;
     if (shown.overlay) {
-      lines = overlay_lines(scene_name, shown, result.stats.render_ms, rays_per_s, "");
+      lines = overlay_lines(scene_name, shown, stats.render_ms, rays_per_second(stats), "");
       if (shown.help)
         for (const std::string& line : key_help_lines()) lines.push_back(line);
     }
@@ -124,8 +100,7 @@ void write_window_images(Display& display, const Scene& scene, const ViewerState
 }  // namespace
 
 int run_headless(const Scene& scene, const Options& options, const std::string& executable_path) {
-  const int width = options.width.value_or(scene.width);
-  const int height = options.height.value_or(scene.height);
+  const auto [width, height] = image_size(options, scene);
   const std::string dir = options.write_dir.value_or(kDefaultWriteDir);
 
   ViewerState state;
@@ -140,10 +115,9 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
         make_headless_context(options.headless.value_or(""), width, height);
     Display display(find_shader_dir(executable_path));
 
-    const HeadlessRender result = render_once(scene, state, options, width, height);
-    write_frame_files(dir, result.frame, options.depth_range,
-                      render_json(scene, state.accel, width, height, result.stats.threads, result.build_ms,
-                                  result.stats.render_ms, result.stats.rays));
+    const RenderedFrame result =
+        render_once(scene, state.camera, state.accel, width, height, options.threads, options.quiet);
+    write_frame_files(dir, result.frame, options.depth_range, result.record);
     write_window_images(display, scene, state, result, options.depth_range, dir);
     write_file_atomically((std::filesystem::path(dir) / "window.json").string(),
                           window_json(state, context->name(), width, height));
@@ -151,9 +125,9 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
     if (!options.quiet)
       std::fprintf(stderr, "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms -> %s\n",
                    context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), width, height,
-                   image_mode_name(state.mode).c_str(), accel_name(state.accel).c_str(), result.stats.render_ms,
+                   image_mode_name(state.mode).c_str(), accel_name(state.accel).c_str(), result.record.stats.render_ms,
                    dir.c_str());
-  } catch (const HeadlessError& error) {
+  } catch (const GlError& error) {  // no context, or GLEW could not load it
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;
   } catch (const DisplayError& error) {

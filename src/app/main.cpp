@@ -7,12 +7,25 @@
 #include "app/batch.h"
 #include "app/headless_run.h"
 #include "app/options.h"
-#include "app/viewer.h"
+#include "viewer/glut_window.h"
 #include "scene/scene_file.h"
 
 namespace {
 
 constexpr int kExitBadInput = 2;  // usage errors and unusable scene files
+
+// The window's share of the command line.
+raycast::ViewerSettings viewer_settings(const raycast::Options& options, const raycast::Scene& scene) {
+  raycast::ViewerSettings settings;
+  const raycast::ImageSize size = image_size(options, scene);
+  settings.width = size.width;
+  settings.height = size.height;
+  settings.accel = options.accel;
+  settings.threads = options.threads;
+  settings.depth_range = options.depth_range;
+  settings.quiet = options.quiet;
+  return settings;
+}
 
 }  // namespace
 
@@ -45,7 +58,8 @@ int main(int argc, char* argv[]) {
     if (options.time_passes) return print_timing(scene, options);
     if (options.headless) return run_headless(scene, options, argv[0]);
     if (options.write_dir) return write_images(scene, options);
-    return run_viewer(std::move(scene), options, argv[0], argc, argv);
+    const ViewerSettings settings = viewer_settings(options, scene);
+    return run_window(std::move(scene), settings, argv[0], argc, argv);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raycast: internal error: %s\n", error.what());
     return 1;

@@ -11,7 +11,7 @@ namespace {
 
 struct OptionSpec {
   const char* name;       // as typed, e.g. "--size"
-  const char* arguments;  // shown in --help, e.g. "WxH"; "" for a flag
+  std::string arguments;  // shown in --help, e.g. "WxH"; "" for a flag
   const char* help;       // one line
   int argument_count;
   std::function<void(Options&, const std::vector<std::string>&)> apply;
@@ -37,10 +37,10 @@ double parse_double(const std::string& option, const std::string& text) {
 
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
-      {"--accel", "linear|kdbvh", "acceleration structure (default kdbvh)", 1,
+      {"--accel", accel_names("|"), "acceleration structure (default kdbvh)", 1,
        [](Options& o, const std::vector<std::string>& a) {
          const std::optional<AccelKind> kind = parse_accel_name(a[0]);
-         if (!kind) throw UsageError("--accel: expected linear or kdbvh, found '" + a[0] + "'");
+         if (!kind) throw UsageError("--accel: expected " + accel_names(" or ") + ", found '" + a[0] + "'");
          o.accel = *kind;
        }},
       {"--size", "WxH", "image size in pixels, overriding the scene's screen", 1,
@@ -79,6 +79,10 @@ const std::vector<OptionSpec>& option_table() {
 }
 
 }  // namespace
+
+ImageSize image_size(const Options& options, const Scene& scene) {
+  return ImageSize{options.width.value_or(scene.width), options.height.value_or(scene.height)};
+}
 
 Options parse_options(int argc, char* argv[], const std::string& default_scene) {
   Options options;

@@ -5,8 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "accel/accelerator.h"
+#include "accel/accel_kinds.h"
 #include "render/image_mode.h"
+#include "scene/scene.h"
 
 namespace raycast {
 
@@ -30,6 +31,14 @@ struct Options {
   std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
   bool overlay = false;                  // --overlay: headless frames include the text overlay
 };
+
+struct ImageSize {
+  int width = 0;   // pixels
+  int height = 0;  // pixels
+};
+
+// --size if given, else the scene's `screen`.
+ImageSize image_size(const Options& options, const Scene& scene);
 
 // Throws UsageError with a message naming the option and what it expects.
 Options parse_options(int argc, char* argv[], const std::string& default_scene);

@@ -1,13 +1,13 @@
 #include "bench/bvh_stats.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
 
 #include "bench/json_fields.h"
-#include "bench/statistics.h"
+#include "core/statistics.h"
+#include "core/stopwatch.h"
 #include "scene/scene_file.h"
 
 namespace raycast {
@@ -46,10 +46,9 @@ BvhReport bvh_report(const std::string& scene_path, int builds) {
   report.shapes = scene.shapes.size();
   report.triangles = scene.triangle_count;
   for (int i = 0; i < std::max(1, builds); ++i) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch build;
     const KdBvh tree(scene.shapes);
-    report.build_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    report.build_ms.push_back(build.elapsed_ms());
     if (i == 0) report.shape = bvh_shape(tree.tree());
   }
   report.build_median_ms = median(report.build_ms);

@@ -1,7 +1,8 @@
 #include "bench/frame_trace.h"
 
 #include <algorithm>
-#include <chrono>
+
+#include "core/stopwatch.h"
 
 namespace raycast {
 
@@ -36,13 +37,11 @@ std::optional<std::size_t> first_disagreement(const std::vector<PixelAnswer>& a,
 }
 
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames) {
-  using Clock = std::chrono::steady_clock;
   FrameTiming timing;
-  const auto start = Clock::now();
+  const Stopwatch trace;
   for (int frame = 0; frame < frames; ++frame)
     for (const Ray& ray : rays) timing.hits += accelerator.closest_hit(ray, Interval{}).has_value();
-  const double total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  timing.ms_per_frame = total_ms / frames;
+  timing.ms_per_frame = trace.elapsed_ms() / frames;
   return timing;
 }
 

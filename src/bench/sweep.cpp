@@ -1,19 +1,16 @@
 #include "bench/sweep.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "accel/accel_kinds.h"
 #include "bench/frame_trace.h"
-#include "bench/statistics.h"
+#include "core/statistics.h"
+#include "core/stopwatch.h"
 
 namespace raycast {
 namespace {
-
-double elapsed_ms(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Enough frames for a pass to last min_pass_ms, from one frame's time: short frames are
 // repeated so the clock's resolution and the loop's start-up do not dominate them.
@@ -37,9 +34,9 @@ SweepPoint measure_sweep_point(SweepKind kind, std::size_t n, const SweepSetting
   point.n = n;
   point.size = scene.size;
 
-  const auto build_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<Accelerator> kdbvh = make_accelerator(AccelKind::kKdBvh, scene.shapes);
-  point.build_ms = elapsed_ms(build_start);
+  BuiltAccelerator built = build_accelerator(AccelKind::kKdBvh, scene.shapes);
+  const std::unique_ptr<Accelerator> kdbvh = std::move(built.structure);
+  point.build_ms = built.build_ms;
   point.tree = bvh_shape(static_cast<const KdBvh&>(*kdbvh).tree());
   if (point.tree.objects != n)
     throw ValidationError(sweep_kind_name(kind) + " N=" + std::to_string(n) + ": the KdBVH reaches " +
@@ -49,12 +46,12 @@ SweepPoint measure_sweep_point(SweepKind kind, std::size_t n, const SweepSetting
   // Validate, then time. The validation frames double as the warm-up and as the estimate of
   // how many frames a pass needs.
   const std::vector<Ray> rays = frame_rays(scene.camera, settings.width, settings.height);
-  auto start = std::chrono::steady_clock::now();
+  const Stopwatch linear_trace;
   const std::vector<PixelAnswer> expected = trace_answers(*linear, rays);
-  const double linear_estimate_ms = elapsed_ms(start);
-  start = std::chrono::steady_clock::now();
+  const double linear_estimate_ms = linear_trace.elapsed_ms();
+  const Stopwatch kdbvh_trace;
   const std::vector<PixelAnswer> answers = trace_answers(*kdbvh, rays);
-  const double kdbvh_estimate_ms = elapsed_ms(start);
+  const double kdbvh_estimate_ms = kdbvh_trace.elapsed_ms();
   if (const std::optional<std::size_t> pixel = first_disagreement(expected, answers)) {
     const int x = int(*pixel % settings.width), y = int(*pixel / settings.width);
     throw ValidationError(sweep_kind_name(kind) + " N=" + std::to_string(n) + ": pixel (" + std::to_string(x) + ", " +

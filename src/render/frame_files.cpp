@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/json_writer.h"
 
 namespace raycast {
 namespace {
@@ -18,8 +19,27 @@ std::vector<float> flatten(const std::vector<Vec3f>& pixels) {
 
 }  // namespace
 
+RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms, const RenderStats& stats) {
+  return RenderRecord{scene.path, scene.shapes.size(), scene.triangle_count, accel, build_ms, stats};
+}
+
+std::string render_json(const RenderRecord& record, int width, int height) {
+  return JsonObject()
+      .add("scene", record.scene)
+      .add("width", width)
+      .add("height", height)
+      .add("accel", accel_name(record.accel))
+      .add("threads", record.stats.threads)
+      .add("shapes", record.shapes)
+      .add("triangles", record.triangles)
+      .add("build_ms", record.build_ms)
+      .add("render_ms", record.stats.render_ms)
+      .add("rays_per_s", rays_per_second(record.stats))
+      .str();
+}
+
 std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
-                                           const std::string& render_json) {
+                                           const RenderRecord& record) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error || !std::filesystem::is_directory(dir))
@@ -35,7 +55,7 @@ std::vector<std::string> write_frame_files(const std::string& dir, const Frame& 
   write_pfm(path_of("diffuse.pfm"), frame.width, frame.height, 3, flatten(frame.diffuse));
   write_pfm(path_of("depth.pfm"), frame.width, frame.height, 1, frame.depth);
   write_pfm(path_of("normal.pfm"), frame.width, frame.height, 3, flatten(frame.normal));
-  write_file_atomically(path_of("render.json"), render_json + "\n");
+  write_file_atomically(path_of("render.json"), render_json(record, frame.width, frame.height) + "\n");
   for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm", "render.json"}) written.push_back(path_of(name));
   return written;
 }

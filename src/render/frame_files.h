@@ -4,13 +4,31 @@
 #include <string>
 #include <vector>
 
+#include "accel/accel_kinds.h"
 #include "render/frame.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
 
 namespace raycast {
 
-// Creates dir if missing and writes diffuse/depth/normal .png and .pfm and render.json (whose
-// text is render_json), each atomically. Returns the paths written. Throws FileError.
+// What render.json says about the render whose images lie beside it.
+struct RenderRecord {
+  std::string scene;           // the scene file
+  std::size_t shapes = 0;      // in the scene
+  std::size_t triangles = 0;   // of which mesh triangles
+  AccelKind accel = AccelKind::kLinear;
+  double build_ms = 0;         // building the accelerator, apart from the render
+  RenderStats stats;           // the render itself
+};
+
+RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms, const RenderStats& stats);
+
+// render.json's text for a frame of width x height pixels.
+std::string render_json(const RenderRecord& record, int width, int height);
+
+// Creates dir if missing and writes diffuse/depth/normal .png and .pfm and render.json, each
+// atomically. Returns the paths written. Throws FileError.
 std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
-                                           const std::string& render_json);
+                                           const RenderRecord& record);
 
 }  // namespace raycast

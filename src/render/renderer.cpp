@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/stopwatch.h"
+
 namespace raycast {
 namespace {
 
@@ -38,6 +40,10 @@ void shade_block(const Scene& scene, const Camera& camera, const Accelerator& ac
 
 }  // namespace
 
+double rays_per_second(const RenderStats& stats) {
+  return stats.render_ms > 0 ? double(stats.rays) / (stats.render_ms / 1000.0) : 0.0;
+}
+
 int resolve_thread_count(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -45,8 +51,7 @@ int resolve_thread_count(int requested) {
 
 RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
                    Frame& frame, const RenderOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  const Stopwatch pass;
   frame.resize(width, height);
   const int step = std::max(1, options.preview_step);
   const int rows_total = (height + step - 1) / step;  // rows of blocks
@@ -93,7 +98,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
 
   stats.rays = rays.load();
   stats.cancelled = rows_done.load() < rows_total;
-  stats.render_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  stats.render_ms = pass.elapsed_ms();
   return stats;
 }
 

@@ -13,7 +13,7 @@ namespace raycast {
 struct RenderOptions {
   int threads = 0;                            // worker threads; 0 means one per hardware core
   int preview_step = 1;                       // > 1: trace every step-th pixel of every step-th row and fill the block
-  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their row
+  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their pixel
   // Called on the calling thread about every 50 ms with rows finished and rows in all.
   std::function<void(int rows_done, int rows_total)> progress;
   // Called on a worker thread as soon as pixel rows [first_y, first_y + rows) of the frame are
@@ -27,6 +27,8 @@ struct RenderStats {
   int threads = 0;         // worker threads actually used
   bool cancelled = false;  // true if the pass stopped early; the frame is then incomplete
 };
+
+double rays_per_second(const RenderStats& stats);  // 0 for a pass that took no time
 
 // Renders scene as seen by camera into frame (resized to width x height). Rows are handed to
 // workers one at a time, and each pixel's value depends only on its own ray, so the result is

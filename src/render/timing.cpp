@@ -1,35 +1,28 @@
 #include "render/timing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <numeric>
 
-#include "accel/accelerator.h"
 #include "core/json_writer.h"
+#include "core/statistics.h"
 #include "render/renderer.h"
 
 namespace raycast {
-namespace {
 
-double average(const std::vector<double>& values) {
-  if (values.empty()) return 0;
-  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+double TimedAccel::average_ms() const { return average(pass_ms); }
+double TimedAccel::median_ms() const { return median(pass_ms); }
+
+const TimedAccel& TimingResult::column(AccelKind kind) const {
+  return *std::find_if(columns.begin(), columns.end(), [kind](const TimedAccel& c) { return c.kind == kind; });
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 ? values[mid] : (values[mid - 1] + values[mid]) / 2;
+double TimingResult::speedup(AccelKind kind) const {
+  return columns.front().average_ms() / column(kind).average_ms();
 }
 
-}  // namespace
-
-double TimingResult::linear_avg_ms() const { return average(linear_ms); }
-double TimingResult::kdbvh_avg_ms() const { return average(kdbvh_ms); }
-double TimingResult::linear_median_ms() const { return median(linear_ms); }
-double TimingResult::kdbvh_median_ms() const { return median(kdbvh_ms); }
+double TimingResult::median_speedup(AccelKind kind) const {
+  return columns.front().median_ms() / column(kind).median_ms();
+}
 
 TimingResult run_timing(const Scene& scene, int width, int height, const TimingOptions& options) {
   TimingResult result;
@@ -38,38 +31,64 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
   result.height = height;
   result.threads = resolve_thread_count(options.threads);
 
-  const auto build_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<Accelerator> kdbvh = make_accelerator(AccelKind::kKdBvh, scene.shapes);
-  result.kdbvh_build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
-  const std::unique_ptr<Accelerator> linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  std::vector<std::unique_ptr<Accelerator>> structures;
+  for (const AccelInfo& info : accel_table()) {
+    BuiltAccelerator built = build_accelerator(info.kind, scene.shapes);
+    structures.push_back(std::move(built.structure));
+    result.columns.push_back(TimedAccel{info.kind, {}, built.build_ms});
+  }
 
-  // Passes alternate linear, kdbvh, linear, ... so that a slow spell on a shared machine
-  // hits both columns rather than one.
+  // Passes take turns between the kinds, so that a slow spell on a shared machine hits every
+  // column rather than one.
   Frame frame;
-  const int total = 2 * options.passes;
+  const int kinds = int(structures.size());
+  const int total = kinds * options.passes;
   for (int pass = 0; pass < options.passes; ++pass) {
-    for (const Accelerator* accel : {linear.get(), kdbvh.get()}) {
-      const int done = 2 * pass + (accel == kdbvh.get());
+    for (int k = 0; k < kinds; ++k) {
+      const int done = kinds * pass + k;
       RenderOptions render_options;
       render_options.threads = options.threads;
       render_options.cancel = options.cancel;
       if (options.progress) {
-        const std::string stage = "pass " + std::to_string(pass + 1) + " " + accel->name();
+        const std::string stage = "pass " + std::to_string(pass + 1) + " " + accel_name(result.columns[k].kind);
         render_options.progress = [&, stage, done](int rows_done, int rows_total) {
           options.progress((done + double(rows_done) / rows_total) / total, stage);
         };
       }
-      const RenderStats stats = render(scene, scene.camera, *accel, width, height, frame, render_options);
+      const RenderStats stats = render(scene, scene.camera, *structures[k], width, height, frame, render_options);
       if (stats.cancelled) {
         result.cancelled = true;
         return result;
       }
-      (accel == linear.get() ? result.linear_ms : result.kdbvh_ms).push_back(stats.render_ms);
+      result.columns[k].pass_ms.push_back(stats.render_ms);
     }
   }
   return result;
 }
+
+namespace {
+
+// One row of the table: a label, then one number per column.
+std::string table_row(const char* label, const std::vector<double>& values) {
+  std::string row;
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%-5s", label);
+  row += cell;
+  for (double value : values) {
+    std::snprintf(cell, sizeof cell, " %13.1f", value);
+    row += cell;
+  }
+  return row + "\n";
+}
+
+template <typename Value>
+std::vector<double> per_column(const TimingResult& r, Value value) {
+  std::vector<double> values;
+  for (const TimedAccel& column : r.columns) values.push_back(value(column));
+  return values;
+}
+
+}  // namespace
 
 std::string timing_table(const TimingResult& r) {
   std::string text;
@@ -77,36 +96,54 @@ std::string timing_table(const TimingResult& r) {
   std::snprintf(line, sizeof line, "%s, %dx%d, %d thread%s\n", r.scene.c_str(), r.width, r.height, r.threads,
                 r.threads == 1 ? "" : "s");
   text += line;
-  text += "pass   linear ms    KdBVH ms\n";
-  for (std::size_t i = 0; i < r.linear_ms.size() && i < r.kdbvh_ms.size(); ++i) {
-    std::snprintf(line, sizeof line, "%4zu %11.1f %11.1f\n", i + 1, r.linear_ms[i], r.kdbvh_ms[i]);
+  text += "pass ";
+  for (const TimedAccel& column : r.columns) {
+    std::snprintf(line, sizeof line, " %13s", (accel_name(column.kind) + " ms").c_str());
     text += line;
   }
-  std::snprintf(line, sizeof line,
-                "avg  %11.1f %11.1f\nmed  %11.1f %11.1f\nspeedup factor %.1f (of the averages; %.1f of the medians)\n"
-                "KdBVH build %.1f ms\n",
-                r.linear_avg_ms(), r.kdbvh_avg_ms(), r.linear_median_ms(), r.kdbvh_median_ms(), r.speedup(),
-                r.linear_median_ms() / r.kdbvh_median_ms(), r.kdbvh_build_ms);
-  text += line;
+  text += "\n";
+  const std::size_t passes = r.columns.empty() ? 0 : r.columns.front().pass_ms.size();
+  for (std::size_t i = 0; i < passes; ++i)
+    text += table_row(std::to_string(i + 1).c_str(), per_column(r, [i](const TimedAccel& c) { return c.pass_ms[i]; }));
+  text += table_row("avg", per_column(r, [](const TimedAccel& c) { return c.average_ms(); }));
+  text += table_row("med", per_column(r, [](const TimedAccel& c) { return c.median_ms(); }));
+  text += table_row("build", per_column(r, [](const TimedAccel& c) { return c.build_ms; }));
+  for (std::size_t k = 1; k < r.columns.size(); ++k) {
+    const AccelKind kind = r.columns[k].kind;
+    std::snprintf(line, sizeof line, "%s speedup factor %.1f (of the averages; %.1f of the medians)\n",
+                  accel_name(kind).c_str(), r.speedup(kind), r.median_speedup(kind));
+    text += line;
+  }
   return text;
 }
 
 std::string timing_json(const TimingResult& r) {
-  return JsonObject()
-      .add("scene", r.scene)
-      .add("width", r.width)
-      .add("height", r.height)
-      .add("threads", r.threads)
-      .add("passes", r.linear_ms.size())
-      .add("linear_ms", r.linear_ms)
-      .add("kdbvh_ms", r.kdbvh_ms)
-      .add("linear_avg_ms", r.linear_avg_ms())
-      .add("kdbvh_avg_ms", r.kdbvh_avg_ms())
-      .add("speedup", r.speedup())
-      .add("linear_median_ms", r.linear_median_ms())
-      .add("kdbvh_median_ms", r.kdbvh_median_ms())
-      .add("kdbvh_build_ms", r.kdbvh_build_ms)
-      .str();
+  JsonObject json;
+  json.add("scene", r.scene).add("width", r.width).add("height", r.height).add("threads", r.threads);
+  json.add("passes", r.columns.empty() ? std::size_t(0) : r.columns.front().pass_ms.size());
+  for (const TimedAccel& column : r.columns) {
+    const std::string name = accel_name(column.kind);
+    json.add(name + "_ms", column.pass_ms)
+        .add(name + "_avg_ms", column.average_ms())
+        .add(name + "_median_ms", column.median_ms())
+        .add(name + "_build_ms", column.build_ms);
+    if (&column != &r.columns.front()) json.add(name + "_speedup", r.speedup(column.kind));
+  }
+  return json.str();
+}
+
+std::string timing_summary(const TimingResult& r) {
+  std::string text = "timing:";
+  char part[96];
+  for (const TimedAccel& column : r.columns) {
+    if (&column == &r.columns.front())
+      std::snprintf(part, sizeof part, " %s %.1f ms", accel_name(column.kind).c_str(), column.average_ms());
+    else
+      std::snprintf(part, sizeof part, ", %s %.1f ms (%.1fx)", accel_name(column.kind).c_str(), column.average_ms(),
+                    r.speedup(column.kind));
+    text += part;
+  }
+  return text;
 }
 
 }  // namespace raycast

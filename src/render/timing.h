@@ -1,28 +1,38 @@
-// The course's timing comparison: the same frame rendered with the linear list and the KdBVH.
+// The course's timing comparison: the same frame rendered with every accelerator kind, the
+// linear list first as the reference.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "accel/accel_kinds.h"
 #include "scene/scene.h"
 
 namespace raycast {
 
+// One accelerator's column of the table.
+struct TimedAccel {
+  AccelKind kind = AccelKind::kLinear;
+  std::vector<double> pass_ms;  // one wall-clock time per pass
+  double build_ms = 0;          // building the structure, apart from the passes
+
+  double average_ms() const;
+  double median_ms() const;
+};
+
 struct TimingResult {
-  std::string scene;              // scene file
-  int width = 0, height = 0;      // pixels
-  int threads = 1;                // render threads of every pass
-  std::vector<double> linear_ms;  // one wall-clock time per pass
-  std::vector<double> kdbvh_ms;
-  double kdbvh_build_ms = 0;  // building the tree, apart from the passes
+  std::string scene;               // scene file
+  int width = 0, height = 0;       // pixels
+  int threads = 1;                 // render threads of every pass
+  std::vector<TimedAccel> columns;  // in accel_table() order: columns[0] is the linear list
   bool cancelled = false;
 
-  double linear_avg_ms() const;
-  double kdbvh_avg_ms() const;
-  double linear_median_ms() const;
-  double kdbvh_median_ms() const;
-  double speedup() const { return linear_avg_ms() / kdbvh_avg_ms(); }
+  const TimedAccel& column(AccelKind kind) const;
+  // How many times faster than the linear list, of the averages and of the medians.
+  double speedup(AccelKind kind) const;
+  double median_speedup(AccelKind kind) const;
 };
 
 struct TimingOptions {
@@ -33,9 +43,12 @@ struct TimingOptions {
   std::function<void(double fraction, const std::string& stage)> progress;
 };
 
+// Every kind of accel_table(), each pass in turn: pass 1 of each, then pass 2 of each, ...
 TimingResult run_timing(const Scene& scene, int width, int height, const TimingOptions& options);
 
 std::string timing_table(const TimingResult& result);  // the course report's table, as text
 std::string timing_json(const TimingResult& result);   // one JSON object
+// One line for the overlay: each kind's average and the speed-ups.
+std::string timing_summary(const TimingResult& result);
 
 }  // namespace raycast

@@ -20,8 +20,7 @@ class Shape {
   virtual Box3 bounds() const = 0;
 };
 
-// The shape's bounds rounded outwards to float, for Eigen's KdBVH<float, 3, Shape*>.
-// Declared here, in the shapes' namespace, so that Eigen finds it by argument-dependent lookup.
+// The shape's bounds rounded outwards to float: the boxes of Eigen's KdBVH<float, 3, ...>.
 Eigen::AlignedBox3f bounding_box(const Shape* shape);
 
 }  // namespace raycast

@@ -1,4 +1,4 @@
-#include "app/egl_context.h"
+#include "gl/egl_context.h"
 
 // GLEW must come before every other GL header, and clang-format must not sort it after them.
 #include <GL/glew.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/headless_glew.h"
+#include "gl/glew_init.h"
 
 namespace raycast {
 namespace {
@@ -43,7 +43,7 @@ std::string egl_error(const std::string& call) {
 EglHeadlessContext::EglHeadlessContext(int width, int height) {
   try {
     create_context();
-    init_glew_headless(name());
+    init_glew(name());
     create_framebuffer(width, height);
   } catch (...) {
     release();

@@ -1,6 +1,8 @@
-#include "app/overlay_text.h"
+#include "viewer/overlay_text.h"
 
 #include <cstdio>
+
+#include "viewer/key_table.h"
 
 namespace raycast {
 
@@ -8,9 +10,9 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
                                        double rays_per_s, const std::string& status) {
   std::vector<std::string> lines;
   lines.push_back(scene_name);
-  // Each setting on its own line, beside the keys that change it.
-  lines.push_back("mode  " + image_mode_name(state.mode) + "  [1 2 3, m]");
-  lines.push_back("accel " + accel_name(state.accel) + "  [b]");
+  // Each setting on its own line, beside the keys that change it (from the key table).
+  lines.push_back("mode  " + image_mode_name(state.mode) + "  [" + keys_for(KeyTopic::kMode) + "]");
+  lines.push_back("accel " + accel_name(state.accel) + "  [" + keys_for(KeyTopic::kAccel) + "]");
   char timing[96];
   if (render_ms > 0)
     std::snprintf(timing, sizeof timing, "render %.1f ms, %.2f Mrays/s", render_ms, rays_per_s / 1e6);
@@ -18,7 +20,8 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
     std::snprintf(timing, sizeof timing, "render: not finished yet");
   lines.push_back(timing);
   if (!status.empty()) lines.push_back(status);
-  lines.push_back(state.help ? "h: hide the keys" : "h: list the keys");
+  const std::string help_keys = keys_for(KeyTopic::kHelp);
+  lines.push_back(help_keys + (state.help ? ": hide the keys" : ": list the keys"));
   return lines;
 }
 

@@ -1,39 +1,40 @@
-#include "app/viewer_session.h"
+#include "viewer/viewer_session.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <utility>
 
-#include "app/batch.h"
 #include "core/atomic_file.h"
 #include "render/frame_files.h"
 #include "scene/scene_file.h"
+#include "viewer/key_table.h"
 
 namespace raycast {
 
-bool busy(const Viewer& v) { return v.job.running() || v.timing.running(); }
-
-const Accelerator& accelerator(Viewer& v, AccelKind kind) {
-  const int i = int(kind);
-  if (!v.accelerators[i]) {
-    const auto start = Clock::now();
-    v.accelerators[i] = make_accelerator(kind, v.scene.shapes);
-    v.build_ms[i] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  }
-  return *v.accelerators[i];
+ViewerSession::ViewerSession(Scene scene_, const ViewerSettings& settings_)
+    : scene(std::move(scene_)), settings(settings_), job(settings_.threads) {
+  scene_name = std::filesystem::path(scene.path).filename().string();
+  state.accel = settings.accel;
+  state.camera = scene.camera;
+  window_width = render_width = settings.width;
+  window_height = render_height = settings.height;
 }
 
-double rays_per_s(const RenderStats& stats) {
-  return stats.render_ms > 0 ? double(stats.rays) / (stats.render_ms / 1000.0) : 0.0;
+bool busy(const ViewerSession& v) { return v.job.running() || v.timing.running(); }
+
+const Accelerator& accelerator(ViewerSession& v, AccelKind kind) {
+  auto built = v.accelerators.find(kind);
+  if (built == v.accelerators.end()) built = v.accelerators.emplace(kind, build_accelerator(kind, v.scene.shapes)).first;
+  return *built->second.structure;
 }
 
-void request_render(Viewer& v, int step) {
+void request_render(ViewerSession& v, int step) {
   v.render_wanted = true;
   v.wanted_step = step;
 }
 
-void start_render(Viewer& v) {
+void start_render(ViewerSession& v) {
   if (v.timing.running()) {
     v.timing.request_cancel();
     std::printf("timing cancelled: a new render started\n");
@@ -49,14 +50,13 @@ void start_render(Viewer& v) {
 
 namespace {
 
-void write_images_now(Viewer& v) {
-  const std::string dir = v.options.write_dir.value_or("out");
+void write_images_now(ViewerSession& v) {
+  const std::string& dir = v.settings.write_dir;
   const PassResult& pass = *v.last_full;
   try {
-    const std::vector<std::string> paths =
-        write_frame_files(dir, v.job.frame(), v.options.depth_range,
-                          render_json(v.scene, v.state.accel, pass.width, pass.height, pass.stats.threads,
-                                      v.build_ms[int(v.state.accel)], pass.stats.render_ms, pass.stats.rays));
+    const RenderRecord record =
+        render_record(v.scene, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
+    const std::vector<std::string> paths = write_frame_files(dir, v.job.frame(), v.settings.depth_range, record);
     std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", paths.size(), pass.width, pass.height,
                 accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
     v.message = "wrote " + dir + "/";
@@ -68,22 +68,21 @@ void write_images_now(Viewer& v) {
 
 }  // namespace
 
-void write_images_when_ready(Viewer& v) {
+void write_images_when_ready(ViewerSession& v) {
   if (v.frame_complete && !v.render_wanted && !v.refine_pending && v.last_full) return write_images_now(v);
   v.write_pending = true;
   if (!v.job.running() && !v.render_wanted) request_render(v, 1);
   std::printf("p: the render is not finished; writing when it is\n");
 }
 
-void reload(Viewer& v) {
+void reload(ViewerSession& v) {
   std::vector<std::string> warnings;
   try {
     Scene fresh = load_scene(v.scene.path, warnings);
     for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     v.job.cancel();  // the job and the accelerators point into the old scene
     v.timing.cancel();
-    v.accelerators[0].reset();
-    v.accelerators[1].reset();
+    v.accelerators.clear();
     v.scene = std::move(fresh);
     v.state.camera = v.scene.camera;
     v.message = "reloaded";
@@ -96,19 +95,19 @@ void reload(Viewer& v) {
   }
 }
 
-void start_timing(Viewer& v) {
+void start_timing(ViewerSession& v) {
   if (v.job.running()) {
     v.job.cancel();
     v.resume_after_timing = true;
   }
-  const int threads = v.options.threads > 0 ? v.options.threads : 1;  // as --time: single-threaded
-  std::printf("t: timing linear vs kdbvh, %d passes each, %dx%d, %d thread%s...\n", kTimingPasses, v.render_width,
-              v.render_height, threads, threads == 1 ? "" : "s");
+  const int threads = v.settings.threads > 0 ? v.settings.threads : 1;  // as --time: single-threaded
+  std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s...\n", accel_names(", ").c_str(), kTimingPasses,
+              v.render_width, v.render_height, threads, threads == 1 ? "" : "s");
   v.timing.start(v.scene, v.render_width, v.render_height, kTimingPasses, threads);
 }
 
 // A finished pass: remember it, print its time, and write images that `p` asked for.
-void pass_finished(Viewer& v, const PassResult& pass) {
+void pass_finished(ViewerSession& v, const PassResult& pass) {
   if (pass.stats.cancelled) {
     v.message = "render cancelled";
     return;
@@ -117,10 +116,10 @@ void pass_finished(Viewer& v, const PassResult& pass) {
   v.last_full = pass;
   v.frame_complete = true;
   v.message.clear();
-  if (!v.options.quiet || v.print_next_time)
+  if (!v.settings.quiet || v.print_next_time)
     std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", v.print_next_time ? "b: " : "",
                 accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
-                pass.stats.threads == 1 ? "" : "s", rays_per_s(pass.stats) / 1e6);
+                pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
   v.print_next_time = false;
   if (v.write_pending) {
     v.write_pending = false;
@@ -128,21 +127,18 @@ void pass_finished(Viewer& v, const PassResult& pass) {
   }
 }
 
-void timing_finished(Viewer& v, const TimingResult& result) {
+void timing_finished(ViewerSession& v, const TimingResult& result) {
   if (result.cancelled) {
     v.message = "timing cancelled";
   } else {
     std::fputs(timing_table(result).c_str(), stdout);
-    char line[160];
-    std::snprintf(line, sizeof line, "timing: linear %.1f ms, kdbvh %.1f ms, speedup %.1fx", result.linear_avg_ms(),
-                  result.kdbvh_avg_ms(), result.speedup());
-    v.message = line;
+    v.message = timing_summary(result);
   }
   if (v.resume_after_timing) request_render(v, 1);
   v.resume_after_timing = false;
 }
 
-std::string status_text(const Viewer& v) {
+std::string status_text(const ViewerSession& v) {
   char text[160];
   if (v.timing.running()) {
     std::snprintf(text, sizeof text, "timing %.0f%% (%s), Esc cancels", 100 * v.timing.fraction(),
@@ -158,7 +154,7 @@ std::string status_text(const Viewer& v) {
   return v.message;
 }
 
-std::string title_text(const Viewer& v) {
+std::string title_text(const ViewerSession& v) {
   std::string title = "raycast \xe2\x80\x94 " + v.scene_name + " \xe2\x80\x94 " + image_mode_name(v.state.mode) +
                       " \xe2\x80\x94 " + accel_name(v.state.accel) + " \xe2\x80\x94 ";
   char tail[64];

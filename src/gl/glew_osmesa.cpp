@@ -1,4 +1,4 @@
-#include "app/glew_osmesa.h"
+#include "gl/glew_osmesa.h"
 
 #include <dlfcn.h>
 

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "gl/glew_init.h"
+
 namespace raycast {
 
-class HeadlessError : public std::runtime_error {
+class HeadlessError : public GlError {
  public:
-  using std::runtime_error::runtime_error;
+  using GlError::GlError;
 };
 
 class HeadlessContext {

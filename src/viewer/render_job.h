@@ -1,5 +1,5 @@
-// The window's background work: a render pass (or the timing table) on its own thread, which
-// the GUI thread polls, cancels and restarts. No GL here; the tests drive it directly.
+// The window's background render: a pass on its own thread, which the GUI thread polls,
+// cancels and restarts. No GL here; the tests drive it directly.
 #pragma once
 
 #include <atomic>
@@ -10,18 +10,11 @@
 #include <thread>
 #include <vector>
 
+#include "core/image_io.h"
 #include "render/frame.h"
 #include "render/renderer.h"
-#include "render/timing.h"
 
 namespace raycast {
-
-// One image of the shown frame, as the display wants it.
-struct RgbImage {
-  int width = 0;                  // pixels
-  int height = 0;                 // pixels
-  std::vector<std::uint8_t> rgb;  // 8-bit RGB, top row first (to_rgb8)
-};
 
 // How a pass that ended went.
 struct PassResult {
@@ -39,7 +32,7 @@ class RenderJob {
   RenderJob& operator=(const RenderJob&) = delete;
 
   // Cancels and joins the running pass, then starts a new one. The renderer checks the cancel
-  // flag after every row, so this waits for one row per thread at most. scene and accelerator
+  // flag after every pixel, so this waits for one pixel per thread at most. scene and accelerator
   // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
   void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
              int preview_step = 1);
@@ -53,7 +46,7 @@ class RenderJob {
   bool take_dirty() { return dirty_.exchange(false); }
   // The shown frame in one image mode: the finished rows of the running pass over what the
   // previous pass of the same size left. All modes come from the same pass.
-  RgbImage snapshot(ImageMode mode, const DepthRange& depth_range) const;
+  ByteImage snapshot(ImageMode mode, const DepthRange& depth_range) const;  // RGB, top row first
   Frame frame() const;  // a copy of the shown frame
 
   // The result of the pass that ended since the last call, once. A pass that start() cut
@@ -74,38 +67,6 @@ class RenderJob {
   mutable std::mutex mutex_;            // guards shown_ and finished_
   Frame shown_;                         // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
-};
-
-// The `t` key: run_timing (linear vs KdBVH, the --time table) on a background thread.
-class TimingJob {
- public:
-  TimingJob() = default;
-  ~TimingJob() { cancel(); }
-  TimingJob(const TimingJob&) = delete;
-  TimingJob& operator=(const TimingJob&) = delete;
-
-  // Cancels and joins any running timing, then starts one. scene must outlive it.
-  void start(const Scene& scene, int width, int height, int passes, int threads);
-  void cancel();  // stops the running timing (if any) and joins it
-  // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
-  // running() turns false once the pass in progress has seen the flag.
-  void request_cancel() { cancel_ = true; }
-
-  bool running() const { return running_.load(); }
-  double fraction() const;    // work done, in [0, 1]
-  std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"
-
-  // The result of the timing that ended since the last call, once (cancelled set if Esc).
-  std::optional<TimingResult> take_finished();
-
- private:
-  std::thread thread_;
-  std::atomic<bool> cancel_{false};
-  std::atomic<bool> running_{false};
-  mutable std::mutex mutex_;  // guards the members below
-  double fraction_ = 0;
-  std::string stage_;
-  std::optional<TimingResult> finished_;
 };
 
 }  // namespace raycast

@@ -1,7 +1,7 @@
-// The GLUT window: the only file that includes GLUT. Callbacks only change the Viewer's state
+// The GLUT window: the only file that includes GLUT. Callbacks only change the session's state
 // and ask for a redisplay; a timer polls the background render and timing jobs, uploads the
 // rows they finished and keeps the title and overlay up to date.
-#include "app/viewer.h"
+#include "viewer/glut_window.h"
 
 // GLEW must come before every other GL header, and clang-format must not sort it after them.
 #include <GL/glew.h>
@@ -18,16 +18,12 @@
 #include <thread>
 #include <utility>
 
-#include "app/batch.h"
-#include "app/camera_turn.h"
-#include "app/display.h"
-#include "app/overlay_text.h"
-#include "app/render_job.h"
-#include "app/viewer_session.h"
-#include "app/viewer_state.h"
-#include "core/atomic_file.h"
-#include "render/frame_files.h"
-#include "scene/scene_file.h"
+#include "gl/display.h"
+#include "gl/glew_init.h"
+#include "viewer/camera_turn.h"
+#include "viewer/key_table.h"
+#include "viewer/overlay_text.h"
+#include "viewer/viewer_session.h"
 
 // Last: Xlib's macros (Success, None, Status, ...) must not reach the headers above.
 #include <X11/Xlib.h>
@@ -42,41 +38,49 @@ constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time be
 constexpr int kPreviewStep = 4;          // a moving camera traces every 4th pixel of every 4th row
 constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
 
-Viewer* g_viewer = nullptr;  // the one pointer GLUT's plain-function callbacks need
+// The session and the GL objects that show it; the session itself holds no GL.
+struct Window {
+  ViewerSession session;
+  std::unique_ptr<Display> display;  // null once quitting (deleted while the context is current)
+};
 
-void quit(Viewer& v) {
+Window* g_window = nullptr;  // the one pointer GLUT's plain-function callbacks need
+
+void quit(ViewerSession& v) {
   v.quitting = true;
   v.job.cancel();
-  v.timing.request_cancel();  // run_viewer joins it once the main loop returns
-  v.display.reset();          // while the context is still current
+  v.timing.request_cancel();  // run_window joins it once the main loop returns
+  g_window->display.reset();  // while the context is still current
   glutLeaveMainLoop();
 }
 
 // ---- GLUT callbacks ----
 
 void on_display() {
-  Viewer& v = *g_viewer;
-  if (!v.display) return;
+  ViewerSession& v = g_window->session;
+  Display* display = g_window->display.get();
+  if (!display) return;
   if (v.image_stale) {
-    const RgbImage image = v.job.snapshot(v.state.mode, v.options.depth_range);
+    const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range);
     if (image.width > 0) {  // nothing to show before the first pass has started
-      v.display->set_image(image.width, image.height, image.rgb);
+      display->set_image(image.width, image.height, image.values);
       v.image_stale = false;
     }
   }
   std::vector<std::string> lines;
   if (v.state.overlay) {
     const double ms = v.last_full ? v.last_full->stats.render_ms : 0;
-    lines = overlay_lines(v.scene_name, v.state, ms, v.last_full ? rays_per_s(v.last_full->stats) : 0, status_text(v));
+    lines = overlay_lines(v.scene_name, v.state, ms, v.last_full ? rays_per_second(v.last_full->stats) : 0,
+                          status_text(v));
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
-  v.display->draw(v.window_width, v.window_height, lines);
+  display->draw(v.window_width, v.window_height, lines);
   glutSwapBuffers();
 }
 
 void on_reshape(int width, int height) {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   v.window_width = std::max(1, width);
   v.window_height = std::max(1, height);
   v.resize_pending = v.window_width != v.render_width || v.window_height != v.render_height;
@@ -85,7 +89,7 @@ void on_reshape(int width, int height) {
 }
 
 void on_key(unsigned char key, int, int) {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   if (v.quitting) return;
   switch (handle_key(v.state, key, busy(v))) {
     case ViewerAction::kNone: return;
@@ -118,7 +122,7 @@ void on_key(unsigned char key, int, int) {
 }
 
 void on_mouse(int button, int button_state, int x, int y) {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   if (button != GLUT_LEFT_BUTTON) return;
   v.dragging = button_state == GLUT_DOWN;
   v.drag_x = x;
@@ -127,7 +131,7 @@ void on_mouse(int button, int button_state, int x, int y) {
 }
 
 void on_motion(int x, int y) {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   if (!v.dragging || v.quitting) return;
   // Dragging right turns the view right (a negative yaw about z); dragging up looks up.
   v.state.camera.orientation =
@@ -140,7 +144,7 @@ void on_motion(int x, int y) {
 }
 
 void on_timer(int) {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   if (v.quitting) return;
   const Clock::time_point now = Clock::now();
   if (v.resize_pending && now - v.last_resize >= kResizeSettle) {
@@ -173,11 +177,11 @@ void on_timer(int) {
 }
 
 void on_close() {
-  Viewer& v = *g_viewer;
+  ViewerSession& v = g_window->session;
   v.quitting = true;
   v.job.cancel();
   v.timing.request_cancel();
-  v.display.reset();
+  g_window->display.reset();
 }
 
 // An X connection of our own, opened to see whether there is a display at all. It stays open
@@ -191,7 +195,8 @@ using XConnection = std::unique_ptr<::Display, XConnectionCloser>;
 
 }  // namespace
 
-int run_viewer(Scene scene, const Options& options, const std::string& executable_path, int argc, char* argv[]) {
+int run_window(Scene scene, const ViewerSettings& settings, const std::string& executable_path, int argc,
+               char* argv[]) {
   XConnection x_check(XOpenDisplay(nullptr));
   if (!x_check) {
     std::fprintf(stderr,
@@ -201,15 +206,9 @@ int run_viewer(Scene scene, const Options& options, const std::string& executabl
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // render times reach a pipe as they happen
 
-  Viewer v(options.threads);
-  v.options = options;
-  v.scene = std::move(scene);
-  v.scene_name = std::filesystem::path(v.scene.path).filename().string();
-  v.state.accel = options.accel;
-  v.state.camera = v.scene.camera;
-  v.window_width = v.render_width = options.width.value_or(v.scene.width);
-  v.window_height = v.render_height = options.height.value_or(v.scene.height);
-  g_viewer = &v;
+  Window window{ViewerSession(std::move(scene), settings), nullptr};
+  ViewerSession& v = window.session;
+  g_window = &window;
 
   // Window and context: OpenGL 3.3 core, entry points through GLEW.
   glutInit(&argc, argv);
@@ -220,16 +219,12 @@ int run_viewer(Scene scene, const Options& options, const std::string& executabl
   glutCreateWindow("raycast");
   x_check.reset();
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
-  glewExperimental = GL_TRUE;
-  if (const GLenum error = glewInit(); error != GLEW_OK) {
-    std::fprintf(stderr, "raycast: glewInit failed: %s\n", reinterpret_cast<const char*>(glewGetErrorString(error)));
-    return 1;
-  }
-  glGetError();  // glewInit's core-profile probe leaves GL_INVALID_ENUM behind
   try {
-    v.display = std::make_unique<Display>(find_shader_dir(executable_path));
-  } catch (const DisplayError& error) {
+    init_glew("window");
+    window.display = std::make_unique<Display>(find_shader_dir(executable_path));
+  } catch (const std::runtime_error& error) {  // GlError or DisplayError
     std::fprintf(stderr, "raycast: %s\n", error.what());
+    g_window = nullptr;
     return 1;
   }
 
@@ -250,7 +245,7 @@ int run_viewer(Scene scene, const Options& options, const std::string& executabl
   // cancel flag after every pixel, so even a linear-list pass stops within milliseconds.
   v.job.cancel();
   v.timing.cancel();
-  g_viewer = nullptr;
+  g_window = nullptr;
   return 0;
 }
 

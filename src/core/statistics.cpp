@@ -1,8 +1,14 @@
-#include "bench/statistics.h"
+#include "core/statistics.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace raycast {
+
+double average(const std::vector<double>& values) {
+  if (values.empty()) return 0;
+  return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+}
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0;

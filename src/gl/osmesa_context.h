@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "app/headless_context.h"
+#include "gl/headless_context.h"
 
 namespace raycast {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer_state.h"
+#include "viewer/viewer_state.h"
 
 namespace raycast {
 

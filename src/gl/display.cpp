@@ -1,4 +1,4 @@
-#include "app/display.h"
+#include "gl/display.h"
 
 #include <GL/glew.h>
 

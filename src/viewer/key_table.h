@@ -1,24 +1,15 @@
-// What the window shows and how keys change it: plain state and a plain function, no GLUT,
-// so the window, the headless path (--keys) and the tests all share one key handler.
+// The window's keys: one table drives the key handler, `h` help, the overlay's key hints and
+// the README's key section (a test checks the README against it). No GLUT here.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "accel/accelerator.h"
-#include "render/image_mode.h"
-#include "scene/camera.h"
+#include "viewer/viewer_state.h"
 
 namespace raycast {
 
-struct ViewerState {
-  ImageMode mode = ImageMode::kDiffuse;  // the image on screen
-  AccelKind accel = AccelKind::kKdBvh;   // the structure renders use
-  bool overlay = true;                   // the text overlay is drawn
-  bool help = false;                     // the overlay lists the keys
-  Camera camera;                         // the view; starts as the scene's camera
-  double move_step = 0.1;                // world units one w/a/s/d/e/c press moves the eye
-};
+constexpr int kTimingPasses = 5;  // the `t` key's passes per accelerator
 
 // What the caller must do after a key changed the state.
 enum class ViewerAction {
@@ -26,20 +17,27 @@ enum class ViewerAction {
   kRedraw,      // draw again from the buffers already rendered (mode, overlay, help)
   kRender,      // cancel any render in progress and render again (accelerator changed)
   kMoveRender,  // the camera moved: cancel, render a coarse preview, then refine
-  kTime,        // run the linear-vs-KdBVH timing
+  kTime,        // run the timing of every accelerator
   kWrite,       // write the current images as --write would
   kReload,      // read the scene file again
   kCancel,      // Esc while busy: cancel the timing or render in progress
   kQuit,        // leave the program
 };
 
+// What a row of the table changes, so the overlay can show each setting beside its keys.
+enum class KeyTopic { kMode, kAccel, kTiming, kCamera, kWrite, kReload, kOverlay, kHelp, kQuit };
+
 struct KeyBinding {
+  KeyTopic topic;
   std::string keys;         // as shown to people, e.g. "1 2 3" or "q Esc"
   std::string description;  // one line
 };
 
-// Every key the viewer knows, in the order help lists them. README's key table matches it.
+// Every key the viewer knows, in the order help lists them.
 const std::vector<KeyBinding>& key_table();
+
+// The keys of the rows about topic, joined as help shows them ("1 2 3, m Tab").
+std::string keys_for(KeyTopic topic);
 
 // Applies key to state and says what follows. busy: a render or timing is running (Esc then
 // cancels instead of quitting). Keys are GLUT's ASCII codes: 9 is Tab, 27 is Esc.

@@ -1,4 +1,4 @@
-#include "app/osmesa_context.h"
+#include "gl/osmesa_context.h"
 
 #include <GL/glew.h>
 
@@ -10,8 +10,8 @@
 #endif
 #include <GL/osmesa.h>
 
-#include "app/glew_osmesa.h"
-#include "app/headless_glew.h"
+#include "gl/glew_osmesa.h"
+#include "gl/glew_init.h"
 
 namespace raycast {
 namespace {
@@ -55,7 +55,7 @@ OsMesaHeadlessContext::OsMesaHeadlessContext(int width, int height) : buffer_(st
       throw HeadlessError("osmesa: OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
                           std::to_string(height) + " buffer");
     set_glew_loads_from_osmesa(true);
-    init_glew_headless(name());
+    init_glew(name());
   } catch (...) {
     release();
     throw;

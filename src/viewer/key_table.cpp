@@ -1,4 +1,4 @@
-#include "app/viewer_state.h"
+#include "viewer/key_table.h"
 
 #include <cctype>
 #include <cstdio>
@@ -37,8 +37,8 @@ ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
-ViewerAction switch_accel(ViewerState& state, unsigned char, bool) {
-  state.accel = state.accel == AccelKind::kLinear ? AccelKind::kKdBvh : AccelKind::kLinear;
+ViewerAction next_accelerator(ViewerState& state, unsigned char, bool) {
+  state.accel = next_accel(state.accel);
   return ViewerAction::kRender;
 }
 
@@ -75,22 +75,24 @@ ViewerAction quit(ViewerState&, unsigned char key, bool busy) {
 
 const std::vector<KeyRule>& key_rules() {
   static const std::vector<KeyRule> rules = {
-      {"123", {"1 2 3", "show the diffuse, depth or normal image"}, set_mode},
-      {"m\t", {"m Tab", "next image mode"}, next_mode},
-      {"b", {"b", "switch linear <-> kdbvh; prints the render time"}, switch_accel},
+      {"123", {KeyTopic::kMode, "1 2 3", "show the diffuse, depth or normal image"}, set_mode},
+      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode"}, next_mode},
+      {"b", {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
+       next_accelerator},
       {"t",
-       {"t", "time linear vs kdbvh, 5 passes each (table)"},
+       {KeyTopic::kTiming, "t",
+        "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
-      {"wasdec", {"w a s d e c", "move forward, left, back, right, up, down"}, move},
+      {"wasdec", {KeyTopic::kCamera, "w a s d e c", "move forward, left, back, right, up, down"}, move},
       {"p",
-       {"p", "write the images into out/, as --write does"},
+       {KeyTopic::kWrite, "p", "write the images into out/, as --write does"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kWrite; }},
       {"r",
-       {"r", "reload the scene (an error keeps the old one)"},
+       {KeyTopic::kReload, "r", "reload the scene (an error keeps the old one)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kReload; }},
-      {"o", {"o", "overlay on/off"}, toggle_overlay},
-      {"h", {"h", "list the keys (here and in the overlay)"}, toggle_help},
-      {"q\x1b", {"q Esc", "quit; Esc first cancels a render or timing"}, quit},
+      {"o", {KeyTopic::kOverlay, "o", "overlay on/off"}, toggle_overlay},
+      {"h", {KeyTopic::kHelp, "h", "list the keys (here and in the overlay)"}, toggle_help},
+      {"q\x1b", {KeyTopic::kQuit, "q Esc", "quit; Esc first cancels a render or timing"}, quit},
   };
   return rules;
 }
@@ -114,6 +116,13 @@ const std::vector<KeyBinding>& key_table() {
     return bindings;
   }();
   return table;
+}
+
+std::string keys_for(KeyTopic topic) {
+  std::string keys;
+  for (const KeyBinding& binding : key_table())
+    if (binding.topic == topic) keys += (keys.empty() ? "" : ", ") + binding.keys;
+  return keys;
 }
 
 ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {

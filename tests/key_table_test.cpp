@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/viewer_state.h"
+#include "viewer/key_table.h"
 
 using namespace raycast;
 
@@ -79,16 +79,19 @@ TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> diffuse", "[viewer
   }
 }
 
-TEST_CASE("Keys: b switches kdbvh <-> linear and asks for a render", "[viewer][keys]") {
+TEST_CASE("Keys: b steps through every accelerator kind in table order and asks for a render", "[viewer][keys]") {
+  const std::vector<AccelInfo>& table = accel_table();
+  REQUIRE(table.size() >= 2);
   ViewerState state;
-  REQUIRE(state.accel == AccelKind::kKdBvh);
+  state.accel = table.front().kind;
   ViewerState expected = state;
-  REQUIRE(handle_key(state, 'b', false) == ViewerAction::kRender);
-  expected.accel = AccelKind::kLinear;
-  REQUIRE(same_state(state, expected));
-  REQUIRE(handle_key(state, 'b', true) == ViewerAction::kRender);
-  expected.accel = AccelKind::kKdBvh;
-  REQUIRE(same_state(state, expected));
+  // Once round the table and back to the first: every kind is reached, none twice.
+  for (std::size_t step = 1; step <= table.size(); ++step) {
+    REQUIRE(handle_key(state, 'b', step % 2 == 0) == ViewerAction::kRender);
+    expected.accel = table[step % table.size()].kind;
+    REQUIRE(same_state(state, expected));
+  }
+  REQUIRE(state.accel == table.front().kind);
 }
 
 TEST_CASE("Keys: t, p and r ask for the timing, a write and a reload without changing the state", "[viewer][keys]") {
@@ -160,7 +163,7 @@ TEST_CASE("Keys: o and h toggle the overlay and the key list, and only redraw", 
   REQUIRE(same_state(state, expected));
 }
 
-TEST_CASE("Keys: q quits; Esc cancels while busy and quits when idle", "[viewer][keys]") {
+TEST_CASE("Keys: q quits, and Esc cancels while busy and quits when idle", "[viewer][keys]") {
   const ViewerState before;
   ViewerState state = before;
   REQUIRE(handle_key(state, 'q', false) == ViewerAction::kQuit);

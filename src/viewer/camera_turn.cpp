@@ -1,4 +1,4 @@
-#include "app/camera_turn.h"
+#include "viewer/camera_turn.h"
 
 namespace raycast {
 

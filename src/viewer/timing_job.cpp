@@ -1,0 +1,56 @@
+#include "viewer/timing_job.h"
+
+namespace raycast {
+
+void TimingJob::start(const Scene& scene, int width, int height, int passes, int threads) {
+  cancel();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fraction_ = 0;
+    stage_ = "starting";
+    finished_.reset();
+  }
+  cancel_ = false;
+  running_ = true;
+  thread_ = std::thread([this, &scene, width, height, passes, threads] {
+    TimingOptions options;
+    options.passes = passes;
+    options.threads = threads;
+    options.cancel = &cancel_;
+    options.progress = [this](double fraction, const std::string& stage) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      fraction_ = fraction;
+      stage_ = stage;
+    };
+    TimingResult result = run_timing(scene, width, height, options);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = std::move(result);
+    }
+    running_ = false;
+  });
+}
+
+void TimingJob::cancel() {
+  cancel_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+double TimingJob::fraction() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return fraction_;
+}
+
+std::string TimingJob::stage() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stage_;
+}
+
+std::optional<TimingResult> TimingJob::take_finished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<TimingResult> result;
+  result.swap(finished_);
+  return result;
+}
+
+}  // namespace raycast

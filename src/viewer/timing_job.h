@@ -1,0 +1,47 @@
+// The `t` key's work: the timing of every accelerator (the --time table) on a background
+// thread, which the GUI thread polls and cancels without ever waiting for it.
+#pragma once
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "render/timing.h"
+#include "scene/scene.h"
+
+namespace raycast {
+
+class TimingJob {
+ public:
+  TimingJob() = default;
+  ~TimingJob() { cancel(); }
+  TimingJob(const TimingJob&) = delete;
+  TimingJob& operator=(const TimingJob&) = delete;
+
+  // Cancels and joins any running timing, then starts one. scene must outlive it.
+  void start(const Scene& scene, int width, int height, int passes, int threads);
+  void cancel();  // stops the running timing (if any) and joins it
+  // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
+  // running() turns false once the pass in progress has seen the flag.
+  void request_cancel() { cancel_ = true; }
+
+  bool running() const { return running_.load(); }
+  double fraction() const;    // work done, in [0, 1]
+  std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"
+
+  // The result of the timing that ended since the last call, once (cancelled set if Esc).
+  std::optional<TimingResult> take_finished();
+
+ private:
+  std::thread thread_;
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> running_{false};
+  mutable std::mutex mutex_;  // guards the members below
+  double fraction_ = 0;
+  std::string stage_;
+  std::optional<TimingResult> finished_;
+};
+
+}  // namespace raycast

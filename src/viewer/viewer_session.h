@@ -1,0 +1,68 @@
+// The window's state and the work its keys start, without GLUT or GL: renders, timing,
+// writing, reloading, and the text of the title and the status line. glut_window.cpp drives it
+// from GLUT's callbacks; the tests drive it directly.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include <map>
+
+#include "accel/accel_kinds.h"
+#include "scene/scene.h"
+#include "viewer/render_job.h"
+#include "viewer/timing_job.h"
+#include "viewer/viewer_settings.h"
+#include "viewer/viewer_state.h"
+
+namespace raycast {
+
+using Clock = std::chrono::steady_clock;
+
+struct ViewerSession {  // everything the window knows, apart from its GL objects
+  Scene scene;
+  ViewerSettings settings;
+  ViewerState state;
+  std::string scene_name;                             // the scene's file name
+  std::map<AccelKind, BuiltAccelerator> accelerators;  // built on first use
+  RenderJob job;
+  TimingJob timing;
+  int window_width = 0, window_height = 0;  // the viewport, pixels
+  int render_width = 0, render_height = 0;  // the size renders are made at
+  int pass_step = 1;                        // preview_step of the running pass
+  bool render_wanted = false;               // start a pass on the next tick
+  int wanted_step = 1;                      // its preview_step
+  bool resize_pending = false;              // the window size differs from render size
+  Clock::time_point last_resize;
+  bool refine_pending = false;  // a preview awaits its full render
+  Clock::time_point last_move;
+  bool dragging = false;                // the left button is down
+  int drag_x = 0, drag_y = 0;           // its last position, pixels
+  bool print_next_time = false;         // `b`: print the next render's time
+  bool write_pending = false;           // `p` waits for a complete frame
+  bool resume_after_timing = false;     // the timing interrupted a render
+  bool frame_complete = false;          // the shown frame is one full pass
+  bool image_stale = true;              // upload a new snapshot before drawing
+  std::optional<PassResult> last_full;  // the last complete full pass
+  std::string message;                  // the overlay's status when idle
+  std::string title;                    // what the title shows now
+  bool quitting = false;
+
+  // The scene's camera, the settings' accelerator and window size; nothing runs yet.
+  ViewerSession(Scene scene, const ViewerSettings& settings);
+};
+
+bool busy(const ViewerSession& v);                                 // a render or timing is running
+const Accelerator& accelerator(ViewerSession& v, AccelKind kind);  // built on first use
+void request_render(ViewerSession& v, int step);  // start a pass with this preview step on the next tick
+void start_render(ViewerSession& v);              // cancel any timing and start the requested pass
+void write_images_when_ready(ViewerSession& v);   // `p`: now if the frame is complete, else after it
+void reload(ViewerSession& v);                    // `r`: a new scene, or the old one and a message
+void start_timing(ViewerSession& v);              // `t`
+void pass_finished(ViewerSession& v, const PassResult& pass);
+void timing_finished(ViewerSession& v, const TimingResult& result);
+std::string status_text(const ViewerSession& v);  // the overlay's status line
+std::string title_text(const ViewerSession& v);   // the window title
+
+}  // namespace raycast

@@ -1,0 +1,21 @@
+// What the window is started with: the command line's choices that it needs, and nothing else.
+#pragma once
+
+#include <string>
+
+#include "accel/accel_kinds.h"
+#include "render/image_mode.h"
+
+namespace raycast {
+
+struct ViewerSettings {
+  int width = 0;   // the window's first size, pixels: the scene's `screen` or --size
+  int height = 0;  // pixels
+  AccelKind accel = AccelKind::kKdBvh;  // the first accelerator (`b` changes it)
+  int threads = 0;                      // render threads; 0 = all cores (the timing uses 1)
+  DepthRange depth_range;               // t shown black and white in the depth image
+  bool quiet = false;                   // no render times on stdout
+  std::string write_dir = "out";        // where `p` writes
+};
+
+}  // namespace raycast

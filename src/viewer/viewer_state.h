@@ -1,0 +1,20 @@
+// What the window shows: the image mode, the accelerator, the overlay and the camera. Plain
+// state that the key handler changes, shared by the window, --headless --keys and the tests.
+#pragma once
+
+#include "accel/accel_kinds.h"
+#include "render/image_mode.h"
+#include "scene/camera.h"
+
+namespace raycast {
+
+struct ViewerState {
+  ImageMode mode = ImageMode::kDiffuse;  // the image on screen
+  AccelKind accel = AccelKind::kKdBvh;   // the structure renders use
+  bool overlay = true;                   // the text overlay is drawn
+  bool help = false;                     // the overlay lists the keys
+  Camera camera;                         // the view; starts as the scene's camera
+  double move_step = 0.1;                // world units one w/a/s/d/e/c press moves the eye
+};
+
+}  // namespace raycast
