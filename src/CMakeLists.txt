@@ -5,7 +5,7 @@ add_library(raycast_core STATIC
   core/atomic_file.cpp core/image_io.cpp core/json_writer.cpp core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
   accel/accel_kinds.cpp accel/linear_list.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
-  scene/camera.cpp scene/orientation.cpp scene/scene_tokens.cpp scene/scene_file.cpp scene/mesh_loader.cpp
+  scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads

@@ -19,6 +19,7 @@
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "scene/scene_file.h"
+#include "run_raycast.h"
 #include "temp_dir.h"
 
 using namespace raycast;
@@ -28,14 +29,6 @@ namespace {
 
 fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_display", name); }
 
-void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // A sphere high on the left and a box low on the right: nothing is symmetric, so an image drawn
 // upside down or mirrored cannot pass for the right one. Depths span the default range 5..9.
@@ -69,14 +62,6 @@ void copy_shaders(const fs::path& to) {
     fs::copy_file(fs::path(RAYCAST_SHADER_DIR) / name, to / name, fs::copy_options::overwrite_existing);
 }
 
-int run_raycast(const std::string& arguments, const fs::path& scratch, std::string& err) {
-  const fs::path err_path = scratch / "stderr.txt";
-  const std::string command =
-      std::string("'") + RAYCAST_BINARY + "' " + arguments + " >/dev/null 2>'" + err_path.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  err = read_text(err_path);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
 
 }  // namespace
 
@@ -222,12 +207,10 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
   for (const std::string& backend : headless_backends()) {
     INFO("backend " << backend);
     const fs::path out = dir / backend;
-    std::string err;
     const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
-    const int status =
-        run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir, err);
-    INFO(err);
-    REQUIRE(status == 0);
+    const RunResult run = run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
     for (ImageMode mode : kImageModes) {
       INFO("mode " << image_mode_name(mode));
       const ByteImage renderer = read_png((out / (image_mode_name(mode) + ".png")).string());
@@ -243,13 +226,12 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
 TEST_CASE("raycast --headless --keys 2b: the key handler picks the depth mode and the linear list", "[display][e2e]") {
   const fs::path dir = fresh_dir("keys");
   write_text(dir / "tiny.scn", kTinyScene);
-  std::string err;
-  // The default accelerator is kdbvh, so one b switches it to linear.
+  // The default accelerator is kdbvh, so one b steps to the next row of the table, linear
+  // (the table's first, after kdbvh, its last).
   const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
-  const int status =
-      run_raycast(scene + " --headless --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir, err);
-  INFO(err);
-  REQUIRE(status == 0);
+  const RunResult run = run_raycast(scene + " --headless --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
   const std::string window = read_text(dir / "out" / "window.json");
   CHECK_THAT(window, Catch::Contains("\"mode\": \"depth\""));
   CHECK_THAT(window, Catch::Contains("\"accel\": \"linear\""));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "viewer/key_table.h"
@@ -217,4 +218,32 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
   }
   // 1 2 3, m Tab, b, t, w a s d e c, p, r, o, h, q Esc.
   REQUIRE(keys_checked == 3 + 2 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 2);
+}
+
+TEST_CASE("Keys: the README's key table lists the key table's rows, in order", "[viewer][keys][readme]") {
+  // The README's rows look like "| `1` `2` `3` | what it does |": the first cell's backquoted
+  // words, joined by spaces, must be a KeyBinding::keys.
+  std::ifstream readme(RAYCAST_SOURCE_DIR "/README.md");
+  REQUIRE(readme);
+  std::vector<std::string> rows;
+  bool in_table = false;
+  for (std::string line; std::getline(readme, line);) {
+    if (line.rfind("| key | what it does |", 0) == 0) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table || line.rfind("|---", 0) == 0) continue;
+    if (line.empty() || line[0] != '|') break;
+    const std::string cell = line.substr(1, line.find('|', 1) - 1);
+    std::string keys;
+    for (std::size_t open = cell.find('`'); open != std::string::npos; open = cell.find('`', open)) {
+      const std::size_t close = cell.find('`', open + 1);
+      keys += (keys.empty() ? "" : " ") + cell.substr(open + 1, close - open - 1);
+      open = close + 1;
+    }
+    rows.push_back(keys);
+  }
+  std::vector<std::string> expected;
+  for (const KeyBinding& binding : key_table()) expected.push_back(binding.keys);
+  REQUIRE(rows == expected);
 }

@@ -13,6 +13,7 @@
 
 #include "core/image_io.h"
 #include "core/math.h"
+#include "run_raycast.h"
 #include "temp_dir.h"
 
 using namespace raycast;
@@ -20,36 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-  int status = -1;  // exit status of raycast
-  std::string out;  // its stdout
-  std::string err;  // its stderr
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_e2e", name); }
 
-RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = read_text(out);
-  result.err = read_text(err);
-  fs::remove(out);
-  fs::remove(err);
-  return result;
-}
-
-void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 }  // namespace
 

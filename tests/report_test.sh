@@ -31,7 +31,7 @@ fi
 page="$out/README.md"
 [[ -s "$page" ]] || { echo "FAIL: no README.md in $out" >&2; exit 1; }
 
-# Every section the issue asks for.
+# Every section a lab report needs: the camera, the shapes, the tree, the timing, the images.
 for heading in "# Ray casting — Project 1: the lab report" "## How it was made" "## Ray casting" \
                "## Intersection detection" "## The BVH" "## Timing: the linear list against the KdBVH" \
                "## The crossover" "## The images" "## Discussion"; do

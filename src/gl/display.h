@@ -1,6 +1,6 @@
 // Draws the ray caster's image as a texture on a full-screen triangle, plus a text overlay.
-// The only code besides the headless contexts that includes GL. The GLUT window and the
-// headless path both draw through it, so they show the same pixels.
+// All of raycast's GL code lives in src/gl (this, the headless contexts, GLEW's set-up); the
+// GLUT window and the headless path both draw through this class, so they show the same pixels.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The three images the ray caster produces, and how each maps to 8-bit colour.
+// The three images the ray caster produces (to_rgb8 in frame.h maps each to 8-bit colour).
 #pragma once
 
 #include <array>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "core/math.h"
-#include "scene/scene_tokens.h"
+#include "scene/line_reader.h"
 
 namespace raycast {
 

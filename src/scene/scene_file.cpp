@@ -9,7 +9,7 @@
 
 #include "scene/mesh_loader.h"
 #include "scene/orientation.h"
-#include "scene/scene_tokens.h"
+#include "scene/line_reader.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"

@@ -1,4 +1,4 @@
-#include "scene/scene_tokens.h"
+#include "scene/line_reader.h"
 
 #include <cctype>
 #include <cerrno>

@@ -1,0 +1,149 @@
+// The window's session without a window: `p` writes when the frame is ready, `r` keeps the old
+// scene on an error, and a timing that interrupted a render resumes it.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "scene/scene_file.h"
+#include "temp_dir.h"
+#include "test_scenes.h"
+#include "viewer/viewer_session.h"
+
+using namespace raycast;
+namespace fs = std::filesystem;
+
+namespace {
+
+Scene load_file(const fs::path& path) {
+  std::vector<std::string> warnings;
+  return load_scene(path.string(), warnings);
+}
+
+ViewerSettings small_settings(const fs::path& write_dir) {
+  ViewerSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.accel = AccelKind::kKdBvh;
+  settings.threads = 2;
+  settings.quiet = true;
+  settings.write_dir = write_dir.string();
+  return settings;
+}
+
+// What the window's timer does, until nothing runs and nothing is wanted any more.
+void run_until_idle(ViewerSession& v) {
+  for (;;) {
+    if (v.render_wanted) start_render(v);
+    while (busy(v)) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (const std::optional<PassResult> pass = v.job.take_finished()) pass_finished(v, *pass);
+    if (const std::optional<TimingResult> result = v.timing.take_finished()) timing_finished(v, *result);
+    if (!v.render_wanted && !busy(v)) return;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Viewer session: p after a finished render writes the images at once", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "write_now");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  run_until_idle(v);
+  REQUIRE(v.frame_complete);
+
+  write_images_when_ready(v);
+  REQUIRE_FALSE(v.write_pending);
+  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
+                           "render.json"})
+    CHECK(fs::is_regular_file(dir / "out" / name));
+  CHECK(v.message == "wrote " + (dir / "out").string() + "/");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: p during a render waits and writes when the full pass ends", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "write_later");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  start_render(v);
+  write_images_when_ready(v);  // the pass has only started: nothing can be written yet
+  REQUIRE(v.write_pending);
+  REQUIRE_FALSE(fs::exists(dir / "out"));
+
+  run_until_idle(v);
+  REQUIRE_FALSE(v.write_pending);
+  CHECK(fs::is_regular_file(dir / "out" / "depth.pfm"));
+  CHECK(fs::is_regular_file(dir / "out" / "render.json"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one replaces it", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "reload");
+  const fs::path path = dir / "scene.scn";
+  std::ofstream(path) << kSmallScene;  // three shapes
+  ViewerSession v(load_file(path), small_settings(dir / "out"));
+  v.state.camera.eye += Vec3(0, 0, 1);  // a key moved the camera
+  REQUIRE(v.scene.shapes.size() == 3);
+
+  std::ofstream(path) << "screen 64 48\nsphere 0 0\n";  // a sphere with two of its four numbers
+  reload(v);
+  CHECK(v.scene.shapes.size() == 3);
+  CHECK(v.message == "reload failed (see terminal)");
+  CHECK_FALSE(v.render_wanted);
+
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0 0 1\n";
+  reload(v);
+  CHECK(v.scene.shapes.size() == 1);
+  CHECK(v.message == "reloaded");
+  CHECK(v.state.camera.eye == Vec3(0, 0, 10));  // the new scene's camera
+  CHECK(v.render_wanted);
+  run_until_idle(v);
+  CHECK(v.frame_complete);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a timing that interrupted a render renders again when it ends", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "resume");
+  std::ofstream(dir / "many.scn") << many_spheres_scene();
+  ViewerSettings settings = small_settings(dir / "out");
+  settings.width = kManyWidth;
+  settings.height = kManyHeight;
+  settings.accel = AccelKind::kLinear;  // slow enough to be running when `t` comes
+  ViewerSession v(load_file(dir / "many.scn"), settings);
+  request_render(v, 1);
+  start_render(v);
+  REQUIRE(v.job.running());
+
+  start_timing(v);
+  REQUIRE(v.resume_after_timing);
+  REQUIRE_FALSE(v.job.running());  // the render gave way to the timing
+  REQUIRE(v.timing.running());
+  v.timing.request_cancel();  // Esc: five passes of every kind over 2,500 spheres would take a while
+  while (v.timing.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const std::optional<TimingResult> result = v.timing.take_finished();
+  REQUIRE(result);
+  timing_finished(v, *result);
+  CHECK(v.message == "timing cancelled");
+  CHECK(v.render_wanted);  // the interrupted render comes back
+  CHECK_FALSE(v.resume_after_timing);
+  v.job.cancel();
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a finished timing shows every accelerator's average", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "timing");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSettings settings = small_settings(dir / "out");
+  settings.width = 16;
+  settings.height = 12;
+  ViewerSession v(load_file(dir / "small.scn"), settings);
+  start_timing(v);
+  REQUIRE_FALSE(v.resume_after_timing);  // nothing was rendering
+  run_until_idle(v);
+  CHECK_FALSE(v.render_wanted);
+  for (const AccelInfo& info : accel_table()) CHECK(v.message.find(std::string(info.name) + " ") != std::string::npos);
+  fs::remove_all(dir);
+}
