@@ -1,14 +1,15 @@
 # The libraries, lowest layer first: core <- gl <- viewer <- app, and the two programs.
 
 # The renderer: math, shapes, accelerators, scenes, rendering. It includes no OpenGL header.
+# nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
 add_library(raycast_core STATIC
-  core/atomic_file.cpp core/image_io.cpp core/json_writer.cpp core/statistics.cpp
+  core/atomic_file.cpp core/image_io.cpp core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
   accel/accel_kinds.cpp accel/linear_list.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
   scene/camera.cpp scene/orientation.cpp scene/scene_tokens.cpp scene/scene_file.cpp scene/mesh_loader.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads
+target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
                                    PRIVATE assimp::assimp PkgConfig::STB)
 
 # Drawing with OpenGL: the display (texture + shaders + overlay), the headless contexts, GLEW.
@@ -55,5 +56,5 @@ target_compile_definitions(raycast PRIVATE RAYCAST_DEFAULT_SCENE="${PROJECT_SOUR
 # The benchmark the report is made from: crossover sweeps and KdBVH statistics. No GL.
 add_executable(raycast_bench
   bench/bench_main.cpp bench/bench_options.cpp bench/bvh_stats.cpp bench/crossover.cpp bench/frame_trace.cpp
-  bench/json_fields.cpp bench/sweep.cpp bench/sweep_report.cpp bench/sweep_scene.cpp)
+  bench/sweep.cpp bench/sweep_report.cpp bench/sweep_scene.cpp)
 target_link_libraries(raycast_bench PRIVATE raycast_core)

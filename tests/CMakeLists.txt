@@ -7,10 +7,12 @@ add_executable(raycast_tests test_main.cpp
   accelerator_test.cpp
   # scene files and meshes
   camera_test.cpp orientation_test.cpp scene_file_test.cpp mesh_loader_test.cpp
+  # what the renderer writes: render.json and the timing JSON
+  json_output_test.cpp
   # the application: keys, render jobs, the display, the real binary
   key_table_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp display_test.cpp glew_osmesa_test.cpp
   raycast_binary_test.cpp)
-target_link_libraries(raycast_tests PRIVATE raycast_app Catch2::Catch2)
+target_link_libraries(raycast_tests PRIVATE raycast_app nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -235,7 +237,12 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
       REQUIRE((window.width == 64 && window.height == 48 && window.channels == renderer.channels));
       REQUIRE(largest_channel_difference(window.values, renderer.values) <= 1);
     }
-    CHECK_THAT(read_text(out / "window.json"), Catch::Contains("\"backend\": \"" + backend + "\""));
+    const nlohmann::json window = nlohmann::json::parse(read_text(out / "window.json"));
+    CHECK(window.at("backend") == backend);
+    CHECK(window.at("mode") == "diffuse");
+    CHECK(window.at("accel") == "kdbvh");
+    CHECK(window.at("width") == 64);
+    CHECK(window.at("height") == 48);
   }
   fs::remove_all(dir);
 }
@@ -250,9 +257,9 @@ TEST_CASE("raycast --headless --keys 2b: the key handler picks the depth mode an
       run_raycast(scene + " --headless --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir, err);
   INFO(err);
   REQUIRE(status == 0);
-  const std::string window = read_text(dir / "out" / "window.json");
-  CHECK_THAT(window, Catch::Contains("\"mode\": \"depth\""));
-  CHECK_THAT(window, Catch::Contains("\"accel\": \"linear\""));
-  CHECK_THAT(read_text(dir / "out" / "render.json"), Catch::Contains("\"accel\": \"linear\""));
+  const nlohmann::json window = nlohmann::json::parse(read_text(dir / "out" / "window.json"));
+  CHECK(window.at("mode") == "depth");
+  CHECK(window.at("accel") == "linear");
+  CHECK(nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("accel") == "linear");
   fs::remove_all(dir);
 }

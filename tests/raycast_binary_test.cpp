@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -121,10 +123,21 @@ TEST_CASE("raycast --write: the PNGs are the 8-bit mappings of the PFMs", "[e2e]
     }
   }
   REQUIRE(hits > 80 * 60 / 2);
-  const std::string json = read_text(out / "render.json");
-  for (const char* key : {"\"scene\"", "\"width\": 80", "\"height\": 60", "\"accel\": \"kdbvh\"", "\"threads\"",
-                          "\"shapes\"", "\"triangles\"", "\"build_ms\"", "\"render_ms\"", "\"rays_per_s\""})
-    CHECK(json.find(key) != std::string::npos);
+  const std::string text = read_text(out / "render.json");
+  CHECK(text.back() == '\n');
+  const nlohmann::json json = nlohmann::json::parse(text);
+  const std::string scene = json.at("scene");
+  CHECK(fs::path(scene).filename() == "testscene.scn");  // the default scene
+  CHECK(json.at("width") == 80);
+  CHECK(json.at("height") == 60);
+  CHECK(json.at("accel") == "kdbvh");
+  CHECK(json.at("threads") >= 1);
+  CHECK(json.at("shapes") > 0);
+  CHECK(json.at("triangles") <= json.at("shapes"));
+  CHECK(json.at("build_ms") >= 0);
+  const double render_ms = json.at("render_ms");
+  CHECK(render_ms > 0);
+  CHECK(json.at("rays_per_s").get<double>() == Approx(80 * 60 / (render_ms / 1000)));  // one ray per pixel
   fs::remove_all(dir);
 }
 
@@ -199,11 +212,24 @@ TEST_CASE("raycast --time --json: one JSON object with the course table's number
   const RunResult run = run_raycast("'" + (dir / "two.scn").string() + "' --time 2 --json", dir);
   INFO(run.err);
   REQUIRE(run.status == 0);
-  for (const char* key :
-       {"\"scene\"", "\"width\": 32", "\"height\": 24", "\"threads\": 1", "\"passes\": 2", "\"linear_ms\": [",
-        "\"kdbvh_ms\": [", "\"linear_avg_ms\"", "\"kdbvh_avg_ms\"", "\"kdbvh_speedup\"", "\"kdbvh_build_ms\""})
-    CHECK(run.out.find(key) != std::string::npos);
-  CHECK(run.out.front() == '{');
-  CHECK(run.out.find('}') == run.out.size() - 2);  // one object, then a newline
+  CHECK(run.out.find('\n') == run.out.size() - 1);  // one object on one line, then a newline
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  CHECK(json.at("scene") == (dir / "two.scn").string());
+  CHECK(json.at("width") == 32);
+  CHECK(json.at("height") == 24);
+  CHECK(json.at("threads") == 1);
+  CHECK(json.at("passes") == 2);
+  for (const char* key : {"linear_ms", "kdbvh_ms"}) {
+    INFO(key);
+    REQUIRE(json.at(key).is_array());
+    REQUIRE(json.at(key).size() == 2);
+    for (const nlohmann::json& ms : json.at(key)) CHECK(ms.get<double>() > 0);
+  }
+  const std::vector<double> linear_ms = json.at("linear_ms");
+  const double linear_avg_ms = json.at("linear_avg_ms"), kdbvh_avg_ms = json.at("kdbvh_avg_ms");
+  CHECK(linear_avg_ms == Approx((linear_ms[0] + linear_ms[1]) / 2));
+  CHECK(json.at("kdbvh_speedup").get<double>() == Approx(linear_avg_ms / kdbvh_avg_ms));
+  CHECK(json.at("kdbvh_build_ms") >= 0);
+  CHECK(json.at("linear_build_ms").is_number());
   fs::remove_all(dir);
 }

@@ -10,7 +10,7 @@
 #include "app/render_once.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
-#include "core/json_writer.h"
+#include "core/json_text.h"
 #include "gl/display.h"
 #include "gl/headless_context.h"
 #include "render/frame_files.h"
@@ -64,14 +64,13 @@ void apply_keys(ViewerState& state, const std::string& keys) {
 }
 
 std::string window_json(const ViewerState& state, const std::string& backend, int width, int height) {
-  return JsonObject()
-             .add("mode", image_mode_name(state.mode))
-             .add("accel", accel_name(state.accel))
-             .add("backend", backend)
-             .add("width", width)
-             .add("height", height)
-             .str() +
-         "\n";
+  Json json;
+  json["mode"] = image_mode_name(state.mode);
+  json["accel"] = accel_name(state.accel);
+  json["backend"] = backend;
+  json["width"] = width;
+  json["height"] = height;
+  return json_text(json) + "\n";
 }
 
 // Draws every image mode through the display, as the window would show it after 1, 2 or 3, and

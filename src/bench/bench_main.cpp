@@ -6,7 +6,6 @@
 #include "bench/bench_options.h"
 #include "bench/bvh_stats.h"
 #include "bench/crossover.h"
-#include "bench/json_fields.h"
 #include "bench/sweep_report.h"
 #include "core/atomic_file.h"
 #include "scene/scene_file.h"
@@ -34,7 +33,7 @@ int main(int argc, char* argv[]) {
   }
 
   // Sweeps: each row is printed as soon as it is measured, since a full sweep takes minutes.
-  std::vector<std::string> sweeps_json;
+  Json sweeps_json = Json::array();
   try {
     for (SweepKind kind : options.sweeps) {
       std::fputs(sweep_table_header(kind, options.sweep).c_str(), stdout);
@@ -53,7 +52,7 @@ int main(int argc, char* argv[]) {
     return kExitDisagreement;
   }
 
-  std::string bvh_json = "null";
+  Json bvh_json = nullptr;  // no --bvh-stats
   if (options.bvh_stats_scene) {
     try {
       const BvhReport report = bvh_report(*options.bvh_stats_scene, options.builds);
@@ -69,15 +68,13 @@ int main(int argc, char* argv[]) {
   }
 
   if (options.json_path) {
-    const std::string json =
-        JsonFields()
-            .add("program", "raycast_bench")
-            .add_raw("settings", sweep_settings_json(options.sweep, options.max_n, options.points_per_decade))
-            .add_raw("sweeps", json_array(sweeps_json))
-            .add_raw("bvh_stats", bvh_json)
-            .str();
+    Json json;
+    json["program"] = "raycast_bench";
+    json["settings"] = sweep_settings_json(options.sweep, options.max_n, options.points_per_decade);
+    json["sweeps"] = sweeps_json;
+    json["bvh_stats"] = bvh_json;
     try {
-      write_file_atomically(*options.json_path, json + "\n");
+      write_file_atomically(*options.json_path, json_text(json) + "\n");
     } catch (const FileError& error) {
       std::fprintf(stderr, "raycast_bench: %s\n", error.what());
       return kExitWriteFailed;

@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "bench/json_fields.h"
 #include "core/statistics.h"
 #include "core/stopwatch.h"
 #include "scene/scene_file.h"
@@ -69,20 +68,20 @@ std::string bvh_report_table(const BvhReport& r) {
   return text;
 }
 
-std::string bvh_report_json(const BvhReport& r) {
-  return JsonFields()
-      .add("scene", r.scene)
-      .add("shapes", r.shapes)
-      .add("triangles", r.triangles)
-      .add("nodes", r.shape.nodes)
-      .add("leaf_nodes", r.shape.leaf_nodes)
-      .add("objects", r.shape.objects)
-      .add("depth", r.shape.depth)
-      .add("mean_depth", r.shape.mean_depth)
-      .add("builds", r.build_ms.size())
-      .add("build_ms", r.build_ms)
-      .add("build_median_ms", r.build_median_ms)
-      .str();
+Json bvh_report_json(const BvhReport& r) {
+  Json json;
+  json["scene"] = r.scene;
+  json["shapes"] = r.shapes;
+  json["triangles"] = r.triangles;
+  json["nodes"] = r.shape.nodes;
+  json["leaf_nodes"] = r.shape.leaf_nodes;
+  json["objects"] = r.shape.objects;
+  json["depth"] = r.shape.depth;
+  json["mean_depth"] = r.shape.mean_depth;
+  json["builds"] = r.build_ms.size();
+  json["build_ms"] = r.build_ms;
+  json["build_median_ms"] = r.build_median_ms;
+  return json;
 }
 
 }  // namespace raycast

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "accel/kdbvh.h"
+#include "core/json_text.h"
 
 namespace raycast {
 
@@ -32,6 +33,6 @@ struct BvhReport {
 BvhReport bvh_report(const std::string& scene_path, int builds);
 
 std::string bvh_report_table(const BvhReport& report);  // human lines
-std::string bvh_report_json(const BvhReport& report);   // one JSON object
+Json bvh_report_json(const BvhReport& report);          // one JSON object
 
 }  // namespace raycast

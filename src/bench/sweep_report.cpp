@@ -1,8 +1,8 @@
 #include "bench/sweep_report.h"
 
 #include <cstdio>
+#include <optional>
 
-#include "bench/json_fields.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
 
@@ -11,25 +11,29 @@ namespace {
 
 std::vector<double> as_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-std::string point_json(const SweepPoint& p) {
-  return JsonFields()
-      .add("n", p.n)
-      .add("size", p.size)
-      .add("validated", true)  // measure_sweep_point throws rather than return a point that disagrees
-      .add("rays", p.rays)
-      .add("hit_pixels", p.hit_pixels)
-      .add("build_ms", p.build_ms)
-      .add("nodes", p.tree.nodes)
-      .add("depth", p.tree.depth)
-      .add("linear_timed", p.linear_ms.has_value())
-      .add("linear_frames_per_pass", p.linear_frames)
-      .add("kdbvh_frames_per_pass", p.kdbvh_frames)
-      .add("linear_pass_ms", p.linear_pass_ms)
-      .add("kdbvh_pass_ms", p.kdbvh_pass_ms)
-      .add("linear_ms", p.linear_ms)
-      .add("kdbvh_ms", p.kdbvh_ms)
-      .add("speedup", p.linear_ms ? std::optional<double>(*p.linear_ms / p.kdbvh_ms) : std::nullopt)
-      .str();
+// nlohmann-json 3.11.2 knows no std::optional: nothing is null.
+template <typename Value>
+Json or_null(const std::optional<Value>& value) { return value ? Json(*value) : Json(nullptr); }
+
+Json point_json(const SweepPoint& p) {
+  Json json;
+  json["n"] = p.n;
+  json["size"] = p.size;
+  json["validated"] = true;  // measure_sweep_point throws rather than return a point that disagrees
+  json["rays"] = p.rays;
+  json["hit_pixels"] = p.hit_pixels;
+  json["build_ms"] = p.build_ms;
+  json["nodes"] = p.tree.nodes;
+  json["depth"] = p.tree.depth;
+  json["linear_timed"] = p.linear_ms.has_value();
+  json["linear_frames_per_pass"] = p.linear_frames;
+  json["kdbvh_frames_per_pass"] = p.kdbvh_frames;
+  json["linear_pass_ms"] = p.linear_pass_ms;
+  json["kdbvh_pass_ms"] = p.kdbvh_pass_ms;
+  json["linear_ms"] = or_null(p.linear_ms);
+  json["kdbvh_ms"] = p.kdbvh_ms;
+  json["speedup"] = p.linear_ms ? Json(*p.linear_ms / p.kdbvh_ms) : Json(nullptr);
+  return json;
 }
 
 }  // namespace
@@ -72,52 +76,51 @@ std::string crossover_line(SweepKind kind, const Crossover& c) {
   return text;
 }
 
-std::string sweep_settings_json(const SweepSettings& s, std::size_t max_n, int points_per_decade) {
-  return JsonFields()
-      .add("width", s.width)
-      .add("height", s.height)
-      .add("rays_per_frame", s.width * s.height)
-      .add("threads", 1)
-      .add("passes", s.passes)
-      .add("statistic", "median of the passes, ms per frame")
-      .add("min_pass_ms", s.min_pass_ms)
-      .add("max_n", max_n)
-      .add("points_per_decade", points_per_decade)
-      .add_raw("linear_max_n", s.linear_max_n ? std::to_string(*s.linear_max_n) : "null")
-      .add("seed", static_cast<long long>(s.seed))
-      .str();
+Json sweep_settings_json(const SweepSettings& s, std::size_t max_n, int points_per_decade) {
+  Json json;
+  json["width"] = s.width;
+  json["height"] = s.height;
+  json["rays_per_frame"] = s.width * s.height;
+  json["threads"] = 1;
+  json["passes"] = s.passes;
+  json["statistic"] = "median of the passes, ms per frame";
+  json["min_pass_ms"] = s.min_pass_ms;
+  json["max_n"] = max_n;
+  json["points_per_decade"] = points_per_decade;
+  json["linear_max_n"] = or_null(s.linear_max_n);
+  json["seed"] = s.seed;
+  return json;
 }
 
-std::string sweep_json(SweepKind kind, const std::vector<SweepPoint>& points, const Crossover& c, std::uint64_t seed) {
+Json sweep_json(SweepKind kind, const std::vector<SweepPoint>& points, const Crossover& c, std::uint64_t seed) {
   const SweepScene probe = make_sweep_scene(kind, 1, seed);  // the scene at N = 1 shows the layout
-  std::vector<std::string> items;
-  for (const SweepPoint& p : points) items.push_back(point_json(p));
-  JsonFields crossover;
-  crossover.add("status", c.status)
-      .add("n", c.n)
-      .add_raw("below_n", c.below_n ? std::to_string(*c.below_n) : "null")
-      .add_raw("above_n", c.above_n ? std::to_string(*c.above_n) : "null")
-      .add("method",
-           "smallest N from which kdbvh is faster at every larger N timed; log(linear/kdbvh) "
-           "interpolated linearly in log N between the two sweep points around it");
-  JsonFields scene;
-  scene.add("camera_eye", as_list(probe.camera.eye))
-      .add("camera_ry", probe.camera.ry)
-      .add("camera_looks_along", as_list(-(probe.camera.orientation * Vec3::UnitZ())))
-      .add("region_min", as_list(probe.region.min()))
-      .add("region_max", as_list(probe.region.max()))
-      .add("size_at_n1", probe.size)
-      .add("size_law", "size(N) = size_at_n1 * N^(-1/3)");
+  Json crossover;
+  crossover["status"] = c.status;
+  crossover["n"] = or_null(c.n);
+  crossover["below_n"] = or_null(c.below_n);
+  crossover["above_n"] = or_null(c.above_n);
+  crossover["method"] =
+      "smallest N from which kdbvh is faster at every larger N timed; log(linear/kdbvh) "
+      "interpolated linearly in log N between the two sweep points around it";
+  Json scene;
+  scene["camera_eye"] = as_list(probe.camera.eye);
+  scene["camera_ry"] = probe.camera.ry;
+  scene["camera_looks_along"] = as_list(-(probe.camera.orientation * Vec3::UnitZ()));
+  scene["region_min"] = as_list(probe.region.min());
+  scene["region_max"] = as_list(probe.region.max());
+  scene["size_at_n1"] = probe.size;
+  scene["size_law"] = "size(N) = size_at_n1 * N^(-1/3)";
   // What one shape object occupies, not counting the heap's own overhead per allocation: the
   // linear list reads all of them for every ray.
   const std::size_t shape_bytes = kind == SweepKind::kSpheres ? sizeof(Sphere) : sizeof(Triangle);
-  return JsonFields()
-      .add("kind", sweep_kind_name(kind))
-      .add("shape_bytes", shape_bytes)
-      .add("scene", scene)
-      .add_raw("points", json_array(items))
-      .add("crossover", crossover)
-      .str();
+  Json json;
+  json["kind"] = sweep_kind_name(kind);
+  json["shape_bytes"] = shape_bytes;
+  json["scene"] = scene;
+  json["points"] = Json::array();
+  for (const SweepPoint& p : points) json["points"].push_back(point_json(p));
+  json["crossover"] = crossover;
+  return json;
 }
 
 }  // namespace raycast

@@ -5,7 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
-#include "core/json_writer.h"
+#include "core/json_text.h"
 
 namespace raycast {
 namespace {
@@ -24,18 +24,18 @@ RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms,
 }
 
 std::string render_json(const RenderRecord& record, int width, int height) {
-  return JsonObject()
-      .add("scene", record.scene)
-      .add("width", width)
-      .add("height", height)
-      .add("accel", accel_name(record.accel))
-      .add("threads", record.stats.threads)
-      .add("shapes", record.shapes)
-      .add("triangles", record.triangles)
-      .add("build_ms", record.build_ms)
-      .add("render_ms", record.stats.render_ms)
-      .add("rays_per_s", rays_per_second(record.stats))
-      .str();
+  Json json;
+  json["scene"] = record.scene;
+  json["width"] = width;
+  json["height"] = height;
+  json["accel"] = accel_name(record.accel);
+  json["threads"] = record.stats.threads;
+  json["shapes"] = record.shapes;
+  json["triangles"] = record.triangles;
+  json["build_ms"] = record.build_ms;
+  json["render_ms"] = record.stats.render_ms;
+  json["rays_per_s"] = rays_per_second(record.stats);
+  return json_text(json);
 }
 
 std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/json_writer.h"
+#include "core/json_text.h"
 #include "core/statistics.h"
 #include "render/renderer.h"
 
@@ -118,18 +118,21 @@ std::string timing_table(const TimingResult& r) {
 }
 
 std::string timing_json(const TimingResult& r) {
-  JsonObject json;
-  json.add("scene", r.scene).add("width", r.width).add("height", r.height).add("threads", r.threads);
-  json.add("passes", r.columns.empty() ? std::size_t(0) : r.columns.front().pass_ms.size());
+  Json json;
+  json["scene"] = r.scene;
+  json["width"] = r.width;
+  json["height"] = r.height;
+  json["threads"] = r.threads;
+  json["passes"] = r.columns.empty() ? std::size_t(0) : r.columns.front().pass_ms.size();
   for (const TimedAccel& column : r.columns) {
     const std::string name = accel_name(column.kind);
-    json.add(name + "_ms", column.pass_ms)
-        .add(name + "_avg_ms", column.average_ms())
-        .add(name + "_median_ms", column.median_ms())
-        .add(name + "_build_ms", column.build_ms);
-    if (&column != &r.columns.front()) json.add(name + "_speedup", r.speedup(column.kind));
+    json[name + "_ms"] = column.pass_ms;
+    json[name + "_avg_ms"] = column.average_ms();
+    json[name + "_median_ms"] = column.median_ms();
+    json[name + "_build_ms"] = column.build_ms;
+    if (&column != &r.columns.front()) json[name + "_speedup"] = r.speedup(column.kind);
   }
-  return json.str();
+  return json_text(json);
 }
 
 std::string timing_summary(const TimingResult& r) {

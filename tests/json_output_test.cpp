@@ -1,0 +1,140 @@
+// render.json and `--time --json` from hand-made records: every key, in order, with the values
+// worked out by hand; numbers that read back exactly; null where JSON has no number.
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "render/frame_files.h"
+#include "render/timing.h"
+
+using namespace raycast;
+using nlohmann::ordered_json;
+
+namespace {
+
+std::vector<std::string> keys_of(const ordered_json& object) {
+  std::vector<std::string> keys;
+  for (const auto& item : object.items()) keys.push_back(item.key());
+  return keys;
+}
+
+RenderRecord seven_shapes() {
+  RenderRecord record;
+  record.scene = "scenes/a \"quoted\" \\ name.scn";  // a quote and a backslash must be escaped
+  record.shapes = 7;
+  record.triangles = 4;
+  record.accel = AccelKind::kKdBvh;
+  record.build_ms = 1.25;
+  record.stats.render_ms = 250;
+  record.stats.rays = 80 * 60;
+  record.stats.threads = 3;
+  return record;
+}
+
+TimingResult two_passes() {
+  TimingResult result;
+  result.scene = "two.scn";
+  result.width = 32;
+  result.height = 24;
+  result.threads = 2;
+  result.columns = {TimedAccel{AccelKind::kLinear, {10, 14}, 0.5}, TimedAccel{AccelKind::kKdBvh, {2, 3}, 1.5}};
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("render.json: every key in order, with the record's values", "[json][render]") {
+  const std::string text = render_json(seven_shapes(), 80, 60);
+  CHECK(text.front() == '{');
+  CHECK(text.back() == '}');  // the file adds its own newline
+  const ordered_json json = ordered_json::parse(text);
+  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "accel", "threads", "shapes",
+                                                   "triangles", "build_ms", "render_ms", "rays_per_s"});
+  CHECK(json.at("scene") == "scenes/a \"quoted\" \\ name.scn");
+  CHECK(json.at("accel") == "kdbvh");
+  for (const char* key : {"width", "height", "threads", "shapes", "triangles"}) {
+    INFO(key);
+    CHECK(json.at(key).is_number_integer());
+  }
+  CHECK(json.at("width") == 80);
+  CHECK(json.at("height") == 60);
+  CHECK(json.at("threads") == 3);
+  CHECK(json.at("shapes") == 7);
+  CHECK(json.at("triangles") == 4);
+  CHECK(json.at("build_ms") == 1.25);
+  CHECK(json.at("render_ms") == 250.0);
+  CHECK(json.at("rays_per_s") == 19200.0);  // 4800 rays in a quarter of a second
+}
+
+TEST_CASE("render.json: a non-finite time is written as null", "[json][render]") {
+  RenderRecord record = seven_shapes();
+  record.build_ms = std::numeric_limits<double>::quiet_NaN();
+  record.stats.render_ms = std::numeric_limits<double>::infinity();
+  const std::string text = render_json(record, 80, 60);
+  CHECK(text.find("nan") == std::string::npos);
+  CHECK(text.find("inf") == std::string::npos);
+  const ordered_json json = ordered_json::parse(text);
+  CHECK(json.at("build_ms").is_null());
+  CHECK(json.at("render_ms").is_null());
+  CHECK(json.at("rays_per_s") == 0.0);  // 4800 rays in an infinite time
+}
+
+TEST_CASE("render.json: doubles are the shortest text that reads back exactly", "[json][render]") {
+  RenderRecord record = seven_shapes();
+  record.build_ms = 0.1 + 0.2;  // 0.30000000000000004: 17 digits are needed
+  record.stats.render_ms = 1.0 / 3.0;
+  const std::string text = render_json(record, 80, 60);
+  CHECK(text.find("\"build_ms\":0.30000000000000004,") != std::string::npos);
+  const ordered_json json = ordered_json::parse(text);
+  CHECK(json.at("build_ms").get<double>() == 0.1 + 0.2);
+  CHECK(json.at("render_ms").get<double>() == 1.0 / 3.0);
+
+  record.build_ms = 1.25;
+  CHECK(render_json(record, 80, 60).find("\"build_ms\":1.25,") != std::string::npos);
+}
+
+TEST_CASE("render.json: a scene path that is not UTF-8 is written with U+FFFD, not thrown", "[json][render]") {
+  RenderRecord record = seven_shapes();
+  record.scene = "bad\xff.scn";
+  std::string text;
+  REQUIRE_NOTHROW(text = render_json(record, 80, 60));
+  CHECK(ordered_json::parse(text).at("scene") == "bad\xef\xbf\xbd.scn");
+}
+
+TEST_CASE("timing JSON: every key in order, with averages, medians and the speed-up by hand", "[json][timing]") {
+  const ordered_json json = ordered_json::parse(timing_json(two_passes()));
+  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "threads", "passes", "linear_ms",
+                                                   "linear_avg_ms", "linear_median_ms", "linear_build_ms", "kdbvh_ms",
+                                                   "kdbvh_avg_ms", "kdbvh_median_ms", "kdbvh_build_ms",
+                                                   "kdbvh_speedup"});
+  CHECK(json.at("scene") == "two.scn");
+  for (const char* key : {"width", "height", "threads", "passes"}) {
+    INFO(key);
+    CHECK(json.at(key).is_number_integer());
+  }
+  CHECK(json.at("width") == 32);
+  CHECK(json.at("height") == 24);
+  CHECK(json.at("threads") == 2);
+  CHECK(json.at("passes") == 2);
+  CHECK(json.at("linear_ms") == ordered_json::array({10.0, 14.0}));
+  CHECK(json.at("linear_avg_ms") == 12.0);
+  CHECK(json.at("linear_median_ms") == 12.0);
+  CHECK(json.at("linear_build_ms") == 0.5);
+  CHECK(json.at("kdbvh_ms") == ordered_json::array({2.0, 3.0}));
+  CHECK(json.at("kdbvh_avg_ms") == 2.5);
+  CHECK(json.at("kdbvh_median_ms") == 2.5);
+  CHECK(json.at("kdbvh_build_ms") == 1.5);
+  CHECK(json.at("kdbvh_speedup") == 4.8);  // 12 / 2.5
+}
+
+TEST_CASE("timing JSON: a speed-up over passes that took no time is null", "[json][timing]") {
+  TimingResult result = two_passes();
+  result.columns[1].pass_ms = {0, 0};
+  const ordered_json json = ordered_json::parse(timing_json(result));
+  CHECK(json.at("kdbvh_avg_ms") == 0.0);
+  CHECK(json.at("kdbvh_speedup").is_null());  // 12 / 0 is infinite
+}
