@@ -21,7 +21,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Warnings for everything we compile; the sanitizers, when asked, for everything we link.
 add_library(raycast_options INTERFACE)
-target_compile_options(raycast_options INTERFACE -Wall -Wextra)
+# -ffp-contract=off: a multiply-add fused on one code path and not on another would give the
+# same triangle two different t's (see src/shapes/triangle_kernel.h).
+target_compile_options(raycast_options INTERFACE -Wall -Wextra -ffp-contract=off)
 if(RAYCAST_SANITIZE)
   target_compile_options(raycast_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                    -fno-omit-frame-pointer)

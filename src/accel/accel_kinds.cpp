@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "accel/bvh.h"
 #include "accel/kdbvh.h"
 #include "accel/linear_list.h"
 #include "core/stopwatch.h"
@@ -20,6 +21,7 @@ const std::vector<AccelInfo>& accel_table() {
   static const std::vector<AccelInfo> table = {
       {AccelKind::kLinear, "linear", "every shape tested in scene order (the course's list)", make<LinearList>},
       {AccelKind::kKdBvh, "kdbvh", "Eigen's KdBVH, median split (the course's tree)", make<KdBvh>},
+      {AccelKind::kBvh, "bvh", "our own BVH: binned SAH build, up to 8 shapes per leaf", make<Bvh>},
   };
   return table;
 }

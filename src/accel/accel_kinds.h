@@ -11,7 +11,7 @@
 
 namespace raycast {
 
-enum class AccelKind { kLinear, kKdBvh };
+enum class AccelKind { kLinear, kKdBvh, kBvh };
 
 struct AccelInfo {
   AccelKind kind;

@@ -22,6 +22,14 @@ class Accelerator {
   // The hit with the smallest t inside interval; on an exact tie of t, the shape that comes
   // first in the scene. Every accelerator returns the same answer for the same ray.
   virtual std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const = 0;
+
+  // The closest hits of count neighbouring rays (out[i] for rays[i]), each exactly what
+  // closest_hit gives. A structure that can share work between rays overrides it: the linear
+  // list reads each shape once for a whole packet.
+  virtual void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                            std::optional<SceneHit>* out) const {
+    for (std::size_t i = 0; i < count; ++i) out[i] = closest_hit(rays[i], interval);
+  }
 };
 
 }  // namespace raycast

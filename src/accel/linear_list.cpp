@@ -1,19 +1,37 @@
 #include "accel/linear_list.h"
 
+#include <algorithm>
+#include <numeric>
+
 namespace raycast {
+namespace {
+
+std::vector<std::uint32_t> scene_order(std::size_t count) {
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
+
+}  // namespace
+
+LinearList::LinearList(const std::vector<std::unique_ptr<Shape>>& shapes)
+    : primitives_(shapes, scene_order(shapes.size())) {}
 
 std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& interval) const {
-  // Shrinking the interval to each hit means a later shape must be strictly nearer to win,
-  // which is exactly the "first in the scene wins an exact tie" rule.
-  Interval search = interval;
-  std::optional<SceneHit> closest;
-  for (std::size_t i = 0; i < shapes_.size(); ++i) {
-    if (std::optional<Hit> hit = shapes_[i]->intersect(ray, search)) {
-      search.max = hit->t;
-      closest = SceneHit{*hit, i};
-    }
+  ClosestSoFar best(interval);
+  primitives_.closest_in_range(&ray, 1, 0, std::uint32_t(primitives_.size()), &best);
+  return primitives_.resolve(ray, best);
+}
+
+void LinearList::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                              std::optional<SceneHit>* out) const {
+  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
+    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    for (int r = 0; r < packet; ++r) best[r] = ClosestSoFar(interval);
+    primitives_.closest_in_range(rays + start, packet, 0, std::uint32_t(primitives_.size()), best);
+    for (int r = 0; r < packet; ++r) out[start + r] = primitives_.resolve(rays[start + r], best[r]);
   }
-  return closest;
 }
 
 }  // namespace raycast

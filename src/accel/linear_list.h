@@ -1,21 +1,25 @@
-// The brute-force accelerator: test every shape. The oracle every tree is checked against.
+// The brute-force accelerator: test every shape, in scene order. The oracle every tree is
+// checked against, and the course's "linear list": no culling, no early exit beyond the closest t.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "accel/accelerator.h"
+#include "accel/packed_primitives.h"
 
 namespace raycast {
 
 class LinearList final : public Accelerator {
  public:
-  explicit LinearList(const std::vector<std::unique_ptr<Shape>>& shapes) : shapes_(shapes) {}
+  explicit LinearList(const std::vector<std::unique_ptr<Shape>>& shapes);
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+  void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                    std::optional<SceneHit>* out) const override;
 
  private:
-  const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, in scene order
+  PackedPrimitives primitives_;  // every shape, slot i holding scene shape i
 };
 
 }  // namespace raycast

@@ -12,12 +12,11 @@
 namespace raycast {
 namespace {
 
-// Traces the ray of pixel (x, y) and stores its three values into the step x step block whose
-// lower-left corner it is (a 1 x 1 block for a full-resolution pass).
-void shade_block(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y, int step,
-                 Frame& frame) {
-  const Ray ray = camera.primary_ray(x, y, frame.width, frame.height);
-  const std::optional<SceneHit> closest = accelerator.closest_hit(ray, Interval{});
+constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerator::closest_hits)
+
+// Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
+// 1 x 1 block for a full-resolution pass).
+void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
   const int x_end = std::min(x + step, frame.width);
   const int y_end = std::min(y + step, frame.height);
   for (int by = y; by < y_end; ++by) {
@@ -36,6 +35,18 @@ void shade_block(const Scene& scene, const Camera& camera, const Accelerator& ac
       frame.hit[i] = 1;
     }
   }
+}
+
+// Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
+void trace_packet(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y, int step,
+                 Frame& frame) {
+  Ray rays[kPacketPixels];
+  std::optional<SceneHit> hits[kPacketPixels];
+  int count = 0;
+  for (int px = x; px < frame.width && count < kPacketPixels; px += step)
+    rays[count++] = camera.primary_ray(px, y, frame.width, frame.height);
+  accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
+  for (int i = 0; i < count; ++i) store_block(scene, hits[i], x + i * step, y, step, frame);
 }
 
 }  // namespace
@@ -68,10 +79,10 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
-      // Cancel is checked per pixel too: one row of a linear-list pass can take most of a second.
+      // Cancel is checked per packet of pixels too: one row of a linear-list pass can take most of a second.
       bool cancelled = false;
-      for (int x = 0; x < width && !cancelled; x += step) {
-        shade_block(scene, camera, accelerator, x, row * step, step, frame);
+      for (int x = 0; x < width && !cancelled; x += step * kPacketPixels) {
+        trace_packet(scene, camera, accelerator, x, row * step, step, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

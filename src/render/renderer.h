@@ -13,7 +13,7 @@ namespace raycast {
 struct RenderOptions {
   int threads = 0;                            // worker threads; 0 means one per hardware core
   int preview_step = 1;                       // > 1: trace every step-th pixel of every step-th row and fill the block
-  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their pixel
+  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their packet of 8 pixels
   // Called on the calling thread about every 50 ms with rows finished and rows in all.
   std::function<void(int rows_done, int rows_total)> progress;
   // Called on a worker thread as soon as pixel rows [first_y, first_y + rows) of the frame are

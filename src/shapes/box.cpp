@@ -15,42 +15,49 @@ Box::Box(const Vec3& corner, const Vec3& diagonal)
 // entries and exits are ordered by the sign of 1/d, not by comparing them, and updated only
 // by "is strictly better" comparisons, which are false for NaN, so such an axis never wins.
 // The face of the winning axis is the one crossed, entering (or leaving, from inside).
-std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) const {
+bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Interval& interval, double& t, int& axis,
+                   double& outward) {
   double t_enter = -std::numeric_limits<double>::infinity();
   double t_exit = std::numeric_limits<double>::infinity();
   int enter_axis = -1;
   int exit_axis = -1;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double inv_d = 1.0 / ray.direction[axis];
-    double t_near = (min_[axis] - ray.origin[axis]) * inv_d;
-    double t_far = (max_[axis] - ray.origin[axis]) * inv_d;
+  for (int i = 0; i < 3; ++i) {
+    const double inv_d = 1.0 / ray.direction[i];
+    double t_near = (min[i] - ray.origin[i]) * inv_d;
+    double t_far = (max[i] - ray.origin[i]) * inv_d;
     if (inv_d < 0) std::swap(t_near, t_far);  // -0 gives -inf, so the sign of zero is honoured
     if (t_near > t_enter) {
       t_enter = t_near;
-      enter_axis = axis;
+      enter_axis = i;
     }
     if (t_far < t_exit) {
       t_exit = t_far;
-      exit_axis = axis;
+      exit_axis = i;
     }
   }
-  if (t_enter > t_exit) return std::nullopt;
-
+  if (t_enter > t_exit) return false;
   // Entering, the ray crosses the face it moves away from (min face if d > 0); leaving,
   // the face it moves towards.
-  Hit hit;
-  int axis = enter_axis;
-  double outward = 0;
-  if (axis >= 0 && interval.contains(t_enter)) {
-    hit.t = t_enter;
+  if (enter_axis >= 0 && interval.contains(t_enter)) {
+    t = t_enter;
+    axis = enter_axis;
     outward = ray.direction[axis] > 0 ? -1.0 : 1.0;
-  } else if (exit_axis >= 0 && interval.contains(t_exit)) {
-    axis = exit_axis;
-    hit.t = t_exit;
-    outward = ray.direction[axis] > 0 ? 1.0 : -1.0;
-  } else {
-    return std::nullopt;
+    return true;
   }
+  if (exit_axis >= 0 && interval.contains(t_exit)) {
+    t = t_exit;
+    axis = exit_axis;
+    outward = ray.direction[axis] > 0 ? 1.0 : -1.0;
+    return true;
+  }
+  return false;
+}
+
+std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) const {
+  Hit hit;
+  int axis = 0;
+  double outward = 0;
+  if (!box_nearest_t(min_, max_, ray, interval, hit.t, axis, outward)) return std::nullopt;
   hit.point = ray.at(hit.t);
   hit.normal = Vec3::Zero();
   hit.normal[axis] = outward;

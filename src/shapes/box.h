@@ -5,6 +5,12 @@
 
 namespace raycast {
 
+// The nearest t in interval where the ray meets the box [min, max], with the axis of the face
+// crossed and the sign of its outward normal: Box::intersect without the hit record, for the
+// packed accelerators.
+bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Interval& interval, double& t, int& axis,
+                   double& outward);
+
 class Box final : public Shape {
  public:
   // The box spans corner and corner + diagonal; a negative diagonal component is allowed
@@ -13,6 +19,9 @@ class Box final : public Shape {
 
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
   Box3 bounds() const override;
+
+  const Vec3& min() const { return min_; }
+  const Vec3& max() const { return max_; }
 
  private:
   Vec3 min_;  // world space, component-wise minimum corner

@@ -14,7 +14,7 @@ constexpr double kParallelTolerance = 1e-20;
 }  // namespace
 
 Cylinder::Cylinder(const Vec3& base, const Vec3& axis, double radius)
-    : base_(base), axis_(axis), radius_(radius), height_(axis.norm()), axis_unit_(axis / height_) {}
+    : base_(base), axis_(axis), radius_(radius) {}
 
 // Split every vector into its part along the unit axis w and the part perpendicular to it.
 // The infinite side is |perp(o - B) + t perp(d)| = r, a quadratic solved like the sphere's,
@@ -22,38 +22,41 @@ Cylinder::Cylinder(const Vec3& base, const Vec3& axis, double radius)
 // disc is the plane (p - B).w = 0 or |A|, met at t = (plane - (o - B).w) / d.w, and counts
 // within radius r of its centre. The solid's boundary is exactly these pieces, so the
 // nearest accepted candidate in the interval is the hit, from outside or inside alike.
-std::optional<Hit> Cylinder::intersect(const Ray& ray, const Interval& interval) const {
-  const Vec3 to_origin = ray.origin - base_;
-  const double origin_axial = to_origin.dot(axis_unit_);
-  const double direction_axial = ray.direction.dot(axis_unit_);
+bool cylinder_nearest_t(const Vec3& base, const Vec3& axis, double radius, const Ray& ray, const Interval& interval,
+                        double& t, Vec3& normal) {
+  const double height = axis.norm();
+  const Vec3 axis_unit = axis / height;
+  const Vec3 to_origin = ray.origin - base;
+  const double origin_axial = to_origin.dot(axis_unit);
+  const double direction_axial = ray.direction.dot(axis_unit);
 
   double best_t = interval.max;
   bool found = false;
   Vec3 best_normal = Vec3::Zero();
-  auto consider = [&](double t, const Vec3& normal) {
-    if (interval.contains(t) && t < best_t) {
-      best_t = t;
-      best_normal = normal;
+  auto consider = [&](double candidate_t, const Vec3& candidate_normal) {
+    if (interval.contains(candidate_t) && candidate_t < best_t) {
+      best_t = candidate_t;
+      best_normal = candidate_normal;
       found = true;
     }
   };
 
   // Side.
-  const Vec3 origin_perp = to_origin - origin_axial * axis_unit_;
-  const Vec3 direction_perp = ray.direction - direction_axial * axis_unit_;
+  const Vec3 origin_perp = to_origin - origin_axial * axis_unit;
+  const Vec3 direction_perp = ray.direction - direction_axial * axis_unit;
   const double a = direction_perp.squaredNorm();
   if (a > kParallelTolerance * ray.direction.squaredNorm()) {
     const double half_b = origin_perp.dot(direction_perp);
-    const double c = origin_perp.squaredNorm() - radius_ * radius_;
+    const double c = origin_perp.squaredNorm() - radius * radius;
     const double closest = (origin_perp - (half_b / a) * direction_perp).norm();
-    const double discriminant = a * (radius_ - closest) * (radius_ + closest);
+    const double discriminant = a * (radius - closest) * (radius + closest);
     if (discriminant >= 0) {
       const double q = -(half_b + std::copysign(std::sqrt(discriminant), half_b));
       const double roots[2] = {q / a, q != 0 ? c / q : q / a};
-      for (double t : roots) {
-        const double axial = origin_axial + t * direction_axial;
-        if (axial >= 0 && axial <= height_) {
-          consider(t, (origin_perp + t * direction_perp).normalized());
+      for (double root : roots) {
+        const double axial = origin_axial + root * direction_axial;
+        if (axial >= 0 && axial <= height) {
+          consider(root, (origin_perp + root * direction_perp).normalized());
         }
       }
     }
@@ -62,12 +65,21 @@ std::optional<Hit> Cylinder::intersect(const Ray& ray, const Interval& interval)
   // End discs.
   if (direction_axial != 0) {
     const double t_base = -origin_axial / direction_axial;
-    const double t_top = (height_ - origin_axial) / direction_axial;
-    const double radius_squared = radius_ * radius_;
-    if ((ray.at(t_base) - base_).squaredNorm() <= radius_squared) consider(t_base, -axis_unit_);
-    if ((ray.at(t_top) - base_ - axis_).squaredNorm() <= radius_squared) consider(t_top, axis_unit_);
+    const double t_top = (height - origin_axial) / direction_axial;
+    const double radius_squared = radius * radius;
+    if ((ray.at(t_base) - base).squaredNorm() <= radius_squared) consider(t_base, -axis_unit);
+    if ((ray.at(t_top) - base - axis).squaredNorm() <= radius_squared) consider(t_top, axis_unit);
   }
 
+  t = best_t;
+  normal = best_normal;
+  return found;
+}
+
+std::optional<Hit> Cylinder::intersect(const Ray& ray, const Interval& interval) const {
+  double best_t = 0;
+  Vec3 best_normal;
+  const bool found = cylinder_nearest_t(base_, axis_, radius_, ray, interval, best_t, best_normal);
   if (!found) return std::nullopt;
   Hit hit;
   hit.t = best_t;

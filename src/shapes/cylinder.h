@@ -5,6 +5,12 @@
 
 namespace raycast {
 
+// The nearest t in interval where the ray meets the capped cylinder from base to base + axis
+// of the given radius, with the outward normal there: Cylinder::intersect without the hit
+// record, for the packed accelerators.
+bool cylinder_nearest_t(const Vec3& base, const Vec3& axis, double radius, const Ray& ray, const Interval& interval,
+                        double& t, Vec3& normal);
+
 class Cylinder final : public Shape {
  public:
   // Runs from base to base + axis. axis != 0 and radius > 0 (the reader skips others).
@@ -13,12 +19,14 @@ class Cylinder final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
   Box3 bounds() const override;
 
+  const Vec3& base() const { return base_; }
+  const Vec3& axis() const { return axis_; }
+  double radius() const { return radius_; }
+
  private:
   Vec3 base_;       // world space, centre of the first end disc
   Vec3 axis_;       // world space, base to the centre of the second end disc
-  double radius_;   // world units
-  double height_;   // world units, |axis_|
-  Vec3 axis_unit_;  // world space, axis_ / height_, the direction the axial coordinate grows
+  double radius_;  // world units
 };
 
 }  // namespace raycast

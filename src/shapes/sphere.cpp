@@ -13,25 +13,27 @@ Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(rad
 // it that way avoids cancelling two large numbers for far rays. The root that adds two
 // same-signed terms, q = -(h + sign(h) sqrt), is exact, and the other is c / q (Vieta).
 // The near root comes first; if it lies outside the interval the ray may start inside.
-std::optional<Hit> Sphere::intersect(const Ray& ray, const Interval& interval) const {
-  const Vec3 to_origin = ray.origin - center_;
+bool sphere_nearest_t(const Vec3& center, double radius, const Ray& ray, const Interval& interval, double& t) {
+  const Vec3 to_origin = ray.origin - center;
   const double a = ray.direction.squaredNorm();
   const double half_b = to_origin.dot(ray.direction);
-  const double c = to_origin.squaredNorm() - radius_ * radius_;
+  const double c = to_origin.squaredNorm() - radius * radius;
   const double closest = (to_origin - (half_b / a) * ray.direction).norm();
-  const double discriminant = a * (radius_ - closest) * (radius_ + closest);
-  if (discriminant < 0) return std::nullopt;
-
+  const double discriminant = a * (radius - closest) * (radius + closest);
+  if (discriminant < 0) return false;
   const double q = -(half_b + std::copysign(std::sqrt(discriminant), half_b));
   double t_near = q / a;
   double t_far = q != 0 ? c / q : t_near;  // q = 0 only when both roots are 0
   if (t_near > t_far) std::swap(t_near, t_far);
+  t = t_near;
+  if (interval.contains(t)) return true;
+  t = t_far;
+  return interval.contains(t);
+}
 
-  double t = t_near;
-  if (!interval.contains(t)) {
-    t = t_far;
-    if (!interval.contains(t)) return std::nullopt;
-  }
+std::optional<Hit> Sphere::intersect(const Ray& ray, const Interval& interval) const {
+  double t = 0;
+  if (!sphere_nearest_t(center_, radius_, ray, interval, t)) return std::nullopt;
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);

@@ -1,5 +1,7 @@
 #include "shapes/triangle.h"
 
+#include "shapes/triangle_kernel.h"
+
 namespace raycast {
 
 namespace {
@@ -30,28 +32,15 @@ bool Triangle::is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return e1.cross(e2).squaredNorm() <= kDegenerateSine * kDegenerateSine * e1.squaredNorm() * e2.squaredNorm();
 }
 
-// Möller–Trumbore: a point of the face is a + u e1 + v e2 (e1 = b - a, e2 = c - a), so a hit
-// solves o + t d = a + u e1 + v e2, a 3x3 linear system [-d e1 e2] (t u v) = o - a. Cramer's
-// rule writes each unknown as a triple product over det = e1 . (d x e2), sharing the cross
-// products p = d x e2 and q = (o - a) x e1. det's sign only says which side the ray comes
-// from, so both sides are hit; det = 0 means a ray in the face's plane, which misses.
-// The hit is inside when u >= 0, v >= 0, u + v <= 1, and (1 - u - v, u, v) weight the normals.
+// Möller–Trumbore (triangle_kernel.h, shared with the packed loops); (1 - u - v, u, v) weight
+// the vertex normals.
 std::optional<Hit> Triangle::intersect(const Ray& ray, const Interval& interval) const {
   if (degenerate_) return std::nullopt;
-  const Vec3 p = ray.direction.cross(edge_ac_);
-  const double det = edge_ab_.dot(p);
-  if (det == 0) return std::nullopt;
-  const double inv_det = 1.0 / det;
-
-  const Vec3 to_origin = ray.origin - a_;
-  const double u = to_origin.dot(p) * inv_det;
-  if (u < 0 || u > 1) return std::nullopt;
-  const Vec3 q = to_origin.cross(edge_ab_);
-  const double v = ray.direction.dot(q) * inv_det;
-  if (v < 0 || u + v > 1) return std::nullopt;
-  const double t = edge_ac_.dot(q) * inv_det;
-  if (!interval.contains(t)) return std::nullopt;
-
+  TriangleNumerators<double> numerators;
+  triangle_numerators(ray.origin.data(), ray.direction.data(), a_.data(), edge_ab_.data(), edge_ac_.data(),
+                      numerators);
+  double t = 0, u = 0, v = 0;
+  if (!triangle_hit(numerators, interval.min, interval.max, t, u, v)) return std::nullopt;
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);

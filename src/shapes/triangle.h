@@ -18,6 +18,12 @@ class Triangle final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
   Box3 bounds() const override;
 
+  // What the packed accelerators copy: the first vertex and the two edges from it.
+  const Vec3& vertex_a() const { return a_; }
+  const Vec3& edge_ab() const { return edge_ab_; }
+  const Vec3& edge_ac() const { return edge_ac_; }
+  bool degenerate() const { return degenerate_; }
+
  private:
   Vec3 a_, b_, c_;                       // vertices, world space
   Vec3 normal_a_, normal_b_, normal_c_;  // unit vertex normals, world space

@@ -32,7 +32,7 @@ class RenderJob {
   RenderJob& operator=(const RenderJob&) = delete;
 
   // Cancels and joins the running pass, then starts a new one. The renderer checks the cancel
-  // flag after every pixel, so this waits for one pixel per thread at most. scene and accelerator
+  // flag after every packet of 8 pixels, so this waits for one packet per thread at most. scene and accelerator
   // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
   void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
              int preview_step = 1);

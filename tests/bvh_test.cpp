@@ -1,0 +1,105 @@
+// Our own BVH's structure: every shape in exactly one leaf, every box holding what lies below
+// it, leaves no larger than the builder allows. (That it answers as the linear list does is
+// accelerator_test.cpp's job, for every kind at once.)
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "accel/bvh.h"
+#include "accel/bvh_build.h"
+#include "shapes/sphere.h"
+#include "shapes/triangle.h"
+
+using namespace raycast;
+
+namespace {
+
+std::vector<std::unique_ptr<Shape>> random_triangles(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coordinate(-10, 10), offset(-0.5, 0.5);
+  std::vector<std::unique_ptr<Shape>> shapes;
+  while (int(shapes.size()) < count) {
+    const Vec3 a(coordinate(rng), coordinate(rng), coordinate(rng));
+    const Vec3 b = a + Vec3(offset(rng), offset(rng), offset(rng));
+    const Vec3 c = a + Vec3(offset(rng), offset(rng), offset(rng));
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    if (Triangle::is_degenerate(a, b, c)) continue;
+    shapes.push_back(std::make_unique<Triangle>(a, b, c, n, n, n));
+  }
+  return shapes;
+}
+
+bool box_holds(const Bvh::Node& outer, const Box3& inner) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(outer.lo[axis] <= inner.min()[axis] && inner.max()[axis] <= outer.hi[axis])) return false;
+  return true;
+}
+
+Box3 box_of(const Bvh::Node& node) {
+  return Box3(Vec3(node.lo[0], node.lo[1], node.lo[2]), Vec3(node.hi[0], node.hi[1], node.hi[2]));
+}
+
+}  // namespace
+
+TEST_CASE("BVH: every shape lies in exactly one leaf, inside every box above it", "[accel][bvh]") {
+  const auto shapes = random_triangles(5000, 3);
+  const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
+  REQUIRE(build.order.size() == shapes.size());
+  std::vector<int> seen(shapes.size(), 0);
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> todo{{0, {}}};  // node, its ancestors
+  std::size_t leaves = 0, slots = 0;
+  while (!todo.empty()) {
+    const auto [index, ancestors] = todo.back();
+    todo.pop_back();
+    const Bvh::Node& node = build.nodes[index];
+    for (std::uint32_t above : ancestors) REQUIRE(box_holds(build.nodes[above], box_of(node)));
+    std::vector<std::uint32_t> path = ancestors;
+    path.push_back(index);
+    if (node.count == 0) {
+      REQUIRE(node.first + 1 < build.nodes.size());
+      todo.push_back({node.first, path});
+      todo.push_back({node.first + 1, path});
+      continue;
+    }
+    ++leaves;
+    CHECK(node.count <= std::uint32_t(Bvh::kMaxLeaf));
+    for (std::uint32_t slot = node.first; slot < node.first + node.count; ++slot) {
+      ++slots;
+      const std::uint32_t shape = build.order[slot];
+      ++seen[shape];
+      for (std::uint32_t above : path) REQUIRE(box_holds(build.nodes[above], shapes[shape]->bounds()));
+    }
+  }
+  CHECK(slots == shapes.size());
+  CHECK(std::count(seen.begin(), seen.end(), 1) == long(shapes.size()));
+  CHECK(build.nodes.size() == 2 * leaves - 1);  // a binary tree: every interior node has two children
+}
+
+TEST_CASE("BVH: shapes at one point cannot be split by the SAH and still end in small leaves", "[accel][bvh]") {
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < 100; ++i) shapes.push_back(std::make_unique<Sphere>(Vec3(1, 2, 3), 0.5));
+  const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
+  std::size_t slots = 0;
+  for (const Bvh::Node& node : build.nodes) {
+    if (node.count == 0) continue;
+    CHECK(node.count <= std::uint32_t(Bvh::kMaxLeaf));
+    slots += node.count;
+  }
+  CHECK(slots == shapes.size());
+  // And the tree still finds the first of the identical spheres, as the linear list would.
+  const Bvh bvh(shapes);
+  const std::optional<SceneHit> hit = bvh.closest_hit(Ray{Vec3(1, 2, 10), Vec3(0, 0, -1)}, Interval{});
+  REQUIRE(hit);
+  CHECK(hit->shape_index == 0);
+  CHECK(hit->hit.t == Approx(6.5));
+}
+
+TEST_CASE("BVH: a ray that misses the root box finds nothing, and an empty scene has no tree", "[accel][bvh]") {
+  const auto shapes = random_triangles(100, 5);
+  const Bvh bvh(shapes);
+  CHECK_FALSE(bvh.closest_hit(Ray{Vec3(50, 50, 50), Vec3(1, 0, 0)}, Interval{}));
+  const std::vector<std::unique_ptr<Shape>> none;
+  const Bvh empty(none);
+  CHECK(empty.nodes().empty());
+  CHECK_FALSE(empty.closest_hit(Ray{Vec3::Zero(), Vec3::UnitX()}, Interval{}));
+}
