@@ -2,7 +2,8 @@
 
 # The renderer: math, shapes, accelerators, scenes, rendering. It includes no OpenGL header.
 add_library(raycast_core STATIC
-  core/atomic_file.cpp core/image_io.cpp core/json_writer.cpp core/statistics.cpp
+  core/atomic_file.cpp core/image_io.cpp core/image_size.cpp core/json_writer.cpp core/option_suggestion.cpp
+  core/parse_number.cpp core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
   accel/accel_kinds.cpp accel/linear_list.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
   scene/camera.cpp scene/orientation.cpp scene/scene_tokens.cpp scene/scene_file.cpp scene/mesh_loader.cpp
@@ -44,16 +45,20 @@ add_library(raycast_viewer STATIC
   viewer/viewer_session.cpp viewer/glut_window.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
-# The command line and its front-ends: options, --write, --time, --headless, the progress bar.
+# The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
 add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/headless_run.cpp)
-target_link_libraries(raycast_app PUBLIC raycast_viewer)
+target_link_libraries(raycast_app PUBLIC raycast_viewer PRIVATE CLI11::CLI11)
 
 add_executable(raycast app/main.cpp)
 target_link_libraries(raycast PRIVATE raycast_app)
 target_compile_definitions(raycast PRIVATE RAYCAST_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/testscene.scn")
 
-# The benchmark the report is made from: crossover sweeps and KdBVH statistics. No GL.
-add_executable(raycast_bench
-  bench/bench_main.cpp bench/bench_options.cpp bench/bvh_stats.cpp bench/crossover.cpp bench/frame_trace.cpp
-  bench/json_fields.cpp bench/sweep.cpp bench/sweep_report.cpp bench/sweep_scene.cpp)
-target_link_libraries(raycast_bench PRIVATE raycast_core)
+# The benchmark the report is made from: crossover sweeps and KdBVH statistics. No GL. A library
+# under a thin main, so that the tests can call its option parser.
+add_library(raycast_bench_lib STATIC
+  bench/bench_options.cpp bench/bvh_stats.cpp bench/crossover.cpp bench/frame_trace.cpp bench/json_fields.cpp
+  bench/sweep.cpp bench/sweep_report.cpp bench/sweep_scene.cpp)
+target_link_libraries(raycast_bench_lib PUBLIC raycast_core PRIVATE CLI11::CLI11)
+
+add_executable(raycast_bench bench/bench_main.cpp)
+target_link_libraries(raycast_bench PRIVATE raycast_bench_lib)

@@ -1,4 +1,4 @@
-// The command line: one table of options drives both the parser and --help.
+// The command line: one table of options drives both the parser (CLI11) and --help.
 #pragma once
 
 #include <optional>
@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accel/accel_kinds.h"
+#include "core/image_size.h"
 #include "render/image_mode.h"
 #include "scene/scene.h"
 
@@ -32,15 +33,11 @@ struct Options {
   bool overlay = false;                  // --overlay: headless frames include the text overlay
 };
 
-struct ImageSize {
-  int width = 0;   // pixels
-  int height = 0;  // pixels
-};
-
 // --size if given, else the scene's `screen`.
 ImageSize image_size(const Options& options, const Scene& scene);
 
-// Throws UsageError with a message naming the option and what it expects.
+// Throws UsageError with a message naming the option and what it expects. A misspelt option's
+// message suggests the nearest known one.
 Options parse_options(int argc, char* argv[], const std::string& default_scene);
 
 std::string usage_text(const std::string& program, const std::string& default_scene);

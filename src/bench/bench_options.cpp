@@ -3,48 +3,49 @@
 #include <functional>
 #include <limits>
 
+#include <CLI/CLI.hpp>
+
+#include "core/image_size.h"
+#include "core/option_suggestion.h"
+#include "core/parse_number.h"
+
 namespace raycast {
 namespace {
 
+// One row per option: CLI11 counts its argument, apply reads it, bench_usage_text prints the row.
 struct OptionSpec {
   const char* name;        // "--max-n"
   const char* value_name;  // "N", or nullptr for a flag
   const char* help;
-  std::function<void(BenchOptions&, const std::string&)> apply;  // value is "" for a flag
+  std::function<void(BenchOptions&, const std::string&)> apply;  // throws CLI::ValidationError; value "" for a flag
 };
 
+// Our messages travel through CLI11 as ValidationErrors; parse_bench_options turns them into BenchUsageErrors.
+[[noreturn]] void fail(const std::string& message) { throw CLI::ValidationError(message); }
+
+std::string whole_number_message(const std::string& option, const std::string& text, long long low, long long high) {
+  return option + " expects a whole number from " + std::to_string(low) + " to " + std::to_string(high) + ", not '" +
+         text + "'";
+}
+
 long long whole_number(const std::string& option, const std::string& text, long long low, long long high) {
-  std::size_t used = 0;
-  long long value = 0;
-  try {
-    value = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || value < low || value > high)
-    throw BenchUsageError(option + " expects a whole number from " + std::to_string(low) + " to " +
-                          std::to_string(high) + ", not '" + text + "'");
-  return value;
+  const std::optional<long long> value = parse_whole_number(text, low, high);
+  if (!value) fail(whole_number_message(option, text, low, high));
+  return *value;
 }
 
 double positive_number(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(value > 0) || value > 1e9)
-    throw BenchUsageError(option + " expects a positive number, not '" + text + "'");
-  return value;
+  const std::optional<double> value = parse_finite_number(text);
+  if (!value || !(*value > 0) || *value > 1e9) fail(option + " expects a positive number, not '" + text + "'");
+  return *value;
 }
 
 void parse_size(const std::string& text, SweepSettings& sweep) {
-  const std::size_t x = text.find('x');
-  if (x == std::string::npos) throw BenchUsageError("--size expects WxH, for example 64x48, not '" + text + "'");
-  sweep.width = int(whole_number("--size", text.substr(0, x), 1, 16384));
-  sweep.height = int(whole_number("--size", text.substr(x + 1), 1, 16384));
+  const ImageSizeText parsed = parse_image_size(text);
+  if (!parsed.has_x) fail("--size expects WxH, for example 64x48, not '" + text + "'");
+  if (!parsed.size) fail(whole_number_message("--size", parsed.bad_side, 1, kMaxImageSide));
+  sweep.width = parsed.size->width;
+  sweep.height = parsed.size->height;
 }
 
 const std::vector<OptionSpec>& option_table() {
@@ -58,7 +59,7 @@ const std::vector<OptionSpec>& option_table() {
          else if (std::optional<SweepKind> kind = parse_sweep_kind(v))
            o.sweeps = {*kind};
          else
-           throw BenchUsageError("--sweep expects spheres, triangles, both or none, not '" + v + "'");
+           fail("--sweep expects spheres, triangles, both or none, not '" + v + "'");
        }},
       {"--max-n", "N", "largest shape count of a sweep (default 100000)",
        [](BenchOptions& o, const std::string& v) { o.max_n = std::size_t(whole_number("--max-n", v, 1, 100000000)); }},
@@ -91,23 +92,55 @@ const std::vector<OptionSpec>& option_table() {
   return table;
 }
 
+const std::vector<std::string>& option_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> list;
+    for (const OptionSpec& spec : option_table()) list.push_back(spec.name);
+    return list;
+  }();
+  return names;
+}
+
+void add_to_app(CLI::App& app, BenchOptions& options, const OptionSpec& spec) {
+  const CLI::callback_t callback = [&options, &spec](const CLI::results_t& words) {
+    // CLI11 would take "--help=VALUE" too; before CLI11 that whole word was an unknown option, and it still is.
+    if (!spec.value_name && !words[0].empty())
+      fail(unknown_option_message(std::string(spec.name) + "=" + words[0], option_names()));
+    spec.apply(options, words[0]);
+    return true;
+  };
+  app.add_option(spec.name, callback, spec.help)
+      ->type_size(spec.value_name ? 1 : 0)  // CLI11 takes the value even when it starts with "--"
+      ->trigger_on_parse();                 // apply in command-line order: the first mistake is the one reported
+}
+
+// The one ArgumentMismatch CLI11 throws here, "NAME: N required TYPE missing", comes when the
+// command line ends before an option's value; NAME is the name we registered.
+std::string missing_value_message(const CLI::ArgumentMismatch& error) {
+  const std::string what = error.what();
+  const std::string name = what.substr(0, what.find(':'));
+  for (const OptionSpec& spec : option_table())
+    if (name == spec.name && spec.value_name) return name + " expects " + spec.value_name;
+  return what;
+}
+
 }  // namespace
 
 BenchOptions parse_bench_options(int argc, char* argv[]) {
   BenchOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const OptionSpec* spec = nullptr;
-    for (const OptionSpec& candidate : option_table())
-      if (arg == candidate.name) spec = &candidate;
-    if (!spec) throw BenchUsageError("unknown option '" + arg + "' (see --help)");
-    if (!spec->value_name) {
-      spec->apply(options, "");
-      continue;
-    }
-    if (i + 1 >= argc) throw BenchUsageError(arg + " expects " + spec->value_name);
-    spec->apply(options, argv[++i]);
+  CLI::App app;
+  app.set_help_flag();  // --help is a row of our table, and bench_usage_text is our help
+  app.allow_extras();   // every word CLI11 cannot place is an unknown option, with our message
+  for (const OptionSpec& spec : option_table()) add_to_app(app, options, spec);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ArgumentMismatch& error) {
+    throw BenchUsageError(missing_value_message(error));
+  } catch (const CLI::ParseError& error) {
+    throw BenchUsageError(error.what());
   }
+  const std::vector<std::string> leftovers = app.remaining();
+  if (!leftovers.empty()) throw BenchUsageError(unknown_option_message(leftovers.front(), option_names()));
   return options;
 }
 

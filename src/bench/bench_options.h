@@ -1,4 +1,4 @@
-// raycast_bench's command line: one table of options drives both the parser and --help.
+// raycast_bench's command line: one table of options drives both the parser (CLI11) and --help.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,8 @@ struct BenchOptions {
   bool help = false;                           // --help
 };
 
-// Throws BenchUsageError naming the option and what it expects.
+// Throws BenchUsageError naming the option and what it expects. A misspelt option's message
+// suggests the nearest known one.
 BenchOptions parse_bench_options(int argc, char* argv[]);
 
 std::string bench_usage_text();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/image_size.h"
 #include "scene/mesh_loader.h"
 #include "scene/orientation.h"
 #include "scene/scene_tokens.h"
@@ -20,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxImageSide = 16384;   // pixels; 16384^2 already costs gigabytes per image
 constexpr std::size_t kListedLines = 10;  // a warning names at most this many line numbers
 
 // The lines where one kind of tolerated oddity happened, reported together in one warning.
@@ -91,7 +91,8 @@ int read_image_side(LineReader& reader, const std::string& what) {
   const std::string token = reader.at_end() ? std::string() : reader.peek();
   const double side = reader.next_number(what);
   if (!(side >= 1 && side <= kMaxImageSide) || side != std::floor(side)) {
-    reader.fail("expected " + what + " (a whole number of pixels from 1 to 16384), found " + quoted(token));
+    reader.fail("expected " + what + " (a whole number of pixels from 1 to " + std::to_string(kMaxImageSide) +
+                "), found " + quoted(token));
   }
   return static_cast<int>(side);
 }
