@@ -3,23 +3,25 @@ include(Catch)
 
 add_executable(raycast_tests test_main.cpp
   # core, shapes, accelerators
-  image_io_test.cpp sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp
-  accelerator_test.cpp
+  image_io_test.cpp parse_number_test.cpp option_suggestion_test.cpp
+  sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp accelerator_test.cpp
   # scene files and meshes
   camera_test.cpp orientation_test.cpp scene_file_test.cpp mesh_loader_test.cpp
-  # the application: keys, render jobs, the display, the real binary
+  # the application: keys, render jobs, the display
   key_table_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp display_test.cpp glew_osmesa_test.cpp
-  raycast_binary_test.cpp)
-target_link_libraries(raycast_tests PRIVATE raycast_app Catch2::Catch2)
+  # the command lines of both programs, and the real binaries
+  options_test.cpp bench_options_test.cpp raycast_binary_test.cpp)
+target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RAYCAST_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RAYCAST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  RAYCAST_BINARY="$<TARGET_FILE:raycast>")
+  RAYCAST_BINARY="$<TARGET_FILE:raycast>"
+  RAYCAST_BENCH_BINARY="$<TARGET_FILE:raycast_bench>")
 if(RAYCAST_SANITIZE)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_SANITIZE)
 endif()
-add_dependencies(raycast_tests raycast)
+add_dependencies(raycast_tests raycast raycast_bench)
 # --warn NoTests: a CTest entry that matches no Catch test (a name split at a ";", say) fails
 # instead of passing having run nothing.
 catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)

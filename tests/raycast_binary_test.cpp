@@ -1,4 +1,5 @@
-// End to end: the real raycast binary on real scene files, checked against analytic images.
+// End to end: the real raycast binary on real scene files, checked against analytic images, and both
+// binaries' answers to bad command lines.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -35,10 +36,10 @@ std::string read_text(const fs::path& path) {
 
 fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_e2e", name); }
 
-RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
+RunResult run_program(const std::string& binary, const std::string& arguments, const fs::path& scratch) {
   const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
+  const std::string command =
+      "'" + binary + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   RunResult result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -47,6 +48,10 @@ RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
   fs::remove(out);
   fs::remove(err);
   return result;
+}
+
+RunResult run_raycast(const std::string& arguments, const fs::path& scratch) {
+  return run_program(RAYCAST_BINARY, arguments, scratch);
 }
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
@@ -190,6 +195,43 @@ TEST_CASE("raycast: bad options exit 2 with a message", "[e2e][options]") {
     CHECK(run.err.find("raycast: ") == 0);
   }
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: a misspelt option exits 2 and names the nearest option", "[e2e][options]") {
+  const fs::path dir = fresh_dir("misspelt");
+  const RunResult run = run_raycast("--acel linear --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 2);
+  CHECK(run.err == "raycast: unknown option '--acel' (did you mean --accel? see --help)\n");
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --headless SCENE: the scene file is not taken as the backend", "[e2e][options][headless]") {
+  const fs::path dir = fresh_dir("headless_scene");
+  const RunResult run = run_raycast("--headless '" + (dir / "missing.scn").string() + "' --quiet", dir);
+  CHECK(run.status == 2);  // the scene file was read (and is missing), not taken as --headless's value
+  CHECK(run.err.find("missing.scn") != std::string::npos);
+  const RunResult bogus = run_raycast("--headless=bogus", dir);
+  CHECK(bogus.status == 2);
+  CHECK(bogus.err == "raycast: --headless: expected osmesa or egl after '=', found 'bogus'\n");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast_bench: bad options exit 2 with a message", "[e2e][options][bench]") {
+  const fs::path dir = fresh_dir("bench_options");
+  const RunResult misspelt = run_program(RAYCAST_BENCH_BINARY, "--max-m 10", dir);
+  CHECK(misspelt.status == 2);
+  CHECK(misspelt.err == "raycast_bench: unknown option '--max-m' (did you mean --max-n? see --help)\n");
+  const RunResult bad_number = run_program(RAYCAST_BENCH_BINARY, "--passes many", dir);
+  CHECK(bad_number.status == 2);
+  CHECK(bad_number.err == "raycast_bench: --passes expects a whole number from 1 to 1000, not 'many'\n");
+  const RunResult missing = run_program(RAYCAST_BENCH_BINARY, "--sweep none --json", dir);
+  CHECK(missing.status == 2);
+  CHECK(missing.err == "raycast_bench: --json expects FILE\n");
+  const RunResult help = run_program(RAYCAST_BENCH_BINARY, "--help", dir);
+  CHECK(help.status == 0);
+  CHECK(help.out.find("  --max-n N ") != std::string::npos);
   fs::remove_all(dir);
 }
 

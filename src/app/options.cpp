@@ -125,10 +125,16 @@ std::string missing_arguments_message(const CLI::ArgumentMismatch& error) {
 }
 
 // What CLI11 could not place, in command-line order: unknown options, words after the one SCENE,
-// and single-dash words (which were scene file names before CLI11, and still are).
+// single-dash words (which were scene file names before CLI11, and still are), and "--", which
+// ends the options: every word after it is a scene file name.
 void take_leftovers(const std::vector<std::string>& words, bool scene_given, Options& options) {
+  bool options_ended = false;
   for (const std::string& word : words) {
-    if (word.rfind("--", 0) == 0) throw UsageError(unknown_option_message(word, option_names()));
+    if (word == "--" && !options_ended) {
+      options_ended = true;
+      continue;
+    }
+    if (!options_ended && word.rfind("--", 0) == 0) throw UsageError(unknown_option_message(word, option_names()));
     if (scene_given) throw UsageError("expected one scene file, found a second: '" + word + "'");
     options.scene_path = word;
     scene_given = true;

@@ -1,0 +1,237 @@
+// raycast's command line: what each option sets, where the scene file may stand, and the exact
+// message of every kind of mistake. The expectations are written out by hand, not captured.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "app/options.h"
+#include "fake_argv.h"
+
+using namespace raycast;
+
+namespace {
+
+const std::string kDefaultScene = "/scenes/default.scn";
+
+Options parse(const std::vector<std::string>& words) {
+  FakeArgv command_line("raycast", words);
+  return parse_options(command_line.argc(), command_line.argv(), kDefaultScene);
+}
+
+// The UsageError's message, or "(accepted)" when the words parse.
+std::string usage_error(const std::vector<std::string>& words) {
+  try {
+    parse(words);
+  } catch (const UsageError& error) {
+    return error.what();
+  }
+  return "(accepted)";
+}
+
+}  // namespace
+
+TEST_CASE("Options: no arguments give the default scene and every default", "[options]") {
+  const Options options = parse({});
+  CHECK(options.scene_path == kDefaultScene);
+  CHECK(options.accel == AccelKind::kKdBvh);
+  CHECK_FALSE(options.width);
+  CHECK_FALSE(options.height);
+  CHECK(options.threads == 0);
+  CHECK(options.depth_range.near_t == 5.0);
+  CHECK(options.depth_range.far_t == 9.0);
+  CHECK_FALSE(options.quiet);
+  CHECK_FALSE(options.help);
+  CHECK_FALSE(options.write_dir);
+  CHECK_FALSE(options.time_passes);
+  CHECK_FALSE(options.json);
+  CHECK_FALSE(options.headless);
+  CHECK(options.keys.empty());
+  CHECK_FALSE(options.overlay);
+}
+
+TEST_CASE("Options: every option sets its own field", "[options]") {
+  const Options options =
+      parse({"--accel", "linear", "--size", "640x480", "--threads", "3", "--depth-range", "1.5", "20", "--write",
+             "out/dir", "--time", "4", "--json", "--headless=egl", "--keys", "2b", "--overlay", "--quiet", "--help"});
+  CHECK(options.scene_path == kDefaultScene);
+  CHECK(options.accel == AccelKind::kLinear);
+  CHECK(options.width == 640);
+  CHECK(options.height == 480);
+  CHECK(options.threads == 3);
+  CHECK(options.depth_range.near_t == 1.5);
+  CHECK(options.depth_range.far_t == 20.0);
+  CHECK(options.write_dir == std::string("out/dir"));
+  CHECK(options.time_passes == 4);
+  CHECK(options.json);
+  CHECK(options.headless == std::string("egl"));
+  CHECK(options.keys == "2b");
+  CHECK(options.overlay);
+  CHECK(options.quiet);
+  CHECK(options.help);
+  CHECK(parse({"--accel", "kdbvh"}).accel == AccelKind::kKdBvh);
+}
+
+TEST_CASE("Options: the scene file is the one word that is no option, wherever it stands", "[options]") {
+  CHECK(parse({"my.scn"}).scene_path == "my.scn");
+  CHECK(parse({"my.scn", "--quiet"}).scene_path == "my.scn");
+  CHECK(parse({"--threads", "2", "my.scn", "--quiet"}).scene_path == "my.scn");
+  CHECK(parse({"--quiet", "--size", "4x3", "my.scn"}).scene_path == "my.scn");
+  CHECK(parse({"-odd.scn"}).scene_path == "-odd.scn");          // one dash: a file name, as before CLI11
+  CHECK(parse({"--", "--odd.scn"}).scene_path == "--odd.scn");  // after "--", no word is an option
+  CHECK(parse({"--quiet", "--", "--odd.scn"}).quiet);
+  CHECK(usage_error({"a.scn", "--", "--quiet"}) == "expected one scene file, found a second: '--quiet'");
+}
+
+TEST_CASE("Options: --headless takes a backend only after '=' and never eats the scene file", "[options][headless]") {
+  const Options bare = parse({"--headless", "my.scn"});
+  CHECK(bare.headless == std::string());
+  CHECK(bare.scene_path == "my.scn");
+  const Options after = parse({"my.scn", "--headless"});
+  CHECK(after.headless == std::string());
+  CHECK(after.scene_path == "my.scn");
+  CHECK(parse({"--headless=osmesa", "my.scn"}).headless == std::string("osmesa"));
+  CHECK(parse({"--headless=egl"}).headless == std::string("egl"));
+  CHECK(parse({"--headless=egl"}).scene_path == kDefaultScene);
+  CHECK(usage_error({"--headless=bogus"}) == "--headless: expected osmesa or egl after '=', found 'bogus'");
+  CHECK(usage_error({"--headless=OSMesa"}) == "--headless: expected osmesa or egl after '=', found 'OSMesa'");
+}
+
+TEST_CASE("Options: an option takes its arguments even when they start with a dash", "[options]") {
+  const Options negative = parse({"--depth-range", "-2", "-0.5"});
+  CHECK(negative.depth_range.near_t == -2.0);
+  CHECK(negative.depth_range.far_t == -0.5);
+  CHECK(parse({"--write", "--odd-dir"}).write_dir == std::string("--odd-dir"));
+  CHECK(parse({"--keys", "-x", "--headless"}).keys == "-x");
+  CHECK(usage_error({"--time", "--json"}) == "--time: expected a whole number from 1 to 1000, found '--json'");
+}
+
+TEST_CASE("Options: NAME=VALUE is the same as NAME VALUE, and the last of a repeated option wins", "[options]") {
+  const Options equals = parse({"--size=64x48", "--accel=linear", "--threads=2"});
+  CHECK(equals.width == 64);
+  CHECK(equals.height == 48);
+  CHECK(equals.accel == AccelKind::kLinear);
+  CHECK(equals.threads == 2);
+  const Options repeated = parse({"--size", "10x10", "--threads", "2", "--size", "30x20", "--quiet", "--quiet"});
+  CHECK(repeated.width == 30);
+  CHECK(repeated.height == 20);
+  CHECK(repeated.quiet);
+  CHECK(parse({"--headless=egl", "--headless"}).headless == std::string());
+}
+
+TEST_CASE("Options: numbers are read whole, with the same digits in every locale", "[options]") {
+  CHECK(parse({"--threads", "+4"}).threads == 4);  // strtol took a '+', and so do we
+  CHECK(parse({"--depth-range", "1e-1", "2.5E1"}).depth_range.far_t == 25.0);
+  CHECK(parse({"--threads", "1024"}).threads == 1024);
+  CHECK(parse({"--size", "16384x1"}).width == 16384);
+}
+
+TEST_CASE("Options: a bad number names the option, the range and the word", "[options][errors]") {
+  CHECK(usage_error({"--threads", "zero"}) == "--threads: expected a whole number from 1 to 1024, found 'zero'");
+  CHECK(usage_error({"--threads", "2.5"}) == "--threads: expected a whole number from 1 to 1024, found '2.5'");
+  CHECK(usage_error({"--threads", "4k"}) == "--threads: expected a whole number from 1 to 1024, found '4k'");
+  CHECK(usage_error({"--threads", ""}) == "--threads: expected a whole number from 1 to 1024, found ''");
+  CHECK(usage_error({"--time", "x"}) == "--time: expected a whole number from 1 to 1000, found 'x'");
+  CHECK(usage_error({"--depth-range", "near", "9"}) == "--depth-range: expected a number, found 'near'");
+  CHECK(usage_error({"--depth-range", "5", "9,5"}) == "--depth-range: expected a number, found '9,5'");
+  CHECK(usage_error({"--depth-range", "5", "inf"}) == "--depth-range: expected a number, found 'inf'");
+  CHECK(usage_error({"--accel", "octree"}) == "--accel: expected linear or kdbvh, found 'octree'");
+}
+
+TEST_CASE("Options: a number out of range names the range", "[options][errors]") {
+  CHECK(usage_error({"--threads", "0"}) == "--threads: expected a whole number from 1 to 1024, found '0'");
+  CHECK(usage_error({"--threads", "1025"}) == "--threads: expected a whole number from 1 to 1024, found '1025'");
+  CHECK(usage_error({"--threads", "-1"}) == "--threads: expected a whole number from 1 to 1024, found '-1'");
+  CHECK(usage_error({"--time", "1001"}) == "--time: expected a whole number from 1 to 1000, found '1001'");
+  CHECK(usage_error({"--time", "99999999999999999999"}) ==
+        "--time: expected a whole number from 1 to 1000, found '99999999999999999999'");
+  CHECK(usage_error({"--size", "16385x10"}) == "--size: expected a whole number from 1 to 16384, found '16385'");
+  CHECK(usage_error({"--size", "0x300"}) == "--size: expected a whole number from 1 to 16384, found '0'");
+}
+
+TEST_CASE("Options: a malformed WxH says what a size looks like", "[options][errors]") {
+  CHECK(usage_error({"--size", "400"}) == "--size: expected WxH (e.g. 400x300), found '400'");
+  CHECK(usage_error({"--size", "400X300"}) == "--size: expected WxH (e.g. 400x300), found '400X300'");
+  CHECK(usage_error({"--size", "400x"}) == "--size: expected a whole number from 1 to 16384, found ''");
+  CHECK(usage_error({"--size", "x300"}) == "--size: expected a whole number from 1 to 16384, found ''");
+  CHECK(usage_error({"--size", "400x300x2"}) == "--size: expected a whole number from 1 to 16384, found '300x2'");
+}
+
+TEST_CASE("Options: an option at the end without its arguments says what it expects", "[options][errors]") {
+  CHECK(usage_error({"--size"}) == "--size: expected WxH after it");
+  CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh after it");
+  CHECK(usage_error({"--threads"}) == "--threads: expected N after it");
+  CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR after it");
+  CHECK(usage_error({"--write"}) == "--write: expected DIR after it");
+  CHECK(usage_error({"--quiet", "--time"}) == "--time: expected P after it");
+  CHECK(usage_error({"--keys"}) == "--keys: expected SEQUENCE after it");
+}
+
+TEST_CASE("Options: a misspelt option is answered with the nearest one", "[options][errors]") {
+  CHECK(usage_error({"--acel", "kdbvh"}) == "unknown option '--acel' (did you mean --accel? see --help)");
+  CHECK(usage_error({"--treads", "2"}) == "unknown option '--treads' (did you mean --threads? see --help)");
+  CHECK(usage_error({"--qiuet"}) == "unknown option '--qiuet' (did you mean --quiet? see --help)");
+  CHECK(usage_error({"--depthrange", "5", "9"}) ==
+        "unknown option '--depthrange' (did you mean --depth-range? see --help)");
+  CHECK(usage_error({"--sise=4x3"}) == "unknown option '--sise=4x3' (did you mean --size? see --help)");
+  CHECK(usage_error({"--quiet=yes"}) == "unknown option '--quiet=yes' (did you mean --quiet? see --help)");
+}
+
+TEST_CASE("Options: an option far from every known one only points at --help", "[options][errors]") {
+  CHECK(usage_error({"--frobnicate"}) == "unknown option '--frobnicate' (see --help)");
+  CHECK(usage_error({"--x"}) == "unknown option '--x' (see --help)");
+  CHECK(usage_error({"my.scn", "--verbose"}) == "unknown option '--verbose' (see --help)");
+}
+
+TEST_CASE("Options: a second scene file is an error that names it", "[options][errors]") {
+  CHECK(usage_error({"a.scn", "b.scn"}) == "expected one scene file, found a second: 'b.scn'");
+  CHECK(usage_error({"a.scn", "--quiet", "b.scn"}) == "expected one scene file, found a second: 'b.scn'");
+  CHECK(usage_error({"--headless", "a.scn", "b.scn"}) == "expected one scene file, found a second: 'b.scn'");
+}
+
+TEST_CASE("Options: options that only go with another say which", "[options][errors]") {
+  CHECK(usage_error({"--json"}) == "--json: only goes with --time P");
+  CHECK(usage_error({"--json", "--write", "out"}) == "--json: only goes with --time P");
+  CHECK(usage_error({"--keys", "2b"}) == "--keys: only goes with --headless");
+  CHECK(usage_error({"--overlay"}) == "--overlay: only goes with --headless");
+  CHECK(usage_error({"--time", "2", "--json"}) == "(accepted)");
+  CHECK(usage_error({"--keys", "2b", "--overlay", "--headless"}) == "(accepted)");
+}
+
+TEST_CASE("Options: --depth-range needs NEAR below FAR", "[options][errors]") {
+  CHECK(usage_error({"--depth-range", "9", "5"}) == "--depth-range: expected NEAR < FAR, found 9 5");
+  CHECK(usage_error({"--depth-range", "5", "5"}) == "--depth-range: expected NEAR < FAR, found 5 5");
+}
+
+TEST_CASE("Options: --size overrides the scene's screen, which is the size otherwise", "[options]") {
+  Scene scene;
+  scene.width = 320;
+  scene.height = 200;
+  const ImageSize from_scene = image_size(parse({}), scene);
+  CHECK((from_scene.width == 320 && from_scene.height == 200));
+  const ImageSize from_option = image_size(parse({"--size", "64x48"}), scene);
+  CHECK((from_option.width == 64 && from_option.height == 48));
+}
+
+TEST_CASE("Options: usage_text lists every option of the table, one per line", "[options][help]") {
+  const std::string text = usage_text("raycast", kDefaultScene);
+  CHECK(text.rfind("usage: raycast [SCENE] [options]\n", 0) == 0);
+  CHECK(text.find("(default " + kDefaultScene + ")") != std::string::npos);
+  CHECK(text.find("  --size WxH              image size in pixels, overriding the scene's screen\n") !=
+        std::string::npos);
+  const std::vector<std::string> expected = {
+      "--accel linear|kdbvh", "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
+      "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
+  std::vector<std::string> listed;  // each option line's option and arguments, in order
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("  --", 0) != 0) continue;
+    const std::size_t gap = line.find("  ", 2);
+    REQUIRE(gap != std::string::npos);
+    listed.push_back(line.substr(2, gap - 2));
+  }
+  CHECK(listed == expected);
+  // And every option listed is one that parses (the arguments here are examples).
+  CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--write", "d",
+                     "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--help"}) ==
+        "(accepted)");
+}
