@@ -1,4 +1,5 @@
-# The libraries, lowest layer first: core <- gl <- viewer <- app, and the two programs.
+# The libraries, lowest layer first: core <- gl <- viewer <- app, and the two programs; raycast_bench's
+# own code is a library over core (raycast_bench_lib), which the tests link too.
 
 # The renderer: math, shapes, accelerators, scenes, rendering. It includes no OpenGL header.
 add_library(raycast_core STATIC

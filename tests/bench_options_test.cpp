@@ -92,6 +92,12 @@ TEST_CASE("Bench options: a misspelt option is answered with the nearest one", "
   CHECK(usage_error({"--"}) == "unknown option '--' (see --help)");
 }
 
+TEST_CASE("Bench options: of several mistakes, the first on the command line is reported", "[bench][options][errors]") {
+  CHECK(usage_error({"--foo", "--passes", "x"}) == "unknown option '--foo' (see --help)");
+  CHECK(usage_error({"--passes", "x", "--foo"}) == "--passes expects a whole number from 1 to 1000, not 'x'");
+  CHECK(usage_error({"--foo", "--passes"}) == "unknown option '--foo' (see --help)");
+}
+
 TEST_CASE("Bench options: bench_usage_text lists every option of the table, one per line", "[bench][options][help]") {
   const std::string text = bench_usage_text();
   CHECK(text.rfind("usage: raycast_bench [options]\n", 0) == 0);

@@ -182,6 +182,17 @@ TEST_CASE("Options: an option far from every known one only points at --help", "
   CHECK(usage_error({"my.scn", "--verbose"}) == "unknown option '--verbose' (see --help)");
 }
 
+TEST_CASE("Options: of several mistakes, the first on the command line is reported", "[options][errors]") {
+  CHECK(usage_error({"--frobnicate", "--size", "400"}) == "unknown option '--frobnicate' (see --help)");
+  CHECK(usage_error({"--size", "400", "--frobnicate"}) == "--size: expected WxH (e.g. 400x300), found '400'");
+  CHECK(usage_error({"--threads", "0", "--size", "400"}) ==
+        "--threads: expected a whole number from 1 to 1024, found '0'");
+  CHECK(usage_error({"--size", "400", "--threads", "0"}) == "--size: expected WxH (e.g. 400x300), found '400'");
+  CHECK(usage_error({"a.scn", "b.scn", "--time", "0"}) == "expected one scene file, found a second: 'b.scn'");
+  CHECK(usage_error({"--acel", "--time"}) == "unknown option '--acel' (did you mean --accel? see --help)");
+  CHECK(usage_error({"--json", "--time", "x"}) == "--time: expected a whole number from 1 to 1000, found 'x'");
+}
+
 TEST_CASE("Options: a second scene file is an error that names it", "[options][errors]") {
   CHECK(usage_error({"a.scn", "b.scn"}) == "expected one scene file, found a second: 'b.scn'");
   CHECK(usage_error({"a.scn", "--quiet", "b.scn"}) == "expected one scene file, found a second: 'b.scn'");

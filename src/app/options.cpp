@@ -114,10 +114,12 @@ void add_to_app(CLI::App& app, Options& options, const OptionSpec& spec) {
       ->trigger_on_parse();             // apply in command-line order: the first mistake is the one reported
 }
 
-// The one ArgumentMismatch CLI11 throws here, "NAME: N required TYPE missing", comes when the
-// command line ends before an option's arguments do; NAME is the name we registered.
-std::string missing_arguments_message(const CLI::ArgumentMismatch& error) {
+// Our own ValidationErrors carry our message. The one ArgumentMismatch CLI11 throws here, "NAME:
+// N required TYPE missing", comes when the command line ends before an option's arguments do;
+// NAME is the name we registered.
+std::string parse_error_message(const CLI::ParseError& error) {
   const std::string what = error.what();
+  if (!dynamic_cast<const CLI::ArgumentMismatch*>(&error)) return what;
   const std::string name = what.substr(0, what.find(':'));
   for (const OptionSpec& spec : option_table())
     if (name == spec.name) return name + ": expected " + spec.arguments + " after it";
@@ -160,10 +162,11 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
                                       }));
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ArgumentMismatch& error) {
-    throw UsageError(missing_arguments_message(error));
   } catch (const CLI::ParseError& error) {
-    throw UsageError(error.what());
+    // CLI11 reads left to right: what it left over so far stood before this mistake, so a
+    // mistake among those is the first one and is reported instead.
+    take_leftovers(app.remaining(), scene->count() > 0, options);
+    throw UsageError(parse_error_message(error));
   }
   take_leftovers(app.remaining(), scene->count() > 0, options);
 

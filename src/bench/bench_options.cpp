@@ -114,14 +114,21 @@ void add_to_app(CLI::App& app, BenchOptions& options, const OptionSpec& spec) {
       ->trigger_on_parse();                 // apply in command-line order: the first mistake is the one reported
 }
 
-// The one ArgumentMismatch CLI11 throws here, "NAME: N required TYPE missing", comes when the
-// command line ends before an option's value; NAME is the name we registered.
-std::string missing_value_message(const CLI::ArgumentMismatch& error) {
+// Our own ValidationErrors carry our message. The one ArgumentMismatch CLI11 throws here, "NAME:
+// N required TYPE missing", comes when the command line ends before an option's value; NAME is
+// the name we registered.
+std::string parse_error_message(const CLI::ParseError& error) {
   const std::string what = error.what();
+  if (!dynamic_cast<const CLI::ArgumentMismatch*>(&error)) return what;
   const std::string name = what.substr(0, what.find(':'));
   for (const OptionSpec& spec : option_table())
     if (name == spec.name && spec.value_name) return name + " expects " + spec.value_name;
   return what;
+}
+
+// raycast_bench takes no positional word: whatever CLI11 could not place is an unknown option.
+void reject_leftovers(const std::vector<std::string>& words) {
+  if (!words.empty()) throw BenchUsageError(unknown_option_message(words.front(), option_names()));
 }
 
 }  // namespace
@@ -134,13 +141,13 @@ BenchOptions parse_bench_options(int argc, char* argv[]) {
   for (const OptionSpec& spec : option_table()) add_to_app(app, options, spec);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ArgumentMismatch& error) {
-    throw BenchUsageError(missing_value_message(error));
   } catch (const CLI::ParseError& error) {
-    throw BenchUsageError(error.what());
+    // CLI11 reads left to right: a word it left over so far stood before this mistake, so that
+    // unknown option is the first mistake and is reported instead.
+    reject_leftovers(app.remaining());
+    throw BenchUsageError(parse_error_message(error));
   }
-  const std::vector<std::string> leftovers = app.remaining();
-  if (!leftovers.empty()) throw BenchUsageError(unknown_option_message(leftovers.front(), option_names()));
+  reject_leftovers(app.remaining());
   return options;
 }
 
