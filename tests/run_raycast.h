@@ -1,4 +1,4 @@
-// Running the real raycast binary from a test, and reading and writing the text files around it.
+// Running the real raycast (or raycast_bench) binary from a test, and reading and writing the text files around it.
 #pragma once
 
 #include <cstdlib>
@@ -26,12 +26,13 @@ inline std::string read_text(const std::filesystem::path& path) {
 
 inline void write_text(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
 
-// Runs `raycast ARGUMENTS` (already shell-quoted as needed) with no standard input, its output
-// caught in files in scratch that are removed again.
-inline RunResult run_raycast(const std::string& arguments, const std::filesystem::path& scratch) {
+// Runs `BINARY ARGUMENTS` (the arguments already shell-quoted as needed) with no standard input,
+// its output caught in files in scratch that are removed again.
+inline RunResult run_program(const std::string& binary, const std::string& arguments,
+                             const std::filesystem::path& scratch) {
   const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string("'") + RAYCAST_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
+  const std::string command =
+      "'" + binary + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   RunResult result;
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -40,6 +41,10 @@ inline RunResult run_raycast(const std::string& arguments, const std::filesystem
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return result;
+}
+
+inline RunResult run_raycast(const std::string& arguments, const std::filesystem::path& scratch) {
+  return run_program(RAYCAST_BINARY, arguments, scratch);
 }
 
 }  // namespace raycast
