@@ -8,11 +8,11 @@
 namespace raycast {
 
 ProgressBar::ProgressBar(bool enabled)
-    : enabled_(enabled && isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+    : enabled_(enabled && isatty(STDERR_FILENO)) {}
 
 void ProgressBar::update(double fraction, const std::string& label) {
   if (!enabled_) return;
-  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed_s = started_.elapsed_ms() / 1000.0;
   if (elapsed_s < 1.0) return;
   constexpr int kWidth = 30;
   fraction = std::clamp(fraction, 0.0, 1.0);

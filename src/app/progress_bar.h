@@ -1,8 +1,9 @@
 // A one-line progress bar on stderr, for runs long enough to need one.
 #pragma once
 
-#include <chrono>
 #include <string>
+
+#include "core/stopwatch.h"
 
 namespace raycast {
 
@@ -19,7 +20,7 @@ class ProgressBar {
  private:
   bool enabled_;
   bool drawn_ = false;
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch started_;  // when the run began
 };
 
 }  // namespace raycast
