@@ -289,8 +289,8 @@ def discussion(r):
         where = ("N ≈ %.0f" % sweep["crossover"]["n"]) if sweep["crossover"]["status"] == "between" else "more than two"
         kdbvh_ns, linear_ns = p["kdbvh_ms"] * 1e6 / p["rays"], p["linear_ms"] * 1e6 / p["rays"]
         cost = ("The tree has a fixed cost per ray that the list does not: each query builds Eigen's priority "
-                "queue, which allocates on the heap, and looks every shape it tests up in a hash table to find its "
-                "position in the scene.")
+                "queue, which allocates on the heap, and every box it tests rounds its entry distance down to "
+                "float through two calls of std::nextafter.")
         if kdbvh_ns > linear_ns:
             paragraphs.append(
                 "**Why small scenes favour the list.** At N = %s the KdBVH costs %.0f ns per ray against %.0f ns "
