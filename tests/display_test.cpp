@@ -230,18 +230,19 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
   fs::remove_all(dir);
 }
 
-TEST_CASE("raycast --headless --keys 2b: the key handler picks the depth mode and the linear list", "[display][e2e]") {
+TEST_CASE("raycast --headless --accel linear --keys 2b: the key handler picks the depth mode and the KdBVH",
+          "[display][e2e]") {
   const fs::path dir = fresh_dir("keys");
   write_text(dir / "tiny.scn", kTinyScene);
-  // The default accelerator is kdbvh, so one b steps to the next row of the table, linear
-  // (the table's first, after kdbvh, its last).
+  // b steps to the next row of the accelerator table: kdbvh follows linear.
   const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
-  const RunResult run = run_raycast(scene + " --headless --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir);
+  const RunResult run =
+      run_raycast(scene + " --headless --accel linear --keys 2b --quiet --write '" + (dir / "out").string() + "'", dir);
   INFO(run.err);
   REQUIRE(run.status == 0);
   const nlohmann::json window = nlohmann::json::parse(read_text(dir / "out" / "window.json"));
   CHECK(window.at("mode") == "depth");
-  CHECK(window.at("accel") == "linear");
-  CHECK(nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("accel") == "linear");
+  CHECK(window.at("accel") == "kdbvh");
+  CHECK(nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("accel") == "kdbvh");
   fs::remove_all(dir);
 }

@@ -69,6 +69,7 @@ TEST_CASE("Options: every option sets its own field", "[options]") {
   CHECK(options.quiet);
   CHECK(options.help);
   CHECK(parse({"--accel", "kdbvh"}).accel == AccelKind::kKdBvh);
+  CHECK(parse({"--accel", "bvh"}).accel == AccelKind::kBvh);
 }
 
 TEST_CASE("Options: the scene file is the one word that is no option, wherever it stands", "[options]") {
@@ -134,7 +135,7 @@ TEST_CASE("Options: a bad number names the option, the range and the word", "[op
   CHECK(usage_error({"--depth-range", "near", "9"}) == "--depth-range: expected a number, found 'near'");
   CHECK(usage_error({"--depth-range", "5", "9,5"}) == "--depth-range: expected a number, found '9,5'");
   CHECK(usage_error({"--depth-range", "5", "inf"}) == "--depth-range: expected a number, found 'inf'");
-  CHECK(usage_error({"--accel", "octree"}) == "--accel: expected linear or kdbvh, found 'octree'");
+  CHECK(usage_error({"--accel", "octree"}) == "--accel: expected one of linear, kdbvh, bvh, found 'octree'");
 }
 
 TEST_CASE("Options: a number out of range names the range", "[options][errors]") {
@@ -158,7 +159,7 @@ TEST_CASE("Options: a malformed WxH says what a size looks like", "[options][err
 
 TEST_CASE("Options: an option at the end without its arguments says what it expects", "[options][errors]") {
   CHECK(usage_error({"--size"}) == "--size: expected WxH after it");
-  CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh after it");
+  CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh|bvh after it");
   CHECK(usage_error({"--threads"}) == "--threads: expected N after it");
   CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR after it");
   CHECK(usage_error({"--write"}) == "--write: expected DIR after it");
@@ -230,7 +231,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   CHECK(text.find("  --size WxH              image size in pixels, overriding the scene's screen\n") !=
         std::string::npos);
   const std::vector<std::string> expected = {
-      "--accel linear|kdbvh", "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
+      "--accel linear|kdbvh|bvh", "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
       "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);

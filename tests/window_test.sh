@@ -132,15 +132,23 @@ keep normal
 xdotool key 1
 wait_image "$TMP/ref/diffuse.png" "1: back to diffuse.png"
 
-xdotool key b
-wait_title 'linear' 5
-wait_title 'linear .* ms$' 15
-pass "b: the title names the new accelerator: '$(title)'"
-grep -q '^b: linear: 160x120 in' "$TMP/stdout.txt" || fail "b did not print the linear render's time"
-pass "b printed: $(grep '^b: linear' "$TMP/stdout.txt")"
-capture "$TMP/shot.png"
-[ "$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")" = 0 ] || fail "the linear render differs from kdbvh's"
-pass "the linear render shows the same pixels"
+# b steps through every accelerator of the table, in --help's order after the default kdbvh, round
+# to linear; each prints its render time and shows the same pixels.
+read -r -a kinds <<<"$("$RAYCAST" --help | sed -n 's/^  --accel \([a-z|]*\).*/\1/p' | tr '|' ' ')"
+[ "${#kinds[@]}" -ge 2 ] || fail "--help lists no accelerators"
+start=0
+for i in "${!kinds[@]}"; do [ "${kinds[$i]}" = kdbvh ] && start=$i; done
+for step in $(seq 1 "${#kinds[@]}"); do
+  kind=${kinds[$(((start + step) % ${#kinds[@]}))]}
+  xdotool key b
+  wait_title " $kind .* ms\$" 20
+  grep -q "^b: $kind: 160x120 in" "$TMP/stdout.txt" || fail "b did not print the $kind render's time"
+  capture "$TMP/shot.png"
+  [ "$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")" = 0 ] || fail "the $kind render differs from kdbvh's"
+  pass "b: '$(title)', the same pixels; printed: $(grep "^b: $kind" "$TMP/stdout.txt" | tail -1)"
+  [ "$kind" = linear ] && break
+done
+[ "$kind" = linear ] || fail "b never came round to linear"
 
 xdotool windowsize "$WID" 240 120
 wait_image "$TMP/ref_wide/diffuse.png" "a resize to 240x120 renders again at that size (rx follows)"

@@ -38,7 +38,7 @@ const std::vector<OptionSpec>& option_table() {
       {"--accel", accel_names("|"), "acceleration structure (default kdbvh)", 1,
        [](Options& o, const Words& a) {
          const std::optional<AccelKind> kind = parse_accel_name(a[0]);
-         if (!kind) fail("--accel: expected " + accel_names(" or ") + ", found '" + a[0] + "'");
+         if (!kind) fail("--accel: expected one of " + accel_names(", ") + ", found '" + a[0] + "'");
          o.accel = *kind;
        }},
       {"--size", "WxH", "image size in pixels, overriding the scene's screen", 1,
