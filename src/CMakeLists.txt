@@ -11,6 +11,16 @@ add_library(raycast_core STATIC
   scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
+find_package(embree 3 CONFIG QUIET)
+if(embree_FOUND)
+  target_sources(raycast_core PRIVATE accel/embree_accelerator.cpp)
+  target_compile_definitions(raycast_core PUBLIC RAYCAST_HAVE_EMBREE)
+  target_link_libraries(raycast_core PRIVATE embree)
+  message(STATUS "raycast: Embree ${embree_VERSION} found: --accel embree is built in")
+else()
+  message(STATUS "raycast: Embree not found: --accel embree is not built in")
+endif()
 target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
                                    PRIVATE assimp::assimp PkgConfig::STB)
 

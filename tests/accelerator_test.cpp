@@ -1,6 +1,7 @@
 // Every accelerator must give the linear list's answer: same shape, same t, for every ray.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "accel/accel_kinds.h"
@@ -42,14 +43,21 @@ std::string describe(const std::optional<SceneHit>& hit) {
 }
 
 // Compares every accelerator kind with the linear list on count rays from random points of
-// region: random directions, or (aimed) towards a random point of a random shape's box. Returns
-// how many rays hit something, so a test can insist the rays were not all misses.
+// region: random directions, or (aimed) towards a random point of a random shape's box. An exact
+// kind must give the same shape and the same t bit for bit on every ray; Embree (float) t within
+// 1e-4 relative, and the same shape (or one hit at that same t: a shared edge) on at least 99.9%
+// of the rays that hit. Returns how many rays hit something, so a test can insist they were not all misses.
 int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const Box3& region, int count, unsigned seed,
                       bool aimed = false) {
   const auto linear = make_accelerator(AccelKind::kLinear, shapes);
+  std::vector<const AccelInfo*> kinds;
   std::vector<std::unique_ptr<Accelerator>> others;
-  for (const AccelInfo& info : accel_table())
-    if (info.kind != AccelKind::kLinear) others.push_back(info.make(shapes));
+  for (const AccelInfo& info : accel_table()) {
+    if (info.kind == AccelKind::kLinear) continue;
+    kinds.push_back(&info);
+    others.push_back(info.make(shapes));
+  }
+  std::vector<int> other_shape(others.size(), 0);  // approximate kinds: rays that found another shape
   std::mt19937 rng(seed);
   std::uniform_int_distribution<std::size_t> any_shape(0, shapes.empty() ? 0 : shapes.size() - 1);
   int hits = 0;
@@ -62,16 +70,28 @@ int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const B
     }
     const Ray ray{origin, direction};
     const std::optional<SceneHit> expected = linear->closest_hit(ray, Interval{});
+    hits += expected.has_value();
     for (std::size_t k = 0; k < others.size(); ++k) {
       const std::optional<SceneHit> actual = others[k]->closest_hit(ray, Interval{});
-      if (expected.has_value() != actual.has_value() ||
-          (expected && (expected->shape_index != actual->shape_index || expected->hit.t != actual->hit.t))) {
-        INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
-        INFO("linear: " << describe(expected) << ", " << accel_table()[k + 1].name << ": " << describe(actual));
-        FAIL("the accelerators disagree");
+      INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
+      INFO("linear: " << describe(expected) << ", " << kinds[k]->name << ": " << describe(actual));
+      const bool same_shape = expected.has_value() == actual.has_value() &&
+                              (!expected || expected->shape_index == actual->shape_index);
+      if (kinds[k]->exact) {
+        if (!same_shape || (expected && expected->hit.t != actual->hit.t)) FAIL("the accelerators disagree");
+      } else if (!same_shape) {
+        // A neighbouring triangle at the same point (a ray through a shared edge) is a tie that
+        // float rounding settles; anything else counts against the kind.
+        const bool same_point = expected && actual && actual->hit.t == Approx(expected->hit.t).epsilon(1e-4);
+        if (!same_point) ++other_shape[k];
+      } else if (expected) {
+        REQUIRE(actual->hit.t == Approx(expected->hit.t).epsilon(1e-4));
       }
     }
-    hits += expected.has_value();
+  }
+  for (std::size_t k = 0; k < others.size(); ++k) {
+    INFO(kinds[k]->name << ": another shape elsewhere on " << other_shape[k] << " of " << hits << " rays that hit");
+    CHECK(other_shape[k] <= std::max(1, hits / 1000));
   }
   return hits;
 }
@@ -139,6 +159,7 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
   for (int i = 0; i < 2; ++i)
     shapes.push_back(std::make_unique<Triangle>(Vec3(3, -1, -4), Vec3(5, -1, -4), Vec3(4, 1, -4), n, n, n));
   for (const AccelInfo& info : accel_table()) {
+    if (!info.exact) continue;  // Embree knows nothing of scene order
     INFO(info.name);
     const auto accel = info.make(shapes);
     const std::optional<SceneHit> sphere = accel->closest_hit(Ray{Vec3::Zero(), -Vec3::UnitZ()}, Interval{});
@@ -168,4 +189,74 @@ TEST_CASE("Accelerators: every kind agrees with linear on random and mesh-aimed 
   for (const auto& shape : scene.shapes) region.extend(shape->bounds());
   const int hits = require_agreement(scene.shapes, region, kDefaultSceneRays, 2024, /*aimed=*/true);
   REQUIRE(hits > kDefaultSceneRays / 2);
+}
+
+TEST_CASE("Accelerators: every kind finds the linear list's shape on the pixels of the default scene's view",
+          "[accel][oracle][scene]") {
+  std::vector<std::string> warnings;
+  const Scene scene = load_scene(RAYCAST_SOURCE_DIR "/scenes/testscene.scn", warnings);
+#ifdef RAYCAST_SANITIZE
+  const int width = 40, height = 30;
+#else
+  const int width = 100, height = 75;
+#endif
+  // The linear list's answers once, traced in packets as the renderer does.
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  std::vector<Ray> rays;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) rays.push_back(scene.camera.primary_ray(x, y, width, height));
+  std::vector<std::optional<SceneHit>> answers(rays.size());
+  linear->closest_hits(rays.data(), rays.size(), Interval{}, answers.data());
+  for (const AccelInfo& info : accel_table()) {
+    if (info.kind == AccelKind::kLinear) continue;
+    INFO(info.name);
+    const auto other = info.make(scene.shapes);
+    int hit_pixels = 0, other_shape = 0;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        const Ray& ray = rays[std::size_t(y) * width + x];
+        const std::optional<SceneHit>& expected = answers[std::size_t(y) * width + x];
+        const std::optional<SceneHit> actual = other->closest_hit(ray, Interval{});
+        hit_pixels += expected.has_value();
+        const bool same = expected.has_value() == actual.has_value() &&
+                          (!expected || expected->shape_index == actual->shape_index);
+        if (info.exact) {
+          INFO("pixel " << x << ", " << y);
+          REQUIRE(same);
+          if (expected) REQUIRE(expected->hit.t == actual->hit.t);
+        } else if (!same) {
+          ++other_shape;
+        } else if (expected) {
+          REQUIRE(actual->hit.t == Approx(expected->hit.t).epsilon(1e-4));
+        }
+      }
+    }
+    REQUIRE(hit_pixels > width * height / 2);
+    INFO("another shape on " << other_shape << " of " << hit_pixels << " hit pixels");
+    CHECK(other_shape * 1000 <= hit_pixels);  // 99.9% the same shape
+  }
+}
+
+TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they get one at a time", "[accel][packet]") {
+  const auto shapes = random_shapes(500, 17);
+  const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
+  std::mt19937 rng(99);
+  std::vector<Ray> rays;
+  for (int i = 0; i < 203; ++i) rays.push_back(Ray{random_point(rng, region), random_unit(rng)});  // not a multiple of 8
+  for (const AccelInfo& info : accel_table()) {
+    INFO(info.name);
+    const auto accel = info.make(shapes);
+    std::vector<std::optional<SceneHit>> packet(rays.size());
+    accel->closest_hits(rays.data(), rays.size(), Interval{}, packet.data());
+    int hits = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const std::optional<SceneHit> single = accel->closest_hit(rays[i], Interval{});
+      REQUIRE(single.has_value() == packet[i].has_value());
+      if (!single) continue;
+      ++hits;
+      REQUIRE(single->shape_index == packet[i]->shape_index);
+      REQUIRE(single->hit.t == packet[i]->hit.t);
+    }
+    REQUIRE(hits > 20);
+  }
 }

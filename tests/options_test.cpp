@@ -70,6 +70,9 @@ TEST_CASE("Options: every option sets its own field", "[options]") {
   CHECK(options.help);
   CHECK(parse({"--accel", "kdbvh"}).accel == AccelKind::kKdBvh);
   CHECK(parse({"--accel", "bvh"}).accel == AccelKind::kBvh);
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(parse({"--accel", "embree"}).accel == AccelKind::kEmbree);
+#endif
 }
 
 TEST_CASE("Options: the scene file is the one word that is no option, wherever it stands", "[options]") {
@@ -135,7 +138,14 @@ TEST_CASE("Options: a bad number names the option, the range and the word", "[op
   CHECK(usage_error({"--depth-range", "near", "9"}) == "--depth-range: expected a number, found 'near'");
   CHECK(usage_error({"--depth-range", "5", "9,5"}) == "--depth-range: expected a number, found '9,5'");
   CHECK(usage_error({"--depth-range", "5", "inf"}) == "--depth-range: expected a number, found 'inf'");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--accel", "octree"}) == "--accel: expected one of linear, kdbvh, bvh, embree, found 'octree'");
+#else
   CHECK(usage_error({"--accel", "octree"}) == "--accel: expected one of linear, kdbvh, bvh, found 'octree'");
+  CHECK(usage_error({"--accel", "embree"}) ==
+        "--accel: embree is not built in (its library was not found when raycast was configured; scripts/setup "
+        "installs it)");
+#endif
 }
 
 TEST_CASE("Options: a number out of range names the range", "[options][errors]") {
@@ -159,7 +169,11 @@ TEST_CASE("Options: a malformed WxH says what a size looks like", "[options][err
 
 TEST_CASE("Options: an option at the end without its arguments says what it expects", "[options][errors]") {
   CHECK(usage_error({"--size"}) == "--size: expected WxH after it");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh|bvh|embree after it");
+#else
   CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh|bvh after it");
+#endif
   CHECK(usage_error({"--threads"}) == "--threads: expected N after it");
   CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR after it");
   CHECK(usage_error({"--write"}) == "--write: expected DIR after it");
@@ -231,7 +245,12 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   CHECK(text.find("  --size WxH              image size in pixels, overriding the scene's screen\n") !=
         std::string::npos);
   const std::vector<std::string> expected = {
-      "--accel linear|kdbvh|bvh", "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
+#ifdef RAYCAST_HAVE_EMBREE
+      "--accel linear|kdbvh|bvh|embree",
+#else
+      "--accel linear|kdbvh|bvh",
+#endif
+      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
       "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);

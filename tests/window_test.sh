@@ -133,7 +133,7 @@ xdotool key 1
 wait_image "$TMP/ref/diffuse.png" "1: back to diffuse.png"
 
 # b steps through every accelerator of the table, in --help's order after the default kdbvh, round
-# to linear; each prints its render time and shows the same pixels.
+# to linear; each prints its render time and shows the same pixels (Embree: nearly).
 read -r -a kinds <<<"$("$RAYCAST" --help | sed -n 's/^  --accel \([a-z|]*\).*/\1/p' | tr '|' ' ')"
 [ "${#kinds[@]}" -ge 2 ] || fail "--help lists no accelerators"
 start=0
@@ -144,8 +144,12 @@ for step in $(seq 1 "${#kinds[@]}"); do
   wait_title " $kind .* ms\$" 20
   grep -q "^b: $kind: 160x120 in" "$TMP/stdout.txt" || fail "b did not print the $kind render's time"
   capture "$TMP/shot.png"
-  [ "$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")" = 0 ] || fail "the $kind render differs from kdbvh's"
-  pass "b: '$(title)', the same pixels; printed: $(grep "^b: $kind" "$TMP/stdout.txt" | tail -1)"
+  # Embree traces in float: it may find another shape on a few edge pixels (0.1% at most).
+  allowed=0
+  [ "$kind" = embree ] && allowed=$((160 * 120 / 1000))
+  differing=$(differing_pixels "$TMP/shot.png" "$TMP/ref/diffuse.png")
+  [ "$differing" -le "$allowed" ] || fail "the $kind render differs from kdbvh's on $differing pixels"
+  pass "b: '$(title)', $differing pixels differ; printed: $(grep "^b: $kind" "$TMP/stdout.txt" | tail -1)"
   [ "$kind" = linear ] && break
 done
 [ "$kind" = linear ] || fail "b never came round to linear"

@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include "accel/bvh.h"
+#ifdef RAYCAST_HAVE_EMBREE
+#include "accel/embree_accelerator.h"
+#endif
 #include "accel/kdbvh.h"
 #include "accel/linear_list.h"
 #include "core/stopwatch.h"
@@ -19,9 +22,13 @@ std::unique_ptr<Accelerator> make(const std::vector<std::unique_ptr<Shape>>& sha
 
 const std::vector<AccelInfo>& accel_table() {
   static const std::vector<AccelInfo> table = {
-      {AccelKind::kLinear, "linear", "every shape tested in scene order (the course's list)", make<LinearList>},
-      {AccelKind::kKdBvh, "kdbvh", "Eigen's KdBVH, median split (the course's tree)", make<KdBvh>},
-      {AccelKind::kBvh, "bvh", "our own BVH: binned SAH build, up to 8 shapes per leaf", make<Bvh>},
+      {AccelKind::kLinear, "linear", "every shape tested in scene order (the course's list)", true, make<LinearList>},
+      {AccelKind::kKdBvh, "kdbvh", "Eigen's KdBVH, median split (the course's tree)", true, make<KdBvh>},
+      {AccelKind::kBvh, "bvh", "our own BVH: binned SAH build, up to 8 shapes per leaf", true, make<Bvh>},
+#ifdef RAYCAST_HAVE_EMBREE
+      {AccelKind::kEmbree, "embree", "Intel Embree 3 (float triangles; our code for the other shapes)", false,
+       make<EmbreeAccelerator>},
+#endif
   };
   return table;
 }
@@ -50,6 +57,14 @@ AccelKind next_accel(AccelKind kind) {
   const auto current =
       std::find_if(table.begin(), table.end(), [kind](const AccelInfo& info) { return info.kind == kind; });
   return std::next(current) == table.end() ? table.front().kind : std::next(current)->kind;
+}
+
+std::vector<std::string> accels_not_built_in() {
+#ifdef RAYCAST_HAVE_EMBREE
+  return {};
+#else
+  return {"embree"};
+#endif
 }
 
 std::unique_ptr<Accelerator> make_accelerator(AccelKind kind, const std::vector<std::unique_ptr<Shape>>& shapes) {

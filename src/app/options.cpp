@@ -38,6 +38,10 @@ const std::vector<OptionSpec>& option_table() {
       {"--accel", accel_names("|"), "acceleration structure (default kdbvh)", 1,
        [](Options& o, const Words& a) {
          const std::optional<AccelKind> kind = parse_accel_name(a[0]);
+         for (const std::string& missing : accels_not_built_in())
+           if (a[0] == missing)
+             fail("--accel: " + missing + " is not built in (its library was not found when raycast was configured; " +
+                  "scripts/setup installs it)");
          if (!kind) fail("--accel: expected one of " + accel_names(", ") + ", found '" + a[0] + "'");
          o.accel = *kind;
        }},

@@ -1,0 +1,29 @@
+// Intel Embree 3 (Debian's libembree-dev) as one more accelerator: what a user would pick
+// instead of writing a tree, in the same binary, timing table and benchmark. Triangles become
+// Embree triangle geometry (float); spheres, boxes and cylinders user geometry that calls our
+// own intersection code. Embree traces in float and knows nothing of scene order, so it agrees
+// with the others on the shape of (nearly) every pixel and on t to about 1e-6, not bit for bit.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "accel/accelerator.h"
+
+namespace raycast {
+
+class EmbreeAccelerator final : public Accelerator {
+ public:
+  explicit EmbreeAccelerator(const std::vector<std::unique_ptr<Shape>>& shapes);
+  ~EmbreeAccelerator() override;
+  EmbreeAccelerator(const EmbreeAccelerator&) = delete;
+  EmbreeAccelerator& operator=(const EmbreeAccelerator&) = delete;
+
+  std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // Embree's device and scene, kept out of this header
+};
+
+}  // namespace raycast
