@@ -1,7 +1,10 @@
 #include "accel/bvh_build.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <cmath>
+#include <limits>
 
 namespace raycast {
 namespace {
@@ -9,21 +12,42 @@ namespace {
 constexpr int kBins = 16;                 // candidate split planes per axis: bins - 1
 constexpr double kTraversalCost = 1.0;    // a box test, against 1.0 for a shape test
 constexpr int kMaxDepth = 60;             // below this every range becomes a leaf (the stack holds 64)
+constexpr int kParallelDepth = 2;         // levels whose halves are built on threads of their own
+constexpr std::uint32_t kParallelShapes = 10000;  // ranges smaller than this are not worth a thread
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
 constexpr double kBoxGrowth = 1e-9;
 
-struct BuildShape {
-  Box3 box;           // the shape's bounds
-  Vec3 centroid;      // the box's centre: where the shape is binned
-  std::uint32_t index;  // position in the scene
+// A box as plain numbers: the builder grows millions of them, and these loops vectorise.
+struct Bounds {
+  double lo[3] = {kHuge, kHuge, kHuge};
+  double hi[3] = {-kHuge, -kHuge, -kHuge};  // empty until extended
+
+  static constexpr double kHuge = std::numeric_limits<double>::infinity();
+
+  void extend(const Bounds& other) {
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = std::min(lo[axis], other.lo[axis]);
+      hi[axis] = std::max(hi[axis], other.hi[axis]);
+    }
+  }
+  void extend(const double point[3]) {
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = std::min(lo[axis], point[axis]);
+      hi[axis] = std::max(hi[axis], point[axis]);
+    }
+  }
+  double area() const {
+    const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+    return x < 0 ? 0 : 2 * (x * y + y * z + z * x);
+  }
 };
 
-double surface_area(const Box3& box) {
-  if (box.isEmpty()) return 0;
-  const Vec3 size = box.sizes();
-  return 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
-}
+struct BuildShape {
+  Bounds box;             // the shape's bounds
+  double centroid[3];     // the box's centre: where the shape is binned
+  std::uint32_t index;    // position in the scene
+};
 
 struct Split {
   int axis = -1;           // -1: no split better than a leaf
@@ -33,12 +57,15 @@ struct Split {
 
 class Builder {
  public:
-  Builder(std::vector<BuildShape>& shapes, int max_leaf) : shapes_(shapes), max_leaf_(max_leaf) {}
+  // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs.
+  Builder(std::vector<BuildShape>& shapes, int max_leaf)
+      : nodes(std::max<std::size_t>(1, 2 * shapes.size())), shapes_(shapes), max_leaf_(max_leaf) {}
 
   std::vector<Bvh::Node> nodes;
+  std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
-    Box3 box, centroids;
+    Bounds box, centroids;
     for (std::uint32_t i = begin; i < end; ++i) {
       box.extend(shapes_[i].box);
       centroids.extend(shapes_[i].centroid);
@@ -58,12 +85,19 @@ class Builder {
                              shapes_.begin());
       if (middle == begin || middle == end) middle = begin + count / 2;
     }
-    const std::uint32_t children = std::uint32_t(nodes.size());
-    nodes.resize(nodes.size() + 2);
+    const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
     nodes[node].count = 0;
-    build(children, begin, middle, depth + 1);
-    build(children + 1, middle, end, depth + 1);
+    // The two halves share nothing (their own shapes, their own nodes), so near the root the
+    // first is built on a thread of its own: the build then uses both cores, as Embree's does.
+    if (depth < kParallelDepth && count >= kParallelShapes) {
+      std::thread left([&] { build(children, begin, middle, depth + 1); });
+      build(children + 1, middle, end, depth + 1);
+      left.join();
+    } else {
+      build(children, begin, middle, depth + 1);
+      build(children + 1, middle, end, depth + 1);
+    }
   }
 
  private:
@@ -72,9 +106,9 @@ class Builder {
     nodes[node].count = count;
   }
 
-  static void set_box(Bvh::Node& node, const Box3& box) {
+  static void set_box(Bvh::Node& node, const Bounds& box) {
     for (int axis = 0; axis < 3; ++axis) {
-      const double lo = box.min()[axis], hi = box.max()[axis];
+      const double lo = box.lo[axis], hi = box.hi[axis];
       const double growth = kBoxGrowth * (1 + std::max(std::abs(lo), std::abs(hi)));
       node.lo[axis] = lo - growth;
       node.hi[axis] = hi + growth;
@@ -82,43 +116,50 @@ class Builder {
   }
 
   // The cheapest of the kBins - 1 planes on each axis by the surface area heuristic: a ray that
-  // reaches the node tests a child's shapes with probability area(child) / area(node).
-  Split best_split(std::uint32_t begin, std::uint32_t end, const Box3& node_box, const Box3& centroids) const {
+  // reaches the node tests a child's shapes with probability area(child) / area(node). One pass
+  // over the shapes bins them on all three axes.
+  Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const Bounds& centroids) const {
     Split best;
-    const double node_area = surface_area(node_box);
+    const double node_area = node_box.area();
     if (node_area <= 0) return best;
+    double scale[3];
     for (int axis = 0; axis < 3; ++axis) {
-      const double lo = centroids.min()[axis], extent = centroids.max()[axis] - lo;
-      if (!(extent > 0)) continue;
-      Box3 bin_box[kBins];
-      int bin_count[kBins] = {};
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const int bin = std::min(kBins - 1, int((shapes_[i].centroid[axis] - lo) / extent * kBins));
-        bin_box[bin].extend(shapes_[i].box);
-        ++bin_count[bin];
+      const double extent = centroids.hi[axis] - centroids.lo[axis];
+      scale[axis] = extent > 0 ? kBins / extent : 0;
+    }
+    Bounds bin_box[3][kBins];
+    int bin_count[3][kBins] = {};
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const BuildShape& shape = shapes_[i];
+      for (int axis = 0; axis < 3; ++axis) {
+        const int bin = std::min(kBins - 1, int((shape.centroid[axis] - centroids.lo[axis]) * scale[axis]));
+        bin_box[axis][bin].extend(shape.box);
+        ++bin_count[axis][bin];
       }
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      if (scale[axis] == 0) continue;  // every centroid in one plane: nothing to split
       // Areas and counts of everything right of each plane, then a sweep from the left.
       double right_area[kBins];
       int right_count[kBins];
-      Box3 right;
+      Bounds right;
       int count = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        right.extend(bin_box[b]);
-        count += bin_count[b];
-        right_area[b] = surface_area(right);
+        right.extend(bin_box[axis][b]);
+        count += bin_count[axis][b];
+        right_area[b] = right.area();
         right_count[b] = count;
       }
-      Box3 left;
+      Bounds left;
       int left_count = 0;
       for (int b = 1; b < kBins; ++b) {  // the plane between bin b - 1 and bin b
-        left.extend(bin_box[b - 1]);
-        left_count += bin_count[b - 1];
+        left.extend(bin_box[axis][b - 1]);
+        left_count += bin_count[axis][b - 1];
         if (left_count == 0 || right_count[b] == 0) continue;
-        const double cost =
-            kTraversalCost + (left_count * surface_area(left) + right_count[b] * right_area[b]) / node_area;
+        const double cost = kTraversalCost + (left_count * left.area() + right_count[b] * right_area[b]) / node_area;
         if (best.axis < 0 || cost < best.cost) {
           best.axis = axis;
-          best.position = lo + extent * b / kBins;
+          best.position = centroids.lo[axis] + b / scale[axis];
           best.cost = cost;
         }
       }
@@ -139,12 +180,18 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   build_shapes.reserve(shapes.size());
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     const Box3 box = shapes[i]->bounds();
-    build_shapes.push_back({box, box.center(), std::uint32_t(i)});
+    BuildShape shape;
+    for (int axis = 0; axis < 3; ++axis) {
+      shape.box.lo[axis] = box.min()[axis];
+      shape.box.hi[axis] = box.max()[axis];
+      shape.centroid[axis] = (box.min()[axis] + box.max()[axis]) / 2;
+    }
+    shape.index = std::uint32_t(i);
+    build_shapes.push_back(shape);
   }
   Builder builder(build_shapes, max_leaf);
-  builder.nodes.resize(1);
-  builder.nodes.reserve(2 * shapes.size());
   builder.build(0, 0, std::uint32_t(build_shapes.size()), 0);
+  builder.nodes.resize(builder.used.load());
   result.nodes = std::move(builder.nodes);
   result.order.reserve(build_shapes.size());
   for (const BuildShape& s : build_shapes) result.order.push_back(s.index);
