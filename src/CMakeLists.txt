@@ -9,7 +9,7 @@ add_library(raycast_core STATIC
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
   scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp
-  render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp)
+  render/frame.cpp render/frame_files.cpp render/renderer.cpp render/timing.cpp render/orbit.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
 find_package(embree 3 CONFIG QUIET)
@@ -58,7 +58,7 @@ add_library(raycast_viewer STATIC
 target_link_libraries(raycast_viewer PUBLIC raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
-add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/headless_run.cpp)
+add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
 target_link_libraries(raycast_app PUBLIC raycast_viewer PRIVATE CLI11::CLI11)
 
 add_executable(raycast app/main.cpp)

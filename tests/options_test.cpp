@@ -215,8 +215,8 @@ TEST_CASE("Options: a second scene file is an error that names it", "[options][e
 }
 
 TEST_CASE("Options: options that only go with another say which", "[options][errors]") {
-  CHECK(usage_error({"--json"}) == "--json: only goes with --time P");
-  CHECK(usage_error({"--json", "--write", "out"}) == "--json: only goes with --time P");
+  CHECK(usage_error({"--json"}) == "--json: only goes with --time P or --fly N");
+  CHECK(usage_error({"--json", "--write", "out"}) == "--json: only goes with --time P or --fly N");
   CHECK(usage_error({"--keys", "2b"}) == "--keys: only goes with --headless");
   CHECK(usage_error({"--overlay"}) == "--overlay: only goes with --headless");
   CHECK(usage_error({"--time", "2", "--json"}) == "(accepted)");
@@ -251,7 +251,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
       "--accel linear|kdbvh|bvh",
 #endif
       "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
-      "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
+      "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {

@@ -161,7 +161,7 @@ TEST_CASE("raycast --help lists every option", "[e2e][options]") {
   const fs::path dir = fresh_dir("help");
   const RunResult help = run_raycast("--help", dir);
   CHECK(help.status == 0);
-  for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--json",
+  for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--fly", "--json",
                              "--headless", "--keys", "--overlay", "--quiet", "--help"})
     CHECK(help.out.find("  " + std::string(option)) != std::string::npos);
   fs::remove_all(dir);
@@ -242,5 +242,27 @@ TEST_CASE("raycast --time --json: one JSON object with the course table's number
   CHECK(json.at("kdbvh_speedup").get<double>() == Approx(linear_avg_ms / kdbvh_avg_ms));
   CHECK(json.at("kdbvh_build_ms") >= 0);
   CHECK(json.at("linear_build_ms").is_number());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --fly N --json: N frames on the orbit, their times and the median frame rate", "[e2e][fly]") {
+  const fs::path dir = fresh_dir("fly");
+  write_text(dir / "two.scn", "screen 32 24\ncamera 0 -8 1 0.4 x 90\nsphere 0 0 0 1.5\nsphere 1 0 1 1\n");
+  const RunResult run = run_raycast("'" + (dir / "two.scn").string() + "' --fly 6 --json --accel bvh --threads 2", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const nlohmann::json fly = nlohmann::json::parse(run.out);
+  CHECK(fly.at("accel") == "bvh");
+  CHECK(fly.at("frames") == 6);
+  CHECK(fly.at("threads") == 2);
+  CHECK(fly.at("width") == 32);
+  const std::vector<double> frame_ms = fly.at("frame_ms").get<std::vector<double>>();
+  REQUIRE(frame_ms.size() == 6);
+  for (double ms : frame_ms) CHECK(ms > 0);
+  std::vector<double> sorted = frame_ms;
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(fly.at("median_ms").get<double>() == Approx((sorted[2] + sorted[3]) / 2));
+  CHECK(fly.at("p95_ms").get<double>() == sorted[5]);
+  CHECK(fly.at("median_fps").get<double>() == Approx(1000.0 / fly.at("median_ms").get<double>()));
   fs::remove_all(dir);
 }

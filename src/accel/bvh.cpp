@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "accel/bvh_build.h"
+#include "core/next_float.h"
 
 namespace raycast {
 namespace {
@@ -40,7 +41,7 @@ bool enters(const TraversalRay& r, const Bvh::Node& node, double t_max, double& 
 // The farthest t at which a box can still hold the answer: the best t itself while ties are
 // possible (the earlier shape in the scene must be found), the query's end before any hit.
 double search_limit(const ClosestSoFar& best) {
-  return best.found ? std::nextafter(best.t, std::numeric_limits<double>::infinity()) : best.t;
+  return best.found ? next_double_up(best.t) : best.t;
 }
 
 }  // namespace

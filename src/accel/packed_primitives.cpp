@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "core/next_float.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
@@ -30,7 +31,7 @@ inline void load(Lanes& lanes, const double* from) {
 // The upper end of the t range a candidate may have: the query's own (open) end until something
 // is found, then the best t itself, so that an exact tie is still seen and settled by scene order.
 double t_limit(const ClosestSoFar& best) {
-  return best.found ? std::nextafter(best.t, std::numeric_limits<double>::infinity()) : best.t;
+  return best.found ? next_double_up(best.t) : best.t;
 }
 
 }  // namespace
@@ -72,8 +73,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
 
 void PackedPrimitives::test_analytic(const Ray& ray, std::uint32_t slot, ClosestSoFar& best) const {
   // Ties must still be seen, so the interval reaches one step past the best t.
-  const Interval interval{best.t_min, best.found ? std::nextafter(best.t, std::numeric_limits<double>::infinity())
-                                                 : best.t};
+  const Interval interval{best.t_min, t_limit(best)};
   double t = 0;
   bool hit = false;
   switch (kind_[slot]) {

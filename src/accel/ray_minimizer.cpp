@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "accel/kdbvh.h"
+#include "core/next_float.h"
 
 namespace raycast {
 namespace {
@@ -38,15 +39,15 @@ RayMinimizer::Scalar RayMinimizer::minimumOnVolume(const Eigen::AlignedBox3f& bo
   // Round down to float, then one more step down, so that a box entered at exactly the best
   // t still counts as "below the minimum" and its tied shapes are examined.
   float bound = static_cast<float>(*entry);
-  if (double(bound) > *entry) bound = std::nextafter(bound, -kFloatInfinity);
-  return std::nextafter(bound, -kFloatInfinity);
+  if (double(bound) > *entry) bound = next_float_down(bound);
+  return next_float_down(bound);
 }
 
 RayMinimizer::Scalar RayMinimizer::minimumOnObject(const KdBvhObject& object) {
   // Accept a hit at exactly the current best t (the next double up is the open bound), so
   // that an exact tie can be settled by scene order rather than by traversal order.
   Interval search = interval_;
-  if (closest_) search.max = std::nextafter(closest_->t, std::numeric_limits<double>::infinity());
+  if (closest_) search.max = next_double_up(closest_->t);
   const std::optional<Hit> hit = object.shape->intersect(ray_, search);
   if (!hit) return kFloatInfinity;
 
@@ -56,7 +57,7 @@ RayMinimizer::Scalar RayMinimizer::minimumOnObject(const KdBvhObject& object) {
     closest_index_ = index;
   }
   float value = static_cast<float>(hit->t);
-  if (double(value) < hit->t) value = std::nextafter(value, kFloatInfinity);
+  if (double(value) < hit->t) value = next_float_up(value);
   return value;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/batch.h"
+#include "app/fly.h"
 #include "app/headless_run.h"
 #include "app/options.h"
 #include "viewer/glut_window.h"
@@ -56,6 +57,7 @@ int main(int argc, char* argv[]) {
     for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
 
     if (options.time_passes) return print_timing(scene, options);
+    if (options.fly_frames) return run_fly(scene, options);
     if (options.headless) return run_headless(scene, options, argv[0]);
     if (options.write_dir) return write_images(scene, options);
     const ViewerSettings settings = viewer_settings(options, scene);

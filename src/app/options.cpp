@@ -66,7 +66,9 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const Words& a) { o.write_dir = a[0]; }},
       {"--time", "P", "time P passes with every accelerator (the linear list first), print the table", 1,
        [](Options& o, const Words& a) { o.time_passes = parse_int("--time", a[0], 1, 1000); }},
-      {"--json", "", "with --time: print one JSON object instead of the table", 0,
+      {"--fly", "N", "render N frames on an orbit around the scene as the window would; print frame times", 1,
+       [](Options& o, const Words& a) { o.fly_frames = parse_int("--fly", a[0], 1, 100000); }},
+      {"--json", "", "with --time or --fly: print one JSON object instead of the table", 0,
        [](Options& o, const Words&) { o.json = true; }},
       // The one option whose value comes only after '=': "--headless SCENE" keeps SCENE a scene.
       {"--headless", "[=osmesa|egl]", "draw the window's frames without a window, into --write DIR (default out/)", 0,
@@ -116,7 +118,8 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
       argc, argv, option_table(), options,
       [](const OptionSpec& spec) { return std::string(spec.name) + ": expected " + spec.arguments + " after it"; },
       [&options](const std::vector<std::string>& leftovers) { take_leftovers(leftovers, options); });
-  if (options.json && !options.time_passes) throw UsageError("--json: only goes with --time P");
+  if (options.json && !options.time_passes && !options.fly_frames)
+    throw UsageError("--json: only goes with --time P or --fly N");
   if ((!options.keys.empty() || options.overlay) && !options.headless)
     throw UsageError(std::string(options.overlay ? "--overlay" : "--keys") + ": only goes with --headless");
   return options;

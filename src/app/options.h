@@ -26,7 +26,8 @@ struct Options {
   bool quiet = false;                    // --quiet: no progress bar or summary lines
   bool help = false;                     // --help
   std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
-  std::optional<int> time_passes;        // --time P: the linear-vs-KdBVH timing table
+  std::optional<int> time_passes;        // --time P: the timing table of every accelerator
+  std::optional<int> fly_frames;         // --fly N: frames of the orbit benchmark
   bool json = false;                     // --json: the timing as one JSON object
   std::optional<std::string> headless;   // --headless[=osmesa|egl]: draw without a window ("" = default backend)
   std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
