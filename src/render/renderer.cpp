@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
+#include <functional>
 #include <thread>
 #include <vector>
 
 #include "core/stopwatch.h"
+#include "render/worker_pool.h"
 
 namespace raycast {
 namespace {
@@ -70,12 +70,9 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   std::atomic<int> next_row{0};
   std::atomic<int> rows_done{0};
   std::atomic<long long> rays{0};
-  std::mutex mutex;                  // guards workers_running
-  std::condition_variable all_done;  // wakes the caller as soon as the last worker ends
   RenderStats stats;
   stats.threads = std::min(resolve_thread_count(options.threads), std::max(1, rows_total));
-  int workers_running = stats.threads;
-  auto worker = [&] {
+  const std::function<void()> worker = [&] {
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
@@ -91,21 +88,12 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
       ++rows_done;
     }
     rays += traced;
-    std::lock_guard<std::mutex> lock(mutex);
-    --workers_running;
-    all_done.notify_all();
   };
-
-  std::vector<std::thread> workers;
-  for (int i = 0; i < stats.threads; ++i) workers.emplace_back(worker);
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (!all_done.wait_for(lock, std::chrono::milliseconds(50), [&] { return workers_running == 0; })) {
-      if (options.progress) options.progress(rows_done.load(), rows_total);
-    }
-  }
-  for (std::thread& t : workers) t.join();
-  if (options.progress) options.progress(rows_done.load(), rows_total);
+  const std::function<void()> report_progress = [&] {
+    if (options.progress) options.progress(rows_done.load(), rows_total);
+  };
+  WorkerPool::shared().run(stats.threads, worker, report_progress, std::chrono::milliseconds(50));
+  report_progress();
 
   stats.rays = rays.load();
   stats.cancelled = rows_done.load() < rows_total;

@@ -31,8 +31,8 @@ struct RenderStats {
 double rays_per_second(const RenderStats& stats);  // 0 for a pass that took no time
 
 // Renders scene as seen by camera into frame (resized to width x height). Rows are handed to
-// workers one at a time, and each pixel's value depends only on its own ray, so the result is
-// the same for any thread count.
+// the threads of the shared WorkerPool one at a time, and each pixel's value depends only on its
+// own ray, so the result is the same for any thread count.
 RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
                    Frame& frame, const RenderOptions& options = {});
 
