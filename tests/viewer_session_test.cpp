@@ -147,3 +147,29 @@ TEST_CASE("Viewer session: a finished timing shows every accelerator's average",
   for (const AccelInfo& info : accel_table()) CHECK(v.message.find(std::string(info.name) + " ") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("Viewer session: a moving camera renders full frames when they take at most 16 ms, else previews",
+          "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "motion");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  camera_moved(v);  // nothing rendered yet: no frame time to go by, so a preview
+  CHECK(v.wanted_step == kPreviewStep);
+  CHECK(v.refine_pending);
+
+  PassResult fast;
+  fast.stats.render_ms = 12;
+  v.last_full = fast;
+  camera_moved(v);
+  CHECK(v.wanted_step == 1);
+  CHECK_FALSE(v.refine_pending);
+  CHECK(frames_per_second(v) == Approx(1000.0 / 12));
+
+  PassResult slow;
+  slow.stats.render_ms = 40;
+  v.last_full = slow;
+  camera_moved(v);
+  CHECK(v.wanted_step == kPreviewStep);
+  CHECK(v.refine_pending);
+  fs::remove_all(dir);
+}

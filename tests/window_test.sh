@@ -108,7 +108,7 @@ wait_image() {
 }
 keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; return 0; }
 
-wait_title ' ms$' 15
+wait_title ' ms, [0-9]+ fps$' 15
 title | grep -q 'diffuse' || fail "the title '$(title)' does not name the diffuse mode"
 title | grep -q 'kdbvh' || fail "the title '$(title)' does not name kdbvh"
 pass "the first render finished: '$(title)'"
@@ -141,7 +141,7 @@ for i in "${!kinds[@]}"; do [ "${kinds[$i]}" = kdbvh ] && start=$i; done
 for step in $(seq 1 "${#kinds[@]}"); do
   kind=${kinds[$(((start + step) % ${#kinds[@]}))]}
   xdotool key b
-  wait_title " $kind .* ms\$" 20
+  wait_title " $kind .* ms, [0-9]+ fps\$" 20
   grep -q "^b: $kind: 160x120 in" "$TMP/stdout.txt" || fail "b did not print the $kind render's time"
   capture "$TMP/shot.png"
   # Embree traces in float: it may find another shape on a few edge pixels (0.1% at most).

@@ -32,10 +32,10 @@ namespace raycast {
 namespace {
 
 constexpr int kExitNoDisplay = 2;
-constexpr int kTimerMs = 30;                                    // how often the jobs are polled
+constexpr int kIdlePollMs = 30;  // how often the jobs are polled while nothing runs
+constexpr int kBusyPollMs = 2;   // ... and while a render runs: a finished frame reaches the screen at once
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
-constexpr int kPreviewStep = 4;          // a moving camera traces every 4th pixel of every 4th row
 constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
 
 // The session and the GL objects that show it; the session itself holds no GL.
@@ -52,6 +52,12 @@ void quit(ViewerSession& v) {
   v.timing.request_cancel();  // run_window joins it once the main loop returns
   g_window->display.reset();  // while the context is still current
   glutLeaveMainLoop();
+}
+
+// A key or a drag asked for a render: start it now rather than at the next poll, unless the
+// window is still being resized (that render waits for the size to settle).
+void start_render_now(ViewerSession& v) {
+  if (v.render_wanted && !v.resize_pending) start_render(v);
 }
 
 // ---- GLUT callbacks ----
@@ -101,11 +107,11 @@ void on_key(unsigned char key, int, int) {
     case ViewerAction::kRender:
       v.print_next_time = true;
       request_render(v, 1);
+      start_render_now(v);
       break;
     case ViewerAction::kMoveRender:
-      request_render(v, kPreviewStep);
-      v.refine_pending = true;
-      v.last_move = Clock::now();
+      camera_moved(v);
+      start_render_now(v);
       break;
     case ViewerAction::kTime: start_timing(v); break;
     case ViewerAction::kWrite: write_images_when_ready(v); break;
@@ -138,9 +144,8 @@ void on_motion(int x, int y) {
       turned_orientation(v.state.camera.orientation, -(x - v.drag_x) * kTurnPerPixel, -(y - v.drag_y) * kTurnPerPixel);
   v.drag_x = x;
   v.drag_y = y;
-  request_render(v, kPreviewStep);
-  v.refine_pending = true;
-  v.last_move = Clock::now();
+  camera_moved(v);
+  start_render_now(v);
 }
 
 void on_timer(int) {
@@ -173,7 +178,8 @@ void on_timer(int) {
     v.title = title;
   }
   if (redraw) glutPostRedisplay();
-  glutTimerFunc(kTimerMs, on_timer, 0);
+  const bool active = busy(v) || v.render_wanted || v.refine_pending || v.resize_pending;
+  glutTimerFunc(active ? kBusyPollMs : kIdlePollMs, on_timer, 0);
 }
 
 void on_close() {
@@ -235,7 +241,7 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   glutMouseFunc(on_mouse);
   glutMotionFunc(on_motion);
   glutCloseFunc(on_close);
-  glutTimerFunc(kTimerMs, on_timer, 0);
+  glutTimerFunc(kIdlePollMs, on_timer, 0);
 
   // Loop: the first render starts on the first tick.
   request_render(v, 1);

@@ -15,7 +15,8 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
   lines.push_back("accel " + accel_name(state.accel) + "  [" + keys_for(KeyTopic::kAccel) + "]");
   char timing[96];
   if (render_ms > 0)
-    std::snprintf(timing, sizeof timing, "render %.1f ms, %.2f Mrays/s", render_ms, rays_per_s / 1e6);
+    std::snprintf(timing, sizeof timing, "render %.1f ms (%.0f fps), %.2f Mrays/s", render_ms, 1000.0 / render_ms,
+                  rays_per_s / 1e6);
   else
     std::snprintf(timing, sizeof timing, "render: not finished yet");
   lines.push_back(timing);

@@ -34,6 +34,17 @@ void request_render(ViewerSession& v, int step) {
   v.wanted_step = step;
 }
 
+void camera_moved(ViewerSession& v) {
+  const bool fast = v.last_full && v.last_full->stats.render_ms <= kFullFrameBudgetMs;
+  request_render(v, fast ? 1 : kPreviewStep);
+  v.refine_pending = !fast;
+  v.last_move = Clock::now();
+}
+
+double frames_per_second(const ViewerSession& v) {
+  return v.last_full && v.last_full->stats.render_ms > 0 ? 1000.0 / v.last_full->stats.render_ms : 0.0;
+}
+
 void start_render(ViewerSession& v) {
   if (v.timing.running()) {
     v.timing.request_cancel();
@@ -161,7 +172,7 @@ std::string title_text(const ViewerSession& v) {
   if (v.job.running() || v.render_wanted || !v.last_full)
     std::snprintf(tail, sizeof tail, "rendering %d%%", 100 * v.job.rows_done() / std::max(1, v.job.rows_total()));
   else
-    std::snprintf(tail, sizeof tail, "%.0f ms", v.last_full->stats.render_ms);
+    std::snprintf(tail, sizeof tail, "%.0f ms, %.0f fps", v.last_full->stats.render_ms, frames_per_second(v));
   return title + tail;
 }
 

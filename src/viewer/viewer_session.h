@@ -20,6 +20,9 @@ namespace raycast {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr int kPreviewStep = 4;              // a slow moving camera traces every 4th pixel of every 4th row
+constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay full-size while moving (60 fps)
+
 struct ViewerSession {  // everything the window knows, apart from its GL objects
   Scene scene;
   ViewerSettings settings;
@@ -56,6 +59,10 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
 bool busy(const ViewerSession& v);                                 // a render or timing is running
 const Accelerator& accelerator(ViewerSession& v, AccelKind kind);  // built on first use
 void request_render(ViewerSession& v, int step);  // start a pass with this preview step on the next tick
+// The camera moved: render at full size if the last full frame took at most kFullFrameBudgetMs,
+// else a coarse preview, refined once the camera rests.
+void camera_moved(ViewerSession& v);
+double frames_per_second(const ViewerSession& v);  // of the last full frame; 0 before the first
 void start_render(ViewerSession& v);              // cancel any timing and start the requested pass
 void write_images_when_ready(ViewerSession& v);   // `p`: now if the frame is complete, else after it
 void reload(ViewerSession& v);                    // `r`: a new scene, or the old one and a message
