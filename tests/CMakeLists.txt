@@ -8,7 +8,7 @@ add_executable(raycast_tests test_main.cpp
   # scene files and meshes
   camera_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp
   # what the renderer writes: render.json and the timing JSON
-  json_output_test.cpp
+  json_output_test.cpp timing_table_test.cpp
   # the application: keys, render jobs, the session, the display
   key_table_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp viewer_session_test.cpp display_test.cpp
   glew_osmesa_test.cpp

@@ -20,6 +20,10 @@ double TimingResult::speedup(AccelKind kind) const {
   return columns.front().average_ms() / column(kind).average_ms();
 }
 
+double TimingResult::speedup_over_kdbvh(AccelKind kind) const {
+  return column(AccelKind::kKdBvh).average_ms() / column(kind).average_ms();
+}
+
 double TimingResult::median_speedup(AccelKind kind) const {
   return columns.front().median_ms() / column(kind).median_ms();
 }
@@ -110,9 +114,14 @@ std::string timing_table(const TimingResult& r) {
   text += table_row("build", per_column(r, [](const TimedAccel& c) { return c.build_ms; }));
   for (std::size_t k = 1; k < r.columns.size(); ++k) {
     const AccelKind kind = r.columns[k].kind;
-    std::snprintf(line, sizeof line, "%s speedup factor %.1f (of the averages; %.1f of the medians)\n",
+    std::snprintf(line, sizeof line, "%s speedup factor %.1f (of the averages; %.1f of the medians)",
                   accel_name(kind).c_str(), r.speedup(kind), r.median_speedup(kind));
     text += line;
+    if (kind != AccelKind::kKdBvh) {
+      std::snprintf(line, sizeof line, "; %.2f times the KdBVH's speed", r.speedup_over_kdbvh(kind));
+      text += line;
+    }
+    text += "\n";
   }
   return text;
 }
@@ -131,6 +140,8 @@ std::string timing_json(const TimingResult& r) {
     json[name + "_median_ms"] = column.median_ms();
     json[name + "_build_ms"] = column.build_ms;
     if (&column != &r.columns.front()) json[name + "_speedup"] = r.speedup(column.kind);
+    if (&column != &r.columns.front() && column.kind != AccelKind::kKdBvh)
+      json[name + "_vs_kdbvh"] = r.speedup_over_kdbvh(column.kind);
   }
   return json_text(json);
 }

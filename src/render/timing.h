@@ -33,6 +33,8 @@ struct TimingResult {
   // How many times faster than the linear list, of the averages and of the medians.
   double speedup(AccelKind kind) const;
   double median_speedup(AccelKind kind) const;
+  // How many times faster than the course's KdBVH, of the averages.
+  double speedup_over_kdbvh(AccelKind kind) const;
 };
 
 struct TimingOptions {
@@ -48,7 +50,7 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
 
 std::string timing_table(const TimingResult& result);  // the course report's table, as text
 std::string timing_json(const TimingResult& result);   // one JSON object
-// One line for the overlay: each kind's average and the speed-ups.
+// One line for the overlay: each kind's average and the speed-ups over the linear list.
 std::string timing_summary(const TimingResult& result);
 
 }  // namespace raycast

@@ -8,6 +8,7 @@ void TimingJob::start(const Scene& scene, int width, int height, int passes, int
     std::lock_guard<std::mutex> lock(mutex_);
     fraction_ = 0;
     stage_ = "starting";
+    started_ = Stopwatch();
     finished_.reset();
   }
   cancel_ = false;
@@ -34,6 +35,11 @@ void TimingJob::start(const Scene& scene, int width, int height, int passes, int
 void TimingJob::cancel() {
   cancel_ = true;
   if (thread_.joinable()) thread_.join();
+}
+
+double TimingJob::elapsed_s() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return started_.elapsed_ms() / 1000.0;
 }
 
 double TimingJob::fraction() const {

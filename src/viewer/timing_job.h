@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include "core/stopwatch.h"
 #include "render/timing.h"
 #include "scene/scene.h"
 
@@ -29,6 +30,7 @@ class TimingJob {
 
   bool running() const { return running_.load(); }
   double fraction() const;    // work done, in [0, 1]
+  double elapsed_s() const;   // since the running (or last) timing started
   std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"
 
   // The result of the timing that ended since the last call, once (cancelled set if Esc).
@@ -40,6 +42,7 @@ class TimingJob {
   std::atomic<bool> running_{false};
   mutable std::mutex mutex_;  // guards the members below
   double fraction_ = 0;
+  Stopwatch started_;  // when the timing started
   std::string stage_;
   std::optional<TimingResult> finished_;
 };

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/time_left.h"
 #include "render/frame_files.h"
 #include "scene/scene_file.h"
 #include "viewer/key_table.h"
@@ -152,8 +153,12 @@ void timing_finished(ViewerSession& v, const TimingResult& result) {
 std::string status_text(const ViewerSession& v) {
   char text[160];
   if (v.timing.running()) {
-    std::snprintf(text, sizeof text, "timing %.0f%% (%s), Esc cancels", 100 * v.timing.fraction(),
-                  v.timing.stage().c_str());
+    const double fraction = v.timing.fraction();
+    const std::optional<double> left_s = seconds_left(fraction, v.timing.elapsed_s());
+    char left[32] = "";
+    if (left_s) std::snprintf(left, sizeof left, ", %.0f s left", *left_s);
+    std::snprintf(text, sizeof text, "timing %.0f%% (%s)%s, Esc cancels", 100 * fraction, v.timing.stage().c_str(),
+                  left);
     return text;
   }
   if (v.job.running()) {
