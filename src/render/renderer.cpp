@@ -38,13 +38,13 @@ void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int
 }
 
 // Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
-void trace_packet(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int x, int y, int step,
+void trace_packet(const Scene& scene, const ImageRays& camera, const Accelerator& accelerator, int x, int y, int step,
                  Frame& frame) {
   Ray rays[kPacketPixels];
   std::optional<SceneHit> hits[kPacketPixels];
   int count = 0;
   for (int px = x; px < frame.width && count < kPacketPixels; px += step)
-    rays[count++] = camera.primary_ray(px, y, frame.width, frame.height);
+    rays[count++] = camera.ray(px, y);
   accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
   for (int i = 0; i < count; ++i) store_block(scene, hits[i], x + i * step, y, step, frame);
 }
@@ -67,6 +67,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   const int step = std::max(1, options.preview_step);
   const int rows_total = (height + step - 1) / step;  // rows of blocks
 
+  const ImageRays image_rays = camera.image_rays(width, height);
   std::atomic<int> next_row{0};
   std::atomic<int> rows_done{0};
   std::atomic<long long> rays{0};
@@ -79,7 +80,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
       // Cancel is checked per packet of pixels too: one row of a linear-list pass can take most of a second.
       bool cancelled = false;
       for (int x = 0; x < width && !cancelled; x += step * kPacketPixels) {
-        trace_packet(scene, camera, accelerator, x, row * step, step, frame);
+        trace_packet(scene, image_rays, accelerator, x, row * step, step, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

@@ -5,6 +5,17 @@
 
 namespace raycast {
 
+// The camera's axes scaled for one image size: what every primary ray of a frame shares, worked
+// out once per frame instead of once per pixel.
+struct ImageRays {
+  Vec3 eye;             // world space
+  Vec3 right, up;       // world space, spanning the image plane: rx and ry long
+  Vec3 forward;         // world space, the view direction
+  int width, height;    // pixels
+
+  Ray ray(int x, int y) const;  // through the centre of pixel (x, y), y = 0 the bottom row
+};
+
 struct Camera {
   Vec3 eye = Vec3::Zero();              // world space
   Quat orientation = Quat::Identity();  // camera-to-world rotation, used exactly as written
@@ -12,7 +23,8 @@ struct Camera {
 
   // The ray from the eye through the centre of pixel (x, y) of a width x height image,
   // with y = 0 the bottom row.
-  Ray primary_ray(int x, int y, int width, int height) const;
+  Ray primary_ray(int x, int y, int width, int height) const { return image_rays(width, height).ray(x, y); }
+  ImageRays image_rays(int width, int height) const;
 };
 
 }  // namespace raycast
