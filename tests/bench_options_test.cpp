@@ -39,6 +39,7 @@ TEST_CASE("Bench options: no arguments sweep both kinds with the report's defaul
   CHECK_FALSE(options.sweep.linear_max_n);
   CHECK(options.sweep.seed == 1);
   CHECK_FALSE(options.bvh_stats_scene);
+  CHECK(options.compare_scenes.empty());
   CHECK(options.builds == 5);
   CHECK_FALSE(options.json_path);
   CHECK_FALSE(options.help);
@@ -47,8 +48,8 @@ TEST_CASE("Bench options: no arguments sweep both kinds with the report's defaul
 TEST_CASE("Bench options: every option sets its own field", "[bench][options]") {
   const BenchOptions options =
       parse({"--sweep", "triangles", "--max-n", "1000", "--points-per-decade", "2", "--size", "32x24", "--passes", "7",
-             "--min-pass-ms", "2.5", "--linear-max-n", "300", "--seed", "42", "--bvh-stats", "my.scn", "--builds", "9",
-             "--json", "out.json", "--help"});
+             "--min-pass-ms", "2.5", "--linear-max-n", "300", "--seed", "42", "--bvh-stats", "my.scn", "--compare",
+             "a.scn", "--compare", "b.scn", "--builds", "9", "--json", "out.json", "--help"});
   CHECK(options.sweeps == std::vector<SweepKind>{SweepKind::kTriangles});
   CHECK(options.max_n == 1000);
   CHECK(options.points_per_decade == 2);
@@ -58,6 +59,7 @@ TEST_CASE("Bench options: every option sets its own field", "[bench][options]") 
   CHECK(options.sweep.linear_max_n == std::size_t(300));
   CHECK(options.sweep.seed == 42);
   CHECK(options.bvh_stats_scene == std::string("my.scn"));
+  CHECK(options.compare_scenes == std::vector<std::string>{"a.scn", "b.scn"});  // repeatable, in order
   CHECK(options.builds == 9);
   CHECK(options.json_path == std::string("out.json"));
   CHECK(options.help);
@@ -103,7 +105,7 @@ TEST_CASE("Bench options: bench_usage_text lists every option of the table, one 
   CHECK(text.rfind("usage: raycast_bench [options]\n", 0) == 0);
   const std::vector<std::string> expected = {
       "--sweep spheres|triangles|both|none", "--max-n N", "--points-per-decade K", "--size WxH", "--passes P",
-      "--min-pass-ms MS", "--linear-max-n N", "--seed S", "--bvh-stats SCENE", "--builds B", "--json FILE", "--help"};
+      "--min-pass-ms MS", "--linear-max-n N", "--seed S", "--bvh-stats SCENE", "--compare SCENE", "--builds B", "--json FILE", "--help"};
   std::vector<std::string> listed;  // each option line's option and value name, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "bench/accel_compare.h"
 #include "bench/bench_options.h"
 #include "bench/bvh_stats.h"
 #include "bench/crossover.h"
@@ -67,12 +68,28 @@ int main(int argc, char* argv[]) {
     }
   }
 
+  Json comparisons_json = Json::array();
+  for (const std::string& scene : options.compare_scenes) {
+    try {
+      const AccelComparison comparison = compare_accelerators(scene, options.sweep.passes);
+      std::fputs(comparison_table(comparison).c_str(), stdout);
+      comparisons_json.push_back(comparison_json(comparison));
+    } catch (const SceneError& error) {
+      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      return kExitBadInput;
+    } catch (const ValidationError& error) {
+      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      return kExitDisagreement;
+    }
+  }
+
   if (options.json_path) {
     Json json;
     json["program"] = "raycast_bench";
     json["settings"] = sweep_settings_json(options.sweep, options.max_n, options.points_per_decade);
     json["sweeps"] = sweeps_json;
     json["bvh_stats"] = bvh_json;
+    json["accelerators"] = comparisons_json;
     try {
       write_file_atomically(*options.json_path, json_text(json) + "\n");
     } catch (const FileError& error) {

@@ -22,6 +22,7 @@ struct BenchOptions {
   int points_per_decade = 5;                   // --points-per-decade
   SweepSettings sweep;                         // --size, --passes, --min-pass-ms, --linear-max-n, --seed
   std::optional<std::string> bvh_stats_scene;  // --bvh-stats SCENE
+  std::vector<std::string> compare_scenes;     // --compare SCENE (repeatable): every accelerator on it
   int builds = 5;                              // --builds: KdBVH builds timed for --bvh-stats
   std::optional<std::string> json_path;        // --json FILE
   bool help = false;                           // --help

@@ -1,0 +1,39 @@
+// The accelerators side by side on one scene: each validated against the linear list on every
+// pixel first, then timed in interleaved passes on one thread (wall and thread CPU time, so a
+// loaded machine shows) and on every core, with build times apart. The linear list is timed in
+// the first pass only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "accel/accel_kinds.h"
+#include "core/json_text.h"
+
+namespace raycast {
+
+struct ComparedAccel {
+  AccelKind kind = AccelKind::kLinear;
+  double build_ms = 0;
+  int other_shape_pixels = 0;  // pixels where it disagreed with the linear list (see disagreements())
+  std::vector<double> one_thread_ms;          // wall time of each pass on the calling thread
+  std::vector<double> one_thread_cpu_ms;      // that thread's CPU time of each pass
+  std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
+};
+
+struct AccelComparison {
+  std::string scene;
+  int width = 0, height = 0;  // pixels: the scene's own `screen`
+  int threads = 0;            // of the all-threads passes
+  int hit_pixels = 0;         // pixels whose ray hits something (by the linear list)
+  std::vector<ComparedAccel> kinds;  // in accel_table() order
+};
+
+// Throws SceneError for a bad scene, ValidationError (sweep.h) when an exact kind disagrees with
+// the linear list on any pixel or Embree on more than 0.1% of the hit pixels.
+AccelComparison compare_accelerators(const std::string& scene_path, int passes);
+
+std::string comparison_table(const AccelComparison& comparison);
+Json comparison_json(const AccelComparison& comparison);
+
+}  // namespace raycast
