@@ -18,7 +18,7 @@ constexpr double kSlabSafety = 1 + 2 * (3 * std::numeric_limits<double>::epsilon
 // What the traversal knows of its ray, computed once.
 struct TraversalRay {
   const Ray& ray;
-  double inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
+  Vec3 inverse_direction;  // 1 / d per axis: +-inf for a zero component
 };
 
 // Where the ray enters node's box, if it does within [0, t_max] (pbrt's slab test: a NaN
@@ -53,7 +53,7 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
 
 std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interval) const {
   if (nodes_.empty()) return std::nullopt;
-  TraversalRay r{ray, {1.0 / ray.direction[0], 1.0 / ray.direction[1], 1.0 / ray.direction[2]}};
+  TraversalRay r{ray, Vec3(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z())};
   ClosestSoFar best(interval);
   double t_root = 0;
   if (!enters(r, nodes_[0], search_limit(best), t_root)) return std::nullopt;
@@ -68,7 +68,7 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   for (;;) {
     const Node& node = nodes_[current];
     if (node.count > 0) {
-      primitives_.closest_in_range(&ray, 1, node.first, node.count, &best);
+      primitives_.closest_in_range(&ray, &r.inverse_direction, 1, node.first, node.count, &best);
     } else {
       // Both children sit side by side; the nearer is visited first, the other waits.
       const double limit = search_limit(best);

@@ -6,6 +6,8 @@
 namespace raycast {
 namespace {
 
+Vec3 inverse(const Vec3& direction) { return Vec3(1.0 / direction.x(), 1.0 / direction.y(), 1.0 / direction.z()); }
+
 std::vector<std::uint32_t> scene_order(std::size_t count) {
   std::vector<std::uint32_t> order(count);
   std::iota(order.begin(), order.end(), 0u);
@@ -19,7 +21,8 @@ LinearList::LinearList(const std::vector<std::unique_ptr<Shape>>& shapes)
 
 std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& interval) const {
   ClosestSoFar best(interval);
-  primitives_.closest_in_range(&ray, 1, 0, std::uint32_t(primitives_.size()), &best);
+  const Vec3 inverse_direction = inverse(ray.direction);
+  primitives_.closest_in_range(&ray, &inverse_direction, 1, 0, std::uint32_t(primitives_.size()), &best);
   return primitives_.resolve(ray, best);
 }
 
@@ -28,8 +31,12 @@ void LinearList::closest_hits(const Ray* rays, std::size_t count, const Interval
   for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
     const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
     ClosestSoFar best[PackedPrimitives::kMaxPacket];
-    for (int r = 0; r < packet; ++r) best[r] = ClosestSoFar(interval);
-    primitives_.closest_in_range(rays + start, packet, 0, std::uint32_t(primitives_.size()), best);
+    Vec3 inverse_directions[PackedPrimitives::kMaxPacket];
+    for (int r = 0; r < packet; ++r) {
+      best[r] = ClosestSoFar(interval);
+      inverse_directions[r] = inverse(rays[start + r].direction);
+    }
+    primitives_.closest_in_range(rays + start, inverse_directions, packet, 0, std::uint32_t(primitives_.size()), best);
     for (int r = 0; r < packet; ++r) out[start + r] = primitives_.resolve(rays[start + r], best[r]);
   }
 }

@@ -71,7 +71,8 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   }
 }
 
-void PackedPrimitives::test_analytic(const Ray& ray, std::uint32_t slot, ClosestSoFar& best) const {
+void PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot,
+                                     ClosestSoFar& best) const {
   // Ties must still be seen, so the interval reaches one step past the best t.
   const Interval interval{best.t_min, t_limit(best)};
   double t = 0;
@@ -86,7 +87,7 @@ void PackedPrimitives::test_analytic(const Ray& ray, std::uint32_t slot, Closest
       const BoxData& b = boxes_[analytic_[slot]];
       int axis = 0;
       double outward = 0;
-      hit = box_nearest_t(b.min, b.max, ray, interval, t, axis, outward);
+      hit = box_nearest_t(b.min, b.max, ray, inverse_direction, interval, t, axis, outward);
       break;
     }
     case Kind::kCylinder: {
@@ -106,7 +107,8 @@ void PackedPrimitives::test_analytic(const Ray& ray, std::uint32_t slot, Closest
 // and tested against every ray of the packet while it is in registers: the list is limited by
 // how fast the triangles stream from memory, not by the arithmetic.
 __attribute__((target_clones("avx2", "default"))) void PackedPrimitives::closest_in_range(
-    const Ray* rays, int ray_count, std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const {
+    const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first, std::uint32_t count,
+    ClosestSoFar* best) const {
   Lanes o[kMaxPacket][3], d[kMaxPacket][3];
   double t_max[kMaxPacket];
   for (int r = 0; r < ray_count; ++r) {
@@ -139,7 +141,7 @@ __attribute__((target_clones("avx2", "default"))) void PackedPrimitives::closest
       for (std::uint32_t lane = 0; lane < lanes; ++lane) {
         const std::uint32_t slot = block + lane;
         if (kind_[slot] != Kind::kTriangle) {
-          test_analytic(rays[r], slot, best[r]);
+          test_analytic(rays[r], inverse_directions[r], slot, best[r]);
           t_max[r] = t_limit(best[r]);
           continue;
         }

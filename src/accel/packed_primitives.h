@@ -42,9 +42,9 @@ class PackedPrimitives {
   static constexpr int kMaxPacket = 8;  // rays one call may test together
 
   // Tests slots [first, first + count) against each of rays[0 .. ray_count) (at most kMaxPacket)
-  // and improves its best[r].
-  void closest_in_range(const Ray* rays, int ray_count, std::uint32_t first, std::uint32_t count,
-                        ClosestSoFar* best) const;
+  // and improves its best[r]. inverse_directions[r] is 1 / rays[r].direction per axis.
+  void closest_in_range(const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first,
+                        std::uint32_t count, ClosestSoFar* best) const;
 
   // The full hit record of best (found) from its shape: t is bit for bit best.t, since the
   // shape runs the same intersection code.
@@ -53,7 +53,7 @@ class PackedPrimitives {
  private:
   enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder, kNothing };
 
-  void test_analytic(const Ray& ray, std::uint32_t slot, ClosestSoFar& best) const;
+  void test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, for resolve()
   // Triangle data by component, one entry per slot plus padding to whole blocks of four: ax ay az,

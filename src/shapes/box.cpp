@@ -15,14 +15,14 @@ Box::Box(const Vec3& corner, const Vec3& diagonal)
 // entries and exits are ordered by the sign of 1/d, not by comparing them, and updated only
 // by "is strictly better" comparisons, which are false for NaN, so such an axis never wins.
 // The face of the winning axis is the one crossed, entering (or leaving, from inside).
-bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Interval& interval, double& t, int& axis,
-                   double& outward) {
+bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3& inverse_direction,
+                   const Interval& interval, double& t, int& axis, double& outward) {
   double t_enter = -std::numeric_limits<double>::infinity();
   double t_exit = std::numeric_limits<double>::infinity();
   int enter_axis = -1;
   int exit_axis = -1;
   for (int i = 0; i < 3; ++i) {
-    const double inv_d = 1.0 / ray.direction[i];
+    const double inv_d = inverse_direction[i];
     double t_near = (min[i] - ray.origin[i]) * inv_d;
     double t_far = (max[i] - ray.origin[i]) * inv_d;
     if (inv_d < 0) std::swap(t_near, t_far);  // -0 gives -inf, so the sign of zero is honoured
@@ -57,7 +57,8 @@ std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) cons
   Hit hit;
   int axis = 0;
   double outward = 0;
-  if (!box_nearest_t(min_, max_, ray, interval, hit.t, axis, outward)) return std::nullopt;
+  const Vec3 inverse_direction(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+  if (!box_nearest_t(min_, max_, ray, inverse_direction, interval, hit.t, axis, outward)) return std::nullopt;
   hit.point = ray.at(hit.t);
   hit.normal = Vec3::Zero();
   hit.normal[axis] = outward;

@@ -7,9 +7,9 @@ namespace raycast {
 
 // The nearest t in interval where the ray meets the box [min, max], with the axis of the face
 // crossed and the sign of its outward normal: Box::intersect without the hit record, for the
-// packed accelerators.
-bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Interval& interval, double& t, int& axis,
-                   double& outward);
+// packed accelerators. inverse_direction is 1 / ray.direction per axis, worked out once per ray.
+bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3& inverse_direction,
+                   const Interval& interval, double& t, int& axis, double& outward);
 
 class Box final : public Shape {
  public:
