@@ -13,9 +13,10 @@ TEST_CASE("Orbit: every frame keeps the distance and height and looks at the sce
   scene.camera.eye = Vec3(4, 6, 5);  // 5 away horizontally (3-4-5), 2 above
   scene.camera.ry = 0.3;
   const Vec3 centre(1, 2, 3);
+  REQUIRE((scene_centre(scene) - centre).norm() == Approx(0).margin(1e-12));
   for (int frame = 0; frame < 8; ++frame) {
     INFO("frame " << frame);
-    const Camera camera = orbit_camera(scene, frame, 8);
+    const Camera camera = orbit_camera(scene.camera, scene_centre(scene), frame, 8);
     const Vec3 offset = camera.eye - centre;
     CHECK(std::hypot(offset.x(), offset.y()) == Approx(5.0));
     CHECK(offset.z() == Approx(2.0));
@@ -28,8 +29,8 @@ TEST_CASE("Orbit: every frame keeps the distance and height and looks at the sce
     CHECK(camera.ry == 0.3);
   }
   // Frame 0 is where the scene's camera stands; a quarter of the way round is 90 degrees on.
-  CHECK((orbit_camera(scene, 0, 8).eye - scene.camera.eye).norm() == Approx(0).margin(1e-12));
-  const Vec3 quarter = orbit_camera(scene, 2, 8).eye - centre;
+  CHECK((orbit_camera(scene.camera, scene_centre(scene), 0, 8).eye - scene.camera.eye).norm() == Approx(0).margin(1e-12));
+  const Vec3 quarter = orbit_camera(scene.camera, scene_centre(scene), 2, 8).eye - centre;
   CHECK(quarter.x() == Approx(-4.0));
   CHECK(quarter.y() == Approx(3.0));
 }

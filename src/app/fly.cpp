@@ -32,8 +32,9 @@ int run_fly(const Scene& scene, const Options& options) {
   RenderJob job(options.threads);
   std::vector<double> frame_ms;  // from start() to the finished frame, as the window waits for it
   int threads = 0;
+  const Vec3 centre = scene_centre(scene);
   for (int frame = 0; frame < frames; ++frame) {
-    const Camera camera = orbit_camera(scene, frame, frames);
+    const Camera camera = orbit_camera(scene.camera, centre, frame, frames);
     const Stopwatch clock;
     job.start(scene, camera, *built.structure, size.width, size.height);
     std::optional<PassResult> pass;

@@ -20,13 +20,11 @@ double thread_cpu_ms() {
   return double(now.tv_sec) * 1e3 + double(now.tv_nsec) / 1e6;
 }
 
-// Every ray of the frame through closest_hits in packets of eight, as the renderer traces them.
+// Every ray of the frame through closest_hits, so that the linear list traces them in packets
+// as it does for the renderer.
 std::vector<std::optional<SceneHit>> trace(const Accelerator& accelerator, const std::vector<Ray>& rays) {
   std::vector<std::optional<SceneHit>> answers(rays.size());
-  constexpr std::size_t kPacket = 8;
-  for (std::size_t start = 0; start < rays.size(); start += kPacket)
-    accelerator.closest_hits(rays.data() + start, std::min(kPacket, rays.size() - start), Interval{},
-                             answers.data() + start);
+  accelerator.closest_hits(rays.data(), rays.size(), Interval{}, answers.data());
   return answers;
 }
 

@@ -4,16 +4,19 @@
 
 namespace raycast {
 
-Camera orbit_camera(const Scene& scene, int frame, int frames) {
+Vec3 scene_centre(const Scene& scene) {
   Box3 bounds;
   for (const auto& shape : scene.shapes) bounds.extend(shape->bounds());
-  const Vec3 centre = bounds.isEmpty() ? Vec3(Vec3::Zero()) : Vec3(bounds.center());
-  const Vec3 offset = scene.camera.eye - centre;
+  return bounds.isEmpty() ? Vec3(Vec3::Zero()) : Vec3(bounds.center());
+}
+
+Camera orbit_camera(const Camera& start_camera, const Vec3& centre, int frame, int frames) {
+  const Vec3 offset = start_camera.eye - centre;
   const double radius = std::max(std::hypot(offset.x(), offset.y()), 1e-3);
   const double start = std::atan2(offset.y(), offset.x());
   const double angle = start + 2 * M_PI * frame / std::max(1, frames);
 
-  Camera camera = scene.camera;
+  Camera camera = start_camera;
   camera.eye = centre + Vec3(radius * std::cos(angle), radius * std::sin(angle), offset.z());
   // The camera looks down its own -z with y up (the course's convention), so its axes in the
   // world are right, up and backward: the columns of its orientation.

@@ -5,9 +5,11 @@
 
 namespace raycast {
 
-// The scene's camera moved to frame `frame` of `frames` on a circle about the vertical (z) axis
-// through the centre of the scene's bounds, at the scene camera's own distance and height, and
-// turned to look at that centre (z stays up).
-Camera orbit_camera(const Scene& scene, int frame, int frames);
+// The centre of the box around every shape of the scene (the origin for an empty scene).
+Vec3 scene_centre(const Scene& scene);
+
+// start moved to frame `frame` of `frames` on a circle about the vertical (z) axis through
+// centre, at start's own distance and height, and turned to look at centre (z stays up).
+Camera orbit_camera(const Camera& start, const Vec3& centre, int frame, int frames);
 
 }  // namespace raycast
