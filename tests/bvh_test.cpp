@@ -29,13 +29,13 @@ std::vector<std::unique_ptr<Shape>> random_triangles(int count, unsigned seed) {
   return shapes;
 }
 
-bool box_holds(const Bvh::Node& outer, const Box3& inner) {
+bool box_holds(const BinaryNode& outer, const Box3& inner) {
   for (int axis = 0; axis < 3; ++axis)
     if (!(outer.lo[axis] <= inner.min()[axis] && inner.max()[axis] <= outer.hi[axis])) return false;
   return true;
 }
 
-Box3 box_of(const Bvh::Node& node) {
+Box3 box_of(const BinaryNode& node) {
   return Box3(Vec3(node.lo[0], node.lo[1], node.lo[2]), Vec3(node.hi[0], node.hi[1], node.hi[2]));
 }
 
@@ -51,7 +51,7 @@ TEST_CASE("BVH: every shape lies in exactly one leaf, inside every box above it"
   while (!todo.empty()) {
     const auto [index, ancestors] = todo.back();
     todo.pop_back();
-    const Bvh::Node& node = build.nodes[index];
+    const BinaryNode& node = build.nodes[index];
     for (std::uint32_t above : ancestors) REQUIRE(box_holds(build.nodes[above], box_of(node)));
     std::vector<std::uint32_t> path = ancestors;
     path.push_back(index);
@@ -80,7 +80,7 @@ TEST_CASE("BVH: shapes at one point cannot be split by the SAH and still end in 
   for (int i = 0; i < 100; ++i) shapes.push_back(std::make_unique<Sphere>(Vec3(1, 2, 3), 0.5));
   const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
   std::size_t slots = 0;
-  for (const Bvh::Node& node : build.nodes) {
+  for (const BinaryNode& node : build.nodes) {
     if (node.count == 0) continue;
     CHECK(node.count <= std::uint32_t(Bvh::kMaxLeaf));
     slots += node.count;
@@ -102,4 +102,31 @@ TEST_CASE("BVH: a ray that misses the root box finds nothing, and an empty scene
   const Bvh empty(none);
   CHECK(empty.nodes().empty());
   CHECK_FALSE(empty.closest_hit(Ray{Vec3::Zero(), Vec3::UnitX()}, Interval{}));
+}
+
+TEST_CASE("BVH: a node's empty lanes are never entered, whichever way the ray points", "[accel][bvh]") {
+  // Two spheres make one node with two of its four lanes empty. Every octant of directions,
+  // the axis directions included, must find what the linear reasoning says: the nearest sphere.
+  std::vector<std::unique_ptr<Shape>> shapes;
+  shapes.push_back(std::make_unique<Sphere>(Vec3(0, 0, 0), 1.0));
+  shapes.push_back(std::make_unique<Sphere>(Vec3(5, 5, 5), 1.0));
+  const Bvh bvh(shapes);
+  REQUIRE(bvh.nodes().size() == 1);
+  for (int octant = 0; octant < 8; ++octant) {
+    const Vec3 direction((octant & 1) ? 1 : -1, (octant & 2) ? 1 : -1, (octant & 4) ? 1 : -1);
+    const Vec3 unit = direction.normalized();
+    const Ray toward_first{-3 * unit, unit};  // from outside, straight through the first sphere
+    const std::optional<SceneHit> hit = bvh.closest_hit(toward_first, Interval{});
+    REQUIRE(hit);
+    CHECK(hit->shape_index == 0);
+    CHECK(hit->hit.t == Approx(2.0));
+    const Ray away{Vec3(-20, -20, -20) * (octant == 7 ? 1 : -1), -unit};  // misses both
+    CHECK_FALSE(bvh.closest_hit(away, Interval{}));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const Ray along_axis{Vec3::Zero() - 3 * Vec3::Unit(axis), Vec3::Unit(axis)};
+    const std::optional<SceneHit> hit = bvh.closest_hit(along_axis, Interval{});
+    REQUIRE(hit);
+    CHECK(hit->shape_index == 0);
+  }
 }

@@ -15,6 +15,12 @@ struct SceneHit {
   std::size_t shape_index = 0;
 };
 
+// The work one query did: boxes tested (a tree's bounding volumes) and shapes tested.
+struct TraversalCounts {
+  long long box_tests = 0;
+  long long shape_tests = 0;
+};
+
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
@@ -29,6 +35,16 @@ class Accelerator {
   virtual void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                             std::optional<SceneHit>* out) const {
     for (std::size_t i = 0; i < count; ++i) out[i] = closest_hit(rays[i], interval);
+  }
+
+  // True for the structures we wrote, which can count their work (Embree cannot tell).
+  virtual bool counts_tests() const { return false; }
+
+  // closest_hit, adding the tests it made to counts. A separate path, so that counting never
+  // slows the uncounted query; for a structure that cannot count it adds nothing.
+  virtual std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
+                                                      TraversalCounts& /*counts*/) const {
+    return closest_hit(ray, interval);
   }
 };
 

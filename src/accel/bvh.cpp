@@ -1,47 +1,129 @@
 #include "accel/bvh.h"
 
-#include <cmath>
+#include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "accel/bvh_build.h"
-#include "core/next_float.h"
+#include "accel/packed_primitives_loop.h"
 
 namespace raycast {
 namespace {
 
-constexpr int kStackSize = 64;  // deeper than any tree the builder makes (kMaxDepth 60)
+// A wide tree is no deeper than its binary tree (kMaxDepth 60), and each node visited leaves at
+// most three of its children waiting.
+constexpr int kStackSize = 3 * 64;
 // pbrt's 1 + 2 gamma(3): the slab distances carry at most three roundings each, so growing the
 // far distance by this much never lets a box the ray really crosses look missed.
 constexpr double kSlabSafety = 1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) /
                                        (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
 
-// What the traversal knows of its ray, computed once.
+// What the traversal knows of its ray, computed once, each number in every lane.
 struct TraversalRay {
-  const Ray& ray;
-  Vec3 inverse_direction;  // 1 / d per axis: +-inf for a zero component
+  Lanes origin[3];
+  Lanes direction[3];
+  Lanes inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
 };
 
-// Where the ray enters node's box, if it does within [0, t_max] (pbrt's slab test: a NaN
-// from a ray lying in a face plane never wins a comparison, so that slab is not narrowed).
-bool enters(const TraversalRay& r, const Bvh::Node& node, double t_max, double& t_enter) {
-  double t0 = 0, t1 = t_max;
+// Which of node's four boxes the ray enters within [0, t_max], and where (pbrt's slab test, in
+// four lanes at once: a NaN from a ray lying in a face plane never wins a comparison, so that
+// slab is not narrowed). The same operations in the same order as a one-box test would make.
+inline unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max, Lanes& t_enter) {
+  // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
+  // ray parallel to a slab outside it) is missed even while the query is open to +inf.
+  Lanes t0 = Lanes{} + 0.0, t1 = Lanes{} + std::min(t_max, std::numeric_limits<double>::max());
   for (int axis = 0; axis < 3; ++axis) {
-    double t_near = (node.lo[axis] - r.ray.origin[axis]) * r.inverse_direction[axis];
-    double t_far = (node.hi[axis] - r.ray.origin[axis]) * r.inverse_direction[axis];
-    if (t_near > t_far) std::swap(t_near, t_far);
-    t_far *= kSlabSafety;
+    Lanes lo, hi;
+    load(lo, node.lo[axis]);
+    load(hi, node.hi[axis]);
+    const Lanes t_lo = (lo - r.origin[axis]) * r.inverse_direction[axis];
+    const Lanes t_hi = (hi - r.origin[axis]) * r.inverse_direction[axis];
+    const LaneMask swapped = t_lo > t_hi;
+    const Lanes t_near = swapped ? t_hi : t_lo;
+    const Lanes t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
     t0 = t_near > t0 ? t_near : t0;
     t1 = t_far < t1 ? t_far : t1;
-    if (t0 > t1) return false;
   }
   t_enter = t0;
-  return true;
+  return lane_bits(t0 <= t1);
 }
 
-// The farthest t at which a box can still hold the answer: the best t itself while ties are
-// possible (the earlier shape in the scene must be found), the query's end before any hit.
-double search_limit(const ClosestSoFar& best) {
-  return best.found ? next_double_up(best.t) : best.t;
+// A child waiting on the stack: a wide node (count 0) or a leaf's slots.
+struct Pending {
+  std::uint32_t child;
+  std::uint32_t count;
+  double t_enter;  // where the ray enters its box: skipped once the best hit is nearer
+};
+
+// The traversal itself, written once: with kCounting it also adds up the tests it makes, in an
+// instantiation of its own, so that the uncounted one carries no counting at all.
+template <bool kCounting>
+inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes,
+                                                    const PackedPrimitives& primitives, const Ray& ray,
+                                                    ClosestSoFar& best, TraversalCounts* counts) {
+  const Vec3 inverse(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+  TraversalRay r;
+  for (int axis = 0; axis < 3; ++axis) {
+    r.origin[axis] = Lanes{} + ray.origin[axis];
+    r.direction[axis] = Lanes{} + ray.direction[axis];
+    r.inverse_direction[axis] = Lanes{} + inverse[axis];
+  }
+  Pending stack[kStackSize];
+  int depth = 0;
+  Pending current{0, 0, 0};  // the root node
+  for (;;) {
+    if (current.count == 0) {
+      const WideNode& node = nodes[current.child];
+      Lanes t_enter;
+      unsigned entered = enter_children(r, node, best.search_limit(), t_enter);
+      if constexpr (kCounting) {
+        for (int lane = 0; lane < WideNode::kWidth; ++lane) counts->box_tests += node.count[lane] != WideNode::kEmpty;
+      }
+      if (entered != 0) {
+        // The entered children, nearest first (ties in lane order); the nearest is visited next
+        // and the others wait, the farthest deepest in the stack. One or two entered children
+        // are the common case and take the short way.
+        const int first_lane = __builtin_ctz(entered);
+        entered &= entered - 1;
+        current = Pending{node.child[first_lane], node.count[first_lane], t_enter[first_lane]};
+        if (entered == 0) continue;
+        const int second_lane = __builtin_ctz(entered);
+        entered &= entered - 1;
+        Pending second{node.child[second_lane], node.count[second_lane], t_enter[second_lane]};
+        if (second.t_enter < current.t_enter) std::swap(second, current);
+        if (entered == 0) {
+          stack[depth++] = second;
+          continue;
+        }
+        Pending order[WideNode::kWidth] = {current, second};
+        int entered_count = 2;
+        for (; entered != 0; entered &= entered - 1) {
+          const int lane = __builtin_ctz(entered);
+          const Pending child{node.child[lane], node.count[lane], t_enter[lane]};
+          int at = entered_count++;
+          for (; at > 0 && order[at - 1].t_enter > child.t_enter; --at) order[at] = order[at - 1];
+          order[at] = child;
+        }
+        for (int i = entered_count - 1; i > 0; --i) stack[depth++] = order[i];
+        current = order[0];
+        continue;
+      }
+    } else {
+      if constexpr (kCounting) counts->shape_tests += current.count;
+      primitives.closest_in_range_of_ray(ray, inverse, r.origin, r.direction, current.child, current.count, best);
+    }
+    // Next: the nearest waiting child that can still hold the answer.
+    bool found_next = false;
+    while (depth > 0) {
+      const Pending next = stack[--depth];
+      if (next.t_enter <= best.search_limit()) {
+        current = next;
+        found_next = true;
+        break;
+      }
+    }
+    if (!found_next) return;
+  }
 }
 
 }  // namespace
@@ -49,55 +131,29 @@ double search_limit(const ClosestSoFar& best) {
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes) : Bvh(shapes, build_bvh(shapes, kMaxLeaf)) {}
 
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
-    : nodes_(std::move(build.nodes)), primitives_(shapes, build.order) {}
+    : nodes_(widen(build.nodes)), primitives_(shapes, build.order) {}
+
+__attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
+  traverse<false>(nodes_, primitives_, ray, best, nullptr);
+}
+
+__attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best,
+                                                                                  TraversalCounts& counts) const {
+  traverse<true>(nodes_, primitives_, ray, best, &counts);
+}
 
 std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interval) const {
   if (nodes_.empty()) return std::nullopt;
-  TraversalRay r{ray, Vec3(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z())};
   ClosestSoFar best(interval);
-  double t_root = 0;
-  if (!enters(r, nodes_[0], search_limit(best), t_root)) return std::nullopt;
+  find_closest(ray, best);
+  return primitives_.resolve(ray, best);
+}
 
-  struct Pending {
-    std::uint32_t node;
-    double t_enter;  // where the ray enters its box: skipped once the best hit is nearer
-  };
-  Pending stack[kStackSize];
-  int depth = 0;
-  std::uint32_t current = 0;
-  for (;;) {
-    const Node& node = nodes_[current];
-    if (node.count > 0) {
-      primitives_.closest_in_range(&ray, &r.inverse_direction, 1, node.first, node.count, &best);
-    } else {
-      // Both children sit side by side; the nearer is visited first, the other waits.
-      const double limit = search_limit(best);
-      double t_left = 0, t_right = 0;
-      const bool left = enters(r, nodes_[node.first], limit, t_left);
-      const bool right = enters(r, nodes_[node.first + 1], limit, t_right);
-      if (left && right) {
-        const bool left_first = t_left <= t_right;
-        stack[depth++] = left_first ? Pending{node.first + 1, t_right} : Pending{node.first, t_left};
-        current = left_first ? node.first : node.first + 1;
-        continue;
-      }
-      if (left || right) {
-        current = left ? node.first : node.first + 1;
-        continue;
-      }
-    }
-    // Next: the nearest waiting box that can still hold the answer.
-    bool found_next = false;
-    while (depth > 0) {
-      const Pending next = stack[--depth];
-      if (next.t_enter <= search_limit(best)) {
-        current = next.node;
-        found_next = true;
-        break;
-      }
-    }
-    if (!found_next) break;
-  }
+std::optional<SceneHit> Bvh::closest_hit_counted(const Ray& ray, const Interval& interval,
+                                                 TraversalCounts& counts) const {
+  if (nodes_.empty()) return std::nullopt;
+  ClosestSoFar best(interval);
+  find_closest_counted(ray, best, counts);
   return primitives_.resolve(ray, best);
 }
 

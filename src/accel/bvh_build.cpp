@@ -10,7 +10,7 @@ namespace raycast {
 namespace {
 
 constexpr int kBins = 16;                 // candidate split planes per axis: bins - 1
-constexpr double kTraversalCost = 1.0;    // a box test, against 1.0 for a shape test
+constexpr double kTraversalCost = 0.5;    // a box test, against 1.0 for a shape test
 constexpr int kMaxDepth = 60;             // below this every range becomes a leaf (the stack holds 64)
 constexpr int kParallelDepth = 2;         // levels whose halves are built on threads of their own
 constexpr std::uint32_t kParallelShapes = 10000;  // ranges smaller than this are not worth a thread
@@ -61,7 +61,7 @@ class Builder {
   Builder(std::vector<BuildShape>& shapes, int max_leaf)
       : nodes(std::max<std::size_t>(1, 2 * shapes.size())), shapes_(shapes), max_leaf_(max_leaf) {}
 
-  std::vector<Bvh::Node> nodes;
+  std::vector<BinaryNode> nodes;
   std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
@@ -106,7 +106,7 @@ class Builder {
     nodes[node].count = count;
   }
 
-  static void set_box(Bvh::Node& node, const Bounds& box) {
+  static void set_box(BinaryNode& node, const Bounds& box) {
     for (int axis = 0; axis < 3; ++axis) {
       const double lo = box.lo[axis], hi = box.hi[axis];
       const double growth = kBoxGrowth * (1 + std::max(std::abs(lo), std::abs(hi)));

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "accel/accelerator.h"
+#include "accel/lanes.h"
+#include "core/next_float.h"
 
 namespace raycast {
 
@@ -17,19 +19,25 @@ namespace raycast {
 struct ClosestSoFar {
   double t_min = kRayEpsilon;  // hits must lie beyond this (the query's interval.min)
   double t = 0;                // the best t so far; the query's interval.max until found
+  // The farthest t at which a shape (or a box) can still hold the answer: the query's own (open)
+  // end until something is found, then one step past the best t, so that an exact tie is still
+  // seen and settled by scene order. Kept up to date by take(): the loops read it all the time.
+  double limit = 0;
   std::uint32_t index = 0;     // scene index of the best shape (when found)
   bool found = false;
 
   ClosestSoFar() = default;
-  explicit ClosestSoFar(const Interval& interval) : t_min(interval.min), t(interval.max) {}
+  explicit ClosestSoFar(const Interval& interval) : t_min(interval.min), t(interval.max), limit(interval.max) {}
   bool improved_by(double candidate_t, std::uint32_t candidate_index) const {
     return candidate_t < t || (found && candidate_t == t && candidate_index < index);
   }
   void take(double candidate_t, std::uint32_t candidate_index) {
     t = candidate_t;
+    limit = next_double_up(t);
     index = candidate_index;
     found = true;
   }
+  double search_limit() const { return limit; }
 };
 
 class PackedPrimitives {
@@ -45,6 +53,13 @@ class PackedPrimitives {
   // and improves its best[r]. inverse_directions[r] is 1 / rays[r].direction per axis.
   void closest_in_range(const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first,
                         std::uint32_t count, ClosestSoFar* best) const;
+  // The same, inline (packed_primitives_loop.h), for a caller built for its own SIMD.
+  inline void closest_in_range_inline(const Ray* rays, const Vec3* inverse_directions, int ray_count,
+                                      std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const;
+  // The same for one ray whose origin and direction the caller holds in every lane already.
+  inline void closest_in_range_of_ray(const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3],
+                                      const Lanes direction[3], std::uint32_t first, std::uint32_t count,
+                                      ClosestSoFar& best) const;
 
   // The full hit record of best (found) from its shape: t is bit for bit best.t, since the
   // shape runs the same intersection code.
@@ -53,14 +68,20 @@ class PackedPrimitives {
  private:
   enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder, kNothing };
 
+  struct LoadedBlock;
+  inline LoadedBlock load_block(std::uint32_t block) const;
+  inline void test_block(const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const Lanes o[3],
+                         const Lanes d[3], const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best) const;
   void test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, for resolve()
-  // Triangle data by component, one entry per slot plus padding to whole blocks of four: ax ay az,
-  // e1x e1y e1z, e2x e2y e2z. Slots that hold no usable triangle hold NaN, which never hits.
+  // Triangle data by component, one entry per slot plus kLanes of padding, so that four slots read
+  // from any slot stay inside: ax ay az, e1x e1y e1z, e2x e2y e2z (e1 = b - a, e2 = c - a). A slot
+  // that holds no usable triangle holds NaN, which never hits.
   std::vector<double> triangle_[9];
+  std::vector<std::uint8_t> is_analytic_;   // per slot (and padding): 1 for a sphere, box or cylinder
   std::vector<std::uint32_t> scene_index_;  // per slot
-  std::vector<Kind> kind_;                  // per slot (and padding: kNothing)
+  std::vector<Kind> kind_;                  // per slot
   std::vector<std::uint32_t> analytic_;     // per slot: position in that kind's array below
   struct SphereData {
     Vec3 center;

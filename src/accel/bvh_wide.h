@@ -1,0 +1,28 @@
+// The BVH's nodes as the traversal reads them: four children per node, their boxes side by side
+// so that one SIMD pass tests all four (Embree's BVH4 layout). Made from the binary tree by
+// pulling up, into each node, the grandchildren of its largest children.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "accel/bvh_build.h"
+#include "accel/lanes.h"
+
+namespace raycast {
+
+struct alignas(32) WideNode {
+  static constexpr int kWidth = kLanes;
+  static constexpr std::uint32_t kEmpty = ~0u;  // count of a lane that holds no child
+
+  // Child boxes by axis, then child: lo[axis][child]. An empty lane's box is +inf on every side:
+  // a ray enters it at t = +inf, if at all, which the traversal counts as a miss.
+  double lo[3][kWidth], hi[3][kWidth];
+  std::uint32_t child[kWidth];  // interior child: its node index; leaf child: its first slot
+  std::uint32_t count[kWidth];  // leaf child: its slots; 0: an interior child; kEmpty: none
+};
+
+// The wide tree of a binary one: root first. Empty for an empty tree.
+std::vector<WideNode> widen(const std::vector<BinaryNode>& binary);
+
+}  // namespace raycast

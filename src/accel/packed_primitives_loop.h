@@ -1,0 +1,97 @@
+// The packed primitives' hot loop, inline: the linear list calls it through one function built
+// for AVX2 and for plain x86-64, and the BVH inlines it into its own traversal, built the same
+// two ways, so that a leaf's triangles are tested in the traversal's registers.
+#pragma once
+
+#include <algorithm>
+#include <cstring>
+
+#include "accel/lanes.h"
+#include "accel/packed_primitives.h"
+#include "shapes/triangle_kernel.h"
+
+namespace raycast {
+
+// Four one-byte flags (0 or 1) read as one little-endian word, as one bit per lane.
+inline unsigned analytic_lanes(std::uint32_t flags) {
+  return (flags & 1u) | ((flags >> 7) & 2u) | ((flags >> 14) & 4u) | ((flags >> 21) & 8u);
+}
+
+// Four slots' triangles, loaded into registers.
+struct PackedPrimitives::LoadedBlock {
+  Lanes a[3], e1[3], e2[3];
+  unsigned analytic;  // a bit for each lane that holds an analytic shape instead
+};
+
+inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimitives::load_block(
+    std::uint32_t block) const {
+  LoadedBlock loaded;
+  for (int axis = 0; axis < 3; ++axis) {
+    load(loaded.a[axis], &triangle_[axis][block]);
+    load(loaded.e1[axis], &triangle_[3 + axis][block]);
+    load(loaded.e2[axis], &triangle_[6 + axis][block]);
+  }
+  std::uint32_t analytic;  // four flags at once
+  std::memcpy(&analytic, &is_analytic_[block], sizeof analytic);
+  loaded.analytic = analytic == 0 ? 0 : analytic_lanes(analytic);
+  return loaded;
+}
+
+// The `lanes` (1 to 4) slots from slot `block` on against one ray, whose origin
+// and direction are o and d in every lane.
+inline __attribute__((always_inline)) void PackedPrimitives::test_block(const LoadedBlock& loaded,
+                                                                      std::uint32_t block, std::uint32_t lanes,
+                                                                      const Lanes o[3], const Lanes d[3],
+                                                                      const Ray& ray, const Vec3& inverse_direction,
+                                                                      ClosestSoFar& best) const {
+  TriangleNumerators<Lanes> n;
+  triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
+  LaneMask hit;
+  Lanes t;
+  triangle_hits(n, best.t_min, best.search_limit(), hit, t);
+  // Only the first `lanes` lanes are this range's: the others belong to the next slots.
+  const unsigned in_range = (1u << lanes) - 1;
+  const unsigned hits = lane_bits(hit) & in_range;
+  if ((hits | (loaded.analytic & in_range)) == 0) return;
+  // In slot order, so that within a block the earlier scene shape also wins a tie.
+  for (std::uint32_t lane = 0; lane < lanes; ++lane) {
+    const std::uint32_t slot = block + lane;
+    if ((loaded.analytic >> lane) & 1)
+      test_analytic(ray, inverse_direction, slot, best);
+    else if (((hits >> lane) & 1) && best.improved_by(t[lane], scene_index_[slot]))
+      best.take(t[lane], scene_index_[slot]);
+  }
+}
+
+// Each block of four triangles is read once and tested against every ray of the packet while
+// it is in registers: the list is limited by how fast the triangles stream from memory, not by
+// the arithmetic.
+inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(
+    const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first, std::uint32_t count,
+    ClosestSoFar* best) const {
+  Lanes o[kMaxPacket][3], d[kMaxPacket][3];
+  for (int r = 0; r < ray_count; ++r) {
+    for (int axis = 0; axis < 3; ++axis) {
+      o[r][axis] = Lanes{} + rays[r].origin[axis];  // the scalar in every lane
+      d[r][axis] = Lanes{} + rays[r].direction[axis];
+    }
+  }
+  const std::uint32_t end = first + count;
+  for (std::uint32_t block = first; block < end; block += kLanes) {
+    const LoadedBlock loaded = load_block(block);
+    const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
+    for (int r = 0; r < ray_count; ++r)
+      test_block(loaded, block, lanes, o[r], d[r], rays[r], inverse_directions[r], best[r]);
+  }
+}
+
+inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_ray(
+    const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3],
+    std::uint32_t first, std::uint32_t count, ClosestSoFar& best) const {
+  const std::uint32_t end = first + count;
+  for (std::uint32_t block = first; block < end; block += kLanes)
+    test_block(load_block(block), block, std::min<std::uint32_t>(kLanes, end - block), origin, direction, ray,
+               inverse_direction, best);
+}
+
+}  // namespace raycast
