@@ -1,5 +1,6 @@
-// raycast_bench: the crossover sweeps and the KdBVH statistics the report is made from.
-// Validate, then time: every N is checked pixel by pixel against the linear list first.
+// raycast_bench: the crossover sweeps, the KdBVH statistics and the accelerator comparisons the
+// report is made from. Validate, then time: every accelerator is checked against the linear
+// list first.
 #include <cstdio>
 #include <exception>
 
@@ -7,6 +8,7 @@
 #include "bench/bench_options.h"
 #include "bench/bvh_stats.h"
 #include "bench/crossover.h"
+#include "bench/memory_report.h"
 #include "bench/sweep_report.h"
 #include "core/atomic_file.h"
 #include "scene/scene_file.h"
@@ -15,7 +17,7 @@ namespace {
 
 constexpr int kExitWriteFailed = 1;
 constexpr int kExitBadInput = 2;      // usage errors and unusable scene files
-constexpr int kExitDisagreement = 3;  // the two structures gave different answers
+constexpr int kExitDisagreement = 3;  // an accelerator gave other answers than the linear list
 
 }  // namespace
 
@@ -44,12 +46,16 @@ int main(int argc, char* argv[]) {
         std::fputs(sweep_table_row(points.back()).c_str(), stdout);
         std::fflush(stdout);
       }
-      const Crossover crossover = find_crossover(points);
-      std::fputs((crossover_line(kind, crossover) + "\n").c_str(), stdout);
-      sweeps_json.push_back(sweep_json(kind, points, crossover, options.sweep.seed));
+      std::fputs(memory_table(kind, points).c_str(), stdout);
+      // Linear vs kdbvh is the course's question; linear vs our own bvh is the answer today.
+      const std::vector<Crossover> crossovers = {find_crossover(points, AccelKind::kKdBvh),
+                                                 find_crossover(points, AccelKind::kBvh)};
+      for (const Crossover& crossover : crossovers) std::fputs(crossover_line(kind, crossover).c_str(), stdout);
+      std::fputs("\n", stdout);
+      sweeps_json.push_back(sweep_json(kind, points, crossovers, options.sweep.seed));
     }
   } catch (const ValidationError& error) {
-    std::fprintf(stderr, "raycast_bench: linear and kdbvh disagree: %s\n", error.what());
+    std::fprintf(stderr, "raycast_bench: %s\n", error.what());
     return kExitDisagreement;
   }
 

@@ -70,7 +70,7 @@ const std::vector<OptionSpec>& option_table() {
        1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.passes = int(whole_number("--passes", v, 1, 1000)); })},
       {"--min-pass-ms", "MS", "a pass repeats the frame until it lasts this long (default 20)",
        1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.min_pass_ms = positive_number("--min-pass-ms", v); })},
-      {"--linear-max-n", "N", "time the linear list only up to N shapes (default: every N); it is still validated",
+      {"--linear-max-n", "N", "time the linear list only up to N shapes (default: every N); above, it validates the others on every ceil(N/that)-th ray",
        1, value_option([](BenchOptions& o, const std::string& v) {
          o.sweep.linear_max_n = std::size_t(whole_number("--linear-max-n", v, 1, 100000000));
        })},
@@ -109,8 +109,9 @@ BenchOptions parse_bench_options(int argc, char* argv[]) {
 std::string bench_usage_text() {
   std::string text =
       "usage: raycast_bench [options]\n"
-      "Sweeps scenes of N random spheres and N random triangles, checks that the linear list and\n"
-      "the KdBVH agree on every pixel, times both (one thread), and prints the crossover N.\n\n";
+      "Sweeps scenes of N random spheres and N random triangles, builds every accelerator (time and\n"
+      "memory), checks each against the linear list, times them all in interleaved passes (one\n"
+      "thread), and prints the crossover N of the linear list with the KdBVH and with the BVH.\n\n";
   text += option_help_lines(option_table(), 38, /*wrap_long=*/true);
   return text;
 }

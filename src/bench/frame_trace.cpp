@@ -1,7 +1,6 @@
 #include "bench/frame_trace.h"
 
-#include <algorithm>
-
+#include "bench/cpu_clock.h"
 #include "core/stopwatch.h"
 
 namespace raycast {
@@ -14,34 +13,23 @@ std::vector<Ray> frame_rays(const Camera& camera, int width, int height) {
   return rays;
 }
 
-std::vector<PixelAnswer> trace_answers(const Accelerator& accelerator, const std::vector<Ray>& rays) {
-  std::vector<PixelAnswer> answers;
-  answers.reserve(rays.size());
-  for (const Ray& ray : rays) {
-    PixelAnswer answer;
-    if (const std::optional<SceneHit> closest = accelerator.closest_hit(ray, Interval{})) {
-      answer.hit = true;
-      answer.shape_index = closest->shape_index;
-      answer.t = closest->hit.t;
-    }
-    answers.push_back(answer);
-  }
+FrameAnswers trace_frame(const Accelerator& accelerator, const std::vector<Ray>& rays) {
+  FrameAnswers answers(rays.size());
+  accelerator.closest_hits(rays.data(), rays.size(), Interval{}, answers.data());
   return answers;
-}
-
-std::optional<std::size_t> first_disagreement(const std::vector<PixelAnswer>& a, const std::vector<PixelAnswer>& b) {
-  if (a.size() != b.size()) return std::min(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!(a[i] == b[i])) return i;
-  return std::nullopt;
 }
 
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames) {
   FrameTiming timing;
+  FrameAnswers answers(rays.size());  // allocated once: the passes time the queries, not the buffer
+  const double cpu_start = thread_cpu_ms();
   const Stopwatch trace;
-  for (int frame = 0; frame < frames; ++frame)
-    for (const Ray& ray : rays) timing.hits += accelerator.closest_hit(ray, Interval{}).has_value();
+  for (int frame = 0; frame < frames; ++frame) {
+    accelerator.closest_hits(rays.data(), rays.size(), Interval{}, answers.data());
+    timing.hits += count_hits(answers);
+  }
   timing.ms_per_frame = trace.elapsed_ms() / frames;
+  timing.cpu_ms_per_frame = (thread_cpu_ms() - cpu_start) / frames;
   return timing;
 }
 
