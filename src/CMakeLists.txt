@@ -70,7 +70,7 @@ target_compile_definitions(raycast PRIVATE RAYCAST_DEFAULT_SCENE="${PROJECT_SOUR
 add_library(raycast_bench_lib STATIC
   bench/accel_compare.cpp bench/agreement.cpp bench/bench_options.cpp bench/bvh_stats.cpp bench/crossover.cpp
   bench/frame_trace.cpp bench/measured_build.cpp bench/memory_meter.cpp bench/memory_report.cpp bench/sweep.cpp
-  bench/sweep_report.cpp bench/sweep_scene.cpp)
+  bench/sweep_report.cpp bench/sweep_scene.cpp bench/thread_scaling.cpp)
 target_link_libraries(raycast_bench_lib PUBLIC raycast_core PRIVATE CLI11::CLI11)
 
 add_executable(raycast_bench bench/bench_main.cpp)

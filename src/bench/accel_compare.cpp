@@ -1,11 +1,11 @@
 #include "bench/accel_compare.h"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
-#include <ctime>
 
+#include "bench/agreement.h"
+#include "bench/cpu_clock.h"
 #include "bench/frame_trace.h"
-#include "bench/sweep.h"
 #include "core/statistics.h"
 #include "core/stopwatch.h"
 #include "render/renderer.h"
@@ -14,43 +14,53 @@
 namespace raycast {
 namespace {
 
-double thread_cpu_ms() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return double(now.tv_sec) * 1e3 + double(now.tv_nsec) / 1e6;
-}
-
-// Every ray of the frame through closest_hits, so that the linear list traces them in packets
-// as it does for the renderer.
-std::vector<std::optional<SceneHit>> trace(const Accelerator& accelerator, const std::vector<Ray>& rays) {
-  std::vector<std::optional<SceneHit>> answers(rays.size());
-  accelerator.closest_hits(rays.data(), rays.size(), Interval{}, answers.data());
-  return answers;
-}
-
-// Pixels where answers differ from expected. An exact kind must find the same shape at the same
-// t; Embree (float) differs where it finds another shape at another point (another shape at the
-// same t, within 1e-4, is a neighbouring triangle across a shared edge: the same surface).
-int disagreements(const std::vector<std::optional<SceneHit>>& expected,
-                  const std::vector<std::optional<SceneHit>>& answers, bool exact) {
-  int count = 0;
-  for (std::size_t i = 0; i < expected.size(); ++i) {
-    const std::optional<SceneHit>& e = expected[i];
-    const std::optional<SceneHit>& a = answers[i];
-    if (e.has_value() != a.has_value()) {
-      ++count;
-    } else if (e && exact) {
-      count += e->shape_index != a->shape_index || e->hit.t != a->hit.t;
-    } else if (e) {
-      count += e->shape_index != a->shape_index && std::abs(e->hit.t - a->hit.t) > 1e-4 * std::abs(e->hit.t);
-    }
-  }
-  return count;
-}
-
 double mrays_per_s(int rays, double ms) { return ms > 0 ? rays / (ms * 1e3) : 0; }
 
+Json scaling_json(const ThreadScaling& s) {
+  Json json;
+  json["speedup"] = s.speedup;
+  json["threads"] = s.threads;
+  json["one_thread_cpu_share"] = s.one_thread_cpu_share;
+  json["all_threads_cpu_share"] = s.all_threads_cpu_share;
+  json["too_loaded_to_tell"] = too_loaded_to_tell(s);
+  json["statistic"] = "median one-thread wall ms / median all-threads wall ms; cpu shares: median CPU ms / "
+                      "(median wall ms x threads)";
+  return json;
+}
+
+bool machine_too_loaded(const AccelComparison& c) {
+  for (const ComparedAccel& k : c.kinds)
+    if (too_loaded_to_tell(thread_scaling(k, c.threads))) return true;
+  return false;
+}
+
+// One line under the table: whether the speed-ups from one thread to all can be believed.
+std::string machine_load_note(const AccelComparison& c) {
+  double lowest_share = 1;
+  for (const ComparedAccel& k : c.kinds) {
+    const ThreadScaling s = thread_scaling(k, c.threads);
+    lowest_share = std::min({lowest_share, s.one_thread_cpu_share, s.all_threads_cpu_share});
+  }
+  char text[300];
+  if (machine_too_loaded(c))
+    std::snprintf(text, sizeof text,
+                  "the machine was too loaded to tell the thread scaling: some passes got only %.0f%% of the CPU "
+                  "time their threads could have had (below %.0f%%)",
+                  100 * lowest_share, 100 * kIdleCpuShare);
+  else
+    std::snprintf(text, sizeof text,
+                  "scaling = 1-thread ms / %d-thread ms; every pass got at least %.0f%% of its threads' CPU time, "
+                  "so the machine was idle enough to tell",
+                  c.threads, 100 * lowest_share);
+  return text;
+}
+
 }  // namespace
+
+ThreadScaling thread_scaling(const ComparedAccel& compared, int threads) {
+  return thread_scaling(compared.one_thread_ms, compared.one_thread_cpu_ms, compared.all_threads_ms,
+                        compared.all_threads_cpu_ms, threads);
+}
 
 AccelComparison compare_accelerators(const std::string& scene_path, int passes) {
   std::vector<std::string> warnings;
@@ -63,19 +73,20 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
 
   // Validate, then time: every kind against the linear list on every pixel.
   std::vector<std::unique_ptr<Accelerator>> structures;
-  std::vector<std::optional<SceneHit>> expected;
+  FrameAnswers expected;
   for (const AccelInfo& info : accel_table()) {
     BuiltAccelerator built = build_accelerator(info.kind, scene.shapes);
     ComparedAccel compared;
     compared.kind = info.kind;
     compared.build_ms = built.build_ms;
-    const std::vector<std::optional<SceneHit>> answers = trace(*built.structure, rays);
+    const FrameAnswers answers = trace_frame(*built.structure, rays);
     if (info.kind == AccelKind::kLinear) {
       expected = answers;
-      for (const auto& answer : expected) result.hit_pixels += answer.has_value();
+      result.hit_pixels = count_hits(expected);
     } else {
-      compared.other_shape_pixels = disagreements(expected, answers, info.exact);
-      if ((info.exact && compared.other_shape_pixels > 0) || compared.other_shape_pixels * 1000 > result.hit_pixels)
+      const Agreement agreement = count_disagreements(expected, answers, info.exact);
+      compared.other_shape_pixels = agreement.other_shape_pixels;
+      if (!agrees_closely_enough(agreement, info.exact, result.hit_pixels))
         throw ValidationError(scene_path + ": " + info.name + " disagrees with the linear list on " +
                               std::to_string(compared.other_shape_pixels) + " pixels");
     }
@@ -90,11 +101,13 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
       if (pass > 0 && result.kinds[k].kind == AccelKind::kLinear) continue;
       const double cpu_start = thread_cpu_ms();
       const Stopwatch wall;
-      trace(*structures[k], rays);
+      trace_frame(*structures[k], rays);
       result.kinds[k].one_thread_ms.push_back(wall.elapsed_ms());
       result.kinds[k].one_thread_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
       Frame frame;
+      const double process_cpu_start = process_cpu_ms();
       const RenderStats stats = render(scene, scene.camera, *structures[k], scene.width, scene.height, frame);
+      result.kinds[k].all_threads_cpu_ms.push_back(process_cpu_ms() - process_cpu_start);
       result.kinds[k].all_threads_ms.push_back(stats.render_ms);
       result.threads = stats.threads;
     }
@@ -112,8 +125,8 @@ std::string comparison_table(const AccelComparison& c) {
                 c.scene.c_str(), c.width, c.height, c.hit_pixels,
                 c.kinds.empty() ? std::size_t(0) : c.kinds.back().one_thread_ms.size(), c.threads);
   text += line;
-  std::snprintf(line, sizeof line, "%-8s %10s %10s %10s %10s %10s %10s %9s\n", "", "build ms", "1 thr ms", "cpu ms",
-                "Mrays/s", "all ms", "Mrays/s", "vs embree");
+  std::snprintf(line, sizeof line, "%-8s %10s %10s %10s %10s %10s %10s %10s %9s %8s %11s\n", "", "build ms",
+                "1 thr ms", "cpu ms", "Mrays/s", "all ms", "cpu ms", "Mrays/s", "vs embree", "scaling", "cpu 1 / all");
   text += line;
   double embree_ms = 0;
   for (const ComparedAccel& k : c.kinds)
@@ -122,12 +135,15 @@ std::string comparison_table(const AccelComparison& c) {
     const double one = median(k.one_thread_ms), all = median(k.all_threads_ms);
     char versus[16] = "-";
     if (embree_ms > 0) std::snprintf(versus, sizeof versus, "%.2fx", one / embree_ms);
-    std::snprintf(line, sizeof line, "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.3f %9s\n", accel_name(k.kind).c_str(),
-                  k.build_ms, one, median(k.one_thread_cpu_ms), mrays_per_s(rays, one), all, mrays_per_s(rays, all),
-                  versus);
+    const ThreadScaling scaling = thread_scaling(k, c.threads);
+    std::snprintf(line, sizeof line, "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.1f %10.3f %9s %7.2fx %4.0f%% /%3.0f%%%s\n",
+                  accel_name(k.kind).c_str(), k.build_ms, one, median(k.one_thread_cpu_ms), mrays_per_s(rays, one), all,
+                  median(k.all_threads_cpu_ms), mrays_per_s(rays, all), versus, scaling.speedup,
+                  100 * scaling.one_thread_cpu_share, 100 * scaling.all_threads_cpu_share,
+                  too_loaded_to_tell(scaling) ? " loaded" : "");
     text += line;
   }
-  return text;
+  return text + machine_load_note(c) + "\n";
 }
 
 Json comparison_json(const AccelComparison& c) {
@@ -149,9 +165,12 @@ Json comparison_json(const AccelComparison& c) {
     entry["one_thread_mrays_per_s"] = mrays_per_s(c.width * c.height, median(k.one_thread_ms));
     entry["all_threads_ms"] = k.all_threads_ms;
     entry["all_threads_median_ms"] = median(k.all_threads_ms);
+    entry["all_threads_cpu_ms"] = k.all_threads_cpu_ms;
+    entry["scaling"] = scaling_json(thread_scaling(k, c.threads));
     kinds.push_back(entry);
   }
   json["kinds"] = kinds;
+  json["load"] = {{"too_loaded_to_tell", machine_too_loaded(c)}, {"note", machine_load_note(c)}};
   return json;
 }
 

@@ -1,13 +1,15 @@
 // The accelerators side by side on one scene: each validated against the linear list on every
 // pixel first, then timed in interleaved passes on one thread (wall and thread CPU time, so a
-// loaded machine shows) and on every core, with build times apart. The linear list is timed in
-// the first pass only.
+// loaded machine shows) and on every core (wall and the CPU time of all threads), with build
+// times apart and the speed-up from one thread to all. The linear list is timed in the first
+// pass only.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "accel/accel_kinds.h"
+#include "bench/thread_scaling.h"
 #include "core/json_text.h"
 
 namespace raycast {
@@ -19,6 +21,7 @@ struct ComparedAccel {
   std::vector<double> one_thread_ms;          // wall time of each pass on the calling thread
   std::vector<double> one_thread_cpu_ms;      // that thread's CPU time of each pass
   std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
+  std::vector<double> all_threads_cpu_ms;     // the process's CPU time of each of those passes, all threads
 };
 
 struct AccelComparison {
@@ -29,7 +32,9 @@ struct AccelComparison {
   std::vector<ComparedAccel> kinds;  // in accel_table() order
 };
 
-// Throws SceneError for a bad scene, ValidationError (sweep.h) when an exact kind disagrees with
+ThreadScaling thread_scaling(const ComparedAccel& compared, int threads);
+
+// Throws SceneError for a bad scene, ValidationError (agreement.h) when an exact kind disagrees with
 // the linear list on any pixel or Embree on more than 0.1% of the hit pixels.
 AccelComparison compare_accelerators(const std::string& scene_path, int passes);
 
