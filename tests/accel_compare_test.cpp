@@ -2,6 +2,7 @@
 // interleaved passes (the linear list in the first only), and the JSON it writes.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
 
 #include "bench/accel_compare.h"
@@ -33,6 +34,17 @@ TEST_CASE("Accelerator comparison: every kind is validated and timed, the linear
   const Json json = comparison_json(c);
   CHECK(json.at("kinds").size() == accel_table().size());
   CHECK(json.at("kinds")[1].at("accel") == accel_table()[1].name);
+  for (const Json& kind : json.at("kinds")) {
+    INFO(kind.at("accel"));
+    CHECK(kind.at("all_threads_cpu_ms").size() == kind.at("all_threads_ms").size());
+    const Json& scaling = kind.at("scaling");
+    REQUIRE(scaling.at("speedup").is_number());
+    CHECK(std::isfinite(scaling.at("speedup").get<double>()));
+    CHECK(scaling.at("speedup").get<double>() > 0);
+    CHECK(scaling.at("threads") == c.threads);
+    CHECK(scaling.at("all_threads_cpu_share").get<double>() > 0);
+  }
+  CHECK(json.at("load").at("too_loaded_to_tell").is_boolean());
   CHECK(comparison_table(c).find("bvh") != std::string::npos);
   std::filesystem::remove_all(dir);
 }

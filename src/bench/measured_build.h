@@ -17,4 +17,10 @@ struct MeasuredBuild {
 
 MeasuredBuild build_measured(AccelKind kind, const std::vector<std::unique_ptr<Shape>>& shapes);
 
+// Builds every kind once over one triangle and throws it away, the first time it is called in
+// the process: the first Embree device starts a thread pool whose stacks and malloc arenas cost
+// megabytes once per process, which would otherwise be counted against the first structure
+// measured.
+void warm_up_every_kind();
+
 }  // namespace raycast

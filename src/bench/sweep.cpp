@@ -133,6 +133,7 @@ SweepPoint measure_sweep_point(SweepKind kind, std::size_t n, const SweepSetting
   const std::string where = sweep_kind_name(kind) + " N=" + std::to_string(n);
   SweepPoint point;
   point.n = n;
+  warm_up_every_kind();
   const MemoryMeter scene_meter;
   const SweepScene scene = make_sweep_scene(kind, n, settings.seed);
   point.scene_memory = scene_meter.used();
