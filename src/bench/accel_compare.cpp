@@ -136,7 +136,8 @@ std::string comparison_table(const AccelComparison& c) {
     char versus[16] = "-";
     if (embree_ms > 0) std::snprintf(versus, sizeof versus, "%.2fx", one / embree_ms);
     const ThreadScaling scaling = thread_scaling(k, c.threads);
-    std::snprintf(line, sizeof line, "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.1f %10.3f %9s %7.2fx %4.0f%% /%3.0f%%%s\n",
+    std::snprintf(line, sizeof line,
+                  "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.1f %10.3f %9s %7.2fx %4.0f%% /%3.0f%%%s\n",
                   accel_name(k.kind).c_str(), k.build_ms, one, median(k.one_thread_cpu_ms), mrays_per_s(rays, one), all,
                   median(k.all_threads_cpu_ms), mrays_per_s(rays, all), versus, scaling.speedup,
                   100 * scaling.one_thread_cpu_share, 100 * scaling.all_threads_cpu_share,

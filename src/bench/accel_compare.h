@@ -22,6 +22,7 @@ struct ComparedAccel {
   std::vector<double> one_thread_cpu_ms;      // that thread's CPU time of each pass
   std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
   std::vector<double> all_threads_cpu_ms;     // the process's CPU time of each of those passes, all threads
+  // Box tests and shape tests per ray belong here once the accelerators count them.
 };
 
 struct AccelComparison {

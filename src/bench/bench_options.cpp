@@ -70,7 +70,9 @@ const std::vector<OptionSpec>& option_table() {
        1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.passes = int(whole_number("--passes", v, 1, 1000)); })},
       {"--min-pass-ms", "MS", "a pass repeats the frame until it lasts this long (default 20)",
        1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.min_pass_ms = positive_number("--min-pass-ms", v); })},
-      {"--linear-max-n", "N", "time the linear list only up to N shapes (default: every N); above it, the others are checked on every ceil(n/N)-th ray only",
+      {"--linear-max-n", "N",
+       "time the linear list only up to N shapes (default: every N); above it, the others are checked on every "
+       "ceil(n/N)-th ray only",
        1, value_option([](BenchOptions& o, const std::string& v) {
          o.sweep.linear_max_n = std::size_t(whole_number("--linear-max-n", v, 1, 100000000));
        })},
