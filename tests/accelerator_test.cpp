@@ -77,6 +77,15 @@ int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const B
       INFO("linear: " << describe(expected) << ", " << kinds[k]->name << ": " << describe(actual));
       const bool same_shape = expected.has_value() == actual.has_value() &&
                               (!expected || expected->shape_index == actual->shape_index);
+      if (i % 4 == 0 && others[k]->counts_tests()) {
+        // The counting path is another instantiation of the traversal: it must answer the same.
+        TraversalCounts counts;
+        const std::optional<SceneHit> counted = others[k]->closest_hit_counted(ray, Interval{}, counts);
+        if (counted.has_value() != actual.has_value() ||
+            (actual && (counted->shape_index != actual->shape_index || counted->hit.t != actual->hit.t)))
+          FAIL("the counted query answers otherwise than the uncounted one");
+        CHECK(counts.shape_tests + counts.box_tests > 0);
+      }
       if (kinds[k]->exact) {
         if (!same_shape || (expected && expected->hit.t != actual->hit.t)) FAIL("the accelerators disagree");
       } else if (!same_shape) {

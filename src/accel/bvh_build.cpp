@@ -9,7 +9,11 @@
 namespace raycast {
 namespace {
 
-constexpr int kBins = 16;                 // candidate split planes per axis: bins - 1
+// Candidate split planes per axis: bins - 1. Small ranges get fewer, which they hardly miss: most
+// of the nodes are near the leaves, and there the bins' set-up, not the shapes, is the cost.
+constexpr int kBins = 16;
+constexpr int kSmallRangeBins = 4;
+constexpr std::uint32_t kSmallRange = 16;  // shapes
 constexpr double kTraversalCost = 0.5;    // a box test, against 1.0 for a shape test
 constexpr int kMaxDepth = 60;             // below this every range becomes a leaf (the stack holds 64)
 constexpr int kParallelDepth = 2;         // levels whose halves are built on threads of their own
@@ -72,7 +76,8 @@ class Builder {
     }
     set_box(nodes[node], box);
     const std::uint32_t count = end - begin;
-    const Split split = best_split(begin, end, box, centroids);
+    const Split split = count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids)
+                                            : best_split<kBins>(begin, end, box, centroids);
     const double leaf_cost = double(count);
     const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
     if (count <= 1 || depth >= kMaxDepth || (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost)))
@@ -115,9 +120,10 @@ class Builder {
     }
   }
 
-  // The cheapest of the kBins - 1 planes on each axis by the surface area heuristic: a ray that
+  // The cheapest of the bins - 1 planes on each axis by the surface area heuristic: a ray that
   // reaches the node tests a child's shapes with probability area(child) / area(node). One pass
   // over the shapes bins them on all three axes.
+  template <int kBins>
   Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const Bounds& centroids) const {
     Split best;
     const double node_area = node_box.area();

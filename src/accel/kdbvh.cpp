@@ -11,12 +11,28 @@ KdBvh::KdBvh(const std::vector<std::unique_ptr<Shape>>& shapes) : empty_(shapes.
   tree_.init(objects.begin(), objects.end());
 }
 
+namespace {
+
+template <typename Minimizer>
+std::optional<SceneHit> minimize(const KdBvh::Tree& tree, Minimizer& minimizer) {
+  Eigen::BVMinimize(tree, minimizer);
+  if (!minimizer.closest()) return std::nullopt;
+  return SceneHit{*minimizer.closest(), minimizer.closest_index()};
+}
+
+}  // namespace
+
 std::optional<SceneHit> KdBvh::closest_hit(const Ray& ray, const Interval& interval) const {
   if (empty_) return std::nullopt;
   RayMinimizer minimizer(ray, interval);
-  Eigen::BVMinimize(tree_, minimizer);
-  if (!minimizer.closest()) return std::nullopt;
-  return SceneHit{*minimizer.closest(), minimizer.closest_index()};
+  return minimize(tree_, minimizer);
+}
+
+std::optional<SceneHit> KdBvh::closest_hit_counted(const Ray& ray, const Interval& interval,
+                                                   TraversalCounts& counts) const {
+  if (empty_) return std::nullopt;
+  CountingRayMinimizer minimizer(ray, interval, counts);
+  return minimize(tree_, minimizer);
 }
 
 }  // namespace raycast

@@ -27,6 +27,9 @@ class KdBvh final : public Accelerator {
   explicit KdBvh(const std::vector<std::unique_ptr<Shape>>& shapes);
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+  bool counts_tests() const override { return true; }
+  std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
+                                              TraversalCounts& counts) const override;
 
   const Tree& tree() const { return tree_; }
 

@@ -17,13 +17,19 @@ std::vector<std::uint32_t> scene_order(std::size_t count) {
 }  // namespace
 
 LinearList::LinearList(const std::vector<std::unique_ptr<Shape>>& shapes)
-    : primitives_(shapes, scene_order(shapes.size())) {}
+    : primitives_(shapes, scene_order(shapes.size())), shape_count_(shapes.size()) {}
 
 std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& interval) const {
   ClosestSoFar best(interval);
   const Vec3 inverse_direction = inverse(ray.direction);
   primitives_.closest_in_range(&ray, &inverse_direction, 1, 0, std::uint32_t(primitives_.size()), &best);
   return primitives_.resolve(ray, best);
+}
+
+std::optional<SceneHit> LinearList::closest_hit_counted(const Ray& ray, const Interval& interval,
+                                                        TraversalCounts& counts) const {
+  counts.shape_tests += static_cast<long long>(shape_count_);  // a list has no boxes and skips nothing
+  return closest_hit(ray, interval);
 }
 
 void LinearList::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,

@@ -17,9 +17,13 @@ class LinearList final : public Accelerator {
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
   void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                     std::optional<SceneHit>* out) const override;
+  bool counts_tests() const override { return true; }
+  std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
+                                              TraversalCounts& counts) const override;
 
  private:
   PackedPrimitives primitives_;  // every shape, slot i holding scene shape i
+  std::size_t shape_count_;      // every query tests them all
 };
 
 }  // namespace raycast

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "accel/accelerator.h"
 #include "core/hit.h"
 #include "core/ray.h"
 
@@ -39,6 +40,26 @@ class RayMinimizer {
   Interval interval_;       // the accepted t range of the query
   std::optional<Hit> closest_;      // the closest hit so far
   std::size_t closest_index_ = 0;  // its shape's position in the scene
+};
+
+// The same minimizer, counting what Eigen asks of it: every box and every shape it tests. A type
+// of its own, so that BVMinimize's uncounted instantiation stays exactly as it was.
+class CountingRayMinimizer : public RayMinimizer {
+ public:
+  CountingRayMinimizer(const Ray& ray, const Interval& interval, TraversalCounts& counts)
+      : RayMinimizer(ray, interval), counts_(counts) {}
+
+  Scalar minimumOnVolume(const Eigen::AlignedBox3f& box) {
+    ++counts_.box_tests;
+    return RayMinimizer::minimumOnVolume(box);
+  }
+  Scalar minimumOnObject(const KdBvhObject& object) {
+    ++counts_.shape_tests;
+    return RayMinimizer::minimumOnObject(object);
+  }
+
+ private:
+  TraversalCounts& counts_;
 };
 
 // Entry distance of ray into box within [0, t_max], or nothing. pbrt's comparison form: a

@@ -90,6 +90,7 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
         throw ValidationError(scene_path + ": " + info.name + " disagrees with the linear list on " +
                               std::to_string(compared.other_shape_pixels) + " pixels");
     }
+    compared.tests = tests_per_ray(*built.structure, rays);
     structures.push_back(std::move(built.structure));
     result.kinds.push_back(compared);
   }
@@ -125,8 +126,9 @@ std::string comparison_table(const AccelComparison& c) {
                 c.scene.c_str(), c.width, c.height, c.hit_pixels,
                 c.kinds.empty() ? std::size_t(0) : c.kinds.back().one_thread_ms.size(), c.threads);
   text += line;
-  std::snprintf(line, sizeof line, "%-8s %10s %10s %10s %10s %10s %10s %10s %9s %8s %11s\n", "", "build ms",
-                "1 thr ms", "cpu ms", "Mrays/s", "all ms", "cpu ms", "Mrays/s", "vs embree", "scaling", "cpu 1 / all");
+  std::snprintf(line, sizeof line, "%-8s %10s %10s %10s %10s %10s %10s %10s %9s %8s %11s %17s\n", "", "build ms",
+                "1 thr ms", "cpu ms", "Mrays/s", "all ms", "cpu ms", "Mrays/s", "vs embree", "scaling", "cpu 1 / all",
+                "tests/ray box+shape");
   text += line;
   double embree_ms = 0;
   for (const ComparedAccel& k : c.kinds)
@@ -136,12 +138,14 @@ std::string comparison_table(const AccelComparison& c) {
     char versus[16] = "-";
     if (embree_ms > 0) std::snprintf(versus, sizeof versus, "%.2fx", one / embree_ms);
     const ThreadScaling scaling = thread_scaling(k, c.threads);
+    char tests[48] = "  (not counted)";
+    if (k.tests) std::snprintf(tests, sizeof tests, "%8.1f+%.1f", k.tests->box_tests, k.tests->shape_tests);
     std::snprintf(line, sizeof line,
-                  "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.1f %10.3f %9s %7.2fx %4.0f%% /%3.0f%%%s\n",
+                  "%-8s %10.1f %10.1f %10.1f %10.3f %10.1f %10.1f %10.3f %9s %7.2fx %4.0f%% /%3.0f%% %-6s %s\n",
                   accel_name(k.kind).c_str(), k.build_ms, one, median(k.one_thread_cpu_ms), mrays_per_s(rays, one), all,
                   median(k.all_threads_cpu_ms), mrays_per_s(rays, all), versus, scaling.speedup,
                   100 * scaling.one_thread_cpu_share, 100 * scaling.all_threads_cpu_share,
-                  too_loaded_to_tell(scaling) ? " loaded" : "");
+                  too_loaded_to_tell(scaling) ? "loaded" : "", tests);
     text += line;
   }
   return text + machine_load_note(c) + "\n";
@@ -160,6 +164,7 @@ Json comparison_json(const AccelComparison& c) {
     entry["accel"] = accel_name(k.kind);
     entry["build_ms"] = k.build_ms;
     entry["other_shape_pixels"] = k.other_shape_pixels;
+    entry["tests_per_ray"] = tests_per_ray_json(k.tests);
     entry["one_thread_ms"] = k.one_thread_ms;
     entry["one_thread_cpu_ms"] = k.one_thread_cpu_ms;
     entry["one_thread_median_ms"] = median(k.one_thread_ms);

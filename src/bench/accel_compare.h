@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "accel/accel_kinds.h"
+#include "bench/frame_trace.h"
 #include "bench/thread_scaling.h"
 #include "core/json_text.h"
 
@@ -22,7 +23,7 @@ struct ComparedAccel {
   std::vector<double> one_thread_cpu_ms;      // that thread's CPU time of each pass
   std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
   std::vector<double> all_threads_cpu_ms;     // the process's CPU time of each of those passes, all threads
-  // Box tests and shape tests per ray belong here once the accelerators count them.
+  std::optional<TestsPerRay> tests;           // per ray over the frame; none for Embree
 };
 
 struct AccelComparison {

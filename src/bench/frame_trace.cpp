@@ -19,6 +19,22 @@ FrameAnswers trace_frame(const Accelerator& accelerator, const std::vector<Ray>&
   return answers;
 }
 
+std::optional<TestsPerRay> tests_per_ray(const Accelerator& accelerator, const std::vector<Ray>& rays) {
+  if (!accelerator.counts_tests() || rays.empty()) return std::nullopt;
+  TraversalCounts counts;
+  for (const Ray& ray : rays) accelerator.closest_hit_counted(ray, Interval{}, counts);
+  const double n = double(rays.size());
+  return TestsPerRay{double(counts.box_tests) / n, double(counts.shape_tests) / n};
+}
+
+Json tests_per_ray_json(const std::optional<TestsPerRay>& tests) {
+  if (!tests) return nullptr;
+  Json json;
+  json["box_tests"] = tests->box_tests;
+  json["shape_tests"] = tests->shape_tests;
+  return json;
+}
+
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames) {
   FrameTiming timing;
   FrameAnswers answers(rays.size());  // allocated once: the passes time the queries, not the buffer

@@ -2,10 +2,12 @@
 // accelerators against each other, and the time, for the sweep.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "accel/accelerator.h"
 #include "bench/agreement.h"
+#include "core/json_text.h"
 #include "scene/camera.h"
 
 namespace raycast {
@@ -23,6 +25,17 @@ struct FrameTiming {
   double cpu_ms_per_frame = 0;  // the calling thread's CPU time / frames: below the wall time when it waited
   long long hits = 0;           // rays that hit something, summed over the frames
 };
+
+// Box tests and shape tests per ray, averaged over a frame's rays.
+struct TestsPerRay {
+  double box_tests = 0;
+  double shape_tests = 0;
+};
+
+// What the structure's counting path reports for these rays; nothing for a structure that cannot
+// count (Embree). Untimed: counting is a separate traversal, the timed passes do not count.
+std::optional<TestsPerRay> tests_per_ray(const Accelerator& accelerator, const std::vector<Ray>& rays);
+Json tests_per_ray_json(const std::optional<TestsPerRay>& tests);
 
 // Traces every ray frames times on the calling thread.
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames);

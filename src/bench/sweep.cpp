@@ -93,8 +93,10 @@ void validate_every_kind(std::vector<BuiltKind>& built, const std::vector<Ray>& 
     if (is_linear) {
       expected = answers;
       point.validation.hit_pixels = count_hits(expected);
+      point.accels[k].tests = tests_per_ray(*built[k].structure, checked_rays);
       continue;
     }
+    point.accels[k].tests = tests_per_ray(*built[k].structure, checked_rays);
     if (built[k].info->kind == AccelKind::kKdBvh) point.hit_pixels = count_hits(answers);
     check_agreement(where, *built[k].info, expected, every_kth(answers, point.validation.stride), point,
                     point.accels[k], width);

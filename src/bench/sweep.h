@@ -11,6 +11,7 @@
 #include "accel/accel_kinds.h"
 #include "bench/agreement.h"
 #include "bench/bvh_stats.h"
+#include "bench/frame_trace.h"
 #include "bench/memory_meter.h"
 #include "bench/sweep_scene.h"
 
@@ -36,7 +37,7 @@ struct SweepAccel {
   std::vector<double> pass_ms;      // wall ms per frame of each pass
   std::vector<double> pass_cpu_ms;  // the thread's CPU ms per frame of each pass: less when it waited
   std::optional<double> ms;         // median of pass_ms; none when not timed
-  // Box tests and shape tests per ray belong here once the accelerators count them.
+  std::optional<TestsPerRay> tests;  // per ray, over the validation rays; none for Embree
 };
 
 // Which rays of the frame were checked against the linear list.

@@ -35,6 +35,7 @@ Json accel_json(const SweepPoint& p, const SweepAccel& a) {
   json["memory"] = memory_json(a.memory, p.n);
   json["validated"] = true;  // measure_sweep_point throws rather than return a point that disagrees
   json["other_shape_pixels"] = a.other_shape_pixels;
+  json["tests_per_ray"] = tests_per_ray_json(a.tests);
   json["timed"] = a.ms.has_value();
   json["frames_per_pass"] = a.frames_per_pass;
   json["pass_ms"] = a.pass_ms;
