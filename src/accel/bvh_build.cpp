@@ -16,8 +16,7 @@ constexpr int kSmallRangeBins = 4;
 constexpr std::uint32_t kSmallRange = 16;  // shapes
 constexpr double kTraversalCost = 0.5;    // a box test, against 1.0 for a shape test
 constexpr int kMaxDepth = 60;             // below this every range becomes a leaf (the stack holds 64)
-constexpr int kParallelDepth = 2;         // levels whose halves are built on threads of their own
-constexpr std::uint32_t kParallelShapes = 10000;  // ranges smaller than this are not worth a thread
+constexpr std::uint32_t kParallelShapes = 4096;  // ranges smaller than this are not worth a thread
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
 constexpr double kBoxGrowth = 1e-9;
@@ -93,10 +92,15 @@ class Builder {
     const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
     nodes[node].count = 0;
-    // The two halves share nothing (their own shapes, their own nodes), so near the root the
-    // first is built on a thread of its own: the build then uses both cores, as Embree's does.
-    if (depth < kParallelDepth && count >= kParallelShapes) {
-      std::thread left([&] { build(children, begin, middle, depth + 1); });
+    // The two halves share nothing (their own shapes, their own nodes), so a large first half is
+    // built on a thread of its own while a core is free: the build then uses every core, as
+    // Embree's does. By size, not depth: a scene's first splits are often lopsided (a mesh on one
+    // side, a few walls on the other), and a thread per level would leave a core idle.
+    if (count >= kParallelShapes && middle - begin >= kParallelShapes / 2 && take_a_core()) {
+      std::thread left([&] {
+        build(children, begin, middle, depth + 1);
+        spare_cores_.fetch_add(1);
+      });
       build(children + 1, middle, end, depth + 1);
       left.join();
     } else {
@@ -106,6 +110,13 @@ class Builder {
   }
 
  private:
+  bool take_a_core() {
+    int spare = spare_cores_.load();
+    while (spare > 0)
+      if (spare_cores_.compare_exchange_weak(spare, spare - 1)) return true;
+    return false;
+  }
+
   void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t count) {
     nodes[node].first = begin;
     nodes[node].count = count;
@@ -175,6 +186,8 @@ class Builder {
 
   std::vector<BuildShape>& shapes_;
   int max_leaf_;
+  // Cores besides the calling thread's that no build thread holds right now.
+  std::atomic<int> spare_cores_{std::max(1, int(std::thread::hardware_concurrency())) - 1};
 };
 
 }  // namespace

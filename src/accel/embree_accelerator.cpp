@@ -81,7 +81,7 @@ EmbreeAccelerator::EmbreeAccelerator(const std::vector<std::unique_ptr<Shape>>& 
 
   std::vector<const Triangle*> triangles;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    if (const auto* triangle = dynamic_cast<const Triangle*>(shapes[i].get())) {
+    if (const auto* triangle = exactly<Triangle>(shapes[i].get())) {
       if (triangle->degenerate()) continue;  // never hit, as Triangle::intersect
       triangles.push_back(triangle);
       e.triangle_index.push_back(std::uint32_t(i));

@@ -27,7 +27,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   scene_index_.assign(order.begin(), order.end());
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
     const Shape* shape = shapes[order[slot]].get();
-    if (const auto* triangle = dynamic_cast<const Triangle*>(shape)) {
+    if (const auto* triangle = exactly<Triangle>(shape)) {
       kind_[slot] = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
       for (int axis = 0; axis < 3; ++axis) {
@@ -38,19 +38,15 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
       continue;
     }
     is_analytic_[slot] = 1;
-    if (const auto* sphere = dynamic_cast<const Sphere*>(shape)) {
+    if (const auto* sphere = exactly<Sphere>(shape)) {
       kind_[slot] = Kind::kSphere;
       analytic_[slot] = std::uint32_t(spheres_.size());
       spheres_.push_back({sphere->center(), sphere->radius()});
-    } else if (const auto* sphere = dynamic_cast<const Sphere*>(shape)) {
-      kind_[slot] = Kind::kSphere;
-      analytic_[slot] = std::uint32_t(spheres_.size());
-      spheres_.push_back({sphere->center(), sphere->radius()});
-    } else if (const auto* box = dynamic_cast<const Box*>(shape)) {
+    } else if (const auto* box = exactly<Box>(shape)) {
       kind_[slot] = Kind::kBox;
       analytic_[slot] = std::uint32_t(boxes_.size());
       boxes_.push_back({box->min(), box->max()});
-    } else if (const auto* cylinder = dynamic_cast<const Cylinder*>(shape)) {
+    } else if (const auto* cylinder = exactly<Cylinder>(shape)) {
       kind_[slot] = Kind::kCylinder;
       analytic_[slot] = std::uint32_t(cylinders_.size());
       cylinders_.push_back({cylinder->base(), cylinder->axis(), cylinder->radius()});

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <typeinfo>
 
 #include "core/hit.h"
 #include "core/ray.h"
@@ -22,5 +23,12 @@ class Shape {
 
 // The shape's bounds rounded outwards to float: the boxes of Eigen's KdBVH<float, 3, ...>.
 Eigen::AlignedBox3f bounding_box(const Shape* shape);
+
+// The shape as a T when it is exactly a T, else null. Every shape class is final, so comparing
+// type_info is enough: far cheaper than dynamic_cast when the accelerators sort a million triangles.
+template <typename T>
+const T* exactly(const Shape* shape) {
+  return typeid(*shape) == typeid(T) ? static_cast<const T*>(shape) : nullptr;
+}
 
 }  // namespace raycast
