@@ -6,7 +6,7 @@
 add_library(raycast_core STATIC
   core/atomic_file.cpp core/image_io.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
   core/statistics.cpp
-  shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp
+  shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
   scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/worker_pool.cpp render/timing.cpp render/orbit.cpp)

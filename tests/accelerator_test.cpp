@@ -96,7 +96,8 @@ int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const B
   return hits;
 }
 
-std::vector<std::unique_ptr<Shape>> random_shapes(int count, unsigned seed) {
+// Every fourth shape a triangle, its face added to mesh, which must outlive the shapes.
+std::vector<std::unique_ptr<Shape>> random_shapes(TriangleMesh& mesh, int count, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coordinate(-10, 10);
   std::uniform_real_distribution<double> size(0.05, 1.0);
@@ -110,7 +111,7 @@ std::vector<std::unique_ptr<Shape>> random_shapes(int count, unsigned seed) {
       default: {
         const Vec3 b = p + random_unit(rng) * size(rng), c = p + random_unit(rng) * size(rng);
         const Vec3 n = (b - p).cross(c - p).normalized();
-        shapes.push_back(std::make_unique<Triangle>(p, b, c, n, n, n));
+        shapes.push_back(std::make_unique<Triangle>(mesh, mesh.add_face(p, b, c, n, n, n)));
       }
     }
   }
@@ -156,8 +157,11 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
   std::vector<std::unique_ptr<Shape>> shapes;
   for (int i = 0; i < 8; ++i) shapes.push_back(std::make_unique<Sphere>(Vec3(0, 0, -5), 1.0));
   const Vec3 n = Vec3::UnitZ();
-  for (int i = 0; i < 2; ++i)
-    shapes.push_back(std::make_unique<Triangle>(Vec3(3, -1, -4), Vec3(5, -1, -4), Vec3(4, 1, -4), n, n, n));
+  TriangleMesh mesh;
+  for (int i = 0; i < 2; ++i) {
+    const std::uint32_t face = mesh.add_face(Vec3(3, -1, -4), Vec3(5, -1, -4), Vec3(4, 1, -4), n, n, n);
+    shapes.push_back(std::make_unique<Triangle>(mesh, face));
+  }
   for (const AccelInfo& info : accel_table()) {
     if (!info.exact) continue;  // Embree knows nothing of scene order
     INFO(info.name);
@@ -174,7 +178,8 @@ TEST_CASE("Accelerators: on an exact tie of t the shape that comes first in the 
 }
 
 TEST_CASE("Accelerators: every kind agrees with linear on random rays among random shapes", "[accel][oracle]") {
-  const auto shapes = random_shapes(2000, 7);
+  TriangleMesh mesh;
+  const auto shapes = random_shapes(mesh, 2000, 7);
   const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
   const int hits = require_agreement(shapes, region, 20000, 11);
   REQUIRE(hits > 2000);  // enough rays hit something for the comparison to mean anything
@@ -238,7 +243,8 @@ TEST_CASE("Accelerators: every kind finds the linear list's shape on the pixels 
 }
 
 TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they get one at a time", "[accel][packet]") {
-  const auto shapes = random_shapes(500, 17);
+  TriangleMesh mesh;
+  const auto shapes = random_shapes(mesh, 500, 17);
   const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
   std::mt19937 rng(99);
   std::vector<Ray> rays;

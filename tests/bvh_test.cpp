@@ -14,7 +14,8 @@ using namespace raycast;
 
 namespace {
 
-std::vector<std::unique_ptr<Shape>> random_triangles(int count, unsigned seed) {
+// Faces added to mesh, which must outlive the shapes.
+std::vector<std::unique_ptr<Shape>> random_triangles(TriangleMesh& mesh, int count, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coordinate(-10, 10), offset(-0.5, 0.5);
   std::vector<std::unique_ptr<Shape>> shapes;
@@ -24,7 +25,7 @@ std::vector<std::unique_ptr<Shape>> random_triangles(int count, unsigned seed) {
     const Vec3 c = a + Vec3(offset(rng), offset(rng), offset(rng));
     const Vec3 n = (b - a).cross(c - a).normalized();
     if (Triangle::is_degenerate(a, b, c)) continue;
-    shapes.push_back(std::make_unique<Triangle>(a, b, c, n, n, n));
+    shapes.push_back(std::make_unique<Triangle>(mesh, mesh.add_face(a, b, c, n, n, n)));
   }
   return shapes;
 }
@@ -42,7 +43,8 @@ Box3 box_of(const Bvh::Node& node) {
 }  // namespace
 
 TEST_CASE("BVH: every shape lies in exactly one leaf, inside every box above it", "[accel][bvh]") {
-  const auto shapes = random_triangles(5000, 3);
+  TriangleMesh mesh;
+  const auto shapes = random_triangles(mesh, 5000, 3);
   const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
   REQUIRE(build.order.size() == shapes.size());
   std::vector<int> seen(shapes.size(), 0);
@@ -95,7 +97,8 @@ TEST_CASE("BVH: shapes at one point cannot be split by the SAH and still end in 
 }
 
 TEST_CASE("BVH: a ray that misses the root box finds nothing, and an empty scene has no tree", "[accel][bvh]") {
-  const auto shapes = random_triangles(100, 5);
+  TriangleMesh mesh;
+  const auto shapes = random_triangles(mesh, 100, 5);
   const Bvh bvh(shapes);
   CHECK_FALSE(bvh.closest_hit(Ray{Vec3(50, 50, 50), Vec3(1, 0, 0)}, Interval{}));
   const std::vector<std::unique_ptr<Shape>> none;

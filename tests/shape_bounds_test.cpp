@@ -26,6 +26,7 @@ constexpr double kPi = 3.14159265358979323846;
 // A shape together with its analytic surface: a sampler and a distance-like test.
 struct SurfaceCase {
   std::string name;
+  std::unique_ptr<TriangleMesh> mesh;  // what a triangle's shape refers to; empty for the others
   std::unique_ptr<Shape> shape;
   std::function<Vec3(std::mt19937&)> sample;            // a point of the surface, world space
   std::function<double(const Vec3&)> surface_distance;  // 0 on the surface, world units
@@ -115,7 +116,8 @@ SurfaceCase triangle_case(const Vec3& a, const Vec3& b, const Vec3& c_vertex) {
   const Vec3 n = (b - a).cross(c_vertex - a).normalized();
   SurfaceCase c;
   c.name = "triangle";
-  c.shape = std::make_unique<Triangle>(a, b, c_vertex, n, n, n);
+  c.mesh = std::make_unique<TriangleMesh>();
+  c.shape = std::make_unique<Triangle>(*c.mesh, c.mesh->add_face(a, b, c_vertex, n, n, n));
   c.sample = [=](std::mt19937& rng) {
     double s = uniform(rng), t = uniform(rng);
     if (s + t > 1) s = 1 - s, t = 1 - t;  // fold the square's far half onto the triangle

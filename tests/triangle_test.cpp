@@ -12,7 +12,8 @@ namespace raycast {
 namespace {
 
 const Vec3 kUp(0, 0, 1);
-const Triangle kTriangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), kUp, kUp, kUp);
+const TriangleMesh kMesh = one_face_mesh(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), kUp, kUp, kUp);
+const Triangle kTriangle(kMesh, 0);
 
 // A ray straight up through (x, y, 0), starting one unit below the plane.
 Ray up_through(double x, double y) { return {Vec3(x, y, -1), kUp}; }
@@ -85,7 +86,9 @@ TEST_CASE("Triangle: the interval bounds are respected", "[shapes][triangle]") {
 TEST_CASE("Triangle: the normal is the barycentric blend of the vertex normals", "[shapes][triangle]") {
   // Normals a: +z, b: +x, c: +y. The point (0.5, 1, 0) = a + 0.25 (b - a) + 0.5 (c - a) has
   // weights (0.25, 0.25, 0.5) for (a, b, c): blend (0.25, 0.5, 0.25), i.e. (1, 2, 1)/sqrt(6).
-  const Triangle triangle(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0));
+  const TriangleMesh mesh =
+      one_face_mesh(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0));
+  const Triangle triangle(mesh, 0);
   const auto hit = triangle.intersect(up_through(0.5, 1), Interval{});
   REQUIRE(hit);
   check_vec(hit->normal, Vec3(1, 2, 1) / std::sqrt(6.0));
@@ -99,7 +102,8 @@ TEST_CASE("Triangle: a tilted triangle is hit at its centroid", "[shapes][triang
   // The triangle (1,0,0), (0,1,0), (0,0,1) lies in x + y + z = 1; the ray from the origin
   // along (1,1,1)/sqrt(3) meets it at the centroid (1/3, 1/3, 1/3), t = sqrt(3)/3.
   const Vec3 n = Vec3(1, 1, 1) / std::sqrt(3.0);
-  const Triangle triangle(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), n, n, n);
+  const TriangleMesh mesh = one_face_mesh(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), n, n, n);
+  const Triangle triangle(mesh, 0);
   const auto hit = triangle.intersect({Vec3::Zero(), n}, Interval{});
   REQUIRE(hit);
   CHECK(hit->t == exactly(std::sqrt(3.0) / 3));
@@ -111,7 +115,8 @@ TEST_CASE("Triangle: a degenerate triangle is detected and never hit", "[shapes]
   SECTION("collinear points") {
     const Vec3 a(0, 0, 0), b(1, 1, 1), c(2, 2, 2);
     CHECK(Triangle::is_degenerate(a, b, c));
-    const Triangle triangle(a, b, c, kUp, kUp, kUp);
+    const TriangleMesh mesh = one_face_mesh(a, b, c, kUp, kUp, kUp);
+    const Triangle triangle(mesh, 0);
     // Straight through the segment's middle point (1, 1, 1), and along the segment itself.
     CHECK_FALSE(triangle.intersect({Vec3(1, 1, 0), kUp}, Interval{}));
     CHECK_FALSE(triangle.intersect({Vec3(-1, -1, -1), Vec3(1, 1, 1).normalized()}, Interval{}));
@@ -119,7 +124,8 @@ TEST_CASE("Triangle: a degenerate triangle is detected and never hit", "[shapes]
   SECTION("coincident points") {
     CHECK(Triangle::is_degenerate(Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(4, 5, 6)));
     CHECK(Triangle::is_degenerate(Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(1, 2, 3)));
-    const Triangle point(Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(1, 2, 3), kUp, kUp, kUp);
+    const TriangleMesh point_mesh = one_face_mesh(Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(1, 2, 3), kUp, kUp, kUp);
+    const Triangle point(point_mesh, 0);
     CHECK_FALSE(point.intersect({Vec3(1, 2, 0), kUp}, Interval{}));
   }
   SECTION("nearly collinear: the angle's sine, about 5e-14, is below 1e-12") {
@@ -135,7 +141,8 @@ TEST_CASE("Triangle: a degenerate triangle is detected and never hit", "[shapes]
 }
 
 TEST_CASE("Triangle: bounds are the vertices' component-wise extremes", "[shapes][triangle]") {
-  const Triangle triangle(Vec3(1, -2, 3), Vec3(-4, 5, 0), Vec3(2, 1, -6), kUp, kUp, kUp);
+  const TriangleMesh mesh = one_face_mesh(Vec3(1, -2, 3), Vec3(-4, 5, 0), Vec3(2, 1, -6), kUp, kUp, kUp);
+  const Triangle triangle(mesh, 0);
   check_vec(triangle.bounds().min(), Vec3(-4, -2, -6));
   check_vec(triangle.bounds().max(), Vec3(2, 5, 3));
 }

@@ -50,9 +50,9 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     if (const auto* triangle = dynamic_cast<const Triangle*>(shape)) {
       kind_[slot] = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
-      const Vec3* parts[3] = {&triangle->vertex_a(), &triangle->edge_ab(), &triangle->edge_ac()};
+      const Vec3 parts[3] = {triangle->vertex_a(), triangle->edge_ab(), triangle->edge_ac()};
       for (int part = 0; part < 3; ++part)
-        for (int axis = 0; axis < 3; ++axis) triangle_[part * 3 + axis][slot] = (*parts[part])[axis];
+        for (int axis = 0; axis < 3; ++axis) triangle_[part * 3 + axis][slot] = parts[part][axis];
     } else if (const auto* sphere = dynamic_cast<const Sphere*>(shape)) {
       kind_[slot] = Kind::kSphere;
       analytic_[slot] = std::uint32_t(spheres_.size());

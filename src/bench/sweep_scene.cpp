@@ -38,14 +38,15 @@ Vec3 uniform_offset(double spread, std::mt19937_64& random) {
   return Vec3(uniform01(random) - 0.5, uniform01(random) - 0.5, uniform01(random) - 0.5) * spread;
 }
 
-std::unique_ptr<Shape> random_triangle(const Vec3& centre, double spread, std::mt19937_64& random) {
+// A face added to mesh, and the shape that refers to it.
+std::unique_ptr<Shape> random_triangle(const Vec3& centre, double spread, std::mt19937_64& random, TriangleMesh& mesh) {
   for (;;) {  // a degenerate draw is vanishingly rare; draw again rather than skip a shape
     const Vec3 a = centre + uniform_offset(spread, random);
     const Vec3 b = centre + uniform_offset(spread, random);
     const Vec3 c = centre + uniform_offset(spread, random);
     if (Triangle::is_degenerate(a, b, c)) continue;
     const Vec3 normal = (b - a).cross(c - a).normalized();
-    return std::make_unique<Triangle>(a, b, c, normal, normal, normal);
+    return std::make_unique<Triangle>(mesh, mesh.add_face(a, b, c, normal, normal, normal));
   }
 }
 
@@ -78,7 +79,7 @@ SweepScene make_sweep_scene(SweepKind kind, std::size_t n, std::uint64_t seed) {
     if (kind == SweepKind::kSpheres)
       scene.shapes.push_back(std::make_unique<Sphere>(centre, scene.size));
     else
-      scene.shapes.push_back(random_triangle(centre, scene.size, random));
+      scene.shapes.push_back(random_triangle(centre, scene.size, random, *scene.triangles));
   }
   return scene;
 }

@@ -10,6 +10,7 @@
 
 #include "scene/camera.h"
 #include "shapes/shape.h"
+#include "shapes/triangle_mesh.h"
 
 namespace raycast {
 
@@ -21,6 +22,9 @@ std::optional<SweepKind> parse_sweep_kind(const std::string& name);
 struct SweepScene {
   SweepKind kind = SweepKind::kSpheres;
   Camera camera;                               // eye at the origin looking down -z
+  // The faces the triangles refer to (none for spheres): declared before shapes so that it
+  // outlives them, behind a pointer so that moving the scene moves no mesh.
+  std::unique_ptr<TriangleMesh> triangles = std::make_unique<TriangleMesh>();
   std::vector<std::unique_ptr<Shape>> shapes;  // in generation order
   Box3 region;                                 // world space, where the shapes' centres lie
   double size = 0;                             // world units: sphere radius, or triangle spread

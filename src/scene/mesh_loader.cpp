@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <utility>
 
 #include "shapes/triangle.h"
@@ -34,21 +35,56 @@ Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
 Vec3 to_eigen(const aiVector3D& v) { return Vec3(v.x, v.y, v.z); }
 
 // A normal carried by a transform: the inverse transpose keeps it perpendicular to the face
-// under non-uniform scales. A zero or non-finite result falls back to the face normal.
-Vec3 world_normal(const Eigen::Matrix3d& normal_from_file, const aiVector3D& normal, const Vec3& face) {
+// under non-uniform scales. A zero or non-finite result is stored as zero: each face that uses
+// the vertex then takes its own face normal (TriangleMesh's contract).
+Vec3 world_normal(const Eigen::Matrix3d& normal_from_file, const aiVector3D& normal) {
   const Vec3 n = normal_from_file * to_eigen(normal);
   const double length = n.norm();
-  if (!(length > 0) || !std::isfinite(length)) return face;
+  if (!(length > 0) || !std::isfinite(length)) return Vec3::Zero();
   return n / length;
 }
 
-void add_triangles(const aiMesh& mesh, const Eigen::Affine3d& world_from_mesh, LoadedMesh& out) {
+// One use of an Assimp mesh by a node: the same aiMesh may hang under several nodes.
+struct MeshInstance {
+  const aiMesh* mesh;
+  Eigen::Affine3d world_from_mesh;
+};
+
+// Depth first with an explicit stack, so a deeply nested file cannot exhaust the call stack.
+std::vector<MeshInstance> mesh_instances(const aiScene& scene, const Eigen::Affine3d& world_from_file) {
+  std::vector<MeshInstance> instances;
+  std::vector<std::pair<const aiNode*, Eigen::Affine3d>> pending = {
+      {scene.mRootNode, world_from_file * to_eigen(scene.mRootNode->mTransformation)}};
+  while (!pending.empty()) {
+    const auto [node, world_from_node] = pending.back();
+    pending.pop_back();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      if (node->mMeshes[i] >= scene.mNumMeshes) continue;
+      instances.push_back({scene.mMeshes[node->mMeshes[i]], world_from_node});
+    }
+    for (unsigned i = 0; i < node->mNumChildren; ++i) {
+      const aiNode* child = node->mChildren[i];
+      pending.emplace_back(child, world_from_node * to_eigen(child->mTransformation));
+    }
+  }
+  return instances;
+}
+
+// Appends every vertex of the instance, carried to world space, and each face that has area.
+void add_instance(const MeshInstance& instance, TriangleMesh& out, std::size_t& degenerate_skipped) {
+  const aiMesh& mesh = *instance.mesh;
+  const Eigen::Affine3d& world_from_mesh = instance.world_from_mesh;
   // A singular transform (scale 0) has no inverse; its faces are all degenerate anyway.
   const double determinant = world_from_mesh.linear().determinant();
   const bool invertible = determinant != 0 && std::isfinite(determinant);
   Eigen::Matrix3d normal_from_file = Eigen::Matrix3d::Zero();
   if (invertible) normal_from_file = world_from_mesh.linear().inverse().transpose();
   const bool has_normals = mesh.mNormals != nullptr && invertible;
+  const auto first = std::uint32_t(out.positions.size());
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    out.positions.push_back(world_from_mesh * to_eigen(mesh.mVertices[v]));
+    out.normals.push_back(has_normals ? world_normal(normal_from_file, mesh.mNormals[v]) : Vec3::Zero());
+  }
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     // Points and lines survive triangulation; they have no area to hit.
@@ -59,21 +95,16 @@ void add_triangles(const aiMesh& mesh, const Eigen::Affine3d& world_from_mesh, L
     if (index[0] >= mesh.mNumVertices || index[1] >= mesh.mNumVertices || index[2] >= mesh.mNumVertices) {
       continue;
     }
-    Vec3 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = world_from_mesh * to_eigen(mesh.mVertices[index[k]]);
+    const TriangleMesh::Face corners = {first + index[0], first + index[1], first + index[2]};
+    const Vec3& a = out.positions[corners[0]];
+    const Vec3& b = out.positions[corners[1]];
+    const Vec3& c = out.positions[corners[2]];
     // A vertex at infinity or NaN spans no usable area either.
-    if (!(p[0].allFinite() && p[1].allFinite() && p[2].allFinite()) || Triangle::is_degenerate(p[0], p[1], p[2])) {
-      ++out.degenerate_skipped;
+    if (!(a.allFinite() && b.allFinite() && c.allFinite()) || Triangle::is_degenerate(a, b, c)) {
+      ++degenerate_skipped;
       continue;
     }
-    const Vec3 face_normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
-    Vec3 n[3] = {face_normal, face_normal, face_normal};
-    if (has_normals) {
-      for (int k = 0; k < 3; ++k) {
-        n[k] = world_normal(normal_from_file, mesh.mNormals[index[k]], face_normal);
-      }
-    }
-    out.triangles.push_back(std::make_unique<Triangle>(p[0], p[1], p[2], n[0], n[1], n[2]));
+    out.faces.push_back(corners);
   }
 }
 
@@ -110,22 +141,29 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
                     "': " + (reason.empty() ? std::string("not a mesh file Assimp can read") : reason));
   }
 
-  // Depth first with an explicit stack, so a deeply nested file cannot exhaust the call stack.
-  LoadedMesh out;
-  std::vector<std::pair<const aiNode*, Eigen::Affine3d>> pending = {
-      {scene->mRootNode, world_from_file * to_eigen(scene->mRootNode->mTransformation)}};
-  while (!pending.empty()) {
-    const auto [node, world_from_node] = pending.back();
-    pending.pop_back();
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      if (node->mMeshes[i] >= scene->mNumMeshes) continue;
-      add_triangles(*scene->mMeshes[node->mMeshes[i]], world_from_node, out);
-    }
-    for (unsigned i = 0; i < node->mNumChildren; ++i) {
-      const aiNode* child = node->mChildren[i];
-      pending.emplace_back(child, world_from_node * to_eigen(child->mTransformation));
-    }
+  // Every instance's vertices go into one TriangleMesh, sized up front, so that no vector
+  // holds twice its size while it grows.
+  const std::vector<MeshInstance> instances = mesh_instances(*scene, world_from_file);
+  std::size_t vertex_count = 0, face_count = 0;
+  for (const MeshInstance& instance : instances) {
+    vertex_count += instance.mesh->mNumVertices;
+    face_count += instance.mesh->mNumFaces;
   }
+  if (vertex_count > std::numeric_limits<std::uint32_t>::max()) {
+    throw MeshError("cannot read mesh '" + file_path + "': more vertices than 32-bit indices can address");
+  }
+  LoadedMesh out;
+  out.mesh = std::make_unique<TriangleMesh>();
+  TriangleMesh& mesh = *out.mesh;
+  mesh.positions.reserve(vertex_count);
+  mesh.normals.reserve(vertex_count);
+  mesh.faces.reserve(face_count);
+  for (const MeshInstance& instance : instances) add_instance(instance, mesh, out.degenerate_skipped);
+  // Assimp's copy is no longer needed: freed before the shapes are made, it never adds to them.
+  importer.FreeScene();
+
+  out.triangles.reserve(mesh.faces.size());
+  for (std::uint32_t f = 0; f < mesh.faces.size(); ++f) out.triangles.push_back(std::make_unique<Triangle>(mesh, f));
   if (out.triangles.empty() && out.degenerate_skipped == 0) {
     throw MeshError("'" + file_path + "' holds no triangles (only points, lines or nothing)");
   }

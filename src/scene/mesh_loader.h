@@ -1,4 +1,4 @@
-// Reads a mesh file with Assimp and turns every face into a Triangle shape.
+// Reads a mesh file with Assimp into one TriangleMesh, and makes a Triangle shape of each face.
 #pragma once
 
 #include <memory>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shapes/shape.h"
+#include "shapes/triangle_mesh.h"
 
 namespace raycast {
 
@@ -18,13 +19,15 @@ class MeshError : public std::runtime_error {
 };
 
 struct LoadedMesh {
-  std::vector<std::unique_ptr<Shape>> triangles;  // world space
+  std::unique_ptr<TriangleMesh> mesh;             // what the triangles refer to: keep it while they live
+  std::vector<std::unique_ptr<Shape>> triangles;  // one Triangle per face of mesh, in its order
   std::size_t degenerate_skipped = 0;             // zero-area faces left out
 };
 
 // Every triangle of the file, each vertex transformed by world_from_file composed with its
 // node's own transform (Assimp's node hierarchy is walked from the root). Vertex normals come
-// from the file, or are generated smooth when it has none.
+// from the file, or are generated smooth when it has none. Assimp's copy of the file is freed
+// before the Triangle shapes are made, so the two are never held at once.
 LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_from_file);
 
 }  // namespace raycast

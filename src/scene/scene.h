@@ -1,4 +1,5 @@
-// A loaded scene: image size, camera, materials, and the shapes in file order.
+// A loaded scene: image size, camera, materials, the shapes in file order, and the meshes
+// their triangles refer to.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 #include "scene/camera.h"
 #include "scene/material.h"
 #include "shapes/shape.h"
+#include "shapes/triangle_mesh.h"
 
 namespace raycast {
 
@@ -18,6 +20,9 @@ struct Scene {
   Camera camera;
   Vec3f ambient = Vec3f::Zero();               // kept, unused by the three images
   std::vector<Material> materials;             // every material the file defined (and the default)
+  // One per `mesh` command: what its Triangle shapes refer to. Owned here, and declared before
+  // shapes so that it is destroyed after them; behind pointers, so moving the Scene moves no mesh.
+  std::vector<std::unique_ptr<TriangleMesh>> meshes;
   std::vector<std::unique_ptr<Shape>> shapes;  // in file order: earlier shapes win exact ties
   std::vector<std::size_t> material_of_shape;  // index into materials, one per shape
   std::size_t triangle_count = 0;              // how many of the shapes are mesh triangles

@@ -1,5 +1,6 @@
 #include "scene/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,14 @@ class SceneReader {
   std::vector<std::pair<std::string, std::size_t>> degenerate_;  // kind -> how many skipped
   LineTally degenerate_lines_;
 };
+
+// Room for `extra` more elements: exactly that, when it is more than doubling would give (one
+// big mesh then leaves no spare capacity), else doubled, so that many small meshes stay linear.
+template <typename T>
+void reserve_more(std::vector<T>& list, std::size_t extra) {
+  const std::size_t needed = list.size() + extra;
+  if (needed > list.capacity()) list.reserve(std::max(needed, 2 * list.capacity()));
+}
 
 int read_image_side(LineReader& reader, const std::string& what) {
   const std::string token = reader.at_end() ? std::string() : reader.peek();
@@ -275,8 +284,11 @@ void SceneReader::mesh(LineReader& reader) {
   if (loaded.degenerate_skipped > 0) {
     skip_degenerate("zero-area mesh triangles", loaded.degenerate_skipped, reader.line());
   }
+  reserve_more(scene_.shapes, loaded.triangles.size());
+  reserve_more(scene_.material_of_shape, loaded.triangles.size());
   for (auto& triangle : loaded.triangles) add_shape(std::move(triangle), reader);
   scene_.triangle_count += loaded.triangles.size();
+  scene_.meshes.push_back(std::move(loaded.mesh));
 }
 
 std::size_t SceneReader::current_material(const LineReader& reader) {

@@ -13,17 +13,8 @@ constexpr double kDegenerateSine = 1e-12;
 
 }  // namespace
 
-Triangle::Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal_a, const Vec3& normal_b,
-                   const Vec3& normal_c)
-    : a_(a),
-      b_(b),
-      c_(c),
-      normal_a_(normal_a),
-      normal_b_(normal_b),
-      normal_c_(normal_c),
-      edge_ab_(b - a),
-      edge_ac_(c - a),
-      degenerate_(is_degenerate(a, b, c)) {}
+Triangle::Triangle(const TriangleMesh& mesh, std::uint32_t face)
+    : mesh_(&mesh), face_(face), degenerate_(is_degenerate(vertex(0), vertex(1), vertex(2))) {}
 
 bool Triangle::is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   // Squared on both sides, so no square root; coincident points give 0 <= 0.
@@ -36,21 +27,34 @@ bool Triangle::is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
 // the vertex normals.
 std::optional<Hit> Triangle::intersect(const Ray& ray, const Interval& interval) const {
   if (degenerate_) return std::nullopt;
+  const Vec3& a = vertex(0);
+  const Vec3 edge_ab = vertex(1) - a;
+  const Vec3 edge_ac = vertex(2) - a;
   TriangleNumerators<double> numerators;
-  triangle_numerators(ray.origin.data(), ray.direction.data(), a_.data(), edge_ab_.data(), edge_ac_.data(),
-                      numerators);
+  triangle_numerators(ray.origin.data(), ray.direction.data(), a.data(), edge_ab.data(), edge_ac.data(), numerators);
   double t = 0, u = 0, v = 0;
   if (!triangle_hit(numerators, interval.min, interval.max, t, u, v)) return std::nullopt;
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);
-  const Vec3 blend = (1 - u - v) * normal_a_ + u * normal_b_ + v * normal_c_;
-  // Opposed vertex normals can cancel; the face normal is then the only honest direction.
-  hit.normal = blend.squaredNorm() > 0 ? blend.normalized() : edge_ab_.cross(edge_ac_).normalized();
+  // The face normal stands in for a vertex whose file normal was unusable (stored as zero), and
+  // for a blend of opposed vertex normals that cancel: it is then the only honest direction.
+  const auto face_normal = [&] { return Vec3(edge_ab.cross(edge_ac).normalized()); };
+  const auto vertex_normal = [&](int corner) {
+    const Vec3& n = normal(corner);
+    return (n.array() == 0).all() ? face_normal() : n;
+  };
+  const Vec3 blend = (1 - u - v) * vertex_normal(0) + u * vertex_normal(1) + v * vertex_normal(2);
+  hit.normal = blend.squaredNorm() > 0 ? blend.normalized() : face_normal();
   hit.shape = this;
   return hit;
 }
 
-Box3 Triangle::bounds() const { return Box3(a_.cwiseMin(b_).cwiseMin(c_), a_.cwiseMax(b_).cwiseMax(c_)); }
+Box3 Triangle::bounds() const {
+  const Vec3& a = vertex(0);
+  const Vec3& b = vertex(1);
+  const Vec3& c = vertex(2);
+  return Box3(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+}
 
 }  // namespace raycast

@@ -1,16 +1,19 @@
-// A triangle with a normal at each vertex, interpolated across its face.
+// One face of a TriangleMesh, with a normal at each vertex interpolated across it.
 #pragma once
 
+#include <cstdint>
+
 #include "shapes/shape.h"
+#include "shapes/triangle_mesh.h"
 
 namespace raycast {
 
 class Triangle final : public Shape {
  public:
-  // Vertices and their unit normals, world space. Zero-area triangles are skipped by the
-  // mesh loader (see is_degenerate).
-  Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal_a, const Vec3& normal_b,
-           const Vec3& normal_c);
+  // Face `face` of mesh, which must outlive the triangle and keep that face and its vertices
+  // unchanged (the Scene owns its meshes for as long as its shapes). Zero-area faces are
+  // skipped by the mesh loader (see is_degenerate).
+  Triangle(const TriangleMesh& mesh, std::uint32_t face);
 
   // True when the three points span no area, so no ray can hit the face.
   static bool is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c);
@@ -18,17 +21,25 @@ class Triangle final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
   Box3 bounds() const override;
 
-  // What the packed accelerators copy: the first vertex and the two edges from it.
-  const Vec3& vertex_a() const { return a_; }
-  const Vec3& edge_ab() const { return edge_ab_; }
-  const Vec3& edge_ac() const { return edge_ac_; }
+  // What the packed accelerators copy: the first vertex and the two edges from it. The edges
+  // are worked out on each call, with the very subtraction a stored copy was made with.
+  const Vec3& vertex_a() const { return vertex(0); }
+  Vec3 edge_ab() const { return vertex(1) - vertex(0); }
+  Vec3 edge_ac() const { return vertex(2) - vertex(0); }
   bool degenerate() const { return degenerate_; }
 
+  const TriangleMesh& mesh() const { return *mesh_; }
+  std::uint32_t face() const { return face_; }
+
  private:
-  Vec3 a_, b_, c_;                       // vertices, world space
-  Vec3 normal_a_, normal_b_, normal_c_;  // unit vertex normals, world space
-  Vec3 edge_ab_, edge_ac_;               // world space, b - a and c - a
-  bool degenerate_;                      // is_degenerate(a, b, c): intersect never divides
+  const Vec3& vertex(int corner) const { return mesh_->positions[mesh_->faces[face_][corner]]; }
+  const Vec3& normal(int corner) const { return mesh_->normals[mesh_->faces[face_][corner]]; }
+
+  // A pointer, an index and a flag: 24 bytes with the vtable pointer, where copies of three
+  // vertices, three normals and two edges took 208.
+  const TriangleMesh* mesh_;  // not owned
+  std::uint32_t face_;        // index into mesh_->faces
+  bool degenerate_;           // is_degenerate of the face's vertices: intersect never divides
 };
 
 }  // namespace raycast
