@@ -10,18 +10,19 @@
 #include <limits>
 #include <utility>
 
+#include "scene/distinct_vertices.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
 
 namespace {
 
-// Triangulate splits polygons; GenSmoothNormals adds normals only to meshes that have none;
-// JoinIdenticalVertices lets those normals average across faces that share a position;
-// ValidateDataStructure rejects files whose indices point outside their vertex arrays.
+// Triangulate splits polygons; GenSmoothNormals adds normals only to meshes that have none
+// (averaged across faces that share a position, which it finds itself); ValidateDataStructure
+// rejects files whose indices point outside their vertex arrays. No JoinIdenticalVertices: its
+// working copy was the load's peak of memory, and distinct_vertices does the sharing instead.
 // No PreTransformVertices: the node hierarchy is walked below, so each node's transform is ours.
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_ValidateDataStructure;
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_ValidateDataStructure;
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   // aiMatrix4x4 is row-major and acts on column vectors (translation in a4, b4, c4).
@@ -48,7 +49,16 @@ Vec3 world_normal(const Eigen::Matrix3d& normal_from_file, const aiVector3D& nor
 struct MeshInstance {
   const aiMesh* mesh;
   Eigen::Affine3d world_from_mesh;
+  DistinctVertices distinct;  // which of its vertices are one (filled in after the walk)
 };
+
+static_assert(sizeof(aiVector3D) == 3 * sizeof(float), "distinct_vertices reads Assimp's vectors as float x y z");
+
+DistinctVertices distinct_vertices_of(const aiMesh& mesh) {
+  const auto* positions = reinterpret_cast<const float*>(mesh.mVertices);
+  const auto* normals = reinterpret_cast<const float*>(mesh.mNormals);
+  return distinct_vertices(positions, normals, mesh.mNumVertices);
+}
 
 // Depth first with an explicit stack, so a deeply nested file cannot exhaust the call stack.
 std::vector<MeshInstance> mesh_instances(const aiScene& scene, const Eigen::Affine3d& world_from_file) {
@@ -60,7 +70,7 @@ std::vector<MeshInstance> mesh_instances(const aiScene& scene, const Eigen::Affi
     pending.pop_back();
     for (unsigned i = 0; i < node->mNumMeshes; ++i) {
       if (node->mMeshes[i] >= scene.mNumMeshes) continue;
-      instances.push_back({scene.mMeshes[node->mMeshes[i]], world_from_node});
+      instances.push_back({scene.mMeshes[node->mMeshes[i]], world_from_node, {}});
     }
     for (unsigned i = 0; i < node->mNumChildren; ++i) {
       const aiNode* child = node->mChildren[i];
@@ -70,7 +80,7 @@ std::vector<MeshInstance> mesh_instances(const aiScene& scene, const Eigen::Affi
   return instances;
 }
 
-// Appends every vertex of the instance, carried to world space, and each face that has area.
+// Appends each distinct vertex of the instance, carried to world space, and each face that has area.
 void add_instance(const MeshInstance& instance, TriangleMesh& out, std::size_t& degenerate_skipped) {
   const aiMesh& mesh = *instance.mesh;
   const Eigen::Affine3d& world_from_mesh = instance.world_from_mesh;
@@ -81,7 +91,9 @@ void add_instance(const MeshInstance& instance, TriangleMesh& out, std::size_t& 
   if (invertible) normal_from_file = world_from_mesh.linear().inverse().transpose();
   const bool has_normals = mesh.mNormals != nullptr && invertible;
   const auto first = std::uint32_t(out.positions.size());
+  const std::vector<std::uint32_t>& distinct = instance.distinct.index;
   for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    if (distinct[v] != out.positions.size() - first) continue;  // a copy of an earlier vertex
     out.positions.push_back(world_from_mesh * to_eigen(mesh.mVertices[v]));
     out.normals.push_back(has_normals ? world_normal(normal_from_file, mesh.mNormals[v]) : Vec3::Zero());
   }
@@ -95,7 +107,8 @@ void add_instance(const MeshInstance& instance, TriangleMesh& out, std::size_t& 
     if (index[0] >= mesh.mNumVertices || index[1] >= mesh.mNumVertices || index[2] >= mesh.mNumVertices) {
       continue;
     }
-    const TriangleMesh::Face corners = {first + index[0], first + index[1], first + index[2]};
+    const TriangleMesh::Face corners = {first + distinct[index[0]], first + distinct[index[1]],
+                                        first + distinct[index[2]]};
     const Vec3& a = out.positions[corners[0]];
     const Vec3& b = out.positions[corners[1]];
     const Vec3& c = out.positions[corners[2]];
@@ -143,10 +156,11 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
 
   // Every instance's vertices go into one TriangleMesh, sized up front, so that no vector
   // holds twice its size while it grows.
-  const std::vector<MeshInstance> instances = mesh_instances(*scene, world_from_file);
+  std::vector<MeshInstance> instances = mesh_instances(*scene, world_from_file);
   std::size_t vertex_count = 0, face_count = 0;
-  for (const MeshInstance& instance : instances) {
-    vertex_count += instance.mesh->mNumVertices;
+  for (MeshInstance& instance : instances) {
+    instance.distinct = distinct_vertices_of(*instance.mesh);
+    vertex_count += instance.distinct.count;
     face_count += instance.mesh->mNumFaces;
   }
   if (vertex_count > std::numeric_limits<std::uint32_t>::max()) {
@@ -159,6 +173,7 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
   mesh.normals.reserve(vertex_count);
   mesh.faces.reserve(face_count);
   for (const MeshInstance& instance : instances) add_instance(instance, mesh, out.degenerate_skipped);
+  instances.clear();
   // Assimp's copy is no longer needed: freed before the shapes are made, it never adds to them.
   importer.FreeScene();
 
