@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scene/mesh_loader.h"
+#include "shapes/triangle.h"
 
 namespace {
 
@@ -47,6 +48,34 @@ TEST_CASE("Mesh loader: an OBJ tetrahedron keeps its four faces and vertices", "
   const Box3 box = bounds_of(mesh);
   require_near(box.min(), Vec3(0, 0, 0));
   require_near(box.max(), Vec3(1, 1, 1));
+}
+
+TEST_CASE("Mesh loader: the triangles of a mesh share one TriangleMesh and its vertices", "[scene][mesh]") {
+  // The OBJ reader gives every face corner its own vertex (12); the generated smooth normals
+  // are one per position, so the four corners of the tetrahedron are stored once each.
+  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
+  REQUIRE(mesh.mesh);
+  CHECK(mesh.mesh->positions.size() == 4);
+  CHECK(mesh.mesh->normals.size() == 4);
+  REQUIRE(mesh.mesh->faces.size() == 4);
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto* triangle = dynamic_cast<const raycast::Triangle*>(mesh.triangles[i].get());
+    REQUIRE(triangle != nullptr);
+    CHECK(&triangle->mesh() == mesh.mesh.get());
+    CHECK(triangle->face() == i);
+  }
+  // Faces 1 3 2 and 1 2 4 of the file share their first corner, the origin: one stored vertex.
+  CHECK(mesh.mesh->faces[0][0] == mesh.mesh->faces[1][0]);
+  CHECK(mesh.mesh->positions[mesh.mesh->faces[0][0]] == Vec3(0, 0, 0));
+  // A reference and a face number, not copies: at most a vtable pointer, a pointer, an index
+  // and a flag (three words), where the copies of vertices, normals and edges took 208 bytes.
+  STATIC_REQUIRE(sizeof(raycast::Triangle) <= 3 * sizeof(void*));
+}
+
+TEST_CASE("Mesh loader: a PLY cube's eight vertices are stored once for its twelve triangles", "[scene][mesh]") {
+  const LoadedMesh mesh = raycast::load_mesh(kData + "/cube.ply", Eigen::Affine3d::Identity());
+  REQUIRE(mesh.triangles.size() == 12);
+  CHECK(mesh.mesh->positions.size() == 8);
 }
 
 TEST_CASE("Mesh loader: world_from_file moves every vertex", "[scene][mesh]") {

@@ -98,6 +98,21 @@ TEST_CASE("Triangle: the normal is the barycentric blend of the vertex normals",
   check_vec(at_b->normal, Vec3(1, 0, 0));
 }
 
+TEST_CASE("Triangle: a vertex whose normal is unusable (stored as zero) takes the face normal",
+          "[shapes][triangle]") {
+  // Normals a: none, b and c: +x; the face normal is (b - a) x (c - a) / |...| = +z. At (0.5, 1, 0)
+  // the weights (0.25, 0.25, 0.5) blend 0.25 (0, 0, 1) + 0.75 (1, 0, 0), i.e. (3, 0, 1)/sqrt(10).
+  const TriangleMesh mesh =
+      one_face_mesh(Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3::Zero(), Vec3(1, 0, 0), Vec3(1, 0, 0));
+  const Triangle triangle(mesh, 0);
+  const auto hit = triangle.intersect(up_through(0.5, 1), Interval{});
+  REQUIRE(hit);
+  check_vec(hit->normal, Vec3(3, 0, 1) / std::sqrt(10.0));
+  const auto at_a = triangle.intersect(up_through(0, 0), Interval{});
+  REQUIRE(at_a);
+  check_vec(at_a->normal, kUp);
+}
+
 TEST_CASE("Triangle: a tilted triangle is hit at its centroid", "[shapes][triangle]") {
   // The triangle (1,0,0), (0,1,0), (0,0,1) lies in x + y + z = 1; the ray from the origin
   // along (1,1,1)/sqrt(3) meets it at the centroid (1/3, 1/3, 1/3), t = sqrt(3)/3.
