@@ -30,10 +30,11 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     if (const auto* triangle = exactly<Triangle>(shape)) {
       kind_[slot] = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
+      const Vec3 a = triangle->vertex_a(), e1 = triangle->edge_ab(), e2 = triangle->edge_ac();
       for (int axis = 0; axis < 3; ++axis) {
-        triangle_[axis][slot] = triangle->vertex_a()[axis];
-        triangle_[3 + axis][slot] = triangle->edge_ab()[axis];
-        triangle_[6 + axis][slot] = triangle->edge_ac()[axis];
+        triangle_[axis][slot] = a[axis];
+        triangle_[3 + axis][slot] = e1[axis];
+        triangle_[6 + axis][slot] = e2[axis];
       }
       continue;
     }
