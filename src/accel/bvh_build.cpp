@@ -60,11 +60,13 @@ struct Split {
 
 class Builder {
  public:
-  // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs.
+  // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
+  // uninitialised: memory the build never reaches is never touched (the tree is copied out at
+  // its real size).
   Builder(std::vector<BuildShape>& shapes, int max_leaf)
-      : nodes(std::max<std::size_t>(1, 2 * shapes.size())), shapes_(shapes), max_leaf_(max_leaf) {}
+      : nodes(new BinaryNode[std::max<std::size_t>(1, 2 * shapes.size())]), shapes_(shapes), max_leaf_(max_leaf) {}
 
-  std::vector<BinaryNode> nodes;
+  std::unique_ptr<BinaryNode[]> nodes;
   std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
@@ -75,8 +77,9 @@ class Builder {
     }
     set_box(nodes[node], box);
     const std::uint32_t count = end - begin;
-    const Split split = count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids)
-                                            : best_split<kBins>(begin, end, box, centroids);
+    const Split split = count == 2            ? split_pair(begin, box, centroids)
+                        : count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids)
+                                              : best_split<kBins>(begin, end, box, centroids);
     const double leaf_cost = double(count);
     const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
     if (count <= 1 || depth >= kMaxDepth || (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost)))
@@ -129,6 +132,21 @@ class Builder {
       node.lo[axis] = lo - growth;
       node.hi[axis] = hi + growth;
     }
+  }
+
+  // Two shapes: the only split there is, one on each side, at the SAH cost the bins would give it
+  // (most nodes near the leaves are pairs, and binning them costs more than the rest of their build).
+  Split split_pair(std::uint32_t begin, const Bounds& node_box, const Bounds& centroids) const {
+    Split split;
+    const double node_area = node_box.area();
+    if (node_area <= 0) return split;
+    for (int axis = 0; axis < 3 && split.axis < 0; ++axis) {
+      if (!(centroids.hi[axis] > centroids.lo[axis])) continue;
+      split.axis = axis;
+      split.position = centroids.hi[axis];  // the first-sorted goes left, the other right
+      split.cost = kTraversalCost + (shapes_[begin].box.area() + shapes_[begin + 1].box.area()) / node_area;
+    }
+    return split;
   }
 
   // The cheapest of the bins - 1 planes on each axis by the surface area heuristic: a ray that
@@ -210,8 +228,7 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   }
   Builder builder(build_shapes, max_leaf);
   builder.build(0, 0, std::uint32_t(build_shapes.size()), 0);
-  builder.nodes.resize(builder.used.load());
-  result.nodes = std::move(builder.nodes);
+  result.nodes.assign(builder.nodes.get(), builder.nodes.get() + builder.used.load());
   result.order.reserve(build_shapes.size());
   for (const BuildShape& s : build_shapes) result.order.push_back(s.index);
   return result;
