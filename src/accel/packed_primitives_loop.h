@@ -46,20 +46,27 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(const Lo
                                                                       ClosestSoFar& best) const {
   TriangleNumerators<Lanes> n;
   triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
-  LaneMask hit;
-  Lanes t;
-  triangle_hits(n, best.t_min, best.search_limit(), hit, t);
+  LaneMask may_hit;
+  triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
   // Only the first `lanes` lanes are this range's: the others belong to the next slots.
   const unsigned in_range = (1u << lanes) - 1;
-  const unsigned hits = lane_bits(hit) & in_range;
-  if ((hits | (loaded.analytic & in_range)) == 0) return;
-  // In slot order, so that within a block the earlier scene shape also wins a tie.
+  const unsigned candidates = lane_bits(may_hit) & in_range;
+  if ((candidates | (loaded.analytic & in_range)) == 0) return;
+  // In slot order, so that within a block the earlier scene shape also wins a tie. Each
+  // candidate's decision is triangle_hit on its lane's numerators, exactly as Triangle::intersect
+  // decides.
   for (std::uint32_t lane = 0; lane < lanes; ++lane) {
     const std::uint32_t slot = block + lane;
-    if ((loaded.analytic >> lane) & 1)
+    if ((loaded.analytic >> lane) & 1) {
       test_analytic(ray, inverse_direction, slot, best);
-    else if (((hits >> lane) & 1) && best.improved_by(t[lane], scene_index_[slot]))
-      best.take(t[lane], scene_index_[slot]);
+      continue;
+    }
+    if (!((candidates >> lane) & 1)) continue;
+    const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
+    double t = 0, u = 0, v = 0;
+    if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
+        best.improved_by(t, scene_index_[slot]))
+      best.take(t, scene_index_[slot]);
   }
 }
 
