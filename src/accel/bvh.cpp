@@ -126,12 +126,19 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
   }
 }
 
+// The wide tree of binary, which is freed as soon as it is gathered: the binary tree, the wide
+// tree and the packed shapes are never all in memory at once.
+std::vector<WideNode> widen_and_free(BinaryNodes& binary) {
+  const BinaryNodes gathered = std::move(binary);
+  return widen(gathered);
+}
+
 }  // namespace
 
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes) : Bvh(shapes, build_bvh(shapes, kMaxLeaf)) {}
 
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
-    : nodes_(widen(build.nodes)), primitives_(shapes, build.order) {}
+    : nodes_(widen_and_free(build.nodes)), primitives_(shapes, build.order) {}
 
 __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
   traverse<false>(nodes_, primitives_, ray, best, nullptr);

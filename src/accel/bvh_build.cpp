@@ -61,12 +61,13 @@ struct Split {
 class Builder {
  public:
   // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
-  // uninitialised: memory the build never reaches is never touched (the tree is copied out at
-  // its real size).
-  Builder(std::vector<BuildShape>& shapes, int max_leaf)
-      : nodes(new BinaryNode[std::max<std::size_t>(1, 2 * shapes.size())]), shapes_(shapes), max_leaf_(max_leaf) {}
+  // uninitialised (BinaryNodes' allocator).
+  Builder(BinaryNodes& nodes, std::vector<BuildShape>& shapes, int max_leaf)
+      : nodes(nodes), shapes_(shapes), max_leaf_(max_leaf) {
+    nodes.resize(std::max<std::size_t>(1, 2 * shapes.size()));
+  }
 
-  std::unique_ptr<BinaryNode[]> nodes;
+  BinaryNodes& nodes;
   std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
@@ -226,9 +227,9 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
     shape.index = std::uint32_t(i);
     build_shapes.push_back(shape);
   }
-  Builder builder(build_shapes, max_leaf);
+  Builder builder(result.nodes, build_shapes, max_leaf);
   builder.build(0, 0, std::uint32_t(build_shapes.size()), 0);
-  result.nodes.assign(builder.nodes.get(), builder.nodes.get() + builder.used.load());
+  result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched
   result.order.reserve(build_shapes.size());
   for (const BuildShape& s : build_shapes) result.order.push_back(s.index);
   return result;

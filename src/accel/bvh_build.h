@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "shapes/shape.h"
@@ -18,8 +20,32 @@ struct BinaryNode {
   std::uint32_t count;   // leaf: how many slots; 0 for an interior node
 };
 
+// An allocator that leaves new elements uninitialised: the builder makes room for the 2n nodes a
+// tree over n shapes may need and writes only those it uses, so memory it never reaches is never
+// touched (and never resident); shrinking the vector to the nodes used then copies nothing.
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* at) noexcept {
+    ::new (static_cast<void*>(at)) U;  // default-initialised: nothing written
+  }
+  template <typename U, typename... Args>
+  void construct(U* at, Args&&... args) {
+    ::new (static_cast<void*>(at)) U(std::forward<Args>(args)...);
+  }
+};
+
+using BinaryNodes = std::vector<BinaryNode, UninitialisedAllocator<BinaryNode>>;
+
 struct BvhBuild {
-  std::vector<BinaryNode> nodes;     // root first, children side by side
+  BinaryNodes nodes;                 // root first, children side by side
   std::vector<std::uint32_t> order;  // scene index of each leaf slot, in slot order
 };
 

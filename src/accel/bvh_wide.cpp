@@ -12,7 +12,7 @@ double area(const BinaryNode& node) {
 
 class Widener {
  public:
-  explicit Widener(const std::vector<BinaryNode>& binary) : binary_(binary) {}
+  explicit Widener(const BinaryNodes& binary) : binary_(binary) {}
 
   std::vector<WideNode> nodes;
 
@@ -64,12 +64,12 @@ class Widener {
 
  private:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
-  const std::vector<BinaryNode>& binary_;
+  const BinaryNodes& binary_;
 };
 
 }  // namespace
 
-std::vector<WideNode> widen(const std::vector<BinaryNode>& binary) {
+std::vector<WideNode> widen(const BinaryNodes& binary) {
   if (binary.empty()) return {};
   Widener widener(binary);
   widener.nodes.reserve(binary.size() / 2 + 1);

@@ -23,6 +23,6 @@ struct alignas(32) WideNode {
 };
 
 // The wide tree of a binary one: root first. Empty for an empty tree.
-std::vector<WideNode> widen(const std::vector<BinaryNode>& binary);
+std::vector<WideNode> widen(const BinaryNodes& binary);
 
 }  // namespace raycast
