@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Merges one run's raw outputs and the machine's description into results.json (stdout).
 
-Called by report/generate; reads bench.json, timing_one.json, timing_all.json and
+Called by report/generate; reads bench.json (the sweeps), compare.json (the accelerator
+comparison), timing_one.json, timing_all.json, fly/KIND.json, shapes_SCENE/render.json and
 images/render.json from --work. Python 3 standard library only.
 """
 import argparse
@@ -122,6 +123,35 @@ def ray_epsilon(root):
     return float(match.group(1)) if match else None
 
 
+def median(values):
+    ordered = sorted(values)
+    middle = len(ordered) // 2
+    return ordered[middle] if len(ordered) % 2 else (ordered[middle - 1] + ordered[middle]) / 2
+
+
+def compare_results(compare, scenes, work):
+    """raycast_bench --compare's scenes, each named as in the repository (a tiny run traces copies
+    from the work folder), with its shape count and the ratios to Embree added."""
+    found = compare["accelerators"]
+    if len(found) != len(scenes):
+        sys.exit("collect_results.py: %d comparison scenes in compare.json, %d expected" % (len(found), len(scenes)))
+    for entry, scene in zip(found, scenes):
+        entry["traced_scene"], entry["scene"] = entry["scene"], scene
+        render = json.loads((work / ("shapes_%s" % pathlib.Path(scene).stem) / "render.json").read_text())
+        entry["shapes"], entry["triangles"] = render["shapes"], render["triangles"]
+        kinds = {k["accel"]: k for k in entry["kinds"]}
+        for kind in entry["kinds"]:
+            kind["one_thread_cpu_median_ms"] = median(kind["one_thread_cpu_ms"])
+        embree = kinds.get("embree")
+        for kind in entry["kinds"]:
+            kind["vs_embree"] = kind["one_thread_median_ms"] / embree["one_thread_median_ms"] if embree else None
+            kind["cpu_vs_embree"] = (kind["one_thread_cpu_median_ms"] / embree["one_thread_cpu_median_ms"]
+                                     if embree else None)
+            kind["ns_per_shape_test"] = (kind["one_thread_median_ms"] * 1e6 / (entry["width"] * entry["height"] * entry["shapes"])
+                                         if kind["accel"] == "linear" else None)
+    return compare
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--work", required=True)
@@ -133,6 +163,9 @@ def main():
     parser.add_argument("--scene", required=True)
     parser.add_argument("--threads-all", type=int, required=True)
     parser.add_argument("--depth-range", type=float, nargs=2, required=True)
+    parser.add_argument("--compare-scenes", nargs="+", required=True,
+                        help="the comparison scenes as the repository names them, in --compare's order")
+    parser.add_argument("--fly-kinds", nargs="+", required=True)
     args = parser.parse_args()
 
     work = pathlib.Path(args.work)
@@ -151,6 +184,8 @@ def main():
         "scene": dict(path=args.scene, **scene_lines(args.root, args.scene)),
         "ray_epsilon": ray_epsilon(args.root),
         "bench": load("bench.json"),
+        "compare": compare_results(load("compare.json"), args.compare_scenes, work),
+        "fly": {kind: load("fly/%s.json" % kind) for kind in args.fly_kinds},
         "timing_one_thread": load("timing_one.json"),
         "timing_all_threads": load("timing_all.json"),
         "images": {

@@ -1,25 +1,36 @@
 #!/usr/bin/env python3
 """Writes each sweep of results.json as a whitespace table for gnuplot: DIR/KIND.dat with
-columns N, linear ms per frame (NaN where not timed), KdBVH ms per frame, and DIR/KIND.crossover
-holding the crossover N (empty when there is none). Usage: sweep_data.py results.json DIR
+columns N, then ms per frame of linear, kdbvh, bvh and embree (NaN where not timed), then their
+build ms in the same order; and DIR/KIND.crossover and DIR/KIND.crossover_bvh holding the
+crossover N of the linear list with the KdBVH and with the BVH (empty when there is none).
+Usage: sweep_data.py results.json DIR
 """
 import json
 import pathlib
 import sys
+
+KINDS = ["linear", "kdbvh", "bvh", "embree"]
+
+
+def number(value):
+    return "NaN" if value is None else repr(value)
 
 
 def main():
     results = json.loads(pathlib.Path(sys.argv[1]).read_text())
     out = pathlib.Path(sys.argv[2])
     for sweep in results["bench"]["sweeps"]:
-        rows = ["# N linear_ms kdbvh_ms"]
+        rows = ["# N " + " ".join(k + "_ms" for k in KINDS) + " " + " ".join(k + "_build_ms" for k in KINDS)]
         for point in sweep["points"]:
-            linear = point["linear_ms"] if point["linear_ms"] is not None else "NaN"
-            rows.append("%d %r %r" % (point["n"], linear, point["kdbvh_ms"]))
+            accels = {a["accel"]: a for a in point["accels"]}
+            frame = [accels[k].get("ms") if k in accels and accels[k].get("timed") else None for k in KINDS]
+            build = [accels[k]["build_ms"] if k in accels else None for k in KINDS]
+            rows.append("%d %s" % (point["n"], " ".join(number(v) for v in frame + build)))
         (out / (sweep["kind"] + ".dat")).write_text("\n".join(rows) + "\n")
-        crossover = sweep["crossover"]
-        value = crossover["n"] if crossover["status"] == "between" else ""
-        (out / (sweep["kind"] + ".crossover")).write_text("%s\n" % value)
+        for key, suffix in (("crossover", "crossover"), ("crossover_bvh", "crossover_bvh")):
+            crossover = sweep[key]
+            value = crossover["n"] if crossover["status"] == "between" else ""
+            (out / (sweep["kind"] + "." + suffix)).write_text("%s\n" % value)
 
 
 if __name__ == "__main__":

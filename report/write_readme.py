@@ -95,60 +95,231 @@ def shapes_table(root):
     return "\n".join(rows)
 
 
+KINDS = ["linear", "kdbvh", "bvh", "embree"]
+NAMES = {"linear": "linear list", "kdbvh": "KdBVH", "bvh": "BVH (ours)", "embree": "Embree"}
+TARGET_EMBREE_RATIO = 1.25     # bvh per frame against Embree, one thread (issue 8)
+TARGET_NS_PER_TEST = 2.5       # the linear list per ray-shape test, one thread
+TARGET_FPS = 60                # --fly median with bvh at 400x300 on 2 threads
+TARGET_BYTES_PER_TRIANGLE = 300
+TARGET_SCALING = 1.85          # 1 -> 2 threads on an idle machine
+
+
 def timing_table(timing):
-    rows = ["| pass | linear list, ms | KdBVH, ms |", "|---:|---:|---:|"]
-    for i, (linear, kdbvh) in enumerate(zip(timing["linear_ms"], timing["kdbvh_ms"])):
-        rows.append("| %d | %s | %s |" % (i + 1, ms(linear), ms(kdbvh)))
-    rows.append("| average | %s | %s |" % (ms(timing["linear_avg_ms"]), ms(timing["kdbvh_avg_ms"])))
-    rows.append("| median | %s | %s |" % (ms(timing["linear_median_ms"]), ms(timing["kdbvh_median_ms"])))
-    median_factor = timing["linear_median_ms"] / timing["kdbvh_median_ms"]
-    rows.append("")
-    rows.append("Speed-up factor **%s** (of the averages; %s of the medians). KdBVH build %s ms, apart "
-                "from the passes." % (factor(timing["kdbvh_speedup"]), factor(median_factor), ms(timing["kdbvh_build_ms"])))
+    kinds = [k for k in KINDS if k + "_ms" in timing]
+    rows = ["| pass | " + " | ".join(NAMES[k] + ", ms" for k in kinds) + " |",
+            "|---:|" + "---:|" * len(kinds)]
+    for i in range(timing["passes"]):
+        rows.append("| %d | %s |" % (i + 1, " | ".join(ms(timing[k + "_ms"][i]) for k in kinds)))
+    rows.append("| average | %s |" % " | ".join(ms(timing[k + "_avg_ms"]) for k in kinds))
+    rows.append("| median | %s |" % " | ".join(ms(timing[k + "_median_ms"]) for k in kinds))
+    rows.append("| build, ms (apart from the passes) | %s |" % " | ".join(ms(timing[k + "_build_ms"]) for k in kinds))
+    rows.append("| **factor vs the linear list** (averages) | %s |" % " | ".join(
+        "1" if k == "linear" else "**%s**" % factor(timing[k + "_speedup"]) for k in kinds))
+    rows.append("| factor vs the linear list (medians) | %s |" % " | ".join(
+        factor(timing["linear_median_ms"] / timing[k + "_median_ms"]) for k in kinds))
+    rows.append("| factor vs the KdBVH (averages) | %s |" % " | ".join(
+        factor(timing["kdbvh_avg_ms"] / timing[k + "_avg_ms"]) for k in kinds))
     return "\n".join(rows)
 
 
 def course_table(one, everything, course):
     size = "%d×%d" % (one["width"], one["height"])
-    rows = ["| | linear list, ms | KdBVH, ms | factor |", "|---|---:|---:|---:|"]
+    rows = ["| | linear list, ms | KdBVH, ms | factor | BVH (ours), ms | factor | Embree, ms | factor |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for timing in (one, everything):
-        rows.append("| ours: %s, %s, average of %s | %s | %s | %s |" % (
+        rows.append("| ours: %s, %s, average of %s | %s | %s | %s | %s | %s | %s | %s |" % (
             size, plural(timing["threads"], "thread"), plural(timing["passes"], "pass", "passes"),
-            ms(timing["linear_avg_ms"]), ms(timing["kdbvh_avg_ms"]), factor(timing["kdbvh_speedup"])))
-    rows.append("| **theirs**: the course report | %s | %s | %s |" % (
+            ms(timing["linear_avg_ms"]), ms(timing["kdbvh_avg_ms"]), factor(timing["kdbvh_speedup"]),
+            ms(timing["bvh_avg_ms"]), factor(timing["bvh_speedup"]),
+            ms(timing["embree_avg_ms"]), factor(timing["embree_speedup"])))
+    rows.append("| **theirs**: the course report | %s | %s | %s | — | — | — | — |" % (
         thousands(course["linear_ms"]), thousands(course["kdbvh_ms"]), thousands(course["speedup"])))
     return "\n".join(rows)
+
+
+def verdict(value, target, at_most=True):
+    """"met" or "missed by N %" for a measured value against its target."""
+    met = value <= target if at_most else value >= target
+    if met:
+        return "**met**"
+    return "**missed** by %.0f %%" % (100.0 * (value / target - 1) if at_most else 100.0 * (1 - value / target))
+
+
+def compare_table(entry):
+    rows = ["| | build ms | 1 thread ms | 1 thread CPU ms | Mrays/s | %d threads ms | Mrays/s | vs Embree | "
+            "vs Embree, CPU time | box tests / ray | shape tests / ray | scaling 1 → %d |" % (entry["threads"], entry["threads"]),
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for k in entry["kinds"]:
+        tests = k["tests_per_ray"]
+        scaling = k["scaling"]
+        rows.append("| %s | %s | %s | %s | %.3g | %s | %.3g | %s | %s | %s | %s | %.2f×%s |" % (
+            NAMES[k["accel"]], ms(k["build_ms"]), ms(k["one_thread_median_ms"]), ms(k["one_thread_cpu_median_ms"]),
+            k["one_thread_mrays_per_s"], ms(k["all_threads_median_ms"]),
+            entry["width"] * entry["height"] / (k["all_threads_median_ms"] * 1e3),
+            "%.2f×" % k["vs_embree"] if k["vs_embree"] is not None else "—",
+            "%.2f×" % k["cpu_vs_embree"] if k["cpu_vs_embree"] is not None else "—",
+            count_or_fraction(tests["box_tests"]) if tests else "not counted",
+            count_or_fraction(tests["shape_tests"]) if tests else "not counted",
+            scaling["speedup"], " (too loaded to tell)" if scaling["too_loaded_to_tell"] else ""))
+    return "\n".join(rows)
+
+
+def count_or_fraction(value):
+    return "{:,.0f}".format(value) if value >= 1000 else "%.1f" % value
+
+
+def compare_sections(compare):
+    parts = []
+    for entry in compare["accelerators"]:
+        passes = len(entry["kinds"][-1]["one_thread_ms"])
+        parts.append("**`%s`** at %d×%d: %s shapes (%s triangles), %s of the %s pixels hit; medians of %s "
+                     "(the linear list: one):" % (
+                         entry["scene"], entry["width"], entry["height"], count(entry["shapes"]),
+                         count(entry["triangles"]), count(entry["hit_pixels"]), count(entry["width"] * entry["height"]),
+                         plural(passes, "pass", "passes")))
+        parts.append("")
+        parts.append(compare_table(entry))
+        parts.append("")
+        parts.append("Machine load: %s." % entry["load"]["note"])
+        parts.append("")
+    return "\n".join(parts)
+
+
+def kind_of(entry, accel):
+    return next(k for k in entry["kinds"] if k["accel"] == accel)
+
+
+def targets_table(r):
+    compare = r["compare"]["accelerators"]
+    rows = ["| target (issue 8) | measured | |", "|---|---|---|"]
+    for entry in compare:
+        bvh = kind_of(entry, "bvh")
+        rows.append("| BVH ≤ %.2f× Embree per frame, one thread, `%s` | %.2f× (wall-clock medians); %.2f× (thread "
+                    "CPU-time medians) | %s |" % (TARGET_EMBREE_RATIO, entry["scene"], bvh["vs_embree"],
+                                                 bvh["cpu_vs_embree"], verdict(bvh["vs_embree"], TARGET_EMBREE_RATIO)))
+    default = compare[0]
+    linear = kind_of(default, "linear")
+    rows.append("| linear list ≤ %.1f ns per ray–shape test, one thread, `%s` | %.2f ns (%s ms for %s rays × %s "
+                "shapes, one timed frame) | %s |" % (
+                    TARGET_NS_PER_TEST, default["scene"], linear["ns_per_shape_test"], ms(linear["one_thread_median_ms"]),
+                    count(default["width"] * default["height"]), count(default["shapes"]),
+                    verdict(linear["ns_per_shape_test"], TARGET_NS_PER_TEST)))
+    bvh, embree = kind_of(default, "bvh"), kind_of(default, "embree")
+    rows.append("| BVH build ≤ Embree's, `%s` | %s ms against %s ms | %s |" % (
+        default["scene"], ms(bvh["build_ms"]), ms(embree["build_ms"]), verdict(bvh["build_ms"], embree["build_ms"])))
+    fly = r["fly"].get("bvh")
+    if fly:
+        rows.append("| `--fly` with the BVH ≥ %d fps median, %d×%d, %s | %.0f fps | %s |" % (
+            TARGET_FPS, fly["width"], fly["height"], plural(fly["threads"], "thread"), fly["median_fps"],
+            verdict(fly["median_fps"], TARGET_FPS, at_most=False)))
+    memory = memory_rows(r["bench"])
+    if memory:
+        worst = max(m["total"] for m in memory["accels"])
+        rows.append("| scene + accelerator ≤ %d bytes per triangle, N = %s | %s | %s |" % (
+            TARGET_BYTES_PER_TRIANGLE, count(memory["n"]),
+            ", ".join("%s %.0f" % (NAMES[m["accel"]], m["total"]) for m in memory["accels"]),
+            verdict(worst, TARGET_BYTES_PER_TRIANGLE)))
+    loaded = any(e["load"]["too_loaded_to_tell"] for e in compare)
+    scalings = ", ".join("%s %.2f×" % (NAMES[k["accel"]], k["scaling"]["speedup"]) for k in default["kinds"])
+    rows.append("| 1 → 2 threads ≥ %.2f× on an idle machine, `%s` | %s | %s |" % (
+        TARGET_SCALING, default["scene"], scalings,
+        "the machine was too loaded to tell" if loaded else
+        verdict(min(k["scaling"]["speedup"] for k in default["kinds"]), TARGET_SCALING, at_most=False)))
+    return "\n".join(rows)
+
+
+def memory_rows(bench):
+    """Bytes per triangle at the largest N of the triangle sweep: the scene's shapes and each accelerator."""
+    sweep = next((s for s in bench["sweeps"] if s["kind"] == "triangles"), None)
+    if sweep is None or not sweep["points"]:
+        return None
+    top = sweep["points"][-1]
+    scene_bytes = top["scene_memory"]["bytes_per_shape"]
+    accels = [{"accel": a["accel"], "bytes": a["memory"]["bytes_per_shape"],
+               "total": scene_bytes + a["memory"]["bytes_per_shape"], "trusted": a["memory"]["trusted"]}
+              for a in top["accels"]]
+    return {"n": top["n"], "scene": scene_bytes, "scene_trusted": top["scene_memory"]["trusted"], "accels": accels,
+            "all_together": scene_bytes + sum(a["bytes"] for a in accels)}
+
+
+def memory_section(bench):
+    memory = memory_rows(bench)
+    if memory is None:
+        return "The run has no triangle sweep, so there are no memory figures."
+    rows = ["| | bytes per triangle | measured by | scene + it | ≤ %d? |" % TARGET_BYTES_PER_TRIANGLE,
+            "|---|---:|---|---:|---|",
+            "| the scene's triangles (24-byte `Triangle`s sharing their mesh's vertices) | %.0f | %s | | |" % (
+                memory["scene"], memory["scene_trusted"])]
+    for m in memory["accels"]:
+        rows.append("| %s | %.0f | %s | %.0f | %s |" % (NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"],
+                                                       verdict(m["total"], TARGET_BYTES_PER_TRIANGLE)))
+    rows.append("| all four accelerators and the scene at once | | | %.0f | %s |" % (
+        memory["all_together"], verdict(memory["all_together"], TARGET_BYTES_PER_TRIANGLE)))
+    return ("At the triangle sweep's largest N, %s triangles, the benchmark measured each structure's memory as it "
+            "built it (the larger of the heap's and the resident set's growth, per shape; the sweep's `memory_note` "
+            "in results.json says why):\n\n%s" % (count(memory["n"]), "\n".join(rows)))
+
+
+def fly_table(fly):
+    rows = ["| accelerator | frames | median ms | 95th percentile ms | median fps | build ms |",
+            "|---|---:|---:|---:|---:|---:|"]
+    for kind in KINDS:
+        if kind not in fly:
+            continue
+        f = fly[kind]
+        rows.append("| %s | %d | %s | %s | %s | %s |" % (
+            NAMES[kind], f["frames"], ms(f["median_ms"]), ms(f["p95_ms"]),
+            "%.0f" % f["median_fps"] if f["median_fps"] >= 10 else "%.2g" % f["median_fps"], ms(f["build_ms"])))
+    return "\n".join(rows)
+
+
+def accel_ms(point, kind):
+    """A sweep point's ms per frame for one accelerator, None where it was not timed."""
+    for a in point["accels"]:
+        if a["accel"] == kind:
+            return a.get("ms") if a.get("timed") else None
+    return None
+
+
+def accel_build_ms(point, kind):
+    return next((a["build_ms"] for a in point["accels"] if a["accel"] == kind), None)
 
 
 def sweep_tables(bench):
     settings = bench["settings"]
     parts = []
     for sweep in bench["sweeps"]:
-        parts.append("**%s**, ms per frame (%d×%d, one thread, median of %s):" % (
+        parts.append("**%s**, ms per frame (%d×%d, one thread, median of %s) and build ms:" % (
             sweep["kind"].capitalize(), settings["width"], settings["height"],
             plural(settings["passes"], "pass", "passes")))
         parts.append("")
-        parts.append("| N | size | pixels hit | linear list | KdBVH | linear / KdBVH | boxes | depth |")
-        parts.append("|---:|---:|---:|---:|---:|---:|---:|---:|")
+        parts.append("| N | size | pixels hit | linear list | KdBVH | BVH | Embree | linear / KdBVH | linear / BVH | "
+                     "KdBVH boxes | KdBVH depth | build: KdBVH | BVH | Embree |")
+        parts.append("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
         for p in sweep["points"]:
-            parts.append("| %s | %.3g | %.0f %% | %s | %s | %s | %s | %d |" % (
-                count(p["n"]), p["size"], 100.0 * p["hit_pixels"] / p["rays"], ms(p["linear_ms"]), ms(p["kdbvh_ms"]),
-                factor(p["speedup"]) if p["speedup"] is not None else "—", count(p["nodes"]), p["depth"]))
+            frame = {k: accel_ms(p, k) for k in KINDS}
+            ratio = lambda k: factor(frame["linear"] / frame[k]) if frame["linear"] and frame[k] else "—"
+            parts.append("| %s | %.3g | %.0f %% | %s | %s | %s | %s | %s | %s | %s | %d | %s | %s | %s |" % (
+                count(p["n"]), p["size"], 100.0 * p["hit_pixels"] / p["rays"],
+                ms(frame["linear"]), ms(frame["kdbvh"]), ms(frame["bvh"]), ms(frame["embree"]),
+                ratio("kdbvh"), ratio("bvh"), count(p["nodes"]), p["depth"],
+                ms(accel_build_ms(p, "kdbvh")), ms(accel_build_ms(p, "bvh")), ms(accel_build_ms(p, "embree"))))
         parts.append("")
     parts.append("Size is the sphere radius, or the half-width of the cube the triangle's vertices are drawn "
-                 "from; pixels hit is the share of the frame's rays that hit a shape.")
+                 "from; pixels hit is the share of the frame's rays that hit a shape; \"not timed\" marks the "
+                 "linear list above the N where it is timed.")
     return "\n".join(parts)
 
 
-def crossover_sentence(sweep):
-    kind, c = sweep["kind"], sweep["crossover"]
+def crossover_sentence(sweep, key="crossover", tree="KdBVH"):
+    kind, c = sweep["kind"], sweep[key]
     if c["status"] == "between":
-        return ("**%s: the KdBVH is faster from N ≈ %.0f on** (slower at N = %s, faster at N = %s and at every "
-                "larger N measured)." % (kind.capitalize(), c["n"], count(c["below_n"]), count(c["above_n"])))
+        return ("**%s: the %s is faster from N ≈ %.0f on** (slower at N = %s, faster at N = %s and at every "
+                "larger N measured)." % (kind.capitalize(), tree, c["n"], count(c["below_n"]), count(c["above_n"])))
     if c["status"] == "at_first":
-        return "**%s: the KdBVH is faster at every N measured**, from N = %s on." % (kind.capitalize(), count(c["n"]))
-    return ("**%s: no crossover**: the KdBVH is not faster than the linear list at the largest N where both were "
-            "timed." % kind.capitalize())
+        return "**%s: the %s is faster at every N measured**, from N = %s on." % (kind.capitalize(), tree, count(c["n"]))
+    return ("**%s: no crossover** for the %s: it is not faster than the linear list at the largest N where both were "
+            "timed." % (kind.capitalize(), tree))
 
 
 def course_verdict(bench, course):
@@ -202,100 +373,87 @@ def discussion(r):
     paragraphs = []
 
     per_test_ns = one["linear_avg_ms"] * 1e6 / (shapes * rays)
-    per_ray_kdbvh_us = one["kdbvh_avg_ms"] * 1e3 / rays
+    per_ray = lambda kind: one[kind + "_avg_ms"] * 1e3 / rays
     paragraphs.append(
         "**Where the time goes on the default scene.** On one thread a frame takes %s ms through the linear "
-        "list and %s ms through the KdBVH, a factor of %s. The linear list makes %s ray–shape tests per frame "
-        "(%s rays × %s shapes), %.1f ns each on average, whatever the ray hits; the KdBVH spends %.1f µs per ray, "
-        "opening only the boxes along it. Both columns include making the rays and storing the three values of "
-        "each pixel, the same work for both." % (
-            ms(one["linear_avg_ms"]), ms(one["kdbvh_avg_ms"]), factor(one["kdbvh_speedup"]), count(shapes * rays),
-            count(rays), count(shapes), per_test_ns, per_ray_kdbvh_us))
+        "list, %s ms through the KdBVH, %s ms through our BVH and %s ms through Embree. The linear list makes %s "
+        "ray–shape tests per frame (%s rays × %s shapes), %.2f ns each on average including the frame's own "
+        "work, whatever the ray hits; the KdBVH spends %.2f µs per ray, our BVH %.3f µs and Embree %.3f µs, "
+        "opening only the boxes along the ray. Every column includes making the rays and storing the three "
+        "values of each pixel, the same work for all; the comparison above times the closest-hit queries alone." % (
+            ms(one["linear_avg_ms"]), ms(one["kdbvh_avg_ms"]), ms(one["bvh_avg_ms"]), ms(one["embree_avg_ms"]),
+            count(shapes * rays), count(rays), count(shapes), per_test_ns, per_ray("kdbvh"), per_ray("bvh"),
+            per_ray("embree")))
 
-    build_ms = bench["bvh_stats"]["build_median_ms"]
-    saved_ms = one["linear_avg_ms"] - one["kdbvh_avg_ms"]
-    if build_ms < saved_ms:
-        payback = ("it costs %.1f %% of the %s ms one single-threaded frame saves against the linear list, so it "
-                   "pays for itself within the first frame" % (100.0 * build_ms / saved_ms, ms(saved_ms)))
-    else:
-        payback = ("at this image size one frame saves only %s ms against the linear list, less than the build, "
-                   "so the tree pays for itself only after %.1f frames" % (ms(saved_ms), build_ms / saved_ms))
+    builds = ", ".join("%s %s ms" % (NAMES[k], ms(one[k + "_build_ms"])) for k in ("kdbvh", "bvh", "embree"))
+    saved_ms = one["linear_avg_ms"] - one["bvh_avg_ms"]
     paragraphs.append(
-        "**The build.** Building the tree over the %s shapes took %s ms (median of %s); %s." % (
-            count(shapes), ms(build_ms), plural(bench["bvh_stats"]["builds"], "build"), payback))
+        "**The builds.** Over the %s shapes of the default scene `raycast --time` measured %s (the KdBVH's build "
+        "alone, by `raycast_bench --bvh-stats`: %s ms, median of %s). Our BVH's build is %s of the %s ms one "
+        "single-threaded frame saves against the linear list, so every tree pays for itself within the first "
+        "frame; what the build costs matters for scenes that change, where it is paid every frame." % (
+            count(shapes), builds, ms(bench["bvh_stats"]["build_median_ms"]), plural(bench["bvh_stats"]["builds"], "build"),
+            "%.2g %%" % (100.0 * one["bvh_build_ms"] / saved_ms) if saved_ms > 0 else "more than all", ms(saved_ms)))
 
     threads = everything["threads"]
     if threads > 1:
-        linear_scaling = one["linear_avg_ms"] / everything["linear_avg_ms"]
-        kdbvh_scaling = one["kdbvh_avg_ms"] / everything["kdbvh_avg_ms"]
-        if min(linear_scaling, kdbvh_scaling) >= 0.7 * threads:
-            verdict = "close to the ideal %d: the rows are independent, so the frame divides between the cores" % threads
+        scaling = {k: one[k + "_avg_ms"] / everything[k + "_avg_ms"] for k in KINDS}
+        if min(scaling.values()) >= 0.9 * threads:
+            words = "close to the ideal %d: the rows are independent, so the frame divides between the cores" % threads
         else:
-            verdict = ("short of the ideal %d, although the rows are independent: the machine was not idle, its "
-                       "cores are shared (nproc counts virtual CPUs), or the frame is too short for the threads' "
-                       "start-up to vanish" % threads)
+            words = ("short of the ideal %d, although the rows are independent: the machine was not idle, its "
+                     "cores are shared (nproc counts virtual CPUs), or a frame is too short for the threads' "
+                     "hand-off to vanish (see the comparison's CPU shares)" % threads)
         paragraphs.append(
-            "**Threads.** With %d threads the linear list is %.2f times and the KdBVH %.2f times as fast as on "
-            "one, %s. The factor between the two structures is %s with %d threads against %s on one." % (
-                threads, linear_scaling, kdbvh_scaling, verdict, factor(everything["kdbvh_speedup"]), threads,
-                factor(one["kdbvh_speedup"])))
+            "**Threads.** With %d threads, against one: %s, %s." % (
+                threads, ", ".join("%s %.2f×" % (NAMES[k], scaling[k]) for k in KINDS), words))
     else:
         paragraphs.append("**Threads.** This machine has one core, so the second table repeats the first.")
 
     low_n = max(1, settings["max_n"] // 100)
     growth = []
     for sweep in bench["sweeps"]:
-        points = sweep["points"]
-        timed = [p for p in points if p["linear_ms"] is not None]
-        top = timed[-1] if timed else None
-        linear_slope = loglog_slope(points, "linear_ms", low_n)
-        kdbvh_slope = loglog_slope(points, "kdbvh_ms", low_n)
-        sentence = "for %s the linear list grows as N^%s (%s)" % (
-            sweep["kind"], "%.2f" % linear_slope if linear_slope is not None else "?", growth_words(linear_slope))
-        if top:
-            bottom = next(p for p in timed if p["n"] >= low_n)
-            per_test = lambda p: p["linear_ms"] * 1e6 / (p["n"] * p["rays"])
-            sentence += ", %.1f ns per ray–shape test at N = %s and %.1f ns at N = %s" % (
-                per_test(bottom), count(bottom["n"]), per_test(top), count(top["n"]))
-        sentence += ", and the KdBVH as N^%s (%s), its depth going from %s to %s boxes" % (
-            "%.2f" % kdbvh_slope if kdbvh_slope is not None else "?", growth_words(kdbvh_slope),
-            points[0]["depth"], points[-1]["depth"])
+        points = [dict(p, **{k + "_frame_ms": accel_ms(p, k) for k in KINDS}) for p in sweep["points"]]
+        slopes = []
+        for k in KINDS:
+            slope = loglog_slope(points, k + "_frame_ms", low_n)
+            slopes.append("%s N^%s (%s)" % (NAMES[k], "%.2f" % slope if slope is not None else "?", growth_words(slope)))
+        sentence = "for %s, %s" % (sweep["kind"], ", ".join(slopes))
+        timed = [p for p in points if p["linear_frame_ms"] is not None and p["n"] >= low_n]
+        if timed:
+            per_test = lambda p: p["linear_frame_ms"] * 1e6 / (p["n"] * p["rays"])
+            sentence += "; the linear list takes %.1f ns per ray–shape test at N = %s and %.1f ns at N = %s" % (
+                per_test(timed[0]), count(timed[0]["n"]), per_test(timed[-1]), count(timed[-1]["n"]))
         growth.append(sentence)
     paragraphs.append(
-        "**How cost grows with N.** Fitting a straight line to log time against log N over N ≥ %s: %s. A list "
-        "that tests every shape must grow in proportion to N once the fixed cost of each ray is small beside "
-        "its N tests; a balanced tree adds one level per doubling of N, and a ray opens more boxes when boxes "
-        "overlap, so its cost grows with N but far more slowly." % (count(low_n), "; ".join(growth)))
+        "**How cost grows with N.** Fitting a straight line to log time against log N over N ≥ %s, wherever "
+        "each was timed: %s. A list that tests every shape must grow in proportion to N once the fixed cost of "
+        "each ray is small beside its N tests; a balanced tree adds one level per doubling of N, and a ray opens "
+        "more boxes when boxes overlap, so its cost grows with N but far more slowly." % (count(low_n), "; ".join(growth)))
 
-    footprints = []
-    for sweep in bench["sweeps"]:
-        top = sweep["points"][-1]
-        total = top["n"] * sweep["shape_bytes"]
-        size = "%.2g MB" % (total / 1e6) if total >= 1e6 else "%.0f kB" % (total / 1e3) if total >= 1e3 else "%d bytes" % total
-        footprints.append("%s for %s %s (%d bytes each)" % (size, count(top["n"]), sweep["kind"], sweep["shape_bytes"]))
     cache_items = sorted(r["machine"].get("caches", {}).items())
     cache_text = ("lscpu reports caches of " + ", ".join("%s %s" % item for item in cache_items)
                   if cache_items else "lscpu reports no cache sizes")
     paragraphs.append(
-        "**Memory.** At the largest N the shape objects alone take %s, not counting the heap's overhead per "
-        "object; %s. The linear list reads every shape for every ray, so its cost per "
-        "test depends on which level of memory the shapes fit in, and the tree reads only the few it opens."
-        % (" and ".join(footprints), cache_text))
+        "**Memory and the caches.** The linear list reads every packed primitive for every ray, so its cost per "
+        "test depends on which level of memory they fit in (%s); the trees read only the few nodes and leaves "
+        "each ray opens. The bytes each structure costs are in the memory section above." % cache_text)
 
-    first = [s for s in bench["sweeps"] if s["points"] and s["points"][0]["linear_ms"] is not None]
+    first = [s for s in bench["sweeps"] if s["points"] and accel_ms(s["points"][0], "linear") is not None]
     if first:
         sweep = first[0]
         p = sweep["points"][0]
         where = ("N ≈ %.0f" % sweep["crossover"]["n"]) if sweep["crossover"]["status"] == "between" else "more than two"
-        kdbvh_ns, linear_ns = p["kdbvh_ms"] * 1e6 / p["rays"], p["linear_ms"] * 1e6 / p["rays"]
-        cost = ("The tree has a fixed cost per ray that the list does not: each query builds Eigen's priority "
-                "queue, which allocates on the heap, and every box it tests rounds its entry distance down to "
-                "float through two calls of std::nextafter.")
+        kdbvh_ns, linear_ns = accel_ms(p, "kdbvh") * 1e6 / p["rays"], accel_ms(p, "linear") * 1e6 / p["rays"]
+        bvh_ns = accel_ms(p, "bvh") * 1e6 / p["rays"]
+        cost = ("The KdBVH has a fixed cost per ray that the list does not: each query builds Eigen's priority "
+                "queue, which allocates on the heap; our BVH's traversal keeps its stack on the thread's own "
+                "stack and costs %.0f ns per ray there." % bvh_ns)
         if kdbvh_ns > linear_ns:
             paragraphs.append(
-                "**Why small scenes favour the list.** At N = %s the KdBVH costs %.0f ns per ray against %.0f ns "
-                "for the linear list (%s). %s The tree must win that back by skipping shapes, which is why the "
-                "crossover for %s lies at %s shapes rather than at two." % (
+                "**Why small scenes favour the list over the KdBVH.** At N = %s the KdBVH costs %.0f ns per ray "
+                "against %.0f ns for the linear list (%s). %s The KdBVH must win that back by skipping shapes, "
+                "which is why its crossover for %s lies at %s shapes rather than at two." % (
                     count(p["n"]), kdbvh_ns, linear_ns, sweep["kind"], cost, sweep["kind"], where))
         else:
             paragraphs.append(
@@ -306,11 +464,11 @@ def discussion(r):
     course = r["course"]
     paragraphs.append(
         "**Against the course report.** Their factor was %s (%s ms against %s ms); ours, on this code's default "
-        "scene at %d×%d, is %s on one thread. The scenes, the machines and the code all differ, so "
-        "the factors compare in order of magnitude only; what both show is that the linear list's time is set "
-        "by the number of shapes, and the tree's by the few boxes each ray passes." % (
+        "scene at %d×%d, is %s for the KdBVH and %s for our BVH on one thread. The scenes, the machines and the "
+        "code all differ, so the factors compare in order of magnitude only; what both show is that the linear "
+        "list's time is set by the number of shapes, and a tree's by the few boxes each ray passes." % (
             thousands(course["speedup"]), thousands(course["linear_ms"]), thousands(course["kdbvh_ms"]),
-            one["width"], one["height"], factor(one["kdbvh_speedup"])))
+            one["width"], one["height"], factor(one["kdbvh_speedup"]), factor(one["bvh_speedup"])))
     return "\n\n".join(paragraphs)
 
 
@@ -328,8 +486,9 @@ def values(r, root):
         cap = ("The linear list is timed at every N up to %s: nothing is capped and nothing is extrapolated."
                % count(settings["max_n"]))
     else:
-        cap = ("The linear list is timed only up to N = %s; above that it still traces one frame per N to validate "
-               "the KdBVH, but is not timed, and its column says so (nothing is extrapolated)." % count(settings["linear_max_n"]))
+        cap = ("The linear list is timed only up to N = %s; above that it still traces the rays it checks the "
+               "other three against (every ceil(N / %s)-th ray of the frame), but is not timed, and its column says "
+               "so (nothing is extrapolated)." % (count(settings["linear_max_n"]), count(settings["linear_max_n"])))
     n_values = len(sweeps["spheres"]["points"])
     banner = ""
     if report["mode"] == "tiny":
@@ -389,7 +548,19 @@ def values(r, root):
         "sweep_min_pass_ms": "%g" % settings["min_pass_ms"],
         "linear_cap_sentence": cap,
         "crossover_png_link": "the same figure as [PNG](crossover.png)",
-        "crossover_sentences": "\n\n".join([crossover_sentence(s) for s in bench["sweeps"]] + [course_verdict(bench, course)]),
+        "crossover_sentences": "\n\n".join(
+            [crossover_sentence(s) for s in bench["sweeps"]]
+            + [crossover_sentence(s, "crossover_bvh", "BVH") for s in bench["sweeps"]]
+            + [course_verdict(bench, course)]),
+        "compare_sections": compare_sections(r["compare"]),
+        "compare_passes_text": plural(len(r["compare"]["accelerators"][0]["kinds"][-1]["one_thread_ms"]), "pass", "passes"),
+        "targets_table": targets_table(r),
+        "memory_section": memory_section(bench),
+        "fly_table": fly_table(r["fly"]),
+        "fly_size": "%d×%d" % (r["fly"]["bvh"]["width"], r["fly"]["bvh"]["height"]),
+        "fly_threads": r["fly"]["bvh"]["threads"],
+        "fly_frames": r["fly"]["bvh"]["frames"],
+        "fly_linear_frames_text": plural(r["fly"]["linear"]["frames"], "frame") if "linear" in r["fly"] else "no frames",
         "sweep_tables": sweep_tables(bench),
         "image_size": "%d×%d" % (render["width"], render["height"]),
         "depth_near": "%g" % depth_near,

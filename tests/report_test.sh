@@ -33,13 +33,20 @@ page="$out/README.md"
 
 # Every section a lab report needs: the camera, the shapes, the tree, the timing, the images.
 for heading in "# Ray casting — Project 1: the lab report" "## How it was made" "## Ray casting" \
-               "## Intersection detection" "## The BVH" "## Timing: the linear list against the KdBVH" \
-               "## The crossover" "## The images" "## Discussion"; do
+               "## Intersection detection" "## The BVH" "## Our BVH and Embree" \
+               "## Timing: the course's table with every accelerator" "## The accelerator comparison" \
+               "## The crossover" "## Memory" "## The window's frame rate" "## What each change bought" \
+               "## The images" "## Discussion"; do
   grep -qxF "$heading" "$page" || fail "README.md has no heading '$heading'"
 done
 grep -qF "A tiny run" "$page" || fail "a tiny run's page does not say it is one"
 grep -qF "theirs" "$page" || fail "the course report's numbers are not labelled as theirs"
 grep -qE "KdBVH is faster|no crossover" "$page" || fail "no crossover sentence"
+grep -qE "BVH is faster|no crossover\*\* for the BVH" "$page" || fail "no crossover sentence for the BVH"
+grep -qF "Measured during development" "$page" || fail "the development record is not labelled as such"
+for target in "1.25× Embree" "2.5 ns per ray–shape test" "60 fps" "300 bytes per triangle"; do
+  grep -qF "$target" "$page" || fail "the targets table does not state '$target'"
+done
 
 # No template leftovers: placeholders, braces, missing numbers.
 if grep -nE '[{}$]' "$page"; then fail "README.md has template leftovers ({, } or \$)"; fi
@@ -70,6 +77,8 @@ for path in [("report", "commit"), ("report", "date_utc"), ("machine", "cpu_mode
              ("bench", "bvh_stats", "depth"), ("bench", "bvh_stats", "build_median_ms"),
              ("timing_one_thread", "linear_ms"), ("timing_one_thread", "kdbvh_ms"), ("timing_one_thread", "kdbvh_speedup"),
              ("timing_all_threads", "threads"), ("images", "render", "shapes"), ("images", "depth_range"),
+             ("timing_one_thread", "bvh_ms"), ("timing_one_thread", "embree_ms"), ("timing_one_thread", "bvh_vs_kdbvh"),
+             ("compare", "accelerators"), ("fly", "bvh", "median_fps"), ("fly", "embree", "p95_ms"),
              ("course", "linear_ms")]:
     need(r, *path)
 assert need(r, "report", "mode") == "tiny", "mode is not tiny"
@@ -79,8 +88,20 @@ assert kinds == ["spheres", "triangles"], "sweeps are %s" % kinds
 for sweep in r["bench"]["sweeps"]:
     assert len(sweep["points"]) >= 3, "fewer than three N in the %s sweep" % sweep["kind"]
     assert sweep["crossover"]["status"] in ("between", "at_first", "not_reached")
+    assert "crossover_bvh" in sweep, "no crossover_bvh in the %s sweep" % sweep["kind"]
     for p in sweep["points"]:
         assert p["validated"] and p["kdbvh_ms"] > 0 and p["nodes"] == max(p["n"] - 1, 0), p
+        assert sorted(a["accel"] for a in p["accels"]) == ["bvh", "embree", "kdbvh", "linear"], p["accels"]
+scenes = [e["scene"] for e in r["compare"]["accelerators"]]
+assert scenes == ["scenes/testscene.scn", "scenes/bunny_closeup.scn"], "comparison scenes are %s" % scenes
+for entry in r["compare"]["accelerators"]:
+    kinds = {k["accel"]: k for k in entry["kinds"]}
+    assert sorted(kinds) == ["bvh", "embree", "kdbvh", "linear"], sorted(kinds)
+    assert entry["shapes"] > 0 and "load" in entry, entry["scene"]
+    for k in kinds.values():
+        assert k["vs_embree"] > 0 and k["cpu_vs_embree"] > 0 and "scaling" in k, k
+    assert kinds["linear"]["ns_per_shape_test"] > 0
+assert sorted(r["fly"]) == ["bvh", "embree", "kdbvh", "linear"], sorted(r["fly"])
 PY
 
 after=$(checksums)
