@@ -59,6 +59,8 @@ def ms(value):
 
 
 def factor(value):
+    if value < 0.1:
+        return "%.2g" % value
     return "%.0f" % value if value >= 100 else "%.1f" % value if value >= 10 else "%.2f" % value
 
 
@@ -156,8 +158,8 @@ def compare_table(entry):
             NAMES[k["accel"]], ms(k["build_ms"]), ms(k["one_thread_median_ms"]), ms(k["one_thread_cpu_median_ms"]),
             k["one_thread_mrays_per_s"], ms(k["all_threads_median_ms"]),
             entry["width"] * entry["height"] / (k["all_threads_median_ms"] * 1e3),
-            "%.2f×" % k["vs_embree"] if k["vs_embree"] is not None else "—",
-            "%.2f×" % k["cpu_vs_embree"] if k["cpu_vs_embree"] is not None else "—",
+            factor(k["vs_embree"]) + "×" if k["vs_embree"] is not None else "—",
+            factor(k["cpu_vs_embree"]) + "×" if k["cpu_vs_embree"] is not None else "—",
             count_or_fraction(tests["box_tests"]) if tests else "not counted",
             count_or_fraction(tests["shape_tests"]) if tests else "not counted",
             scaling["speedup"], " (too loaded to tell)" if scaling["too_loaded_to_tell"] else ""))
@@ -180,7 +182,7 @@ def compare_sections(compare):
         parts.append("")
         parts.append(compare_table(entry))
         parts.append("")
-        parts.append("Machine load: %s." % entry["load"]["note"])
+        parts.append("The benchmark's verdict on the machine's load: %s." % entry["load"]["note"])
         parts.append("")
     return "\n".join(parts)
 
@@ -242,22 +244,27 @@ def memory_rows(bench):
             "all_together": scene_bytes + sum(a["bytes"] for a in accels)}
 
 
+MESH_SCENE_BYTES = 84  # a mesh triangle's share of the scene, measured during development (see below)
+
+
 def memory_section(bench):
     memory = memory_rows(bench)
     if memory is None:
         return "The run has no triangle sweep, so there are no memory figures."
-    rows = ["| | bytes per triangle | measured by | scene + it | ≤ %d? |" % TARGET_BYTES_PER_TRIANGLE,
-            "|---|---:|---|---:|---|",
-            "| the scene's triangles (24-byte `Triangle`s sharing their mesh's vertices) | %.0f | %s | | |" % (
-                memory["scene"], memory["scene_trusted"])]
+    rows = ["| | bytes per triangle | measured by | sweep scene + it | ≤ %d? | a mesh's scene (≈ %d) + it |" % (
+                TARGET_BYTES_PER_TRIANGLE, MESH_SCENE_BYTES),
+            "|---|---:|---|---:|---|---:|",
+            "| the sweep scene's triangles | %.0f | %s | | | |" % (memory["scene"], memory["scene_trusted"])]
     for m in memory["accels"]:
-        rows.append("| %s | %.0f | %s | %.0f | %s |" % (NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"],
-                                                       verdict(m["total"], TARGET_BYTES_PER_TRIANGLE)))
-    rows.append("| all four accelerators and the scene at once | | | %.0f | %s |" % (
-        memory["all_together"], verdict(memory["all_together"], TARGET_BYTES_PER_TRIANGLE)))
+        rows.append("| %s | %.0f | %s | %.0f | %s | %.0f |" % (
+            NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"], verdict(m["total"], TARGET_BYTES_PER_TRIANGLE),
+            MESH_SCENE_BYTES + m["bytes"]))
+    rows.append("| all four accelerators and the scene at once | | | %.0f | %s | %.0f |" % (
+        memory["all_together"], verdict(memory["all_together"], TARGET_BYTES_PER_TRIANGLE),
+        memory["all_together"] - memory["scene"] + MESH_SCENE_BYTES))
     return ("At the triangle sweep's largest N, %s triangles, the benchmark measured each structure's memory as it "
-            "built it (the larger of the heap's and the resident set's growth, per shape; the sweep's `memory_note` "
-            "in results.json says why):\n\n%s" % (count(memory["n"]), "\n".join(rows)))
+            "built it: the larger of the heap's and the resident set's growth, per triangle (\"measured by\"; the "
+            "sweep's `memory_note` in results.json says why):\n\n%s" % (count(memory["n"]), "\n".join(rows)))
 
 
 def fly_table(fly):
@@ -387,13 +394,22 @@ def discussion(r):
 
     builds = ", ".join("%s %s ms" % (NAMES[k], ms(one[k + "_build_ms"])) for k in ("kdbvh", "bvh", "embree"))
     saved_ms = one["linear_avg_ms"] - one["bvh_avg_ms"]
+    if 0 < one["bvh_build_ms"] < saved_ms:
+        payback = ("Our BVH's build is %.2g %% of the %s ms one single-threaded frame saves against the linear "
+                   "list, so it pays for itself within the first frame" % (100.0 * one["bvh_build_ms"] / saved_ms,
+                                                                            ms(saved_ms)))
+    elif saved_ms > 0:
+        payback = ("At this image size one frame through our BVH saves only %s ms against the linear list, less "
+                   "than its build, so it pays for itself only after %.1f frames" % (
+                       ms(saved_ms), one["bvh_build_ms"] / saved_ms))
+    else:
+        payback = "At this image size our BVH saves nothing against the linear list, so its build is never paid back"
     paragraphs.append(
         "**The builds.** Over the %s shapes of the default scene `raycast --time` measured %s (the KdBVH's build "
-        "alone, by `raycast_bench --bvh-stats`: %s ms, median of %s). Our BVH's build is %s of the %s ms one "
-        "single-threaded frame saves against the linear list, so every tree pays for itself within the first "
-        "frame; what the build costs matters for scenes that change, where it is paid every frame." % (
+        "alone, by `raycast_bench --bvh-stats`: %s ms, median of %s). %s; what a build costs matters most for "
+        "scenes that change, where it is paid every frame." % (
             count(shapes), builds, ms(bench["bvh_stats"]["build_median_ms"]), plural(bench["bvh_stats"]["builds"], "build"),
-            "%.2g %%" % (100.0 * one["bvh_build_ms"] / saved_ms) if saved_ms > 0 else "more than all", ms(saved_ms)))
+            payback))
 
     threads = everything["threads"]
     if threads > 1:
