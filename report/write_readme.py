@@ -118,7 +118,7 @@ def timing_table(timing):
     rows.append("| **factor vs the linear list** (averages) | %s |" % " | ".join(
         "1" if k == "linear" else "**%s**" % factor(timing[k + "_speedup"]) for k in kinds))
     rows.append("| factor vs the linear list (medians) | %s |" % " | ".join(
-        factor(timing["linear_median_ms"] / timing[k + "_median_ms"]) for k in kinds))
+        "1" if k == "linear" else factor(timing["linear_median_ms"] / timing[k + "_median_ms"]) for k in kinds))
     rows.append("| factor vs the KdBVH (averages) | %s |" % " | ".join(
         factor(timing["kdbvh_avg_ms"] / timing[k + "_avg_ms"]) for k in kinds))
     return "\n".join(rows)
