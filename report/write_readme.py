@@ -426,26 +426,30 @@ def discussion(r):
     else:
         paragraphs.append("**Threads.** This machine has one core, so the second table repeats the first.")
 
-    low_n = max(1, settings["max_n"] // 100)
     growth = []
     for sweep in bench["sweeps"]:
         points = [dict(p, **{k + "_frame_ms": accel_ms(p, k) for k in KINDS}) for p in sweep["points"]]
         slopes = []
         for k in KINDS:
+            # Over the top two decades of the N where the structure was timed.
+            timed_n = [p["n"] for p in points if p[k + "_frame_ms"] is not None]
+            low_n = max(1, max(timed_n) // 100) if timed_n else 1
             slope = loglog_slope(points, k + "_frame_ms", low_n)
-            slopes.append("%s N^%s (%s)" % (NAMES[k], "%.2f" % slope if slope is not None else "?", growth_words(slope)))
+            slopes.append("%s N^%s (%s, N %s to %s)" % (
+                NAMES[k], "%.2f" % slope if slope is not None else "?", growth_words(slope), count(low_n),
+                count(max(timed_n)) if timed_n else "?"))
         sentence = "for %s, %s" % (sweep["kind"], ", ".join(slopes))
-        timed = [p for p in points if p["linear_frame_ms"] is not None and p["n"] >= low_n]
-        if timed:
+        timed = [p for p in points if p["linear_frame_ms"] is not None and p["n"] >= 10]
+        if len(timed) >= 2:
             per_test = lambda p: p["linear_frame_ms"] * 1e6 / (p["n"] * p["rays"])
             sentence += "; the linear list takes %.1f ns per ray–shape test at N = %s and %.1f ns at N = %s" % (
                 per_test(timed[0]), count(timed[0]["n"]), per_test(timed[-1]), count(timed[-1]["n"]))
         growth.append(sentence)
     paragraphs.append(
-        "**How cost grows with N.** Fitting a straight line to log time against log N over N ≥ %s, wherever "
-        "each was timed: %s. A list that tests every shape must grow in proportion to N once the fixed cost of "
+        "**How cost grows with N.** Fitting a straight line to log time against log N over the top two decades "
+        "of N where each was timed: %s. A list that tests every shape must grow in proportion to N once the fixed cost of "
         "each ray is small beside its N tests; a balanced tree adds one level per doubling of N, and a ray opens "
-        "more boxes when boxes overlap, so its cost grows with N but far more slowly." % (count(low_n), "; ".join(growth)))
+        "more boxes when boxes overlap, so its cost grows with N but far more slowly." % "; ".join(growth))
 
     cache_items = sorted(r["machine"].get("caches", {}).items())
     cache_text = ("lscpu reports caches of " + ", ".join("%s %s" % item for item in cache_items)
