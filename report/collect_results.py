@@ -24,6 +24,20 @@ COURSE = {
     "crossover_quote": "only started to show effect after 31 objects",
 }
 
+# Issue 8's targets, which the page states beside the measured values.
+TARGETS = {
+    "source": "issue 8",
+    "bvh_vs_embree_max": 1.25,              # one-thread frame time, default scene and bunny close-up
+    "linear_ns_per_test_max": 2.5,          # one thread, default scene
+    "fly_bvh_median_fps_min": 60,           # 400x300, 2 threads, default scene
+    "bytes_per_triangle_max": 300,          # the scene with its structure
+    "scaling_one_to_two_threads_min": 1.85,  # on an idle machine
+}
+
+# Measured during development, not by the run: a mesh triangle's share of the scene's memory
+# (24-byte Triangle, shared vertices and normals), quoted beside the sweep's random triangles.
+DEVELOPMENT = {"mesh_scene_bytes_per_triangle": 84}
+
 
 def run(args, cwd=None):
     """A command's stdout, stripped, or "" when it cannot run."""
@@ -194,6 +208,8 @@ def main():
             "files": ["diffuse.png", "depth.png", "normal.png"],
         },
         "course": COURSE,
+        "targets": TARGETS,
+        "development": DEVELOPMENT,
     }
     json.dump(results, sys.stdout, indent=1)
     sys.stdout.write("\n")

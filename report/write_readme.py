@@ -99,11 +99,6 @@ def shapes_table(root):
 
 KINDS = ["linear", "kdbvh", "bvh", "embree"]
 NAMES = {"linear": "linear list", "kdbvh": "KdBVH", "bvh": "BVH (ours)", "embree": "Embree"}
-TARGET_EMBREE_RATIO = 1.25     # bvh per frame against Embree, one thread (issue 8)
-TARGET_NS_PER_TEST = 2.5       # the linear list per ray-shape test, one thread
-TARGET_FPS = 60                # --fly median with bvh at 400x300 on 2 threads
-TARGET_BYTES_PER_TRIANGLE = 300
-TARGET_SCALING = 1.85          # 1 -> 2 threads on an idle machine
 
 
 def timing_table(timing):
@@ -192,41 +187,47 @@ def kind_of(entry, accel):
 
 
 def targets_table(r):
+    targets = r["targets"]
+    max_ratio = targets["bvh_vs_embree_max"]
+    max_ns = targets["linear_ns_per_test_max"]
+    min_fps = targets["fly_bvh_median_fps_min"]
+    max_bytes = targets["bytes_per_triangle_max"]
+    min_scaling = targets["scaling_one_to_two_threads_min"]
     compare = r["compare"]["accelerators"]
     rows = ["| target (issue 8) | measured | |", "|---|---|---|"]
     for entry in compare:
         bvh = kind_of(entry, "bvh")
         rows.append("| BVH ≤ %.2f× Embree per frame, one thread, `%s` | %.2f× (wall-clock medians); %.2f× (thread "
-                    "CPU-time medians) | %s |" % (TARGET_EMBREE_RATIO, entry["scene"], bvh["vs_embree"],
-                                                 bvh["cpu_vs_embree"], verdict(bvh["vs_embree"], TARGET_EMBREE_RATIO)))
+                    "CPU-time medians) | %s |" % (max_ratio, entry["scene"], bvh["vs_embree"],
+                                                 bvh["cpu_vs_embree"], verdict(bvh["vs_embree"], max_ratio)))
     default = compare[0]
     linear = kind_of(default, "linear")
     rows.append("| linear list ≤ %.1f ns per ray–shape test, one thread, `%s` | %.2f ns (%s ms for %s rays × %s "
                 "shapes, one timed frame) | %s |" % (
-                    TARGET_NS_PER_TEST, default["scene"], linear["ns_per_shape_test"], ms(linear["one_thread_median_ms"]),
+                    max_ns, default["scene"], linear["ns_per_shape_test"], ms(linear["one_thread_median_ms"]),
                     count(default["width"] * default["height"]), count(default["shapes"]),
-                    verdict(linear["ns_per_shape_test"], TARGET_NS_PER_TEST)))
+                    verdict(linear["ns_per_shape_test"], max_ns)))
     bvh, embree = kind_of(default, "bvh"), kind_of(default, "embree")
     rows.append("| BVH build ≤ Embree's, `%s` | %s ms against %s ms | %s |" % (
         default["scene"], ms(bvh["build_ms"]), ms(embree["build_ms"]), verdict(bvh["build_ms"], embree["build_ms"])))
     fly = r["fly"].get("bvh")
     if fly:
         rows.append("| `--fly` with the BVH ≥ %d fps median, %d×%d, %s | %.0f fps | %s |" % (
-            TARGET_FPS, fly["width"], fly["height"], plural(fly["threads"], "thread"), fly["median_fps"],
-            verdict(fly["median_fps"], TARGET_FPS, at_most=False)))
+            min_fps, fly["width"], fly["height"], plural(fly["threads"], "thread"), fly["median_fps"],
+            verdict(fly["median_fps"], min_fps, at_most=False)))
     memory = memory_rows(r["bench"])
     if memory:
         worst = max(m["total"] for m in memory["accels"])
         rows.append("| scene + accelerator ≤ %d bytes per triangle, N = %s | %s | %s |" % (
-            TARGET_BYTES_PER_TRIANGLE, count(memory["n"]),
+            max_bytes, count(memory["n"]),
             ", ".join("%s %.0f" % (NAMES[m["accel"]], m["total"]) for m in memory["accels"]),
-            verdict(worst, TARGET_BYTES_PER_TRIANGLE)))
+            verdict(worst, max_bytes)))
     loaded = any(e["load"]["too_loaded_to_tell"] for e in compare)
     scalings = ", ".join("%s %.2f×" % (NAMES[k["accel"]], k["scaling"]["speedup"]) for k in default["kinds"])
     rows.append("| 1 → 2 threads ≥ %.2f× on an idle machine, `%s` | %s | %s |" % (
-        TARGET_SCALING, default["scene"], scalings,
+        min_scaling, default["scene"], scalings,
         "the machine was too loaded to tell" if loaded else
-        verdict(min(k["scaling"]["speedup"] for k in default["kinds"]), TARGET_SCALING, at_most=False)))
+        verdict(min(k["scaling"]["speedup"] for k in default["kinds"]), min_scaling, at_most=False)))
     return "\n".join(rows)
 
 
@@ -244,24 +245,24 @@ def memory_rows(bench):
             "all_together": scene_bytes + sum(a["bytes"] for a in accels)}
 
 
-MESH_SCENE_BYTES = 84  # a mesh triangle's share of the scene, measured during development (see below)
-
-
-def memory_section(bench):
+def memory_section(r):
+    bench = r["bench"]
+    max_bytes = r["targets"]["bytes_per_triangle_max"]
+    mesh_scene_bytes = r["development"]["mesh_scene_bytes_per_triangle"]
     memory = memory_rows(bench)
     if memory is None:
         return "The run has no triangle sweep, so there are no memory figures."
     rows = ["| | bytes per triangle | measured by | sweep scene + it | ≤ %d? | a mesh's scene (≈ %d) + it |" % (
-                TARGET_BYTES_PER_TRIANGLE, MESH_SCENE_BYTES),
+                max_bytes, mesh_scene_bytes),
             "|---|---:|---|---:|---|---:|",
             "| the sweep scene's triangles | %.0f | %s | | | |" % (memory["scene"], memory["scene_trusted"])]
     for m in memory["accels"]:
         rows.append("| %s | %.0f | %s | %.0f | %s | %.0f |" % (
-            NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"], verdict(m["total"], TARGET_BYTES_PER_TRIANGLE),
-            MESH_SCENE_BYTES + m["bytes"]))
+            NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"], verdict(m["total"], max_bytes),
+            mesh_scene_bytes + m["bytes"]))
     rows.append("| all four accelerators and the scene at once | | | %.0f | %s | %.0f |" % (
-        memory["all_together"], verdict(memory["all_together"], TARGET_BYTES_PER_TRIANGLE),
-        memory["all_together"] - memory["scene"] + MESH_SCENE_BYTES))
+        memory["all_together"], verdict(memory["all_together"], max_bytes),
+        memory["all_together"] - memory["scene"] + mesh_scene_bytes))
     return ("At the triangle sweep's largest N, %s triangles, the benchmark measured each structure's memory as it "
             "built it: the larger of the heap's and the resident set's growth, per triangle (\"measured by\"; the "
             "sweep's `memory_note` in results.json says why):\n\n%s" % (count(memory["n"]), "\n".join(rows)))
@@ -575,7 +576,7 @@ def values(r, root):
         "compare_sections": compare_sections(r["compare"]),
         "compare_passes_text": plural(len(r["compare"]["accelerators"][0]["kinds"][-1]["one_thread_ms"]), "pass", "passes"),
         "targets_table": targets_table(r),
-        "memory_section": memory_section(bench),
+        "memory_section": memory_section(r),
         "fly_table": fly_table(r["fly"]),
         "fly_size": "%d×%d" % (r["fly"]["bvh"]["width"], r["fly"]["bvh"]["height"]),
         "fly_threads": r["fly"]["bvh"]["threads"],
