@@ -14,6 +14,10 @@
 namespace raycast {
 namespace {
 
+// The work counts are averaged over every 16th pixel's ray: a sample of thousands of rays spread
+// over the whole frame, where counting all of the linear list's would cost another minute-long pass.
+constexpr std::size_t kCountedRayStride = 16;
+
 double mrays_per_s(int rays, double ms) { return ms > 0 ? rays / (ms * 1e3) : 0; }
 
 Json scaling_json(const ThreadScaling& s) {
@@ -79,8 +83,14 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
     ComparedAccel compared;
     compared.kind = info.kind;
     compared.build_ms = built.build_ms;
+    const double cpu_start = thread_cpu_ms();
+    const Stopwatch wall;
     const FrameAnswers answers = trace_frame(*built.structure, rays);
     if (info.kind == AccelKind::kLinear) {
+      // The list's one timed pass on one thread is this trace: a hundred times slower than the
+      // trees, it would otherwise cost minutes more on a large frame for nothing new.
+      compared.one_thread_ms.push_back(wall.elapsed_ms());
+      compared.one_thread_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
       expected = answers;
       result.hit_pixels = count_hits(expected);
     } else {
@@ -90,21 +100,24 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
         throw ValidationError(scene_path + ": " + info.name + " disagrees with the linear list on " +
                               std::to_string(compared.other_shape_pixels) + " pixels");
     }
-    compared.tests = tests_per_ray(*built.structure, rays);
+    compared.tests = tests_per_ray(*built.structure, every_kth(rays, kCountedRayStride));
     structures.push_back(std::move(built.structure));
     result.kinds.push_back(compared);
   }
 
   // Passes take turns between the kinds, so that a slow spell of the machine hits all of them.
-  // The linear list, a hundred times slower than the trees, is timed in the first pass only.
+  // The linear list is timed once on one thread (its validation trace, above) and once on all.
   for (int pass = 0; pass < passes; ++pass) {
     for (std::size_t k = 0; k < structures.size(); ++k) {
-      if (pass > 0 && result.kinds[k].kind == AccelKind::kLinear) continue;
-      const double cpu_start = thread_cpu_ms();
-      const Stopwatch wall;
-      trace_frame(*structures[k], rays);
-      result.kinds[k].one_thread_ms.push_back(wall.elapsed_ms());
-      result.kinds[k].one_thread_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
+      const bool linear = result.kinds[k].kind == AccelKind::kLinear;
+      if (pass > 0 && linear) continue;
+      if (!linear) {
+        const double cpu_start = thread_cpu_ms();
+        const Stopwatch wall;
+        trace_frame(*structures[k], rays);
+        result.kinds[k].one_thread_ms.push_back(wall.elapsed_ms());
+        result.kinds[k].one_thread_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
+      }
       Frame frame;
       const double process_cpu_start = process_cpu_ms();
       const RenderStats stats = render(scene, scene.camera, *structures[k], scene.width, scene.height, frame);

@@ -1,8 +1,8 @@
 // The accelerators side by side on one scene: each validated against the linear list on every
 // pixel first, then timed in interleaved passes on one thread (wall and thread CPU time, so a
 // loaded machine shows) and on every core (wall and the CPU time of all threads), with build
-// times apart and the speed-up from one thread to all. The linear list is timed in the first
-// pass only.
+// times apart and the speed-up from one thread to all. The linear list is timed once on one
+// thread (its validation trace) and once on every core.
 #pragma once
 
 #include <string>

@@ -16,6 +16,14 @@ namespace raycast {
 // casts them. Made once per scene so that the timed loop measures the closest-hit queries only.
 std::vector<Ray> frame_rays(const Camera& camera, int width, int height);
 
+// items[0], items[k], items[2k], ...: a sample spread over the whole frame.
+template <typename Item>
+std::vector<Item> every_kth(const std::vector<Item>& items, std::size_t k) {
+  std::vector<Item> picked;
+  for (std::size_t i = 0; i < items.size(); i += k) picked.push_back(items[i]);
+  return picked;
+}
+
 // Every ray of the frame through one closest_hits call, so that the linear list traces them in
 // packets as it does for the renderer.
 FrameAnswers trace_frame(const Accelerator& accelerator, const std::vector<Ray>& rays);

@@ -31,13 +31,6 @@ std::size_t validation_stride(std::size_t n, const SweepSettings& settings) {
   return (n + *settings.linear_max_n - 1) / *settings.linear_max_n;
 }
 
-template <typename Item>
-std::vector<Item> every_kth(const std::vector<Item>& items, std::size_t k) {
-  std::vector<Item> picked;
-  for (std::size_t i = 0; i < items.size(); i += k) picked.push_back(items[i]);
-  return picked;
-}
-
 struct BuiltKind {
   const AccelInfo* info;
   std::unique_ptr<Accelerator> structure;
