@@ -16,30 +16,21 @@ class Widener {
 
   std::vector<WideNode> nodes;
 
+  // How many wide nodes widen(node) makes: counted first, so that the array is allocated once at
+  // its real size (a guess would leave unused room, growing it would copy it).
+  std::size_t count_wide(std::uint32_t node) const {
+    std::uint32_t children[WideNode::kWidth];
+    const int count = gather(node, children);
+    std::size_t wide = 1;
+    for (int lane = 0; lane < count; ++lane)
+      if (binary_[children[lane]].count == 0) wide += count_wide(children[lane]);
+    return wide;
+  }
+
   // The wide node standing for binary node `node` and everything below it; its index.
   std::uint32_t widen(std::uint32_t node) {
-    // Start from the node's children (the node itself when the whole tree is one leaf), then
-    // open the interior child with the largest surface area, the one rays enter most often,
-    // until four children are gathered or only leaves are left.
     std::uint32_t children[WideNode::kWidth];
-    int count = 0;
-    if (binary_[node].count > 0) {
-      children[count++] = node;
-    } else {
-      children[count++] = binary_[node].first;
-      children[count++] = binary_[node].first + 1;
-    }
-    while (count < WideNode::kWidth) {
-      int largest = -1;
-      for (int i = 0; i < count; ++i) {
-        const BinaryNode& candidate = binary_[children[i]];
-        if (candidate.count == 0 && (largest < 0 || area(candidate) > area(binary_[children[largest]]))) largest = i;
-      }
-      if (largest < 0) break;
-      const std::uint32_t opened = children[largest];
-      children[largest] = binary_[opened].first;
-      children[count++] = binary_[opened].first + 1;
-    }
+    const int count = gather(node, children);
 
     const std::uint32_t index = std::uint32_t(nodes.size());
     nodes.emplace_back();
@@ -63,6 +54,31 @@ class Widener {
   }
 
  private:
+  // The children of the wide node for binary node `node`: its own two children (itself when the
+  // whole tree is one leaf), then, while fewer than four, the interior child with the largest
+  // surface area (the one rays enter most often) opened into its two. Returns how many.
+  int gather(std::uint32_t node, std::uint32_t children[WideNode::kWidth]) const {
+    int count = 0;
+    if (binary_[node].count > 0) {
+      children[count++] = node;
+    } else {
+      children[count++] = binary_[node].first;
+      children[count++] = binary_[node].first + 1;
+    }
+    while (count < WideNode::kWidth) {
+      int largest = -1;
+      for (int i = 0; i < count; ++i) {
+        const BinaryNode& candidate = binary_[children[i]];
+        if (candidate.count == 0 && (largest < 0 || area(candidate) > area(binary_[children[largest]]))) largest = i;
+      }
+      if (largest < 0) break;
+      const std::uint32_t opened = children[largest];
+      children[largest] = binary_[opened].first;
+      children[count++] = binary_[opened].first + 1;
+    }
+    return count;
+  }
+
   static constexpr double kNever = std::numeric_limits<double>::infinity();
   const BinaryNodes& binary_;
 };
@@ -72,7 +88,7 @@ class Widener {
 std::vector<WideNode> widen(const BinaryNodes& binary) {
   if (binary.empty()) return {};
   Widener widener(binary);
-  widener.nodes.reserve(binary.size() / 2 + 1);
+  widener.nodes.reserve(widener.count_wide(0));
   widener.widen(0);
   return std::move(widener.nodes);
 }
