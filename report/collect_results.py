@@ -39,6 +39,22 @@ TARGETS = {
 DEVELOPMENT = {"mesh_scene_bytes_per_triangle": 84}
 
 
+def mesh_memory(work, kinds):
+    """The whole runs on the big mesh: its triangle count (from the render's record) and each
+    accelerator's peak resident set, in bytes and per triangle."""
+    triangles = None
+    runs = {}
+    for kind in kinds:
+        peak = json.loads((work / "mesh_memory" / ("%s.json" % kind)).read_text())
+        render = json.loads((work / ("mesh_%s" % kind) / "render.json").read_text())
+        triangles = render["triangles"]
+        runs[kind] = {"max_resident_bytes": peak["max_resident_bytes"]}
+    for kind in runs:
+        runs[kind]["bytes_per_triangle"] = runs[kind]["max_resident_bytes"] / triangles if triangles else None
+    return {"triangles": triangles, "scene": "scripts/make_sphere_ply, raycast --write at 64x48 (linear 4x3)",
+            "runs": runs}
+
+
 def run(args, cwd=None):
     """A command's stdout, stripped, or "" when it cannot run."""
     try:
@@ -200,6 +216,7 @@ def main():
         "bench": load("bench.json"),
         "compare": compare_results(load("compare.json"), args.compare_scenes, work),
         "fly": {kind: load("fly/%s.json" % kind) for kind in args.fly_kinds},
+        "mesh_memory": mesh_memory(work, args.fly_kinds),
         "timing_one_thread": load("timing_one.json"),
         "timing_all_threads": load("timing_all.json"),
         "images": {

@@ -215,13 +215,13 @@ def targets_table(r):
         rows.append("| `--fly` with the BVH ≥ %d fps median, %d×%d, %s | %.0f fps | %s |" % (
             min_fps, fly["width"], fly["height"], plural(fly["threads"], "thread"), fly["median_fps"],
             verdict(fly["median_fps"], min_fps, at_most=False)))
-    memory = memory_rows(r["bench"])
-    if memory:
-        worst = max(m["total"] for m in memory["accels"])
-        rows.append("| scene + accelerator ≤ %d bytes per triangle, N = %s | %s | %s |" % (
-            max_bytes, count(memory["n"]),
-            ", ".join("%s %.0f" % (NAMES[m["accel"]], m["total"]) for m in memory["accels"]),
-            verdict(worst, max_bytes)))
+    mesh = r["mesh_memory"]
+    if mesh["runs"]:
+        per_triangle = {kind: run["bytes_per_triangle"] for kind, run in mesh["runs"].items()}
+        rows.append("| a whole run, scene + accelerator, ≤ %d bytes per triangle, a %s-triangle mesh | %s | %s |" % (
+            max_bytes, count(mesh["triangles"]),
+            ", ".join("%s %.0f" % (NAMES[kind], per_triangle[kind]) for kind in KINDS if kind in per_triangle),
+            verdict(max(per_triangle.values()), max_bytes)))
     loaded = any(e["load"]["too_loaded_to_tell"] for e in compare)
     scalings = ", ".join("%s %.2f×" % (NAMES[k["accel"]], k["scaling"]["speedup"]) for k in default["kinds"])
     rows.append("| 1 → 2 threads ≥ %.2f× on an idle machine, `%s` | %s | %s |" % (
@@ -246,26 +246,32 @@ def memory_rows(bench):
 
 
 def memory_section(r):
-    bench = r["bench"]
     max_bytes = r["targets"]["bytes_per_triangle_max"]
-    mesh_scene_bytes = r["development"]["mesh_scene_bytes_per_triangle"]
-    memory = memory_rows(bench)
+    mesh = r["mesh_memory"]
+    rows = ["| accelerator | peak resident set | bytes per triangle | ≤ %d? |" % max_bytes, "|---|---:|---:|---|"]
+    for kind in KINDS:
+        if kind not in mesh["runs"]:
+            continue
+        run = mesh["runs"][kind]
+        rows.append("| %s | %.0f MB | %.0f | %s |" % (
+            NAMES[kind], run["max_resident_bytes"] / 1e6, run["bytes_per_triangle"],
+            verdict(run["bytes_per_triangle"], max_bytes)))
+    text = ("Whole runs of `raycast --write` on a sphere of %s triangles (`scripts/make_sphere_ply`, a binary PLY "
+            "with normals, as a scanned model would be), one per accelerator, each measured by the kernel's peak "
+            "resident set of the process (`report/peak_memory.py`): everything a machine must hold, the program "
+            "and its libraries (about 60 MB whatever the scene) included:\n\n%s" % (count(mesh["triangles"]),
+                                                                                     "\n".join(rows)))
+    memory = memory_rows(r["bench"])
     if memory is None:
-        return "The run has no triangle sweep, so there are no memory figures."
-    rows = ["| | bytes per triangle | measured by | sweep scene + it | ≤ %d? | a mesh's scene (≈ %d) + it |" % (
-                max_bytes, mesh_scene_bytes),
-            "|---|---:|---|---:|---|---:|",
-            "| the sweep scene's triangles | %.0f | %s | | | |" % (memory["scene"], memory["scene_trusted"])]
+        return text
+    parts = ["| | bytes per triangle | measured by |", "|---|---:|---|",
+             "| the sweep scene's triangles | %.0f | %s |" % (memory["scene"], memory["scene_trusted"])]
     for m in memory["accels"]:
-        rows.append("| %s | %.0f | %s | %.0f | %s | %.0f |" % (
-            NAMES[m["accel"]], m["bytes"], m["trusted"], m["total"], verdict(m["total"], max_bytes),
-            mesh_scene_bytes + m["bytes"]))
-    rows.append("| all four accelerators and the scene at once | | | %.0f | %s | %.0f |" % (
-        memory["all_together"], verdict(memory["all_together"], max_bytes),
-        memory["all_together"] - memory["scene"] + mesh_scene_bytes))
-    return ("At the triangle sweep's largest N, %s triangles, the benchmark measured each structure's memory as it "
-            "built it: the larger of the heap's and the resident set's growth, per triangle (\"measured by\"; the "
-            "sweep's `memory_note` in results.json says why):\n\n%s" % (count(memory["n"]), "\n".join(rows)))
+        parts.append("| %s | %.0f | %s |" % (NAMES[m["accel"]], m["bytes"], m["trusted"]))
+    return text + ("\n\nWhat each part holds, from the triangle sweep at its largest N, %s random triangles: the "
+                   "benchmark measured each structure as it built it, the larger of the heap's and the resident "
+                   "set's growth per triangle (\"measured by\"; the sweep's `memory_note` in results.json says "
+                   "why):\n\n%s" % (count(memory["n"]), "\n".join(parts)))
 
 
 def fly_table(fly):
