@@ -8,7 +8,7 @@ add_library(raycast_core STATIC
   core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh_wide.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
-  scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp
+  scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/worker_pool.cpp render/timing.cpp render/orbit.cpp)
 target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.

@@ -157,6 +157,20 @@ TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes n
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --write: a mesh file Assimp aborts on exits 2 naming the scene line, and writes nothing",
+          "[e2e][errors][isolation]") {
+  const fs::path dir = fresh_dir("broken_mesh");
+  write_text(dir / "scene.scn", "screen 8 6\ncamera 0 0 5 0.5\nmesh " RAYCAST_TEST_DATA_DIR
+                                "/broken/triangulate-assert.ply 0 0 0 1\n");
+  const RunResult run =
+      run_raycast("'" + (dir / "scene.scn").string() + "' --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 2);
+  CHECK(run.err.find("scene.scn:3: mesh: cannot read mesh") != std::string::npos);
+  CHECK(run.err.find("the reader (Assimp) failed: it aborted") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --help lists every option", "[e2e][options]") {
   const fs::path dir = fresh_dir("help");
   const RunResult help = run_raycast("--help", dir);

@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <utility>
 
 #include "scene/distinct_vertices.h"
+#include "scene/isolated_call.h"
+#include "scene/mesh_file_check.h"
+#include "scene/mesh_transfer.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -137,21 +141,24 @@ void check_readable(const std::string& file_path) {
   }
 }
 
-}  // namespace
 
-LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_from_file) {
-  check_readable(file_path);
+// Assimp's part, run in the child process: the file into one TriangleMesh.
+void read_with_assimp(const std::string& file_path, const Eigen::Affine3d& world_from_file, TriangleMesh& mesh,
+                      std::size_t& degenerate_skipped) {
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(file_path, kImportFlags);
+  } catch (const std::bad_alloc&) {
+    throw;  // the memory limit: call_isolated says so in its own words
   } catch (const std::exception& error) {
-    throw MeshError("cannot read mesh '" + file_path + "': " + error.what());
+    throw MeshError(error.what());
   }
   if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const std::string reason = importer.GetErrorString();
-    throw MeshError("cannot read mesh '" + file_path +
-                    "': " + (reason.empty() ? std::string("not a mesh file Assimp can read") : reason));
+    // Assimp catches its own allocation failures and reports them as this text: the memory limit.
+    if (reason == std::bad_alloc().what()) throw std::bad_alloc();
+    throw MeshError(reason.empty() ? std::string("not a mesh file Assimp can read") : reason);
   }
 
   // Every instance's vertices go into one TriangleMesh, sized up front, so that no vector
@@ -163,19 +170,49 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
     vertex_count += instance.distinct.count;
     face_count += instance.mesh->mNumFaces;
   }
-  if (vertex_count > std::numeric_limits<std::uint32_t>::max()) {
-    throw MeshError("cannot read mesh '" + file_path + "': more vertices than 32-bit indices can address");
+  if (vertex_count > std::numeric_limits<std::uint32_t>::max())
+    throw MeshError("more vertices than 32-bit indices can address");
+  mesh.positions.reserve(vertex_count);
+  mesh.normals.reserve(vertex_count);
+  mesh.faces.reserve(face_count);
+  for (const MeshInstance& instance : instances) add_instance(instance, mesh, degenerate_skipped);
+}
+
+// How long and how much memory Assimp may take for a file of this size: far more than a good
+// file needs (the 70,000-triangle bunny takes a third of a second and a few tens of MB), far
+// less than a hang or a runaway allocation would go on to take.
+IsolationLimits limits_for(std::uintmax_t file_bytes) {
+  IsolationLimits limits;
+  limits.seconds = 5 + double(file_bytes) / 10e6;
+  limits.address_space_bytes = (2ull << 30) + 40 * std::uint64_t(file_bytes);
+  return limits;
+}
+
+}  // namespace
+
+LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_from_file) {
+  check_readable(file_path);
+  const std::uintmax_t file_bytes = check_mesh_file(file_path);
+  // Assimp reads in a child process: a file it hangs, crashes or aborts on, or that asks it for
+  // more memory than the machine has, costs that child and not raycast (see the README).
+  std::string answer;
+  try {
+    answer = call_isolated(
+        [&](std::string& out) {
+          TriangleMesh read;
+          std::size_t skipped = 0;
+          read_with_assimp(file_path, world_from_file, read, skipped);
+          encode_mesh(read, skipped, out);
+        },
+        limits_for(file_bytes));
+  } catch (const IsolatedCallError& error) {
+    throw MeshError("cannot read mesh '" + file_path + "': the reader (Assimp) failed: " + error.what());
   }
   LoadedMesh out;
   out.mesh = std::make_unique<TriangleMesh>();
   TriangleMesh& mesh = *out.mesh;
-  mesh.positions.reserve(vertex_count);
-  mesh.normals.reserve(vertex_count);
-  mesh.faces.reserve(face_count);
-  for (const MeshInstance& instance : instances) add_instance(instance, mesh, out.degenerate_skipped);
-  instances.clear();
-  // Assimp's copy is no longer needed: freed before the shapes are made, it never adds to them.
-  importer.FreeScene();
+  if (!decode_mesh(answer, mesh, out.degenerate_skipped))
+    throw MeshError("cannot read mesh '" + file_path + "': the reader's answer was cut short");
 
   out.triangles.reserve(mesh.faces.size());
   for (std::uint32_t f = 0; f < mesh.faces.size(); ++f) out.triangles.push_back(std::make_unique<Triangle>(mesh, f));
