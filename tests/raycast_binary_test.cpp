@@ -191,6 +191,10 @@ TEST_CASE("raycast: bad options exit 2 with a message", "[e2e][options]") {
     CHECK(run.err.find("raycast: ") == 0);
   }
   CHECK_FALSE(fs::exists(dir / "out"));
+  // An empty folder name is a bad option, not an unwritable folder (exit 1).
+  const RunResult empty = run_raycast("--size 8x6 --write ''", dir);
+  CHECK(empty.status == 2);
+  CHECK(empty.err == "raycast: --write: expected a folder, found an empty name\n");
   fs::remove_all(dir);
 }
 

@@ -304,6 +304,22 @@ TEST_CASE("Scene file: NaN, infinity and overflowing numbers are errors", "[scen
   REQUIRE_THROWS_WITH(colour.load(), StartsWith(colour.path + ":2: brdf: ") && Contains("float range"));
 }
 
+TEST_CASE("Scene file: numbers whose squares would overflow are errors at their line, 1e100 still loads",
+          "[scene][scene_file]") {
+  // Each of these rendered a quietly wrong picture with exit 0 before: a cylinder axis whose
+  // length overflows, a sphere around the eye whose |o - c|^2 - r^2 overflows, a quaternion
+  // whose norm overflows (every ray NaN).
+  SceneText axis(kCamera + kBrdf + "cylinder 0 0 -5 1e160 1e160 1e160 0.5\n");
+  REQUIRE_THROWS_WITH(axis.load(), StartsWith(axis.path + ":3: cylinder: expected axis x (a number of magnitude at "
+                                                          "most 1e100") && Contains("found '1e160'"));
+  SceneText sphere(kCamera + kBrdf + "sphere 0 0 0 1e155\n");
+  REQUIRE_THROWS_WITH(sphere.load(), StartsWith(sphere.path + ":3: sphere: ") && Contains("at most 1e100"));
+  SceneText turned("camera 0 0 0 1 q 1e300 1e300 1e300 1e300\n");
+  REQUIRE_THROWS_WITH(turned.load(), StartsWith(turned.path + ":1: camera: ") && Contains("at most 1e100"));
+  SceneText largest(kCamera + kBrdf + "sphere 0 0 -1e100 1e100\n");
+  CHECK(largest.load().shapes.size() == 1);
+}
+
 TEST_CASE("Scene file: a scene without a camera is an error at its last line", "[scene][scene_file]") {
   SceneText file(kBrdf + "sphere 0 0 0 1\n");
   REQUIRE_THROWS_WITH(file.load(), StartsWith(file.path + ":2: no camera command"));

@@ -63,7 +63,10 @@ const std::vector<OptionSpec>& option_table() {
            fail("--depth-range: expected NEAR < FAR, found " + a[0] + " " + a[1]);
        }},
       {"--write", "DIR", "render once, write the images and render.json into DIR, exit", 1,
-       [](Options& o, const Words& a) { o.write_dir = a[0]; }},
+       [](Options& o, const Words& a) {
+         if (a[0].empty()) fail("--write: expected a folder, found an empty name");
+         o.write_dir = a[0];
+       }},
       {"--time", "P", "time P passes with every accelerator (the linear list first), print the table", 1,
        [](Options& o, const Words& a) { o.time_passes = parse_int("--time", a[0], 1, 1000); }},
       {"--fly", "N", "render N frames on an orbit around the scene as the window would; print frame times", 1,

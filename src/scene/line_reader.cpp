@@ -70,6 +70,10 @@ double LineReader::next_number(const std::string& what) {
   if (used == 0) fail("expected " + what + " (a number), found " + quoted(token));
   // strtod turns "nan", "inf" and overflow such as 1e999 into non-finite values.
   if (!std::isfinite(value)) fail("expected " + what + " (a finite number), found " + quoted(token));
+  if (std::abs(value) > kLargestSceneNumber) {
+    fail("expected " + what + " (a number of magnitude at most 1e100: the squares and products of larger ones " +
+         "overflow the intersection arithmetic and quietly give a wrong picture), found " + quoted(token));
+  }
   if (used < token.size()) {
     warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(token.substr(used)) +
          ")");

@@ -17,6 +17,12 @@ std::string quoted(const std::string& token);
 
 // Reads the values of one command line. tokens[0] is the command; reading starts after it.
 // Errors throw SceneError "FILE:LINE: COMMAND: ..."; tolerated oddities append a warning.
+// The largest magnitude a scene file's number may have. Intersection tests square coordinates
+// and multiply squares (|o - c|^2 - r^2, a quaternion's norm, a cylinder axis's length): beyond
+// about 1e154 a square overflows to infinity and the picture goes quietly wrong, so numbers are
+// refused well before that, where even a product of four stays finite.
+constexpr double kLargestSceneNumber = 1e100;
+
 class LineReader {
  public:
   LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, std::vector<std::string>& warnings);
@@ -31,8 +37,9 @@ class LineReader {
   // Throws unless at least count tokens remain: "COMMAND: expected WHAT, found N".
   void require(std::size_t count, const std::string& what) const;
   std::string next_word();  // only when !at_end()
-  // The next token's leading number, finite, or an error naming what was expected; trailing
-  // characters after the number are tolerated with a warning.
+  // The next token's leading number, finite and of magnitude at most kLargestSceneNumber, or an
+  // error naming what was expected; trailing characters after the number are tolerated with a
+  // warning.
   double next_number(const std::string& what);
   float next_float(const std::string& what);  // as next_number, within float range
   Vec3 next_vec3(const std::string& what);    // three numbers, "WHAT x", "WHAT y", "WHAT z"
