@@ -1,6 +1,8 @@
 // raycast: options -> scene -> window, files or timing table.
 #include <cstdio>
+#include <cstdint>
 #include <exception>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -8,6 +10,7 @@
 #include "app/fly.h"
 #include "app/headless_run.h"
 #include "app/options.h"
+#include "core/image_memory.h"
 #include "viewer/glut_window.h"
 #include "scene/scene_file.h"
 
@@ -55,6 +58,13 @@ int main(int argc, char* argv[]) {
       return kExitBadInput;
     }
     for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    // Refused before a buffer is allocated, rather than failing halfway through a render.
+    if (const std::optional<std::uint64_t> available = available_memory_bytes()) {
+      if (const std::optional<std::string> too_big = image_too_big(image_size(options, scene), *available)) {
+        std::fprintf(stderr, "raycast: %s\n", too_big->c_str());
+        return kExitBadInput;
+      }
+    }
 
     if (options.time_passes) return print_timing(scene, options);
     if (options.fly_frames) return run_fly(scene, options);
