@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <algorithm>
@@ -47,6 +48,9 @@ std::uint64_t mapped_bytes() {
 }
 
 [[noreturn]] void run_child(int fd, const std::function<void(std::string&)>& work, const IsolationLimits& limits) {
+  // The handlers the parent installed for fatal signals (a test framework's, a sanitizer's) are
+  // not the child's: it must die of the signal itself, so that the parent can name it.
+  for (int fatal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(fatal, SIG_DFL);
 #if !defined(__SANITIZE_ADDRESS__)
   // The limit counts what the child inherited too, so it is set above what is mapped already.
   // (Not under AddressSanitizer, whose shadow memory needs an unlimited address space; the time

@@ -8,6 +8,7 @@ namespace {
 
 template <typename T>
 void append(std::string& out, const T* items, std::size_t count) {
+  if (count == 0) return;  // items may be null
   out.append(reinterpret_cast<const char*>(items), count * sizeof(T));
 }
 
@@ -16,6 +17,7 @@ template <typename T>
 bool take(const std::string& bytes, std::size_t& offset, T* items, std::size_t count) {
   const std::size_t size = count * sizeof(T);
   if (count > bytes.size() / sizeof(T) || bytes.size() - offset < size) return false;
+  if (size == 0) return true;  // an empty vector's data() may be null, which memcpy may not be given
   std::memcpy(static_cast<void*>(items), bytes.data() + offset, size);
   offset += size;
   return true;
