@@ -27,6 +27,7 @@ class TimingJob {
   // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
   // running() turns false once the pass in progress has seen the flag.
   void request_cancel() { cancel_ = true; }
+  bool cancel_requested() const { return cancel_.load(); }
 
   bool running() const { return running_.load(); }
   double fraction() const;    // work done, in [0, 1]

@@ -48,8 +48,9 @@ double frames_per_second(const ViewerSession& v) {
 
 void start_render(ViewerSession& v) {
   if (v.timing.running()) {
+    // Said once: while the cancelled timing finishes its pass, a moving camera starts more renders.
+    if (!v.timing.cancel_requested()) std::printf("timing cancelled: a new render started\n");
     v.timing.request_cancel();
-    std::printf("timing cancelled: a new render started\n");
     v.resume_after_timing = false;
   }
   v.render_wanted = false;
