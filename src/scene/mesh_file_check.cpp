@@ -60,8 +60,9 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
     } else if (keyword == "property" && !elements.empty()) {
       std::string type;
       words >> type;
-      // A list costs at least its count (it may be empty); a scalar its own size.
-      elements.back().least_bytes += ply_type_bytes(type == "list" ? (words >> type, type) : type);
+      // A list costs at least its count (it may be empty), whose type comes next; a scalar its own size.
+      if (type == "list") words >> type;
+      elements.back().least_bytes += ply_type_bytes(type);
     }
   }
   if (format.rfind("binary", 0) != 0) return;  // ASCII: element sizes vary too much to say

@@ -26,8 +26,9 @@ struct LoadedMesh {
 
 // Every triangle of the file, each vertex transformed by world_from_file composed with its
 // node's own transform (Assimp's node hierarchy is walked from the root). Vertex normals come
-// from the file, or are generated smooth when it has none. Assimp's copy of the file is freed
-// before the Triangle shapes are made, so the two are never held at once.
+// from the file, or are generated smooth when it has none. Assimp runs in a child process with
+// a time and a memory limit (isolated_call.h), so its copy of the file is never held here and
+// its hangs, crashes and aborts become MeshErrors.
 LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_from_file);
 
 }  // namespace raycast
