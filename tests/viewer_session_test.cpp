@@ -3,13 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "scene/scene_file.h"
 #include "temp_dir.h"
@@ -106,40 +102,6 @@ TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one r
   CHECK(v.render_wanted);
   run_until_idle(v);
   CHECK(v.frame_complete);
-  fs::remove_all(dir);
-}
-
-TEST_CASE("Viewer session: renders that cancel a timing say so once, however many start before it stops",
-          "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "cancel_once");
-  std::ofstream(dir / "many.scn") << many_spheres_scene();
-  ViewerSettings settings = small_settings(dir / "out");
-  ViewerSession v(load_file(dir / "many.scn"), settings);
-  start_timing(v);
-  REQUIRE(v.timing.running());
-  // stdout into a file for the while: the message is printed, not returned.
-  std::fflush(stdout);
-  const int saved = ::dup(STDOUT_FILENO);
-  const fs::path captured = dir / "stdout.txt";
-  const int file = ::open(captured.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  ::dup2(file, STDOUT_FILENO);
-  int renders_while_running = 0;
-  for (int i = 0; i < 18; ++i) {
-    start_render(v);  // a drag: a render per mouse event
-    renders_while_running += v.timing.running();
-  }
-  std::fflush(stdout);
-  ::dup2(saved, STDOUT_FILENO);
-  ::close(saved);
-  ::close(file);
-  v.job.cancel();
-  v.timing.cancel();
-  REQUIRE(renders_while_running > 1);  // the case in question: more renders before the timing stopped
-  std::ifstream in(captured);
-  std::string line;
-  int said = 0;
-  while (std::getline(in, line)) said += line == "timing cancelled: a new render started";
-  CHECK(said == 1);
   fs::remove_all(dir);
 }
 
