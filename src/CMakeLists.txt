@@ -4,7 +4,7 @@
 # The renderer: math, shapes, accelerators, scenes, rendering. It includes no OpenGL header.
 # nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
 add_library(raycast_core STATIC
-  core/atomic_file.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
+  core/atomic_file.cpp core/output_folder.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
   core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh_wide.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp

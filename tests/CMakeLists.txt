@@ -10,6 +10,8 @@ add_executable(raycast_tests test_main.cpp
   distinct_vertices_test.cpp
   # what the renderer writes: render.json and the timing JSON
   json_output_test.cpp timing_table_test.cpp
+  # output folders: replaced whole or not at all (OutputFolder, and the binary on a full disk and under kills)
+  output_folder_test.cpp output_folder_e2e_test.cpp
   # the application: keys, render jobs, the session, the display
   key_table_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp viewer_session_test.cpp display_test.cpp
   glew_osmesa_test.cpp

@@ -5,27 +5,37 @@
 #include "app/progress_bar.h"
 #include "app/render_once.h"
 #include "core/atomic_file.h"
+#include "core/output_folder.h"
 #include "render/frame_files.h"
 #include "render/timing.h"
 
 namespace raycast {
+namespace {
 
-int write_images(const Scene& scene, const Options& options) {
-  const ImageSize size = image_size(options, scene);
-  const RenderedFrame result =
-      render_once(scene, scene.camera, options.accel, size.width, size.height, options.threads, options.quiet);
-  try {
-    write_frame_files(*options.write_dir, result.frame, options.depth_range, result.record);
-  } catch (const FileError& error) {
-    std::fprintf(stderr, "raycast: %s\n", error.what());
-    return 1;
-  }
+void report_written(const Scene& scene, const Options& options, const ImageSize& size, const RenderedFrame& result) {
   const RenderStats& stats = result.record.stats;
   if (!options.quiet)
     std::printf("%s: %dx%d, %zu shapes, %s, build %.1f ms, render %.1f ms on %d threads (%.2f Mrays/s) -> %s\n",
                 scene.path.c_str(), size.width, size.height, scene.shapes.size(), accel_name(options.accel).c_str(),
                 result.record.build_ms, stats.render_ms, stats.threads, rays_per_second(stats) / 1e6,
                 options.write_dir->c_str());
+}
+
+}  // namespace
+
+int write_images(const Scene& scene, const Options& options) {
+  const ImageSize size = image_size(options, scene);
+  try {
+    OutputFolder folder(*options.write_dir);  // before the render: a folder we cannot use is said at once
+    const RenderedFrame result =
+        render_once(scene, scene.camera, options.accel, size.width, size.height, options.threads, options.quiet);
+    add_frame_files(folder, result.frame, options.depth_range, result.record);
+    folder.commit();
+    report_written(scene, options, size, result);
+  } catch (const FileError& error) {
+    std::fprintf(stderr, "raycast: %s\n", error.what());
+    return 1;
+  }
   return 0;
 }
 

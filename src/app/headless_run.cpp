@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/json_text.h"
+#include "core/output_folder.h"
 #include "gl/display.h"
 #include "gl/headless_context.h"
 #include "render/frame_files.h"
@@ -74,9 +75,9 @@ std::string window_json(const ViewerState& state, const std::string& backend, in
 }
 
 // Draws every image mode through the display, as the window would show it after 1, 2 or 3, and
-// writes what the framebuffer holds as dir/window-<mode>.png.
-void write_window_images(Display& display, const Scene& scene, const ViewerState& state, const RenderedFrame& result,
-                         const DepthRange& depth_range, const std::string& dir) {
+// adds what the framebuffer holds to folder as window-<mode>.png.
+void add_window_images(Display& display, const Scene& scene, const ViewerState& state, const RenderedFrame& result,
+                       const DepthRange& depth_range, OutputFolder& folder) {
   const Frame& frame = result.frame;
   const RenderStats& stats = result.record.stats;
   const std::string scene_name = std::filesystem::path(scene.path).filename().string();
@@ -91,8 +92,8 @@ void write_window_images(Display& display, const Scene& scene, const ViewerState
     }
     display.set_image(frame.width, frame.height, to_rgb8(frame, mode, depth_range));
     display.draw(frame.width, frame.height, lines);
-    write_png((std::filesystem::path(dir) / ("window-" + image_mode_name(mode) + ".png")).string(), frame.width,
-              frame.height, Display::read_pixels(frame.width, frame.height));
+    folder.write("window-" + image_mode_name(mode) + ".png",
+                 png_bytes(frame.width, frame.height, Display::read_pixels(frame.width, frame.height)));
   }
 }
 
@@ -116,10 +117,11 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
 
     const RenderedFrame result =
         render_once(scene, state.camera, state.accel, width, height, options.threads, options.quiet);
-    write_frame_files(dir, result.frame, options.depth_range, result.record);
-    write_window_images(display, scene, state, result, options.depth_range, dir);
-    write_file_atomically((std::filesystem::path(dir) / "window.json").string(),
-                          window_json(state, context->name(), width, height));
+    OutputFolder folder(dir);
+    add_frame_files(folder, result.frame, options.depth_range, result.record);
+    add_window_images(display, scene, state, result, options.depth_range, folder);
+    folder.write("window.json", window_json(state, context->name(), width, height));
+    folder.commit();
 
     if (!options.quiet)
       std::fprintf(stderr, "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms -> %s\n",

@@ -27,24 +27,32 @@ std::string read_whole_file(const std::string& path) {
 
 }  // namespace
 
-void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
-  if (rgb.size() != std::size_t(width) * height * 3) throw FileError(path + ": image size mismatch");
+std::string png_bytes(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (rgb.size() != std::size_t(width) * height * 3) throw FileError("PNG: image size mismatch");
   std::string bytes;
   if (!stbi_write_png_to_func(append_to_string, &bytes, width, height, 3, rgb.data(), width * 3))
-    throw FileError(path + ": PNG encoding failed");
-  write_file_atomically(path, bytes);
+    throw FileError("PNG encoding failed");
+  return bytes;
 }
 
-void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& values) {
+std::string pfm_bytes(int width, int height, int channels, const std::vector<float>& values) {
   if ((channels != 1 && channels != 3) || values.size() != std::size_t(width) * height * channels)
-    throw FileError(path + ": image size mismatch");
+    throw FileError("PFM: image size mismatch");
   // A negative scale in the header declares little-endian floats, the machine's own order here.
   std::string bytes =
       (channels == 3 ? "PF\n" : "Pf\n") + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n";
   const std::size_t header = bytes.size();
   bytes.resize(header + values.size() * sizeof(float));
   std::memcpy(&bytes[header], values.data(), values.size() * sizeof(float));
-  write_file_atomically(path, bytes);
+  return bytes;
+}
+
+void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  write_file_atomically(path, png_bytes(width, height, rgb));
+}
+
+void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& values) {
+  write_file_atomically(path, pfm_bytes(width, height, channels, values));
 }
 
 FloatImage read_pfm(const std::string& path) {

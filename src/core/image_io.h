@@ -7,11 +7,15 @@
 
 namespace raycast {
 
-// 8-bit RGB, top row first, written atomically. Throws FileError.
-void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+// A PNG file's bytes: 8-bit RGB, top row first. Throws FileError if rgb is not width x height x 3.
+std::string png_bytes(int width, int height, const std::vector<std::uint8_t>& rgb);
 
-// A portable float map: channels is 1 (grey, "Pf") or 3 (colour, "PF"); values are bottom row
-// first, as the format stores them, little-endian. Written atomically. Throws FileError.
+// A portable float map's bytes: channels is 1 (grey, "Pf") or 3 (colour, "PF"); values are
+// bottom row first, as the format stores them, little-endian. Throws FileError on a size mismatch.
+std::string pfm_bytes(int width, int height, int channels, const std::vector<float>& values);
+
+// png_bytes and pfm_bytes written to one file atomically (atomic_file.h). Throw FileError.
+void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 void write_pfm(const std::string& path, int width, int height, int channels, const std::vector<float>& values);
 
 struct FloatImage {

@@ -1,9 +1,5 @@
 #include "render/frame_files.h"
 
-#include <filesystem>
-#include <system_error>
-
-#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/json_text.h"
 
@@ -38,26 +34,14 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   return json_text(json);
 }
 
-std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
-                                           const RenderRecord& record) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir))
-    throw FileError(dir + ": cannot create the output folder: " + error.message());
-
-  std::vector<std::string> written;
-  auto path_of = [&](const std::string& name) { return (std::filesystem::path(dir) / name).string(); };
-  for (const ImageMode mode : kImageModes) {
-    const std::string path = path_of(image_mode_name(mode) + ".png");
-    write_png(path, frame.width, frame.height, to_rgb8(frame, mode, depth_range));
-    written.push_back(path);
-  }
-  write_pfm(path_of("diffuse.pfm"), frame.width, frame.height, 3, flatten(frame.diffuse));
-  write_pfm(path_of("depth.pfm"), frame.width, frame.height, 1, frame.depth);
-  write_pfm(path_of("normal.pfm"), frame.width, frame.height, 3, flatten(frame.normal));
-  write_file_atomically(path_of("render.json"), render_json(record, frame.width, frame.height) + "\n");
-  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm", "render.json"}) written.push_back(path_of(name));
-  return written;
+void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange& depth_range,
+                     const RenderRecord& record) {
+  for (const ImageMode mode : kImageModes)
+    folder.write(image_mode_name(mode) + ".png", png_bytes(frame.width, frame.height, to_rgb8(frame, mode, depth_range)));
+  folder.write("diffuse.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.diffuse)));
+  folder.write("depth.pfm", pfm_bytes(frame.width, frame.height, 1, frame.depth));
+  folder.write("normal.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.normal)));
+  folder.write("render.json", render_json(record, frame.width, frame.height) + "\n");
 }
 
 }  // namespace raycast

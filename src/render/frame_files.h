@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "accel/accel_kinds.h"
+#include "core/output_folder.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -26,9 +27,9 @@ RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms,
 // render.json's text for a frame of width x height pixels.
 std::string render_json(const RenderRecord& record, int width, int height);
 
-// Creates dir if missing and writes diffuse/depth/normal .png and .pfm and render.json, each
-// atomically. Returns the paths written. Throws FileError.
-std::vector<std::string> write_frame_files(const std::string& dir, const Frame& frame, const DepthRange& depth_range,
-                                           const RenderRecord& record);
+// Writes diffuse/depth/normal .png and .pfm and render.json into folder's new set (the caller
+// adds what else belongs to it, then commits). Throws FileError.
+void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange& depth_range,
+                     const RenderRecord& record);
 
 }  // namespace raycast

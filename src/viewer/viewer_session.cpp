@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/output_folder.h"
 #include "core/time_left.h"
 #include "render/frame_files.h"
 #include "scene/scene_file.h"
@@ -69,8 +70,10 @@ void write_images_now(ViewerSession& v) {
   try {
     const RenderRecord record =
         render_record(v.scene, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
-    const std::vector<std::string> paths = write_frame_files(dir, v.job.frame(), v.settings.depth_range, record);
-    std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", paths.size(), pass.width, pass.height,
+    OutputFolder folder(dir);
+    add_frame_files(folder, v.job.frame(), v.settings.depth_range, record);
+    folder.commit();
+    std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", folder.names().size(), pass.width, pass.height,
                 accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
     v.message = "wrote " + dir + "/";
   } catch (const FileError& error) {
