@@ -53,7 +53,7 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
 add_library(raycast_viewer STATIC
-  viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/camera_turn.cpp viewer/overlay_text.cpp
+  viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/overlay_text.cpp
   viewer/viewer_session.cpp viewer/glut_window.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_gl PRIVATE GLUT::GLUT X11::X11)
 

@@ -1,10 +1,13 @@
-// The window's session without a window: `p` writes when the frame is ready, `r` keeps the old
-// scene on an error, and a timing that interrupted a render resumes it.
+// The window's session without a window: `p` writes when the frame is ready, `r` reads the file
+// in the background and keeps the old scene on an error, presses of `r` gather, and a timing
+// that interrupted a render resumes it.
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "scene/scene_file.h"
@@ -40,8 +43,28 @@ void run_until_idle(ViewerSession& v) {
     while (busy(v)) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     if (const std::optional<PassResult> pass = v.job.take_finished()) pass_finished(v, *pass);
     if (const std::optional<TimingResult> result = v.timing.take_finished()) timing_finished(v, *result);
+    if (std::optional<PreparedScene> prepared = v.scene_job.take_finished())
+      scene_job_finished(v, std::move(*prepared));
     if (!v.render_wanted && !busy(v)) return;
   }
+}
+
+// Waits for the scene job and takes its result in, as the window's timer would.
+void finish_scene_job(ViewerSession& v) {
+  while (v.scene_job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::optional<PreparedScene> prepared = v.scene_job.take_finished();
+  REQUIRE(prepared);
+  scene_job_finished(v, std::move(*prepared));
+}
+
+// Starts a full pass: the first one builds its accelerator in the background before it starts.
+void start_pass(ViewerSession& v) {
+  request_render(v, 1);
+  start_render(v);
+  if (v.job.running()) return;
+  finish_scene_job(v);
+  start_render(v);
+  REQUIRE(v.job.running());
 }
 
 }  // namespace
@@ -67,8 +90,7 @@ TEST_CASE("Viewer session: p during a render waits and writes when the full pass
   const fs::path dir = fresh_temp_dir("raycast_session", "write_later");
   std::ofstream(dir / "small.scn") << kSmallScene;
   ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
-  request_render(v, 1);
-  start_render(v);
+  start_pass(v);
   write_images_when_ready(v);  // the pass has only started: nothing can be written yet
   REQUIRE(v.write_pending);
   REQUIRE_FALSE(fs::exists(dir / "out"));
@@ -86,19 +108,22 @@ TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one r
   std::ofstream(path) << kSmallScene;  // three shapes
   ViewerSession v(load_file(path), small_settings(dir / "out"));
   v.state.camera.eye += Vec3(0, 0, 1);  // a key moved the camera
-  REQUIRE(v.scene.shapes.size() == 3);
+  REQUIRE(v.scene->shapes.size() == 3);
 
   std::ofstream(path) << "screen 64 48\nsphere 0 0\n";  // a sphere with two of its four numbers
   reload(v);
-  CHECK(v.scene.shapes.size() == 3);
+  run_until_idle(v);
+  CHECK(v.scene->shapes.size() == 3);
   CHECK(v.message == "reload failed (see terminal)");
   CHECK_FALSE(v.render_wanted);
 
   std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0 0 1\n";
   reload(v);
-  CHECK(v.scene.shapes.size() == 1);
+  finish_scene_job(v);
+  CHECK(v.scene->shapes.size() == 1);
   CHECK(v.message == "reloaded");
   CHECK(v.state.camera.eye == Vec3(0, 0, 10));  // the new scene's camera
+  CHECK(v.accelerators.count(AccelKind::kKdBvh) == 1);  // built by the reload, over the new shapes
   CHECK(v.render_wanted);
   run_until_idle(v);
   CHECK(v.frame_complete);
@@ -113,9 +138,7 @@ TEST_CASE("Viewer session: a timing that interrupted a render renders again when
   settings.height = kManyHeight;
   settings.accel = AccelKind::kLinear;  // slow enough to be running when `t` comes
   ViewerSession v(load_file(dir / "many.scn"), settings);
-  request_render(v, 1);
-  start_render(v);
-  REQUIRE(v.job.running());
+  start_pass(v);
 
   start_timing(v);
   REQUIRE(v.resume_after_timing);
@@ -171,5 +194,93 @@ TEST_CASE("Viewer session: a moving camera renders full frames when they take at
   camera_moved(v);
   CHECK(v.wanted_step == kPreviewStep);
   CHECK(v.refine_pending);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: the first render builds its accelerator in the background, then starts",
+          "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "build");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  start_render(v);
+  CHECK_FALSE(v.job.running());  // no structure to render with yet
+  CHECK(v.render_wanted);        // still wanted: it starts once the structure is there
+  CHECK(v.accelerators.empty());
+  finish_scene_job(v);  // (requires that a job ran)
+  REQUIRE(v.accelerators.count(AccelKind::kKdBvh) == 1);
+  start_render(v);
+  CHECK(v.job.running());
+  run_until_idle(v);
+  CHECK(v.frame_complete);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: presses of r while a reload runs are gathered into one more reload", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "coalesce");
+  const fs::path path = dir / "scene.scn";
+  std::ofstream(path) << kSmallScene;
+  ViewerSession v(load_file(path), small_settings(dir / "out"));
+  // A reader that waits until the test lets it go, so that the reload is certainly still
+  // running while r is pressed again; it counts the reads.
+  std::mutex mutex;
+  std::condition_variable changed;
+  int reads_allowed = 0, reads_done = 0;
+  v.scene_loader = [&](const std::string& file, std::vector<std::string>& warnings) {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return reads_allowed > reads_done; });
+    ++reads_done;
+    return load_scene(file, warnings);
+  };
+  const auto allow_one_read = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++reads_allowed;
+    changed.notify_all();
+  };
+
+  reload(v);
+  REQUIRE(v.scene_job.reloading());
+  CHECK_THAT(status_text(v), Catch::StartsWith("reloading scene.scn"));
+  for (int press = 0; press < 5; ++press) reload(v);
+  CHECK(v.reload_again);
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0 0 1\n";
+  allow_one_read();
+  finish_scene_job(v);
+  CHECK(v.scene->shapes.size() == 1);
+  REQUIRE(v.scene_job.reloading());  // the five presses: one reload more, which reads the file as it is now
+  CHECK_FALSE(v.reload_again);
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0 0 1\nsphere 2 0 0 1\n";
+  allow_one_read();
+  finish_scene_job(v);
+  CHECK(v.scene->shapes.size() == 2);
+  CHECK_FALSE(v.scene_job.running());  // and no third
+  CHECK(reads_done == 2);
+  run_until_idle(v);
+  CHECK(v.frame_complete);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a reload still running does not hold up quitting", "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "quit");
+  std::ofstream(dir / "scene.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "scene.scn"), small_settings(dir / "out"));
+  std::mutex mutex;
+  std::condition_variable released;
+  bool release = false;
+  v.scene_loader = [&](const std::string& file, std::vector<std::string>& warnings) {
+    std::unique_lock<std::mutex> lock(mutex);
+    released.wait(lock, [&] { return release; });
+    return load_scene(file, warnings);
+  };
+  reload(v);
+  // What the window does on q: it waits a moment for the job, then gives up on it (and exits).
+  CHECK_FALSE(v.scene_job.wait_for(0.05));
+  CHECK(v.scene_job.reloading());
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    release = true;
+  }
+  released.notify_all();
+  CHECK(v.scene_job.wait_for(60));  // released, it ends (and the test can destroy the session)
   fs::remove_all(dir);
 }

@@ -2,7 +2,7 @@
 # The real window end to end: raycast in an Xvfb server, driven by xdotool, captured with xwd.
 # Checks that the window shows the same pixels --write produces for each image mode, that the
 # title names the accelerator after b, that a resize renders again at the new size, that a
-# drag turns the view, and that q exits with status 0.
+# drag turns the view, that q exits with status 0, and that a reload runs in the background.
 # Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
@@ -189,4 +189,54 @@ RAYCAST_PID=""
 pass "q: raycast exited with status 0 after $(($(now_ms) - start)) ms"
 echo "stdout of the window:"
 sed 's/^/  /' "$TMP/stdout.txt"
+
+# ---- r reads the scene in the background: the window stays responsive, presses of r during
+# the reload gather into one, and q during it exits at once ----
+# Two million spheres take seconds to read and put in a BVH (3.5 s on the 2-core machine this
+# was written on), long enough for the keys below to land while the reload runs.
+cp "$TMP/small.scn" "$TMP/reload.scn"
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+  "$RAYCAST" "$TMP/reload.scn" --accel bvh --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
+RAYCAST_PID=$!
+WID=$(timeout 10 xdotool search --sync --name '^raycast' | head -n1)
+[ -n "$WID" ] || fail "no second raycast window appeared within 10 s; stderr: $(cat "$TMP/stderr.txt")"
+xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
+xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
+wait_title ' ms, [0-9]+ fps$' 15
+awk 'BEGIN { print "screen 160 120\ncamera 0 0 10 0.4\nbrdf 0.5 0.5 0.5 0 0 0 1"; srand(1);
+             for (i = 0; i < 2000000; i++) printf "sphere %.4f %.4f %.4f 0.01\n", 6*rand()-3, 6*rand()-3, 6*rand()-3 }' \
+  >"$TMP/big.scn"
+mv "$TMP/big.scn" "$TMP/reload.scn"
+xdotool key r
+sleep 0.2
+help_lines=$(grep -c 'next image mode' "$TMP/stdout.txt")
+xdotool key h
+for _ in $(seq 60); do
+  [ "$(grep -c 'next image mode' "$TMP/stdout.txt")" -gt "$help_lines" ] && break
+  sleep 0.05
+done
+[ "$(grep -c 'next image mode' "$TMP/stdout.txt")" -gt "$help_lines" ] || fail "h printed nothing within 3 s of r: the reload blocks the window"
+xdotool key r r r
+sleep 0.1
+grep -q '^r: reloaded' "$TMP/stdout.txt" &&
+  fail "the reload finished before the test's keys: make reload.scn bigger so that they land while it runs"
+[ "$(grep -c '^r: a reload is running; reading the file again when it ends' "$TMP/stdout.txt")" = 1 ] ||
+  fail "three presses of r during the reload did not print the 'reading again' line once: $(grep '^r:' "$TMP/stdout.txt")"
+pass "during the reload the window answers keys (h printed its help), and three more r presses gather into one"
+xdotool key q
+start=$(now_ms)
+for _ in $(seq 100); do
+  kill -0 "$RAYCAST_PID" 2>/dev/null || break
+  sleep 0.02
+done
+elapsed=$(($(now_ms) - start))
+kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 2 s after q during a reload"
+wait "$RAYCAST_PID"
+status=$?
+RAYCAST_PID=""
+[ "$status" = 0 ] || fail "raycast exited with status $status after q during a reload; stderr: $(cat "$TMP/stderr.txt")"
+grep -q 'quitting while the scene is read again' "$TMP/stderr.txt" ||
+  fail "q did not come during the reload; stderr: $(cat "$TMP/stderr.txt")"
+[ "$elapsed" -le 1000 ] || fail "q during a reload took $elapsed ms to exit (at most 1000 ms)"
+pass "q during the reload: raycast exited with status 0 after $elapsed ms"
 exit 0

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,10 +48,15 @@ std::uint64_t mapped_bytes() {
   return pages * std::uint64_t(::sysconf(_SC_PAGESIZE));
 }
 
-[[noreturn]] void run_child(int fd, const std::function<void(std::string&)>& work, const IsolationLimits& limits) {
+[[noreturn]] void run_child(pid_t parent, int fd, const std::function<void(std::string&)>& work,
+                            const IsolationLimits& limits) {
   // The handlers the parent installed for fatal signals (a test framework's, a sanitizer's) are
   // not the child's: it must die of the signal itself, so that the parent can name it.
   for (int fatal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(fatal, SIG_DFL);
+  // The parent enforces the time limit; if the parent itself goes (the window quit during a
+  // reload), the child must not read on alone.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(kExitWriteFailed);  // it went before the line above
 #if !defined(__SANITIZE_ADDRESS__)
   // The limit counts what the child inherited too, so it is set above what is mapped already.
   // (Not under AddressSanitizer, whose shadow memory needs an unlimited address space; the time
@@ -96,6 +102,7 @@ std::string call_isolated(const std::function<void(std::string&)>& work, const I
   int pipe_ends[2];
   if (::pipe(pipe_ends) != 0) throw IsolatedCallError(std::string("cannot make a pipe: ") + std::strerror(errno));
   std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(pipe_ends[0]);
@@ -104,7 +111,7 @@ std::string call_isolated(const std::function<void(std::string&)>& work, const I
   }
   if (child == 0) {
     ::close(pipe_ends[0]);
-    run_child(pipe_ends[1], work, limits);
+    run_child(parent, pipe_ends[1], work, limits);
   }
   ::close(pipe_ends[1]);
 

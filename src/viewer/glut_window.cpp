@@ -37,6 +37,7 @@ constexpr int kBusyPollMs = 2;   // ... and while a render runs: a finished fram
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
 constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
+constexpr double kQuitWaitS = 0.5;       // how long q waits for a reload or build to end
 
 // The session and the GL objects that show it; the session itself holds no GL.
 struct Window {
@@ -172,6 +173,11 @@ void on_timer(int) {
     timing_finished(v, *result);
     redraw = true;
   }
+  if (std::optional<PreparedScene> prepared = v.scene_job.take_finished()) {
+    scene_job_finished(v, std::move(*prepared));
+    if (v.render_wanted) start_render(v);
+    redraw = true;
+  }
   const std::string title = title_text(v);
   if (title != v.title) {
     glutSetWindowTitle(title.c_str());
@@ -248,9 +254,17 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   glutMainLoop();
 
   // Clean-up: the jobs stop before the scene they read goes away. The renderer looks at its
-  // cancel flag after every pixel, so even a linear-list pass stops within milliseconds.
+  // cancel flag after every packet of pixels, so even a linear-list pass stops within
+  // milliseconds. A reload or a build cannot be stopped half-way (a file being read, a tree
+  // being built): its result would be thrown away, so raycast does not wait for it long.
   v.job.cancel();
   v.timing.cancel();
+  if (!v.scene_job.wait_for(kQuitWaitS)) {
+    std::fprintf(stderr, "raycast: quitting while %s; not waiting for it\n",
+                 v.scene_job.reloading() ? "the scene is read again" : "an accelerator is built");
+    std::fflush(nullptr);
+    std::_Exit(0);  // the job's thread still runs: no destructor may pull the scene from under it
+  }
   g_window = nullptr;
   return 0;
 }

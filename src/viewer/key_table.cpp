@@ -88,7 +88,7 @@ const std::vector<KeyRule>& key_rules() {
        {KeyTopic::kWrite, "p", "write the images into out/, as --write does"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kWrite; }},
       {"r",
-       {KeyTopic::kReload, "r", "reload the scene (an error keeps the old one)"},
+       {KeyTopic::kReload, "r", "read the scene file again, in the background (an error keeps the old scene)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kReload; }},
       {"o", {KeyTopic::kOverlay, "o", "overlay on/off"}, toggle_overlay},
       {"h", {KeyTopic::kHelp, "h", "list the keys (here and in the overlay)"}, toggle_help},

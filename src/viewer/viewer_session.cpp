@@ -15,21 +15,16 @@
 namespace raycast {
 
 ViewerSession::ViewerSession(Scene scene_, const ViewerSettings& settings_)
-    : scene(std::move(scene_)), settings(settings_), job(settings_.threads) {
-  scene_name = std::filesystem::path(scene.path).filename().string();
+    : scene(std::make_unique<Scene>(std::move(scene_))), settings(settings_), scene_loader(load_scene),
+      job(settings_.threads) {
+  scene_name = std::filesystem::path(scene->path).filename().string();
   state.accel = settings.accel;
-  state.camera = scene.camera;
+  state.camera = scene->camera;
   window_width = render_width = settings.width;
   window_height = render_height = settings.height;
 }
 
-bool busy(const ViewerSession& v) { return v.job.running() || v.timing.running(); }
-
-const Accelerator& accelerator(ViewerSession& v, AccelKind kind) {
-  auto built = v.accelerators.find(kind);
-  if (built == v.accelerators.end()) built = v.accelerators.emplace(kind, build_accelerator(kind, v.scene.shapes)).first;
-  return *built->second.structure;
-}
+bool busy(const ViewerSession& v) { return v.job.running() || v.timing.running() || v.scene_job.running(); }
 
 void request_render(ViewerSession& v, int step) {
   v.render_wanted = true;
@@ -54,12 +49,17 @@ void start_render(ViewerSession& v) {
     v.timing.request_cancel();
     v.resume_after_timing = false;
   }
+  const auto built = v.accelerators.find(v.state.accel);
+  if (built == v.accelerators.end()) {  // render_wanted stays: the pass starts once it is built
+    if (!v.scene_job.running()) v.scene_job.start_build(v.scene->shapes, v.state.accel);
+    return;
+  }
   v.render_wanted = false;
   v.render_width = v.window_width;
   v.render_height = v.window_height;
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
-  v.job.start(v.scene, v.state.camera, accelerator(v, v.state.accel), v.render_width, v.render_height, v.pass_step);
+  v.job.start(*v.scene, v.state.camera, *built->second.structure, v.render_width, v.render_height, v.pass_step);
 }
 
 namespace {
@@ -69,7 +69,7 @@ void write_images_now(ViewerSession& v) {
   const PassResult& pass = *v.last_full;
   try {
     const RenderRecord record =
-        render_record(v.scene, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
+        render_record(*v.scene, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
     OutputFolder folder(dir);
     add_frame_files(folder, v.job.frame(), v.settings.depth_range, record);
     folder.commit();
@@ -92,23 +92,51 @@ void write_images_when_ready(ViewerSession& v) {
 }
 
 void reload(ViewerSession& v) {
-  std::vector<std::string> warnings;
-  try {
-    Scene fresh = load_scene(v.scene.path, warnings);
-    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    v.job.cancel();  // the job and the accelerators point into the old scene
-    v.timing.cancel();
-    v.accelerators.clear();
-    v.scene = std::move(fresh);
-    v.state.camera = v.scene.camera;
-    v.message = "reloaded";
-    std::printf("r: reloaded %s (%zu shapes)\n", v.scene.path.c_str(), v.scene.shapes.size());
-    request_render(v, 1);
-  } catch (const SceneError& error) {
-    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", error.what());
-    v.message = "reload failed (see terminal)";
+  if (v.scene_job.running()) {
+    if (!v.reload_again) std::printf("r: %s; reading the file again when it ends\n",
+                                     v.scene_job.reloading() ? "a reload is running" : "an accelerator is being built");
+    v.reload_again = true;
+    return;
   }
+  v.reload_again = false;
+  v.scene_job.start_reload(v.scene->path, v.state.accel, v.scene_loader);
+}
+
+namespace {
+
+void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
+  for (const std::string& warning : prepared.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  if (!prepared.error.empty()) {
+    std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
+    v.message = "reload failed (see terminal)";
+    return;
+  }
+  v.job.cancel();  // the job and the accelerators point into the old scene
+  v.timing.cancel();
+  v.accelerators.clear();
+  v.scene = std::move(prepared.scene);
+  v.accelerators.emplace(prepared.kind, std::move(prepared.built));
+  v.state.camera = v.scene->camera;
+  v.message = "reloaded";
+  std::printf("r: reloaded %s (%zu shapes) in %.2f s\n", v.scene->path.c_str(), v.scene->shapes.size(),
+              prepared.seconds);
+  request_render(v, 1);
+}
+
+}  // namespace
+
+void scene_job_finished(ViewerSession& v, PreparedScene prepared) {
+  if (prepared.reload) {
+    take_in_new_scene(v, prepared);
+  } else if (!prepared.error.empty()) {
+    std::fprintf(stderr, "raycast: building %s failed: %s\n", accel_name(prepared.kind).c_str(),
+                 prepared.error.c_str());
+    v.message = "building " + accel_name(prepared.kind) + " failed (see terminal)";
+    v.render_wanted = false;  // else the next tick would try again at once
+  } else {
+    v.accelerators.emplace(prepared.kind, std::move(prepared.built));
+  }
+  if (v.reload_again) reload(v);
 }
 
 void start_timing(ViewerSession& v) {
@@ -119,7 +147,7 @@ void start_timing(ViewerSession& v) {
   const int threads = v.settings.threads > 0 ? v.settings.threads : 1;  // as --time: single-threaded
   std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s...\n", accel_names(", ").c_str(), kTimingPasses,
               v.render_width, v.render_height, threads, threads == 1 ? "" : "s");
-  v.timing.start(v.scene, v.render_width, v.render_height, kTimingPasses, threads);
+  v.timing.start(*v.scene, v.render_width, v.render_height, kTimingPasses, threads);
 }
 
 // A finished pass: remember it, print its time, and write images that `p` asked for.
@@ -165,13 +193,22 @@ std::string status_text(const ViewerSession& v) {
                   left);
     return text;
   }
+  std::string status;
+  if (v.scene_job.running()) {
+    if (v.scene_job.reloading())
+      std::snprintf(text, sizeof text, "reloading %s\xe2\x80\xa6 %.0f s", v.scene_name.c_str(), v.scene_job.elapsed_s());
+    else
+      std::snprintf(text, sizeof text, "building %s\xe2\x80\xa6 %.1f s", accel_name(*v.scene_job.building()).c_str(),
+                    v.scene_job.elapsed_s());
+    status = text;
+  }
   if (v.job.running()) {
     const int total = std::max(1, v.job.rows_total());
     std::snprintf(text, sizeof text, "%s %d%%", v.pass_step == 1 ? "rendering" : "preview",
                   100 * v.job.rows_done() / total);
-    return text;
+    status += (status.empty() ? "" : ", ") + std::string(text);
   }
-  return v.message;
+  return status.empty() ? v.message : status;
 }
 
 std::string title_text(const ViewerSession& v) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "accel/accel_kinds.h"
 #include "scene/scene.h"
 #include "viewer/render_job.h"
+#include "viewer/scene_job.h"
 #include "viewer/timing_job.h"
 #include "viewer/viewer_settings.h"
 #include "viewer/viewer_state.h"
@@ -24,11 +26,16 @@ constexpr int kPreviewStep = 4;              // a slow moving camera traces ever
 constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay full-size while moving (60 fps)
 
 struct ViewerSession {  // everything the window knows, apart from its GL objects
-  Scene scene;
+  // Behind a pointer so that a reload replaces it without moving it: the accelerators refer to
+  // its shapes vector itself. Declared before the jobs, which read it, so that it outlives them.
+  std::unique_ptr<Scene> scene;
   ViewerSettings settings;
   ViewerState state;
-  std::string scene_name;                             // the scene's file name
-  std::map<AccelKind, BuiltAccelerator> accelerators;  // built on first use
+  std::string scene_name;                              // the scene's file name
+  std::map<AccelKind, BuiltAccelerator> accelerators;  // built on first use, by scene_job
+  SceneJob scene_job;                                  // a reload or a build, in the background
+  SceneLoader scene_loader;                            // what `r` reads the file with: load_scene
+  bool reload_again = false;                           // `r` came while a reload or a build ran
   RenderJob job;
   TimingJob timing;
   int window_width = 0, window_height = 0;  // the viewport, pixels
@@ -56,16 +63,22 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   ViewerSession(Scene scene, const ViewerSettings& settings);
 };
 
-bool busy(const ViewerSession& v);                                 // a render or timing is running
-const Accelerator& accelerator(ViewerSession& v, AccelKind kind);  // built on first use
+bool busy(const ViewerSession& v);  // a render, a timing, a reload or a build is running
 void request_render(ViewerSession& v, int step);  // start a pass with this preview step on the next tick
 // The camera moved: render at full size if the last full frame took at most kFullFrameBudgetMs,
 // else a coarse preview, refined once the camera rests.
 void camera_moved(ViewerSession& v);
 double frames_per_second(const ViewerSession& v);  // of the last full frame; 0 before the first
-void start_render(ViewerSession& v);              // cancel any timing and start the requested pass
+// Cancels any timing and starts the requested pass; if its accelerator is not built yet, starts
+// building it instead (the pass starts once the build is taken in by scene_job_finished).
+void start_render(ViewerSession& v);
 void write_images_when_ready(ViewerSession& v);   // `p`: now if the frame is complete, else after it
-void reload(ViewerSession& v);                    // `r`: a new scene, or the old one and a message
+// `r`: starts reading the scene file again in the background; while a reload or a build runs,
+// presses are gathered into one more reload after it.
+void reload(ViewerSession& v);
+// Takes in what the scene job finished: a new scene (the old one kept, and a message, if the
+// file cannot be used) or a built accelerator; then the reload asked for meanwhile, if any.
+void scene_job_finished(ViewerSession& v, PreparedScene prepared);
 void start_timing(ViewerSession& v);              // `t`
 void pass_finished(ViewerSession& v, const PassResult& pass);
 void timing_finished(ViewerSession& v, const TimingResult& result);
