@@ -10,6 +10,9 @@
 #include <mutex>
 #include <thread>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "scene/scene_file.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -127,6 +130,37 @@ TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one r
   CHECK(v.render_wanted);
   run_until_idle(v);
   CHECK(v.frame_complete);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: renders that cancel a timing say so once, however many start before it stops",
+          "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "cancel_once");
+  std::ofstream(dir / "many.scn") << many_spheres_scene();
+  ViewerSession v(load_file(dir / "many.scn"), small_settings(dir / "out"));
+  start_timing(v);
+  REQUIRE(v.timing.running());  // set before start_timing returns: the first render below cancels it
+  // stdout into a file for the while: the message is printed, not returned.
+  std::fflush(stdout);
+  const int saved = ::dup(STDOUT_FILENO);
+  const fs::path captured = dir / "stdout.txt";
+  const int file = ::open(captured.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ::dup2(file, STDOUT_FILENO);
+  // A drag: a render per mouse event. However soon the cancelled timing stops, the line must
+  // come exactly once (how many renders come before it stops depends on the machine, so a
+  // fast one may not repeat the line even without the fix; it can never print it twice with it).
+  for (int i = 0; i < 18; ++i) start_render(v);
+  std::fflush(stdout);
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  ::close(file);
+  v.job.cancel();
+  v.timing.cancel();
+  std::ifstream in(captured);
+  std::string line;
+  int said = 0;
+  while (std::getline(in, line)) said += line == "timing cancelled: a new render started";
+  CHECK(said == 1);
   fs::remove_all(dir);
 }
 
