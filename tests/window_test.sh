@@ -107,6 +107,23 @@ wait_image() {
   fail "$2: $diff pixels differ from $(basename "$1") after 5 s ($(identify -format '%wx%h' "$TMP/shot.png") capture)"
 }
 keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; return 0; }
+# quit_and_wait WHAT: presses q and waits up to 5 s for raycast to exit with status 0; sets
+# elapsed (ms from the key to the exit).
+quit_and_wait() {
+  xdotool key q
+  local start status
+  start=$(now_ms)
+  for _ in $(seq 250); do
+    kill -0 "$RAYCAST_PID" 2>/dev/null || break
+    sleep 0.02
+  done
+  elapsed=$(($(now_ms) - start))
+  kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 5 s after $1"
+  wait "$RAYCAST_PID"
+  status=$?
+  RAYCAST_PID=""
+  [ "$status" = 0 ] || fail "raycast exited with status $status after $1; stderr: $(cat "$TMP/stderr.txt")"
+}
 
 wait_title ' ms, [0-9]+ fps$' 15
 title | grep -q 'diffuse' || fail "the title '$(title)' does not name the diffuse mode"
@@ -175,18 +192,8 @@ capture "$TMP/shot.png"
 keep dragged
 pass "a left-button drag turns the view, then a full render follows: '$(title)'"
 
-xdotool key q
-start=$(now_ms)
-for _ in $(seq 100); do
-  kill -0 "$RAYCAST_PID" 2>/dev/null || break
-  sleep 0.05
-done
-kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 5 s after q"
-wait "$RAYCAST_PID"
-status=$?
-RAYCAST_PID=""
-[ "$status" = 0 ] || fail "raycast exited with status $status after q; stderr: $(cat "$TMP/stderr.txt")"
-pass "q: raycast exited with status 0 after $(($(now_ms) - start)) ms"
+quit_and_wait "q"
+pass "q: raycast exited with status 0 after $elapsed ms"
 echo "stdout of the window:"
 sed 's/^/  /' "$TMP/stdout.txt"
 
@@ -223,18 +230,7 @@ grep -q '^r: reloaded' "$TMP/stdout.txt" &&
 [ "$(grep -c '^r: a reload is running; reading the file again when it ends' "$TMP/stdout.txt")" = 1 ] ||
   fail "three presses of r during the reload did not print the 'reading again' line once: $(grep '^r:' "$TMP/stdout.txt")"
 pass "during the reload the window answers keys (h printed its help), and three more r presses gather into one"
-xdotool key q
-start=$(now_ms)
-for _ in $(seq 100); do
-  kill -0 "$RAYCAST_PID" 2>/dev/null || break
-  sleep 0.02
-done
-elapsed=$(($(now_ms) - start))
-kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 2 s after q during a reload"
-wait "$RAYCAST_PID"
-status=$?
-RAYCAST_PID=""
-[ "$status" = 0 ] || fail "raycast exited with status $status after q during a reload; stderr: $(cat "$TMP/stderr.txt")"
+quit_and_wait "q during a reload"
 grep -q 'quitting while the scene is read again' "$TMP/stderr.txt" ||
   fail "q did not come during the reload; stderr: $(cat "$TMP/stderr.txt")"
 [ "$elapsed" -le 1000 ] || fail "q during a reload took $elapsed ms to exit (at most 1000 ms)"
