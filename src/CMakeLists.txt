@@ -1,16 +1,23 @@
-# The libraries, lowest layer first: core <- gl <- viewer <- app, and the two programs; raycast_bench's
-# own code is a library over core (raycast_bench_lib), which the tests link too.
+# The libraries, lowest layer first: scene <- core <- gl <- viewer <- app, and the two programs;
+# raycast_bench's own code is a library over core (raycast_bench_lib), which the tests link too.
 
-# The renderer: math, shapes, accelerators, scenes, rendering. It includes no OpenGL header.
-# nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
-add_library(raycast_core STATIC
+# What a scene file becomes: math, image files, shapes, the .scn reader and the mesh loader. A
+# library of its own because the fuzz targets (tests/fuzz) need only this much, and their clang
+# build then compiles no accelerator or renderer.
+add_library(raycast_scene STATIC
   core/atomic_file.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
   core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
+  scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp)
+target_include_directories(raycast_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
+target_link_libraries(raycast_scene PUBLIC raycast_options Eigen3::Eigen nlohmann_json::nlohmann_json
+                                    PRIVATE assimp::assimp PkgConfig::STB)
+
+# The renderer: accelerators and rendering over the scene. It includes no OpenGL header.
+add_library(raycast_core STATIC
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh_wide.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
-  scene/camera.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp
   render/frame.cpp render/frame_files.cpp render/renderer.cpp render/worker_pool.cpp render/timing.cpp render/orbit.cpp)
-target_include_directories(raycast_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
 find_package(embree 3 CONFIG QUIET)
 if(embree_FOUND)
@@ -21,8 +28,7 @@ if(embree_FOUND)
 else()
   message(STATUS "raycast: Embree not found: --accel embree is not built in")
 endif()
-target_link_libraries(raycast_core PUBLIC raycast_options Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-                                   PRIVATE assimp::assimp PkgConfig::STB)
+target_link_libraries(raycast_core PUBLIC raycast_scene Threads::Threads)
 
 # Drawing with OpenGL: the display (texture + shaders + overlay), the headless contexts, GLEW.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
@@ -48,14 +54,17 @@ if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
 endif()
 target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 
-# The window: its GLUT-free session, keys, background jobs and overlay text, and the GLUT
+# The window: its GL-free session, keys, background jobs and overlay text (a library of their
+# own, so that the ThreadSanitizer build tests the jobs without linking Mesa), and the GLUT
 # window itself (the only file that includes GLUT).
+add_library(raycast_session STATIC
+  viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/camera_turn.cpp viewer/overlay_text.cpp
+  viewer/viewer_session.cpp)
+target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
-add_library(raycast_viewer STATIC
-  viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/camera_turn.cpp viewer/overlay_text.cpp
-  viewer/viewer_session.cpp viewer/glut_window.cpp)
-target_link_libraries(raycast_viewer PUBLIC raycast_gl PRIVATE GLUT::GLUT X11::X11)
+add_library(raycast_viewer STATIC viewer/glut_window.cpp)
+target_link_libraries(raycast_viewer PUBLIC raycast_session raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
 add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
