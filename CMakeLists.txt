@@ -6,6 +6,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RAYCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAYCAST_FUZZ "Build the libFuzzer targets (clang only); the tests are then only their runs (tests/fuzz)" OFF)
 option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -30,10 +31,25 @@ if(RAYCAST_SANITIZE)
                                                    -fno-omit-frame-pointer)
   target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(RAYCAST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAYCAST_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in everything we compile; the fuzz targets link libFuzzer itself.
+  target_compile_options(raycast_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 
+# The fuzzing build is a third build folder beside the Release and the ASan+UBSan ones
+# (scripts/test): it builds and tests only its own part.
 if(RAYCAST_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  if(RAYCAST_FUZZ)
+    add_subdirectory(tests/fuzz)
+  else()
+    add_subdirectory(tests)
+  endif()
 endif()

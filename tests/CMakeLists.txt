@@ -47,3 +47,6 @@ set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
 # message, where no X server can be started.
 add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>)
 set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
+
+# The fuzz targets' replay of their seeds (tests/fuzz; the libFuzzer runs are a build of their own).
+add_subdirectory(fuzz)
