@@ -6,6 +6,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RAYCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RAYCAST_TSAN "Build with ThreadSanitizer; the tests are then only the threads' tests (tests/tsan)" OFF)
 option(RAYCAST_FUZZ "Build the libFuzzer targets (clang only); the tests are then only their runs (tests/fuzz)" OFF)
 option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
 
@@ -31,6 +32,10 @@ if(RAYCAST_SANITIZE)
                                                    -fno-omit-frame-pointer)
   target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(RAYCAST_TSAN)
+  target_compile_options(raycast_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(raycast_options INTERFACE -fsanitize=thread)
+endif()
 if(RAYCAST_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "RAYCAST_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -43,11 +48,13 @@ endif()
 
 add_subdirectory(src)
 
-# The fuzzing build is a third build folder beside the Release and the ASan+UBSan ones
-# (scripts/test): it builds and tests only its own part.
+# The ThreadSanitizer and the fuzzing builds are third and fourth build folders beside the
+# Release and the ASan+UBSan ones (scripts/test): each builds and tests only its own part.
 if(RAYCAST_BUILD_TESTS)
   enable_testing()
-  if(RAYCAST_FUZZ)
+  if(RAYCAST_TSAN)
+    add_subdirectory(tests/tsan)
+  elseif(RAYCAST_FUZZ)
     add_subdirectory(tests/fuzz)
   else()
     add_subdirectory(tests)

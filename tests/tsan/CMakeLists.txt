@@ -1,0 +1,30 @@
+# The tests of the code that runs on several threads, in a ThreadSanitizer build of their own
+# (RAYCAST_TSAN, scripts/test's build-tsan/): the worker pool, the window's render and timing
+# jobs and its session, and the accelerators, whose BVH is built on both cores. None of them
+# links GL (Mesa's own races are not ours to find), and nothing else is built here.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# A target_clones function (the SIMD paths of src/accel) is picked by a resolver that runs while
+# the program is being loaded, before the TSan runtime has started, and GCC puts TSan's
+# function-entry hook in it too: the program dies before main. The files with clones go without
+# those hooks; their memory accesses are still checked, only their frames are missing from the
+# stacks of a report. Found by their text, so that a new file with clones is not missed.
+file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
+foreach(source IN LISTS sources)
+  file(STRINGS ${source} clones REGEX "target_clones")
+  if(clones)
+    set_source_files_properties(${source} DIRECTORY ${PROJECT_SOURCE_DIR}/src
+                                PROPERTIES COMPILE_OPTIONS --param=tsan-instrument-func-entry-exit=0)
+  endif()
+endforeach()
+
+add_executable(raycast_tsan_tests
+  ../test_main.cpp ../worker_pool_test.cpp ../render_job_test.cpp ../timing_job_test.cpp ../viewer_session_test.cpp
+  ../bvh_test.cpp ../accelerator_test.cpp)
+target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
+# RAYCAST_SANITIZE: the tests' lighter workloads for a sanitizer build (TSan is slower still than ASan).
+target_compile_definitions(raycast_tsan_tests PRIVATE
+  RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
+set_source_files_properties(../test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+catch_discover_tests(raycast_tsan_tests EXTRA_ARGS --warn NoTests)
