@@ -3,18 +3,13 @@
 #include <fstream>
 #include <stdexcept>
 
-#include <unistd.h>
+#include "../temp_dir.h"
 
 namespace raycast {
 namespace {
 
 struct ScratchFolder {
-  std::filesystem::path path;
-  ScratchFolder()
-      : path(std::filesystem::temp_directory_path() / ("raycast_fuzz_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
+  std::filesystem::path path = fresh_temp_dir("raycast_fuzz", "inputs");
   // The mesh loader's child process leaves with _exit, so only this process removes the folder.
   ~ScratchFolder() {
     std::error_code ignored;

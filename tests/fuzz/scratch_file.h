@@ -9,7 +9,7 @@
 
 namespace raycast {
 
-// The folder, made at the first call: the system's temporary folder, named after this process.
+// The folder, made at the first call in the system's temporary folder, named after this process.
 const std::filesystem::path& scratch_folder();
 
 // Writes the bytes to scratch_folder() / name, replacing what was there; returns its path.
