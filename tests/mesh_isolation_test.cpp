@@ -47,6 +47,7 @@ TEST_CASE("Broken meshes: each is a clear error at its scene line within seconds
   const Case cases[] = {
       {"no-end-header.ply", "the PLY header has no end_header line"},
       {"truncated-bunny.ply", "the PLY header has no end_header line"},
+      {"no-end-header-crlf.ply", "the PLY header has no end_header line"},
       {"segv-in-reader.ply", "the PLY header has no end_header line"},
       {"triangulate-assert.ply", "the reader (Assimp) failed: it aborted"},
       {"triangulate-assert.x", "the reader (Assimp) failed: it aborted"},

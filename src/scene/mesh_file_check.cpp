@@ -1,5 +1,6 @@
 #include "scene/mesh_file_check.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -80,6 +81,14 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
                           std::to_string(after_header) + " follow it: the file is cut short or damaged");
 }
 
+// What Assimp's PLY reader takes for its format: "ply" in any case, whatever follows (Windows
+// line ends too); it hangs on any of them just the same.
+bool starts_like_ply(const char magic[3]) {
+  for (int i = 0; i < 3; ++i)
+    if (std::tolower(static_cast<unsigned char>(magic[i])) != "ply"[i]) return false;
+  return true;
+}
+
 }  // namespace
 
 std::uintmax_t check_mesh_file(const std::string& file_path) {
@@ -88,9 +97,9 @@ std::uintmax_t check_mesh_file(const std::string& file_path) {
   if (error) refuse(file_path, error.message());
   if (file_bytes == 0) refuse(file_path, "the file is empty");
   std::ifstream in(file_path, std::ios::binary);
-  char magic[4] = {};
+  char magic[3] = {};
   in.read(magic, sizeof magic);
-  if (in.gcount() == 4 && std::string(magic, 4) == "ply\n") {
+  if (in.gcount() == 3 && starts_like_ply(magic)) {
     in.seekg(0);
     check_ply(file_path, in, file_bytes);
   }
