@@ -205,7 +205,8 @@ cp "$TMP/small.scn" "$TMP/reload.scn"
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
   "$RAYCAST" "$TMP/reload.scn" --accel bvh --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
 RAYCAST_PID=$!
-WID=$(timeout 10 xdotool search --sync --name '^raycast' | head -n1)
+# By its scene's name: the first window may not be gone from the server yet.
+WID=$(timeout 10 xdotool search --sync --name '^raycast .* reload\.scn' | head -n1)
 [ -n "$WID" ] || fail "no second raycast window appeared within 10 s; stderr: $(cat "$TMP/stderr.txt")"
 xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
 xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
