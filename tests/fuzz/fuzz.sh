@@ -33,10 +33,12 @@ case $name in
 esac
 [ -d "$root/tests/fuzz/corpus/$name" ] && seeds+=("$root/tests/fuzz/corpus/$name")
 
-# The longest input libFuzzer makes or reads (a longer seed is cut): the scene files are under
-# 2 KB; 64 KB holds every mesh fixture, and the start of the bunny and the torus knot.
+# The longest input libFuzzer makes or reads (a longer seed is cut): 4 KB is twice the longest
+# scene file (allowed 16 KB, inputs grew to 35 mesh lines, each a child process, and a 10-minute
+# run slowed from 175 to 29 inputs a second); 64 KB holds every mesh fixture, and the start of
+# the bunny and the torus knot.
 case $name in
-  scene_file) max_len=16384 ;;
+  scene_file) max_len=4096 ;;
   mesh_file) max_len=65536 ;;
   mesh_transfer) max_len=4096 ;;
 esac
