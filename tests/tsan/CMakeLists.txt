@@ -23,7 +23,7 @@ add_executable(raycast_tsan_tests
   ../test_main.cpp ../worker_pool_test.cpp ../render_job_test.cpp ../timing_job_test.cpp ../viewer_session_test.cpp
   ../bvh_test.cpp ../accelerator_test.cpp)
 target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
-# RAYCAST_SANITIZE: the tests' lighter workloads for a sanitizer build (TSan is slower still than ASan).
+# RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
 set_source_files_properties(../test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
