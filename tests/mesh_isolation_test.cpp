@@ -48,6 +48,7 @@ TEST_CASE("Broken meshes: each is a clear error at its scene line within seconds
       {"no-end-header.ply", "the PLY header has no end_header line"},
       {"truncated-bunny.ply", "the PLY header has no end_header line"},
       {"no-end-header-crlf.ply", "the PLY header has no end_header line"},
+      {"end-header-with-trailing-text.ply", "the PLY header has no end_header line"},
       {"segv-in-reader.ply", "the PLY header has no end_header line"},
       {"triangulate-assert.ply", "the reader (Assimp) failed: it aborted"},
       {"triangulate-assert.x", "the reader (Assimp) failed: it aborted"},
@@ -89,5 +90,21 @@ TEST_CASE("Broken meshes: an empty file, and a binary PLY that promises more tha
       CHECK(message.find(reason) != std::string::npos);
     }
   }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Broken meshes: the header check takes a good PLY with Windows line ends and a blank after end_header",
+          "[mesh][isolation]") {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("raycast_ply_crlf_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "triangle.ply", std::ios::binary)
+      << "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\n"
+         "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header \r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n"
+         "3 0 1 2\r\n";
+  std::ofstream(dir / "scene.scn") << "screen 8 6\ncamera 0 0 5 0.5\nmesh triangle.ply 0 0 0 1\n";
+  std::vector<std::string> warnings;
+  const Scene scene = load_scene((dir / "scene.scn").string(), warnings);
+  CHECK(scene.triangle_count == 1);
   std::filesystem::remove_all(dir);
 }

@@ -39,7 +39,7 @@ bool write_all(int fd, const char* data, std::size_t size) {
 }
 
 // The address space this process has mapped now, from /proc/self/statm (pages).
-std::uint64_t mapped_bytes() {
+[[maybe_unused]] std::uint64_t mapped_bytes() {
   unsigned long long pages = 0;
   if (FILE* statm = std::fopen("/proc/self/statm", "r")) {
     if (std::fscanf(statm, "%llu", &pages) != 1) pages = 0;
@@ -49,7 +49,7 @@ std::uint64_t mapped_bytes() {
 }
 
 [[noreturn]] void run_child(pid_t parent, int fd, const std::function<void(std::string&)>& work,
-                            const IsolationLimits& limits) {
+                            [[maybe_unused]] const IsolationLimits& limits) {
   // The handlers the parent installed for fatal signals (a test framework's, a sanitizer's) are
   // not the child's: it must die of the signal itself, so that the parent can name it.
   for (int fatal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) std::signal(fatal, SIG_DFL);

@@ -1,6 +1,7 @@
 #include "scene/mesh_file_check.h"
 
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -40,9 +41,20 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
   std::string header(kMaxHeaderBytes, '\0');
   in.read(&header[0], std::streamsize(header.size()));
   header.resize(std::size_t(in.gcount()));
-  const std::size_t end = header.find("\nend_header");
-  const std::size_t line_end = end == std::string::npos ? end : header.find('\n', end + 1);
-  if (end == std::string::npos || line_end == std::string::npos)
+  // The word alone on its line (trailing blanks and a Windows '\r' allowed): Assimp waits for
+  // that token, so "end_headerx" hangs it just as a missing line does (found by fuzzing).
+  std::size_t end = std::string::npos, line_end = std::string::npos;
+  for (std::size_t at = header.find("\nend_header"); at != std::string::npos; at = header.find("\nend_header", at + 1)) {
+    const std::size_t next = header.find('\n', at + 1);
+    if (next == std::string::npos) break;
+    const std::size_t word_end = at + std::strlen("\nend_header");
+    if (header.find_first_not_of(" \t\r", word_end) == next) {
+      end = at;
+      line_end = next;
+      break;
+    }
+  }
+  if (end == std::string::npos)
     refuse(file_path, "the PLY header has no end_header line: the file is cut short (an interrupted download?) "
                       "or not a PLY file");
   std::istringstream lines(header.substr(0, end));
