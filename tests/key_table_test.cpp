@@ -207,6 +207,9 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
     REQUIRE_FALSE(binding.description.empty());
     REQUIRE(help[row].find(binding.keys) != std::string::npos);
     REQUIRE(help[row].find(binding.description) != std::string::npos);
+    // The keys, at least two blanks, then the text: none runs into it (once "w a s d e c" did).
+    REQUIRE(help[row].rfind(binding.keys + "  ", 0) == 0);
+    CHECK(help[row].find(binding.description) == help[0].find(key_table()[0].description));  // one column
     std::size_t begin = 0;
     while (begin < binding.keys.size()) {
       const std::size_t end = std::min(binding.keys.find(' ', begin), binding.keys.size());

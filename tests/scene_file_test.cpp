@@ -12,6 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Catch::Contains;
+using Catch::Equals;
 using Catch::StartsWith;
 using raycast::Box3;
 using raycast::Ray;
@@ -351,9 +352,11 @@ TEST_CASE("Scene file: a bad orientation is an error at its line", "[scene][scen
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
   const std::string missing = kData + "/no_such_scene.scn";
-  REQUIRE_THROWS_WITH(raycast::load_scene(missing, warnings), StartsWith(missing + ":0: ") && Contains("no such file"));
+  // No line to name: the file, and the system's reason.
+  REQUIRE_THROWS_WITH(raycast::load_scene(missing, warnings),
+                      Equals(missing + ": cannot open the scene file: No such file or directory"));
   REQUIRE_THROWS_WITH(raycast::load_scene(kData, warnings),
-                      StartsWith(kData + ":0: ") && Contains("not a regular file"));
+                      Equals(kData + ": cannot open the scene file: not a regular file"));
 }
 
 // ---- meshes --------------------------------------------------------------------------------------

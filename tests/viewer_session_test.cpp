@@ -3,6 +3,7 @@
 // that interrupted a render resumes it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "scene/scene_file.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
+#include "viewer/overlay_text.h"
 #include "viewer/viewer_session.h"
 
 using namespace raycast;
@@ -316,5 +318,24 @@ TEST_CASE("Viewer session: a reload still running does not hold up quitting", "[
   }
   released.notify_all();
   CHECK(v.scene_job.wait_for(60));  // released, it ends (and the test can destroy the session)
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: after b the overlay shows no time until the new accelerator's frame ends",
+          "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "stale_time");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  run_until_idle(v);
+  REQUIRE(shown_render_stats(v));  // kdbvh's frame
+  v.state.accel = next_accel(v.state.accel);  // what b does, before its render starts
+  CHECK_FALSE(shown_render_stats(v));         // not kdbvh's time beside the new name
+  const std::vector<std::string> lines = overlay_lines("small.scn", v.state, 0, 0, status_text(v));
+  CHECK(std::find(lines.begin(), lines.end(), "render: rendering\xe2\x80\xa6") != lines.end());
+  request_render(v, 1);
+  run_until_idle(v);
+  REQUIRE(shown_render_stats(v));  // the new accelerator's own frame
+  CHECK(v.last_full_accel == v.state.accel);
   fs::remove_all(dir);
 }

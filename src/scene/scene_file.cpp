@@ -1,7 +1,9 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -108,13 +110,15 @@ int read_image_side(LineReader& reader, const std::string& what) {
 
 Scene SceneReader::read() {
   const std::string& path = scene_.path;
+  // No line to name yet: "FILE: ..." and the system's reason.
   std::error_code error;
-  if (!fs::exists(path, error)) throw SceneError(path + ":0: cannot open the scene file: no such file");
-  if (!fs::is_regular_file(path, error)) {
-    throw SceneError(path + ":0: cannot open the scene file: not a regular file");
-  }
+  if (!fs::exists(path, error))
+    throw SceneError(path + ": cannot open the scene file: " + (error ? error.message() : std::strerror(ENOENT)));
+  if (!fs::is_regular_file(path, error)) throw SceneError(path + ": cannot open the scene file: not a regular file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ":0: cannot open the scene file: it cannot be read");
+  if (!in)
+    throw SceneError(path + ": cannot open the scene file: " + (errno != 0 ? std::strerror(errno) : "it cannot be read"));
 
   std::string text;
   std::size_t line = 0;

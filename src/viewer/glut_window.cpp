@@ -76,8 +76,8 @@ void on_display() {
   }
   std::vector<std::string> lines;
   if (v.state.overlay) {
-    const double ms = v.last_full ? v.last_full->stats.render_ms : 0;
-    lines = overlay_lines(v.scene_name, v.state, ms, v.last_full ? rays_per_second(v.last_full->stats) : 0,
+    const std::optional<RenderStats> shown = shown_render_stats(v);
+    lines = overlay_lines(v.scene_name, v.state, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0,
                           status_text(v));
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);

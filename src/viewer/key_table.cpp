@@ -1,5 +1,6 @@
 #include "viewer/key_table.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
@@ -101,10 +102,10 @@ const std::vector<KeyRule>& key_rules() {
 constexpr const char* kDragKeys = "left drag";
 constexpr const char* kDragDescription = "turn the view";
 
-std::string help_line(const std::string& keys, const std::string& description) {
-  char line[160];
-  std::snprintf(line, sizeof line, "%-11s %s", keys.c_str(), description.c_str());
-  return line;
+// The keys in a column as wide as the widest, then two blanks, so that no row's keys run into
+// its text ("w a s d e c" is 11 characters).
+std::string help_line(const std::string& keys, const std::string& description, std::size_t keys_width) {
+  return keys + std::string(keys_width + 2 - keys.size(), ' ') + description;
 }
 
 }  // namespace
@@ -134,9 +135,11 @@ ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
 }
 
 std::vector<std::string> key_help_lines() {
+  std::size_t width = std::string(kDragKeys).size();
+  for (const KeyBinding& binding : key_table()) width = std::max(width, binding.keys.size());
   std::vector<std::string> lines;
-  for (const KeyBinding& binding : key_table()) lines.push_back(help_line(binding.keys, binding.description));
-  lines.push_back(help_line(kDragKeys, kDragDescription));
+  for (const KeyBinding& binding : key_table()) lines.push_back(help_line(binding.keys, binding.description, width));
+  lines.push_back(help_line(kDragKeys, kDragDescription, width));
   return lines;
 }
 

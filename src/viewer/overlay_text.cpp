@@ -18,7 +18,7 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
     std::snprintf(timing, sizeof timing, "render %.1f ms (%.0f fps), %.2f Mrays/s", render_ms, 1000.0 / render_ms,
                   rays_per_s / 1e6);
   else
-    std::snprintf(timing, sizeof timing, "render: not finished yet");
+    std::snprintf(timing, sizeof timing, "render: rendering\xe2\x80\xa6");
   lines.push_back(timing);
   if (!status.empty()) lines.push_back(status);
   const std::string help_keys = keys_for(KeyTopic::kHelp);

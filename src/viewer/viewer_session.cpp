@@ -42,6 +42,11 @@ double frames_per_second(const ViewerSession& v) {
   return v.last_full && v.last_full->stats.render_ms > 0 ? 1000.0 / v.last_full->stats.render_ms : 0.0;
 }
 
+std::optional<RenderStats> shown_render_stats(const ViewerSession& v) {
+  if (!v.last_full || v.last_full_accel != v.state.accel) return std::nullopt;
+  return v.last_full->stats;
+}
+
 void start_render(ViewerSession& v) {
   if (v.timing.running()) {
     // Said once: while the cancelled timing finishes its pass, a moving camera starts more renders.
@@ -59,6 +64,7 @@ void start_render(ViewerSession& v) {
   v.render_height = v.window_height;
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
+  v.pass_accel = v.state.accel;
   v.job.start(*v.scene, v.state.camera, *built->second.structure, v.render_width, v.render_height, v.pass_step);
 }
 
@@ -158,6 +164,7 @@ void pass_finished(ViewerSession& v, const PassResult& pass) {
   }
   if (pass.preview_step != 1) return;
   v.last_full = pass;
+  v.last_full_accel = v.pass_accel;
   v.frame_complete = true;
   v.message.clear();
   if (!v.settings.quiet || v.print_next_time)

@@ -55,6 +55,8 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   bool frame_complete = false;          // the shown frame is one full pass
   bool image_stale = true;              // upload a new snapshot before drawing
   std::optional<PassResult> last_full;  // the last complete full pass
+  AccelKind pass_accel = AccelKind::kLinear;       // what the running (or last started) pass traces with
+  AccelKind last_full_accel = AccelKind::kLinear;  // ... and what last_full traced with
   std::string message;                  // the overlay's status when idle
   std::string title;                    // what the title shows now
   bool quitting = false;
@@ -69,6 +71,9 @@ void request_render(ViewerSession& v, int step);  // start a pass with this prev
 // else a coarse preview, refined once the camera rests.
 void camera_moved(ViewerSession& v);
 double frames_per_second(const ViewerSession& v);  // of the last full frame; 0 before the first
+// The last full frame's stats if it was traced with the accelerator now chosen; after `b`, none
+// until the new one's frame ends (the overlay says "rendering…" rather than another's time).
+std::optional<RenderStats> shown_render_stats(const ViewerSession& v);
 // Cancels any timing and starts the requested pass; if its accelerator is not built yet, starts
 // building it instead (the pass starts once the build is taken in by scene_job_finished).
 void start_render(ViewerSession& v);
