@@ -40,6 +40,7 @@ TEST_CASE("Options: no arguments give the default scene and every default", "[op
   CHECK(options.depth_range.near_t == 5.0);
   CHECK(options.depth_range.far_t == 9.0);
   CHECK_FALSE(options.quiet);
+  CHECK_FALSE(options.strict);
   CHECK_FALSE(options.help);
   CHECK_FALSE(options.write_dir);
   CHECK_FALSE(options.time_passes);
@@ -52,7 +53,8 @@ TEST_CASE("Options: no arguments give the default scene and every default", "[op
 TEST_CASE("Options: every option sets its own field", "[options]") {
   const Options options =
       parse({"--accel", "linear", "--size", "640x480", "--threads", "3", "--depth-range", "1.5", "20", "--write",
-             "out/dir", "--time", "4", "--json", "--headless=egl", "--keys", "2b", "--overlay", "--quiet", "--help"});
+             "out/dir", "--time", "4", "--json", "--headless=egl", "--keys", "2b", "--overlay", "--quiet", "--strict",
+             "--help"});
   CHECK(options.scene_path == kDefaultScene);
   CHECK(options.accel == AccelKind::kLinear);
   CHECK(options.width == 640);
@@ -67,6 +69,7 @@ TEST_CASE("Options: every option sets its own field", "[options]") {
   CHECK(options.keys == "2b");
   CHECK(options.overlay);
   CHECK(options.quiet);
+  CHECK(options.strict);
   CHECK(options.help);
   CHECK(parse({"--accel", "kdbvh"}).accel == AccelKind::kKdBvh);
   CHECK(parse({"--accel", "bvh"}).accel == AccelKind::kBvh);
@@ -251,7 +254,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
       "--accel linear|kdbvh|bvh",
 #endif
       "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
-      "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--help"};
+      "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--strict", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
@@ -263,6 +266,6 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   CHECK(listed == expected);
   // And every option listed is one that parses (the arguments here are examples).
   CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--write", "d",
-                     "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--help"}) ==
+                     "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--strict", "--help"}) ==
         "(accepted)");
 }

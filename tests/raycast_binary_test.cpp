@@ -284,3 +284,28 @@ TEST_CASE("raycast --fly N --json: N frames on the orbit, their times and the me
   CHECK(fly.at("median_fps").get<double>() == Approx(1000.0 / fly.at("median_ms").get<double>()));
   fs::remove_all(dir);
 }
+
+TEST_CASE("raycast: a scene's warnings end in one summary line, also with --quiet, and --strict makes them errors",
+          "[e2e][errors][strict]") {
+  const fs::path dir = fresh_dir("strict");
+  const std::string scene = (dir / "odd.scn").string();
+  write_text(scene, "screen 16 12\ncamera 0 0 5 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\nfrobnicate 1 2\nsphere 0 0 0 1\n");
+  const RunResult tolerant = run_raycast("'" + scene + "' --quiet --write '" + (dir / "out").string() + "'", dir);
+  CHECK(tolerant.status == 0);
+  CHECK_THAT(tolerant.err, Catch::Contains("warning: " + scene + ":4: unknown command 'frobnicate' skipped"));
+  CHECK_THAT(tolerant.err,
+             Catch::EndsWith("raycast: 1 warning in " + scene + ": the picture may not be what the file means\n"));
+  CHECK(fs::exists(dir / "out" / "render.json"));
+
+  const RunResult strict =
+      run_raycast("'" + scene + "' --strict --write '" + (dir / "strict_out").string() + "'", dir);
+  CHECK(strict.status == 2);
+  CHECK_THAT(strict.err, Catch::Contains("raycast: error (--strict): " + scene + ":4: unknown command"));
+  CHECK_FALSE(fs::exists(dir / "strict_out"));
+
+  write_text(scene, "screen 16 12\ncamera 0 0 5 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\nsphere 0 0 0 1\n");  // clean
+  const RunResult clean = run_raycast("'" + scene + "' --strict --quiet --write '" + (dir / "out").string() + "'", dir);
+  CHECK(clean.status == 0);
+  CHECK(clean.err.empty());
+  fs::remove_all(dir);
+}

@@ -238,6 +238,23 @@ TEST_CASE("Scene file: a number with trailing characters reads as its leading nu
   REQUIRE_THAT(file.warnings[0], StartsWith(file.path + ":3: ") && Contains("'2.900874b'"));
 }
 
+TEST_CASE("Scene file: a number whose trailing text looks like more of it is an error at its line",
+          "[scene][scene_file]") {
+  // A letter O or l for a digit, or a decimal comma: read leniently, each would quietly give
+  // another number (400x3 instead of 400x300, 2 instead of 2.4).
+  for (const char* typo : {"screen 400 3OO\n", "screen 1O 10\n", "screen 2l 10\n"}) {
+    SceneText file(typo + kCamera);
+    INFO(typo);
+    REQUIRE_THROWS_WITH(file.load(), StartsWith(file.path + ":1: ") && Contains("looks like more of the number"));
+  }
+  SceneText comma(kCamera + kBrdf + "sphere 0 0 0 2,4\n");
+  REQUIRE_THROWS_WITH(comma.load(), StartsWith(comma.path + ":3: ") && Contains("'2,4'") && Contains("decimal comma"));
+  // A lone trailing comma, as real course files have, stays a warning.
+  SceneText trailing(kCamera + kBrdf + "sphere 0 0 0 1.0,\n");
+  REQUIRE(trailing.load().shapes.size() == 1);
+  REQUIRE(trailing.warnings.size() == 1);
+}
+
 TEST_CASE("Scene file: values after those a command takes are ignored, with a warning", "[scene][scene_file]") {
   SceneText file("screen 10 20 30\n" + kCamera + kBrdf + "sphere 1 2 3 0.5 0\n");
   const Scene scene = file.load();

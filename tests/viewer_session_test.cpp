@@ -339,3 +339,29 @@ TEST_CASE("Viewer session: after b the overlay shows no time until the new accel
   CHECK(v.last_full_accel == v.state.accel);
   fs::remove_all(dir);
 }
+
+TEST_CASE("Viewer session: a reload notes its warnings in the overlay, and with --strict they fail it",
+          "[viewer][session][strict]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "reload_warnings");
+  const fs::path path = dir / "scene.scn";
+  std::ofstream(path) << kSmallScene;
+  ViewerSettings settings = small_settings(dir / "out");
+  ViewerSession v(load_file(path), settings);
+  CHECK(warnings_notice(v).empty());
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\nfrobnicate\nsphere 0 0 0 1\n";
+  reload(v);
+  finish_scene_job(v);
+  CHECK(v.scene->shapes.size() == 1);
+  CHECK(warnings_notice(v) == "1 warning (see terminal); any key hides this");
+
+  settings.strict = true;
+  ViewerSession strict(load_file(dir / "scene.scn"), settings);  // (the file's warning, read by the test)
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nfrobnicate\nsphere 0 0 0 1\nsphere 2 0 0 1\n";
+  reload(strict);
+  finish_scene_job(strict);
+  CHECK(strict.scene->shapes.size() == 1);  // the old scene kept
+  CHECK(strict.message == "reload failed (see terminal)");
+  v.job.cancel();
+  strict.job.cancel();
+  fs::remove_all(dir);
+}

@@ -28,6 +28,7 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   settings.threads = options.threads;
   settings.depth_range = options.depth_range;
   settings.quiet = options.quiet;
+  settings.strict = options.strict;
   return settings;
 }
 
@@ -57,7 +58,13 @@ int main(int argc, char* argv[]) {
       std::fprintf(stderr, "raycast: %s\n", error.what());
       return kExitBadInput;
     }
-    for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    if (!warnings.empty()) {
+      const char* kind = options.strict ? "raycast: error (--strict)" : "warning";
+      for (const std::string& warning : warnings) std::fprintf(stderr, "%s: %s\n", kind, warning.c_str());
+      if (options.strict) return kExitBadInput;
+      // Also with --quiet: a tolerated typo can change the picture.
+      std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());
+    }
     // Refused before a buffer is allocated, rather than failing halfway through a render.
     if (const std::optional<std::uint64_t> available = available_memory_bytes()) {
       if (const std::optional<std::string> too_big = image_too_big(image_size(options, scene), *available)) {
@@ -70,7 +77,8 @@ int main(int argc, char* argv[]) {
     if (options.fly_frames) return run_fly(scene, options);
     if (options.headless) return run_headless(scene, options, argv[0]);
     if (options.write_dir) return write_images(scene, options);
-    const ViewerSettings settings = viewer_settings(options, scene);
+    ViewerSettings settings = viewer_settings(options, scene);
+    settings.warning_count = warnings.size();
     return run_window(std::move(scene), settings, argv[0], argc, argv);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "raycast: internal error: %s\n", error.what());

@@ -85,6 +85,8 @@ const std::vector<OptionSpec>& option_table() {
       {"--overlay", "", "with --headless: draw the text overlay too", 0,
        [](Options& o, const Words&) { o.overlay = true; }},
       {"--quiet", "", "no progress bar and no summary lines", 0, [](Options& o, const Words&) { o.quiet = true; }},
+      {"--strict", "", "every warning about the scene file is an error (exit 2): for checking your own scenes", 0,
+       [](Options& o, const Words&) { o.strict = true; }},
       {"--help", "", "show this help and exit", 0, [](Options& o, const Words&) { o.help = true; }},
   };
   return table;

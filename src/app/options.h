@@ -24,6 +24,7 @@ struct Options {
   int threads = 0;                       // --threads; 0 = all cores
   DepthRange depth_range;                // --depth-range NEAR FAR
   bool quiet = false;                    // --quiet: no progress bar or summary lines
+  bool strict = false;                   // --strict: the scene file's warnings are errors
   bool help = false;                     // --help
   std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
   std::optional<int> time_passes;        // --time P: the timing table of every accelerator

@@ -5,6 +5,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <utility>
 
 #include "scene/scene_file.h"
@@ -23,6 +24,15 @@ std::size_t leading_number(const std::string& token, double& value) {
   errno = 0;
   value = std::strtod(begin, &end);
   return static_cast<std::size_t>(end - begin);
+}
+
+// Trailing text after a number that is most likely a typo inside it rather than junk after it:
+// a letter that looks like a digit (`3OO`, `1O`, `2l`) or a comma before a digit (`2,4`). Other
+// letters (`2.900874b`, in a real course file) and a lone comma (`1.0,`) are tolerated.
+bool looks_like_more_digits(const std::string& rest) {
+  if (rest.empty()) return false;
+  if (std::strchr("OoIl", rest[0]) != nullptr) return true;
+  return rest[0] == ',' && rest.size() > 1 && std::isdigit(static_cast<unsigned char>(rest[1]));
 }
 
 }  // namespace
@@ -75,8 +85,12 @@ double LineReader::next_number(const std::string& what) {
          "overflow the intersection arithmetic and quietly give a wrong picture), found " + quoted(token));
   }
   if (used < token.size()) {
-    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(token.substr(used)) +
-         ")");
+    const std::string rest = token.substr(used);
+    if (looks_like_more_digits(rest))
+      fail("expected " + what + " (a number), found " + quoted(token) + ": " + quoted(rest) +
+           " after the digits looks like more of the number (a letter O or l for a digit, a decimal comma), so " +
+           token.substr(0, used) + " is probably not what was meant; write it with digits and a point");
+    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(rest) + ")");
   }
   ++next_;
   return value;

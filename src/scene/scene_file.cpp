@@ -332,6 +332,11 @@ std::optional<fs::path> SceneReader::resolve(const std::string& file) const {
 
 }  // namespace
 
+std::string warnings_summary(const std::string& path, std::size_t warning_count) {
+  return std::to_string(warning_count) + (warning_count == 1 ? " warning" : " warnings") + " in " + path +
+         ": the picture may not be what the file means";
+}
+
 Scene load_scene(const std::string& path, std::vector<std::string>& warnings) {
   return SceneReader(path, warnings).read();
 }

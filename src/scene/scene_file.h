@@ -19,4 +19,8 @@ class SceneError : public std::runtime_error {
 // add one line each to warnings, each starting with "FILE:LINE: ". Throws SceneError.
 Scene load_scene(const std::string& path, std::vector<std::string>& warnings);
 
+// The line printed after a scene's warnings, so that they are not lost among other output:
+// "N warnings in FILE: the picture may not be what the file means".
+std::string warnings_summary(const std::string& path, std::size_t warning_count);
+
 }  // namespace raycast

@@ -79,6 +79,7 @@ void on_display() {
     const std::optional<RenderStats> shown = shown_render_stats(v);
     lines = overlay_lines(v.scene_name, v.state, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0,
                           status_text(v));
+    if (const std::string notice = warnings_notice(v); !notice.empty()) lines.insert(lines.begin() + 1, notice);
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
@@ -98,6 +99,10 @@ void on_reshape(int width, int height) {
 void on_key(unsigned char key, int, int) {
   ViewerSession& v = g_window->session;
   if (v.quitting) return;
+  if (v.warnings_to_show > 0) {  // the first key after a load acknowledges its warnings
+    v.warnings_to_show = 0;
+    glutPostRedisplay();
+  }
   switch (handle_key(v.state, key, busy(v))) {
     case ViewerAction::kNone: return;
     case ViewerAction::kRedraw:

@@ -22,6 +22,7 @@ ViewerSession::ViewerSession(Scene scene_, const ViewerSettings& settings_)
   state.camera = scene->camera;
   window_width = render_width = settings.width;
   window_height = render_height = settings.height;
+  warnings_to_show = settings.warning_count;
 }
 
 bool busy(const ViewerSession& v) { return v.job.running() || v.timing.running() || v.scene_job.running(); }
@@ -111,7 +112,10 @@ void reload(ViewerSession& v) {
 namespace {
 
 void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
-  for (const std::string& warning : prepared.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  const bool strict_failure = v.settings.strict && !prepared.warnings.empty() && prepared.error.empty();
+  const char* kind = v.settings.strict ? "raycast: error (--strict)" : "warning";
+  for (const std::string& warning : prepared.warnings) std::fprintf(stderr, "%s: %s\n", kind, warning.c_str());
+  if (strict_failure) prepared.error = warnings_summary(v.scene->path, prepared.warnings.size()) + " (--strict)";
   if (!prepared.error.empty()) {
     std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
     v.message = "reload failed (see terminal)";
@@ -124,6 +128,9 @@ void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
   v.accelerators.emplace(prepared.kind, std::move(prepared.built));
   v.state.camera = v.scene->camera;
   v.message = "reloaded";
+  v.warnings_to_show = prepared.warnings.size();
+  if (!prepared.warnings.empty())
+    std::fprintf(stderr, "raycast: %s\n", warnings_summary(v.scene->path, prepared.warnings.size()).c_str());
   std::printf("r: reloaded %s (%zu shapes) in %.2f s\n", v.scene->path.c_str(), v.scene->shapes.size(),
               prepared.seconds);
   request_render(v, 1);
@@ -216,6 +223,12 @@ std::string status_text(const ViewerSession& v) {
     status += (status.empty() ? "" : ", ") + std::string(text);
   }
   return status.empty() ? v.message : status;
+}
+
+std::string warnings_notice(const ViewerSession& v) {
+  if (v.warnings_to_show == 0) return "";
+  return std::to_string(v.warnings_to_show) + (v.warnings_to_show == 1 ? " warning" : " warnings") +
+         " (see terminal); any key hides this";
 }
 
 std::string title_text(const ViewerSession& v) {

@@ -58,6 +58,7 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   AccelKind pass_accel = AccelKind::kLinear;       // what the running (or last started) pass traces with
   AccelKind last_full_accel = AccelKind::kLinear;  // ... and what last_full traced with
   std::string message;                  // the overlay's status when idle
+  std::size_t warnings_to_show = 0;     // the scene file's warnings, noted in the overlay until a key
   std::string title;                    // what the title shows now
   bool quitting = false;
 
@@ -88,6 +89,8 @@ void start_timing(ViewerSession& v);              // `t`
 void pass_finished(ViewerSession& v, const PassResult& pass);
 void timing_finished(ViewerSession& v, const TimingResult& result);
 std::string status_text(const ViewerSession& v);  // the overlay's status line
+// "N warnings (see terminal)" while the last read scene's warnings are unacknowledged, else "".
+std::string warnings_notice(const ViewerSession& v);
 std::string title_text(const ViewerSession& v);   // the window title
 
 }  // namespace raycast

@@ -1,6 +1,7 @@
 // What the window is started with: the command line's choices that it needs, and nothing else.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "accel/accel_kinds.h"
@@ -16,6 +17,8 @@ struct ViewerSettings {
   DepthRange depth_range;               // t shown black and white in the depth image
   bool quiet = false;                   // no render times on stdout
   std::string write_dir = "out";        // where `p` writes
+  bool strict = false;                  // --strict: a reload whose file has warnings fails
+  std::size_t warning_count = 0;        // the first load's warnings, noted in the overlay
 };
 
 }  // namespace raycast
