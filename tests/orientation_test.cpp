@@ -17,7 +17,8 @@ constexpr double kDegree = EIGEN_PI / 180.0;
 
 // The orientation spec as it would follow the numbers of line 7 of orient.scn.
 Quat orientation_of(const std::string& spec, std::vector<std::string>& warnings) {
-  LineReader reader("orient.scn", 7, raycast::split_tokens("camera " + spec), warnings);
+  raycast::GroupedWarnings grouped(warnings);
+  LineReader reader("orient.scn", 7, raycast::split_tokens("camera " + spec), grouped);
   return raycast::parse_orientation(reader);
 }
 

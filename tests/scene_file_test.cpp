@@ -262,9 +262,9 @@ TEST_CASE("Scene file: values after those a command takes are ignored, with a wa
   REQUIRE(scene.height == 20);
   REQUIRE(scene.shapes.size() == 1);
   require_box(scene.shapes[0]->bounds(), Vec3(0.5, 1.5, 2.5), Vec3(1.5, 2.5, 3.5));
-  REQUIRE(file.warnings.size() == 2);
-  REQUIRE_THAT(file.warnings[0], StartsWith(file.path + ":1: screen: ") && Contains("'30'"));
-  REQUIRE_THAT(file.warnings[1], StartsWith(file.path + ":4: sphere: ") && Contains("'0'"));
+  // One kind of oddity: one warning listing both lines, in the first one's words.
+  REQUIRE(file.warnings.size() == 1);
+  REQUIRE(file.warnings[0] == file.path + ":1,4: screen: ignored extra values '30' (and the like on 1 more line)");
 }
 
 TEST_CASE("Scene file: an unknown command is skipped with one warning listing all its lines", "[scene][scene_file]") {
@@ -529,4 +529,18 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
     }
     REQUIRE(loaded > 0);  // the fuzz reaches scenes that load, not only early errors
   }
+}
+
+TEST_CASE("Scene file: the same kind of warning on many lines is one warning listing the lines",
+          "[scene][scene_file]") {
+  std::string text = kCamera + kBrdf;  // lines 1 and 2
+  for (int i = 0; i < 13; ++i) text += "sphere " + std::to_string(3 * i) + " 0 0 1 0\n";  // lines 3..15: an extra 0
+  text += "sphere 0 9 0 2.5x\n";                                                        // line 16: another kind
+  SceneText file(text);
+  const Scene scene = file.load();
+  REQUIRE(scene.shapes.size() == 14);
+  REQUIRE(file.warnings.size() == 2);
+  CHECK(file.warnings[0] == file.path + ":3,4,5,6,7,8,9,10,11,12,...: sphere: ignored extra values '0' " +
+                                "(and the like on 12 more lines)");
+  CHECK_THAT(file.warnings[1], StartsWith(file.path + ":16: sphere: read '2.5x' as 2.5"));
 }

@@ -59,7 +59,7 @@ std::string quoted(const std::string& token) {
 }
 
 LineReader::LineReader(std::string file, std::size_t line, std::vector<std::string> tokens,
-                       std::vector<std::string>& warnings)
+                       GroupedWarnings& warnings)
     : file_(std::move(file)), line_(line), tokens_(std::move(tokens)), warnings_(&warnings) {
   if (tokens_.empty()) tokens_.emplace_back();
 }
@@ -90,7 +90,7 @@ double LineReader::next_number(const std::string& what) {
       fail("expected " + what + " (a number), found " + quoted(token) + ": " + quoted(rest) +
            " after the digits looks like more of the number (a letter O or l for a digit, a decimal comma), so " +
            token.substr(0, used) + " is probably not what was meant; write it with digits and a point");
-    warn("read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(rest) + ")");
+    warn("trailing text", "read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(rest) + ")");
   }
   ++next_;
   return value;
@@ -143,7 +143,7 @@ void LineReader::ignore_rest() {
   for (std::size_t i = next_; i < tokens_.size() && rest.size() <= kQuotedLength; ++i) {
     rest += (i > next_ ? " " : "") + tokens_[i];
   }
-  warn("ignored extra values " + quoted(rest));
+  warn("extra values", "ignored extra values " + quoted(rest));
   next_ = tokens_.size();
 }
 
@@ -151,8 +151,8 @@ void LineReader::fail(const std::string& message) const {
   throw SceneError(where() + ": " + command() + ": " + message);
 }
 
-void LineReader::warn(const std::string& message) const {
-  warnings_->push_back(where() + ": " + command() + ": " + message);
+void LineReader::warn(const std::string& kind, const std::string& message) const {
+  warnings_->add(file_, line_, kind, command() + ": " + message);
 }
 
 }  // namespace raycast

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "scene/warning_tally.h"
 
 namespace raycast {
 
@@ -25,7 +26,7 @@ constexpr double kLargestSceneNumber = 1e100;
 
 class LineReader {
  public:
-  LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, std::vector<std::string>& warnings);
+  LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, GroupedWarnings& warnings);
 
   const std::string& command() const { return tokens_[0]; }
   std::string where() const;  // "FILE:LINE"
@@ -53,14 +54,15 @@ class LineReader {
   void ignore_rest();
 
   [[noreturn]] void fail(const std::string& message) const;  // "FILE:LINE: COMMAND: message"
-  void warn(const std::string& message) const;               // the same, into warnings
+  // The same, into the warnings; those of one kind (a short name) on many lines become one.
+  void warn(const std::string& kind, const std::string& message) const;
 
  private:
   std::string file_;                    // scene file path as given, for messages
   std::size_t line_;                    // 1-based line number in that file
   std::vector<std::string> tokens_;     // the command and its values
   std::size_t next_ = 1;                // index of the next token to read
-  std::vector<std::string>* warnings_;  // where tolerated oddities are reported
+  GroupedWarnings* warnings_;           // where tolerated oddities are reported
 };
 
 }  // namespace raycast

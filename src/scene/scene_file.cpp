@@ -14,6 +14,7 @@
 #include "scene/mesh_loader.h"
 #include "scene/orientation.h"
 #include "scene/line_reader.h"
+#include "scene/warning_tally.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
@@ -24,35 +25,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kListedLines = 10;  // a warning names at most this many line numbers
-
-// The lines where one kind of tolerated oddity happened, reported together in one warning.
-struct LineTally {
-  std::size_t count = 0;           // how many times it happened
-  std::size_t line_count = 0;      // on how many distinct lines
-  std::vector<std::size_t> lines;  // the first kListedLines of those lines
-  std::size_t last_line = 0;       // the latest line added, 0 before any
-  std::size_t warning = 0;         // index of its warning, rewritten as lines are added
-
-  void add(std::size_t line) {
-    if (line != last_line) {
-      last_line = line;
-      ++line_count;
-      if (lines.size() < kListedLines) lines.push_back(line);
-    }
-    ++count;
-  }
-  std::string line_list() const {
-    std::string text;
-    for (std::size_t i = 0; i < lines.size(); ++i) text += (i ? "," : "") + std::to_string(lines[i]);
-    return line_count > lines.size() ? text + ",..." : text;
-  }
-};
-
 class SceneReader {
  public:
   SceneReader(const std::string& path, std::vector<std::string>& warnings)
-      : warnings_(warnings), folder_(fs::path(path).parent_path()) {
+      : warnings_(warnings), grouped_(warnings), folder_(fs::path(path).parent_path()) {
     scene_.path = path;
   }
 
@@ -82,6 +58,7 @@ class SceneReader {
 
   Scene scene_;
   std::vector<std::string>& warnings_;
+  GroupedWarnings grouped_;  // the line reader's warnings, one per kind
   fs::path folder_;                      // the scene file's folder, where meshes are looked for first
   std::optional<std::size_t> material_;  // index of the current material, none before brdf/light
   bool has_camera_ = false;
@@ -141,7 +118,7 @@ void SceneReader::read_line(const std::string& text, std::size_t line) {
     note_unknown(tokens[0], line);
     return;
   }
-  LineReader reader(scene_.path, line, std::move(tokens), warnings_);
+  LineReader reader(scene_.path, line, std::move(tokens), grouped_);
   (this->*command->second)(reader);
 }
 
@@ -297,7 +274,7 @@ void SceneReader::mesh(LineReader& reader) {
 
 std::size_t SceneReader::current_material(const LineReader& reader) {
   if (!material_) {
-    reader.warn("shapes before any brdf or light get the default grey material");
+    reader.warn("default material", "shapes before any brdf or light get the default grey material");
     material_ = scene_.materials.size();
     scene_.materials.emplace_back();
   }
