@@ -48,3 +48,54 @@ TEST_CASE("Camera turn: an unnormalised orientation keeps its norm", "[viewer][c
   const Quat course(0.7, 0.7, 0.1, 0.0);  // norm 0.99499, as non-unit as course files get and more
   REQUIRE(std::abs(turned_orientation(course, 0.3, -0.2).norm() - course.norm()) < 1e-12);
 }
+
+namespace {
+
+// Where the point p lies in the camera's own axes: right, up and forward components of p - eye.
+Vec3 in_camera_axes(const Camera& camera, const Vec3& p) {
+  const Quat& q = camera.orientation;
+  const Vec3 d = p - camera.eye;
+  return Vec3(d.dot(q * Vec3::UnitX()), d.dot(q * Vec3::UnitY()), d.dot(-(q * Vec3::UnitZ())));
+}
+
+}  // namespace
+
+TEST_CASE("Camera orbit: the centre keeps its distance and its place in the camera's view", "[viewer][camera]") {
+  Camera camera;
+  camera.eye = Vec3(0.5, -8, 2);
+  camera.orientation = turned_orientation(kLookAlongY, 0.1, -0.2);
+  const Vec3 centre(1, 2, 0.5);  // not on the axis of the view: off-centre in the picture
+  const Vec3 before = in_camera_axes(camera, centre);
+  for (const auto& [yaw, pitch] : {std::pair{0.3, 0.0}, {0.0, -0.4}, {-1.2, 0.7}, {2.5, 1.1}}) {
+    const Camera orbited = orbited_camera(camera, centre, yaw, pitch);
+    INFO("yaw " << yaw << ", pitch " << pitch);
+    REQUIRE(std::abs((orbited.eye - centre).norm() - (camera.eye - centre).norm()) < 1e-12);
+    require_vector(in_camera_axes(orbited, centre), before);
+    REQUIRE((orbited.eye - camera.eye).norm() > 1e-3);  // it did move
+  }
+}
+
+TEST_CASE("Camera orbit: a quarter yaw about a centre ahead swings the eye round it in the ground plane",
+          "[viewer][camera]") {
+  // The eye 5 units behind the centre along -y, looking +y. A positive yaw (as for a drag to
+  // the left) turns everything a quarter turn counter-clockwise seen from above: the eye goes
+  // from -y of the centre to +x of it, and then looks along -x, at the centre.
+  Camera camera;
+  camera.eye = Vec3(0, -5, 0);
+  camera.orientation = kLookAlongY;
+  const Camera orbited = orbited_camera(camera, Vec3::Zero(), kPi / 2, 0);
+  require_vector(orbited.eye, Vec3(5, 0, 0));
+  require_vector(forward_of(orbited.orientation), Vec3(-1, 0, 0));
+  require_vector(up_of(orbited.orientation), Vec3(0, 0, 1));
+}
+
+TEST_CASE("Camera orbit: a positive pitch takes the eye below the centre, looking up at it", "[viewer][camera]") {
+  Camera camera;
+  camera.eye = Vec3(0, -5, 0);
+  camera.orientation = kLookAlongY;
+  const Camera orbited = orbited_camera(camera, Vec3::Zero(), kPi / 6, 0);
+  const Camera tilted = orbited_camera(camera, Vec3::Zero(), 0, kPi / 6);
+  require_vector(tilted.eye, Vec3(0, -5 * std::sqrt(3.0) / 2, -2.5));
+  require_vector(forward_of(tilted.orientation), Vec3(0, std::sqrt(3.0) / 2, 0.5));
+  REQUIRE(orbited.eye.z() == Approx(0).margin(1e-12));  // yaw alone keeps the height
+}

@@ -246,3 +246,45 @@ TEST_CASE("raycast --headless --accel linear --keys 2b: the key handler picks th
   CHECK(nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("accel") == "kdbvh");
   fs::remove_all(dir);
 }
+
+TEST_CASE("raycast --headless --keys: l's camera line given back to --camera renders the same images bit for bit",
+          "[display][e2e][camera]") {
+  const fs::path dir = fresh_dir("camera_round_trip");
+  // The default scene: its `x 76` orientation has irrational quaternion parts, and the keys
+  // turn nothing but move the eye to places no short decimal names (0.1 steps from -6.6).
+  const std::string scene = "'" RAYCAST_SOURCE_DIR "/scenes/testscene.scn'";
+  const RunResult moved = run_raycast(scene + " --headless --size 96x72 --quiet --keys 'wwd+ea-l' --write '" +
+                                          (dir / "moved").string() + "'",
+                                      dir);
+  INFO(moved.err);
+  REQUIRE(moved.status == 0);
+  std::istringstream out(moved.out);
+  std::string line, camera, screen;
+  while (std::getline(out, line)) {
+    if (line.rfind("camera ", 0) == 0) camera = line;
+    if (line.rfind("screen ", 0) == 0) screen = line;
+  }
+  INFO(moved.out);
+  REQUIRE(screen == "screen 96 72");
+  REQUIRE_FALSE(camera.empty());
+  const nlohmann::json render = nlohmann::json::parse(read_text(dir / "moved" / "render.json"));
+  CHECK(render.at("camera") == camera);
+  CHECK(render.at("screen") == screen);
+  CHECK(nlohmann::json::parse(read_text(dir / "moved" / "window.json")).at("camera") == camera);
+
+  const RunResult again =
+      run_raycast(scene + " --size 96x72 --quiet --camera '" + camera + "' --write '" + (dir / "again").string() + "'",
+                  dir);
+  INFO(again.err);
+  REQUIRE(again.status == 0);
+  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm"}) {
+    INFO(name);
+    CHECK(read_text(dir / "again" / name) == read_text(dir / "moved" / name));
+  }
+  // Not vacuous: the file's own camera gives another picture.
+  const RunResult file_view =
+      run_raycast(scene + " --size 96x72 --quiet --write '" + (dir / "file").string() + "'", dir);
+  REQUIRE(file_view.status == 0);
+  CHECK(read_text(dir / "file" / "depth.pfm") != read_text(dir / "moved" / "depth.pfm"));
+  fs::remove_all(dir);
+}

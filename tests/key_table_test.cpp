@@ -14,6 +14,7 @@ using namespace raycast;
 
 namespace {
 
+constexpr unsigned char kBackspace = 8;
 constexpr unsigned char kTab = 9;
 constexpr unsigned char kEsc = 27;
 constexpr double kPi = 3.14159265358979323846;
@@ -43,6 +44,7 @@ void require_eye(const ViewerState& state, const Vec3& expected) {
 unsigned char code_of(const std::string& word) {
   if (word == "Tab") return kTab;
   if (word == "Esc") return kEsc;
+  if (word == "Backspace") return kBackspace;
   REQUIRE(word.size() == 1);
   return static_cast<unsigned char>(word[0]);
 }
@@ -186,6 +188,38 @@ TEST_CASE("Keys: upper-case letters act like lower-case ones", "[viewer][keys]")
   }
 }
 
+TEST_CASE("Keys: + and - double and halve the move step, within bounds, and only redraw", "[viewer][keys][camera]") {
+  ViewerState state = looking_along_y();  // step 0.5
+  REQUIRE(handle_key(state, '+', false) == ViewerAction::kRedraw);
+  REQUIRE(state.move_step == 1.0);
+  REQUIRE(handle_key(state, '-', false) == ViewerAction::kRedraw);
+  REQUIRE(handle_key(state, '-', false) == ViewerAction::kRedraw);
+  REQUIRE(state.move_step == 0.25);
+  // The doubled step is what w then moves: 0.5 along +y.
+  handle_key(state, '+', false);
+  const Vec3 eye = state.camera.eye;
+  REQUIRE(handle_key(state, 'w', false) == ViewerAction::kMoveRender);
+  require_eye(state, eye + Vec3(0, 0.5, 0));
+  for (int i = 0; i < 200; ++i) handle_key(state, '+', false);
+  REQUIRE(state.move_step == kMaxMoveStep);
+  for (int i = 0; i < 400; ++i) handle_key(state, '-', false);
+  REQUIRE(state.move_step == kMinMoveStep);
+}
+
+TEST_CASE("Keys: Backspace returns to the home camera, l asks for the view to be printed", "[viewer][keys][camera]") {
+  ViewerState state = looking_along_y();
+  state.home_camera = state.camera;
+  handle_key(state, 'w', false);
+  handle_key(state, 'd', false);
+  REQUIRE_FALSE(state.camera.eye == state.home_camera.eye);
+  const ViewerState moved = state;
+  REQUIRE(handle_key(state, 'l', false) == ViewerAction::kPrintCamera);
+  REQUIRE(same_state(state, moved));
+  REQUIRE(handle_key(state, kBackspace, false) == ViewerAction::kMoveRender);
+  REQUIRE(state.camera.eye == state.home_camera.eye);
+  REQUIRE(state.camera.orientation.coeffs() == state.home_camera.orientation.coeffs());
+}
+
 TEST_CASE("Keys: an unbound key changes nothing", "[viewer][keys]") {
   const ViewerState before = looking_along_y();
   const int unbound[] = {'z', 'x', 'Z', ' ', '0', '4', '\r', 0, 127, 200, 255};
@@ -219,8 +253,15 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, m Tab, b, t, w a s d e c, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 2 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, m Tab, b, t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // The mouse after the keys, in the same column.
+  REQUIRE(help.size() == key_table().size() + mouse_table().size());
+  for (std::size_t row = 0; row < mouse_table().size(); ++row) {
+    const std::string& line = help[key_table().size() + row];
+    REQUIRE(line.rfind(mouse_table()[row].gesture + "  ", 0) == 0);
+    CHECK(line.find(mouse_table()[row].description) == help[0].find(key_table()[0].description));
+  }
 }
 
 TEST_CASE("Keys: the README's key table lists the key table's rows, in order", "[viewer][keys][readme]") {

@@ -103,12 +103,26 @@ TEST_CASE("Options: --headless takes a backend only after '=' and never eats the
   CHECK(usage_error({"--headless=OSMesa"}) == "--headless: expected osmesa or egl after '=', found 'OSMesa'");
 }
 
+TEST_CASE("Options: --camera reads a scene file's camera values, and a bad one names what it expected",
+          "[options][camera]") {
+  const Options options = parse({"--camera", "camera 1 2 3 0.25 q 0.5 0.5 0.5 0.5"});
+  REQUIRE(options.camera);
+  CHECK(options.camera->eye == Vec3(1, 2, 3));
+  CHECK(options.camera->ry == 0.25);
+  CHECK(options.camera->orientation.coeffs() == Eigen::Vector4d(0.5, 0.5, 0.5, 0.5));  // as written
+  CHECK_FALSE(parse({}).camera);
+  CHECK(usage_error({"--camera", "1 2"}) ==
+        "--camera: expected at least 4 numbers, found 2 (expected \"X Y Z RY ORIENT...\", as a scene file's camera line)");
+  CHECK(usage_error({"--camera"}) == "--camera: expected \"X Y Z RY ORIENT...\" after it");
+}
+
 TEST_CASE("Options: an option takes its arguments even when they start with a dash", "[options]") {
   const Options negative = parse({"--depth-range", "-2", "-0.5"});
   CHECK(negative.depth_range.near_t == -2.0);
   CHECK(negative.depth_range.far_t == -0.5);
   CHECK(parse({"--write", "--odd-dir"}).write_dir == std::string("--odd-dir"));
   CHECK(parse({"--keys", "-x", "--headless"}).keys == "-x");
+  CHECK(parse({"--camera", "-1 -2 3 0.5"}).camera->eye == Vec3(-1, -2, 3));
   CHECK(usage_error({"--time", "--json"}) == "--time: expected a whole number from 1 to 1000, found '--json'");
 }
 
@@ -253,7 +267,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
 #else
       "--accel linear|kdbvh|bvh",
 #endif
-      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--write DIR", "--time P",
+      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--camera \"X Y Z RY ORIENT...\"", "--write DIR", "--time P",
       "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--strict", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);
@@ -265,7 +279,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   }
   CHECK(listed == expected);
   // And every option listed is one that parses (the arguments here are examples).
-  CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--write", "d",
-                     "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--strict", "--help"}) ==
+  CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--camera",
+                     "0 0 1 0.5", "--write", "d", "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--strict", "--help"}) ==
         "(accepted)");
 }

@@ -14,6 +14,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "render/orbit.h"
+#include "scene/camera_line.h"
 #include "scene/scene_file.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -24,6 +26,11 @@ using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 Scene load_file(const fs::path& path) {
   std::vector<std::string> warnings;
@@ -86,8 +93,39 @@ TEST_CASE("Viewer session: p after a finished render writes the images at once",
   REQUIRE_FALSE(v.write_pending);
   for (const char* name : {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
                            "render.json"})
-    CHECK(fs::is_regular_file(dir / "out" / name));
-  CHECK(v.message == "wrote " + (dir / "out").string() + "/");
+    CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
+  CHECK(v.message == "wrote " + (dir / "out" / "0001").string() + "/");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: each p writes a new numbered folder and never over an earlier one's files",
+          "[viewer][session]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "write_numbered");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  run_until_idle(v);
+  write_images_when_ready(v);
+  const std::string first = file_text(dir / "out" / "0001" / "render.json");
+  v.state.camera.eye += Vec3(0, 0, 1);  // a key moved the camera: the second set differs
+  camera_moved(v);
+  run_until_idle(v);
+  write_images_when_ready(v);
+  CHECK(file_text(dir / "out" / "0001" / "render.json") == first);  // untouched
+  const std::string second = file_text(dir / "out" / "0002" / "render.json");
+  CHECK(second != first);
+  CHECK_THAT(second, Catch::Contains("\"camera\":\"camera 0 0 11 0.5 q 1 0 0 0\""));
+  CHECK_THAT(first, Catch::Contains("\"camera\":\"camera 0 0 10 0.5 q 1 0 0 0\""));
+
+  // Numbers go on after the highest there, even past a gap or from an earlier run; other
+  // folders and files do not count.
+  fs::create_directories(dir / "out" / "0007");
+  fs::create_directories(dir / "out" / "notes");
+  fs::create_directories(dir / "out" / "12x");
+  std::ofstream(dir / "out" / "0099") << "a file, not a folder";
+  write_images_when_ready(v);
+  CHECK(fs::is_regular_file(dir / "out" / "0008" / "render.json"));
+  CHECK(v.message == "wrote " + (dir / "out" / "0008").string() + "/");
   fs::remove_all(dir);
 }
 
@@ -102,8 +140,8 @@ TEST_CASE("Viewer session: p during a render waits and writes when the full pass
 
   run_until_idle(v);
   REQUIRE_FALSE(v.write_pending);
-  CHECK(fs::is_regular_file(dir / "out" / "depth.pfm"));
-  CHECK(fs::is_regular_file(dir / "out" / "render.json"));
+  CHECK(fs::is_regular_file(dir / "out" / "0001" / "depth.pfm"));
+  CHECK(fs::is_regular_file(dir / "out" / "0001" / "render.json"));
   fs::remove_all(dir);
 }
 
@@ -122,12 +160,12 @@ TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one r
   CHECK(v.message == "reload failed (see terminal)");
   CHECK_FALSE(v.render_wanted);
 
-  std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0 0 1\n";
+  std::ofstream(path) << "screen 64 48\ncamera 0 0 12 0.5\nsphere 0 0 0 1\n";
   reload(v);
   finish_scene_job(v);
   CHECK(v.scene->shapes.size() == 1);
   CHECK(v.message == "reloaded");
-  CHECK(v.state.camera.eye == Vec3(0, 0, 10));  // the new scene's camera
+  CHECK(v.state.camera.eye == Vec3(0, 0, 12));  // the new scene's camera: its line changed
   CHECK(v.accelerators.count(AccelKind::kKdBvh) == 1);  // built by the reload, over the new shapes
   CHECK(v.render_wanted);
   run_until_idle(v);
@@ -363,5 +401,118 @@ TEST_CASE("Viewer session: a reload notes its warnings in the overlay, and with 
   CHECK(strict.message == "reload failed (see terminal)");
   v.job.cancel();
   strict.job.cancel();
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: r keeps a moved view while the file's camera line stays, takes it when it changes",
+          "[viewer][session][camera]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "reload_camera");
+  const fs::path path = dir / "scene.scn";
+  std::ofstream(path) << kSmallScene;
+  ViewerSession v(load_file(path), small_settings(dir / "out"));
+  const Camera file_camera = v.state.camera;
+  REQUIRE(same_camera(v.state.home_camera, file_camera));
+
+  // The camera moved, then the file changed apart from its camera line: the view stays.
+  v.state.camera.eye += Vec3(0.5, 0, -1);
+  const Camera moved = v.state.camera;
+  std::ofstream(path) << kSmallScene << "sphere 0 3 0 0.5\n";
+  reload(v);
+  finish_scene_job(v);
+  REQUIRE(v.scene->shapes.size() == 4);
+  CHECK(same_camera(v.state.camera, moved));
+  CHECK(same_camera(v.state.home_camera, file_camera));
+
+  // The camera line changed: its author meant a new view, and Backspace's home is it now.
+  std::ofstream(path) << "screen 64 48\ncamera 0 1 9 0.5\nsphere 0 0 0 1\n";
+  reload(v);
+  finish_scene_job(v);
+  CHECK(v.state.camera.eye == Vec3(0, 1, 9));
+  CHECK(same_camera(v.state.home_camera, v.state.camera));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: --camera's view is the home, also after r changes the file's camera",
+          "[viewer][session][camera]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "camera_option");
+  const fs::path path = dir / "scene.scn";
+  std::ofstream(path) << kSmallScene;
+  ViewerSettings settings = small_settings(dir / "out");
+  settings.camera = parse_camera_values("0 0 20 0.25");
+  ViewerSession v(load_file(path), settings);
+  CHECK(v.state.camera.eye == Vec3(0, 0, 20));
+  CHECK(v.state.camera.ry == 0.25);
+  std::ofstream(path) << "screen 64 48\ncamera 0 1 9 0.5\nsphere 0 0 0 1\n";
+  reload(v);
+  finish_scene_job(v);
+  CHECK(v.state.camera.eye == Vec3(0, 0, 20));
+  CHECK(same_camera(v.state.home_camera, *settings.camera));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: l prints the view as a camera line and the render's screen line", "[viewer][session][camera]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "view_text");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  v.state.camera.eye = Vec3(0.25, -1, 10);
+  const std::string text = view_text(v);
+  CHECK_THAT(text, Catch::Contains("\ncamera 0.25 -1 10 0.5 q 1 0 0 0\nscreen 64 48\n"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a right drag orbits around the point under the cursor, which stays under it",
+          "[viewer][session][camera]") {
+  // The camera looks down -z from (0, 0, 10); the sphere of radius 1 at (1.5, 0, 0) is seen
+  // at column (0.15 / rx + 1) / 2 * 64 = 39.2 (rx = 0.5 * 64 / 48), on the middle row.
+  const fs::path dir = fresh_temp_dir("raycast_session", "orbit");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  REQUIRE_FALSE(point_under(v, 39, 23));  // nothing built yet: no point, rather than a wait
+  request_render(v, 1);
+  run_until_idle(v);
+  const std::optional<Vec3> on_sphere = point_under(v, 39, 23);
+  REQUIRE(on_sphere);
+  CHECK(std::abs((*on_sphere - Vec3(1.5, 0, 0)).norm() - 1) < 1e-9);  // on its surface...
+  CHECK(on_sphere->z() > 0.9);                                         // ... the side facing the eye
+  CHECK_FALSE(point_under(v, 32, 23));  // between the spheres: the background
+  CHECK_FALSE(point_under(v, -1, 23));  // outside the window
+
+  start_orbit(v, 39, 23);
+  REQUIRE(v.orbit_centre == *on_sphere);
+  const double distance = (v.state.camera.eye - *on_sphere).norm();
+  orbit_to(v, 49, 18);  // 10 pixels right, 5 up
+  CHECK(v.render_wanted);
+  CHECK((v.state.camera.eye - *on_sphere).norm() == Approx(distance).epsilon(1e-12));
+  CHECK_FALSE(v.state.camera.eye == Vec3(0, 0, 10));
+  const std::optional<Vec3> still_under = point_under(v, 39, 23);
+  REQUIRE(still_under);
+  CHECK((*still_under - *on_sphere).norm() < 1e-6);
+
+  // On the background a drag orbits around the scene's centre.
+  start_orbit(v, 32, 23);
+  CHECK(v.orbit_centre == scene_centre(*v.scene));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: the wheel moves the eye towards or away from the point under the cursor",
+          "[viewer][session][camera]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "wheel");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  run_until_idle(v);
+  const Vec3 point = *point_under(v, 39, 23);
+  const Vec3 eye = v.state.camera.eye;
+  wheel(v, 39, 23, 1);  // one notch towards: 0.8 of the distance left, along the same line
+  CHECK((v.state.camera.eye - point).norm() == Approx(0.8 * (eye - point).norm()).epsilon(1e-12));
+  CHECK((v.state.camera.eye - point).normalized().dot((eye - point).normalized()) == Approx(1).epsilon(1e-12));
+  CHECK(v.render_wanted);
+  run_until_idle(v);
+
+  // Away on the background: from the scene's centre, by 1 / 0.8 a notch.
+  const Vec3 centre = scene_centre(*v.scene);
+  const Vec3 before = v.state.camera.eye;
+  wheel(v, 32, 23, -2);
+  CHECK((v.state.camera.eye - centre).norm() == Approx((before - centre).norm() / 0.64).epsilon(1e-12));
   fs::remove_all(dir);
 }

@@ -15,6 +15,7 @@
 #include "gl/display.h"
 #include "gl/headless_context.h"
 #include "render/frame_files.h"
+#include "scene/camera_line.h"
 #include "viewer/key_table.h"
 #include "viewer/overlay_text.h"
 
@@ -26,6 +27,7 @@ constexpr const char* kDefaultWriteDir = "out";
 std::string key_name(unsigned char key) {
   if (key == '\t') return "Tab";
   if (key == 27) return "Esc";
+  if (key == 8) return "Backspace";
   if (key < 32 || key > 126) return "code " + std::to_string(int(key));
   return std::string(1, char(key));
 }
@@ -33,7 +35,7 @@ std::string key_name(unsigned char key) {
 // Feeds keys to the window's handler. The render happens once, after every key, so keys that
 // re-render or move the camera simply shape that one render. Keys that act on the world outside
 // the frame say what they do here instead; a quit key ends the sequence.
-void apply_keys(ViewerState& state, const std::string& keys) {
+void apply_keys(ViewerState& state, const std::string& keys, int width, int height) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const unsigned char key = static_cast<unsigned char>(keys[i]);
     const std::string name = key_name(key);
@@ -55,6 +57,9 @@ void apply_keys(ViewerState& state, const std::string& keys) {
       case ViewerAction::kReload:
         std::fprintf(stderr, "raycast: --keys: '%s' (reload): the scene was just read; ignored\n", name.c_str());
         break;
+      case ViewerAction::kPrintCamera:  // the view as the keys before it left it
+        std::fputs(view_text(state.camera, width, height).c_str(), stdout);
+        break;
       case ViewerAction::kQuit:
         if (i + 1 < keys.size())
           std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n", name.c_str(),
@@ -71,6 +76,8 @@ std::string window_json(const ViewerState& state, const std::string& backend, in
   json["backend"] = backend;
   json["width"] = width;
   json["height"] = height;
+  json["camera"] = camera_line(state.camera);
+  json["screen"] = screen_line(width, height);
   return json_text(json) + "\n";
 }
 
@@ -105,9 +112,9 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
 
   ViewerState state;
   state.accel = options.accel;
-  state.camera = scene.camera;
+  state.camera = state.home_camera = scene.camera;  // main has put --camera's view in
   state.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
-  apply_keys(state, options.keys);
+  apply_keys(state, options.keys, width, height);
 
   try {
     // The context first: if there is none, say so before spending time on the render.

@@ -29,6 +29,7 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   settings.depth_range = options.depth_range;
   settings.quiet = options.quiet;
   settings.strict = options.strict;
+  settings.camera = options.camera;
   return settings;
 }
 
@@ -65,6 +66,7 @@ int main(int argc, char* argv[]) {
       // Also with --quiet: a tolerated typo can change the picture.
       std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());
     }
+    if (options.camera) scene.camera = *options.camera;
     // Refused before a buffer is allocated, rather than failing halfway through a render.
     if (const std::optional<std::uint64_t> available = available_memory_bytes()) {
       if (const std::optional<std::string> too_big = image_too_big(image_size(options, scene), *available)) {

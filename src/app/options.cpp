@@ -6,6 +6,8 @@
 
 #include "core/command_line.h"
 #include "core/parse_number.h"
+#include "scene/camera_line.h"
+#include "scene/scene_file.h"
 
 namespace raycast {
 namespace {
@@ -61,6 +63,15 @@ const std::vector<OptionSpec>& option_table() {
          o.depth_range.far_t = parse_double("--depth-range", a[1]);
          if (!(o.depth_range.far_t > o.depth_range.near_t))
            fail("--depth-range: expected NEAR < FAR, found " + a[0] + " " + a[1]);
+       }},
+      {"--camera", "\"X Y Z RY ORIENT...\"",
+       "the view instead of the scene file's camera line, in its syntax (the window's l prints one)", 1,
+       [](Options& o, const Words& a) {
+         try {
+           o.camera = parse_camera_values(a[0]);
+         } catch (const SceneError& error) {
+           fail(error.what());
+         }
        }},
       {"--write", "DIR", "render once, write the images and render.json into DIR, exit", 1,
        [](Options& o, const Words& a) {

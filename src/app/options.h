@@ -33,6 +33,7 @@ struct Options {
   std::optional<std::string> headless;   // --headless[=osmesa|egl]: draw without a window ("" = default backend)
   std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
   bool overlay = false;                  // --overlay: headless frames include the text overlay
+  std::optional<Camera> camera;          // --camera "X Y Z RY ORIENT...": the view instead of the file's
 };
 
 // --size if given, else the scene's `screen`.

@@ -14,7 +14,7 @@ RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind ac
   options.progress = [&](int done, int total) { bar.update(double(done) / total, "rendering"); };
   RenderedFrame result;
   const RenderStats stats = render(scene, camera, *built.structure, width, height, result.frame, options);
-  result.record = render_record(scene, accel, built.build_ms, stats);
+  result.record = render_record(scene, camera, accel, built.build_ms, stats);
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/image_io.h"
 #include "core/json_text.h"
+#include "scene/camera_line.h"
 
 namespace raycast {
 namespace {
@@ -15,8 +16,9 @@ std::vector<float> flatten(const std::vector<Vec3f>& pixels) {
 
 }  // namespace
 
-RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms, const RenderStats& stats) {
-  return RenderRecord{scene.path, scene.shapes.size(), scene.triangle_count, accel, build_ms, stats};
+RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms,
+                           const RenderStats& stats) {
+  return RenderRecord{scene.path, scene.shapes.size(), scene.triangle_count, camera, accel, build_ms, stats};
 }
 
 std::string render_json(const RenderRecord& record, int width, int height) {
@@ -24,6 +26,9 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   json["scene"] = record.scene;
   json["width"] = width;
   json["height"] = height;
+  // As scene file lines, so that a view found in the window can be pasted back or given to --camera.
+  json["camera"] = camera_line(record.camera);
+  json["screen"] = screen_line(width, height);
   json["accel"] = accel_name(record.accel);
   json["threads"] = record.stats.threads;
   json["shapes"] = record.shapes;

@@ -17,12 +17,13 @@ struct RenderRecord {
   std::string scene;           // the scene file
   std::size_t shapes = 0;      // in the scene
   std::size_t triangles = 0;   // of which mesh triangles
+  Camera camera;               // the view rendered (render.json holds it as a camera line)
   AccelKind accel = AccelKind::kLinear;
   double build_ms = 0;         // building the accelerator, apart from the render
   RenderStats stats;           // the render itself
 };
 
-RenderRecord render_record(const Scene& scene, AccelKind accel, double build_ms, const RenderStats& stats);
+RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms, const RenderStats& stats);
 
 // render.json's text for a frame of width x height pixels.
 std::string render_json(const RenderRecord& record, int width, int height);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/image_size.h"
+#include "scene/camera_line.h"
 #include "scene/mesh_loader.h"
 #include "scene/orientation.h"
 #include "scene/line_reader.h"
@@ -157,12 +158,7 @@ void SceneReader::screen(LineReader& reader) {
 }
 
 void SceneReader::camera(LineReader& reader) {
-  reader.require(4, "at least 4 numbers");
-  scene_.camera.eye = reader.next_vec3("eye");
-  const std::string ry_token = reader.peek();
-  scene_.camera.ry = reader.next_number("ry");
-  if (!(scene_.camera.ry > 0)) reader.fail("expected ry (a positive number), found " + quoted(ry_token));
-  scene_.camera.orientation = parse_orientation(reader);
+  scene_.camera = read_camera(reader);
   has_camera_ = true;
 }
 

@@ -11,4 +11,18 @@ Quat turned_orientation(const Quat& orientation, double yaw_radians, double pitc
   return yaw * orientation * pitch;
 }
 
+// The world rotation R = yaw * pitch-about-the-camera's-right, applied on the left of the
+// orientation, is turned_orientation's yaw * q * pitch (exactly so for a unit q); applying R to the eye's offset from
+// centre too keeps centre's camera-space coordinates, hence its pixel and distance. The right
+// axis is normalised because course orientations are slightly non-unit.
+Camera orbited_camera(const Camera& camera, const Vec3& centre, double yaw_radians, double pitch_radians) {
+  const Vec3 right = (camera.orientation * Vec3::UnitX()).normalized();
+  const Quat rotation =
+      Quat(Eigen::AngleAxisd(yaw_radians, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(pitch_radians, right));
+  Camera orbited = camera;
+  orbited.orientation = rotation * camera.orientation;
+  orbited.eye = centre + rotation * (camera.eye - centre);
+  return orbited;
+}
+
 }  // namespace raycast

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/math.h"
+#include "scene/camera.h"
 
 namespace raycast {
 
@@ -10,5 +11,9 @@ namespace raycast {
 // turns the view to the left) and pitch radians about the camera's right axis (positive looks
 // up). Both are unit rotations, so an unnormalised orientation keeps its norm.
 Quat turned_orientation(const Quat& orientation, double yaw_radians, double pitch_radians);
+
+// The right drag: the same yaw and pitch turn the eye around centre too, so the camera swings
+// round it like a satellite: centre keeps its distance and its place in the picture.
+Camera orbited_camera(const Camera& camera, const Vec3& centre, double yaw_radians, double pitch_radians);
 
 }  // namespace raycast

@@ -36,7 +36,6 @@ constexpr int kIdlePollMs = 30;  // how often the jobs are polled while nothing 
 constexpr int kBusyPollMs = 2;   // ... and while a render runs: a finished frame reaches the screen at once
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
-constexpr double kTurnPerPixel = 0.004;  // radians of view turn per pixel of mouse drag
 constexpr double kQuitWaitS = 0.5;       // how long q waits for a reload or build to end
 
 // The session and the GL objects that show it; the session itself holds no GL.
@@ -122,6 +121,7 @@ void on_key(unsigned char key, int, int) {
     case ViewerAction::kTime: start_timing(v); break;
     case ViewerAction::kWrite: write_images_when_ready(v); break;
     case ViewerAction::kReload: reload(v); break;
+    case ViewerAction::kPrintCamera: std::fputs(view_text(v).c_str(), stdout); break;
     case ViewerAction::kCancel:
       v.job.cancel();
       v.timing.request_cancel();
@@ -135,16 +135,37 @@ void on_key(unsigned char key, int, int) {
 
 void on_mouse(int button, int button_state, int x, int y) {
   ViewerSession& v = g_window->session;
-  if (button != GLUT_LEFT_BUTTON) return;
+  if (v.quitting) return;
+  if (button == GLUT_RIGHT_BUTTON) {
+    if (button_state == GLUT_DOWN && !v.dragging) start_orbit(v, x, y);
+    else v.orbiting = false;
+    v.last_move = Clock::now();
+    return;
+  }
+  if (button != GLUT_LEFT_BUTTON || v.orbiting) return;
   v.dragging = button_state == GLUT_DOWN;
   v.drag_x = x;
   v.drag_y = y;
   v.last_move = Clock::now();
 }
 
+// freeglut reports each notch of the wheel as one call, direction +1 for away from the user.
+void on_wheel(int, int direction, int x, int y) {
+  ViewerSession& v = g_window->session;
+  if (v.quitting) return;
+  wheel(v, x, y, direction);
+  start_render_now(v);
+}
+
 void on_motion(int x, int y) {
   ViewerSession& v = g_window->session;
-  if (!v.dragging || v.quitting) return;
+  if (v.quitting) return;
+  if (v.orbiting) {
+    orbit_to(v, x, y);
+    start_render_now(v);
+    return;
+  }
+  if (!v.dragging) return;
   // Dragging right turns the view right (a negative yaw about z); dragging up looks up.
   v.state.camera.orientation =
       turned_orientation(v.state.camera.orientation, -(x - v.drag_x) * kTurnPerPixel, -(y - v.drag_y) * kTurnPerPixel);
@@ -162,7 +183,7 @@ void on_timer(int) {
     v.resize_pending = false;
     request_render(v, 1);
   }
-  if (v.refine_pending && !v.dragging && now - v.last_move >= kMoveSettle) {
+  if (v.refine_pending && !v.dragging && !v.orbiting && now - v.last_move >= kMoveSettle) {
     v.refine_pending = false;
     request_render(v, 1);
   }
@@ -251,6 +272,7 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   glutKeyboardFunc(on_key);
   glutMouseFunc(on_mouse);
   glutMotionFunc(on_motion);
+  glutMouseWheelFunc(on_wheel);
   glutCloseFunc(on_close);
   glutTimerFunc(kIdlePollMs, on_timer, 0);
 

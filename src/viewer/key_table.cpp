@@ -60,6 +60,17 @@ ViewerAction move(ViewerState& state, unsigned char key, bool) {
   return ViewerAction::kNone;
 }
 
+// + doubles the step, - halves it: a few presses reach any scale from a molecule to a city.
+ViewerAction change_step(ViewerState& state, unsigned char key, bool) {
+  state.move_step = std::clamp(key == '+' ? state.move_step * 2 : state.move_step / 2, kMinMoveStep, kMaxMoveStep);
+  return ViewerAction::kRedraw;
+}
+
+ViewerAction return_home(ViewerState& state, unsigned char, bool) {
+  state.camera = state.home_camera;
+  return ViewerAction::kMoveRender;
+}
+
 ViewerAction toggle_overlay(ViewerState& state, unsigned char, bool) {
   state.overlay = !state.overlay;
   return ViewerAction::kRedraw;
@@ -85,8 +96,13 @@ const std::vector<KeyRule>& key_rules() {
         "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
       {"wasdec", {KeyTopic::kCamera, "w a s d e c", "move forward, left, back, right, up, down"}, move},
+      {"+-", {KeyTopic::kStep, "+ -", "double or halve the step of w a s d e c (the overlay shows it)"}, change_step},
+      {"l",
+       {KeyTopic::kView, "l", "print the view as scene file lines (camera, screen): for the .scn or --camera"},
+       [](ViewerState&, unsigned char, bool) { return ViewerAction::kPrintCamera; }},
+      {"\b", {KeyTopic::kView, "Backspace", "back to the file's camera (or --camera's)"}, return_home},
       {"p",
-       {KeyTopic::kWrite, "p", "write the images into out/, as --write does"},
+       {KeyTopic::kWrite, "p", "write the images into a new numbered folder, out/0001/, out/0002/..."},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kWrite; }},
       {"r",
        {KeyTopic::kReload, "r", "read the scene file again, in the background (an error keeps the old scene)"},
@@ -98,9 +114,6 @@ const std::vector<KeyRule>& key_rules() {
   return rules;
 }
 
-// Not a key, so not in the table, but help should list it beside the keys.
-constexpr const char* kDragKeys = "left drag";
-constexpr const char* kDragDescription = "turn the view";
 
 // The keys in a column as wide as the widest, then two blanks, so that no row's keys run into
 // its text ("w a s d e c" is 11 characters).
@@ -134,12 +147,23 @@ ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
   return ViewerAction::kNone;
 }
 
+const std::vector<MouseBinding>& mouse_table() {
+  static const std::vector<MouseBinding> table = {
+      {"left drag", "turn the view"},
+      {"right drag", "orbit around the point under the cursor (the scene's centre on the background)"},
+      {"wheel", "move towards or away from the point under the cursor"},
+  };
+  return table;
+}
+
 std::vector<std::string> key_help_lines() {
-  std::size_t width = std::string(kDragKeys).size();
+  std::size_t width = 0;
   for (const KeyBinding& binding : key_table()) width = std::max(width, binding.keys.size());
+  for (const MouseBinding& binding : mouse_table()) width = std::max(width, binding.gesture.size());
   std::vector<std::string> lines;
   for (const KeyBinding& binding : key_table()) lines.push_back(help_line(binding.keys, binding.description, width));
-  lines.push_back(help_line(kDragKeys, kDragDescription, width));
+  for (const MouseBinding& binding : mouse_table())
+    lines.push_back(help_line(binding.gesture, binding.description, width));
   return lines;
 }
 

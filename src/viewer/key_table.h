@@ -20,12 +20,16 @@ enum class ViewerAction {
   kTime,        // run the timing of every accelerator
   kWrite,       // write the current images as --write would
   kReload,      // read the scene file again
+  kPrintCamera, // print the view as scene file lines
   kCancel,      // Esc while busy: cancel the timing or render in progress
   kQuit,        // leave the program
 };
 
 // What a row of the table changes, so the overlay can show each setting beside its keys.
-enum class KeyTopic { kMode, kAccel, kTiming, kCamera, kWrite, kReload, kOverlay, kHelp, kQuit };
+enum class KeyTopic { kMode, kAccel, kTiming, kCamera, kStep, kView, kWrite, kReload, kOverlay, kHelp, kQuit };
+
+constexpr double kMinMoveStep = 1e-9;  // + and - stop here: far below any scene's detail...
+constexpr double kMaxMoveStep = 1e9;   // ... and far beyond any scene's size, long before overflow
 
 struct KeyBinding {
   KeyTopic topic;
@@ -40,8 +44,15 @@ const std::vector<KeyBinding>& key_table();
 std::string keys_for(KeyTopic topic);
 
 // Applies key to state and says what follows. busy: a render or timing is running (Esc then
-// cancels instead of quitting). Keys are GLUT's ASCII codes: 9 is Tab, 27 is Esc.
+// cancels instead of quitting). Keys are GLUT's ASCII codes: 8 is Backspace, 9 Tab, 27 Esc.
 ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy);
+
+// What the mouse does, as help lists it after the keys (not keys, so not in the key table).
+struct MouseBinding {
+  std::string gesture;      // "left drag"
+  std::string description;  // one line
+};
+const std::vector<MouseBinding>& mouse_table();
 
 // The key list as text lines, for `h` in the terminal and in the overlay.
 std::vector<std::string> key_help_lines();

@@ -13,6 +13,10 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
   // Each setting on its own line, beside the keys that change it (from the key table).
   lines.push_back("mode  " + image_mode_name(state.mode) + "  [" + keys_for(KeyTopic::kMode) + "]");
   lines.push_back("accel " + accel_name(state.accel) + "  [" + keys_for(KeyTopic::kAccel) + "]");
+  char step[96];
+  std::snprintf(step, sizeof step, "step  %g per %s  [%s]", state.move_step, keys_for(KeyTopic::kCamera).c_str(),
+                keys_for(KeyTopic::kStep).c_str());
+  lines.push_back(step);
   char timing[96];
   if (render_ms > 0)
     std::snprintf(timing, sizeof timing, "render %.1f ms (%.0f fps), %.2f Mrays/s", render_ms, 1000.0 / render_ms,

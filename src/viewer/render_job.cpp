@@ -64,6 +64,7 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   result.width = width;
   result.height = height;
   result.preview_step = preview_step;
+  result.camera = camera;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     finished_ = result;

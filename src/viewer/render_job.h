@@ -22,6 +22,7 @@ struct PassResult {
   int width = 0;      // pixels
   int height = 0;
   int preview_step = 1;  // 1 for a full-resolution pass
+  Camera camera;         // the view it traced
 };
 
 class RenderJob {

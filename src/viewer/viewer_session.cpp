@@ -1,14 +1,19 @@
 #include "viewer/viewer_session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/numbered_folder.h"
 #include "core/output_folder.h"
 #include "core/time_left.h"
 #include "render/frame_files.h"
+#include "render/orbit.h"
+#include "scene/camera_line.h"
+#include "viewer/camera_turn.h"
 #include "scene/scene_file.h"
 #include "viewer/key_table.h"
 
@@ -19,7 +24,7 @@ ViewerSession::ViewerSession(Scene scene_, const ViewerSettings& settings_)
       job(settings_.threads) {
   scene_name = std::filesystem::path(scene->path).filename().string();
   state.accel = settings.accel;
-  state.camera = scene->camera;
+  state.camera = state.home_camera = settings.camera.value_or(scene->camera);
   window_width = render_width = settings.width;
   window_height = render_height = settings.height;
   warnings_to_show = settings.warning_count;
@@ -72,11 +77,11 @@ void start_render(ViewerSession& v) {
 namespace {
 
 void write_images_now(ViewerSession& v) {
-  const std::string& dir = v.settings.write_dir;
+  const std::string dir = next_numbered_folder(v.settings.write_dir);
   const PassResult& pass = *v.last_full;
   try {
     const RenderRecord record =
-        render_record(*v.scene, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
+        render_record(*v.scene, pass.camera, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
     OutputFolder folder(dir);
     add_frame_files(folder, v.job.frame(), v.settings.depth_range, record);
     folder.commit();
@@ -111,6 +116,21 @@ void reload(ViewerSession& v) {
 
 namespace {
 
+// After a reload: the view the user moved to stays, unless the file's camera line changed (its
+// author meant a new view); --camera's view always stays.
+void keep_or_take_camera(ViewerSession& v) {
+  const Camera home = v.settings.camera.value_or(v.scene->camera);
+  const bool moved = !same_camera(v.state.camera, v.state.home_camera);
+  if (!same_camera(home, v.state.home_camera)) {
+    v.state.camera = v.state.home_camera = home;
+    std::printf("r: the file's camera line changed: showing its view%s\n",
+                moved ? " (the moved view is gone; l prints a view to keep it)" : "");
+  } else if (moved) {
+    std::printf("r: %s: keeping the moved view (Backspace returns to it)\n",
+                v.settings.camera ? "--camera gave the view" : "the file's camera line is unchanged");
+  }
+}
+
 void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
   const bool strict_failure = v.settings.strict && !prepared.warnings.empty() && prepared.error.empty();
   const char* kind = v.settings.strict ? "raycast: error (--strict)" : "warning";
@@ -126,7 +146,7 @@ void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
   v.accelerators.clear();
   v.scene = std::move(prepared.scene);
   v.accelerators.emplace(prepared.kind, std::move(prepared.built));
-  v.state.camera = v.scene->camera;
+  keep_or_take_camera(v);
   v.message = "reloaded";
   v.warnings_to_show = prepared.warnings.size();
   if (!prepared.warnings.empty())
@@ -150,6 +170,41 @@ void scene_job_finished(ViewerSession& v, PreparedScene prepared) {
     v.accelerators.emplace(prepared.kind, std::move(prepared.built));
   }
   if (v.reload_again) reload(v);
+}
+
+std::string view_text(const ViewerSession& v) { return view_text(v.state.camera, v.render_width, v.render_height); }
+
+std::optional<Vec3> point_under(const ViewerSession& v, int x, int y) {
+  const auto built = v.accelerators.find(v.state.accel);
+  if (built == v.accelerators.end() || x < 0 || y < 0 || x >= v.window_width || y >= v.window_height)
+    return std::nullopt;
+  const Ray ray = v.state.camera.primary_ray(x, v.window_height - 1 - y, v.window_width, v.window_height);
+  const std::optional<SceneHit> hit = built->second.structure->closest_hit(ray, Interval{});
+  if (!hit) return std::nullopt;
+  return ray.at(hit->hit.t);
+}
+
+void start_orbit(ViewerSession& v, int x, int y) {
+  v.orbit_centre = point_under(v, x, y).value_or(scene_centre(*v.scene));
+  v.orbiting = true;
+  v.drag_x = x;
+  v.drag_y = y;
+}
+
+void orbit_to(ViewerSession& v, int x, int y) {
+  // As the left drag turns: right swings the eye so that the scene turns right, up looks up.
+  v.state.camera = orbited_camera(v.state.camera, v.orbit_centre, -(x - v.drag_x) * kTurnPerPixel,
+                                  -(y - v.drag_y) * kTurnPerPixel);
+  v.drag_x = x;
+  v.drag_y = y;
+  camera_moved(v);
+}
+
+void wheel(ViewerSession& v, int x, int y, int notches) {
+  if (notches == 0) return;
+  const Vec3 centre = point_under(v, x, y).value_or(scene_centre(*v.scene));
+  v.state.camera.eye = centre + std::pow(kWheelFactor, notches) * (v.state.camera.eye - centre);
+  camera_moved(v);
 }
 
 void start_timing(ViewerSession& v) {

@@ -24,6 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kPreviewStep = 4;              // a slow moving camera traces every 4th pixel of every 4th row
 constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay full-size while moving (60 fps)
+constexpr double kTurnPerPixel = 0.004;      // radians of turn (or orbit) per pixel of mouse drag
+constexpr double kWheelFactor = 0.8;         // one wheel notch towards a point leaves this much of the distance
 
 struct ViewerSession {  // everything the window knows, apart from its GL objects
   // Behind a pointer so that a reload replaces it without moving it: the accelerators refer to
@@ -48,7 +50,9 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   bool refine_pending = false;  // a preview awaits its full render
   Clock::time_point last_move;
   bool dragging = false;                // the left button is down
-  int drag_x = 0, drag_y = 0;           // its last position, pixels
+  bool orbiting = false;                // the right button is down
+  int drag_x = 0, drag_y = 0;           // the dragging button's last position, window pixels
+  Vec3 orbit_centre = Vec3::Zero();     // world space: what a right drag orbits around
   bool print_next_time = false;         // `b`: print the next render's time
   bool write_pending = false;           // `p` waits for a complete frame
   bool resume_after_timing = false;     // the timing interrupted a render
@@ -85,6 +89,23 @@ void reload(ViewerSession& v);
 // Takes in what the scene job finished: a new scene (the old one kept, and a message, if the
 // file cannot be used) or a built accelerator; then the reload asked for meanwhile, if any.
 void scene_job_finished(ViewerSession& v, PreparedScene prepared);
+// `l`: the view as scene file lines, "camera X Y Z RY q W X Y Z" and "screen W H", exact to the
+// bit, with a heading (view_text).
+std::string view_text(const ViewerSession& v);
+
+// The point the ray through window pixel (x, y) (y = 0 the top row, as GLUT counts) hits
+// first, with the accelerator in use; none on the background or before it is built.
+std::optional<Vec3> point_under(const ViewerSession& v, int x, int y);
+// Right button down at (x, y): a drag orbits around the point there, or the scene's centre.
+void start_orbit(ViewerSession& v, int x, int y);
+// The right drag reached (x, y): eye and view turn together around orbit_centre, so that
+// the centre stays where it is in the picture and at the same distance.
+void orbit_to(ViewerSession& v, int x, int y);
+// Wheel notches at (x, y), positive towards the point there (or the scene's centre): a notch
+// towards leaves kWheelFactor of the eye's distance to it, one away divides by it, so the eye
+// never passes through the point.
+void wheel(ViewerSession& v, int x, int y, int notches);
+
 void start_timing(ViewerSession& v);              // `t`
 void pass_finished(ViewerSession& v, const PassResult& pass);
 void timing_finished(ViewerSession& v, const TimingResult& result);

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "accel/accel_kinds.h"
 #include "render/image_mode.h"
+#include "scene/camera.h"
 
 namespace raycast {
 
@@ -16,7 +18,8 @@ struct ViewerSettings {
   int threads = 0;                      // render threads; 0 = all cores (the timing uses 1)
   DepthRange depth_range;               // t shown black and white in the depth image
   bool quiet = false;                   // no render times on stdout
-  std::string write_dir = "out";        // where `p` writes
+  std::string write_dir = "out";        // `p` writes into numbered folders inside it: out/0001/, ...
+  std::optional<Camera> camera;         // --camera: the view instead of the file's, also after `r`
   bool strict = false;                  // --strict: a reload whose file has warnings fails
   std::size_t warning_count = 0;        // the first load's warnings, noted in the overlay
 };

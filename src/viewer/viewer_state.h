@@ -14,7 +14,8 @@ struct ViewerState {
   bool overlay = true;                   // the text overlay is drawn
   bool help = false;                     // the overlay lists the keys
   Camera camera;                         // the view; starts as the scene's camera
-  double move_step = 0.1;                // world units one w/a/s/d/e/c press moves the eye
+  Camera home_camera;                    // what Backspace returns to: the file's camera, or --camera's
+  double move_step = 0.1;                // world units one w/a/s/d/e/c press moves the eye (+ and - double, halve)
 };
 
 }  // namespace raycast
