@@ -2,7 +2,8 @@
 # The real window end to end: raycast in an Xvfb server, driven by xdotool, captured with xwd.
 # Checks that the window shows the same pixels --write produces for each image mode, that the
 # title names the accelerator after b, that a resize renders again at the new size, that a
-# drag turns the view, that q exits with status 0, and that a reload runs in the background.
+# drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
+# camera line l prints), that Backspace returns to the file's camera, that q exits with status 0, and that a reload runs in the background.
 # Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
@@ -191,6 +192,54 @@ done
 capture "$TMP/shot.png"
 keep dragged
 pass "a left-button drag turns the view, then a full render follows: '$(title)'"
+
+# Backspace returns to the file's camera; l prints it as the file's line would read.
+xdotool key BackSpace
+wait_image "$TMP/ref_wide/diffuse.png" "Backspace: back to the file's camera"
+# print_view: presses l and prints the eye of the camera line it printed (x y z).
+print_view() {
+  local before
+  before=$(grep -c '^camera ' "$TMP/stdout.txt")
+  xdotool key l
+  for _ in $(seq 100); do
+    [ "$(grep -c '^camera ' "$TMP/stdout.txt")" -gt "$before" ] && break
+    sleep 0.05
+  done
+  [ "$(grep -c '^camera ' "$TMP/stdout.txt")" -gt "$before" ] || fail "l printed no camera line within 5 s"
+  grep '^camera ' "$TMP/stdout.txt" | tail -n1 | cut -d' ' -f2-4
+}
+[ "$(print_view)" = "0 0 10" ] || fail "l after Backspace printed eye '$(print_view)', not the file's 0 0 10"
+grep -qx 'camera 0 0 10 0.4 q 1 0 0 0' "$TMP/stdout.txt" || fail "l did not print the file's camera exactly"
+grep -qx 'screen 240 120' "$TMP/stdout.txt" || fail "l did not print the window's size as a screen line"
+pass "l prints the view as scene file lines: $(grep '^camera ' "$TMP/stdout.txt" | tail -n1)"
+
+# A right drag that starts on the background (the top-left corner) orbits around the scene's
+# centre, the middle of its bounding box: x -3..3, y -2.5..1.6, z -1..1 gives (0, -0.45, 0).
+# The eye's distance to it stays the file camera's, sqrt(0.45^2 + 10^2), while the eye moves.
+distance_to_centre() { awk '{ printf "%.12f\n", sqrt($1 * $1 + ($2 + 0.45) ^ 2 + $3 * $3) }' <<<"$1"; }
+xdotool mousemove --window "$WID" 5 5 mousedown 3
+for x in 15 25 35 45; do xdotool mousemove --window "$WID" "$x" 12; sleep 0.05; done
+xdotool mouseup 3
+orbited=$(print_view)
+[ "$orbited" != "0 0 10" ] || fail "a right drag did not move the eye"
+awk -v a="$(distance_to_centre "$orbited")" -v b="$(distance_to_centre "0 0 10")" \
+  'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }' ||
+  fail "the right drag took the eye to $orbited: $(distance_to_centre "$orbited") from the centre, not $(distance_to_centre "0 0 10")"
+pass "a right drag on the background orbits around the scene's centre: eye $orbited, distance kept"
+
+# The wheel: a notch up takes the eye to 0.8 of its distance to the point under the cursor
+# (here the background: the scene's centre), a notch down back out by the same factor.
+xdotool mousemove --window "$WID" 5 5 click 4
+closer=$(print_view)
+awk -v a="$(distance_to_centre "$closer")" -v b="$(distance_to_centre "$orbited")" \
+  'BEGIN { exit !(a / b - 0.8 < 1e-9 && 0.8 - a / b < 1e-9) }' ||
+  fail "a wheel notch up took the eye from $orbited to $closer, not to 0.8 of its distance"
+xdotool click 5
+farther=$(print_view)
+awk -v a="$(distance_to_centre "$farther")" -v b="$(distance_to_centre "$orbited")" \
+  'BEGIN { exit !(a / b - 1 < 1e-9 && 1 - a / b < 1e-9) }' ||
+  fail "a wheel notch down did not undo the notch up: $farther"
+pass "the wheel moves the eye towards the scene's centre ($closer) and back ($farther)"
 
 quit_and_wait "q"
 pass "q: raycast exited with status 0 after $elapsed ms"
