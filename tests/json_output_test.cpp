@@ -28,6 +28,9 @@ RenderRecord seven_shapes() {
   record.shapes = 7;
   record.triangles = 4;
   record.accel = AccelKind::kKdBvh;
+  record.camera.eye = Vec3(0.5, -6.6, 2.6);
+  record.camera.ry = 0.32;
+  record.camera.orientation = Quat(0.9, 0.1, 0, -0.25);
   record.build_ms = 1.25;
   record.stats.render_ms = 250;
   record.stats.rays = 80 * 60;
@@ -52,8 +55,12 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   CHECK(text.front() == '{');
   CHECK(text.back() == '}');  // the file adds its own newline
   const ordered_json json = ordered_json::parse(text);
-  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "accel", "threads", "shapes",
-                                                   "triangles", "build_ms", "render_ms", "rays_per_s"});
+  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "camera", "screen", "accel",
+                                                   "threads", "shapes", "triangles", "build_ms", "render_ms",
+                                                   "rays_per_s"});
+  // As scene file lines: the quaternion is written as q W X Y Z, the screen is the image's.
+  CHECK(json.at("camera") == "camera 0.5 -6.6 2.6 0.32 q 0.9 0.1 0 -0.25");
+  CHECK(json.at("screen") == "screen 80 60");
   CHECK(json.at("scene") == "scenes/a \"quoted\" \\ name.scn");
   CHECK(json.at("accel") == "kdbvh");
   for (const char* key : {"width", "height", "threads", "shapes", "triangles"}) {

@@ -55,13 +55,12 @@ int main(int argc, char* argv[]) {
     try {
       scene = load_scene(options.scene_path, warnings);
     } catch (const SceneError& error) {
-      for (const std::string& warning : warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      std::fputs(warning_lines(warnings, /*strict=*/false).c_str(), stderr);
       std::fprintf(stderr, "raycast: %s\n", error.what());
       return kExitBadInput;
     }
     if (!warnings.empty()) {
-      const char* kind = options.strict ? "raycast: error (--strict)" : "warning";
-      for (const std::string& warning : warnings) std::fprintf(stderr, "%s: %s\n", kind, warning.c_str());
+      std::fputs(warning_lines(warnings, options.strict).c_str(), stderr);
       if (options.strict) return kExitBadInput;
       // Also with --quiet: a tolerated typo can change the picture.
       std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());

@@ -306,8 +306,17 @@ std::optional<fs::path> SceneReader::resolve(const std::string& file) const {
 }  // namespace
 
 std::string warnings_summary(const std::string& path, std::size_t warning_count) {
-  return std::to_string(warning_count) + (warning_count == 1 ? " warning" : " warnings") + " in " + path +
-         ": the picture may not be what the file means";
+  return warning_count_text(warning_count) + " in " + path + ": the picture may not be what the file means";
+}
+
+std::string warning_count_text(std::size_t warning_count) {
+  return std::to_string(warning_count) + (warning_count == 1 ? " warning" : " warnings");
+}
+
+std::string warning_lines(const std::vector<std::string>& warnings, bool strict) {
+  std::string text;
+  for (const std::string& warning : warnings) text += (strict ? "raycast: error (--strict): " : "warning: ") + warning + "\n";
+  return text;
 }
 
 Scene load_scene(const std::string& path, std::vector<std::string>& warnings) {

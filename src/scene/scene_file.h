@@ -23,4 +23,11 @@ Scene load_scene(const std::string& path, std::vector<std::string>& warnings);
 // "N warnings in FILE: the picture may not be what the file means".
 std::string warnings_summary(const std::string& path, std::size_t warning_count);
 
+// "1 warning", "3 warnings": the count as the summary and the window's overlay say it.
+std::string warning_count_text(std::size_t warning_count);
+
+// The warnings as raycast prints them on stderr, one line each: "warning: FILE:LINE: ...", or
+// with --strict, where they are errors, "raycast: error (--strict): FILE:LINE: ...".
+std::string warning_lines(const std::vector<std::string>& warnings, bool strict);
+
 }  // namespace raycast

@@ -133,8 +133,7 @@ void keep_or_take_camera(ViewerSession& v) {
 
 void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
   const bool strict_failure = v.settings.strict && !prepared.warnings.empty() && prepared.error.empty();
-  const char* kind = v.settings.strict ? "raycast: error (--strict)" : "warning";
-  for (const std::string& warning : prepared.warnings) std::fprintf(stderr, "%s: %s\n", kind, warning.c_str());
+  std::fputs(warning_lines(prepared.warnings, v.settings.strict).c_str(), stderr);
   if (strict_failure) prepared.error = warnings_summary(v.scene->path, prepared.warnings.size()) + " (--strict)";
   if (!prepared.error.empty()) {
     std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
@@ -282,8 +281,7 @@ std::string status_text(const ViewerSession& v) {
 
 std::string warnings_notice(const ViewerSession& v) {
   if (v.warnings_to_show == 0) return "";
-  return std::to_string(v.warnings_to_show) + (v.warnings_to_show == 1 ? " warning" : " warnings") +
-         " (see terminal); any key hides this";
+  return warning_count_text(v.warnings_to_show) + " (see terminal); any key hides this";
 }
 
 std::string title_text(const ViewerSession& v) {
