@@ -107,6 +107,18 @@ wait_image() {
   cp "$TMP/shot.png" "${KEEP_SHOTS:-$TMP}/failed_shot.png" 2>/dev/null
   fail "$2: $diff pixels differ from $(basename "$1") after 5 s ($(identify -format '%wx%h' "$TMP/shot.png") capture)"
 }
+# key_and_wait_for KEY PATTERN FAILURE: presses KEY and waits up to 5 s for raycast's stdout
+# to gain a line matching PATTERN; fails with FAILURE if it does not.
+key_and_wait_for() {
+  local before
+  before=$(grep -c "$2" "$TMP/stdout.txt")
+  xdotool key "$1"
+  for _ in $(seq 100); do
+    [ "$(grep -c "$2" "$TMP/stdout.txt")" -gt "$before" ] && return 0
+    sleep 0.05
+  done
+  fail "$3"
+}
 keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; return 0; }
 # quit_and_wait WHAT: presses q and waits up to 5 s for raycast to exit with status 0; sets
 # elapsed (ms from the key to the exit).
@@ -196,19 +208,13 @@ pass "a left-button drag turns the view, then a full render follows: '$(title)'"
 # Backspace returns to the file's camera; l prints it as the file's line would read.
 xdotool key BackSpace
 wait_image "$TMP/ref_wide/diffuse.png" "Backspace: back to the file's camera"
-# print_view: presses l and prints the eye of the camera line it printed (x y z).
+# print_view: presses l and sets view to the eye of the camera line it printed (x y z).
 print_view() {
-  local before
-  before=$(grep -c '^camera ' "$TMP/stdout.txt")
-  xdotool key l
-  for _ in $(seq 100); do
-    [ "$(grep -c '^camera ' "$TMP/stdout.txt")" -gt "$before" ] && break
-    sleep 0.05
-  done
-  [ "$(grep -c '^camera ' "$TMP/stdout.txt")" -gt "$before" ] || fail "l printed no camera line within 5 s"
-  grep '^camera ' "$TMP/stdout.txt" | tail -n1 | cut -d' ' -f2-4
+  key_and_wait_for l '^camera ' "l printed no camera line within 5 s"
+  view=$(grep '^camera ' "$TMP/stdout.txt" | tail -n1 | cut -d' ' -f2-4)
 }
-[ "$(print_view)" = "0 0 10" ] || fail "l after Backspace printed eye '$(print_view)', not the file's 0 0 10"
+print_view
+[ "$view" = "0 0 10" ] || fail "l after Backspace printed eye '$view', not the file's 0 0 10"
 grep -qx 'camera 0 0 10 0.4 q 1 0 0 0' "$TMP/stdout.txt" || fail "l did not print the file's camera exactly"
 grep -qx 'screen 240 120' "$TMP/stdout.txt" || fail "l did not print the window's size as a screen line"
 pass "l prints the view as scene file lines: $(grep '^camera ' "$TMP/stdout.txt" | tail -n1)"
@@ -220,7 +226,8 @@ distance_to_centre() { awk '{ printf "%.12f\n", sqrt($1 * $1 + ($2 + 0.45) ^ 2 +
 xdotool mousemove --window "$WID" 5 5 mousedown 3
 for x in 15 25 35 45; do xdotool mousemove --window "$WID" "$x" 12; sleep 0.05; done
 xdotool mouseup 3
-orbited=$(print_view)
+print_view
+orbited=$view
 [ "$orbited" != "0 0 10" ] || fail "a right drag did not move the eye"
 awk -v a="$(distance_to_centre "$orbited")" -v b="$(distance_to_centre "0 0 10")" \
   'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }' ||
@@ -230,12 +237,14 @@ pass "a right drag on the background orbits around the scene's centre: eye $orbi
 # The wheel: a notch up takes the eye to 0.8 of its distance to the point under the cursor
 # (here the background: the scene's centre), a notch down back out by the same factor.
 xdotool mousemove --window "$WID" 5 5 click 4
-closer=$(print_view)
+print_view
+closer=$view
 awk -v a="$(distance_to_centre "$closer")" -v b="$(distance_to_centre "$orbited")" \
   'BEGIN { exit !(a / b - 0.8 < 1e-9 && 0.8 - a / b < 1e-9) }' ||
   fail "a wheel notch up took the eye from $orbited to $closer, not to 0.8 of its distance"
 xdotool click 5
-farther=$(print_view)
+print_view
+farther=$view
 awk -v a="$(distance_to_centre "$farther")" -v b="$(distance_to_centre "$orbited")" \
   'BEGIN { exit !(a / b - 1 < 1e-9 && 1 - a / b < 1e-9) }' ||
   fail "a wheel notch down did not undo the notch up: $farther"
@@ -266,13 +275,7 @@ awk 'BEGIN { print "screen 160 120\ncamera 0 0 10 0.4\nbrdf 0.5 0.5 0.5 0 0 0 1"
 mv "$TMP/big.scn" "$TMP/reload.scn"
 xdotool key r
 sleep 0.2
-help_lines=$(grep -c 'next image mode' "$TMP/stdout.txt")
-xdotool key h
-for _ in $(seq 60); do
-  [ "$(grep -c 'next image mode' "$TMP/stdout.txt")" -gt "$help_lines" ] && break
-  sleep 0.05
-done
-[ "$(grep -c 'next image mode' "$TMP/stdout.txt")" -gt "$help_lines" ] || fail "h printed nothing within 3 s of r: the reload blocks the window"
+key_and_wait_for h 'next image mode' "h printed nothing within 5 s of r: the reload blocks the window"
 xdotool key r r r
 sleep 0.1
 grep -q '^r: reloaded' "$TMP/stdout.txt" &&
