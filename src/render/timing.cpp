@@ -1,16 +1,21 @@
 #include "render/timing.h"
 
 #include <algorithm>
-#include <cstdio>
 
-#include "core/json_text.h"
 #include "core/statistics.h"
+#include "core/stopwatch.h"
 #include "render/renderer.h"
 
 namespace raycast {
 
 double TimedAccel::average_ms() const { return average(pass_ms); }
 double TimedAccel::median_ms() const { return median(pass_ms); }
+
+int TimingResult::passes_done() const {
+  int done = 0;
+  for (const TimedAccel& column : columns) done += int(column.pass_ms.size());
+  return done;
+}
 
 const TimedAccel& TimingResult::column(AccelKind kind) const {
   return *std::find_if(columns.begin(), columns.end(), [kind](const TimedAccel& c) { return c.kind == kind; });
@@ -28,136 +33,114 @@ double TimingResult::median_speedup(AccelKind kind) const {
   return columns.front().median_ms() / column(kind).median_ms();
 }
 
+namespace {
+
+bool cancel_requested(const TimingOptions& options) { return options.cancel && options.cancel->load(); }
+
+void report(const TimingOptions& options, double fraction, const std::string& stage) {
+  if (options.progress) options.progress(fraction, stage);
+}
+
+// Builds every kind into structures and result's columns; false if cancelled on the way.
+bool build_all(const Scene& scene, const TimingOptions& options, std::vector<std::unique_ptr<Accelerator>>& structures,
+               TimingResult& result) {
+  for (const AccelInfo& info : accel_table()) {
+    if (cancel_requested(options)) return false;
+    report(options, 0, "building " + accel_name(info.kind));
+    BuiltAccelerator built = build_accelerator(info.kind, scene.shapes);
+    structures.push_back(std::move(built.structure));
+    result.columns.push_back(TimedAccel{info.kind, {}, built.build_ms});
+  }
+  return true;
+}
+
+// Traces each structure's sample; nothing if cancelled on the way. The samples are not passes
+// and count in no column. They leave the caches warm for the first timed pass, which is fine:
+// the passes measure tracing in the steady state, and the kinds take turns between passes anyway.
+std::optional<TimingEstimate> estimate_all(const Scene& scene, int width, int height, const TimingOptions& options,
+                                           const std::vector<std::unique_ptr<Accelerator>>& structures,
+                                           const TimingResult& result) {
+  TimingEstimate estimate;
+  estimate.passes = options.passes;
+  estimate.sample_width = sample_extent(width);
+  estimate.sample_height = sample_extent(height);
+  for (std::size_t k = 0; k < structures.size(); ++k) {
+    const TimedAccel& column = result.columns[k];
+    report(options, 0, "estimating with " + accel_name(column.kind));
+    const std::optional<double> sample_ms = trace_sample_ms(scene, *structures[k], width, height, options.cancel);
+    if (!sample_ms) return std::nullopt;
+    estimate.accels.push_back(AccelEstimate{column.kind, column.build_ms, *sample_ms,
+                                            frame_ms_from_sample(*sample_ms, width, height, result.threads)});
+  }
+  return estimate;
+}
+
+// Where in the whole timing a pass is, in estimated milliseconds: so that "N s left" counts a
+// linear-list pass as the hundred tree passes it may be worth.
+struct ProgressWeights {
+  std::vector<double> pass_ms;  // per kind
+  double before_ms = 0;         // builds and samples, done before the first pass
+  double total_ms = 0;
+
+  explicit ProgressWeights(const TimingEstimate& estimate) {
+    for (const AccelEstimate& accel : estimate.accels) {
+      pass_ms.push_back(accel.frame_ms);
+      before_ms += accel.build_ms + accel.sample_ms;
+    }
+    total_ms = estimate.total_ms();
+    if (total_ms > 0) return;
+    // Nothing measurable (a clock too coarse for an empty scene): count the passes instead.
+    std::fill(pass_ms.begin(), pass_ms.end(), 1.0);
+    before_ms = 0;
+    total_ms = double(pass_ms.size()) * estimate.passes;
+  }
+};
+
+}  // namespace
+
 TimingResult run_timing(const Scene& scene, int width, int height, const TimingOptions& options) {
+  const Stopwatch whole;
   TimingResult result;
   result.scene = scene.path;
   result.width = width;
   result.height = height;
   result.threads = resolve_thread_count(options.threads);
+  const auto stop = [&](bool cancelled) {
+    result.cancelled = cancelled;
+    result.elapsed_ms = whole.elapsed_ms();
+    return result;
+  };
 
   std::vector<std::unique_ptr<Accelerator>> structures;
-  for (const AccelInfo& info : accel_table()) {
-    BuiltAccelerator built = build_accelerator(info.kind, scene.shapes);
-    structures.push_back(std::move(built.structure));
-    result.columns.push_back(TimedAccel{info.kind, {}, built.build_ms});
-  }
+  if (!build_all(scene, options, structures, result)) return stop(true);
+  result.estimate = estimate_all(scene, width, height, options, structures, result);
+  if (!result.estimate) return stop(true);
+  if (options.estimated) options.estimated(*result.estimate);
 
   // Passes take turns between the kinds, so that a slow spell on a shared machine hits every
   // column rather than one.
+  const ProgressWeights weights(*result.estimate);
+  double done_ms = weights.before_ms;  // estimated, of the work finished
   Frame frame;
-  const int kinds = int(structures.size());
-  const int total = kinds * options.passes;
   for (int pass = 0; pass < options.passes; ++pass) {
-    for (int k = 0; k < kinds; ++k) {
-      const int done = kinds * pass + k;
+    for (std::size_t k = 0; k < structures.size(); ++k) {
+      const std::string stage = "pass " + std::to_string(pass + 1) + " " + accel_name(result.columns[k].kind);
+      report(options, done_ms / weights.total_ms, stage);
       RenderOptions render_options;
       render_options.threads = options.threads;
       render_options.cancel = options.cancel;
       if (options.progress) {
-        const std::string stage = "pass " + std::to_string(pass + 1) + " " + accel_name(result.columns[k].kind);
-        render_options.progress = [&, stage, done](int rows_done, int rows_total) {
-          options.progress((done + double(rows_done) / rows_total) / total, stage);
+        render_options.progress = [&, stage, k](int rows_done, int rows_total) {
+          options.progress((done_ms + weights.pass_ms[k] * rows_done / rows_total) / weights.total_ms, stage);
         };
       }
       const RenderStats stats = render(scene, scene.camera, *structures[k], width, height, frame, render_options);
-      if (stats.cancelled) {
-        result.cancelled = true;
-        return result;
-      }
+      if (stats.cancelled) return stop(true);
       result.columns[k].pass_ms.push_back(stats.render_ms);
+      done_ms += weights.pass_ms[k];
     }
   }
-  return result;
-}
-
-namespace {
-
-// One row of the table: a label, then one number per column.
-std::string table_row(const char* label, const std::vector<double>& values) {
-  std::string row;
-  char cell[32];
-  std::snprintf(cell, sizeof cell, "%-5s", label);
-  row += cell;
-  for (double value : values) {
-    std::snprintf(cell, sizeof cell, " %13.1f", value);
-    row += cell;
-  }
-  return row + "\n";
-}
-
-template <typename Value>
-std::vector<double> per_column(const TimingResult& r, Value value) {
-  std::vector<double> values;
-  for (const TimedAccel& column : r.columns) values.push_back(value(column));
-  return values;
-}
-
-}  // namespace
-
-std::string timing_table(const TimingResult& r) {
-  std::string text;
-  char line[160];
-  std::snprintf(line, sizeof line, "%s, %dx%d, %d thread%s\n", r.scene.c_str(), r.width, r.height, r.threads,
-                r.threads == 1 ? "" : "s");
-  text += line;
-  text += "pass ";
-  for (const TimedAccel& column : r.columns) {
-    std::snprintf(line, sizeof line, " %13s", (accel_name(column.kind) + " ms").c_str());
-    text += line;
-  }
-  text += "\n";
-  const std::size_t passes = r.columns.empty() ? 0 : r.columns.front().pass_ms.size();
-  for (std::size_t i = 0; i < passes; ++i)
-    text += table_row(std::to_string(i + 1).c_str(), per_column(r, [i](const TimedAccel& c) { return c.pass_ms[i]; }));
-  text += table_row("avg", per_column(r, [](const TimedAccel& c) { return c.average_ms(); }));
-  text += table_row("med", per_column(r, [](const TimedAccel& c) { return c.median_ms(); }));
-  text += table_row("build", per_column(r, [](const TimedAccel& c) { return c.build_ms; }));
-  for (std::size_t k = 1; k < r.columns.size(); ++k) {
-    const AccelKind kind = r.columns[k].kind;
-    std::snprintf(line, sizeof line, "%s speedup factor %.1f (of the averages; %.1f of the medians)",
-                  accel_name(kind).c_str(), r.speedup(kind), r.median_speedup(kind));
-    text += line;
-    if (kind != AccelKind::kKdBvh) {
-      std::snprintf(line, sizeof line, "; %.2f times the KdBVH's speed", r.speedup_over_kdbvh(kind));
-      text += line;
-    }
-    text += "\n";
-  }
-  return text;
-}
-
-std::string timing_json(const TimingResult& r) {
-  Json json;
-  json["scene"] = r.scene;
-  json["width"] = r.width;
-  json["height"] = r.height;
-  json["threads"] = r.threads;
-  json["passes"] = r.columns.empty() ? std::size_t(0) : r.columns.front().pass_ms.size();
-  for (const TimedAccel& column : r.columns) {
-    const std::string name = accel_name(column.kind);
-    json[name + "_ms"] = column.pass_ms;
-    json[name + "_avg_ms"] = column.average_ms();
-    json[name + "_median_ms"] = column.median_ms();
-    json[name + "_build_ms"] = column.build_ms;
-    if (&column != &r.columns.front()) json[name + "_speedup"] = r.speedup(column.kind);
-    if (&column != &r.columns.front() && column.kind != AccelKind::kKdBvh)
-      json[name + "_vs_kdbvh"] = r.speedup_over_kdbvh(column.kind);
-  }
-  return json_text(json);
-}
-
-std::string timing_summary(const TimingResult& r) {
-  std::string text = "timing:";
-  char part[96];
-  for (const TimedAccel& column : r.columns) {
-    if (&column == &r.columns.front())
-      std::snprintf(part, sizeof part, " %s %.1f ms", accel_name(column.kind).c_str(), column.average_ms());
-    else
-      std::snprintf(part, sizeof part, ", %s %.1f ms (%.1fx)", accel_name(column.kind).c_str(), column.average_ms(),
-                    r.speedup(column.kind));
-    text += part;
-  }
-  return text;
+  return stop(false);
 }
 
 }  // namespace raycast
