@@ -1,6 +1,7 @@
 // The window's background timing job: every accelerator's passes, and a cancel that stops them.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -20,8 +21,12 @@ void wait_until_idle(const TimingJob& job) {
 TEST_CASE("Timing job: runs every accelerator's passes in the background", "[viewer][job][timing]") {
   const Scene scene = load_text("timing", kSmallScene);
   TimingJob job;
-  job.start(scene, 32, 24, 2, 1);
+  std::atomic<int> announced{0};
+  job.start(scene, 32, 24, 2, 1, [&announced](const TimingEstimate&) { ++announced; });
   wait_until_idle(job);
+  CHECK(announced == 1);
+  REQUIRE(job.estimate());
+  CHECK(job.estimate()->passes == 2);
   const std::optional<TimingResult> result = job.take_finished();
   REQUIRE(result);
   REQUIRE_FALSE(result->cancelled);

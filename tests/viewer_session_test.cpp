@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -70,6 +71,23 @@ void start_pass(ViewerSession& v) {
   finish_scene_job(v);
   start_render(v);
   REQUIRE(v.job.running());
+}
+
+// What fn prints on stdout, through a file in dir.
+template <typename Fn>
+std::string printed_by(const fs::path& dir, Fn fn) {
+  std::fflush(stdout);
+  const int saved = ::dup(STDOUT_FILENO);
+  const fs::path captured = dir / "printed.txt";
+  const int file = ::open(captured.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ::dup2(file, STDOUT_FILENO);
+  fn();
+  std::fflush(stdout);
+  ::dup2(saved, STDOUT_FILENO);
+  ::close(saved);
+  ::close(file);
+  std::ifstream in(captured);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace
@@ -185,7 +203,7 @@ TEST_CASE("Viewer session: a timing that interrupted a render renders again when
   const std::optional<TimingResult> result = v.timing.take_finished();
   REQUIRE(result);
   timing_finished(v, *result);
-  CHECK(v.message == "timing cancelled");
+  CHECK_THAT(v.message, Catch::StartsWith("timing cancelled"));
   CHECK(v.render_wanted);  // the interrupted render comes back
   CHECK_FALSE(v.resume_after_timing);
   v.job.cancel();
@@ -363,5 +381,54 @@ TEST_CASE("Viewer session: a reload notes its warnings in the overlay, and with 
   CHECK(strict.message == "reload failed (see terminal)");
   v.job.cancel();
   strict.job.cancel();
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a timing cancelled after some passes prints their table and says how many",
+          "[viewer][session][timing]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "timing_partial");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  TimingResult result;  // Esc during the KdBVH's second pass
+  result.cancelled = true;
+  result.columns = {TimedAccel{AccelKind::kLinear, {90, 110}, 0.5}, TimedAccel{AccelKind::kKdBvh, {10}, 3},
+                    TimedAccel{AccelKind::kBvh, {}, 2}};
+  const std::string printed = printed_by(dir, [&] { timing_finished(v, result); });
+  CHECK(v.message == "timing cancelled after 3 passes (table in terminal)");
+  CHECK(printed == timing_table(result));  // the partial table (timing_table_test checks its rows)
+
+  result.columns = {TimedAccel{AccelKind::kLinear, {}, 0.5}};  // Esc during the first pass
+  const std::string nothing = printed_by(dir, [&] { timing_finished(v, result); });
+  CHECK(v.message == "timing cancelled before its first pass ended");
+  CHECK(nothing == "t: timing cancelled before its first pass ended\n");  // no table of nothing
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a running timing's status gives the expected duration once it is known",
+          "[viewer][session][timing][estimate]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "timing_status");
+  std::ofstream(dir / "many.scn") << many_spheres_scene();
+  ViewerSettings settings = small_settings(dir / "out");
+  settings.width = kManyWidth;  // five linear-list passes over 2,500 spheres: it runs for seconds
+  settings.height = kManyHeight;
+  ViewerSession v(load_file(dir / "many.scn"), settings);
+  std::string status;
+  const std::string printed = printed_by(dir, [&] {
+    start_timing(v);
+    while (v.timing.running() && !v.timing.estimate()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    status = status_text(v);
+    v.timing.cancel();  // Esc
+  });
+  INFO(printed);
+  INFO(status);
+  CHECK_THAT(status, Catch::StartsWith("timing "));
+  CHECK_THAT(status, Catch::Contains(" in all, Esc cancels"));
+  const std::size_t announced = printed.find("t: expected about ");
+  CHECK(announced != std::string::npos);
+  CHECK(printed.find(" (each: build, sample and 5 passes)\n", announced) != std::string::npos);
+  const std::optional<TimingResult> result = v.timing.take_finished();
+  REQUIRE(result);
+  timing_finished(v, *result);
+  CHECK_THAT(v.message, Catch::StartsWith("timing cancelled"));
   fs::remove_all(dir);
 }

@@ -47,6 +47,11 @@ int print_timing(const Scene& scene, const Options& options) {
   {
     ProgressBar bar(!options.quiet);
     timing_options.progress = [&](double fraction, const std::string& stage) { bar.update(fraction, stage); };
+    if (!options.quiet)
+      timing_options.estimated = [&](const TimingEstimate& estimate) {
+        bar.finish();  // the line goes above the bar, which the next update draws again
+        std::fprintf(stderr, "raycast --time: %s\n", estimate_line(estimate).c_str());
+      };
     const ImageSize size = image_size(options, scene);
     result = run_timing(scene, size.width, size.height, timing_options);
   }

@@ -29,6 +29,7 @@ void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerato
   const int step = std::max(1, preview_step);
   rows_done_ = 0;
   rows_total_ = (height + step - 1) / step;
+  started_ = Stopwatch();
   cancel_ = false;
   running_ = true;
   thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step] {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/image_io.h"
+#include "core/stopwatch.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 
@@ -41,6 +42,7 @@ class RenderJob {
   bool running() const { return running_.load(); }
   int rows_done() const { return rows_done_.load(); }    // rows (of blocks, for a preview) finished
   int rows_total() const { return rows_total_.load(); }  // rows in the running or last pass
+  double elapsed_s() const { return started_.elapsed_ms() / 1000.0; }  // since the running (or last) pass started
 
   // True once after new rows reached the shown frame.
   bool take_dirty() { return dirty_.exchange(false); }
@@ -63,6 +65,7 @@ class RenderJob {
   std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
+  Stopwatch started_;  // when the running (or last) pass started; only start() sets it, on the caller's thread
   Frame working_;                       // the renderer's frame; only the pass's thread touches it
   mutable std::mutex mutex_;            // guards shown_ and finished_
   Frame shown_;                         // rows copied out of working_ as they finish

@@ -2,18 +2,20 @@
 
 namespace raycast {
 
-void TimingJob::start(const Scene& scene, int width, int height, int passes, int threads) {
+void TimingJob::start(const Scene& scene, int width, int height, int passes, int threads,
+                      std::function<void(const TimingEstimate&)> on_estimate) {
   cancel();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     fraction_ = 0;
     stage_ = "starting";
     started_ = Stopwatch();
+    estimate_.reset();
     finished_.reset();
   }
   cancel_ = false;
   running_ = true;
-  thread_ = std::thread([this, &scene, width, height, passes, threads] {
+  thread_ = std::thread([this, &scene, width, height, passes, threads, on_estimate = std::move(on_estimate)] {
     TimingOptions options;
     options.passes = passes;
     options.threads = threads;
@@ -22,6 +24,13 @@ void TimingJob::start(const Scene& scene, int width, int height, int passes, int
       std::lock_guard<std::mutex> lock(mutex_);
       fraction_ = fraction;
       stage_ = stage;
+    };
+    options.estimated = [this, &on_estimate](const TimingEstimate& estimate) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        estimate_ = estimate;
+      }
+      if (on_estimate) on_estimate(estimate);
     };
     TimingResult result = run_timing(scene, width, height, options);
     {
@@ -50,6 +59,11 @@ double TimingJob::fraction() const {
 std::string TimingJob::stage() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return stage_;
+}
+
+std::optional<TimingEstimate> TimingJob::estimate() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return estimate_;
 }
 
 std::optional<TimingResult> TimingJob::take_finished() {

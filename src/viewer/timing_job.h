@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -21,8 +22,10 @@ class TimingJob {
   TimingJob(const TimingJob&) = delete;
   TimingJob& operator=(const TimingJob&) = delete;
 
-  // Cancels and joins any running timing, then starts one. scene must outlive it.
-  void start(const Scene& scene, int width, int height, int passes, int threads);
+  // Cancels and joins any running timing, then starts one. scene must outlive it. on_estimate,
+  // if given, is called on the timing's thread once the estimate is known, before the first pass.
+  void start(const Scene& scene, int width, int height, int passes, int threads,
+             std::function<void(const TimingEstimate&)> on_estimate = {});
   void cancel();  // stops the running timing (if any) and joins it
   // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
   // running() turns false once the pass in progress has seen the flag.
@@ -30,9 +33,11 @@ class TimingJob {
   bool cancel_requested() const { return cancel_.load(); }
 
   bool running() const { return running_.load(); }
-  double fraction() const;    // work done, in [0, 1]
+  double fraction() const;    // work done, in [0, 1], each pass counted by its estimated time
   double elapsed_s() const;   // since the running (or last) timing started
   std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"
+  // What the running (or last) timing is expected to take; nothing until its samples are traced.
+  std::optional<TimingEstimate> estimate() const;
 
   // The result of the timing that ended since the last call, once (cancelled set if Esc).
   std::optional<TimingResult> take_finished();
@@ -45,6 +50,7 @@ class TimingJob {
   double fraction_ = 0;
   Stopwatch started_;  // when the timing started
   std::string stage_;
+  std::optional<TimingEstimate> estimate_;
   std::optional<TimingResult> finished_;
 };
 

@@ -158,9 +158,15 @@ void start_timing(ViewerSession& v) {
     v.resume_after_timing = true;
   }
   const int threads = v.settings.threads > 0 ? v.settings.threads : 1;  // as --time: single-threaded
-  std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s...\n", accel_names(", ").c_str(), kTimingPasses,
-              v.render_width, v.render_height, threads, threads == 1 ? "" : "s");
-  v.timing.start(*v.scene, v.render_width, v.render_height, kTimingPasses, threads);
+  std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s; building and estimating first...\n",
+              accel_names(", ").c_str(), kTimingPasses, v.render_width, v.render_height, threads,
+              threads == 1 ? "" : "s");
+  std::fflush(stdout);
+  v.timing.start(*v.scene, v.render_width, v.render_height, kTimingPasses, threads, [](const TimingEstimate& estimate) {
+    // On the timing's thread, before its first pass: one printf, which no other line splits.
+    std::printf("t: %s\n", estimate_line(estimate).c_str());
+    std::fflush(stdout);
+  });
 }
 
 // A finished pass: remember it, print its time, and write images that `p` asked for.
@@ -186,27 +192,47 @@ void pass_finished(ViewerSession& v, const PassResult& pass) {
 }
 
 void timing_finished(ViewerSession& v, const TimingResult& result) {
-  if (result.cancelled) {
-    v.message = "timing cancelled";
+  const int done = result.passes_done();
+  if (result.cancelled && done == 0) {
+    std::printf("t: timing cancelled before its first pass ended\n");
+    v.message = "timing cancelled before its first pass ended";
+  } else if (result.cancelled) {
+    // What finished is still worth seeing: a long timing may be cancelled after the slow passes.
+    std::fputs(timing_table(result).c_str(), stdout);
+    v.message = "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") +
+                " (table in terminal)";
   } else {
     std::fputs(timing_table(result).c_str(), stdout);
+    if (result.estimate)
+      std::printf("t: took %s (expected about %s)\n", duration_text(result.elapsed_ms / 1000).c_str(),
+                  duration_text(result.estimate->total_ms() / 1000).c_str());
     v.message = timing_summary(result);
   }
+  std::fflush(stdout);
   if (v.resume_after_timing) request_render(v, 1);
   v.resume_after_timing = false;
 }
 
+namespace {
+
+// "timing 40% (pass 2 kdbvh), 25 s left, about 42 s in all, Esc cancels".
+std::string timing_status(const TimingJob& timing) {
+  const double fraction = timing.fraction();
+  char text[128];
+  std::snprintf(text, sizeof text, "timing %d%% (%s)", int(100 * fraction + 1e-9), timing.stage().c_str());
+  std::string status = text;
+  const std::string left = time_left_text(fraction, timing.elapsed_s());
+  if (!left.empty()) status += ", " + left;
+  if (const std::optional<TimingEstimate> estimate = timing.estimate())
+    status += ", about " + duration_text(estimate->total_ms() / 1000) + " in all";
+  return status + ", Esc cancels";
+}
+
+}  // namespace
+
 std::string status_text(const ViewerSession& v) {
+  if (v.timing.running()) return timing_status(v.timing);
   char text[160];
-  if (v.timing.running()) {
-    const double fraction = v.timing.fraction();
-    const std::optional<double> left_s = seconds_left(fraction, v.timing.elapsed_s());
-    char left[32] = "";
-    if (left_s) std::snprintf(left, sizeof left, ", %.0f s left", *left_s);
-    std::snprintf(text, sizeof text, "timing %.0f%% (%s)%s, Esc cancels", 100 * fraction, v.timing.stage().c_str(),
-                  left);
-    return text;
-  }
   std::string status;
   if (v.scene_job.running()) {
     if (v.scene_job.reloading())
@@ -217,10 +243,9 @@ std::string status_text(const ViewerSession& v) {
     status = text;
   }
   if (v.job.running()) {
-    const int total = std::max(1, v.job.rows_total());
-    std::snprintf(text, sizeof text, "%s %d%%", v.pass_step == 1 ? "rendering" : "preview",
-                  100 * v.job.rows_done() / total);
-    status += (status.empty() ? "" : ", ") + std::string(text);
+    const double fraction = double(v.job.rows_done()) / std::max(1, v.job.rows_total());
+    status += (status.empty() ? "" : ", ") +
+              progress_text(v.pass_step == 1 ? "rendering" : "preview", fraction, v.job.elapsed_s());
   }
   return status.empty() ? v.message : status;
 }
