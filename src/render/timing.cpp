@@ -131,7 +131,9 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
       render_options.cancel = options.cancel;
       if (options.progress) {
         render_options.progress = [&, stage, k](int rows_done, int rows_total) {
-          options.progress((done_ms + weights.pass_ms[k] * rows_done / rows_total) / weights.total_ms, stage);
+          // The pass's share first: at its end, done_ms + pass_ms * 1.0 is exactly the next pass's start.
+          const double pass_fraction = double(rows_done) / rows_total;
+          options.progress((done_ms + weights.pass_ms[k] * pass_fraction) / weights.total_ms, stage);
         };
       }
       const RenderStats stats = render(scene, scene.camera, *structures[k], width, height, frame, render_options);
