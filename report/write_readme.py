@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """Writes the report's README.md (stdout) from results.json and README.template.md.
 
-Usage: write_readme.py results.json REPO_ROOT
+Usage: write_readme.py results.json REPO_ROOT OUT_DIR
 
 The template holds the prose that does not depend on numbers; everything else, numbers and the
 sentences built around them, is made here from results.json. Every file and test the page
-cites is checked to exist, so the page cannot drift from the code. Standard library only.
+cites is checked to exist, so the page cannot drift from the code. The page will live in OUT_DIR:
+its links into the repository are made relative to that folder. Standard library only.
 """
 import json
 import math
+import os
 import pathlib
 import re
 import string
@@ -596,15 +598,29 @@ def values(r, root):
     }
 
 
+# A link into the repository as the template and the tables write it: from report/, where the
+# committed page lives (](../src/scene/camera.cpp), ](../README.md#the-report)).
+REPOSITORY_LINK = re.compile(r"\]\(\.\./([^)#]+)(#[^)]*)?\)")
+
+
+def relink(page, root, out_dir):
+    """The page's links into the repository, rewritten relative to the folder it is written to;
+    its own figures are beside it and keep their bare names."""
+    def relative(match):
+        return "](%s%s)" % (os.path.relpath(root / match.group(1), out_dir), match.group(2) or "")
+    return REPOSITORY_LINK.sub(relative, page)
+
+
 def main():
     results = json.loads(pathlib.Path(sys.argv[1]).read_text())
-    root = pathlib.Path(sys.argv[2])
+    root = pathlib.Path(sys.argv[2]).resolve()
+    out_dir = pathlib.Path(sys.argv[3]).resolve()
     template = string.Template((root / "report" / "README.template.md").read_text())
     page = template.substitute(values(results, root))
-    for cited in sorted(set(re.findall(r"\]\(\.\./([^)#]+)", page))):
+    for cited in sorted(set(m.group(1) for m in REPOSITORY_LINK.finditer(page))):
         if not (root / cited).exists():
             sys.exit("write_readme.py: the page links to %s, which does not exist" % cited)
-    sys.stdout.write(page)
+    sys.stdout.write(relink(page, root, out_dir))
 
 
 if __name__ == "__main__":

@@ -45,6 +45,12 @@ add_test(NAME report_generate_tiny
                  $<TARGET_FILE:raycast> $<TARGET_FILE:raycast_bench>)
 set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
 
+# report/generate --tiny uses build/ only when it is an up-to-date Release build, on a toy project.
+add_test(NAME report_reuses_only_current_builds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_build_reuse_test.sh
+                 ${PROJECT_SOURCE_DIR}/report/current_release_build)
+set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
+
 # The real window in an Xvfb server of its own (xdotool, xwd, ImageMagick); skipped, with a
 # message, where no X server can be started.
 add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # report/generate end to end on a tiny sweep: it runs, writes a well-formed page, results.json
-# and figures into a temporary folder, and leaves the committed report/ untouched.
+# and figures into a temporary folder two levels deep, whose every relative link resolves there
+# (as does the same page made for report/ itself), and leaves the committed report/ untouched.
 #
 #   tests/report_test.sh REPO_ROOT [RAYCAST RAYCAST_BENCH]
 #
@@ -13,7 +14,7 @@ raycast=${2:-}
 bench=${3:-}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/report-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-out="$tmp/report"
+out="$tmp/x/y"  # not report/'s depth, so links that assume report/ break
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
@@ -58,9 +59,29 @@ for image in crossover.png diffuse.png depth.png normal.png; do
   [[ "$(head -c 8 "$out/$image" | od -An -tx1 | tr -d ' \n')" == 89504e470d0a1a0a ]] || fail "$image is not a PNG"
 done
 [[ -s "$out/crossover.svg" ]] && grep -q "<svg" "$out/crossover.svg" || fail "crossover.svg is missing or not SVG"
-for link in $(grep -oE '\]\([a-z_]+\.(png|svg|json)\)' "$page" | tr -d '])('); do
-  [[ -s "$out/$link" ]] || fail "README.md links to $link, which is not beside it"
-done
+
+# Every relative link of the page, its anchor stripped, names a file or folder that exists from
+# where the page is: here, and (the same results, written for it) in report/ itself.
+check_links() {  # check_links PAGE FOLDER
+  python3 - "$1" "$2" <<'PY' || fail "$1 (for $2) has links that do not resolve"
+import os, re, sys
+page, folder = sys.argv[1], sys.argv[2]
+links = [t for t in re.findall(r"\]\(([^)\s]+)\)", open(page).read()) if not re.match(r"[a-z]+:|#", t)]
+broken = [t for t in links if os.path.isabs(t) or not os.path.exists(os.path.join(folder, t.split("#")[0]))]
+for t in broken:
+    print("broken link: %s (from %s)" % (t, folder), file=sys.stderr)
+into_repository = [t for t in links if t.startswith("../")]
+beside = [t for t in links if "/" not in t]
+if len(into_repository) < 10 or len(beside) < 5:
+    sys.exit("only %d links into the repository and %d beside the page: the pattern missed them"
+             % (len(into_repository), len(beside)))
+sys.exit(1 if broken else 0)
+PY
+}
+check_links "$page" "$out"
+python3 "$root/report/write_readme.py" "$out/results.json" "$root" "$root/report" >"$tmp/page_for_report.md" ||
+  fail "write_readme.py could not write the page for report/"
+check_links "$tmp/page_for_report.md" "$root/report"
 
 # results.json parses and holds every number the page is made from.
 python3 - "$out/results.json" <<'PY' || fail "results.json is not well formed"
