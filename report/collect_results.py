@@ -131,10 +131,13 @@ def build_description(binary):
 
 
 def git_description(root):
+    """The commit, whether anything outside report/ had uncommitted changes, and how many files of
+    what the binaries are built from (src/ and the top CMakeLists.txt) did, new files included."""
     commit = run(["git", "rev-parse", "HEAD"], cwd=root) or "unknown"
     # The report's own files change when it is regenerated; anything else changed is worth saying.
     changes = run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!report"], cwd=root)
-    return commit, bool(changes)
+    src_changes = run(["git", "status", "--porcelain", "--", "src", "CMakeLists.txt"], cwd=root)
+    return commit, bool(changes), len(src_changes.splitlines())
 
 
 def scene_lines(root, scene):
@@ -200,7 +203,7 @@ def main():
 
     work = pathlib.Path(args.work)
     load = lambda name: json.loads((work / name).read_text())
-    commit, dirty = git_description(args.root)
+    commit, dirty, src_changed_files = git_description(args.root)
     results = {
         "report": {
             "mode": args.mode,
@@ -208,6 +211,7 @@ def main():
             "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "commit": commit,
             "uncommitted_changes": dirty,
+            "src_uncommitted_files": src_changed_files,
         },
         "machine": dict(cpu_model=cpu_model(), cores=os.cpu_count(), nproc=args.threads_all, caches=caches(),
                         **build_description(args.bench)),

@@ -528,7 +528,10 @@ def values(r, root):
         "command": report["command"],
         "date": report["date_utc"],
         "commit": report["commit"],
-        "dirty": " (with uncommitted changes outside report/)" if report["uncommitted_changes"] else "",
+        "src_state": ("src/ as committed" if report["src_uncommitted_files"] == 0 else
+                      "src/ with uncommitted changes: %s" % plural(report["src_uncommitted_files"], "file")),
+        "dirty": ("; other files outside report/ had uncommitted changes"
+                  if report["uncommitted_changes"] and report["src_uncommitted_files"] == 0 else ""),
         "cpu_model": machine["cpu_model"],
         "caches": ", ".join("%s %s" % item for item in sorted(machine.get("caches", {}).items())) or "unknown",
         "cores": machine["cores"],

@@ -45,6 +45,15 @@ add_test(NAME report_generate_tiny
                  $<TARGET_FILE:raycast> $<TARGET_FILE:raycast_bench>)
 set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
 
+# The committed report names the commit it was measured on, which must be an ancestor of HEAD
+# (report/check also says whether src/ changed since); skipped outside a git checkout.
+add_test(NAME report_commit COMMAND ${PROJECT_SOURCE_DIR}/report/check)
+set_tests_properties(report_commit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30 LABELS report)
+# ...and report/check does fail, in a temporary repository, on a page measured elsewhere.
+add_test(NAME report_check_rejects_foreign_commits
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_check_test.sh ${PROJECT_SOURCE_DIR}/report/check)
+set_tests_properties(report_check_rejects_foreign_commits PROPERTIES TIMEOUT 60 LABELS report)
+
 # report/generate --tiny uses build/ only when it is an up-to-date Release build, on a toy project.
 add_test(NAME report_reuses_only_current_builds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_build_reuse_test.sh

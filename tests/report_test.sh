@@ -83,6 +83,13 @@ python3 "$root/report/write_readme.py" "$out/results.json" "$root" "$root/report
   fail "write_readme.py could not write the page for report/"
 check_links "$tmp/page_for_report.md" "$root/report"
 
+# The commit row says whether src/ had uncommitted changes, as git counts them now.
+if changed=$(git -C "$root" status --porcelain -- src CMakeLists.txt 2>/dev/null | wc -l) &&
+   git -C "$root" rev-parse --git-dir >/dev/null 2>&1; then
+  if [[ $changed -eq 0 ]]; then state="src/ as committed"; else state="src/ with uncommitted changes: $changed file"; fi
+  grep -qF "$state" "$page" || fail "the commit row does not say '$state'"
+fi
+
 # results.json parses and holds every number the page is made from.
 python3 - "$out/results.json" <<'PY' || fail "results.json is not well formed"
 import json, sys
@@ -93,7 +100,7 @@ def need(obj, *path):
             sys.exit("results.json lacks " + ".".join(path))
         obj = obj[key]
     return obj
-for path in [("report", "commit"), ("report", "date_utc"), ("machine", "cpu_model"), ("machine", "cxx_flags"),
+for path in [("report", "commit"), ("report", "src_uncommitted_files"), ("report", "date_utc"), ("machine", "cpu_model"), ("machine", "cxx_flags"),
              ("machine", "compiler"), ("bench", "settings", "width"), ("bench", "bvh_stats", "nodes"),
              ("bench", "bvh_stats", "depth"), ("bench", "bvh_stats", "build_median_ms"),
              ("timing_one_thread", "linear_ms"), ("timing_one_thread", "kdbvh_ms"), ("timing_one_thread", "kdbvh_speedup"),
