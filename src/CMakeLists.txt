@@ -17,7 +17,7 @@ target_link_libraries(raycast_scene PUBLIC raycast_options Eigen3::Eigen nlohman
 # The renderer: accelerators and rendering over the scene. It includes no OpenGL header.
 add_library(raycast_core STATIC
   accel/accel_kinds.cpp accel/packed_primitives.cpp accel/linear_list.cpp accel/bvh_build.cpp accel/bvh_wide.cpp accel/bvh.cpp accel/kdbvh.cpp accel/ray_minimizer.cpp
-  render/frame.cpp render/frame_files.cpp render/renderer.cpp render/worker_pool.cpp render/timing.cpp render/timing_estimate.cpp render/timing_table.cpp render/orbit.cpp)
+  render/colour_map.cpp render/cost_image.cpp render/frame.cpp render/frame_files.cpp render/renderer.cpp render/worker_pool.cpp render/timing.cpp render/timing_estimate.cpp render/timing_table.cpp render/orbit.cpp)
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
 find_package(embree 3 CONFIG QUIET)
 if(embree_FOUND)

@@ -69,7 +69,7 @@ TEST_CASE("Keys: 1 2 3 choose the diffuse, depth and normal image and only redra
   REQUIRE(same_state(state, expected));
 }
 
-TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> diffuse", "[viewer][keys]") {
+TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> cost -> diffuse", "[viewer][keys]") {
   for (const unsigned char key : {static_cast<unsigned char>('m'), kTab}) {
     ViewerState state;
     REQUIRE(state.mode == ImageMode::kDiffuse);
@@ -78,8 +78,27 @@ TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> diffuse", "[viewer
     REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
     REQUIRE(state.mode == ImageMode::kNormal);
     REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
+    REQUIRE(state.mode == ImageMode::kCost);
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
     REQUIRE(state.mode == ImageMode::kDiffuse);
   }
+}
+
+TEST_CASE("Keys: 4 shows the cost image, and 4 again switches it between tests and time per ray", "[viewer][keys]") {
+  ViewerState state;
+  REQUIRE(state.cost_view == CostView::kTests);
+  REQUIRE(handle_key(state, '4', false) == ViewerAction::kRedraw);
+  REQUIRE(state.mode == ImageMode::kCost);
+  REQUIRE(state.cost_view == CostView::kTests);  // the first press only switches the mode
+  handle_key(state, '4', false);
+  REQUIRE(state.cost_view == CostView::kTime);
+  handle_key(state, '4', false);
+  REQUIRE(state.cost_view == CostView::kTests);
+  handle_key(state, '1', false);
+  REQUIRE(state.mode == ImageMode::kDiffuse);
+  handle_key(state, '4', false);  // back in the cost mode: the view chosen last
+  REQUIRE(state.cost_view == CostView::kTests);
+  REQUIRE(state.mode == ImageMode::kCost);
 }
 
 TEST_CASE("Keys: b steps through every accelerator kind in table order and asks for a render", "[viewer][keys]") {
@@ -222,7 +241,7 @@ TEST_CASE("Keys: Backspace returns to the home camera, l asks for the view to be
 
 TEST_CASE("Keys: an unbound key changes nothing", "[viewer][keys]") {
   const ViewerState before = looking_along_y();
-  const int unbound[] = {'z', 'x', 'Z', ' ', '0', '4', '\r', 0, 127, 200, 255};
+  const int unbound[] = {'z', 'x', 'Z', ' ', '0', '5', '\r', 0, 127, 200, 255};
   for (const int key : unbound) {
     INFO("key " << key);
     ViewerState state = before;
@@ -253,8 +272,8 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, m Tab, b, t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, m Tab, b, t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {

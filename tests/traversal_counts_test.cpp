@@ -1,6 +1,6 @@
 // The work counts of the structures we wrote, against cases counted by hand: the list tests every
-// shape and no box; a tree tests no shape for a ray that misses everything, only the boxes of its
-// root's children.
+// shape and no box; a tree tests its root's box first, so a ray that misses the scene makes
+// exactly one box test, and one that enters the root but misses its children tests those too.
 #include <catch2/catch.hpp>
 
 #include "accel/accel_kinds.h"
@@ -42,41 +42,53 @@ TEST_CASE("Counts: the linear list tests every shape once per ray and no box", "
   }
 }
 
-TEST_CASE("Counts: a ray that misses everything tests the child boxes of Eigen's root and no shape",
+TEST_CASE("Counts: a ray that misses the root box of either tree makes exactly one box test and no shape test",
           "[accel][counts]") {
-  // BVMinimize starts inside the root (it never tests the root's own box) and tests each of its
-  // child volumes; a ray that misses them all goes no further.
   const auto shapes = spheres_in_a_row(20);
+  for (AccelKind kind : {AccelKind::kKdBvh, AccelKind::kBvh}) {
+    INFO(accel_name(kind));
+    const auto tree = make_accelerator(kind, shapes);
+    const TraversalCounts missed = counts_of(*tree, kMissingEverything);
+    CHECK(missed.box_tests == 1);
+    CHECK(missed.shape_tests == 0);
+    // Pointing away from a scene it starts beside: the root's box lies behind the ray.
+    const TraversalCounts away = counts_of(*tree, Ray{Vec3(-5, 0, 0), Vec3(-1, 0, 0)});
+    CHECK(away.box_tests == 1);
+    CHECK(away.shape_tests == 0);
+  }
+}
+
+TEST_CASE("Counts: a ray inside Eigen's root box that misses both its children tests three boxes, no shape",
+          "[accel][counts]") {
+  // Four spheres at the corners of a 10 x 10 square. KdBVH splits the root at the median of x
+  // (its first axis): the two spheres at x = 0 in one child box ([-1, 1] in x), the two at x = 10
+  // in the other. A ray down the square's middle enters the root box and neither child.
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (const Vec3& centre : {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(0, 10, 0), Vec3(10, 10, 0)})
+    shapes.push_back(std::make_unique<Sphere>(centre, 1.0));
   const KdBvh kdbvh(shapes);
-  REQUIRE(kdbvh.counts_tests());
   KdBvh::Tree::VolumeIterator volumes_begin, volumes_end;
   KdBvh::Tree::ObjectIterator objects_begin, objects_end;
   kdbvh.tree().getChildren(kdbvh.tree().getRootIndex(), volumes_begin, volumes_end, objects_begin, objects_end);
-  const long long root_children = volumes_end - volumes_begin;
-  REQUIRE(root_children == 2);
+  REQUIRE(volumes_end - volumes_begin == 2);
   REQUIRE(objects_begin == objects_end);
-  const TraversalCounts missed = counts_of(kdbvh, kMissingEverything);
-  CHECK(missed.box_tests == root_children);
-  CHECK(missed.shape_tests == 0);
-  // A ray through one sphere opens boxes down to it and tests at least that sphere, and far
-  // fewer than the list would.
-  const TraversalCounts hit = counts_of(kdbvh, kThroughTheFirst);
-  CHECK(hit.shape_tests >= 1);
-  CHECK(hit.shape_tests < 20);
-  CHECK(hit.box_tests > root_children);
+  const TraversalCounts middle = counts_of(kdbvh, Ray{Vec3(5, 5, 10), Vec3(0, 0, -1)});
+  CHECK(middle.box_tests == 1 + 2);
+  CHECK(middle.shape_tests == 0);
+  // Through the sphere at the origin: the root, both children, then that child's two spheres.
+  const TraversalCounts hit = counts_of(kdbvh, Ray{Vec3(0, 0, 10), Vec3(0, 0, -1)});
+  CHECK(hit.box_tests == 1 + 2);
+  CHECK(hit.shape_tests == 2);
 }
 
-TEST_CASE("Counts: a ray that misses every child box of the BVH's root tests those boxes and no shape",
-          "[accel][counts]") {
+TEST_CASE("Counts: a ray through one sphere of a row opens the BVH down to one leaf", "[accel][counts]") {
   const auto shapes = spheres_in_a_row(20);
   const Bvh bvh(shapes);
   REQUIRE(bvh.counts_tests());
   int root_children = 0;
   for (std::uint32_t count : bvh.nodes()[0].count) root_children += count != WideNode::kEmpty;
-  const TraversalCounts missed = counts_of(bvh, kMissingEverything);
-  CHECK(missed.box_tests == root_children);
-  CHECK(missed.shape_tests == 0);
   const TraversalCounts hit = counts_of(bvh, kThroughTheFirst);
+  CHECK(hit.box_tests >= 1 + root_children);
   CHECK(hit.shape_tests >= 1);
   CHECK(hit.shape_tests <= Bvh::kMaxLeaf);
 }

@@ -9,7 +9,15 @@ set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
 
 skip() { echo "SKIP: $*"; exit 77; }
-fail() { echo "FAIL: $*"; exit 1; }
+# On a failure, the tail of raycast's stderr too: a sanitizer's report, or why it exited.
+fail() {
+  echo "FAIL: $*"
+  if [ -s "${TMP:-/nonexistent}/stderr.txt" ]; then
+    echo "raycast's stderr ends:"
+    tail -n 60 "$TMP/stderr.txt" | sed 's/^/  /'
+  fi
+  exit 1
+}
 pass() { echo "ok: $*"; }
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 

@@ -6,6 +6,7 @@
 
 #include "accel/bvh_build.h"
 #include "accel/packed_primitives_loop.h"
+#include "accel/ray_minimizer.h"
 
 namespace raycast {
 namespace {
@@ -57,11 +58,15 @@ struct Pending {
 
 // The traversal itself, written once: with kCounting it also adds up the tests it makes, in an
 // instantiation of its own, so that the uncounted one carries no counting at all.
+// The root's own box is tested first, with the reciprocals the traversal needs anyway, so that
+// a ray that misses the whole scene makes one box test, not one per child of the root.
 template <bool kCounting>
-inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes,
+inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, TraversalCounts* counts) {
   const Vec3 inverse(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+  if constexpr (kCounting) ++counts->box_tests;
+  if (!ray_box_entry(ray, inverse, root_box, best.search_limit())) return;
   TraversalRay r;
   for (int axis = 0; axis < 3; ++axis) {
     r.origin[axis] = Lanes{} + ray.origin[axis];
@@ -138,15 +143,24 @@ std::vector<WideNode> widen_and_free(BinaryNodes& binary) {
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes) : Bvh(shapes, build_bvh(shapes, kMaxLeaf)) {}
 
 Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
-    : nodes_(widen_and_free(build.nodes)), primitives_(shapes, build.order) {}
+    : nodes_(widen_and_free(build.nodes)), primitives_(shapes, build.order) {
+  if (nodes_.empty()) return;
+  const WideNode& root = nodes_[0];
+  for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+    if (root.count[lane] == WideNode::kEmpty) continue;
+    root_box_.extend(Vec3(root.lo[0][lane], root.lo[1][lane], root.lo[2][lane]));
+    root_box_.extend(Vec3(root.hi[0][lane], root.hi[1][lane], root.hi[2][lane]));
+  }
+}
+
 
 __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
-  traverse<false>(nodes_, primitives_, ray, best, nullptr);
+  traverse<false>(nodes_, root_box_, primitives_, ray, best, nullptr);
 }
 
 __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best,
                                                                                   TraversalCounts& counts) const {
-  traverse<true>(nodes_, primitives_, ray, best, &counts);
+  traverse<true>(nodes_, root_box_, primitives_, ray, best, &counts);
 }
 
 std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interval) const {

@@ -35,6 +35,7 @@ class Bvh final : public Accelerator {
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
 
   std::vector<WideNode> nodes_;  // nodes_[0] is the root (none for an empty scene)
+  Box3 root_box_;                // the union of the root's child boxes, world space: tested first
   PackedPrimitives primitives_;  // the shapes in leaf order
 };
 

@@ -19,13 +19,14 @@ Vec3f display_value(const Frame& frame, std::size_t i, ImageMode mode, const Dep
       return Vec3f::Constant(grey);
     }
     case ImageMode::kNormal: return (frame.normal[i] + Vec3f::Ones()) * 0.5f;
+    case ImageMode::kCost: break;  // not a per-hit value: cost_image.h draws it
   }
   return Vec3f::Zero();
 }
 
 }  // namespace
 
-void Frame::resize(int new_width, int new_height) {
+void Frame::resize(int new_width, int new_height, bool with_cost) {
   width = new_width;
   height = new_height;
   const std::size_t count = std::size_t(width) * height;
@@ -33,6 +34,11 @@ void Frame::resize(int new_width, int new_height) {
   depth.assign(count, 0.0f);
   normal.assign(count, Vec3f::Zero());
   hit.assign(count, 0);
+  if (with_cost)
+    cost.assign(count, RayCost{});
+  else
+    cost.clear();
+  cost_counted = false;
 }
 
 std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& depth_range) {

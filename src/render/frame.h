@@ -9,6 +9,13 @@
 
 namespace raycast {
 
+// The work one pixel's ray took: what the cost image shows (render/cost_image.h).
+struct RayCost {
+  std::uint32_t box_tests = 0;    // bounding boxes tested (a tree's; 0 for the linear list)
+  std::uint32_t shape_tests = 0;  // shapes tested
+  float ns = 0;                   // the uncounted query's time, by the cycle counter
+};
+
 struct Frame {
   int width = 0;                  // pixels
   int height = 0;                 // pixels
@@ -16,8 +23,11 @@ struct Frame {
   std::vector<float> depth;       // t of the closest hit (world units); 0 on a miss
   std::vector<Vec3f> normal;      // unit world-space normal at the hit; 0 on a miss
   std::vector<std::uint8_t> hit;  // 1 where the pixel's ray hit something
+  std::vector<RayCost> cost;      // per pixel from a cost pass (RenderOptions::cost), else empty
+  bool cost_counted = false;      // cost holds test counts (false: the accelerator cannot count)
 
-  void resize(int new_width, int new_height);
+  // Every image zeroed at the new size; cost sized too if with_cost, else emptied.
+  void resize(int new_width, int new_height, bool with_cost = false);
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }  // y = 0 is the bottom row
 };
 

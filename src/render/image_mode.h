@@ -1,4 +1,5 @@
-// The three images the ray caster produces (to_rgb8 in frame.h maps each to 8-bit colour).
+// The images the ray caster produces: three from every pass (to_rgb8 in frame.h maps each to
+// 8-bit colour), and the cost image from a pass that measures its rays (render/cost_image.h).
 #pragma once
 
 #include <array>
@@ -6,15 +7,20 @@
 
 namespace raycast {
 
-enum class ImageMode { kDiffuse, kDepth, kNormal };
+enum class ImageMode { kDiffuse, kDepth, kNormal, kCost };
 
+// The images of every pass, written by --write and shown by 1 2 3.
 constexpr std::array<ImageMode, 3> kImageModes = {ImageMode::kDiffuse, ImageMode::kDepth, ImageMode::kNormal};
+// Every mode the window shows, in the order 1 2 3 4 and m step through.
+constexpr std::array<ImageMode, 4> kViewModes = {ImageMode::kDiffuse, ImageMode::kDepth, ImageMode::kNormal,
+                                                 ImageMode::kCost};
 
 inline std::string image_mode_name(ImageMode mode) {
   switch (mode) {
     case ImageMode::kDiffuse: return "diffuse";
     case ImageMode::kDepth: return "depth";
     case ImageMode::kNormal: return "normal";
+    case ImageMode::kCost: return "cost";
   }
   return "unknown";
 }

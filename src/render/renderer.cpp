@@ -1,11 +1,14 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <chrono>
 #include <functional>
 #include <thread>
 #include <vector>
 
+#include "core/cycle_counter.h"
 #include "core/stopwatch.h"
 #include "render/worker_pool.h"
 
@@ -49,6 +52,26 @@ void trace_packet(const Scene& scene, const ImageRays& camera, const Accelerator
   for (int i = 0; i < count; ++i) store_block(scene, hits[i], x + i * step, y, step, frame);
 }
 
+// The cost pass's packet: each ray alone, counted, then timed (the counted query's bookkeeping
+// would inflate its time).
+void trace_packet_measured(const Scene& scene, const ImageRays& camera, const Accelerator& accelerator, int x, int y,
+                           int step, Frame& frame) {
+  const double cycle_ns = ns_per_cycle();
+  for (int i = 0, px = x; px < frame.width && i < kPacketPixels; ++i, px += step) {
+    const Ray ray = camera.ray(px, y);
+    TraversalCounts counts;
+    const std::optional<SceneHit> hit = accelerator.closest_hit_counted(ray, Interval{}, counts);
+    const std::uint64_t start = read_cycle_counter();
+    accelerator.closest_hit(ray, Interval{});  // virtual: the compiler cannot drop it
+    const std::uint64_t cycles = read_cycle_counter() - start;
+    store_block(scene, hit, px, y, step, frame);
+    const RayCost cost{std::uint32_t(std::min<long long>(counts.box_tests, UINT32_MAX)),
+                       std::uint32_t(std::min<long long>(counts.shape_tests, UINT32_MAX)), float(double(cycles) * cycle_ns)};
+    for (int by = y; by < std::min(y + step, frame.height); ++by)
+      for (int bx = px; bx < std::min(px + step, frame.width); ++bx) frame.cost[frame.index(bx, by)] = cost;
+  }
+}
+
 }  // namespace
 
 double rays_per_second(const RenderStats& stats) {
@@ -63,7 +86,8 @@ int resolve_thread_count(int requested) {
 RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
                    Frame& frame, const RenderOptions& options) {
   const Stopwatch pass;
-  frame.resize(width, height);
+  frame.resize(width, height, options.cost);
+  frame.cost_counted = options.cost && accelerator.counts_tests();
   const int step = std::max(1, options.preview_step);
   const int rows_total = (height + step - 1) / step;  // rows of blocks
 
@@ -80,7 +104,10 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
       // Cancel is checked per packet of pixels too: one row of a linear-list pass can take most of a second.
       bool cancelled = false;
       for (int x = 0; x < width && !cancelled; x += step * kPacketPixels) {
-        trace_packet(scene, image_rays, accelerator, x, row * step, step, frame);
+        if (options.cost)
+          trace_packet_measured(scene, image_rays, accelerator, x, row * step, step, frame);
+        else
+          trace_packet(scene, image_rays, accelerator, x, row * step, step, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

@@ -67,7 +67,7 @@ void on_display() {
   Display* display = g_window->display.get();
   if (!display) return;
   if (v.image_stale) {
-    const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range);
+    const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range, v.state.cost_view);
     if (image.width > 0) {  // nothing to show before the first pass has started
       display->set_image(image.width, image.height, image.values);
       v.image_stale = false;
@@ -79,6 +79,7 @@ void on_display() {
     lines = overlay_lines(v.scene_name, v.state, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0,
                           status_text(v));
     if (const std::string notice = warnings_notice(v); !notice.empty()) lines.insert(lines.begin() + 1, notice);
+    for (const std::string& line : cost_lines(v)) lines.push_back(line);
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
@@ -107,6 +108,8 @@ void on_key(unsigned char key, int, int) {
     case ViewerAction::kRedraw:
       if (std::tolower(key) == 'h')
         for (const std::string& line : key_help_lines()) std::printf("  %s\n", line.c_str());
+      mode_changed(v);
+      start_render_now(v);
       v.image_stale = true;
       break;
     case ViewerAction::kRender:

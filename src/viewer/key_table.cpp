@@ -32,9 +32,17 @@ ViewerAction set_mode(ViewerState& state, unsigned char key, bool) {
   return ViewerAction::kRedraw;
 }
 
+// 4 shows the cost image; pressed again there, it switches between tests and time per ray.
+ViewerAction cost_mode(ViewerState& state, unsigned char, bool) {
+  if (state.mode == ImageMode::kCost)
+    state.cost_view = state.cost_view == CostView::kTests ? CostView::kTime : CostView::kTests;
+  state.mode = ImageMode::kCost;
+  return ViewerAction::kRedraw;
+}
+
 ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
   const std::size_t current = std::size_t(state.mode);
-  state.mode = kImageModes[(current + 1) % kImageModes.size()];
+  state.mode = kViewModes[(current + 1) % kViewModes.size()];
   return ViewerAction::kRedraw;
 }
 
@@ -88,7 +96,11 @@ ViewerAction quit(ViewerState&, unsigned char key, bool busy) {
 const std::vector<KeyRule>& key_rules() {
   static const std::vector<KeyRule> rules = {
       {"123", {KeyTopic::kMode, "1 2 3", "show the diffuse, depth or normal image"}, set_mode},
-      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode"}, next_mode},
+      {"4",
+       {KeyTopic::kMode, "4",
+        "the cost image: tests per ray (box + shape); 4 again: time per ray (ns), Embree's only one"},
+       cost_mode},
+      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
       {"b", {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
        next_accelerator},
       {"t",

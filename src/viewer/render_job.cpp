@@ -13,18 +13,24 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
   std::copy(from.depth.begin() + begin, from.depth.begin() + end, to.depth.begin() + begin);
   std::copy(from.normal.begin() + begin, from.normal.begin() + end, to.normal.begin() + begin);
   std::copy(from.hit.begin() + begin, from.hit.begin() + end, to.hit.begin() + begin);
+  if (!from.cost.empty() && to.cost.size() == from.cost.size())
+    std::copy(from.cost.begin() + begin, from.cost.begin() + end, to.cost.begin() + begin);
 }
 
 }  // namespace
 
 void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-                      int preview_step) {
+                      int preview_step, bool cost) {
   cancel();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     finished_.reset();
     // A pass at the same size draws over the last one, so the picture never flashes black.
     if (shown_.width != width || shown_.height != height) shown_.resize(width, height);
+    // A normal pass leaves no cost behind that would belong to another view.
+    if (!cost) shown_.cost.clear();
+    else if (shown_.cost.size() != std::size_t(width) * height) shown_.cost.assign(std::size_t(width) * height, {});
+    shown_.cost_counted = cost && accelerator.counts_tests();
   }
   const int step = std::max(1, preview_step);
   rows_done_ = 0;
@@ -32,8 +38,8 @@ void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerato
   started_ = Stopwatch();
   cancel_ = false;
   running_ = true;
-  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step] {
-    run(scene, camera, accelerator, width, height, step);
+  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step, cost] {
+    run(scene, camera, accelerator, width, height, step, cost);
   });
 }
 
@@ -43,10 +49,11 @@ void RenderJob::cancel() {
 }
 
 void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height,
-                    int preview_step) {
+                    int preview_step, bool cost) {
   RenderOptions options;
   options.threads = threads_;
   options.preview_step = preview_step;
+  options.cost = cost;
   options.cancel = &cancel_;
   // Rows handed over are final and no worker writes them again, so reading them from
   // working_ while other workers fill other rows is safe.
@@ -66,6 +73,7 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   result.height = height;
   result.preview_step = preview_step;
   result.camera = camera;
+  if (cost) result.cost = summarize_cost(working_);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     finished_ = result;
@@ -73,9 +81,16 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   running_ = false;
 }
 
-ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range) const {
+ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (mode == ImageMode::kCost)
+    return ByteImage{shown_.width, shown_.height, 3, cost_rgb8(shown_, shown_.cost_counted ? view : CostView::kTime)};
   return ByteImage{shown_.width, shown_.height, 3, to_rgb8(shown_, mode, depth_range)};
+}
+
+bool RenderJob::shows_cost() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !shown_.cost.empty();
 }
 
 Frame RenderJob::frame() const {

@@ -12,6 +12,7 @@
 
 #include "core/image_io.h"
 #include "core/stopwatch.h"
+#include "render/cost_image.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 
@@ -24,6 +25,7 @@ struct PassResult {
   int height = 0;
   int preview_step = 1;  // 1 for a full-resolution pass
   Camera camera;         // the view it traced
+  std::optional<CostSummary> cost;  // a cost pass's mean and largest tests and times per ray
 };
 
 class RenderJob {
@@ -36,8 +38,9 @@ class RenderJob {
   // Cancels and joins the running pass, then starts a new one. The renderer checks the cancel
   // flag after every packet of 8 pixels, so this waits for one packet per thread at most. scene and accelerator
   // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
+  // cost: a cost pass (RenderOptions::cost), which also measures every ray for the cost image.
   void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-             int preview_step = 1);
+             int preview_step = 1, bool cost = false);
   void cancel();  // stops the running pass (if any) and joins it
 
   bool running() const { return running_.load(); }
@@ -49,7 +52,11 @@ class RenderJob {
   bool take_dirty() { return dirty_.exchange(false); }
   // The shown frame in one image mode: the finished rows of the running pass over what the
   // previous pass of the same size left. All modes come from the same pass.
-  ByteImage snapshot(ImageMode mode, const DepthRange& depth_range) const;  // RGB, top row first
+  // In the cost mode, view picks tests or time (time where the accelerator cannot count); black
+  // until a cost pass has drawn.
+  ByteImage snapshot(ImageMode mode, const DepthRange& depth_range, CostView view = CostView::kTests) const;
+  // Whether the shown frame's cost comes from the latest pass: false once a normal pass starts.
+  bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame
 
   // The result of the pass that ended since the last call, once. A pass that start() cut
@@ -57,7 +64,8 @@ class RenderJob {
   std::optional<PassResult> take_finished();
 
  private:
-  void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step);
+  void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step,
+           bool cost);
 
   const int threads_;                 // render threads per pass
   std::thread thread_;                // the running pass, if joinable

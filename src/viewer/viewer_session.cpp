@@ -71,7 +71,8 @@ void start_render(ViewerSession& v) {
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
   v.pass_accel = v.state.accel;
-  v.job.start(*v.scene, v.state.camera, *built->second.structure, v.render_width, v.render_height, v.pass_step);
+  v.job.start(*v.scene, v.state.camera, *built->second.structure, v.render_width, v.render_height, v.pass_step,
+              v.state.mode == ImageMode::kCost);
 }
 
 namespace {
@@ -169,6 +170,38 @@ void scene_job_finished(ViewerSession& v, PreparedScene prepared) {
     v.accelerators.emplace(prepared.kind, std::move(prepared.built));
   }
   if (v.reload_again) reload(v);
+}
+
+void mode_changed(ViewerSession& v) {
+  if (v.state.mode == ImageMode::kCost && !v.job.shows_cost() && !v.render_wanted) request_render(v, 1);
+}
+
+std::vector<std::string> cost_lines(const ViewerSession& v) {
+  if (v.state.mode != ImageMode::kCost) return {};
+  const auto built = v.accelerators.find(v.state.accel);
+  const bool counted = built == v.accelerators.end() || built->second.structure->counts_tests();
+  const CostView view = counted ? v.state.cost_view : CostView::kTime;
+  const LogScale& scale = cost_scale(view);
+  std::vector<std::string> lines;
+  char text[160];
+  if (!counted)
+    lines.push_back(accel_name(v.state.accel) + " does not count its tests: time per ray instead");
+  std::snprintf(text, sizeof text, "cost: %s, log scale %g to %g, the same for every accelerator", scale.unit,
+                scale.low, scale.high);
+  lines.push_back(text);
+  const std::optional<CostSummary>& cost = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost
+                                               ? v.last_full->cost
+                                               : std::optional<CostSummary>();
+  if (cost && view == CostView::kTests)
+    std::snprintf(text, sizeof text, "tests per ray: mean %.1f (%.1f box + %.1f shape), max %u",
+                  cost->box_tests_mean + cost->shape_tests_mean, cost->box_tests_mean, cost->shape_tests_mean,
+                  cost->tests_max);
+  else if (cost)
+    std::snprintf(text, sizeof text, "ns per ray: mean %.0f, max %.0f", cost->ns_mean, double(cost->ns_max));
+  else
+    std::snprintf(text, sizeof text, "measuring every ray\xe2\x80\xa6");
+  lines.push_back(text);
+  return lines;
 }
 
 std::string view_text(const ViewerSession& v) { return view_text(v.state.camera, v.render_width, v.render_height); }
@@ -288,12 +321,15 @@ std::string status_text(const ViewerSession& v) {
   if (v.timing.running()) return timing_status(v.timing);
   char text[160];
   std::string status;
-  if (v.scene_job.running()) {
-    if (v.scene_job.reloading())
-      std::snprintf(text, sizeof text, "reloading %s\xe2\x80\xa6 %.0f s", v.scene_name.c_str(), v.scene_job.elapsed_s());
-    else
-      std::snprintf(text, sizeof text, "building %s\xe2\x80\xa6 %.1f s", accel_name(*v.scene_job.building()).c_str(),
-                    v.scene_job.elapsed_s());
+  // The job may end between any two of these calls, so each answer is checked on its own: a
+  // building() read after the job ended is empty (dereferencing it unchecked read a wild kind,
+  // which AddressSanitizer caught in the window test).
+  if (v.scene_job.reloading()) {
+    std::snprintf(text, sizeof text, "reloading %s\xe2\x80\xa6 %.0f s", v.scene_name.c_str(), v.scene_job.elapsed_s());
+    status = text;
+  } else if (const std::optional<AccelKind> building = v.scene_job.building()) {
+    std::snprintf(text, sizeof text, "building %s\xe2\x80\xa6 %.1f s", accel_name(*building).c_str(),
+                  v.scene_job.elapsed_s());
     status = text;
   }
   if (v.job.running()) {

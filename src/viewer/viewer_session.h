@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <map>
 
@@ -89,6 +90,12 @@ void reload(ViewerSession& v);
 // Takes in what the scene job finished: a new scene (the old one kept, and a message, if the
 // file cannot be used) or a built accelerator; then the reload asked for meanwhile, if any.
 void scene_job_finished(ViewerSession& v, PreparedScene prepared);
+// A key changed the image mode: the cost image needs a cost pass, if the shown frame is not one.
+void mode_changed(ViewerSession& v);
+// In the cost mode, the overlay's lines about it: the scale, and the last cost pass's mean and
+// largest tests (or nanoseconds) per ray; for Embree, that it cannot count. Empty in other modes.
+std::vector<std::string> cost_lines(const ViewerSession& v);
+
 // `l`: the view as scene file lines, "camera X Y Z RY q W X Y Z" and "screen W H", exact to the
 // bit, with a heading (view_text).
 std::string view_text(const ViewerSession& v);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "accel/accel_kinds.h"
+#include "render/cost_image.h"
 #include "render/image_mode.h"
 #include "scene/camera.h"
 
@@ -10,6 +11,7 @@ namespace raycast {
 
 struct ViewerState {
   ImageMode mode = ImageMode::kDiffuse;  // the image on screen
+  CostView cost_view = CostView::kTests; // what the cost image shows: tests or time per ray
   AccelKind accel = AccelKind::kKdBvh;   // the structure renders use
   bool overlay = true;                   // the text overlay is drawn
   bool help = false;                     // the overlay lists the keys

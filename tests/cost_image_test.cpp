@@ -1,0 +1,172 @@
+// The cost pass and its image: counts checked against cases counted by hand, the same pictures
+// as the normal pass, and the colour scale's positions worked out by hand.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "accel/accel_kinds.h"
+#include "render/colour_map.h"
+#include "render/cost_image.h"
+#include "render/renderer.h"
+#include "test_scenes.h"
+
+using namespace raycast;
+
+namespace {
+
+// n spheres of radius 0.4 side by side on the x axis, seen from z = 10 by a camera whose view
+// (half-height 0.5 at distance 1: 5 units at the spheres) holds them all and some background.
+Scene row_of_spheres(int n) {
+  std::ostringstream text;
+  text << "screen 32 24\ncamera 0 0 10 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\n";
+  for (int i = 0; i < n; ++i) text << "sphere " << (i - (n - 1) / 2.0) << " 0 0 0.4\n";
+  return load_text("cost_row_" + std::to_string(n), text.str());
+}
+
+Frame cost_frame(const Scene& scene, AccelKind kind) {
+  const auto accelerator = make_accelerator(kind, scene.shapes);
+  Frame frame;
+  RenderOptions options;
+  options.cost = true;
+  options.threads = 2;
+  render(scene, scene.camera, *accelerator, scene.width, scene.height, frame, options);
+  return frame;
+}
+
+}  // namespace
+
+TEST_CASE("Cost: one sphere and the linear list make exactly 1 shape test and 0 box tests at every pixel",
+          "[render][cost]") {
+  const Frame frame = cost_frame(row_of_spheres(1), AccelKind::kLinear);
+  REQUIRE(frame.cost.size() == std::size_t(32 * 24));
+  REQUIRE(frame.cost_counted);
+  for (const RayCost& cost : frame.cost) {
+    REQUIRE(cost.shape_tests == 1);
+    REQUIRE(cost.box_tests == 0);
+    REQUIRE(cost.ns > 0);
+  }
+}
+
+TEST_CASE("Cost: N shapes and the linear list make N shape tests at every pixel", "[render][cost]") {
+  for (int n : {2, 7, 30}) {
+    INFO(n << " spheres");
+    const Frame frame = cost_frame(row_of_spheres(n), AccelKind::kLinear);
+    for (const RayCost& cost : frame.cost) {
+      REQUIRE(cost.shape_tests == std::uint32_t(n));
+      REQUIRE(cost.box_tests == 0);
+    }
+    const CostSummary summary = summarize_cost(frame);
+    CHECK(summary.shape_tests_mean == n);
+    CHECK(summary.shape_tests_max == std::uint32_t(n));
+    CHECK(summary.tests_max == std::uint32_t(n));
+    CHECK(summary.box_tests_max == 0);
+  }
+}
+
+TEST_CASE("Cost: a tree's pixels off the scene's box make exactly 1 box test, and the others more",
+          "[render][cost]") {
+  // The spheres span y in [-0.4, 0.4]; at the spheres the view reaches y = +-5, so the top and
+  // bottom rows' rays pass far outside the root box.
+  const Scene scene = row_of_spheres(7);
+  for (AccelKind kind : {AccelKind::kKdBvh, AccelKind::kBvh}) {
+    INFO(accel_name(kind));
+    const Frame frame = cost_frame(scene, kind);
+    REQUIRE(frame.cost_counted);
+    for (int y : {0, frame.height - 1})
+      for (int x = 0; x < frame.width; ++x) {
+        const RayCost& cost = frame.cost[frame.index(x, y)];
+        REQUIRE(cost.box_tests == 1);
+        REQUIRE(cost.shape_tests == 0);
+      }
+    const std::size_t middle = frame.index(frame.width / 2, frame.height / 2);  // on the middle sphere
+    REQUIRE(frame.hit[middle]);
+    CHECK(frame.cost[middle].box_tests > 1);
+    CHECK(frame.cost[middle].shape_tests >= 1);
+    CHECK(frame.cost[middle].shape_tests < 7);
+  }
+}
+
+TEST_CASE("Cost: the cost pass gives the normal pass's images, and Embree's is timed but not counted",
+          "[render][cost]") {
+  const Scene scene = row_of_spheres(7);
+  for (const AccelInfo& info : accel_table()) {
+    INFO(info.name);
+    const auto accelerator = info.make(scene.shapes);
+    Frame normal, measured;
+    render(scene, scene.camera, *accelerator, 32, 24, normal);
+    RenderOptions options;
+    options.cost = true;
+    render(scene, scene.camera, *accelerator, 32, 24, measured, options);
+    CHECK(normal.cost.empty());
+    CHECK(measured.depth == normal.depth);
+    CHECK(measured.diffuse == normal.diffuse);
+    CHECK(measured.normal == normal.normal);
+    CHECK(measured.cost_counted == accelerator->counts_tests());
+    double ns = 0;
+    for (const RayCost& cost : measured.cost) ns += cost.ns;
+    CHECK(ns > 0);
+  }
+}
+
+TEST_CASE("Cost: the log scales put their ends at 0 and 1 and a decade at each fifth", "[render][cost]") {
+  CHECK(kTestsScale.position(1) == 0);
+  CHECK(kTestsScale.position(0) == 0);      // a pixel with no test at all
+  CHECK(kTestsScale.position(1e5) == 1);
+  CHECK(kTestsScale.position(1e7) == 1);    // clamped
+  CHECK(kTestsScale.position(1000) == Approx(0.6));
+  CHECK(kTestsScale.position(std::sqrt(10.0) * 100) == Approx(0.5));
+  CHECK(kTimeScale.position(10) == 0);
+  CHECK(kTimeScale.position(1e4) == Approx(0.6));
+  CHECK(kTestsScale.position(std::nan("")) == 0);
+  CHECK(kTestsScale.ticks() == std::vector<double>{1, 10, 100, 1000, 1e4, 1e5});
+  CHECK(kTimeScale.ticks().size() == 6);
+}
+
+TEST_CASE("Cost: the cost image colours every pixel by the table, the background too", "[render][cost]") {
+  Frame frame;
+  frame.resize(3, 1, /*with_cost=*/true);
+  frame.cost[0] = RayCost{0, 1, 20};                 // 1 test: the scale's start
+  frame.cost[1] = RayCost{300, 16, 0};               // 316 tests: about the middle
+  frame.cost[2] = RayCost{0, 100000, 1e6f};          // the scale's end
+  const std::vector<std::uint8_t> tests = cost_rgb8(frame, CostView::kTests);
+  const auto pixel = [](const std::vector<std::uint8_t>& rgb, int x) {
+    return Rgb8{rgb[std::size_t(3 * x)], rgb[std::size_t(3 * x + 1)], rgb[std::size_t(3 * x + 2)]};
+  };
+  CHECK(pixel(tests, 0) == kTurbo[0]);
+  CHECK(pixel(tests, 1) == kTurbo[127]);  // log(316) / log(1e5) = 0.49995: entry 127.49, rounded
+  CHECK(pixel(tests, 2) == kTurbo[255]);
+  const std::vector<std::uint8_t> time = cost_rgb8(frame, CostView::kTime);
+  CHECK(pixel(time, 0) == kTurbo[std::size_t(std::lround(std::log10(2.0) / 5 * 255))]);  // 20 ns
+  CHECK(pixel(time, 1) == kTurbo[0]);
+  CHECK(pixel(time, 2) == kTurbo[255]);
+  // A frame without a cost pass has nothing to show: black.
+  Frame plain;
+  plain.resize(2, 2);
+  CHECK(cost_rgb8(plain, CostView::kTests) == std::vector<std::uint8_t>(12, 0));
+}
+
+TEST_CASE("Colour map: every entry is Turbo's polynomial at i / 255, rounded", "[render][cost]") {
+  // Google's published approximation, written out again here from its coefficients.
+  const auto channel = [](double x, const double (&c)[6]) {
+    const double value = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * c[5]))));
+    return std::clamp(std::lround(value * 255), 0L, 255L);
+  };
+  const double red[6] = {0.13572138, 4.61539260, -42.66032258, 132.13108234, -152.94239396, 59.28637943};
+  const double green[6] = {0.09140261, 2.19418839, 4.84296658, -14.18503333, 4.27729857, 2.82956604};
+  const double blue[6] = {0.10667330, 12.64194608, -60.58204836, 110.36276771, -89.90310912, 27.34824973};
+  for (int i = 0; i < kColourMapSize; ++i) {
+    INFO("entry " << i);
+    const double x = i / 255.0;
+    CHECK(std::abs(long(kTurbo[i][0]) - channel(x, red)) <= 1);
+    CHECK(std::abs(long(kTurbo[i][1]) - channel(x, green)) <= 1);
+    CHECK(std::abs(long(kTurbo[i][2]) - channel(x, blue)) <= 1);
+  }
+  // Blue near the low end, dark red at the high end, a bright middle: a map that reads.
+  CHECK(kTurbo[16][2] > kTurbo[16][0]);
+  CHECK(kTurbo[255][0] > kTurbo[255][2]);
+  CHECK(int(kTurbo[128][1]) > 200);
+  CHECK(turbo(-1) == kTurbo[0]);
+  CHECK(turbo(2) == kTurbo[255]);
+}
