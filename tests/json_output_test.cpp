@@ -77,6 +77,37 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   CHECK(json.at("rays_per_s") == 19200.0);  // 4800 rays in a quarter of a second
 }
 
+TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per ray, null counts for Embree",
+          "[json][render][cost]") {
+  RenderRecord record = seven_shapes();
+  CostSummary cost;
+  cost.box_tests_mean = 12.5;
+  cost.shape_tests_mean = 1.25;
+  cost.box_tests_max = 40;
+  cost.shape_tests_max = 8;
+  cost.ns_mean = 150;
+  cost.ns_max = 900;
+  record.cost = cost;
+  record.cost_counted = true;
+  const ordered_json json = ordered_json::parse(render_json(record, 80, 60));
+  const std::vector<std::string> keys = keys_of(json);
+  const std::vector<std::string> cost_keys(keys.end() - 6, keys.end());
+  CHECK(cost_keys == std::vector<std::string>{"box_tests_per_ray", "shape_tests_per_ray", "box_tests_per_ray_max",
+                                              "shape_tests_per_ray_max", "ns_per_ray", "ns_per_ray_max"});
+  CHECK(json.at("box_tests_per_ray") == 12.5);
+  CHECK(json.at("shape_tests_per_ray") == 1.25);
+  CHECK(json.at("box_tests_per_ray_max") == 40);
+  CHECK(json.at("box_tests_per_ray_max").is_number_integer());
+  CHECK(json.at("shape_tests_per_ray_max") == 8);
+  CHECK(json.at("ns_per_ray") == 150.0);
+  CHECK(json.at("ns_per_ray_max") == 900.0);
+  record.cost_counted = false;  // Embree: timed, not counted
+  const ordered_json embree = ordered_json::parse(render_json(record, 80, 60));
+  CHECK(embree.at("box_tests_per_ray").is_null());
+  CHECK(embree.at("shape_tests_per_ray_max").is_null());
+  CHECK(embree.at("ns_per_ray") == 150.0);
+}
+
 TEST_CASE("render.json: a non-finite time is written as null", "[json][render]") {
   RenderRecord record = seven_shapes();
   record.build_ms = std::numeric_limits<double>::quiet_NaN();

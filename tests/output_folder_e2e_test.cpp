@@ -27,8 +27,8 @@ extern char** environ;
 
 namespace {
 
-const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",   "normal.png", "diffuse.pfm",
-                                            "depth.pfm",   "normal.pfm",  "render.json"};
+const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal.png", "cost.png", "diffuse.pfm",
+                                            "depth.pfm",   "normal.pfm", "cost.pfm",   "render.json"};
 
 std::set<std::string> names_in(const fs::path& folder) {
   std::set<std::string> names;
@@ -42,12 +42,12 @@ int width_of_consistent_set(const fs::path& out) {
   REQUIRE(names_in(out) == kRenderFiles);
   const nlohmann::json record = nlohmann::json::parse(read_text(out / "render.json"));
   const int width = record.at("width"), height = record.at("height");
-  for (const char* name : {"diffuse.png", "depth.png", "normal.png"}) {
+  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "cost.png"}) {
     const ByteImage png = read_png((out / name).string());
     INFO(name);
     REQUIRE((png.width == width && png.height == height));
   }
-  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm"}) {
+  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm", "cost.pfm"}) {
     const FloatImage pfm = read_pfm((out / name).string());
     INFO(name);
     REQUIRE((pfm.width == width && pfm.height == height));

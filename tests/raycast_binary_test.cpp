@@ -16,6 +16,7 @@
 
 #include "core/image_io.h"
 #include "core/math.h"
+#include "render/colour_map.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 
@@ -307,5 +308,52 @@ TEST_CASE("raycast: a scene's warnings end in one summary line, also with --quie
   const RunResult clean = run_raycast("'" + scene + "' --strict --quiet --write '" + (dir / "out").string() + "'", dir);
   CHECK(clean.status == 0);
   CHECK(clean.err.empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: cost.pfm holds each pixel's box tests, shape tests and ns, cost.png their colour",
+          "[e2e][cost]") {
+  const fs::path dir = fresh_dir("cost");
+  // Two spheres: the linear list tests both on every ray; KdBVH has a root box around them, and
+  // the top row's rays pass far above it.
+  write_text(dir / "two.scn",
+             "screen 40 30\n"
+             "camera 0 0 10 0.5\n"
+             "brdf 0.8 0.4 0.2 0 0 0 1\n"
+             "sphere -1 0 0 0.8\n"
+             "sphere 1 0 0 0.8\n");
+  const std::string scene = "'" + (dir / "two.scn").string() + "'";
+  for (const char* accel : {"linear", "kdbvh"}) {
+    INFO(accel);
+    const fs::path out = dir / accel;
+    const RunResult run = run_raycast(scene + " --accel " + accel + " --quiet --write '" + out.string() + "'", dir);
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    const FloatImage cost = read_pfm((out / "cost.pfm").string());
+    REQUIRE((cost.width == 40 && cost.height == 30 && cost.channels == 3));
+    const nlohmann::json json = nlohmann::json::parse(read_text(out / "render.json"));
+    double box_sum = 0, shape_sum = 0;
+    for (std::size_t i = 0; i < cost.values.size(); i += 3) {
+      box_sum += cost.values[i];
+      shape_sum += cost.values[i + 1];
+      REQUIRE(cost.values[i + 2] > 0);  // every ray took some time
+    }
+    CHECK(json.at("box_tests_per_ray").get<double>() == Approx(box_sum / (40 * 30)));
+    CHECK(json.at("shape_tests_per_ray").get<double>() == Approx(shape_sum / (40 * 30)));
+    CHECK(json.at("ns_per_ray").get<double>() > 0);
+    const std::size_t top_left = std::size_t(29) * 40 * 3;  // PFM rows go bottom to top
+    if (std::string(accel) == "linear") {
+      CHECK(box_sum == 0);
+      CHECK(shape_sum == 2 * 40 * 30);
+      CHECK(json.at("shape_tests_per_ray_max") == 2);
+    } else {
+      CHECK(cost.values[top_left] == 1);      // the root's box, missed
+      CHECK(cost.values[top_left + 1] == 0);  // and no shape
+    }
+    // cost.png colours the tests by the shared log scale: 2 tests is log(2) / log(1e5) of it.
+    const ByteImage png = read_png((out / "cost.png").string());
+    const Rgb8 expected = turbo(std::log(cost.values[top_left] + cost.values[top_left + 1]) / std::log(1e5));
+    CHECK((png.values[0] == expected[0] && png.values[1] == expected[1] && png.values[2] == expected[2]));
+  }
   fs::remove_all(dir);
 }

@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "render/colour_map.h"
 #include "render/orbit.h"
 #include "scene/camera_line.h"
 #include "scene/scene_file.h"
@@ -581,5 +582,43 @@ TEST_CASE("Viewer session: a running timing's status gives the expected duration
   REQUIRE(result);
   timing_finished(v, *result);
   CHECK_THAT(v.message, Catch::StartsWith("timing cancelled"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: 4 renders a cost pass, and the overlay gives its scale and mean tests per ray",
+          "[viewer][session][cost]") {
+  const fs::path dir = fresh_temp_dir("raycast_session", "cost");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSettings settings = small_settings(dir / "out");
+  settings.accel = AccelKind::kLinear;
+  ViewerSession v(load_file(dir / "small.scn"), settings);
+  request_render(v, 1);
+  run_until_idle(v);
+  REQUIRE_FALSE(v.job.shows_cost());
+  REQUIRE(cost_lines(v).empty());  // not in the cost mode
+
+  v.state.mode = ImageMode::kCost;  // as 4 leaves it
+  mode_changed(v);
+  REQUIRE(v.render_wanted);  // the shown frame was a normal pass: a cost pass must follow
+  run_until_idle(v);
+  REQUIRE(v.job.shows_cost());
+  REQUIRE(v.last_full->cost);
+  // The linear list tests the scene's three shapes on every ray, and no box.
+  CHECK(v.last_full->cost->shape_tests_mean == 3);
+  CHECK(v.last_full->cost->box_tests_mean == 0);
+  const std::vector<std::string> lines = cost_lines(v);
+  REQUIRE(lines.size() == 2);
+  CHECK_THAT(lines[0], Catch::Contains("tests per ray, log scale 1 to 100000"));
+  CHECK_THAT(lines[1], Catch::Contains("mean 3.0 (0.0 box + 3.0 shape), max 3"));
+  mode_changed(v);
+  CHECK_FALSE(v.render_wanted);  // already a cost pass: nothing to render
+
+  // The image: every pixel coloured, the background too, by 3 tests on the shared scale.
+  const ByteImage image = v.job.snapshot(ImageMode::kCost, DepthRange{}, CostView::kTests);
+  const Rgb8 three = turbo(std::log(3.0) / std::log(1e5));
+  CHECK((image.values[0] == three[0] && image.values[1] == three[1] && image.values[2] == three[2]));
+  v.state.cost_view = CostView::kTime;
+  CHECK_THAT(cost_lines(v)[0], Catch::Contains("ns per ray, log scale 10 to 1000000"));
+  CHECK_THAT(cost_lines(v)[1], Catch::StartsWith("ns per ray: mean "));
   fs::remove_all(dir);
 }

@@ -81,14 +81,16 @@ std::string window_json(const ViewerState& state, const std::string& backend, in
   return json_text(json) + "\n";
 }
 
-// Draws every image mode through the display, as the window would show it after 1, 2 or 3, and
-// adds what the framebuffer holds to folder as window-<mode>.png.
+// Draws every image mode through the display, as the window would show it after 1, 2, 3 or 4
+// (the cost image as --keys left its view), and adds what the framebuffer holds to folder as
+// window-<mode>.png.
 void add_window_images(Display& display, const Scene& scene, const ViewerState& state, const RenderedFrame& result,
                        const DepthRange& depth_range, OutputFolder& folder) {
   const Frame& frame = result.frame;
   const RenderStats& stats = result.record.stats;
   const std::string scene_name = std::filesystem::path(scene.path).filename().string();
-  for (ImageMode mode : kImageModes) {
+  for (ImageMode mode : kViewModes) {
+    if (mode == ImageMode::kCost && frame.cost.empty()) continue;
     ViewerState shown = state;
     shown.mode = mode;
     std::vector<std::string> lines;
@@ -97,7 +99,9 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
       if (shown.help)
         for (const std::string& line : key_help_lines()) lines.push_back(line);
     }
-    display.set_image(frame.width, frame.height, to_rgb8(frame, mode, depth_range));
+    const CostView cost_view = frame.cost_counted ? shown.cost_view : CostView::kTime;
+    display.set_image(frame.width, frame.height,
+                      mode == ImageMode::kCost ? cost_rgb8(frame, cost_view) : to_rgb8(frame, mode, depth_range));
     display.draw(frame.width, frame.height, lines);
     folder.write("window-" + image_mode_name(mode) + ".png",
                  png_bytes(frame.width, frame.height, Display::read_pixels(frame.width, frame.height)));

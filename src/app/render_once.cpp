@@ -1,6 +1,7 @@
 #include "app/render_once.h"
 
 #include "app/progress_bar.h"
+#include "render/cost_image.h"
 #include "render/renderer.h"
 
 namespace raycast {
@@ -15,6 +16,16 @@ RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind ac
   RenderedFrame result;
   const RenderStats stats = render(scene, camera, *built.structure, width, height, result.frame, options);
   result.record = render_record(scene, camera, accel, built.build_ms, stats);
+  if (stats.cancelled) return result;
+  // The cost image from a pass of its own, so that the timed pass above is the normal one.
+  Frame measured;
+  options.cost = true;
+  options.progress = [&](int done, int total) { bar.update(double(done) / total, "measuring every ray (cost image)"); };
+  render(scene, camera, *built.structure, width, height, measured, options);
+  result.frame.cost = std::move(measured.cost);
+  result.frame.cost_counted = measured.cost_counted;
+  result.record.cost = summarize_cost(result.frame);
+  result.record.cost_counted = result.frame.cost_counted;
   return result;
 }
 

@@ -15,7 +15,8 @@ struct RenderedFrame {
 };
 
 // Builds the accelerator (timed apart from the render) and renders camera's view at width x
-// height on threads threads (0 = all cores). quiet: no progress bar.
+// height on threads threads (0 = all cores), then measures every ray in a second pass for the
+// cost image (frame.cost, record.cost). quiet: no progress bar.
 RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind accel, int width, int height,
                           int threads, bool quiet);
 

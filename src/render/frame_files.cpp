@@ -18,7 +18,15 @@ std::vector<float> flatten(const std::vector<Vec3f>& pixels) {
 
 RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms,
                            const RenderStats& stats) {
-  return RenderRecord{scene.path, scene.shapes.size(), scene.triangle_count, camera, accel, build_ms, stats};
+  RenderRecord record;
+  record.scene = scene.path;
+  record.shapes = scene.shapes.size();
+  record.triangles = scene.triangle_count;
+  record.camera = camera;
+  record.accel = accel;
+  record.build_ms = build_ms;
+  record.stats = stats;
+  return record;
 }
 
 std::string render_json(const RenderRecord& record, int width, int height) {
@@ -36,6 +44,16 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   json["build_ms"] = record.build_ms;
   json["render_ms"] = record.stats.render_ms;
   json["rays_per_s"] = rays_per_second(record.stats);
+  if (record.cost) {  // Embree cannot count: its counts are null, its time is there
+    const CostSummary& cost = *record.cost;
+    const auto counted = [&](auto value) { return record.cost_counted ? Json(value) : Json(nullptr); };
+    json["box_tests_per_ray"] = counted(cost.box_tests_mean);
+    json["shape_tests_per_ray"] = counted(cost.shape_tests_mean);
+    json["box_tests_per_ray_max"] = counted(cost.box_tests_max);
+    json["shape_tests_per_ray_max"] = counted(cost.shape_tests_max);
+    json["ns_per_ray"] = cost.ns_mean;
+    json["ns_per_ray_max"] = cost.ns_max;
+  }
   return json_text(json);
 }
 
@@ -46,6 +64,14 @@ void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange&
   folder.write("diffuse.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.diffuse)));
   folder.write("depth.pfm", pfm_bytes(frame.width, frame.height, 1, frame.depth));
   folder.write("normal.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.normal)));
+  if (frame.cost.size() == std::size_t(frame.width) * frame.height) {
+    const CostView view = frame.cost_counted ? CostView::kTests : CostView::kTime;
+    folder.write("cost.png", png_bytes(frame.width, frame.height, cost_rgb8(frame, view)));
+    std::vector<float> channels;
+    channels.reserve(frame.cost.size() * 3);
+    for (const RayCost& cost : frame.cost) channels.insert(channels.end(), {float(cost.box_tests), float(cost.shape_tests), cost.ns});
+    folder.write("cost.pfm", pfm_bytes(frame.width, frame.height, 3, channels));
+  }
   folder.write("render.json", render_json(record, frame.width, frame.height) + "\n");
 }
 

@@ -1,11 +1,13 @@
 // Writing one rendered frame as the files of `--write DIR` (and of the window's `p` key).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "accel/accel_kinds.h"
 #include "core/output_folder.h"
+#include "render/cost_image.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -21,6 +23,8 @@ struct RenderRecord {
   AccelKind accel = AccelKind::kLinear;
   double build_ms = 0;         // building the accelerator, apart from the render
   RenderStats stats;           // the render itself
+  std::optional<CostSummary> cost;  // tests and ns per ray, from a cost pass apart from the timed one
+  bool cost_counted = false;        // cost holds test counts (Embree's holds times only)
 };
 
 RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms, const RenderStats& stats);
@@ -28,7 +32,9 @@ RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind a
 // render.json's text for a frame of width x height pixels.
 std::string render_json(const RenderRecord& record, int width, int height);
 
-// Writes diffuse/depth/normal .png and .pfm and render.json into folder's new set (the caller
+// Writes diffuse/depth/normal .png and .pfm, cost.png and cost.pfm when the frame has a cost
+// pass (cost.png shows tests per ray, or for Embree ns per ray; cost.pfm's three channels are
+// box tests, shape tests and ns per ray) and render.json into folder's new set (the caller
 // adds what else belongs to it, then commits). Throws FileError.
 void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange& depth_range,
                      const RenderRecord& record);

@@ -186,7 +186,7 @@ std::vector<std::string> cost_lines(const ViewerSession& v) {
   char text[160];
   if (!counted)
     lines.push_back(accel_name(v.state.accel) + " does not count its tests: time per ray instead");
-  std::snprintf(text, sizeof text, "cost: %s, log scale %g to %g, the same for every accelerator", scale.unit,
+  std::snprintf(text, sizeof text, "cost: %s, log scale %.0f to %.0f, the same for every accelerator", scale.unit,
                 scale.low, scale.high);
   lines.push_back(text);
   const std::optional<CostSummary>& cost = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost
