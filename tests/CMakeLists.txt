@@ -4,7 +4,7 @@ include(Catch)
 add_executable(raycast_tests test_main.cpp
   # core, shapes, accelerators
   image_io_test.cpp parse_number_test.cpp option_suggestion_test.cpp next_float_test.cpp
-  sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp accelerator_test.cpp bvh_test.cpp traversal_counts_test.cpp
+  sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp accelerator_test.cpp bvh_test.cpp traversal_counts_test.cpp traversal_reference_test.cpp
   # scene files and meshes
   camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
   distinct_vertices_test.cpp

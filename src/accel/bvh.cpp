@@ -6,7 +6,6 @@
 
 #include "accel/bvh_build.h"
 #include "accel/packed_primitives_loop.h"
-#include "accel/ray_minimizer.h"
 
 namespace raycast {
 namespace {
@@ -49,6 +48,23 @@ inline unsigned enter_children(const TraversalRay& r, const WideNode& node, doub
   return lane_bits(t0 <= t1);
 }
 
+// Whether the ray enters box within [0, t_max]: enter_children's arithmetic for one box (the
+// same far-distance safety, the same finite far end), so that the root's box never misses a
+// ray that one of its children's boxes would take.
+bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, double t_max) {
+  double t0 = 0.0, t1 = std::min(t_max, std::numeric_limits<double>::max());
+  for (int axis = 0; axis < 3; ++axis) {
+    const double t_lo = (box.min()[axis] - ray.origin[axis]) * inverse_direction[axis];
+    const double t_hi = (box.max()[axis] - ray.origin[axis]) * inverse_direction[axis];
+    const bool swapped = t_lo > t_hi;
+    const double t_near = swapped ? t_hi : t_lo;
+    const double t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  return t0 <= t1;
+}
+
 // A child waiting on the stack: a wide node (count 0) or a leaf's slots.
 struct Pending {
   std::uint32_t child;
@@ -66,7 +82,7 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
                                                     ClosestSoFar& best, TraversalCounts* counts) {
   const Vec3 inverse(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
   if constexpr (kCounting) ++counts->box_tests;
-  if (!ray_box_entry(ray, inverse, root_box, best.search_limit())) return;
+  if (!enters_box(ray, inverse, root_box, best.search_limit())) return;
   TraversalRay r;
   for (int axis = 0; axis < 3; ++axis) {
     r.origin[axis] = Lanes{} + ray.origin[axis];

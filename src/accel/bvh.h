@@ -26,6 +26,7 @@ class Bvh final : public Accelerator {
                                               TraversalCounts& counts) const override;
 
   const std::vector<WideNode>& nodes() const { return nodes_; }
+  const PackedPrimitives& primitives() const { return primitives_; }  // the shapes in leaf order
 
  private:
   Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build);

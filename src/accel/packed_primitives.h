@@ -46,6 +46,7 @@ class PackedPrimitives {
   PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& shapes, const std::vector<std::uint32_t>& order);
 
   std::size_t size() const { return scene_index_.size(); }
+  std::uint32_t scene_index(std::uint32_t slot) const { return scene_index_[slot]; }  // the shape in a slot
 
   static constexpr int kMaxPacket = 8;  // rays one call may test together
 

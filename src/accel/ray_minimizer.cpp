@@ -14,6 +14,21 @@ constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
 
 }  // namespace
 
+std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction, const Eigen::AlignedBox3f& box,
+                                    double t_max) {
+  double t_enter = 0.0;
+  double t_exit = t_max;
+  for (int axis = 0; axis < 3; ++axis) {
+    double t_near = (double(box.min()[axis]) - ray.origin[axis]) * inverse_direction[axis];
+    double t_far = (double(box.max()[axis]) - ray.origin[axis]) * inverse_direction[axis];
+    if (t_near > t_far) std::swap(t_near, t_far);
+    t_enter = t_near > t_enter ? t_near : t_enter;
+    t_exit = t_far < t_exit ? t_far : t_exit;
+    if (t_enter > t_exit) return std::nullopt;
+  }
+  return t_enter;
+}
+
 RayMinimizer::RayMinimizer(const Ray& ray, const Interval& interval)
     : ray_(ray), inverse_direction_(ray.direction.cwiseInverse()), interval_(interval) {}
 

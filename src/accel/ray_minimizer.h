@@ -2,7 +2,6 @@
 #pragma once
 
 #include <optional>
-#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -67,20 +66,7 @@ class CountingRayMinimizer : public RayMinimizer {
 // zero direction component gives 0 * inf = NaN for a ray lying in a face plane, and a NaN
 // never wins a comparison, so that slab is simply not narrowed (cwiseMin/cwiseMax would
 // propagate the NaN and drop the box).
-// A template over the box's scalar: KdBVH's boxes are float, the BVH's root box double.
-template <typename Box>
-std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction, const Box& box, double t_max) {
-  double t_enter = 0.0;
-  double t_exit = t_max;
-  for (int axis = 0; axis < 3; ++axis) {
-    double t_near = (double(box.min()[axis]) - ray.origin[axis]) * inverse_direction[axis];
-    double t_far = (double(box.max()[axis]) - ray.origin[axis]) * inverse_direction[axis];
-    if (t_near > t_far) std::swap(t_near, t_far);
-    t_enter = t_near > t_enter ? t_near : t_enter;
-    t_exit = t_far < t_exit ? t_far : t_exit;
-    if (t_enter > t_exit) return std::nullopt;
-  }
-  return t_enter;
-}
+std::optional<double> ray_box_entry(const Ray& ray, const Vec3& inverse_direction, const Eigen::AlignedBox3f& box,
+                                    double t_max);
 
 }  // namespace raycast
