@@ -170,3 +170,21 @@ TEST_CASE("Colour map: every entry is Turbo's polynomial at i / 255, rounded", "
   CHECK(turbo(-1) == kTurbo[0]);
   CHECK(turbo(2) == kTurbo[255]);
 }
+
+TEST_CASE("Cost: the overlay's colour bar runs through the map with a labelled tick at each power of ten",
+          "[render][cost]") {
+  const ScaleBar tests = cost_scale_bar(CostView::kTests);
+  REQUIRE(tests.colours.size() == 64);
+  CHECK(tests.colours.front() == turbo(0.5 / 64));
+  CHECK(tests.colours.back() == turbo(63.5 / 64));
+  REQUIRE(tests.ticks.size() == 6);
+  CHECK(tests.ticks[0] == std::pair<float, std::string>{0.0f, "1"});
+  CHECK(tests.ticks[2].first == Approx(0.4));
+  CHECK(tests.ticks[2].second == "100");
+  CHECK(tests.ticks[3].second == "1k");
+  CHECK(tests.ticks[5] == std::pair<float, std::string>{1.0f, "100k"});
+  const ScaleBar time = cost_scale_bar(CostView::kTime);
+  std::vector<std::string> labels;
+  for (const auto& tick : time.ticks) labels.push_back(tick.second);
+  CHECK(labels == std::vector<std::string>{"10 ns", "100 ns", "1 us", "10 us", "100 us", "1 ms"});
+}

@@ -115,6 +115,47 @@ TEST_CASE("Display: each image mode drawn through the shaders equals the CPU ima
   fs::remove_all(dir);
 }
 
+TEST_CASE("Display: a scale bar is drawn under the overlay's text, its colours in order, left to right",
+          "[display][overlay][cost]") {
+  const int width = 400, height = 200;
+  const std::vector<std::uint8_t> grey(std::size_t(width) * height * 3, 128);
+  ScaleBar bar;
+  bar.colours = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};  // three steps: red, green, blue
+  bar.ticks = {{0.0f, "1"}, {1.0f, "100k"}};
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
+    Display display(RAYCAST_SHADER_DIR);
+    display.set_image(width, height, grey);
+    display.draw(width, height, {"cost"}, &bar);
+    const std::vector<std::uint8_t> drawn = Display::read_pixels(width, height);
+    // The row through the bar: pure red, then green, then blue, each a run, in that order.
+    int bar_row = -1;
+    for (int y = 0; y < 80 && bar_row < 0; ++y)
+      for (int x = 0; x < 100 && bar_row < 0; ++x) {
+        const std::uint8_t* p = &drawn[(std::size_t(y) * width + x) * 3];
+        if (p[0] == 255 && p[1] == 0 && p[2] == 0) bar_row = y;
+      }
+    REQUIRE(bar_row > 0);
+    std::string order;
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* p = &drawn[(std::size_t(bar_row) * width + x) * 3];
+      const char colour = p[0] == 255 && p[1] + p[2] == 0   ? 'r'
+                          : p[1] == 255 && p[0] + p[2] == 0 ? 'g'
+                          : p[2] == 255 && p[0] + p[1] == 0 ? 'b'
+                                                            : '.';
+      if (colour != '.' && (order.empty() || order.back() != colour)) order += colour;
+    }
+    CHECK(order == "rgb");
+    // Without the bar, none of its colours anywhere.
+    display.draw(width, height, {"cost"});
+    const std::vector<std::uint8_t> plain = Display::read_pixels(width, height);
+    int red = 0;
+    for (std::size_t i = 0; i < plain.size(); i += 3) red += plain[i] == 255 && plain[i + 1] == 0 && plain[i + 2] == 0;
+    CHECK(red == 0);
+  }
+}
+
 TEST_CASE("Display: the overlay darkens and writes in the top-left corner and leaves the rest alone",
           "[display][overlay]") {
   const int width = 200, height = 150;
@@ -213,7 +254,7 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
     const RunResult run = run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir);
     INFO(run.err);
     REQUIRE(run.status == 0);
-    for (ImageMode mode : kImageModes) {
+    for (ImageMode mode : kViewModes) {  // the cost image too: cost.png is its tests view
       INFO("mode " << image_mode_name(mode));
       const ByteImage renderer = read_png((out / (image_mode_name(mode) + ".png")).string());
       const ByteImage window = read_png((out / ("window-" + image_mode_name(mode) + ".png")).string());

@@ -608,7 +608,7 @@ TEST_CASE("Viewer session: 4 renders a cost pass, and the overlay gives its scal
   CHECK(v.last_full->cost->box_tests_mean == 0);
   const std::vector<std::string> lines = cost_lines(v);
   REQUIRE(lines.size() == 2);
-  CHECK_THAT(lines[0], Catch::Contains("tests per ray, log scale 1 to 100000"));
+  CHECK_THAT(lines[0], Catch::Contains("tests per ray (box + shape), log scale, the same for every accelerator"));
   CHECK_THAT(lines[1], Catch::Contains("mean 3.0 (0.0 box + 3.0 shape), max 3"));
   mode_changed(v);
   CHECK_FALSE(v.render_wanted);  // already a cost pass: nothing to render
@@ -618,7 +618,33 @@ TEST_CASE("Viewer session: 4 renders a cost pass, and the overlay gives its scal
   const Rgb8 three = turbo(std::log(3.0) / std::log(1e5));
   CHECK((image.values[0] == three[0] && image.values[1] == three[1] && image.values[2] == three[2]));
   v.state.cost_view = CostView::kTime;
-  CHECK_THAT(cost_lines(v)[0], Catch::Contains("ns per ray, log scale 10 to 1000000"));
+  CHECK_THAT(cost_lines(v)[0], Catch::Contains("ns per ray (cycle counter), log scale"));
   CHECK_THAT(cost_lines(v)[1], Catch::StartsWith("ns per ray: mean "));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Viewer session: a build that ended but is not taken in yet is not started again and lost",
+          "[viewer][session]") {
+  // The window's timer once came, tick after tick, between a build's end and its taking-in:
+  // each tick started the build again, which dropped the last one's result, and the first frame
+  // never came (a loaded machine made it likely). Here the same order of events, step by step.
+  const fs::path dir = fresh_temp_dir("raycast_session", "build_pending");
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  request_render(v, 1);
+  start_render(v);  // no structure yet: the build starts
+  REQUIRE(v.scene_job.running());
+  while (v.scene_job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE_FALSE(v.scene_job.idle());  // its result waits
+  start_render(v);                    // the next tick, before taking it in
+  CHECK_FALSE(v.scene_job.running());
+  std::optional<PreparedScene> prepared = v.scene_job.take_finished();
+  REQUIRE(prepared);  // the first build's result, not dropped
+  CHECK(prepared->kind == AccelKind::kKdBvh);
+  scene_job_finished(v, std::move(*prepared));
+  start_render(v);
+  CHECK(v.job.running());
+  run_until_idle(v);
+  CHECK(v.frame_complete);
   fs::remove_all(dir);
 }

@@ -94,15 +94,20 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
     ViewerState shown = state;
     shown.mode = mode;
     std::vector<std::string> lines;
+    const CostView cost_view = frame.cost_counted ? shown.cost_view : CostView::kTime;
     if (shown.overlay) {
       lines = overlay_lines(scene_name, shown, stats.render_ms, rays_per_second(stats), "");
+      if (mode == ImageMode::kCost)
+        for (const std::string& line :
+             cost_overlay_lines(accel_name(shown.accel), frame.cost_counted, cost_view, result.record.cost))
+          lines.push_back(line);
       if (shown.help)
         for (const std::string& line : key_help_lines()) lines.push_back(line);
     }
-    const CostView cost_view = frame.cost_counted ? shown.cost_view : CostView::kTime;
     display.set_image(frame.width, frame.height,
                       mode == ImageMode::kCost ? cost_rgb8(frame, cost_view) : to_rgb8(frame, mode, depth_range));
-    display.draw(frame.width, frame.height, lines);
+    const ScaleBar bar = cost_scale_bar(cost_view);
+    display.draw(frame.width, frame.height, lines, mode == ImageMode::kCost && shown.overlay ? &bar : nullptr);
     folder.write("window-" + image_mode_name(mode) + ".png",
                  png_bytes(frame.width, frame.height, Display::read_pixels(frame.width, frame.height)));
   }

@@ -24,6 +24,8 @@ constexpr float kLineHeight = 12;            // font pixels from one stb_easy_fo
 constexpr float kPadding = 4;                // font pixels between the backing's edge and the text
 constexpr std::uint8_t kBackingAlpha = 170;  // dark enough to read white text over any image
 constexpr float kMaxOverlayShare = 0.6f;     // widest part of the viewport a doubled overlay may cover
+constexpr float kBarHeight = 10;             // font pixels of the colour bar
+constexpr float kMinBarWidth = 240;          // font pixels: room for its tick labels
 
 // One vertex as stb_easy_font writes it: position in font pixels, y down, and RGBA bytes.
 struct OverlayVertex {
@@ -97,33 +99,54 @@ std::string printable(const std::string& line) {
   return text;
 }
 
-void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1, std::uint8_t alpha) {
-  const OverlayVertex corners[4] = {{x0, y0, 0, {0, 0, 0, alpha}},
-                                    {x1, y0, 0, {0, 0, 0, alpha}},
-                                    {x1, y1, 0, {0, 0, 0, alpha}},
-                                    {x0, y1, 0, {0, 0, 0, alpha}}};
+void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1,
+                   const std::array<std::uint8_t, 4>& rgba) {
+  const OverlayVertex corners[4] = {{x0, y0, 0, {rgba[0], rgba[1], rgba[2], rgba[3]}},
+                                    {x1, y0, 0, {rgba[0], rgba[1], rgba[2], rgba[3]}},
+                                    {x1, y1, 0, {rgba[0], rgba[1], rgba[2], rgba[3]}},
+                                    {x0, y1, 0, {rgba[0], rgba[1], rgba[2], rgba[3]}}};
   for (int i : {0, 1, 2, 0, 2, 3}) out.push_back(corners[i]);
 }
 
-// The overlay as triangles in font pixels: the backing first, then every glyph quad split in two.
-std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, float& width) {
+// One line of white text with its top-left corner at (x, y), in font pixels.
+void add_text(std::vector<OverlayVertex>& triangles, float x, float y, std::string text) {
+  unsigned char white[4] = {255, 255, 255, 255};
+  // Each glyph is a few quads of four vertices; ~270 bytes a character, so 512 is ample.
+  std::vector<OverlayVertex> quads(text.size() * 512 / sizeof(OverlayVertex) + 4);
+  const int quad_count =
+      stb_easy_font_print(x, y, text.data(), white, quads.data(), int(quads.size() * sizeof(OverlayVertex)));
+  for (int q = 0; q < quad_count; ++q)
+    for (int corner : {0, 1, 2, 0, 2, 3}) triangles.push_back(quads[std::size_t(q) * 4 + corner]);
+}
+
+// The overlay as triangles in font pixels: the backing first, then every glyph quad split in
+// two, then the bar (if any) under the text: its colours as opaque steps, its labels below.
+std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, const ScaleBar* bar,
+                                             float& width) {
   std::vector<OverlayVertex> triangles;
   std::vector<std::string> texts;
-  width = 0;
+  width = bar ? kMinBarWidth : 0;
   for (const std::string& line : lines) {
     texts.push_back(printable(line));
     width = std::max(width, float(stb_easy_font_width(texts.back().data())));
   }
-  add_rectangle(triangles, 0, 0, width + 2 * kPadding, lines.size() * kLineHeight + 2 * kPadding, kBackingAlpha);
+  const float bar_top = kPadding + lines.size() * kLineHeight + 2;
+  const float height = bar ? bar_top + kBarHeight + 2 + kLineHeight + kPadding : lines.size() * kLineHeight + 2 * kPadding;
+  add_rectangle(triangles, 0, 0, width + 2 * kPadding, height, {0, 0, 0, kBackingAlpha});
+  for (std::size_t i = 0; i < texts.size(); ++i) add_text(triangles, kPadding, kPadding + i * kLineHeight, texts[i]);
+  if (!bar || bar->colours.empty()) return triangles;
 
-  unsigned char white[4] = {255, 255, 255, 255};
-  for (std::size_t i = 0; i < texts.size(); ++i) {
-    // Each glyph is a few quads of four vertices; ~270 bytes a character, so 512 is ample.
-    std::vector<OverlayVertex> quads(texts[i].size() * 512 / sizeof(OverlayVertex) + 4);
-    const int quad_count = stb_easy_font_print(kPadding, kPadding + i * kLineHeight, texts[i].data(), white,
-                                               quads.data(), int(quads.size() * sizeof(OverlayVertex)));
-    for (int q = 0; q < quad_count; ++q)
-      for (int corner : {0, 1, 2, 0, 2, 3}) triangles.push_back(quads[std::size_t(q) * 4 + corner]);
+  const float steps = float(bar->colours.size());
+  for (std::size_t i = 0; i < bar->colours.size(); ++i) {
+    const std::array<std::uint8_t, 3>& c = bar->colours[i];
+    add_rectangle(triangles, kPadding + width * float(i) / steps, bar_top, kPadding + width * float(i + 1) / steps,
+                  bar_top + kBarHeight, {c[0], c[1], c[2], 255});
+  }
+  for (const auto& [position, label] : bar->ticks) {
+    std::string text = printable(label);
+    const float label_width = float(stb_easy_font_width(text.data()));
+    const float x = std::clamp(kPadding + position * width - label_width / 2, kPadding, kPadding + width - label_width);
+    add_text(triangles, x, bar_top + kBarHeight + 2, text);
   }
   return triangles;
 }
@@ -175,7 +198,8 @@ struct Display::Impl {
     glDeleteProgram(image_program);
   }
 
-  void draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines);
+  void draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines,
+                    const ScaleBar* bar);
 };
 
 Display::Display(const std::string& shader_dir) : impl_(std::make_unique<Impl>()) {
@@ -224,7 +248,8 @@ void Display::set_image(int width, int height, const std::vector<std::uint8_t>& 
   impl_->image_height = height;
 }
 
-void Display::draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines) {
+void Display::draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
+                   const ScaleBar* bar) {
   glViewport(0, 0, viewport_width, viewport_height);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
@@ -237,15 +262,16 @@ void Display::draw(int viewport_width, int viewport_height, const std::vector<st
     glBindVertexArray(impl_->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  if (!overlay_lines.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay_lines);
+  if (!overlay_lines.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay_lines, bar);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
 }
 
-void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines) {
+void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines,
+                                 const ScaleBar* bar) {
   float text_width = 0;
-  const std::vector<OverlayVertex> triangles = overlay_triangles(lines, text_width);
+  const std::vector<OverlayVertex> triangles = overlay_triangles(lines, bar, text_width);
   // Twice the font's size reads comfortably, but only in a window wide enough that the overlay
   // still leaves most of the image in view; the font's own size is legible everywhere else.
   const float scale = (text_width + 2 * kPadding) * 2 <= kMaxOverlayShare * viewport_width ? 2.0f : 1.0f;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scale_bar.h"
+
 namespace raycast {
 
 class DisplayError : public std::runtime_error {
@@ -38,8 +40,9 @@ class Display {
   void set_image(int width, int height, const std::vector<std::uint8_t>& rgb);
 
   // Clears the viewport and draws the image over all of it, then the overlay lines (none when
-  // empty) in the top-left corner on a dark backing.
-  void draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines);
+  // empty) in the top-left corner on a dark backing, and below them bar (a colour scale), if given.
+  void draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
+            const ScaleBar* bar = nullptr);
 
   // The current framebuffer as 8-bit RGB, top row first (for headless output and tests).
   static std::vector<std::uint8_t> read_pixels(int width, int height);

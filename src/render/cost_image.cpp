@@ -18,6 +18,30 @@ std::vector<double> LogScale::ticks() const {
 
 const LogScale& cost_scale(CostView view) { return view == CostView::kTests ? kTestsScale : kTimeScale; }
 
+namespace {
+
+constexpr int kBarSteps = 64;  // colours in the overlay's bar: smooth at any size it is drawn
+
+// "1", "10", "100", "1k", "10k", "100k" for tests; "10 ns" ... "100 us", "1 ms" for times.
+std::string tick_label(double value, CostView view) {
+  const long long whole = std::llround(value);
+  if (view == CostView::kTests)
+    return whole >= 1000 ? std::to_string(whole / 1000) + "k" : std::to_string(whole);
+  if (whole >= 1000000) return std::to_string(whole / 1000000) + " ms";
+  if (whole >= 1000) return std::to_string(whole / 1000) + " us";
+  return std::to_string(whole) + " ns";
+}
+
+}  // namespace
+
+ScaleBar cost_scale_bar(CostView view) {
+  const LogScale& scale = cost_scale(view);
+  ScaleBar bar;
+  for (int i = 0; i < kBarSteps; ++i) bar.colours.push_back(turbo((i + 0.5) / kBarSteps));
+  for (double tick : scale.ticks()) bar.ticks.emplace_back(float(scale.position(tick)), tick_label(tick, view));
+  return bar;
+}
+
 double cost_value(const RayCost& cost, CostView view) {
   return view == CostView::kTests ? double(cost.box_tests) + double(cost.shape_tests) : double(cost.ns);
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/scale_bar.h"
 #include "render/colour_map.h"
 #include "render/frame.h"
 
@@ -33,6 +34,10 @@ constexpr LogScale kTestsScale{1, 1e5, "tests per ray"};
 constexpr LogScale kTimeScale{10, 1e6, "ns per ray"};
 
 const LogScale& cost_scale(CostView view);
+
+// The overlay's colour bar for view: the colour map from the scale's low end to its high end,
+// and a labelled tick at every power of ten ("1", "10", ... "100k"; "10 ns" ... "1 ms").
+ScaleBar cost_scale_bar(CostView view);
 
 // The value a pixel shows in view: its tests, or its nanoseconds.
 double cost_value(const RayCost& cost, CostView view);

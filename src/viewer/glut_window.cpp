@@ -67,7 +67,7 @@ void on_display() {
   Display* display = g_window->display.get();
   if (!display) return;
   if (v.image_stale) {
-    const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range, v.state.cost_view);
+    const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range, shown_cost_view(v));
     if (image.width > 0) {  // nothing to show before the first pass has started
       display->set_image(image.width, image.height, image.values);
       v.image_stale = false;
@@ -83,7 +83,9 @@ void on_display() {
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
-  display->draw(v.window_width, v.window_height, lines);
+  const ScaleBar bar = cost_scale_bar(shown_cost_view(v));
+  const bool show_bar = v.state.overlay && v.state.mode == ImageMode::kCost;
+  display->draw(v.window_width, v.window_height, lines, show_bar ? &bar : nullptr);
   glutSwapBuffers();
 }
 

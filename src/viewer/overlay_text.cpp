@@ -30,4 +30,24 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
   return lines;
 }
 
+std::vector<std::string> cost_overlay_lines(const std::string& accel, bool counted, CostView view,
+                                            const std::optional<CostSummary>& cost) {
+  std::vector<std::string> lines;
+  if (!counted) lines.push_back(accel + " does not count its tests: time per ray instead");
+  lines.push_back(std::string("cost: ") + cost_scale(view).unit + " (" +
+                  (view == CostView::kTests ? "box + shape" : "cycle counter") +
+                  "), log scale, the same for every accelerator  [4]");
+  char text[160];
+  if (cost && view == CostView::kTests)
+    std::snprintf(text, sizeof text, "tests per ray: mean %.1f (%.1f box + %.1f shape), max %u",
+                  cost->box_tests_mean + cost->shape_tests_mean, cost->box_tests_mean, cost->shape_tests_mean,
+                  cost->tests_max);
+  else if (cost)
+    std::snprintf(text, sizeof text, "ns per ray: mean %.0f, max %.0f", cost->ns_mean, double(cost->ns_max));
+  else
+    std::snprintf(text, sizeof text, "measuring every ray\xe2\x80\xa6");
+  lines.push_back(text);
+  return lines;
+}
+
 }  // namespace raycast

@@ -68,6 +68,12 @@ void SceneJob::run(std::function<PreparedScene()> work, bool reloading, AccelKin
   });
 }
 
+bool SceneJob::idle() const {
+  if (running()) return false;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_.has_value();
+}
+
 std::optional<AccelKind> SceneJob::building() const {
   if (!running()) return std::nullopt;
   return kind_;

@@ -46,6 +46,9 @@ class SceneJob {
   void start_build(const std::vector<std::unique_ptr<Shape>>& shapes, AccelKind kind);
 
   bool running() const { return running_.load(); }
+  // Nothing runs and no result waits to be taken: only then may a new job start, since starting
+  // one drops the result of the last.
+  bool idle() const;
   bool reloading() const { return running() && reloading_; }  // (reloading_ is set before running_)
   std::optional<AccelKind> building() const;                  // the kind being built, while running
   double elapsed_s() const;                                   // of the running (or last) job

@@ -16,6 +16,7 @@
 #include "viewer/camera_turn.h"
 #include "scene/scene_file.h"
 #include "viewer/key_table.h"
+#include "viewer/overlay_text.h"
 
 namespace raycast {
 
@@ -62,7 +63,9 @@ void start_render(ViewerSession& v) {
   }
   const auto built = v.accelerators.find(v.state.accel);
   if (built == v.accelerators.end()) {  // render_wanted stays: the pass starts once it is built
-    if (!v.scene_job.running()) v.scene_job.start_build(v.scene->shapes, v.state.accel);
+    // Not while a finished build waits to be taken in: starting another would drop it, and a
+    // window whose timer always came between a build's end and its taking-in rebuilt forever.
+    if (v.scene_job.idle()) v.scene_job.start_build(v.scene->shapes, v.state.accel);
     return;
   }
   v.render_wanted = false;
@@ -176,32 +179,23 @@ void mode_changed(ViewerSession& v) {
   if (v.state.mode == ImageMode::kCost && !v.job.shows_cost() && !v.render_wanted) request_render(v, 1);
 }
 
+namespace {
+
+// Whether the accelerator in use counts its tests (one not built yet is taken to: it says once built).
+bool accel_counts(const ViewerSession& v) {
+  const auto built = v.accelerators.find(v.state.accel);
+  return built == v.accelerators.end() || built->second.structure->counts_tests();
+}
+
+}  // namespace
+
+CostView shown_cost_view(const ViewerSession& v) { return accel_counts(v) ? v.state.cost_view : CostView::kTime; }
+
 std::vector<std::string> cost_lines(const ViewerSession& v) {
   if (v.state.mode != ImageMode::kCost) return {};
-  const auto built = v.accelerators.find(v.state.accel);
-  const bool counted = built == v.accelerators.end() || built->second.structure->counts_tests();
-  const CostView view = counted ? v.state.cost_view : CostView::kTime;
-  const LogScale& scale = cost_scale(view);
-  std::vector<std::string> lines;
-  char text[160];
-  if (!counted)
-    lines.push_back(accel_name(v.state.accel) + " does not count its tests: time per ray instead");
-  std::snprintf(text, sizeof text, "cost: %s, log scale %.0f to %.0f, the same for every accelerator", scale.unit,
-                scale.low, scale.high);
-  lines.push_back(text);
-  const std::optional<CostSummary>& cost = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost
-                                               ? v.last_full->cost
-                                               : std::optional<CostSummary>();
-  if (cost && view == CostView::kTests)
-    std::snprintf(text, sizeof text, "tests per ray: mean %.1f (%.1f box + %.1f shape), max %u",
-                  cost->box_tests_mean + cost->shape_tests_mean, cost->box_tests_mean, cost->shape_tests_mean,
-                  cost->tests_max);
-  else if (cost)
-    std::snprintf(text, sizeof text, "ns per ray: mean %.0f, max %.0f", cost->ns_mean, double(cost->ns_max));
-  else
-    std::snprintf(text, sizeof text, "measuring every ray\xe2\x80\xa6");
-  lines.push_back(text);
-  return lines;
+  const bool current = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost;
+  return cost_overlay_lines(accel_name(v.state.accel), accel_counts(v), shown_cost_view(v),
+                            current ? v.last_full->cost : std::nullopt);
 }
 
 std::string view_text(const ViewerSession& v) { return view_text(v.state.camera, v.render_width, v.render_height); }

@@ -95,6 +95,8 @@ void mode_changed(ViewerSession& v);
 // In the cost mode, the overlay's lines about it: the scale, and the last cost pass's mean and
 // largest tests (or nanoseconds) per ray; for Embree, that it cannot count. Empty in other modes.
 std::vector<std::string> cost_lines(const ViewerSession& v);
+// The view the cost image shows: the chosen one, or time for an accelerator that cannot count.
+CostView shown_cost_view(const ViewerSession& v);
 
 // `l`: the view as scene file lines, "camera X Y Z RY q W X Y Z" and "screen W H", exact to the
 // bit, with a heading (view_text).
