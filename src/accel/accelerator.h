@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "core/hit.h"
 #include "core/ray.h"
@@ -39,6 +40,13 @@ class Accelerator {
 
   // True for the structures we wrote, which can count their work (Embree cannot tell).
   virtual bool counts_tests() const { return false; }
+
+  // The boxes of a tree, for drawing it over the picture (the window's v). A tree has
+  // box_levels() levels of boxes, level 0 its root's; leaf_boxes() are the boxes that hold
+  // shapes directly, shown as a level of their own. 0 and none for what is not a tree.
+  virtual int box_levels() const { return 0; }
+  virtual std::vector<Box3> boxes_at_level(int /*level*/) const { return {}; }
+  virtual std::vector<Box3> leaf_boxes() const { return {}; }
 
   // closest_hit, adding the tests it made to counts. A separate path, so that counting never
   // slows the uncounted query; for a structure that cannot count it adds nothing.

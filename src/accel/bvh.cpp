@@ -179,6 +179,51 @@ __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted
   traverse<true>(nodes_, root_box_, primitives_, ray, best, &counts);
 }
 
+namespace {
+
+Box3 lane_box(const WideNode& node, int lane) {
+  return Box3(Vec3(node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]),
+              Vec3(node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]));
+}
+
+// The wide nodes level by level: level k holds the nodes whose child boxes are boxes level k + 1.
+std::vector<std::vector<std::uint32_t>> node_levels(const std::vector<WideNode>& nodes) {
+  std::vector<std::vector<std::uint32_t>> levels;
+  if (nodes.empty()) return levels;
+  levels.push_back({0});
+  for (;;) {
+    std::vector<std::uint32_t> next;
+    for (const std::uint32_t index : levels.back())
+      for (int lane = 0; lane < WideNode::kWidth; ++lane)
+        if (nodes[index].count[lane] == 0) next.push_back(nodes[index].child[lane]);
+    if (next.empty()) return levels;
+    levels.push_back(std::move(next));
+  }
+}
+
+}  // namespace
+
+int Bvh::box_levels() const { return nodes_.empty() ? 0 : 1 + int(node_levels(nodes_).size()); }
+
+std::vector<Box3> Bvh::boxes_at_level(int level) const {
+  std::vector<Box3> boxes;
+  if (level == 0 && !nodes_.empty()) boxes.push_back(root_box_);
+  const auto levels = node_levels(nodes_);
+  if (level < 1 || level > int(levels.size())) return boxes;
+  for (const std::uint32_t index : levels[std::size_t(level - 1)])
+    for (int lane = 0; lane < WideNode::kWidth; ++lane)
+      if (nodes_[index].count[lane] != WideNode::kEmpty) boxes.push_back(lane_box(nodes_[index], lane));
+  return boxes;
+}
+
+std::vector<Box3> Bvh::leaf_boxes() const {
+  std::vector<Box3> boxes;
+  for (const WideNode& node : nodes_)
+    for (int lane = 0; lane < WideNode::kWidth; ++lane)
+      if (node.count[lane] != 0 && node.count[lane] != WideNode::kEmpty) boxes.push_back(lane_box(node, lane));
+  return boxes;
+}
+
 std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interval) const {
   if (nodes_.empty()) return std::nullopt;
   ClosestSoFar best(interval);

@@ -25,6 +25,10 @@ class Bvh final : public Accelerator {
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
 
+  int box_levels() const override;  // the root's box, then each level of wide nodes' children
+  std::vector<Box3> boxes_at_level(int level) const override;
+  std::vector<Box3> leaf_boxes() const override;
+
   const std::vector<WideNode>& nodes() const { return nodes_; }
   const PackedPrimitives& primitives() const { return primitives_; }  // the shapes in leaf order
 

@@ -38,6 +38,54 @@ bool misses_root(const KdBvh::Tree& tree, Minimizer& minimizer) {
 
 }  // namespace
 
+namespace {
+
+Box3 to_box3(const Eigen::AlignedBox3f& box) { return Box3(box.min().cast<double>(), box.max().cast<double>()); }
+
+// The tree's volumes level by level from the root (none for fewer than two shapes: Eigen then
+// makes no volume at all), and for each level whether the volume holds shapes directly.
+std::vector<std::vector<KdBvh::Tree::Index>> volume_levels(const KdBvh::Tree& tree) {
+  std::vector<std::vector<KdBvh::Tree::Index>> levels;
+  if (tree.getRootIndex() < 0) return levels;
+  levels.push_back({tree.getRootIndex()});
+  while (!levels.back().empty()) {
+    std::vector<KdBvh::Tree::Index> next;
+    for (const KdBvh::Tree::Index index : levels.back()) {
+      KdBvh::Tree::VolumeIterator volume = nullptr, volumes_end = nullptr;
+      KdBvh::Tree::ObjectIterator object = nullptr, objects_end = nullptr;
+      tree.getChildren(index, volume, volumes_end, object, objects_end);
+      next.insert(next.end(), volume, volumes_end);
+    }
+    levels.push_back(std::move(next));
+  }
+  levels.pop_back();
+  return levels;
+}
+
+}  // namespace
+
+int KdBvh::box_levels() const { return int(volume_levels(tree_).size()); }
+
+std::vector<Box3> KdBvh::boxes_at_level(int level) const {
+  const auto levels = volume_levels(tree_);
+  std::vector<Box3> boxes;
+  if (level < 0 || level >= int(levels.size())) return boxes;
+  for (const Tree::Index index : levels[std::size_t(level)]) boxes.push_back(to_box3(tree_.getVolume(index)));
+  return boxes;
+}
+
+std::vector<Box3> KdBvh::leaf_boxes() const {
+  std::vector<Box3> boxes;
+  for (const auto& level : volume_levels(tree_))
+    for (const Tree::Index index : level) {
+      Tree::VolumeIterator volume = nullptr, volumes_end = nullptr;
+      Tree::ObjectIterator object = nullptr, objects_end = nullptr;
+      tree_.getChildren(index, volume, volumes_end, object, objects_end);
+      if (object != objects_end) boxes.push_back(to_box3(tree_.getVolume(index)));
+    }
+  return boxes;
+}
+
 std::optional<SceneHit> KdBvh::closest_hit(const Ray& ray, const Interval& interval) const {
   if (empty_) return std::nullopt;
   RayMinimizer minimizer(ray, interval);

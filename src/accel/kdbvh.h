@@ -31,6 +31,10 @@ class KdBvh final : public Accelerator {
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
 
+  int box_levels() const override;
+  std::vector<Box3> boxes_at_level(int level) const override;
+  std::vector<Box3> leaf_boxes() const override;
+
   const Tree& tree() const { return tree_; }
 
  private:

@@ -16,6 +16,7 @@
 #include "gl/headless_context.h"
 #include "render/frame_files.h"
 #include "scene/camera_line.h"
+#include "viewer/box_lines.h"
 #include "viewer/key_table.h"
 #include "viewer/overlay_text.h"
 
@@ -89,6 +90,10 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
   const Frame& frame = result.frame;
   const RenderStats& stats = result.record.stats;
   const std::string scene_name = std::filesystem::path(scene.path).filename().string();
+  // v's boxes, over every image, as the window draws them.
+  const ShownBoxes boxes = shown_boxes(*result.built.structure, state.box_level);
+  LineSet box_line_set = box_lines(boxes.boxes);
+  project_lines(box_line_set, state.camera, frame.width, frame.height);
   for (ImageMode mode : kViewModes) {
     if (mode == ImageMode::kCost && frame.cost.empty()) continue;
     ViewerState shown = state;
@@ -101,13 +106,15 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
         for (const std::string& line :
              cost_overlay_lines(accel_name(shown.accel), frame.cost_counted, cost_view, result.record.cost))
           lines.push_back(line);
+      if (shown.show_boxes) lines.push_back(boxes_line(accel_name(shown.accel), boxes));
       if (shown.help)
         for (const std::string& line : key_help_lines()) lines.push_back(line);
     }
     display.set_image(frame.width, frame.height,
                       mode == ImageMode::kCost ? cost_rgb8(frame, cost_view) : to_rgb8(frame, mode, depth_range));
     const ScaleBar bar = cost_scale_bar(cost_view);
-    display.draw(frame.width, frame.height, lines, mode == ImageMode::kCost && shown.overlay ? &bar : nullptr);
+    display.draw(frame.width, frame.height, lines, mode == ImageMode::kCost && shown.overlay ? &bar : nullptr,
+                 shown.show_boxes ? &box_line_set : nullptr);
     folder.write("window-" + image_mode_name(mode) + ".png",
                  png_bytes(frame.width, frame.height, Display::read_pixels(frame.width, frame.height)));
   }

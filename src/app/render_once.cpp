@@ -8,7 +8,7 @@ namespace raycast {
 
 RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind accel, int width, int height,
                           int threads, bool quiet) {
-  const BuiltAccelerator built = build_accelerator(accel, scene.shapes);
+  BuiltAccelerator built = build_accelerator(accel, scene.shapes);
   ProgressBar bar(!quiet);
   RenderOptions options;
   options.threads = threads;
@@ -16,7 +16,10 @@ RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind ac
   RenderedFrame result;
   const RenderStats stats = render(scene, camera, *built.structure, width, height, result.frame, options);
   result.record = render_record(scene, camera, accel, built.build_ms, stats);
-  if (stats.cancelled) return result;
+  if (stats.cancelled) {
+    result.built = std::move(built);
+    return result;
+  }
   // The cost image from a pass of its own, so that the timed pass above is the normal one.
   Frame measured;
   options.cost = true;
@@ -26,6 +29,7 @@ RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind ac
   result.frame.cost_counted = measured.cost_counted;
   result.record.cost = summarize_cost(result.frame);
   result.record.cost_counted = result.frame.cost_counted;
+  result.built = std::move(built);
   return result;
 }
 

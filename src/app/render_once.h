@@ -12,6 +12,7 @@ namespace raycast {
 struct RenderedFrame {
   Frame frame;
   RenderRecord record;  // the scene, the accelerator, its build time and the render's statistics
+  BuiltAccelerator built;  // the structure it was traced with (its boxes, for --headless's v)
 };
 
 // Builds the accelerator (timed apart from the render) and renders camera's view at width x

@@ -180,6 +180,11 @@ std::string find_shader_dir(const std::string& executable_path) {
 struct Display::Impl {
   GLuint image_program = 0;    // display.vert + display.frag
   GLuint overlay_program = 0;  // overlay.vert + overlay.frag
+  GLuint line_program = 0;     // lines.vert + lines.frag
+  GLuint line_vao = 0;
+  GLuint line_vbo = 0;  // LineSet::world_xyz, refilled every draw
+  GLint clip_from_world_uniform = -1;
+  GLint line_colour_uniform = -1;
   GLuint empty_vao = 0;        // the full-screen triangle needs no buffers, but core GL needs a VAO
   GLuint texture = 0;          // the image, GL_RGB8, row 0 = top row
   GLuint overlay_vao = 0;
@@ -190,6 +195,9 @@ struct Display::Impl {
   GLint scale_uniform = -1;
 
   ~Impl() {
+    glDeleteBuffers(1, &line_vbo);
+    glDeleteVertexArrays(1, &line_vao);
+    glDeleteProgram(line_program);
     glDeleteBuffers(1, &overlay_vbo);
     glDeleteVertexArrays(1, &overlay_vao);
     glDeleteTextures(1, &texture);
@@ -200,11 +208,23 @@ struct Display::Impl {
 
   void draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines,
                     const ScaleBar* bar);
+  void draw_lines(const LineSet& lines);
 };
 
 Display::Display(const std::string& shader_dir) : impl_(std::make_unique<Impl>()) {
   impl_->image_program = build_program(shader_dir, "display");
   impl_->overlay_program = build_program(shader_dir, "overlay");
+  impl_->line_program = build_program(shader_dir, "lines");
+  impl_->clip_from_world_uniform = glGetUniformLocation(impl_->line_program, "clip_from_world");
+  impl_->line_colour_uniform = glGetUniformLocation(impl_->line_program, "line_colour");
+  glGenVertexArrays(1, &impl_->line_vao);
+  glGenBuffers(1, &impl_->line_vbo);
+  glBindVertexArray(impl_->line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, impl_->line_vbo);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(0);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(impl_->image_program);
   glUniform1i(glGetUniformLocation(impl_->image_program, "image"), 0);
   impl_->viewport_uniform = glGetUniformLocation(impl_->overlay_program, "viewport");
@@ -249,7 +269,7 @@ void Display::set_image(int width, int height, const std::vector<std::uint8_t>& 
 }
 
 void Display::draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
-                   const ScaleBar* bar) {
+                   const ScaleBar* bar, const LineSet* lines) {
   glViewport(0, 0, viewport_width, viewport_height);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
@@ -262,6 +282,7 @@ void Display::draw(int viewport_width, int viewport_height, const std::vector<st
     glBindVertexArray(impl_->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
+  if (lines && !lines->world_xyz.empty()) impl_->draw_lines(*lines);
   if (!overlay_lines.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay_lines, bar);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -288,6 +309,18 @@ void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const 
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(triangles.size()));
   glDisable(GL_BLEND);
+}
+
+void Display::Impl::draw_lines(const LineSet& lines) {
+  glBindVertexArray(line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.world_xyz.size() * sizeof(float)), lines.world_xyz.data(),
+               GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(line_program);
+  glUniformMatrix4fv(clip_from_world_uniform, 1, GL_FALSE, lines.clip_from_world.data());
+  glUniform3f(line_colour_uniform, lines.colour[0], lines.colour[1], lines.colour[2]);
+  glDrawArrays(GL_LINES, 0, GLsizei(lines.world_xyz.size() / 3));
 }
 
 std::vector<std::uint8_t> Display::read_pixels(int width, int height) {

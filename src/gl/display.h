@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/line_set.h"
 #include "core/scale_bar.h"
 
 namespace raycast {
@@ -41,8 +42,9 @@ class Display {
 
   // Clears the viewport and draws the image over all of it, then the overlay lines (none when
   // empty) in the top-left corner on a dark backing, and below them bar (a colour scale), if given.
+  // lines, if given, are drawn over the image and under the overlay.
   void draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
-            const ScaleBar* bar = nullptr);
+            const ScaleBar* bar = nullptr, const LineSet* lines = nullptr);
 
   // The current framebuffer as 8-bit RGB, top row first (for headless output and tests).
   static std::vector<std::uint8_t> read_pixels(int width, int height);

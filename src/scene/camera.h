@@ -25,6 +25,12 @@ struct Camera {
   // with y = 0 the bottom row.
   Ray primary_ray(int x, int y, int width, int height) const { return image_rays(width, height).ray(x, y); }
   ImageRays image_rays(int width, int height) const;
+
+  // The OpenGL matrix that takes a world point to clip space so that it lands on the very pixel
+  // whose primary ray passes through it (for lines drawn over the image, such as a tree's
+  // boxes). Points nearer than near_t along the view (in units of the image plane's distance)
+  // are clipped, so lines through the eye do not smear across the picture.
+  Eigen::Matrix4d clip_from_world(int width, int height, double near_t, double far_t) const;
 };
 
 }  // namespace raycast

@@ -73,6 +73,8 @@ void on_display() {
       v.image_stale = false;
     }
   }
+  std::string boxes_line;
+  const LineSet* boxes = boxes_to_draw(v, boxes_line);
   std::vector<std::string> lines;
   if (v.state.overlay) {
     const std::optional<RenderStats> shown = shown_render_stats(v);
@@ -80,12 +82,13 @@ void on_display() {
                           status_text(v));
     if (const std::string notice = warnings_notice(v); !notice.empty()) lines.insert(lines.begin() + 1, notice);
     for (const std::string& line : cost_lines(v)) lines.push_back(line);
+    if (!boxes_line.empty()) lines.push_back(boxes_line);
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
   const ScaleBar bar = cost_scale_bar(shown_cost_view(v));
   const bool show_bar = v.state.overlay && v.state.mode == ImageMode::kCost;
-  display->draw(v.window_width, v.window_height, lines, show_bar ? &bar : nullptr);
+  display->draw(v.window_width, v.window_height, lines, show_bar ? &bar : nullptr, boxes);
   glutSwapBuffers();
 }
 

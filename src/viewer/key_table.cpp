@@ -79,6 +79,19 @@ ViewerAction return_home(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kMoveRender;
 }
 
+ViewerAction toggle_boxes(ViewerState& state, unsigned char, bool) {
+  state.show_boxes = !state.show_boxes;
+  return ViewerAction::kRedraw;
+}
+
+// , goes up the tree (towards the root), . down (towards the leaves); the window clamps the level
+// to the tree's depth, which the key table does not know.
+ViewerAction change_box_level(ViewerState& state, unsigned char key, bool) {
+  state.show_boxes = true;
+  state.box_level = std::max(0, state.box_level + (key == '.' ? 1 : -1));
+  return ViewerAction::kRedraw;
+}
+
 ViewerAction toggle_overlay(ViewerState& state, unsigned char, bool) {
   state.overlay = !state.overlay;
   return ViewerAction::kRedraw;
@@ -103,6 +116,10 @@ const std::vector<KeyRule>& key_rules() {
       {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
       {"b", {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
        next_accelerator},
+      {"v", {KeyTopic::kBoxes, "v", "draw the tree's boxes over the picture (kdbvh, bvh), one level at a time"},
+       toggle_boxes},
+      {",.", {KeyTopic::kBoxes, ", .", "boxes one level up (towards the root) or down (towards the leaves, the last)"},
+       change_box_level},
       {"t",
        {KeyTopic::kTiming, "t",
         "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},

@@ -147,6 +147,7 @@ void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
   v.job.cancel();  // the job and the accelerators point into the old scene
   v.timing.cancel();
   v.accelerators.clear();
+  v.boxes_of = nullptr;  // a new structure may come to lie where the old one was
   v.scene = std::move(prepared.scene);
   v.accelerators.emplace(prepared.kind, std::move(prepared.built));
   keep_or_take_camera(v);
@@ -196,6 +197,24 @@ std::vector<std::string> cost_lines(const ViewerSession& v) {
   const bool current = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost;
   return cost_overlay_lines(accel_name(v.state.accel), accel_counts(v), shown_cost_view(v),
                             current ? v.last_full->cost : std::nullopt);
+}
+
+const LineSet* boxes_to_draw(ViewerSession& v, std::string& line) {
+  line.clear();
+  if (!v.state.show_boxes) return nullptr;
+  const auto built = v.accelerators.find(v.state.accel);
+  if (built == v.accelerators.end()) return nullptr;
+  const Accelerator* structure = built->second.structure.get();
+  if (structure != v.boxes_of || v.state.box_level != v.boxes_level) {
+    v.boxes = shown_boxes(*structure, v.state.box_level);
+    v.state.box_level = v.boxes.level;  // . past the leaves stays at the leaves
+    v.box_line_set = box_lines(v.boxes.boxes);
+    v.boxes_of = structure;
+    v.boxes_level = v.boxes.level;
+  }
+  line = boxes_line(accel_name(v.state.accel), v.boxes);
+  project_lines(v.box_line_set, v.state.camera, v.window_width, v.window_height);
+  return &v.box_line_set;
 }
 
 std::string view_text(const ViewerSession& v) { return view_text(v.state.camera, v.render_width, v.render_height); }

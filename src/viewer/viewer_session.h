@@ -13,6 +13,7 @@
 
 #include "accel/accel_kinds.h"
 #include "scene/scene.h"
+#include "viewer/box_lines.h"
 #include "viewer/render_job.h"
 #include "viewer/scene_job.h"
 #include "viewer/timing_job.h"
@@ -65,6 +66,11 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   std::string message;                  // the overlay's status when idle
   std::size_t warnings_to_show = 0;     // the scene file's warnings, noted in the overlay until a key
   std::string title;                    // what the title shows now
+  // The boxes v draws, kept while the view moves: rebuilt when the structure or level changes.
+  const Accelerator* boxes_of = nullptr;  // the structure they come from
+  int boxes_level = -1;
+  ShownBoxes boxes;
+  LineSet box_line_set;
   bool quitting = false;
 
   // The scene's camera, the settings' accelerator and window size; nothing runs yet.
@@ -97,6 +103,11 @@ void mode_changed(ViewerSession& v);
 std::vector<std::string> cost_lines(const ViewerSession& v);
 // The view the cost image shows: the chosen one, or time for an accelerator that cannot count.
 CostView shown_cost_view(const ViewerSession& v);
+
+// With v on, the tree's boxes at the chosen level (clamped to the tree's, into state.box_level)
+// as lines projected by the current camera; null with v off or before the structure is built.
+// The overlay line about them goes into line.
+const LineSet* boxes_to_draw(ViewerSession& v, std::string& line);
 
 // `l`: the view as scene file lines, "camera X Y Z RY q W X Y Z" and "screen W H", exact to the
 // bit, with a heading (view_text).
