@@ -329,3 +329,42 @@ TEST_CASE("raycast --headless --keys: l's camera line given back to --camera ren
   CHECK(read_text(dir / "file" / "depth.pfm") != read_text(dir / "moved" / "depth.pfm"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("raycast --headless --keys v: the root box's edge is drawn on the pixel its point projects to",
+          "[display][e2e][boxes]") {
+  // Two spheres of radius 0.5 at x = -1 and 1: KdBVH's root box spans [-1.5, 1.5] x [-0.5, 0.5]
+  // x [-0.5, 0.5]. The camera at z = 10 looks down -z (rx = 0.5 * 80 / 60): the midpoint
+  // (0, 0.5, 0.5) of the front face's top edge is at dx = 0, dy = 0.5 / (0.5 * 9.5), so at pixel
+  // column 39.5 and row (1 - dy) / 2 * 60 - 0.5 = 26.3 from the top, between the spheres.
+  const fs::path dir = fresh_dir("boxes");
+  write_text(dir / "two.scn",
+             "screen 80 60\ncamera 0 0 10 0.5\nbrdf 0.2 0.4 0.8 0 0 0 1\nsphere -1 0 0 0.5\nsphere 1 0 0 0.5\n");
+  const std::string scene = "'" + (dir / "two.scn").string() + "'";
+  const auto yellow_near = [](const ByteImage& image, int cx, int cy, int reach) {
+    int count = 0;
+    for (int y = cy - reach; y <= cy + reach; ++y)
+      for (int x = cx - reach; x <= cx + reach; ++x) {
+        if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+        const std::uint8_t* p = &image.values[(std::size_t(y) * image.width + x) * 3];
+        count += p[0] == 255 && p[1] == 255 && p[2] == 0;
+      }
+    return count;
+  };
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const fs::path with = dir / (backend + "_v"), without = dir / backend;
+    REQUIRE(run_raycast(scene + " --headless=" + backend + " --quiet --keys v --write '" + with.string() + "'", dir)
+                .status == 0);
+    REQUIRE(run_raycast(scene + " --headless=" + backend + " --quiet --write '" + without.string() + "'", dir)
+                .status == 0);
+    const ByteImage boxes = read_png((with / "window-diffuse.png").string());
+    const ByteImage plain = read_png((without / "window-diffuse.png").string());
+    CHECK(yellow_near(boxes, 40, 26, 1) > 0);
+    CHECK(yellow_near(plain, 40, 26, 40) == 0);  // nothing yellow anywhere without v
+    CHECK(yellow_near(boxes, 5, 5, 3) == 0);     // and nothing far from the box's edges
+    // The box's own pixels only: the picture under the lines is the renderer's.
+    const ByteImage renderer = read_png((with / "diffuse.png").string());
+    CHECK(largest_channel_difference(plain.values, renderer.values) <= 1);
+  }
+  fs::remove_all(dir);
+}

@@ -239,6 +239,27 @@ TEST_CASE("Keys: Backspace returns to the home camera, l asks for the view to be
   REQUIRE(state.camera.orientation.coeffs() == state.home_camera.orientation.coeffs());
 }
 
+TEST_CASE("Keys: v shows the tree's boxes, and , and . move their level, never above the root",
+          "[viewer][keys][boxes]") {
+  ViewerState state;
+  REQUIRE_FALSE(state.show_boxes);
+  REQUIRE(handle_key(state, 'v', false) == ViewerAction::kRedraw);
+  REQUIRE(state.show_boxes);
+  REQUIRE(state.box_level == 0);
+  handle_key(state, '.', false);
+  handle_key(state, '.', false);
+  REQUIRE(state.box_level == 2);
+  handle_key(state, ',', false);
+  REQUIRE(state.box_level == 1);
+  handle_key(state, ',', false);
+  handle_key(state, ',', false);
+  REQUIRE(state.box_level == 0);  // the root's level is the top
+  handle_key(state, 'v', false);
+  REQUIRE_FALSE(state.show_boxes);
+  REQUIRE(handle_key(state, '.', false) == ViewerAction::kRedraw);
+  REQUIRE(state.show_boxes);  // moving the level shows the boxes again
+}
+
 TEST_CASE("Keys: an unbound key changes nothing", "[viewer][keys]") {
   const ViewerState before = looking_along_y();
   const int unbound[] = {'z', 'x', 'Z', ' ', '0', '5', '\r', 0, 127, 200, 255};
@@ -272,8 +293,8 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, 4, m Tab, b, t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, m Tab, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {

@@ -632,8 +632,8 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   std::ofstream(dir / "small.scn") << kSmallScene;
   ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
   request_render(v, 1);
-  start_render(v);  // no structure yet: the build starts
-  REQUIRE(v.scene_job.running());
+  start_render(v);  // no structure yet: the build starts (and may end at once: it is tiny)
+  REQUIRE_FALSE(v.scene_job.idle());
   while (v.scene_job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   REQUIRE_FALSE(v.scene_job.idle());  // its result waits
   start_render(v);                    // the next tick, before taking it in
