@@ -3,7 +3,8 @@
 # Checks that the window shows the same pixels --write produces for each image mode, that the
 # title names the accelerator after b, that a resize renders again at the new size, that a
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
-# camera line l prints), that Backspace returns to the file's camera, that q exits with status 0, and that a reload runs in the background.
+# camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
+# image (the background coloured too), that v draws the tree's boxes and hides them, that q exits with status 0, and that a reload runs in the background.
 # Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
@@ -257,6 +258,39 @@ awk -v a="$(distance_to_centre "$farther")" -v b="$(distance_to_centre "$orbited
   'BEGIN { exit !(a / b - 1 < 1e-9 && 1 - a / b < 1e-9) }' ||
   fail "a wheel notch down did not undo the notch up: $farther"
 pass "the wheel moves the eye towards the scene's centre ($closer) and back ($farther)"
+
+# 4: the cost image colours every pixel, the background too (where diffuse is black), after a
+# pass that measures every ray; its overlay line names the mean tests per ray. The overlay is
+# off (o above), so the corner pixel is the image's.
+xdotool key BackSpace 4
+corner=""
+for _ in $(seq 100); do
+  capture "$TMP/shot.png"
+  corner=$(convert "$TMP/shot.png" -format '%[pixel:p{2,2}]' info:)
+  [ "$corner" != "srgb(0,0,0)" ] && [ "$corner" != "black" ] && break
+  sleep 0.05
+done
+[ "$corner" != "srgb(0,0,0)" ] && [ "$corner" != "black" ] || fail "4 did not colour the background: corner $corner"
+keep cost
+pass "4: the cost image colours the background too (corner $corner)"
+
+# v: the tree's boxes as pure yellow lines over the picture; v again hides them. b first: the
+# accelerator came round to the linear list above, which is no tree.
+yellow_pixels() { convert "$1" -fill black +opaque 'rgb(255,255,0)' -fill white -opaque 'rgb(255,255,0)' -format '%[fx:int(mean*w*h+0.5)]' info:; }
+xdotool key 1 b
+wait_title " kdbvh .* ms, [0-9]+ fps\$" 20
+xdotool key v
+for _ in $(seq 100); do
+  capture "$TMP/shot.png"
+  [ "$(yellow_pixels "$TMP/shot.png")" -gt 50 ] && break
+  sleep 0.05
+done
+lit=$(yellow_pixels "$TMP/shot.png")
+[ "$lit" -gt 50 ] || fail "v drew no box lines (yellow pixels: $lit)"
+keep boxes
+xdotool key v
+wait_image "$TMP/ref_wide/diffuse.png" "v again hides the boxes: the window shows diffuse.png"
+pass "v draws the tree's boxes ($lit yellow pixels) and v again hides them"
 
 quit_and_wait "q"
 pass "q: raycast exited with status 0 after $elapsed ms"
