@@ -199,6 +199,8 @@ def main():
     parser.add_argument("--compare-scenes", nargs="+", required=True,
                         help="the comparison scenes as the repository names them, in --compare's order")
     parser.add_argument("--fly-kinds", nargs="+", required=True)
+    parser.add_argument("--cost-kinds", nargs="+", required=True)
+    parser.add_argument("--box-levels", type=int, nargs="+", required=True)
     args = parser.parse_args()
 
     work = pathlib.Path(args.work)
@@ -228,6 +230,10 @@ def main():
             "depth_range": args.depth_range,
             "files": ["diffuse.png", "depth.png", "normal.png"],
         },
+        # Each counting structure's cost pass (render.json of --headless --keys 4), and the
+        # trees' box levels drawn (window.json and the boxes' count are in the images).
+        "cost": {kind: load("cost_%s/render.json" % kind) for kind in args.cost_kinds},
+        "box_levels": args.box_levels,
         "course": COURSE,
         "targets": TARGETS,
         "development": DEVELOPMENT,

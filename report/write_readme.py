@@ -501,6 +501,32 @@ def discussion(r):
     return "\n\n".join(paragraphs)
 
 
+def cost_table(cost):
+    """Each counting structure's mean and largest work per ray, from its cost pass."""
+    rows = ["| structure | box tests per ray | shape tests per ray | tests per ray, mean | largest of one ray "
+            "(box + shape) | time per ray, mean |", "|---|---:|---:|---:|---:|---:|"]
+    for kind, render in cost.items():
+        mean = render["box_tests_per_ray"] + render["shape_tests_per_ray"]
+        rows.append("| %s | %.1f | %.1f | **%.1f** | %s + %s | %s ns |" % (
+            kind, render["box_tests_per_ray"], render["shape_tests_per_ray"], mean,
+            count(render["box_tests_per_ray_max"]), count(render["shape_tests_per_ray_max"]),
+            count(round(render["ns_per_ray"]))))
+    return "\n".join(rows)
+
+
+def cost_images(cost):
+    return " ".join("![cost, %s](cost_%s.png)" % (kind, kind) for kind in cost)
+
+
+def boxes_table(levels):
+    rows = ["| | " + " | ".join("level %d" % level for level in levels) + " |",
+            "|---|" + "---|" * len(levels)]
+    for kind in ("kdbvh", "bvh"):
+        rows.append("| %s | " % kind + " | ".join("![%s boxes, level %d](boxes_%s_%d.png)" % (kind, level, kind, level)
+                                                   for level in levels) + " |")
+    return "\n".join(rows)
+
+
 def values(r, root):
     report, machine, bench, scene = r["report"], r["machine"], r["bench"], r["scene"]
     one, everything, images = r["timing_one_thread"], r["timing_all_threads"], r["images"]
@@ -598,6 +624,11 @@ def values(r, root):
         "depth_near": "%g" % depth_near,
         "depth_far": "%g" % depth_far,
         "discussion": discussion(r),
+        "cost_table": cost_table(r["cost"]),
+        "cost_images": cost_images(r["cost"]),
+        "cost_kinds": ", ".join(r["cost"]),
+        "boxes_table": boxes_table(r["box_levels"]),
+        "box_levels": ", ".join(str(level) for level in r["box_levels"]),
     }
 
 
