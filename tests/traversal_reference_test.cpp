@@ -178,48 +178,48 @@ TraversalCounts bvh_reference(const Bvh& bvh, const std::vector<std::unique_ptr<
   }
 }
 
+// Runs every ray of c through tree's counted query and through reference, requiring the same
+// counts and the linear list's answer; returns the totals, so that a test can check the rays
+// did real work (hits, deep walks).
+struct Totals {
+  long long hits = 0, box_tests = 0, shape_tests = 0;
+};
+template <typename Reference>
+Totals compare_with_reference(const Case& c, const Accelerator& tree, Reference reference) {
+  const LinearList linear(c.shapes);
+  Totals totals;
+  for (const Ray& ray : c.rays) {
+    TraversalCounts counted;
+    const std::optional<SceneHit> hit = tree.closest_hit_counted(ray, Interval{}, counted);
+    const TraversalCounts expected = reference(ray);
+    INFO("ray from " << ray.origin.transpose() << " along " << ray.direction.transpose());
+    REQUIRE(counted.box_tests == expected.box_tests);
+    REQUIRE(counted.shape_tests == expected.shape_tests);
+    const std::optional<SceneHit> truth = linear.closest_hit(ray, Interval{});
+    REQUIRE(hit.has_value() == truth.has_value());
+    if (hit) REQUIRE(hit->shape_index == truth->shape_index);
+    totals.hits += hit.has_value();
+    totals.box_tests += counted.box_tests;
+    totals.shape_tests += counted.shape_tests;
+  }
+  return totals;
+}
+
 }  // namespace
 
 TEST_CASE("Counts: KdBVH's counts equal a reference best-first traversal, ray for ray", "[accel][counts]") {
   const Case c = random_case();
   const KdBvh kdbvh(c.shapes);
-  const LinearList linear(c.shapes);
-  long long hits = 0, boxes = 0;
-  for (const Ray& ray : c.rays) {
-    TraversalCounts counted;
-    const std::optional<SceneHit> hit = kdbvh.closest_hit_counted(ray, Interval{}, counted);
-    const TraversalCounts reference = kdbvh_reference(kdbvh, ray);
-    INFO("ray from " << ray.origin.transpose() << " along " << ray.direction.transpose());
-    REQUIRE(counted.box_tests == reference.box_tests);
-    REQUIRE(counted.shape_tests == reference.shape_tests);
-    const std::optional<SceneHit> truth = linear.closest_hit(ray, Interval{});
-    REQUIRE(hit.has_value() == truth.has_value());
-    if (hit) REQUIRE(hit->shape_index == truth->shape_index);
-    hits += hit.has_value();
-    boxes += counted.box_tests;
-  }
-  CHECK(hits > 100);                        // not only misses...
-  CHECK(boxes > 3 * (long long)c.rays.size());  // ... and deep walks
+  const Totals totals = compare_with_reference(c, kdbvh, [&](const Ray& ray) { return kdbvh_reference(kdbvh, ray); });
+  CHECK(totals.hits > 100);                                // not only misses...
+  CHECK(totals.box_tests > 3 * (long long)c.rays.size());  // ... and deep walks
 }
 
 TEST_CASE("Counts: the BVH's counts equal a reference nearest-first traversal, ray for ray", "[accel][counts]") {
   const Case c = random_case();
   const Bvh bvh(c.shapes);
-  const LinearList linear(c.shapes);
-  long long hits = 0, shapes_tested = 0;
-  for (const Ray& ray : c.rays) {
-    TraversalCounts counted;
-    const std::optional<SceneHit> hit = bvh.closest_hit_counted(ray, Interval{}, counted);
-    const TraversalCounts reference = bvh_reference(bvh, c.shapes, ray);
-    INFO("ray from " << ray.origin.transpose() << " along " << ray.direction.transpose());
-    REQUIRE(counted.box_tests == reference.box_tests);
-    REQUIRE(counted.shape_tests == reference.shape_tests);
-    const std::optional<SceneHit> truth = linear.closest_hit(ray, Interval{});
-    REQUIRE(hit.has_value() == truth.has_value());
-    if (hit) REQUIRE(hit->shape_index == truth->shape_index);
-    hits += hit.has_value();
-    shapes_tested += counted.shape_tests;
-  }
-  CHECK(hits > 100);
-  CHECK(shapes_tested < 60LL * (long long)c.rays.size() / 3);  // far fewer than the list's
+  const Totals totals =
+      compare_with_reference(c, bvh, [&](const Ray& ray) { return bvh_reference(bvh, c.shapes, ray); });
+  CHECK(totals.hits > 100);
+  CHECK(totals.shape_tests < 60LL * (long long)c.rays.size() / 3);  // far fewer than the list's
 }

@@ -86,9 +86,10 @@ void on_display() {
     if (v.state.help)
       for (const std::string& line : key_help_lines()) lines.push_back(line);
   }
-  const ScaleBar bar = cost_scale_bar(shown_cost_view(v));
-  const bool show_bar = v.state.overlay && v.state.mode == ImageMode::kCost;
-  display->draw(v.window_width, v.window_height, lines, show_bar ? &bar : nullptr, boxes);
+  // The colour bar is made only when shown: on_display runs every 2 ms while a render runs.
+  std::optional<ScaleBar> bar;
+  if (v.state.overlay && v.state.mode == ImageMode::kCost) bar = cost_scale_bar(shown_cost_view(v));
+  display->draw(v.window_width, v.window_height, lines, bar ? &*bar : nullptr, boxes);
   glutSwapBuffers();
 }
 
