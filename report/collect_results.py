@@ -175,6 +175,9 @@ def compare_results(compare, scenes, work):
         kinds = {k["accel"]: k for k in entry["kinds"]}
         for kind in entry["kinds"]:
             kind["one_thread_cpu_median_ms"] = median(kind["one_thread_cpu_ms"])
+            counting = kind["counted_ns_per_ray"]  # one ray at a time, with and without counting
+            kind["counted_median_ns"] = median(counting) if counting else None
+            kind["uncounted_median_ns"] = median(kind["uncounted_ns_per_ray"]) if counting else None
         embree = kinds.get("embree")
         for kind in entry["kinds"]:
             kind["vs_embree"] = kind["one_thread_median_ms"] / embree["one_thread_median_ms"] if embree else None

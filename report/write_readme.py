@@ -181,7 +181,27 @@ def compare_sections(compare):
         parts.append("")
         parts.append("The benchmark's verdict on the machine's load: %s." % entry["load"]["note"])
         parts.append("")
+        parts.append(counting_sentence(entry))
+        parts.append("")
     return "\n".join(parts)
+
+
+def counting_sentence(entry):
+    """What counting the tests costs: the same rays one at a time, uncounted and counted."""
+    rows = []
+    for k in entry["kinds"]:
+        if k["counted_median_ns"] is None:
+            continue
+        uncounted, counted = k["uncounted_median_ns"], k["counted_median_ns"]
+        rows.append("%s %s ns uncounted, %s counted (%.2f×, %s rays)" % (
+            NAMES[k["accel"]], ns(uncounted), ns(counted), counted / uncounted, count(k["counting_rays"])))
+    return ("What counting costs: the same rays, spread over the frame, traced one at a time on one thread "
+            "through the normal query and through the counting one, alternating, CPU time per ray (medians; "
+            "the linear list, one pass): %s. The renderer's passes use the uncounted query." % "; ".join(rows))
+
+
+def ns(value):
+    return "{:,.0f}".format(value) if value >= 100 else "%.1f" % value
 
 
 def kind_of(entry, accel):

@@ -30,6 +30,13 @@ TEST_CASE("Accelerator comparison: every kind is validated and timed, the linear
     CHECK(c.kinds[k].one_thread_cpu_ms.size() == passes);
     CHECK(c.kinds[k].all_threads_ms.size() == passes);
     if (accel_table()[k].exact) CHECK(c.kinds[k].other_shape_pixels == 0);
+    // Timed with and without counting, one ray at a time, in every pass: the kinds that count.
+    const std::size_t counting_passes = c.kinds[k].kind == AccelKind::kEmbree ? 0 : passes;
+    CHECK(c.kinds[k].uncounted_ns_per_ray.size() == counting_passes);
+    CHECK(c.kinds[k].counted_ns_per_ray.size() == counting_passes);
+    for (double ns : c.kinds[k].uncounted_ns_per_ray) CHECK(ns > 0);
+    for (double ns : c.kinds[k].counted_ns_per_ray) CHECK(ns > 0);
+    CHECK((c.kinds[k].counting_rays > 0) == (counting_passes > 0));
   }
   const Json json = comparison_json(c);
   CHECK(json.at("kinds").size() == accel_table().size());
@@ -46,5 +53,7 @@ TEST_CASE("Accelerator comparison: every kind is validated and timed, the linear
   }
   CHECK(json.at("load").at("too_loaded_to_tell").is_boolean());
   CHECK(comparison_table(c).find("bvh") != std::string::npos);
+  CHECK(comparison_table(c).find("counted/uncounted") != std::string::npos);
+  CHECK(json.at("kinds")[0].at("counted_ns_per_ray").size() == 1);  // the linear list, in its one pass
   std::filesystem::remove_all(dir);
 }

@@ -608,7 +608,7 @@ TEST_CASE("Viewer session: 4 renders a cost pass, and the overlay gives its scal
   CHECK(v.last_full->cost->box_tests_mean == 0);
   const std::vector<std::string> lines = cost_lines(v);
   REQUIRE(lines.size() == 2);
-  CHECK_THAT(lines[0], Catch::Contains("tests per ray (box + shape), log scale, the same for every accelerator"));
+  CHECK_THAT(lines[0], Catch::Contains("tests per ray (box + shape), one log scale for all"));
   CHECK_THAT(lines[1], Catch::Contains("mean 3.0 (0.0 box + 3.0 shape), max 3"));
   mode_changed(v);
   CHECK_FALSE(v.render_wanted);  // already a cost pass: nothing to render

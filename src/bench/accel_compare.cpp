@@ -17,6 +17,9 @@ namespace {
 // The work counts are averaged over every 16th pixel's ray: a sample of thousands of rays spread
 // over the whole frame, where counting all of the linear list's would cost another minute-long pass.
 constexpr std::size_t kCountedRayStride = 16;
+// The linear list's one-ray-at-a-time timing takes every 16th ray of that sample: a frame's
+// worth would cost it minutes more, and a few hundred rays tell its ratio as well.
+constexpr std::size_t kLinearTimingStride = 16;
 
 double mrays_per_s(int rays, double ms) { return ms > 0 ? rays / (ms * 1e3) : 0; }
 
@@ -59,6 +62,38 @@ std::string machine_load_note(const AccelComparison& c) {
   return text;
 }
 
+// The uncounted and the counted query over the same rays. The other structures' passes in
+// between leave the cache cold, and whichever ran first would pay for it (in a trial, 20% for
+// the BVH): an untimed warm-up trace goes before both, and the order alternates from pass to pass.
+void time_counting(const Accelerator& structure, const std::vector<Ray>& sample, int pass, ComparedAccel& compared) {
+  compared.counting_rays = int(sample.size());
+  single_ray_ns(structure, sample, false);
+  const bool counted_first = pass % 2 == 1;
+  for (bool counted : {counted_first, !counted_first})
+    (counted ? compared.counted_ns_per_ray : compared.uncounted_ns_per_ray)
+        .push_back(single_ray_ns(structure, sample, counted));
+}
+
+// What counting costs, one ray at a time: the second table under the comparison.
+std::string counting_table(const AccelComparison& c) {
+  std::string text;
+  char line[256];
+  text += "counting, one ray at a time on one thread, CPU ns per ray, medians of the passes (the linear list: 1), "
+          "the rays spread over the frame:\n";
+  std::snprintf(line, sizeof line, "%-8s %8s %12s %12s %18s\n", "", "rays", "uncounted", "counted",
+                "counted/uncounted");
+  text += line;
+  for (const ComparedAccel& k : c.kinds) {
+    if (k.uncounted_ns_per_ray.empty()) continue;
+    const double uncounted = median(k.uncounted_ns_per_ray), counted = median(k.counted_ns_per_ray);
+    std::snprintf(line, sizeof line, "%-8s %8d %12.1f %12.1f %17.2fx\n", accel_name(k.kind).c_str(),
+                  k.counting_rays, uncounted, counted,
+                  uncounted > 0 ? counted / uncounted : 0.0);
+    text += line;
+  }
+  return text;
+}
+
 }  // namespace
 
 ThreadScaling thread_scaling(const ComparedAccel& compared, int threads) {
@@ -74,6 +109,8 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
   result.width = scene.width;
   result.height = scene.height;
   const std::vector<Ray> rays = frame_rays(scene.camera, scene.width, scene.height);
+  const std::vector<Ray> counted_sample = every_kth(rays, kCountedRayStride);
+  const std::vector<Ray> linear_timing_sample = every_kth(counted_sample, kLinearTimingStride);
 
   // Validate, then time: every kind against the linear list on every pixel.
   std::vector<std::unique_ptr<Accelerator>> structures;
@@ -100,7 +137,7 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
         throw ValidationError(scene_path + ": " + info.name + " disagrees with the linear list on " +
                               std::to_string(compared.other_shape_pixels) + " pixels");
     }
-    compared.tests = tests_per_ray(*built.structure, every_kth(rays, kCountedRayStride));
+    compared.tests = tests_per_ray(*built.structure, counted_sample);
     structures.push_back(std::move(built.structure));
     result.kinds.push_back(compared);
   }
@@ -118,6 +155,8 @@ AccelComparison compare_accelerators(const std::string& scene_path, int passes) 
         result.kinds[k].one_thread_ms.push_back(wall.elapsed_ms());
         result.kinds[k].one_thread_cpu_ms.push_back(thread_cpu_ms() - cpu_start);
       }
+      if (structures[k]->counts_tests())
+        time_counting(*structures[k], linear ? linear_timing_sample : counted_sample, pass, result.kinds[k]);
       Frame frame;
       const double process_cpu_start = process_cpu_ms();
       const RenderStats stats = render(scene, scene.camera, *structures[k], scene.width, scene.height, frame);
@@ -161,7 +200,7 @@ std::string comparison_table(const AccelComparison& c) {
                   too_loaded_to_tell(scaling) ? "loaded" : "", tests);
     text += line;
   }
-  return text + machine_load_note(c) + "\n";
+  return text + machine_load_note(c) + "\n" + counting_table(c);
 }
 
 Json comparison_json(const AccelComparison& c) {
@@ -178,6 +217,9 @@ Json comparison_json(const AccelComparison& c) {
     entry["build_ms"] = k.build_ms;
     entry["other_shape_pixels"] = k.other_shape_pixels;
     entry["tests_per_ray"] = tests_per_ray_json(k.tests);
+    entry["counting_rays"] = k.counting_rays;
+    entry["uncounted_ns_per_ray"] = k.uncounted_ns_per_ray;
+    entry["counted_ns_per_ray"] = k.counted_ns_per_ray;
     entry["one_thread_ms"] = k.one_thread_ms;
     entry["one_thread_cpu_ms"] = k.one_thread_cpu_ms;
     entry["one_thread_median_ms"] = median(k.one_thread_ms);

@@ -2,7 +2,8 @@
 // pixel first, then timed in interleaved passes on one thread (wall and thread CPU time, so a
 // loaded machine shows) and on every core (wall and the CPU time of all threads), with build
 // times apart and the speed-up from one thread to all. The linear list is timed once on one
-// thread (its validation trace) and once on every core.
+// thread (its validation trace) and once on every core. The structures that count their tests
+// are also timed one ray at a time with and without counting, to show what counting costs.
 #pragma once
 
 #include <string>
@@ -24,6 +25,11 @@ struct ComparedAccel {
   std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
   std::vector<double> all_threads_cpu_ms;     // the process's CPU time of each of those passes, all threads
   std::optional<TestsPerRay> tests;           // per ray over the frame; none for Embree
+  // One ray at a time over the counting sample, one thread, CPU ns per ray of each pass: through
+  // the uncounted query the renderer uses, and through the counting one. Empty for Embree.
+  int counting_rays = 0;  // how many: the linear list, a thousand times slower, takes fewer
+  std::vector<double> uncounted_ns_per_ray;
+  std::vector<double> counted_ns_per_ray;
 };
 
 struct AccelComparison {

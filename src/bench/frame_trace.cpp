@@ -35,6 +35,18 @@ Json tests_per_ray_json(const std::optional<TestsPerRay>& tests) {
   return json;
 }
 
+double single_ray_ns(const Accelerator& accelerator, const std::vector<Ray>& rays, bool counted) {
+  if (rays.empty()) return 0;
+  TraversalCounts counts;
+  const double cpu_start = thread_cpu_ms();
+  if (counted) {
+    for (const Ray& ray : rays) accelerator.closest_hit_counted(ray, Interval{}, counts);
+  } else {
+    for (const Ray& ray : rays) accelerator.closest_hit(ray, Interval{});
+  }
+  return (thread_cpu_ms() - cpu_start) * 1e6 / double(rays.size());
+}
+
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames) {
   FrameTiming timing;
   FrameAnswers answers(rays.size());  // allocated once: the passes time the queries, not the buffer

@@ -45,6 +45,11 @@ struct TestsPerRay {
 std::optional<TestsPerRay> tests_per_ray(const Accelerator& accelerator, const std::vector<Ray>& rays);
 Json tests_per_ray_json(const std::optional<TestsPerRay>& tests);
 
+// One ray at a time on the calling thread, through closest_hit, or through closest_hit_counted
+// when counted: the thread's CPU time per ray, ns. Beside each other they show what counting
+// costs, and that the uncounted query, which the renderer uses, does not pay it.
+double single_ray_ns(const Accelerator& accelerator, const std::vector<Ray>& rays, bool counted);
+
 // Traces every ray frames times on the calling thread.
 FrameTiming time_frames(const Accelerator& accelerator, const std::vector<Ray>& rays, int frames);
 

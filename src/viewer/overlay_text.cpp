@@ -36,7 +36,7 @@ std::vector<std::string> cost_overlay_lines(const std::string& accel, bool count
   if (!counted) lines.push_back(accel + " does not count its tests: time per ray instead");
   lines.push_back(std::string("cost: ") + cost_scale(view).unit + " (" +
                   (view == CostView::kTests ? "box + shape" : "cycle counter") +
-                  "), log scale, the same for every accelerator  [4]");
+                  "), one log scale for all  [4]");
   char text[160];
   if (cost && view == CostView::kTests)
     std::snprintf(text, sizeof text, "tests per ray: mean %.1f (%.1f box + %.1f shape), max %u",
