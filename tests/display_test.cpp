@@ -368,3 +368,47 @@ TEST_CASE("raycast --headless --keys v: the root box's edge is drawn on the pixe
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("raycast --headless --keys v: a box around the eye is clipped at the near plane, not smeared",
+          "[display][e2e][boxes]") {
+  // The eye at the origin inside one box, [-1, 1] x [-1, 1] x [-4, 8], looking down -z at 80x60
+  // (ry = 0.5, rx = 0.5 * 80 / 60). The far face at distance 4 projects to the rectangle of
+  // dx = +-1 / (4 rx) = +-0.375, dy = +-1 / (4 ry) = +-0.5: pixel columns 24.5 to 54.5, rows 14.5
+  // to 44.5. The four edges along z leave its corners outwards at 45 degrees in pixels (rx / ry
+  // is the image's 80 / 60), so the top left one reaches the top row at column 24.5 - 14.5 = 10.
+  // A small sphere inside gives KdBVH a second shape (with one, it has no box to draw).
+  // The back face at z = 8 is behind the eye: projected without clipping (divided by a negative
+  // w) it would land inside that rectangle, at columns 32 to 47 and rows 22 to 37, and the z
+  // edges would cross it. Clipped, nothing yellow lies inside the far face's rectangle.
+  const fs::path dir = fresh_dir("boxes_around_eye");
+  write_text(dir / "room.scn", "screen 80 60\ncamera 0 0 0 0.5\nbrdf 0.2 0.4 0.8 0 0 0 1\nbox -1 -1 -4 2 2 12\n"
+             "sphere 0.5 0.5 -3 0.1\n");
+  const std::string scene = "'" + (dir / "room.scn").string() + "'";
+  const auto yellow_in = [](const ByteImage& image, int x0, int y0, int x1, int y1) {
+    int count = 0;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const std::uint8_t* p = &image.values[(std::size_t(y) * image.width + x) * 3];
+        count += p[0] == 255 && p[1] == 255 && p[2] == 0;
+      }
+    return count;
+  };
+  for (const std::string& backend : headless_backends()) {
+    for (const char* accel : {"kdbvh", "bvh"}) {
+      INFO("backend " << backend << ", " << accel);
+      const fs::path out = dir / (backend + "_" + accel);
+      REQUIRE(run_raycast(scene + " --headless=" + backend + " --accel " + accel + " --quiet --keys v --write '" +
+                              out.string() + "'",
+                          dir)
+                  .status == 0);
+      const ByteImage image = read_png((out / "window-diffuse.png").string());
+      REQUIRE(image.width == 80);
+      CHECK(yellow_in(image, 39, 13, 40, 16) > 0);  // the far face's top edge, at row 14.5
+      CHECK(yellow_in(image, 39, 43, 40, 46) > 0);  // and its bottom edge, at row 44.5
+      CHECK(yellow_in(image, 23, 29, 26, 30) > 0);  // its left edge, at column 24.5
+      CHECK(yellow_in(image, 27, 17, 52, 42) == 0);  // inside it: nothing, the back face is clipped away
+      CHECK(yellow_in(image, 9, 0, 11, 1) > 0);      // a z edge runs out to the top row
+    }
+  }
+  fs::remove_all(dir);
+}

@@ -4,7 +4,7 @@
 # title names the accelerator after b, that a resize renders again at the new size, that a
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
-# image (the background coloured too), that v draws the tree's boxes and hides them, that q exits with status 0, and that a reload runs in the background.
+# image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
 # Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
@@ -288,6 +288,30 @@ done
 lit=$(yellow_pixels "$TMP/shot.png")
 [ "$lit" -gt 50 ] || fail "v drew no box lines (yellow pixels: $lit)"
 keep boxes
+# . goes one level down, , back up. With the BVH: on this scene the KdBVH's level 1 is one box,
+# the same as its root's; the BVH's is the three shapes' own.
+xdotool key b
+wait_title " bvh .* ms, [0-9]+ fps\$" 20
+for _ in $(seq 100); do
+  capture "$TMP/shot.png"
+  [ "$(yellow_pixels "$TMP/shot.png")" -gt 50 ] && break
+  sleep 0.05
+done
+cp "$TMP/shot.png" "$TMP/root_boxes.png"
+xdotool key period
+lit_below=0
+for _ in $(seq 100); do
+  capture "$TMP/shot.png"
+  lit_below=$(yellow_pixels "$TMP/shot.png")
+  [ "$lit_below" -gt 50 ] && [ "$(differing_pixels "$TMP/shot.png" "$TMP/root_boxes.png")" -gt 50 ] && break
+  sleep 0.05
+done
+[ "$lit_below" -gt 50 ] && [ "$(differing_pixels "$TMP/shot.png" "$TMP/root_boxes.png")" -gt 50 ] ||
+  fail ". did not draw the next level's boxes (yellow pixels: $lit_below, at the root: $lit)"
+keep boxes_level1
+pass ". draws the level below the root ($lit_below yellow pixels)"
+xdotool key comma
+wait_image "$TMP/root_boxes.png" ", goes back up: the window shows the root's box again"
 xdotool key v
 wait_image "$TMP/ref_wide/diffuse.png" "v again hides the boxes: the window shows diffuse.png"
 pass "v draws the tree's boxes ($lit yellow pixels) and v again hides them"
