@@ -618,7 +618,7 @@ TEST_CASE("Viewer session: 4 renders a cost pass, and the overlay gives its scal
   const Rgb8 three = turbo(std::log(3.0) / std::log(1e5));
   CHECK((image.values[0] == three[0] && image.values[1] == three[1] && image.values[2] == three[2]));
   v.state.cost_view = CostView::kTime;
-  CHECK_THAT(cost_lines(v)[0], Catch::Contains("ns per ray (cycle counter), log scale"));
+  CHECK_THAT(cost_lines(v)[0], Catch::Contains("ns per ray (cycle counter), one log scale for all"));
   CHECK_THAT(cost_lines(v)[1], Catch::StartsWith("ns per ray: mean "));
   fs::remove_all(dir);
 }
