@@ -1,10 +1,10 @@
-// The overlay's lines fit the default scene's 400-pixel-wide window: measured with the font the
-// display draws them in (stb_easy_font), at its own size, which is what a 400-pixel window uses.
+// The overlay's lines as its font draws them, and that they fit the default scene's 400-pixel
+// window: measured by the display's own overlay_width, at the font's own size, which is what a
+// window that narrow uses.
 #include <catch2/catch.hpp>
 
-#include <stb/stb_easy_font.h>
-
 #include "accel/accel_kinds.h"
+#include "gl/display.h"
 #include "viewer/box_lines.h"
 #include "viewer/overlay_text.h"
 
@@ -13,23 +13,32 @@ using namespace raycast;
 namespace {
 
 constexpr int kWindowWidth = 400;  // scenes/testscene.scn's screen
-constexpr int kPadding = 4;        // font pixels each side of the text (src/gl/display.cpp)
 
-int text_width(const std::string& line) { return stb_easy_font_width(const_cast<char*>(line.c_str())); }
-
-void check_fits(const std::vector<std::string>& lines) {
+void check_fits(const std::vector<std::string>& lines, bool with_bar) {
   for (const std::string& line : lines) {
     INFO(line);
-    CHECK(text_width(line) + 2 * kPadding <= kWindowWidth);
+    CHECK(overlay_width({line}, with_bar) <= kWindowWidth);
   }
 }
 
 }  // namespace
 
-TEST_CASE("Overlay text: the font measures a longer line wider", "[overlay]") {
-  // The check below means something only if the measure does.
-  CHECK(text_width("abcdefghij") > text_width("abcde"));
-  CHECK(text_width(std::string(80, 'm')) > kWindowWidth);
+TEST_CASE("Overlay text: the font's ASCII only, an ellipsis as three dots, any other character as one ?",
+          "[overlay]") {
+  CHECK(overlay_printable("rendering\xe2\x80\xa6") == "rendering...");
+  CHECK(overlay_printable("caf\xc3\xa9 \xe2\x80\x94 x") == "caf? ? x");  // two- and three-byte characters
+  CHECK(overlay_printable("a\tb\x01") == "a b?");
+  CHECK(overlay_printable("\xe2\x80") == "?");  // a character cut short
+  CHECK(overlay_printable("plain [4]") == "plain [4]");
+}
+
+TEST_CASE("Overlay text: the width grows with the longest line, and leaves room for the bar's labels",
+          "[overlay]") {
+  // The checks below mean something only if the measure does.
+  CHECK(overlay_width({"abcdefghij"}, false) > overlay_width({"abcde"}, false));
+  CHECK(overlay_width({"abcde", "abcdefghij"}, false) == overlay_width({"abcdefghij"}, false));
+  CHECK(overlay_width({std::string(80, 'm')}, false) > kWindowWidth);
+  CHECK(overlay_width({"a"}, true) > overlay_width({"a"}, false));
 }
 
 TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel window", "[overlay]") {
@@ -38,7 +47,8 @@ TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel
     ViewerState state;
     state.accel = info.kind;
     state.move_step = 0.125;
-    check_fits(overlay_lines("testscene.scn", state, 1234.5, 1.25e6, ""));
+    check_fits(overlay_lines("testscene.scn", state, 1234.5, 1.25e6, ""), false);
+    check_fits(overlay_lines("testscene.scn", state, 0, 0, ""), false);  // still rendering
     // The largest numbers the default scene gives: the linear list's 81,006 tests per ray, and
     // a ray's time at the top of the time scale.
     CostSummary cost;
@@ -48,14 +58,14 @@ TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel
     cost.ns_mean = 471000;
     cost.ns_max = 1e6;
     for (CostView view : {CostView::kTests, CostView::kTime}) {
-      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, cost));
-      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, std::nullopt));
+      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, cost), true);
+      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, std::nullopt), true);
     }
     ShownBoxes boxes;
     boxes.levels = 16;
     boxes.level = 16;
     boxes.leaves = true;
     boxes.boxes.resize(12345);
-    check_fits({boxes_line(info.name, boxes), boxes_line(info.name, ShownBoxes{})});
+    check_fits({boxes_line(info.name, boxes), boxes_line(info.name, ShownBoxes{})}, false);
   }
 }

@@ -3,6 +3,7 @@
 #include <GL/glew.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <filesystem>
@@ -91,14 +92,6 @@ GLuint build_program(const fs::path& dir, const std::string& stem) {
   throw DisplayError("shaders " + (dir / stem).string() + ".{vert,frag} do not link:\n" + log.c_str());
 }
 
-// stb_easy_font indexes a table by character - 32 and knows only printable ASCII.
-std::string printable(const std::string& line) {
-  std::string text = line;
-  for (char& c : text)
-    if (c < 32 || c > 126) c = c == '\t' ? ' ' : '?';
-  return text;
-}
-
 void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1,
                    const std::array<std::uint8_t, 4>& rgba) {
   const OverlayVertex corners[4] = {{x0, y0, 0, {rgba[0], rgba[1], rgba[2], rgba[3]}},
@@ -125,11 +118,8 @@ std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lin
                                              float& width) {
   std::vector<OverlayVertex> triangles;
   std::vector<std::string> texts;
-  width = bar ? kMinBarWidth : 0;
-  for (const std::string& line : lines) {
-    texts.push_back(printable(line));
-    width = std::max(width, float(stb_easy_font_width(texts.back().data())));
-  }
+  for (const std::string& line : lines) texts.push_back(overlay_printable(line));
+  width = float(overlay_width(lines, bar != nullptr)) - 2 * kPadding;
   const float bar_top = kPadding + lines.size() * kLineHeight + 2;
   const float height = bar ? bar_top + kBarHeight + 2 + kLineHeight + kPadding : lines.size() * kLineHeight + 2 * kPadding;
   add_rectangle(triangles, 0, 0, width + 2 * kPadding, height, {0, 0, 0, kBackingAlpha});
@@ -143,7 +133,7 @@ std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lin
                   bar_top + kBarHeight, {c[0], c[1], c[2], 255});
   }
   for (const auto& [position, label] : bar->ticks) {
-    std::string text = printable(label);
+    std::string text = overlay_printable(label);
     const float label_width = float(stb_easy_font_width(text.data()));
     const float x = std::clamp(kPadding + position * width - label_width / 2, kPadding, kPadding + width - label_width);
     add_text(triangles, x, bar_top + kBarHeight + 2, text);
@@ -160,6 +150,37 @@ std::string first_shader_dir(const std::vector<std::string>& candidate_dirs) {
     tried += "\n  " + dir;
   }
   throw DisplayError("cannot find display.vert and display.frag; tried:" + tried);
+}
+
+std::string overlay_printable(const std::string& line) {
+  static const std::string kEllipsis = "\xe2\x80\xa6";
+  std::string text;
+  for (std::size_t i = 0; i < line.size();) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (line.compare(i, kEllipsis.size(), kEllipsis) == 0) {
+      text += "...";
+      i += kEllipsis.size();
+    } else if (c >= 0x80) {
+      // One character of UTF-8 is one "?": its lead byte and the continuation bytes after it
+      // (stb_easy_font indexes its table by character - 32, and would read outside it).
+      text += '?';
+      for (++i; i < line.size() && (static_cast<unsigned char>(line[i]) & 0xC0) == 0x80; ++i) {
+      }
+    } else {
+      text += c == '\t' ? ' ' : c < 32 || c == 127 ? '?' : char(c);
+      ++i;
+    }
+  }
+  return text;
+}
+
+int overlay_width(const std::vector<std::string>& lines, bool with_bar) {
+  float width = with_bar ? kMinBarWidth : 0;
+  for (const std::string& line : lines) {
+    std::string text = overlay_printable(line);
+    width = std::max(width, float(stb_easy_font_width(text.data())));
+  }
+  return int(std::ceil(width + 2 * kPadding));
 }
 
 std::string find_shader_dir(const std::string& executable_path) {

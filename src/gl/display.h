@@ -28,6 +28,14 @@ std::string find_shader_dir(const std::string& executable_path);
 // listing every candidate. find_shader_dir's search, apart so tests can make it fail.
 std::string first_shader_dir(const std::vector<std::string>& candidate_dirs);
 
+// What the overlay's font, which knows printable ASCII only, draws for line: "…" as "...", any
+// other character outside ASCII as one "?", a tab as a blank.
+std::string overlay_printable(const std::string& line);
+
+// The width in window pixels of the overlay's dark backing for lines at the font's own size,
+// with room for a colour bar's labels if with_bar: a window at least this wide shows them whole.
+int overlay_width(const std::vector<std::string>& lines, bool with_bar);
+
 class Display {
  public:
   // Needs a current OpenGL 3.3 core context with GLEW initialised. Reads and compiles the
