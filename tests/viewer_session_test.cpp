@@ -98,12 +98,34 @@ std::string printed_by(const fs::path& dir, Fn fn) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// Writes kSmallScene into dir/small.scn, closed when this returns, and gives its path.
+fs::path small_scene_in(const fs::path& dir) {
+  std::ofstream(dir / "small.scn") << kSmallScene;
+  return dir / "small.scn";
+}
+
+// Removes its folder when it goes: declared before a session, after the session has stopped.
+struct RemovedAtEnd {
+  fs::path path;
+  ~RemovedAtEnd() { fs::remove_all(path); }
+};
+
+// kSmallScene in a fresh temporary folder, and a session on it that writes into folder/out:
+// the set-up most tests here share. The folder goes when the test ends, passed or not.
+struct SmallSession {
+  explicit SmallSession(const std::string& name)
+      : folder{fresh_temp_dir("raycast_session", name)},
+        v(load_file(small_scene_in(folder.path)), small_settings(folder.path / "out")) {}
+  RemovedAtEnd folder;
+  ViewerSession v;
+};
+
 }  // namespace
 
 TEST_CASE("Viewer session: p after a finished render writes the images at once", "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "write_now");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("write_now");
+  ViewerSession& v = session.v;
+  const fs::path& dir = session.folder.path;
   request_render(v, 1);
   run_until_idle(v);
   REQUIRE(v.frame_complete);
@@ -114,14 +136,13 @@ TEST_CASE("Viewer session: p after a finished render writes the images at once",
                            "render.json"})
     CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
   CHECK(v.message == "wrote " + (dir / "out" / "0001").string() + "/");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: each p writes a new numbered folder and never over an earlier one's files",
           "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "write_numbered");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("write_numbered");
+  ViewerSession& v = session.v;
+  const fs::path& dir = session.folder.path;
   request_render(v, 1);
   run_until_idle(v);
   write_images_when_ready(v);
@@ -145,13 +166,12 @@ TEST_CASE("Viewer session: each p writes a new numbered folder and never over an
   write_images_when_ready(v);
   CHECK(fs::is_regular_file(dir / "out" / "0008" / "render.json"));
   CHECK(v.message == "wrote " + (dir / "out" / "0008").string() + "/");
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: p during a render waits and writes when the full pass ends", "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "write_later");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("write_later");
+  ViewerSession& v = session.v;
+  const fs::path& dir = session.folder.path;
   start_pass(v);
   write_images_when_ready(v);  // the pass has only started: nothing can be written yet
   REQUIRE(v.write_pending);
@@ -161,7 +181,6 @@ TEST_CASE("Viewer session: p during a render waits and writes when the full pass
   REQUIRE_FALSE(v.write_pending);
   CHECK(fs::is_regular_file(dir / "out" / "0001" / "depth.pfm"));
   CHECK(fs::is_regular_file(dir / "out" / "0001" / "render.json"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one replaces it", "[viewer][session]") {
@@ -266,9 +285,8 @@ TEST_CASE("Viewer session: a finished timing shows every accelerator's average",
 
 TEST_CASE("Viewer session: a moving camera renders full frames when they take at most 16 ms, else previews",
           "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "motion");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("motion");
+  ViewerSession& v = session.v;
   camera_moved(v);  // nothing rendered yet: no frame time to go by, so a preview
   CHECK(v.wanted_step == kPreviewStep);
   CHECK(v.refine_pending);
@@ -287,14 +305,12 @@ TEST_CASE("Viewer session: a moving camera renders full frames when they take at
   camera_moved(v);
   CHECK(v.wanted_step == kPreviewStep);
   CHECK(v.refine_pending);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: the first render builds its accelerator in the background, then starts",
           "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "build");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("build");
+  ViewerSession& v = session.v;
   request_render(v, 1);
   start_render(v);
   CHECK_FALSE(v.job.running());  // no structure to render with yet
@@ -306,7 +322,6 @@ TEST_CASE("Viewer session: the first render builds its accelerator in the backgr
   CHECK(v.job.running());
   run_until_idle(v);
   CHECK(v.frame_complete);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: presses of r while a reload runs are gathered into one more reload", "[viewer][session]") {
@@ -380,9 +395,8 @@ TEST_CASE("Viewer session: a reload still running does not hold up quitting", "[
 
 TEST_CASE("Viewer session: after b the overlay shows no time until the new accelerator's frame ends",
           "[viewer][session]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "stale_time");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("stale_time");
+  ViewerSession& v = session.v;
   request_render(v, 1);
   run_until_idle(v);
   REQUIRE(shown_render_stats(v));  // kdbvh's frame
@@ -394,7 +408,6 @@ TEST_CASE("Viewer session: after b the overlay shows no time until the new accel
   run_until_idle(v);
   REQUIRE(shown_render_stats(v));  // the new accelerator's own frame
   CHECK(v.last_full_accel == v.state.accel);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: a reload notes its warnings in the overlay, and with --strict they fail it",
@@ -470,22 +483,19 @@ TEST_CASE("Viewer session: --camera's view is the home, also after r changes the
 }
 
 TEST_CASE("Viewer session: l prints the view as a camera line and the render's screen line", "[viewer][session][camera]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "view_text");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("view_text");
+  ViewerSession& v = session.v;
   v.state.camera.eye = Vec3(0.25, -1, 10);
   const std::string text = view_text(v);
   CHECK_THAT(text, Catch::Contains("\ncamera 0.25 -1 10 0.5 q 1 0 0 0\nscreen 64 48\n"));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: a right drag orbits around the point under the cursor, which stays under it",
           "[viewer][session][camera]") {
   // The camera looks down -z from (0, 0, 10); the sphere of radius 1 at (1.5, 0, 0) is seen
   // at column (0.15 / rx + 1) / 2 * 64 = 39.2 (rx = 0.5 * 64 / 48), on the middle row.
-  const fs::path dir = fresh_temp_dir("raycast_session", "orbit");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("orbit");
+  ViewerSession& v = session.v;
   REQUIRE_FALSE(point_under(v, 39, 23));  // nothing built yet: no point, rather than a wait
   request_render(v, 1);
   run_until_idle(v);
@@ -510,14 +520,12 @@ TEST_CASE("Viewer session: a right drag orbits around the point under the cursor
   // On the background a drag orbits around the scene's centre.
   start_orbit(v, 32, 23);
   CHECK(v.orbit_centre == scene_centre(*v.scene));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: the wheel moves the eye towards or away from the point under the cursor",
           "[viewer][session][camera]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "wheel");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("wheel");
+  ViewerSession& v = session.v;
   request_render(v, 1);
   run_until_idle(v);
   const Vec3 point = *point_under(v, 39, 23);
@@ -533,14 +541,13 @@ TEST_CASE("Viewer session: the wheel moves the eye towards or away from the poin
   const Vec3 before = v.state.camera.eye;
   wheel(v, 32, 23, -2);
   CHECK((v.state.camera.eye - centre).norm() == Approx((before - centre).norm() / 0.64).epsilon(1e-12));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: a timing cancelled after some passes prints their table and says how many",
           "[viewer][session][timing]") {
-  const fs::path dir = fresh_temp_dir("raycast_session", "timing_partial");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("timing_partial");
+  ViewerSession& v = session.v;
+  const fs::path& dir = session.folder.path;
   TimingResult result;  // Esc during the KdBVH's second pass
   result.cancelled = true;
   result.columns = {TimedAccel{AccelKind::kLinear, {90, 110}, 0.5}, TimedAccel{AccelKind::kKdBvh, {10}, 3},
@@ -553,7 +560,6 @@ TEST_CASE("Viewer session: a timing cancelled after some passes prints their tab
   const std::string nothing = printed_by(dir, [&] { timing_finished(v, result); });
   CHECK(v.message == "timing cancelled before its first pass ended");
   CHECK(nothing == "t: timing cancelled before its first pass ended\n");  // no table of nothing
-  fs::remove_all(dir);
 }
 
 TEST_CASE("Viewer session: a running timing's status gives the expected duration once it is known",
@@ -628,9 +634,8 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   // The window's timer once came, tick after tick, between a build's end and its taking-in:
   // each tick started the build again, which dropped the last one's result, and the first frame
   // never came (a loaded machine made it likely). Here the same order of events, step by step.
-  const fs::path dir = fresh_temp_dir("raycast_session", "build_pending");
-  std::ofstream(dir / "small.scn") << kSmallScene;
-  ViewerSession v(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  SmallSession session("build_pending");
+  ViewerSession& v = session.v;
   request_render(v, 1);
   start_render(v);  // no structure yet: the build starts (and may end at once: it is tiny)
   REQUIRE_FALSE(v.scene_job.idle());
@@ -646,5 +651,4 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   CHECK(v.job.running());
   run_until_idle(v);
   CHECK(v.frame_complete);
-  fs::remove_all(dir);
 }
