@@ -65,6 +65,12 @@ bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, 
   return t0 <= t1;
 }
 
+// The box of one of node's children, world space.
+Box3 lane_box(const WideNode& node, int lane) {
+  return Box3(Vec3(node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]),
+              Vec3(node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]));
+}
+
 // A child waiting on the stack: a wide node (count 0) or a leaf's slots.
 struct Pending {
   std::uint32_t child;
@@ -162,13 +168,9 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
     : nodes_(widen_and_free(build.nodes)), primitives_(shapes, build.order) {
   if (nodes_.empty()) return;
   const WideNode& root = nodes_[0];
-  for (int lane = 0; lane < WideNode::kWidth; ++lane) {
-    if (root.count[lane] == WideNode::kEmpty) continue;
-    root_box_.extend(Vec3(root.lo[0][lane], root.lo[1][lane], root.lo[2][lane]));
-    root_box_.extend(Vec3(root.hi[0][lane], root.hi[1][lane], root.hi[2][lane]));
-  }
+  for (int lane = 0; lane < WideNode::kWidth; ++lane)
+    if (root.count[lane] != WideNode::kEmpty) root_box_.extend(lane_box(root, lane));
 }
-
 
 __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
   traverse<false>(nodes_, root_box_, primitives_, ray, best, nullptr);
@@ -180,11 +182,6 @@ __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted
 }
 
 namespace {
-
-Box3 lane_box(const WideNode& node, int lane) {
-  return Box3(Vec3(node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]),
-              Vec3(node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]));
-}
 
 // The wide nodes level by level: level k holds the nodes whose child boxes are boxes level k + 1.
 std::vector<std::vector<std::uint32_t>> node_levels(const std::vector<WideNode>& nodes) {

@@ -22,10 +22,6 @@ std::optional<SceneHit> minimize(const KdBvh::Tree& tree, Minimizer& minimizer) 
   return SceneHit{*minimizer.closest(), minimizer.closest_index()};
 }
 
-}  // namespace
-
-namespace {
-
 // The root's own box first. BVMinimize starts inside the root and tests its children's boxes,
 // so without this a ray that misses the whole scene would test two boxes to learn it; with
 // it, one (the counted query counts it like any other box). One shape has no box at all.
@@ -36,14 +32,21 @@ bool misses_root(const KdBvh::Tree& tree, Minimizer& minimizer) {
            std::numeric_limits<RayMinimizer::Scalar>::infinity());
 }
 
-}  // namespace
-
-namespace {
-
 Box3 to_box3(const Eigen::AlignedBox3f& box) { return Box3(box.min().cast<double>(), box.max().cast<double>()); }
 
+// A volume's children as Eigen hands them out: the volumes, then the shapes, directly below it.
+struct Children {
+  KdBvh::Tree::VolumeIterator volumes = nullptr, volumes_end = nullptr;
+  KdBvh::Tree::ObjectIterator objects = nullptr, objects_end = nullptr;
+};
+Children children_of(const KdBvh::Tree& tree, KdBvh::Tree::Index volume) {
+  Children children;
+  tree.getChildren(volume, children.volumes, children.volumes_end, children.objects, children.objects_end);
+  return children;
+}
+
 // The tree's volumes level by level from the root (none for fewer than two shapes: Eigen then
-// makes no volume at all), and for each level whether the volume holds shapes directly.
+// makes no volume at all).
 std::vector<std::vector<KdBvh::Tree::Index>> volume_levels(const KdBvh::Tree& tree) {
   std::vector<std::vector<KdBvh::Tree::Index>> levels;
   if (tree.getRootIndex() < 0) return levels;
@@ -51,10 +54,8 @@ std::vector<std::vector<KdBvh::Tree::Index>> volume_levels(const KdBvh::Tree& tr
   while (!levels.back().empty()) {
     std::vector<KdBvh::Tree::Index> next;
     for (const KdBvh::Tree::Index index : levels.back()) {
-      KdBvh::Tree::VolumeIterator volume = nullptr, volumes_end = nullptr;
-      KdBvh::Tree::ObjectIterator object = nullptr, objects_end = nullptr;
-      tree.getChildren(index, volume, volumes_end, object, objects_end);
-      next.insert(next.end(), volume, volumes_end);
+      const Children children = children_of(tree, index);
+      next.insert(next.end(), children.volumes, children.volumes_end);
     }
     levels.push_back(std::move(next));
   }
@@ -78,10 +79,8 @@ std::vector<Box3> KdBvh::leaf_boxes() const {
   std::vector<Box3> boxes;
   for (const auto& level : volume_levels(tree_))
     for (const Tree::Index index : level) {
-      Tree::VolumeIterator volume = nullptr, volumes_end = nullptr;
-      Tree::ObjectIterator object = nullptr, objects_end = nullptr;
-      tree_.getChildren(index, volume, volumes_end, object, objects_end);
-      if (object != objects_end) boxes.push_back(to_box3(tree_.getVolume(index)));
+      const Children children = children_of(tree_, index);
+      if (children.objects != children.objects_end) boxes.push_back(to_box3(tree_.getVolume(index)));
     }
   return boxes;
 }

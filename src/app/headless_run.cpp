@@ -94,12 +94,13 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
   const ShownBoxes boxes = shown_boxes(*result.built.structure, state.box_level);
   LineSet box_line_set = box_lines(boxes.boxes);
   project_lines(box_line_set, state.camera, frame.width, frame.height);
+  const CostView cost_view = frame.cost_counted ? state.cost_view : CostView::kTime;
+  const ScaleBar bar = cost_scale_bar(cost_view);
   for (ImageMode mode : kViewModes) {
     if (mode == ImageMode::kCost && frame.cost.empty()) continue;
     ViewerState shown = state;
     shown.mode = mode;
     std::vector<std::string> lines;
-    const CostView cost_view = frame.cost_counted ? shown.cost_view : CostView::kTime;
     if (shown.overlay) {
       lines = overlay_lines(scene_name, shown, stats.render_ms, rays_per_second(stats), "");
       if (mode == ImageMode::kCost)
@@ -112,7 +113,6 @@ void add_window_images(Display& display, const Scene& scene, const ViewerState& 
     }
     display.set_image(frame.width, frame.height,
                       mode == ImageMode::kCost ? cost_rgb8(frame, cost_view) : to_rgb8(frame, mode, depth_range));
-    const ScaleBar bar = cost_scale_bar(cost_view);
     display.draw(frame.width, frame.height, lines, mode == ImageMode::kCost && shown.overlay ? &bar : nullptr,
                  shown.show_boxes ? &box_line_set : nullptr);
     folder.write("window-" + image_mode_name(mode) + ".png",

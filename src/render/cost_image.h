@@ -30,7 +30,7 @@ struct LogScale {
 // default scene (81,006 shapes, each tested by every ray).
 constexpr LogScale kTestsScale{1, 1e5, "tests per ray"};
 // Nanoseconds per ray: from 10 (a ray that misses a tree's root) to 1 ms (the linear list on the
-// default scene takes about 100 us a ray).
+// default scene takes about 470 us a ray).
 constexpr LogScale kTimeScale{10, 1e6, "ns per ray"};
 
 const LogScale& cost_scale(CostView view);

@@ -1,9 +1,9 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cstdint>
-#include <chrono>
 #include <functional>
 #include <thread>
 #include <vector>

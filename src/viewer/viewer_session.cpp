@@ -205,12 +205,11 @@ const LineSet* boxes_to_draw(ViewerSession& v, std::string& line) {
   const auto built = v.accelerators.find(v.state.accel);
   if (built == v.accelerators.end()) return nullptr;
   const Accelerator* structure = built->second.structure.get();
-  if (structure != v.boxes_of || v.state.box_level != v.boxes_level) {
+  if (structure != v.boxes_of || v.state.box_level != v.boxes.level) {
     v.boxes = shown_boxes(*structure, v.state.box_level);
     v.state.box_level = v.boxes.level;  // . past the leaves stays at the leaves
     v.box_line_set = box_lines(v.boxes.boxes);
     v.boxes_of = structure;
-    v.boxes_level = v.boxes.level;
   }
   line = boxes_line(accel_name(v.state.accel), v.boxes);
   project_lines(v.box_line_set, v.state.camera, v.window_width, v.window_height);

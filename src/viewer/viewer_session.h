@@ -68,7 +68,6 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   std::string title;                    // what the title shows now
   // The boxes v draws, kept while the view moves: rebuilt when the structure or level changes.
   const Accelerator* boxes_of = nullptr;  // the structure they come from
-  int boxes_level = -1;
   ShownBoxes boxes;
   LineSet box_line_set;
   bool quitting = false;
