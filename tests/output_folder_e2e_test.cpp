@@ -1,5 +1,6 @@
-// The real raycast --write on a full disk and under SIGKILL at random moments: the output
-// folder always holds one complete render, the old or the new, never a mix.
+// The real raycast --write on a full disk, under SIGKILL at random moments, beside another
+// writer and another program, and on mount points: the output folder always holds one
+// complete render, the old or the new, never a mix, and every file it did not write stays.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -8,14 +9,15 @@
 #include <set>
 #include <thread>
 
-#include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "core/image_io.h"
+#include "core/output_folder.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -27,19 +29,27 @@ extern char** environ;
 
 namespace {
 
-const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal.png", "cost.png", "diffuse.pfm",
+const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal.png", "cost.png",   "diffuse.pfm",
                                             "depth.pfm",   "normal.pfm", "cost.pfm",   "render.json"};
 
+// The names in folder, but for raycast's own hidden bookkeeping (its lock and set record).
 std::set<std::string> names_in(const fs::path& folder) {
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
+  names.erase(".raycast-lock");
+  names.erase(".raycast-set");
   return names;
 }
 
-// Checks that out holds the seven files of one render, all of the size render.json states,
-// and returns that width.
-int width_of_consistent_set(const fs::path& out) {
-  REQUIRE(names_in(out) == kRenderFiles);
+std::set<std::string> with(std::set<std::string> names, const std::set<std::string>& more) {
+  names.insert(more.begin(), more.end());
+  return names;
+}
+
+// Checks that out holds the files of one render (and the user's, others), all of the size
+// render.json states, and returns that width.
+int width_of_consistent_set(const fs::path& out, const std::set<std::string>& others = {}) {
+  REQUIRE(names_in(out) == with(kRenderFiles, others));
   const nlohmann::json record = nlohmann::json::parse(read_text(out / "render.json"));
   const int width = record.at("width"), height = record.at("height");
   for (const char* name : {"diffuse.png", "depth.png", "normal.png", "cost.png"}) {
@@ -75,6 +85,16 @@ pid_t spawn_raycast(const std::vector<std::string>& arguments) {
   return pid;
 }
 
+pid_t spawn_shell(const std::string& script) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  REQUIRE(pid > 0);
+  return pid;
+}
+
 }  // namespace
 
 TEST_CASE("raycast --write: on a full disk it exits 1 naming the file, and the old set stays as it was",
@@ -101,17 +121,19 @@ TEST_CASE("raycast --write: on a full disk it exits 1 naming the file, and the o
   CHECK_THAT(err, Catch::Contains("disk/out/") && Catch::Contains(": cannot write: "));
   CHECK_THAT(err, Catch::Contains(how.rfind("tmpfs", 0) == 0 ? "No space left on device" : "File too large"));
   REQUIRE(width_of_consistent_set(scratch / "after" / "out") == 64);
-  REQUIRE(names_in(scratch / "after") == std::set<std::string>{"out"});  // no temporary folder left
+  REQUIRE(names_in(scratch / "after") == std::set<std::string>{"out"});  // nothing beside it
   fs::remove_all(scratch);
 }
 
-TEST_CASE("raycast --write: killed at random moments, the folder always holds one whole render", "[e2e][output]") {
+TEST_CASE("raycast --write: killed at random moments, the folder holds one whole render and the user's files",
+          "[e2e][output]") {
   const fs::path scratch = fresh_temp_dir("raycast_output_e2e", "kills");
   const std::string scene = scene_file(scratch);
   const fs::path out = scratch / "out";
   const auto write_args = [&](int width) {
-    return std::vector<std::string>{"--write", out.string(), scene, "--accel", "bvh", "--quiet",
-                                    "--size", std::to_string(width) + "x" + std::to_string(width * 3 / 4)};
+    return std::vector<std::string>{
+        "--write", out.string(), scene,    "--accel",
+        "bvh",     "--quiet",    "--size", std::to_string(width) + "x" + std::to_string(width * 3 / 4)};
   };
   // How long a whole write takes, so that the kills fall anywhere in it.
   const auto start = std::chrono::steady_clock::now();
@@ -120,10 +142,15 @@ TEST_CASE("raycast --write: killed at random moments, the folder always holds on
   REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   const auto whole = std::chrono::steady_clock::now() - start;
   REQUIRE(width_of_consistent_set(out) == 640);
+  const std::set<std::string> users = {"notes.txt", "render.json.backup", "sub"};
+  write_text(out / "notes.txt", "mine");
+  write_text(out / "render.json.backup", "mine too");
+  fs::create_directories(out / "sub");
+  write_text(out / "sub" / "x.txt", "inside");
 
   std::mt19937 random(20261213);
   std::uniform_real_distribution<double> moment(0.0, 1.0);
-  int killed_midway = 0, finished = 0;
+  int killed_midway = 0, finished = 0, mid_switch = 0;
   for (int kill_number = 0; kill_number < 30; ++kill_number) {
     const int width = kill_number % 2 == 0 ? 480 : 640;  // alternating sizes make a mixed set show
     const pid_t pid = spawn_raycast(write_args(width));
@@ -132,13 +159,138 @@ TEST_CASE("raycast --write: killed at random moments, the folder always holds on
     waitpid(pid, &status, 0);
     (WIFSIGNALED(status) ? killed_midway : finished)++;
     INFO("kill " << kill_number);
-    const int found = width_of_consistent_set(out);
+    // What the next raycast to open the folder does first: finish a switch the kill cut short,
+    // remove the killed writer's temporary files.
+    if (fs::exists(out / ".raycast-journal")) ++mid_switch;
+    { OutputFolder next(out.string()); }
+    const int found = width_of_consistent_set(out, users);
     REQUIRE((found == 480 || found == 640));
+    REQUIRE(read_text(out / "sub" / "x.txt") == "inside");
   }
-  std::printf("kills: %d writers killed before they finished, %d finished first\n", killed_midway, finished);
+  std::printf("kills: %d writers killed before they finished (%d in the switch), %d finished first\n", killed_midway,
+              mid_switch, finished);
   waitpid(spawn_raycast(write_args(320)), &status, 0);
-  REQUIRE(width_of_consistent_set(out) == 320);
-  REQUIRE(names_in(scratch) == std::set<std::string>{"out", "scene.scn"});  // what the killed left is gone
+  REQUIRE(width_of_consistent_set(out, users) == 320);
+  REQUIRE(read_text(out / "notes.txt") == "mine");
+  REQUIRE(names_in(scratch) == std::set<std::string>{"out", "scene.scn"});
   CHECK(killed_midway > 0);
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("raycast --write: files named like outputs, and a headless set's extra files, are handled right",
+          "[e2e][output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output_e2e", "names");
+  const std::string scene = scene_file(scratch);
+  const std::string write = "'" + scene + "' --quiet --size 32x24 --write '" + (scratch / "d1").string() + "'";
+  REQUIRE(run_raycast(write, scratch).status == 0);
+  write_text(scratch / "d1" / "render.json.backup", "keep");
+  write_text(scratch / "d1" / "diffuse.png.before", "keep");
+  const RunResult second = run_raycast(write, scratch);
+  INFO(second.err);
+  REQUIRE(second.status == 0);
+  REQUIRE(read_text(scratch / "d1" / "render.json.backup") == "keep");
+  REQUIRE(read_text(scratch / "d1" / "diffuse.png.before") == "keep");
+  REQUIRE(width_of_consistent_set(scratch / "d1", {"render.json.backup", "diffuse.png.before"}) == 32);
+
+  // A user's own file under an output's name is never written over: the write fails, naming it.
+  fs::create_directories(scratch / "mine");
+  write_text(scratch / "mine" / "depth.png", "my drawing");
+  const RunResult refused =
+      run_raycast("'" + scene + "' --quiet --size 32x24 --write '" + (scratch / "mine").string() + "'", scratch);
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.err, Catch::Contains("mine/depth.png: is not a file raycast wrote there"));
+  REQUIRE(names_in(scratch / "mine") == std::set<std::string>{"depth.png"});
+  REQUIRE(read_text(scratch / "mine" / "depth.png") == "my drawing");
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("raycast --write after --headless into one folder leaves no window image of the first render",
+          "[e2e][output][headless]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output_e2e", "headless_then_write");
+  const std::string scene = scene_file(scratch);
+  const std::string k = (scratch / "K").string();
+  const RunResult headless =
+      run_raycast("--headless '" + scene + "' --quiet --size 32x24 --write '" + k + "'", scratch);
+  INFO(headless.err);
+  REQUIRE(headless.status == 0);
+  REQUIRE(fs::exists(scratch / "K" / "window.json"));
+  REQUIRE(run_raycast("'" + scene + "' --quiet --size 40x30 --write '" + k + "'", scratch).status == 0);
+  REQUIRE(width_of_consistent_set(scratch / "K") == 40);
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("raycast --write: two writers at once, with a program making files beside them, lose nothing and never mix",
+          "[e2e][output]") {
+  const bool with_sub_folders = GENERATE(false, true);
+  INFO((with_sub_folders ? "with sub-folders and a file-making program" : "the folder alone"));
+  const fs::path scratch = fresh_temp_dir("raycast_output_e2e", with_sub_folders ? "two_writers_subs" : "two_writers");
+  const std::string scene = scene_file(scratch);
+  const fs::path out = scratch / "out";
+  fs::create_directories(out);
+  std::set<std::string> users;
+  if (with_sub_folders)
+    for (const char* sub : {"sub1", "sub2", "sub3"}) {
+      fs::create_directories(out / sub);
+      write_text(out / sub / "x.txt", sub);
+      users.insert(sub);
+    }
+  // Another program writing a file into the folder every 2 ms while raycast writes.
+  const std::string maker = "i=0; while [ ! -e '" + (scratch / "stop").string() + "' ]; do echo $i >'" + out.string() +
+                            "/user-'$i; i=$((i+1)); sleep 0.002; done; echo $i >'" + (scratch / "made").string() + "'";
+  const pid_t making = with_sub_folders ? spawn_shell(maker) : -1;
+  constexpr int kRounds = 50;
+  int failures = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    const pid_t first = spawn_raycast({"--write", out.string(), scene, "--quiet", "--size", "48x36"});
+    const pid_t second = spawn_raycast({"--write", out.string(), scene, "--quiet", "--size", "64x48"});
+    for (const pid_t pid : {first, second}) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failures;
+    }
+  }
+  int made = 0;
+  if (with_sub_folders) {
+    write_text(scratch / "stop", "");
+    waitpid(making, nullptr, 0);
+    made = std::stoi(read_text(scratch / "made"));
+    for (int i = 0; i < made; ++i) users.insert("user-" + std::to_string(i));
+    REQUIRE(made > 0);
+  }
+  std::printf("two writers (%s): %d rounds, %d failed writes, %d files made beside them\n",
+              with_sub_folders ? "sub-folders, a file maker" : "alone", kRounds, failures, made);
+  CHECK(failures == 0);
+  const int width = width_of_consistent_set(out, users);  // every user file there, one whole render
+  CHECK((width == 48 || width == 64));
+  for (const char* sub : {"sub1", "sub2", "sub3"})
+    if (with_sub_folders) CHECK(read_text(out / sub / "x.txt") == sub);
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("raycast --write into a mount point (tmpfs, bind mount) writes in place", "[e2e][output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output_e2e", "mounts");
+  const std::string scene = scene_file(scratch);
+  if (std::system("unshare -rm true 2>/dev/null") != 0) {
+    WARN("SKIPPED: no mount namespace can be made here (unshare -rm), so no tmpfs or bind mount to write into");
+    fs::remove_all(scratch);
+    return;
+  }
+  fs::create_directories(scratch / "tmpfs");
+  fs::create_directories(scratch / "bound");
+  fs::create_directories(scratch / "source");
+  write_text(scratch / "source" / "notes.txt", "mine");
+  const std::string raycast = "'" + std::string(RAYCAST_BINARY) + "' '" + scene + "' --quiet --size 32x24 --write";
+  // In a mount namespace of its own: DIR itself is the mount point; each written twice, then
+  // the results copied out of the namespace to be checked.
+  write_text(scratch / "mounts.sh", "set -e\nmount -t tmpfs raycast-test tmpfs\nmount --bind source bound\n" + raycast +
+                                        " tmpfs\n" + raycast + " tmpfs\n" + raycast + " bound 2>err-bound\n" + raycast +
+                                        " bound\nmkdir after\ncp -a tmpfs after/tmpfs\ncp -a bound after/bound\n");
+  const std::string command = "cd '" + scratch.string() + "' && unshare -rm sh mounts.sh 2>err";
+  const int status = std::system(command.c_str());
+  INFO(read_text(scratch / "err"));
+  REQUIRE(status == 0);
+  REQUIRE(width_of_consistent_set(scratch / "after" / "tmpfs") == 32);
+  REQUIRE(width_of_consistent_set(scratch / "after" / "bound", {"notes.txt"}) == 32);
+  REQUIRE(width_of_consistent_set(scratch / "source", {"notes.txt"}) == 32);  // the bound folder itself
   fs::remove_all(scratch);
 }

@@ -6,15 +6,19 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include "core/output_folder.h"
 #include "render/colour_map.h"
 #include "render/orbit.h"
 #include "scene/camera_line.h"
@@ -166,6 +170,73 @@ TEST_CASE("Viewer session: each p writes a new numbered folder and never over an
   write_images_when_ready(v);
   CHECK(fs::is_regular_file(dir / "out" / "0008" / "render.json"));
   CHECK(v.message == "wrote " + (dir / "out" / "0008").string() + "/");
+}
+
+TEST_CASE("Viewer session: two windows pressing p at once, beside a --write into out, never share a folder",
+          "[viewer][session]") {
+  SmallSession first("write_two_windows");
+  const fs::path& dir = first.folder.path;
+  ViewerSession second(load_file(dir / "small.scn"), small_settings(dir / "out"));
+  second.state.camera.eye += Vec3(0, 0, 1);  // the second window's sets differ from the first's
+  for (ViewerSession* v : {&first.v, &second}) {
+    request_render(*v, 1);
+    run_until_idle(*v);
+    REQUIRE(v->frame_complete);
+  }
+  constexpr int kPresses = 25;
+  std::vector<std::string> messages[2];
+  const auto press = [&](ViewerSession& v, std::vector<std::string>& said) {
+    for (int i = 0; i < kPresses; ++i) {
+      write_images_when_ready(v);
+      said.push_back(v.message);
+    }
+  };
+  std::thread one(press, std::ref(first.v), std::ref(messages[0]));
+  std::thread two(press, std::ref(second), std::ref(messages[1]));
+  for (int i = 0; i < kPresses; ++i) {  // --write out, in the folder that holds the numbered ones
+    OutputFolder folder((dir / "out").string());
+    folder.write("render.json", "{}");
+    folder.commit();
+  }
+  one.join();
+  two.join();
+
+  std::set<std::string> folders;
+  for (int window = 0; window < 2; ++window)
+    for (const std::string& message : messages[window]) {
+      REQUIRE(message.rfind("wrote ", 0) == 0);
+      const fs::path folder = message.substr(6, message.size() - 7);
+      folders.insert(folder.string());
+      INFO(folder);
+      CHECK_THAT(file_text(folder / "render.json"),
+                 Catch::Contains(window == 0 ? "camera 0 0 10 0.5" : "camera 0 0 11 0.5"));
+      CHECK(fs::is_regular_file(folder / "depth.pfm"));
+    }
+  CHECK(folders.size() == 2 * kPresses);
+  std::size_t numbered = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "out")) numbered += entry.is_directory();
+  CHECK(numbered == 2 * kPresses);
+  CHECK(file_text(dir / "out" / "render.json") == "{}");
+}
+
+TEST_CASE("Viewer session: a p that fails leaves no folder behind", "[viewer][session]") {
+  SmallSession session("write_fails");
+  ViewerSession& v = session.v;
+  const fs::path& dir = session.folder.path;
+  request_render(v, 1);
+  run_until_idle(v);
+  // A file-size limit makes every image fail (EFBIG, with SIGXFSZ ignored), for any user.
+  struct rlimit saved;
+  ::getrlimit(RLIMIT_FSIZE, &saved);
+  const auto saved_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = saved;
+  small.rlim_cur = 100;
+  ::setrlimit(RLIMIT_FSIZE, &small);
+  write_images_when_ready(v);
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, saved_handler);
+  CHECK(v.message == "write failed (see terminal)");
+  CHECK(fs::is_empty(dir / "out"));
 }
 
 TEST_CASE("Viewer session: p during a render waits and writes when the full pass ends", "[viewer][session]") {

@@ -6,9 +6,11 @@
 
 namespace raycast {
 
-// base/NNNN for the first number after every numbered folder base already holds (0001 when it
-// holds none, or does not exist): numbers are never reused, even after a folder was deleted
-// from the middle, and a raycast started later goes on where the last one stopped.
-std::string next_numbered_folder(const std::string& base);
+// Makes base/NNNN (and base, if missing) for the first number after every numbered folder base
+// holds, and returns its path. The folder is claimed by mkdir, which fails when the name
+// exists: two writers (two windows, a window beside --write) never get the same folder, and a
+// writer that loses the race takes the next number. Numbers are never reused, even after a
+// folder was deleted from the middle. Throws FileError naming base.
+std::string claim_numbered_folder(const std::string& base);
 
 }  // namespace raycast

@@ -1,47 +1,63 @@
-// Writing a set of files that belong together (one render's images and render.json) so that
-// their folder holds either the whole old set or the whole new one, never a mix, even after a
-// full disk or a kill: the new set is written into a fresh hidden folder beside the output
-// folder, flushed to the disk, and then the two folders swap places in one atomic step
-// (renameat2 RENAME_EXCHANGE). What else the output folder holds (a user's notes, sub-folders)
-// is carried over into the new set first: files as hard links, folders moved, so nothing is
-// copied and nothing is lost.
+// Writing a set of files that belong together (one render's images and render.json) into a
+// folder in place, so that the folder holds the whole old set or the whole new one, never a
+// mix, whatever happens: a full disk, a kill at any moment, several writers at once. The folder
+// itself is never replaced, moved or re-made (it keeps its inode, owner, mode, extended
+// attributes and mount), and a file raycast did not write is never moved, linked, written over
+// or removed, whatever its name. The switch (folder_journal.h): every file goes to a temporary
+// name in the folder (writer_lease.h) and is flushed to the disk; then, under the folder's lock
+// (folder_lock.h), an intent journal names the renames and the previous set's files; the files
+// are renamed into place, render.json last; the previous set's files that the new one lacks are
+// removed; the journal is removed. A kill anywhere in it is rolled forward by the next raycast
+// that writes the folder.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/folder_journal.h"
+
 namespace raycast {
+
+class WriterLease;
 
 class OutputFolder {
  public:
-  // Prepares to replace the folder dir (created with its parents if missing): removes the
-  // temporary folders that writers killed earlier left beside it, and makes a fresh one.
-  // Refuses (FileError) a dir that is not a folder, or that holds the current folder.
-  explicit OutputFolder(const std::string& dir);
-  // Without commit(), the temporary folder is removed and dir is left exactly as it was.
+  // Opens the folder dir for a new set (creating it, with its parents, if missing), finishes a
+  // killed writer's switch and removes the temporary files killed writers left. A folder that
+  // is new (created here, or claimed by the caller: folder_is_new) is removed again if no set is
+  // committed into it. Refuses (FileError) a dir that is not a folder, the root folder, the
+  // home folder and a folder that is or holds the current folder.
+  explicit OutputFolder(const std::string& dir, bool folder_is_new = false);
+  // Without commit(), removes its temporary files: dir is left as it was.
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
-  // Writes one file of the new set, flushed to the disk. Throws FileError naming dir/name.
+  // Writes one file of the new set under a temporary name, flushed to the disk. name is a plain
+  // file name (letters, digits, '.', '_', '-', not starting with '.'), once per set. Throws
+  // FileError naming dir/name.
   void write(const std::string& name, const std::string& bytes);
 
-  // Carries over what else dir holds, swaps the new set in and removes the old one. Throws
-  // FileError; then dir holds the old set as it was.
+  // Puts the new set in place of the old. Throws FileError naming the file, and then dir holds
+  // the old set; when a file raycast did not write holds one of the set's names, nothing is
+  // written and the error names it.
   void commit();
 
-  const std::string& dir() const { return dir_; }                  // as the caller named it
+  const std::string& dir() const { return dir_; }                   // as the caller named it
   const std::vector<std::string>& names() const { return names_; }  // written, in order
 
  private:
-  void carry_over_other_entries();
-  void swap_in();
+  void remove_if_still_empty();
 
-  std::string dir_;       // the output folder, as named
-  std::string target_;    // the output folder, absolute, symbolic links resolved
-  std::string temp_;      // the new set until the swap, then the old set until it is removed
-  std::vector<std::string> names_;  // files written into temp_
-  bool disposed_ = false;           // temp_ is gone (or left, holding what could not go back)
+  std::string dir_;                     // the output folder, as named
+  std::string target_;                  // the output folder, absolute, symbolic links resolved
+  int dir_fd_ = -1;                     // the output folder, open: every file operation is relative to it
+  bool remove_when_abandoned_ = false;  // the folder is new: without a commit it goes again
+  bool committed_ = false;
+  std::unique_ptr<WriterLease> lease_;          // the temporary files' claim
+  std::vector<FolderJournal::Rename> written_;  // the new set: temporary name, final file
+  std::vector<std::string> names_;              // written, in order
 };
 
 }  // namespace raycast

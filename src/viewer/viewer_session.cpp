@@ -81,12 +81,12 @@ void start_render(ViewerSession& v) {
 namespace {
 
 void write_images_now(ViewerSession& v) {
-  const std::string dir = next_numbered_folder(v.settings.write_dir);
   const PassResult& pass = *v.last_full;
   try {
     const RenderRecord record =
         render_record(*v.scene, pass.camera, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
-    OutputFolder folder(dir);
+    const std::string dir = claim_numbered_folder(v.settings.write_dir);
+    OutputFolder folder(dir, /*folder_is_new=*/true);  // a failed write takes the claimed folder back
     add_frame_files(folder, v.job.frame(), v.settings.depth_range, record);
     folder.commit();
     std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", folder.names().size(), pass.width, pass.height,
