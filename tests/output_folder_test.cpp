@@ -14,6 +14,7 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/xattr.h>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -94,6 +95,10 @@ TEST_CASE("Output folder: a second set is written in place and every file raycas
   const fs::path out = scratch / "out";
   write_set(out, "old", {"a.txt", "b.txt", "render.json"});
   ::chmod(out.c_str(), 02750);
+  // Another owner and group (where this user may give them: root), and an extended attribute
+  // (where the file system keeps them).
+  const bool owner_given = ::chown(out.c_str(), 65534, 65534) == 0;
+  const bool attribute_kept = ::setxattr(out.c_str(), "user.raycast-test", "mine", 4, 0) == 0;
   const ino_t folder_inode = inode_of(out);
   // Names an older raycast took for its own leftovers, a folder, and a link to one of ours.
   write_text(out / "render.json.backup", "keep");
@@ -114,6 +119,14 @@ TEST_CASE("Output folder: a second set is written in place and every file raycas
   REQUIRE(inode_of(out) == folder_inode);
   REQUIRE((fs::status(out).permissions() & fs::perms::all) == fs::perms(0750));
   REQUIRE((fs::status(out).permissions() & fs::perms::set_gid) == fs::perms::set_gid);
+  struct stat status;
+  REQUIRE(::stat(out.c_str(), &status) == 0);
+  if (owner_given) CHECK((status.st_uid == 65534 && status.st_gid == 65534));
+  char attribute[8] = {};
+  if (attribute_kept) CHECK(::getxattr(out.c_str(), "user.raycast-test", attribute, sizeof attribute) == 4);
+  if (!owner_given || !attribute_kept)
+    WARN("not checked here: " << (owner_given ? "" : "the owner (chown not allowed) ")
+                              << (attribute_kept ? "" : "extended attributes (not kept by this file system)"));
   REQUIRE(names_in(scratch) == std::set<std::string>{"out", "my_copy_of_b.txt"});
   fs::remove_all(scratch);
 }
