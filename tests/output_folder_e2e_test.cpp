@@ -294,3 +294,27 @@ TEST_CASE("raycast --write into a mount point (tmpfs, bind mount) writes in plac
   REQUIRE(width_of_consistent_set(scratch / "source", {"notes.txt"}) == 32);  // the bound folder itself
   fs::remove_all(scratch);
 }
+
+TEST_CASE("raycast --write and --headless refuse the root, the home and the current folder before rendering",
+          "[e2e][output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output_e2e", "refused");
+  const std::string scene = scene_file(scratch);
+  fs::create_directories(scratch / "home");
+  const std::string home = "HOME='" + (scratch / "home").string() + "' ";
+  for (const char* mode : {"", "--headless "})
+    for (const auto& [dir, reason] :
+         std::vector<std::pair<std::string, std::string>>{{"/", "it is the root folder"},
+                                                          {(scratch / "home").string(), "it is the home folder"},
+                                                          {".", "it is or holds the folder raycast runs in"},
+                                                          {"..", "it is or holds the folder raycast runs in"}}) {
+      const std::string command = "cd '" + scratch.string() + "' && " + home + "'" + RAYCAST_BINARY + "' " + mode +
+                                  "'" + scene + "' --quiet --write '" + dir + "' 2>err";
+      INFO(mode << dir);
+      CHECK(WEXITSTATUS(std::system(command.c_str())) == 1);
+      CHECK_THAT(read_text(scratch / "err"), Catch::Contains(": cannot be the output folder: " + reason));
+    }
+  fs::remove(scratch / "err");
+  CHECK(names_in(scratch) == std::set<std::string>{"home", "scene.scn"});
+  CHECK(fs::is_empty(scratch / "home"));
+  fs::remove_all(scratch);
+}

@@ -138,9 +138,9 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
         make_headless_context(options.headless.value_or(""), width, height);
     Display display(find_shader_dir(executable_path));
 
+    OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once
     const RenderedFrame result =
         render_once(scene, state.camera, state.accel, width, height, options.threads, options.quiet);
-    OutputFolder folder(dir);
     add_frame_files(folder, result.frame, options.depth_range, result.record);
     add_window_images(display, scene, state, result, options.depth_range, folder);
     folder.write("window.json", window_json(state, context->name(), width, height));
