@@ -73,6 +73,10 @@ TEST_CASE("Camera line: a bad --camera names what it expected, and trailing text
   // The file tolerates '4b' with a warning; typed on the command line it is a mistake.
   CHECK_THAT(message("1 2 3 0.3 x 4b"), Catch::Contains("on the command line, trailing text is an error"));
   CHECK_THAT(message(""), Catch::StartsWith("--camera: "));
+  // A quaternion of norm squared 0 or 1e200 gave a black picture: an error naming the option.
+  CHECK_THAT(message("0 0 5 0.5 q 0 0 0 0"),
+             Catch::StartsWith("--camera: expected an orientation whose quaternion has a norm squared from 1e-150"));
+  CHECK_THAT(message("camera 0 0 5 0.5 q 1e100 0 0 0"), Catch::StartsWith("--camera: expected an orientation"));
 }
 
 TEST_CASE("Camera line: same_camera tells apart cameras that differ in one bit", "[scene][camera]") {

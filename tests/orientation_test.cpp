@@ -104,3 +104,23 @@ TEST_CASE("Orientation: malformed specs are errors at the line", "[scene][orient
   // A number where a letter belongs is not a letter either.
   REQUIRE_THROWS_AS(orientation_of("x 90 45"), raycast::SceneError);
 }
+
+TEST_CASE("Orientation: a quaternion whose norm squared is zero, tiny or huge is an error at the line",
+          "[scene][orientation]") {
+  // Norms squared by hand: 0; (1e-200)^2 = 1e-400, which underflows to 0; (1e-76)^2 = 1e-152 and
+  // (1e100)^2 = 1e200, outside [1e-150, 1e150]; and two factors of 1e-50 whose product has
+  // w = 1e-100, so 1e-200, though each factor alone is fine.
+  for (const std::string spec : {"q 0 0 0 0", "q 1e-200 0 0 0", "q 1e-76 0 0 0", "q 0 0 0 1e-76", "q 1e100 0 0 0",
+                                 "q 0 1e80 0 0", "q 1e-50 0 0 0 q 1e-50 0 0 0", "x 30 q 0 0 0 0 y 10"}) {
+    CAPTURE(spec);
+    REQUIRE_THROWS_WITH(orientation_of(spec), Catch::StartsWith("orient.scn:7: camera: expected an orientation whose "
+                                                                "quaternion has a norm squared from 1e-150 to 1e150"));
+  }
+  REQUIRE_THROWS_WITH(orientation_of("q 0 0 0 0"), Catch::EndsWith("found q = (0, 0, 0, 0) of norm squared 0"));
+  REQUIRE_THROWS_WITH(orientation_of("q 1e100 0 0 0"),
+                      Catch::EndsWith("found q = (1e+100, 0, 0, 0) of norm squared 1e+200"));
+  // Just inside the bounds, and the course's slightly short quaternions, still read as written.
+  require_same_coefficients(orientation_of("q 1e-74 0 0 0"), Quat(1e-74, 0, 0, 0));
+  REQUIRE(orientation_of("q 1e74 0 0 0").w() == 1e74);
+  REQUIRE(orientation_of("q 0 0 0 0.9996").z() == 0.9996);
+}

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -169,6 +171,26 @@ TEST_CASE("raycast --write: a mesh file Assimp aborts on exits 2 naming the scen
   CHECK(run.err.find("scene.scn:3: mesh: cannot read mesh") != std::string::npos);
   CHECK(run.err.find("the reader (Assimp) failed: it aborted") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: a camera quaternion of norm squared 0 or 1e200 exits 2 naming the line or --camera",
+          "[e2e][errors]") {
+  const fs::path dir = fresh_dir("bad_quaternion");
+  for (const std::string q : {"q 0 0 0 0", "q 1e-200 0 0 0", "q 1e100 0 0 0"}) {
+    CAPTURE(q);
+    const std::string scene = (dir / "turned.scn").string();
+    write_text(scene, "screen 8 6\ncamera 0 0 5 0.5 " + q + "\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n");
+    const RunResult file = run_raycast("'" + scene + "' --write '" + (dir / "out").string() + "'", dir);
+    CHECK(file.status == 2);  // an error without --strict
+    CHECK_THAT(file.err, Catch::Contains(scene + ":2: camera: expected an orientation whose quaternion"));
+    CHECK_FALSE(fs::exists(dir / "out"));
+    const RunResult option =
+        run_raycast("--camera '0 -6 2 0.3 " + q + "' --write '" + (dir / "out").string() + "'", dir);
+    CHECK(option.status == 2);
+    CHECK_THAT(option.err, Catch::StartsWith("raycast: --camera: expected an orientation whose quaternion"));
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
   fs::remove_all(dir);
 }
 

@@ -366,6 +366,19 @@ TEST_CASE("Scene file: a bad orientation is an error at its line", "[scene][scen
   REQUIRE_THROWS_WITH(file.load(), StartsWith(file.path + ":2: camera: ") && Contains("'w'"));
 }
 
+TEST_CASE("Scene file: a camera or mesh quaternion of unusable size is an error at its line, not a warning",
+          "[scene][scene_file]") {
+  for (const std::string q : {"q 0 0 0 0", "q 1e-200 0 0 0", "q 1e100 0 0 0"}) {
+    CAPTURE(q);
+    SceneText camera("screen 10 10\ncamera 0 0 5 0.5 " + q + "\n");
+    REQUIRE_THROWS_WITH(camera.load(),
+                        StartsWith(camera.path + ":2: camera: expected an orientation whose quaternion"));
+    CHECK(camera.warnings.empty());
+    SceneText mesh(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 1 " + q + "\n");
+    REQUIRE_THROWS_WITH(mesh.load(), StartsWith(mesh.path + ":2: mesh: expected an orientation whose quaternion"));
+  }
+}
+
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
   const std::string missing = kData + "/no_such_scene.scn";

@@ -1,10 +1,28 @@
 #include "scene/orientation.h"
 
+#include <cstdio>
+
 namespace raycast {
 
 namespace {
 
 constexpr double kRadiansPerDegree = EIGEN_PI / 180.0;
+
+// Eigen turns a vector by q as v + 2w(u×v) + 2u×(u×v) (u the vector part), which is a rotation
+// only for a unit q; course files are used as written all the same. Its terms grow with |q|^2,
+// and normalising a ray's direction squares them again, so past |q|^2 of about 1e154 every ray
+// overflows and the picture goes black. Towards zero the formula tends to v itself: a tiny q
+// turns nothing whatever its direction, and q 0 0 0 0 has none. A mesh's rotation matrix is built
+// from the same products. Norms squared outside these bounds, far from any quaternion a person
+// writes, are errors rather than a quietly wrong view.
+constexpr double kSmallestNormSquared = 1e-150;
+constexpr double kLargestNormSquared = 1e150;
+
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 // One `x/y/z/q/a` item, its letter already read.
 Quat read_item(LineReader& reader, const std::string& letter) {
@@ -41,6 +59,15 @@ Quat parse_orientation(LineReader& reader) {
   while (!reader.at_end()) {
     const std::string letter = reader.next_word();
     orientation = orientation * read_item(reader, letter);
+  }
+  // Past the bounds the product may be zero, infinite or NaN; the test is written so that NaN fails.
+  const double norm_squared = orientation.squaredNorm();
+  if (!(norm_squared >= kSmallestNormSquared && norm_squared <= kLargestNormSquared)) {
+    reader.fail(
+        "expected an orientation whose quaternion has a norm squared from 1e-150 to 1e150 (beyond them the "
+        "quaternion turns nothing or its rays overflow, and the picture is not the one meant), found q = (" +
+        short_number(orientation.w()) + ", " + short_number(orientation.x()) + ", " + short_number(orientation.y()) +
+        ", " + short_number(orientation.z()) + ") of norm squared " + short_number(norm_squared));
   }
   return orientation;
 }
