@@ -1,6 +1,7 @@
 // PNG and PFM files read back exactly as they were written; writes are atomic.
 #include <catch2/catch.hpp>
 
+#include <cfloat>
 #include <filesystem>
 
 #include <unistd.h>
@@ -86,4 +87,29 @@ TEST_CASE("Images: the 8-bit mappings of diffuse, depth and normal", "[image][fr
   const std::size_t top_left = 0;
   for (const auto& image : {diffuse, depth, normal})
     CHECK(image[top_left] + image[top_left + 1] + image[top_left + 2] == 0);
+}
+
+TEST_CASE("Images: the depth mapping stays finite for ranges wider than the largest double", "[image][frame]") {
+  // -1e308 .. 1e308 is 2e308 wide, past the largest double (1.8e308): the grey is still (t - NEAR)
+  // / (FAR - NEAR) as a real number. By hand: for t = 7, 1e308 / 2e308 = 0.5 (the 7 is lost in
+  // the rounding), and 0.5 * 255 = 127.5 rounds to 128.
+  const DepthRange symmetric{-1e308, 1e308};
+  CHECK(symmetric.grey(7) == 0.5);
+  CHECK(symmetric.grey(0) == 0.5);
+  CHECK(symmetric.grey(1e308) == 1.0);
+  CHECK(symmetric.grey(-1e308) == 0.0);
+  // -1e308 .. 1.5e308: (0 + 1e308) / 2.5e308 = 0.4; the largest range of all gives 0.5.
+  CHECK(DepthRange{-1e308, 1.5e308}.grey(0) == Approx(0.4).epsilon(1e-15));
+  CHECK(DepthRange{-DBL_MAX, DBL_MAX}.grey(3) == 0.5);
+  // A range that does not overflow keeps the plain formula's bits, down to a subnormal one.
+  CHECK(DepthRange{5, 9}.grey(7) == 0.5);
+  CHECK(DepthRange{1.5, 20}.grey(3) == (3 - 1.5) / (20 - 1.5));
+  CHECK(DepthRange{0, 4e-323}.grey(1e-323) == 0.25);
+
+  Frame frame;
+  frame.resize(1, 1);
+  frame.hit[0] = 1;
+  frame.depth[0] = 7.0f;
+  CHECK(to_rgb8(frame, ImageMode::kDepth, symmetric)[0] == 128);
+  CHECK(to_rgb8(frame, ImageMode::kDepth, DepthRange{-1e308, 1.5e308})[0] == 102);  // 0.4 * 255 = 102
 }

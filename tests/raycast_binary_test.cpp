@@ -118,6 +118,30 @@ TEST_CASE("raycast --write: the PNGs are the 8-bit mappings of the PFMs", "[e2e]
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --write: --depth-range -1e308 1e308 shows every hit mid-grey, not black", "[e2e]") {
+  // FAR - NEAR = 2e308 overflows a double; the grey of any small t is 1e308 / 2e308 = 0.5, and
+  // 0.5 * 255 = 127.5 rounds to 128.
+  const fs::path dir = fresh_dir("wide_depth");
+  write_text(dir / "sphere.scn", "screen 16 12\ncamera 0 0 0 0.4\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 -7 1.5\n");
+  const RunResult run = run_raycast("'" + (dir / "sphere.scn").string() +
+                                        "' --depth-range -1e308 1e308 --quiet --write '" + (dir / "out").string() + "'",
+                                    dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const FloatImage depth = read_pfm((dir / "out" / "depth.pfm").string());
+  const ByteImage png = read_png((dir / "out" / "depth.png").string());
+  int hits = 0;
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      if (depth.values[std::size_t(y) * 16 + x] == 0.0f) continue;
+      ++hits;
+      CHECK(png.values[(std::size_t(11 - y) * 16 + x) * 3] == 128);
+    }
+  }
+  CHECK(hits > 0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --write: linear and kdbvh, one thread or three, give identical images", "[e2e][accel]") {
   const fs::path dir = fresh_dir("agree");
   const std::vector<std::string> runs = {"--accel kdbvh --threads 1", "--accel kdbvh --threads 3",

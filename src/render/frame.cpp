@@ -15,8 +15,7 @@ Vec3f display_value(const Frame& frame, std::size_t i, ImageMode mode, const Dep
   switch (mode) {
     case ImageMode::kDiffuse: return frame.diffuse[i];
     case ImageMode::kDepth: {
-      const float grey = float((frame.depth[i] - range.near_t) / (range.far_t - range.near_t));
-      return Vec3f::Constant(grey);
+      return Vec3f::Constant(float(range.grey(frame.depth[i])));
     }
     case ImageMode::kNormal: return (frame.normal[i] + Vec3f::Ones()) * 0.5f;
     case ImageMode::kCost: break;  // not a per-hit value: cost_image.h draws it

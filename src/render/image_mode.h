@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace raycast {
@@ -29,6 +30,17 @@ inline std::string image_mode_name(ImageMode mode) {
 struct DepthRange {
   double near_t = 5.0;  // t shown black
   double far_t = 9.0;   // t shown white
+
+  // (t - near) / (far - near), not clamped. Two finite ends can lie more than the largest double
+  // apart (-1e308 and 1e308), and then far - near is infinite and every grey 0; halving every
+  // term first keeps them finite. Halving is exact, so this is the plain formula's very value
+  // wherever that does not overflow; it is used only where it does, since halving a tiny
+  // subnormal range (0 to 5e-324) would round it to nothing.
+  double grey(double t) const {
+    const double span = far_t - near_t;
+    if (std::isfinite(span)) return (t - near_t) / span;
+    return (0.5 * t - 0.5 * near_t) / (0.5 * far_t - 0.5 * near_t);
+  }
 };
 
 }  // namespace raycast
