@@ -218,6 +218,27 @@ TEST_CASE("raycast: a camera quaternion of norm squared 0 or 1e200 exits 2 namin
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast: past 20 warnings stderr counts the rest, and the summary line still comes last",
+          "[e2e][errors][warnings]") {
+  const fs::path dir = fresh_dir("many_warnings");
+  std::string text = "screen 8 6\ncamera 0 0 5 0.5\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n";
+  for (int i = 0; i < 30; ++i) text += "unknown" + std::to_string(i) + " 1\n";  // 30 kinds: a warning each
+  write_text(dir / "many.scn", text);
+  const RunResult run =
+      run_raycast("'" + (dir / "many.scn").string() + "' --quiet --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 0);
+  std::vector<std::string> lines;
+  std::istringstream err(run.err);
+  for (std::string line; std::getline(err, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 22);  // 20 warnings, the count of the other 10, the summary of all 30
+  CHECK_THAT(lines[19],
+             Catch::StartsWith("warning: " + (dir / "many.scn").string() + ":24: unknown command 'unknown19'"));
+  CHECK(lines[20] == "warning: ... and 10 more warnings");
+  CHECK(lines[21] ==
+        "raycast: 30 warnings in " + (dir / "many.scn").string() + ": the picture may not be what the file means");
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --help lists every option", "[e2e][options]") {
   const fs::path dir = fresh_dir("help");
   const RunResult help = run_raycast("--help", dir);

@@ -557,3 +557,22 @@ TEST_CASE("Scene file: the same kind of warning on many lines is one warning lis
                                 "(and the like on 12 more lines)");
   CHECK_THAT(file.warnings[1], StartsWith(file.path + ":16: sphere: read '2.5x' as 2.5"));
 }
+
+TEST_CASE("Scene file: past 20 warnings only their count is printed, so the line after them stays in sight",
+          "[scene][scene_file][warnings]") {
+  std::vector<std::string> warnings;
+  for (int i = 1; i <= 25; ++i)
+    warnings.push_back("s.scn:" + std::to_string(i) + ": unknown command 'x" + std::to_string(i) + "' skipped");
+  std::string expected;
+  for (int i = 1; i <= 20; ++i) expected += "warning: " + warnings[i - 1] + "\n";
+  CHECK(raycast::warning_lines(warnings, false) == expected + "warning: ... and 5 more warnings\n");
+  CHECK_THAT(raycast::warning_lines(warnings, true),
+             StartsWith("raycast: error (--strict): s.scn:1: ") &&
+                 Contains("\nraycast: error (--strict): s.scn:20: ") &&
+                 Catch::EndsWith("\nraycast: error (--strict): ... and 5 more warnings\n") && !Contains("s.scn:21:"));
+  warnings.resize(21);
+  CHECK_THAT(raycast::warning_lines(warnings, false),
+             Catch::EndsWith("s.scn:20: unknown command 'x20' skipped\nwarning: ... and 1 more warning\n"));
+  warnings.resize(20);
+  CHECK(raycast::warning_lines(warnings, false) == expected);
+}

@@ -314,8 +314,13 @@ std::string warning_count_text(std::size_t warning_count) {
 }
 
 std::string warning_lines(const std::vector<std::string>& warnings, bool strict) {
+  const std::string prefix = strict ? "raycast: error (--strict): " : "warning: ";
+  const std::size_t shown = std::min(warnings.size(), kPrintedWarnings);
   std::string text;
-  for (const std::string& warning : warnings) text += (strict ? "raycast: error (--strict): " : "warning: ") + warning + "\n";
+  for (std::size_t i = 0; i < shown; ++i) text += prefix + warnings[i] + "\n";
+  const std::size_t more = warnings.size() - shown;
+  if (more > 0)
+    text += prefix + "... and " + std::to_string(more) + (more == 1 ? " more warning\n" : " more warnings\n");
   return text;
 }
 
