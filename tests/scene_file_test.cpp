@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/line_reader.h"
 #include "scene/scene_file.h"
 
 namespace {
@@ -424,6 +425,43 @@ TEST_CASE("Scene file: a mesh path resolves beside the scene file first, then in
   fs::remove(folder.path() / "m.obj");
   REQUIRE_THROWS_WITH(raycast::load_scene(scene_path, warnings),
                       StartsWith(scene_path + ":3: mesh: ") && Contains("'m.obj'"));
+}
+
+TEST_CASE("Scene file: a quoted mesh path may hold spaces, and escaped quotes and backslashes",
+          "[scene][scene_file][mesh]") {
+  TempFolder folder;
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  folder.write("path with spaces.obj", triangle);
+  folder.write("a \"quoted\" \\ name.obj", triangle);
+  std::vector<std::string> warnings;
+  const std::string spaces = folder.write("spaces.scn", kCamera + kBrdf + "mesh \"path with spaces.obj\" 0 0 0 1\n");
+  CHECK(raycast::load_scene(spaces, warnings).triangle_count == 1);
+  const std::string escaped =
+      folder.write("escaped.scn", kCamera + kBrdf + "mesh \"a \\\"quoted\\\" \\\\ name.obj\" 0 0 0 1 x 90\n");
+  CHECK(raycast::load_scene(escaped, warnings).triangle_count == 1);
+  // What quoted_file_name writes, the reader reads back.
+  const std::string written = folder.write(
+      "written.scn", kCamera + kBrdf + "mesh " + raycast::quoted_file_name("a \"quoted\" \\ name.obj") + " 0 0 0 1\n");
+  CHECK(raycast::load_scene(written, warnings).triangle_count == 1);
+  CHECK(warnings.empty());
+  // Unquoted names are read as before: up to the white space, a backslash an ordinary byte.
+  folder.write("back\\slash.obj", triangle);
+  const std::string plain = folder.write("plain.scn", kCamera + kBrdf + "mesh back\\slash.obj 0 0 0 1\n");
+  CHECK(raycast::load_scene(plain, warnings).triangle_count == 1);
+}
+
+TEST_CASE("Scene file: a badly quoted mesh path is an error at its line saying what is wrong",
+          "[scene][scene_file][mesh]") {
+  SceneText open_quote(kCamera + "mesh \"never closed.obj 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(open_quote.load(), open_quote.path +
+                                             ":2: mesh: expected a closing quote after the file name "
+                                             "'\"never closed.obj 0 0 0 1'");
+  SceneText glued(kCamera + "mesh \"a b\"c 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(glued.load(), StartsWith(glued.path + ":2: mesh: expected white space after the closing quote"));
+  SceneText escape(kCamera + "mesh \"a\\nb.obj\" 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(escape.load(), StartsWith(escape.path + ":2: mesh: expected \\\" or \\\\ after a backslash"));
+  SceneText short_line(kCamera + "mesh \"a b.obj\" 0 0 0\n");
+  REQUIRE_THROWS_WITH(short_line.load(), short_line.path + ":2: mesh: expected a file name and 4 numbers, found 4");
 }
 
 TEST_CASE("Scene file: a mesh command naming a file that is not a mesh is an error at its line",

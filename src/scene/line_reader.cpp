@@ -38,15 +38,30 @@ bool looks_like_more_digits(const std::string& rest) {
 }  // namespace
 
 std::vector<std::string> split_tokens(const std::string& line) {
+  const auto is_space = [&line](std::size_t i) { return std::isspace(static_cast<unsigned char>(line[i])) != 0; };
   std::vector<std::string> tokens;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    while (i < line.size() && is_space(i)) ++i;
     const std::size_t start = i;
-    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i < line.size() && line[i] == '"') {  // to the closing quote, over escaped ones
+      for (++i; i < line.size() && line[i] != '"'; ++i)
+        if (line[i] == '\\' && i + 1 < line.size()) ++i;
+      if (i < line.size()) ++i;
+    }
+    while (i < line.size() && !is_space(i)) ++i;
     if (i > start) tokens.push_back(line.substr(start, i - start));
   }
   return tokens;
+}
+
+std::string quoted_file_name(const std::string& name) {
+  std::string token = "\"";
+  for (const char c : name) {
+    if (c == '"' || c == '\\') token += '\\';
+    token += c;
+  }
+  return token + "\"";
 }
 
 std::string quoted(const std::string& token) {
@@ -71,6 +86,28 @@ void LineReader::require(std::size_t count, const std::string& what) const {
 }
 
 std::string LineReader::next_word() { return tokens_[next_++]; }
+
+std::string LineReader::next_file_name() {
+  const std::string token = next_word();
+  if (token.empty() || token[0] != '"') return token;
+  std::string name;
+  for (std::size_t i = 1; i < token.size(); ++i) {
+    if (token[i] == '"') {
+      if (i + 1 < token.size())
+        fail("expected white space after the closing quote of the file name " + quoted(token) + ", found " +
+             quoted(token.substr(i + 1)));
+      return name;
+    }
+    if (token[i] == '\\') {
+      if (i + 1 == token.size() || (token[i + 1] != '"' && token[i + 1] != '\\'))
+        fail("expected \\\" or \\\\ after a backslash in the quoted file name " + quoted(token) +
+             " (a backslash in a quoted name is written \\\\)");
+      ++i;
+    }
+    name += token[i];
+  }
+  fail("expected a closing quote after the file name " + quoted(token));
+}
 
 double LineReader::next_number(const std::string& what) {
   if (at_end()) fail("expected " + what + " (a number), found end of line");

@@ -10,8 +10,14 @@
 
 namespace raycast {
 
-// The white-space separated tokens of a line (the same white space std::strtod skips).
+// The white-space separated tokens of a line (the same white space std::strtod skips). A token
+// that starts with a double quote runs to the closing quote (a quote after a backslash does not
+// close it) and on to the next white space, so that a quoted file name may hold spaces; it keeps
+// its quotes and backslashes, which LineReader::next_file_name takes off.
 std::vector<std::string> split_tokens(const std::string& line);
+
+// name as a scene file's quoted file name: in double quotes, each '"' and '\' after a backslash.
+std::string quoted_file_name(const std::string& name);
 
 // A token made safe to quote in a message: unprintable bytes become '?', long ones are cut.
 std::string quoted(const std::string& token);
@@ -38,6 +44,10 @@ class LineReader {
   // Throws unless at least count tokens remain: "COMMAND: expected WHAT, found N".
   void require(std::size_t count, const std::string& what) const;
   std::string next_word();  // only when !at_end()
+  // A file name: the next token as it is, or if it starts with '"', what lies between its quotes
+  // with \" read as " and \\ as \. A missing closing quote, text after it, or any other
+  // backslash escape is an error. Only when !at_end().
+  std::string next_file_name();
   // The next token's leading number, finite and of magnitude at most kLargestSceneNumber, or an
   // error naming what was expected; trailing characters after the number are tolerated with a
   // warning.

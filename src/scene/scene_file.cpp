@@ -179,7 +179,7 @@ void SceneReader::brdf(LineReader& reader) {
     material.ior = reader.next_float("ior");
   }
   // A file name may start with a digit ("8ball.png"); only a token that is all number is not one.
-  if (!reader.at_end() && !reader.next_is_whole_number()) material.texture = reader.next_word();
+  if (!reader.at_end() && !reader.next_is_whole_number()) material.texture = reader.next_file_name();
   reader.ignore_rest();
   material_ = scene_.materials.size();
   scene_.materials.push_back(material);
@@ -233,8 +233,11 @@ void SceneReader::cylinder(LineReader& reader) {
 }
 
 void SceneReader::mesh(LineReader& reader) {
-  reader.require(5, "a file name and 4 numbers");
-  const std::string file = reader.next_word();
+  reader.require(1, "a file name and 4 numbers");
+  // The name first: an unclosed quote takes the rest of the line, and saying so is clearer than a count.
+  const std::string file = reader.next_file_name();
+  if (reader.remaining() < 4)
+    reader.fail("expected a file name and 4 numbers, found " + std::to_string(reader.remaining() + 1));
   // A NUL byte would silently cut the name short when it reaches the file system.
   if (file.find('\0') != std::string::npos) reader.fail("expected a file name, found " + quoted(file));
   const Vec3 translation = reader.next_vec3("translation");
