@@ -464,6 +464,17 @@ TEST_CASE("Scene file: a badly quoted mesh path is an error at its line saying w
   REQUIRE_THROWS_WITH(short_line.load(), short_line.path + ":2: mesh: expected a file name and 4 numbers, found 4");
 }
 
+TEST_CASE("Scene file: a mesh path that is a loop of symbolic links says so", "[scene][scene_file][mesh]") {
+  TempFolder folder;
+  fs::create_symlink("loop2.obj", folder.path() / "loop1.obj");
+  fs::create_symlink("loop1.obj", folder.path() / "loop2.obj");
+  const std::string scene = folder.write("loop.scn", kCamera + "mesh loop1.obj 0 0 0 1\n");
+  std::vector<std::string> warnings;
+  REQUIRE_THROWS_WITH(raycast::load_scene(scene, warnings), scene + ":2: mesh: cannot read mesh '" +
+                                                                (folder.path() / "loop1.obj").string() +
+                                                                "': Too many levels of symbolic links");
+}
+
 TEST_CASE("Scene file: a mesh command naming a file that is not a mesh is an error at its line",
           "[scene][scene_file][mesh]") {
   SceneText itself(kCamera + kBrdf + "mesh scene.scn 0 0 0 1\n");

@@ -55,7 +55,7 @@ class SceneReader {
   std::size_t current_material(const LineReader& reader);
   void add_shape(std::unique_ptr<Shape> shape, const LineReader& reader);
   void skip_degenerate(const std::string& kind, std::size_t count, std::size_t line);
-  std::optional<fs::path> resolve(const std::string& file) const;
+  std::optional<fs::path> resolve(const std::string& file, const LineReader& reader) const;
 
   Scene scene_;
   std::vector<std::string>& warnings_;
@@ -250,7 +250,7 @@ void SceneReader::mesh(LineReader& reader) {
   world_from_file.scale(scale);
   world_from_file.rotate(orientation.toRotationMatrix());
 
-  const std::optional<fs::path> found = resolve(file);
+  const std::optional<fs::path> found = resolve(file, reader);
   if (!found) {
     reader.fail("expected a mesh file, found no " + quoted(file) +
                 " beside the scene file or in the current directory");
@@ -294,15 +294,20 @@ void SceneReader::skip_degenerate(const std::string& kind, std::size_t count, st
 }
 
 // Beside the scene file first, so a scene folder can be run from anywhere; then the
-// current directory, which older course files assume.
-std::optional<fs::path> SceneReader::resolve(const std::string& file) const {
+// current directory, which older course files assume. A place whose status cannot be read for
+// another reason than its absence (a loop of symbolic links, a folder without permission) is an
+// error naming that reason: "found no FILE" would send the user looking in the wrong place.
+std::optional<fs::path> SceneReader::resolve(const std::string& file, const LineReader& reader) const {
   const fs::path given(file);
-  std::error_code error;
-  if (!given.is_absolute()) {
-    const fs::path beside = folder_ / given;
-    if (fs::exists(beside, error)) return beside;
-  }
-  if (fs::exists(given, error)) return given;
+  const auto there = [&](const fs::path& place) {
+    std::error_code error;
+    if (fs::exists(place, error)) return true;
+    if (error && error != std::errc::no_such_file_or_directory && error != std::errc::not_a_directory)
+      reader.fail("cannot read mesh '" + place.string() + "': " + error.message());
+    return false;
+  };
+  if (!given.is_absolute() && there(folder_ / given)) return folder_ / given;
+  if (there(given)) return given;
   return std::nullopt;
 }
 
