@@ -8,7 +8,7 @@ add_library(raycast_scene STATIC
   core/atomic_file.cpp core/numbered_folder.cpp core/output_folder.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
   core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
-  scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)
+  scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/not_a_scene.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)
 target_include_directories(raycast_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
 target_link_libraries(raycast_scene PUBLIC raycast_options Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -218,6 +218,21 @@ TEST_CASE("raycast: a camera quaternion of norm squared 0 or 1e200 exits 2 namin
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast: a mesh given as the scene exits 2 at once with one line, no warnings", "[e2e][errors]") {
+  // Read as a scene, the bunny drew a warning for each of its 35,339 kinds of line first.
+  const fs::path dir = fresh_dir("mesh_as_scene");
+  const std::string bunny = RAYCAST_SOURCE_DIR "/scenes/bunny.ply";
+  const RunResult run = run_raycast("'" + bunny + "' --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 2);
+  CHECK(run.err == "raycast: " + bunny +
+                       ": this looks like a mesh file, not a scene: its first line is 'ply', the start "
+                       "of a PLY file; to draw it, name it in a scene file after a camera line, as "
+                       "in: mesh \"" +
+                       bunny + "\" 0 0 0 1\n");
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast: past 20 warnings stderr counts the rest, and the summary line still comes last",
           "[e2e][errors][warnings]") {
   const fs::path dir = fresh_dir("many_warnings");

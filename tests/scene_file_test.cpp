@@ -380,6 +380,63 @@ TEST_CASE("Scene file: a camera or mesh quaternion of unusable size is an error 
   }
 }
 
+TEST_CASE("Scene file: a mesh given as the scene is refused at once, with the scene line that draws it",
+          "[scene][scene_file][not_a_scene]") {
+  // The bunny drew 35,339 warnings before its one error; a refusal comes without any.
+  std::vector<std::string> warnings;
+  const std::string bunny = RAYCAST_SOURCE_DIR "/scenes/bunny.ply";
+  REQUIRE_THROWS_WITH(raycast::load_scene(bunny, warnings),
+                      bunny +
+                          ": this looks like a mesh file, not a scene: its first line is 'ply', the start of a PLY "
+                          "file; to draw it, name it in a scene file after a camera line, as in: mesh \"" +
+                          bunny + "\" 0 0 0 1");
+  CHECK(warnings.empty());
+  const std::string obj = kData + "/tetrahedron.obj";
+  REQUIRE_THROWS_WITH(raycast::load_scene(obj, warnings),
+                      StartsWith(obj + ": this looks like a mesh file, not a scene: 8 of its first 8 command lines "
+                                       "are OBJ statements") &&
+                          Contains("mesh \"" + obj + "\" 0 0 0 1"));
+  const std::string x = RAYCAST_SOURCE_DIR "/scenes/cube.x";
+  REQUIRE_THROWS_WITH(raycast::load_scene(x, warnings), StartsWith(x + ": this looks like a mesh file, not a scene: "
+                                                                       "it starts with 'xof '"));
+  SceneText crlf("ply\r\nformat ascii 1.0\r\n");
+  REQUIRE_THROWS_WITH(crlf.load(), StartsWith(crlf.path + ": this looks like a mesh file"));
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("Scene file: a binary file, or one whose lines mostly start with no word, is refused at once",
+          "[scene][scene_file][not_a_scene]") {
+  std::mt19937 random(7);
+  std::string bytes(1 << 20, '\0');
+  for (char& c : bytes) c = char(random() & 0xff);
+  const std::size_t first_nul = bytes.find('\0');
+  SceneText binary(kCamera + bytes);
+  REQUIRE_THROWS_WITH(binary.load(), binary.path + ": this looks like a binary file, not a scene: byte " +
+                                         std::to_string(kCamera.size() + first_nul + 1) +
+                                         " is a NUL, which a text file does not hold");
+  CHECK(binary.warnings.empty());
+  // Lines 1 and 3 start with numbers, line 2 with a word: 2 of 3, and no scene command.
+  SceneText numbers("1 2 3\nfrobnicate\n-4.5 6\n");
+  REQUIRE_THROWS_WITH(numbers.load(), numbers.path +
+                                          ": this does not look like a scene file: 2 of its first 3 command "
+                                          "lines start with no command word (line 1: '1') and none is a "
+                                          "scene command (screen, camera, sphere, ...)");
+  // Any scene command among the first lines, and the file is read as a scene, oddities and all.
+  SceneText odd("1 2 3\n-4.5 6\n" + kCamera);
+  CHECK_NOTHROW(odd.load());
+  CHECK(odd.warnings.size() == 2);
+}
+
+TEST_CASE("Scene file: every scene of the repository still loads", "[scene][scene_file][not_a_scene]") {
+  const std::string root = RAYCAST_SOURCE_DIR;
+  for (const std::string& path :
+       {root + "/scenes/testscene.scn", root + "/scenes/bunny_closeup.scn", kData + "/tetra_scene.scn"}) {
+    CAPTURE(path);
+    std::vector<std::string> warnings;
+    CHECK_NOTHROW(raycast::load_scene(path, warnings));
+  }
+}
+
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
   const std::string missing = kData + "/no_such_scene.scn";

@@ -12,9 +12,10 @@
 
 #include "core/image_size.h"
 #include "scene/camera_line.h"
-#include "scene/mesh_loader.h"
-#include "scene/orientation.h"
 #include "scene/line_reader.h"
+#include "scene/mesh_loader.h"
+#include "scene/not_a_scene.h"
+#include "scene/orientation.h"
 #include "scene/warning_tally.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
@@ -37,6 +38,7 @@ class SceneReader {
 
  private:
   using Command = void (SceneReader::*)(LineReader&);
+  static const std::map<std::string, Command>& commands();  // the format's commands by name
 
   void read_line(const std::string& text, std::size_t line);
   void note_unknown(const std::string& name, std::size_t line);
@@ -98,6 +100,15 @@ Scene SceneReader::read() {
   if (!in)
     throw SceneError(path + ": cannot open the scene file: " + (errno != 0 ? std::strerror(errno) : "it cannot be read"));
 
+  // A mesh or a binary file is refused before its lines draw thousands of warnings.
+  std::string head(kSceneHeadBytes, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  const auto is_command = [](const std::string& word) { return commands().count(word) > 0; };
+  if (const std::optional<std::string> refused = not_a_scene(path, head, is_command)) throw SceneError(*refused);
+  in.clear();
+  in.seekg(0);
+
   std::string text;
   std::size_t line = 0;
   while (std::getline(in, text)) read_line(text, ++line);
@@ -106,16 +117,20 @@ Scene SceneReader::read() {
   return std::move(scene_);
 }
 
-void SceneReader::read_line(const std::string& text, std::size_t line) {
+const std::map<std::string, SceneReader::Command>& SceneReader::commands() {
   static const std::map<std::string, Command> kCommands = {
       {"screen", &SceneReader::screen}, {"camera", &SceneReader::camera},     {"ambient", &SceneReader::ambient},
       {"brdf", &SceneReader::brdf},     {"light", &SceneReader::light},       {"sphere", &SceneReader::sphere},
       {"box", &SceneReader::box},       {"cylinder", &SceneReader::cylinder}, {"mesh", &SceneReader::mesh},
   };
+  return kCommands;
+}
+
+void SceneReader::read_line(const std::string& text, std::size_t line) {
   std::vector<std::string> tokens = split_tokens(text);
   if (tokens.empty() || tokens[0][0] == '#') return;
-  const auto command = kCommands.find(tokens[0]);
-  if (command == kCommands.end()) {
+  const auto command = commands().find(tokens[0]);
+  if (command == commands().end()) {
     note_unknown(tokens[0], line);
     return;
   }
