@@ -35,6 +35,7 @@ RenderRecord seven_shapes() {
   record.stats.render_ms = 250;
   record.stats.rays = 80 * 60;
   record.stats.threads = 3;
+  record.stats.threads_requested = 5;  // an image of 3 rows, say: one thread per row
   return record;
 }
 
@@ -55,21 +56,22 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   CHECK(text.front() == '{');
   CHECK(text.back() == '}');  // the file adds its own newline
   const ordered_json json = ordered_json::parse(text);
-  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "camera", "screen", "accel",
-                                                   "threads", "shapes", "triangles", "build_ms", "render_ms",
-                                                   "rays_per_s"});
+  CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "camera", "screen", "accel", "threads",
+                                                  "threads_requested", "shapes", "triangles", "build_ms", "render_ms",
+                                                  "rays_per_s"});
   // As scene file lines: the quaternion is written as q W X Y Z, the screen is the image's.
   CHECK(json.at("camera") == "camera 0.5 -6.6 2.6 0.32 q 0.9 0.1 0 -0.25");
   CHECK(json.at("screen") == "screen 80 60");
   CHECK(json.at("scene") == "scenes/a \"quoted\" \\ name.scn");
   CHECK(json.at("accel") == "kdbvh");
-  for (const char* key : {"width", "height", "threads", "shapes", "triangles"}) {
+  for (const char* key : {"width", "height", "threads", "threads_requested", "shapes", "triangles"}) {
     INFO(key);
     CHECK(json.at(key).is_number_integer());
   }
   CHECK(json.at("width") == 80);
   CHECK(json.at("height") == 60);
   CHECK(json.at("threads") == 3);
+  CHECK(json.at("threads_requested") == 5);
   CHECK(json.at("shapes") == 7);
   CHECK(json.at("triangles") == 4);
   CHECK(json.at("build_ms") == 1.25);

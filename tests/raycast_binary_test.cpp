@@ -218,6 +218,22 @@ TEST_CASE("raycast: a camera quaternion of norm squared 0 or 1e200 exits 2 namin
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --write: --threads beyond the image's rows says what it uses, and render.json records both",
+          "[e2e][threads]") {
+  // 80x60 pixels are 60 rows, and a thread's smallest share is a row: 60 threads of the 1000.
+  const fs::path dir = fresh_dir("threads");
+  write_text(dir / "sphere.scn", "screen 80 60\ncamera 0 0 0 0.4\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 -7 1.5\n");
+  const RunResult run = run_raycast(
+      "'" + (dir / "sphere.scn").string() + "' --threads 1000 --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.err, Catch::StartsWith("raycast: --threads 1000: using 60 threads, one per row of the image"));
+  const nlohmann::json json = nlohmann::json::parse(read_text(dir / "out" / "render.json"));
+  CHECK(json.at("threads") == 60);
+  CHECK(json.at("threads_requested") == 1000);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast: a mesh given as the scene exits 2 at once with one line, no warnings", "[e2e][errors]") {
   // Read as a scene, the bunny drew a warning for each of its 35,339 kinds of line first.
   const fs::path dir = fresh_dir("mesh_as_scene");

@@ -1,8 +1,10 @@
 // raycast: options -> scene -> window, files or timing table.
-#include <cstdio>
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <optional>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -10,9 +12,10 @@
 #include "app/fly.h"
 #include "app/headless_run.h"
 #include "app/options.h"
+#include "app/thread_note.h"
 #include "core/image_memory.h"
-#include "viewer/glut_window.h"
 #include "scene/scene_file.h"
+#include "viewer/glut_window.h"
 
 namespace {
 
@@ -66,6 +69,9 @@ int main(int argc, char* argv[]) {
       std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());
     }
     if (options.camera) scene.camera = *options.camera;
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    if (const std::optional<std::string> note = thread_note(options.threads, image_size(options, scene).height, cores))
+      std::fprintf(stderr, "raycast: %s\n", note->c_str());
     // Refused before a buffer is allocated, rather than failing halfway through a render.
     if (const std::optional<std::uint64_t> available = available_memory_bytes()) {
       if (const std::optional<std::string> too_big = image_too_big(image_size(options, scene), *available)) {

@@ -39,6 +39,7 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   json["screen"] = screen_line(width, height);
   json["accel"] = accel_name(record.accel);
   json["threads"] = record.stats.threads;
+  json["threads_requested"] = record.stats.threads_requested;
   json["shapes"] = record.shapes;
   json["triangles"] = record.triangles;
   json["build_ms"] = record.build_ms;

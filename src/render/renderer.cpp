@@ -83,6 +83,8 @@ int resolve_thread_count(int requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+int pass_threads(int requested, int rows) { return std::min(resolve_thread_count(requested), std::max(1, rows)); }
+
 RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
                    Frame& frame, const RenderOptions& options) {
   const Stopwatch pass;
@@ -96,7 +98,8 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   std::atomic<int> rows_done{0};
   std::atomic<long long> rays{0};
   RenderStats stats;
-  stats.threads = std::min(resolve_thread_count(options.threads), std::max(1, rows_total));
+  stats.threads = pass_threads(options.threads, rows_total);
+  stats.threads_requested = resolve_thread_count(options.threads);
   const std::function<void()> worker = [&] {
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {

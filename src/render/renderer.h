@@ -26,10 +26,11 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  double render_ms = 0;    // wall-clock time of the pass
-  long long rays = 0;      // primary rays traced
-  int threads = 0;         // worker threads actually used
-  bool cancelled = false;  // true if the pass stopped early; the frame is then incomplete
+  double render_ms = 0;       // wall-clock time of the pass
+  long long rays = 0;         // primary rays traced
+  int threads = 0;            // worker threads actually used (pass_threads)
+  int threads_requested = 0;  // what RenderOptions::threads stood for (resolve_thread_count)
+  bool cancelled = false;     // true if the pass stopped early; the frame is then incomplete
 };
 
 double rays_per_second(const RenderStats& stats);  // 0 for a pass that took no time
@@ -42,5 +43,9 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
 
 // The thread count a RenderOptions::threads value stands for.
 int resolve_thread_count(int requested);
+
+// The threads a pass of rows rows (of pixels, or of a preview's blocks) runs on: as many as
+// requested stands for, but no more than the rows, since a thread's smallest share is one row.
+int pass_threads(int requested, int rows);
 
 }  // namespace raycast
