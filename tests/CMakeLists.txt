@@ -9,7 +9,7 @@ add_executable(raycast_tests test_main.cpp
   camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
   distinct_vertices_test.cpp
   # what the renderer writes: render.json and the timing JSON; the timing's estimate and cancel
-  json_output_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
+  json_output_test.cpp file_name_text_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
   # output folders: replaced whole or not at all (OutputFolder, and the binary on a full disk and under kills)
   output_folder_test.cpp output_folder_e2e_test.cpp
   # the application: keys, render jobs, the session, the display

@@ -62,7 +62,7 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   // As scene file lines: the quaternion is written as q W X Y Z, the screen is the image's.
   CHECK(json.at("camera") == "camera 0.5 -6.6 2.6 0.32 q 0.9 0.1 0 -0.25");
   CHECK(json.at("screen") == "screen 80 60");
-  CHECK(json.at("scene") == "scenes/a \"quoted\" \\ name.scn");
+  CHECK(json.at("scene") == "scenes/a \"quoted\" \\\\ name.scn");  // the backslash doubled (file_name_text)
   CHECK(json.at("accel") == "kdbvh");
   for (const char* key : {"width", "height", "threads", "threads_requested", "shapes", "triangles"}) {
     INFO(key);
@@ -137,12 +137,15 @@ TEST_CASE("render.json: doubles are the shortest text that reads back exactly", 
   CHECK(render_json(record, 80, 60).find("\"build_ms\":1.25,") != std::string::npos);
 }
 
-TEST_CASE("render.json: a scene path that is not UTF-8 is written with U+FFFD, not thrown", "[json][render]") {
+TEST_CASE("render.json: a scene path that is not UTF-8 keeps every byte, the bad ones as hex escapes",
+          "[json][render]") {
   RenderRecord record = seven_shapes();
-  record.scene = "bad\xff.scn";
+  // 0xff never starts a UTF-8 sequence; "\xc3\xa9" is a well-formed e acute, kept as it is; the
+  // backslash is doubled so that a name holding "\x41" itself cannot be mistaken for an escape.
+  record.scene = "bad\xff \xc3\xa9 \\x41.scn";
   std::string text;
   REQUIRE_NOTHROW(text = render_json(record, 80, 60));
-  CHECK(ordered_json::parse(text).at("scene") == "bad\xef\xbf\xbd.scn");
+  CHECK(ordered_json::parse(text).at("scene") == "bad\\xff \xc3\xa9 \\\\x41.scn");
 }
 
 TEST_CASE("timing JSON: every key in order, with averages, medians and the speed-up by hand", "[json][timing]") {

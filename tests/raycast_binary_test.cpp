@@ -270,6 +270,33 @@ TEST_CASE("raycast: past 20 warnings stderr counts the rest, and the summary lin
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --write: a scene file name that is not UTF-8 can be read back from render.json", "[e2e][json]") {
+  const fs::path dir = fresh_dir("latin1_name");
+  const std::string name = "sc\xe8ne \\ 1.scn";  // Latin-1 e grave, not UTF-8, and a backslash
+  write_text(dir / name, "screen 8 6\ncamera 0 0 5 0.5\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n");
+  const RunResult run =
+      run_raycast("'" + (dir / name).string() + "' --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::string scene = nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("scene");
+  CHECK(scene == (dir / "sc\\xe8ne \\\\ 1.scn").string());
+  // The README's rule backwards: "\\" is a backslash, "\xNN" the byte NN.
+  std::string bytes;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (scene[i] != '\\') {
+      bytes += scene[i];
+    } else if (scene[++i] == '\\') {
+      bytes += '\\';
+    } else {
+      bytes += char(std::stoi(scene.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    }
+  }
+  CHECK(bytes == (dir / name).string());
+  CHECK(fs::exists(bytes));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --help lists every option", "[e2e][options]") {
   const fs::path dir = fresh_dir("help");
   const RunResult help = run_raycast("--help", dir);

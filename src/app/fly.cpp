@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "core/file_name_text.h"
 #include "core/json_text.h"
 #include "core/statistics.h"
 #include "core/stopwatch.h"
@@ -46,7 +47,7 @@ int run_fly(const Scene& scene, const Options& options) {
   const double fps = median_ms > 0 ? 1000.0 / median_ms : 0;
   if (options.json) {
     Json json;
-    json["scene"] = scene.path;
+    json["scene"] = file_name_text(scene.path);
     json["accel"] = accel_name(options.accel);
     json["width"] = size.width;
     json["height"] = size.height;

@@ -11,7 +11,8 @@ namespace raycast {
 
 using Json = nlohmann::ordered_json;
 
-// A scene path need not be UTF-8; its bad bytes become U+FFFD rather than an exception thrown
+// File names go in through file_name_text (core/file_name_text.h), which keeps every byte; any
+// other text that is not UTF-8 gets U+FFFD for its bad bytes rather than an exception thrown
 // halfway through writing results.
 inline std::string json_text(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
 

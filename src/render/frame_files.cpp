@@ -1,5 +1,6 @@
 #include "render/frame_files.h"
 
+#include "core/file_name_text.h"
 #include "core/image_io.h"
 #include "core/json_text.h"
 #include "scene/camera_line.h"
@@ -31,7 +32,7 @@ RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind a
 
 std::string render_json(const RenderRecord& record, int width, int height) {
   Json json;
-  json["scene"] = record.scene;
+  json["scene"] = file_name_text(record.scene);
   json["width"] = width;
   json["height"] = height;
   // As scene file lines, so that a view found in the window can be pasted back or given to --camera.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/file_name_text.h"
 #include "core/json_text.h"
 
 namespace raycast {
@@ -104,7 +105,7 @@ std::string timing_table(const TimingResult& r) {
 
 std::string timing_json(const TimingResult& r) {
   Json json;
-  json["scene"] = r.scene;
+  json["scene"] = file_name_text(r.scene);
   json["width"] = r.width;
   json["height"] = r.height;
   json["threads"] = r.threads;
