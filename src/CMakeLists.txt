@@ -5,11 +5,11 @@
 # library of its own because the fuzz targets (tests/fuzz) need only this much, and their clang
 # build then compiles no accelerator or renderer.
 add_library(raycast_scene STATIC
-  core/atomic_file.cpp core/folder_journal.cpp core/folder_lock.cpp core/numbered_folder.cpp core/output_folder.cpp
-  core/writer_lease.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp
-  core/parse_number.cpp core/statistics.cpp
+  core/atomic_file.cpp core/file_name_text.cpp core/folder_journal.cpp core/folder_lock.cpp core/numbered_folder.cpp
+  core/output_folder.cpp core/writer_lease.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp
+  core/option_suggestion.cpp core/parse_number.cpp core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
-  scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)
+  scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/not_a_scene.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)
 target_include_directories(raycast_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # nlohmann-json is public: core/json_text.h, which app and bench write their JSON with, includes it.
 target_link_libraries(raycast_scene PUBLIC raycast_options Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -68,7 +68,7 @@ add_library(raycast_viewer STATIC viewer/glut_window.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_session raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
-add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
+add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/thread_note.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
 target_link_libraries(raycast_app PUBLIC raycast_viewer PRIVATE CLI11::CLI11)
 
 add_executable(raycast app/main.cpp)

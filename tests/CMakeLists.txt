@@ -9,14 +9,14 @@ add_executable(raycast_tests test_main.cpp
   camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
   distinct_vertices_test.cpp
   # what the renderer writes: render.json and the timing JSON; the timing's estimate and cancel
-  json_output_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
+  json_output_test.cpp file_name_text_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
   # output folders: replaced whole or not at all (OutputFolder, and the binary on a full disk and under kills)
   output_folder_test.cpp output_folder_e2e_test.cpp
   # the application: keys, render jobs, the session, the display
   key_table_test.cpp overlay_text_test.cpp box_lines_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp viewer_session_test.cpp display_test.cpp
   glew_osmesa_test.cpp
   # the command lines of both programs, and the real binaries
-  options_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
+  options_test.cpp thread_note_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
   # the benchmark's measurements: the sweep, memory, thread scaling
   sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -116,6 +118,30 @@ TEST_CASE("raycast --write: the PNGs are the 8-bit mappings of the PFMs", "[e2e]
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --write: --depth-range -1e308 1e308 shows every hit mid-grey, not black", "[e2e]") {
+  // FAR - NEAR = 2e308 overflows a double; the grey of any small t is 1e308 / 2e308 = 0.5, and
+  // 0.5 * 255 = 127.5 rounds to 128.
+  const fs::path dir = fresh_dir("wide_depth");
+  write_text(dir / "sphere.scn", "screen 16 12\ncamera 0 0 0 0.4\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 -7 1.5\n");
+  const RunResult run = run_raycast("'" + (dir / "sphere.scn").string() +
+                                        "' --depth-range -1e308 1e308 --quiet --write '" + (dir / "out").string() + "'",
+                                    dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const FloatImage depth = read_pfm((dir / "out" / "depth.pfm").string());
+  const ByteImage png = read_png((dir / "out" / "depth.png").string());
+  int hits = 0;
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      if (depth.values[std::size_t(y) * 16 + x] == 0.0f) continue;
+      ++hits;
+      CHECK(png.values[(std::size_t(11 - y) * 16 + x) * 3] == 128);
+    }
+  }
+  CHECK(hits > 0);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --write: linear and kdbvh, one thread or three, give identical images", "[e2e][accel]") {
   const fs::path dir = fresh_dir("agree");
   const std::vector<std::string> runs = {"--accel kdbvh --threads 1", "--accel kdbvh --threads 3",
@@ -169,6 +195,105 @@ TEST_CASE("raycast --write: a mesh file Assimp aborts on exits 2 naming the scen
   CHECK(run.err.find("scene.scn:3: mesh: cannot read mesh") != std::string::npos);
   CHECK(run.err.find("the reader (Assimp) failed: it aborted") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: a camera quaternion of norm squared 0 or 1e200 exits 2 naming the line or --camera",
+          "[e2e][errors]") {
+  const fs::path dir = fresh_dir("bad_quaternion");
+  for (const std::string q : {"q 0 0 0 0", "q 1e-200 0 0 0", "q 1e100 0 0 0"}) {
+    CAPTURE(q);
+    const std::string scene = (dir / "turned.scn").string();
+    write_text(scene, "screen 8 6\ncamera 0 0 5 0.5 " + q + "\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n");
+    const RunResult file = run_raycast("'" + scene + "' --write '" + (dir / "out").string() + "'", dir);
+    CHECK(file.status == 2);  // an error without --strict
+    CHECK_THAT(file.err, Catch::Contains(scene + ":2: camera: expected an orientation whose quaternion"));
+    CHECK_FALSE(fs::exists(dir / "out"));
+    const RunResult option =
+        run_raycast("--camera '0 -6 2 0.3 " + q + "' --write '" + (dir / "out").string() + "'", dir);
+    CHECK(option.status == 2);
+    CHECK_THAT(option.err, Catch::StartsWith("raycast: --camera: expected an orientation whose quaternion"));
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: --threads beyond the image's rows says what it uses, and render.json records both",
+          "[e2e][threads]") {
+  // 80x60 pixels are 60 rows, and a thread's smallest share is a row: 60 threads of the 1000.
+  const fs::path dir = fresh_dir("threads");
+  write_text(dir / "sphere.scn", "screen 80 60\ncamera 0 0 0 0.4\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 -7 1.5\n");
+  const RunResult run = run_raycast(
+      "'" + (dir / "sphere.scn").string() + "' --threads 1000 --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.err, Catch::StartsWith("raycast: --threads 1000: using 60 threads, one per row of the image"));
+  const nlohmann::json json = nlohmann::json::parse(read_text(dir / "out" / "render.json"));
+  CHECK(json.at("threads") == 60);
+  CHECK(json.at("threads_requested") == 1000);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: a mesh given as the scene exits 2 at once with one line, no warnings", "[e2e][errors]") {
+  // Read as a scene, the bunny drew a warning for each of its 35,339 kinds of line first.
+  const fs::path dir = fresh_dir("mesh_as_scene");
+  const std::string bunny = RAYCAST_SOURCE_DIR "/scenes/bunny.ply";
+  const RunResult run = run_raycast("'" + bunny + "' --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 2);
+  CHECK(run.err == "raycast: " + bunny +
+                       ": this looks like a mesh file, not a scene: its first line is 'ply', the start "
+                       "of a PLY file; to draw it, name it in a scene file after a camera line, as "
+                       "in: mesh \"" +
+                       bunny + "\" 0 0 0 1\n");
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast: past 20 warnings stderr counts the rest, and the summary line still comes last",
+          "[e2e][errors][warnings]") {
+  const fs::path dir = fresh_dir("many_warnings");
+  std::string text = "screen 8 6\ncamera 0 0 5 0.5\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n";
+  for (int i = 0; i < 30; ++i) text += "unknown" + std::to_string(i) + " 1\n";  // 30 kinds: a warning each
+  write_text(dir / "many.scn", text);
+  const RunResult run =
+      run_raycast("'" + (dir / "many.scn").string() + "' --quiet --write '" + (dir / "out").string() + "'", dir);
+  CHECK(run.status == 0);
+  std::vector<std::string> lines;
+  std::istringstream err(run.err);
+  for (std::string line; std::getline(err, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 22);  // 20 warnings, the count of the other 10, the summary of all 30
+  CHECK_THAT(lines[19],
+             Catch::StartsWith("warning: " + (dir / "many.scn").string() + ":24: unknown command 'unknown19'"));
+  CHECK(lines[20] == "warning: ... and 10 more warnings");
+  CHECK(lines[21] ==
+        "raycast: 30 warnings in " + (dir / "many.scn").string() + ": the picture may not be what the file means");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: a scene file name that is not UTF-8 can be read back from render.json", "[e2e][json]") {
+  const fs::path dir = fresh_dir("latin1_name");
+  const std::string name = "sc\xe8ne \\ 1.scn";  // Latin-1 e grave, not UTF-8, and a backslash
+  write_text(dir / name, "screen 8 6\ncamera 0 0 5 0.5\nbrdf 1 1 1 0 0 0 1\nsphere 0 0 0 1\n");
+  const RunResult run =
+      run_raycast("'" + (dir / name).string() + "' --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const std::string scene = nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("scene");
+  CHECK(scene == (dir / "sc\\xe8ne \\\\ 1.scn").string());
+  // The README's rule backwards: "\\" is a backslash, "\xNN" the byte NN.
+  std::string bytes;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (scene[i] != '\\') {
+      bytes += scene[i];
+    } else if (scene[++i] == '\\') {
+      bytes += '\\';
+    } else {
+      bytes += char(std::stoi(scene.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    }
+  }
+  CHECK(bytes == (dir / name).string());
+  CHECK(fs::exists(bytes));
   fs::remove_all(dir);
 }
 

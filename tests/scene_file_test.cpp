@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/line_reader.h"
 #include "scene/scene_file.h"
 
 namespace {
@@ -366,6 +367,76 @@ TEST_CASE("Scene file: a bad orientation is an error at its line", "[scene][scen
   REQUIRE_THROWS_WITH(file.load(), StartsWith(file.path + ":2: camera: ") && Contains("'w'"));
 }
 
+TEST_CASE("Scene file: a camera or mesh quaternion of unusable size is an error at its line, not a warning",
+          "[scene][scene_file]") {
+  for (const std::string q : {"q 0 0 0 0", "q 1e-200 0 0 0", "q 1e100 0 0 0"}) {
+    CAPTURE(q);
+    SceneText camera("screen 10 10\ncamera 0 0 5 0.5 " + q + "\n");
+    REQUIRE_THROWS_WITH(camera.load(),
+                        StartsWith(camera.path + ":2: camera: expected an orientation whose quaternion"));
+    CHECK(camera.warnings.empty());
+    SceneText mesh(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 1 " + q + "\n");
+    REQUIRE_THROWS_WITH(mesh.load(), StartsWith(mesh.path + ":2: mesh: expected an orientation whose quaternion"));
+  }
+}
+
+TEST_CASE("Scene file: a mesh given as the scene is refused at once, with the scene line that draws it",
+          "[scene][scene_file][not_a_scene]") {
+  // The bunny drew 35,339 warnings before its one error; a refusal comes without any.
+  std::vector<std::string> warnings;
+  const std::string bunny = RAYCAST_SOURCE_DIR "/scenes/bunny.ply";
+  REQUIRE_THROWS_WITH(raycast::load_scene(bunny, warnings),
+                      bunny +
+                          ": this looks like a mesh file, not a scene: its first line is 'ply', the start of a PLY "
+                          "file; to draw it, name it in a scene file after a camera line, as in: mesh \"" +
+                          bunny + "\" 0 0 0 1");
+  CHECK(warnings.empty());
+  const std::string obj = kData + "/tetrahedron.obj";
+  REQUIRE_THROWS_WITH(raycast::load_scene(obj, warnings),
+                      StartsWith(obj + ": this looks like a mesh file, not a scene: 8 of its first 8 command lines "
+                                       "are OBJ statements") &&
+                          Contains("mesh \"" + obj + "\" 0 0 0 1"));
+  const std::string x = RAYCAST_SOURCE_DIR "/scenes/cube.x";
+  REQUIRE_THROWS_WITH(raycast::load_scene(x, warnings), StartsWith(x + ": this looks like a mesh file, not a scene: "
+                                                                       "it starts with 'xof '"));
+  SceneText crlf("ply\r\nformat ascii 1.0\r\n");
+  REQUIRE_THROWS_WITH(crlf.load(), StartsWith(crlf.path + ": this looks like a mesh file"));
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("Scene file: a binary file, or one whose lines mostly start with no word, is refused at once",
+          "[scene][scene_file][not_a_scene]") {
+  std::mt19937 random(7);
+  std::string bytes(1 << 20, '\0');
+  for (char& c : bytes) c = char(random() & 0xff);
+  const std::size_t first_nul = bytes.find('\0');
+  SceneText binary(kCamera + bytes);
+  REQUIRE_THROWS_WITH(binary.load(), binary.path + ": this looks like a binary file, not a scene: byte " +
+                                         std::to_string(kCamera.size() + first_nul + 1) +
+                                         " is a NUL, which a text file does not hold");
+  CHECK(binary.warnings.empty());
+  // Lines 1 and 3 start with numbers, line 2 with a word: 2 of 3, and no scene command.
+  SceneText numbers("1 2 3\nfrobnicate\n-4.5 6\n");
+  REQUIRE_THROWS_WITH(numbers.load(), numbers.path +
+                                          ": this does not look like a scene file: 2 of its first 3 command "
+                                          "lines start with no command word (line 1: '1') and none is a "
+                                          "scene command (screen, camera, sphere, ...)");
+  // Any scene command among the first lines, and the file is read as a scene, oddities and all.
+  SceneText odd("1 2 3\n-4.5 6\n" + kCamera);
+  CHECK_NOTHROW(odd.load());
+  CHECK(odd.warnings.size() == 2);
+}
+
+TEST_CASE("Scene file: every scene of the repository still loads", "[scene][scene_file][not_a_scene]") {
+  const std::string root = RAYCAST_SOURCE_DIR;
+  for (const std::string& path :
+       {root + "/scenes/testscene.scn", root + "/scenes/bunny_closeup.scn", kData + "/tetra_scene.scn"}) {
+    CAPTURE(path);
+    std::vector<std::string> warnings;
+    CHECK_NOTHROW(raycast::load_scene(path, warnings));
+  }
+}
+
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
   const std::string missing = kData + "/no_such_scene.scn";
@@ -411,6 +482,54 @@ TEST_CASE("Scene file: a mesh path resolves beside the scene file first, then in
   fs::remove(folder.path() / "m.obj");
   REQUIRE_THROWS_WITH(raycast::load_scene(scene_path, warnings),
                       StartsWith(scene_path + ":3: mesh: ") && Contains("'m.obj'"));
+}
+
+TEST_CASE("Scene file: a quoted mesh path may hold spaces, and escaped quotes and backslashes",
+          "[scene][scene_file][mesh]") {
+  TempFolder folder;
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  folder.write("path with spaces.obj", triangle);
+  folder.write("a \"quoted\" \\ name.obj", triangle);
+  std::vector<std::string> warnings;
+  const std::string spaces = folder.write("spaces.scn", kCamera + kBrdf + "mesh \"path with spaces.obj\" 0 0 0 1\n");
+  CHECK(raycast::load_scene(spaces, warnings).triangle_count == 1);
+  const std::string escaped =
+      folder.write("escaped.scn", kCamera + kBrdf + "mesh \"a \\\"quoted\\\" \\\\ name.obj\" 0 0 0 1 x 90\n");
+  CHECK(raycast::load_scene(escaped, warnings).triangle_count == 1);
+  // What quoted_file_name writes, the reader reads back.
+  const std::string written = folder.write(
+      "written.scn", kCamera + kBrdf + "mesh " + raycast::quoted_file_name("a \"quoted\" \\ name.obj") + " 0 0 0 1\n");
+  CHECK(raycast::load_scene(written, warnings).triangle_count == 1);
+  CHECK(warnings.empty());
+  // Unquoted names are read as before: up to the white space, a backslash an ordinary byte.
+  folder.write("back\\slash.obj", triangle);
+  const std::string plain = folder.write("plain.scn", kCamera + kBrdf + "mesh back\\slash.obj 0 0 0 1\n");
+  CHECK(raycast::load_scene(plain, warnings).triangle_count == 1);
+}
+
+TEST_CASE("Scene file: a badly quoted mesh path is an error at its line saying what is wrong",
+          "[scene][scene_file][mesh]") {
+  SceneText open_quote(kCamera + "mesh \"never closed.obj 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(open_quote.load(), open_quote.path +
+                                             ":2: mesh: expected a closing quote after the file name "
+                                             "'\"never closed.obj 0 0 0 1'");
+  SceneText glued(kCamera + "mesh \"a b\"c 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(glued.load(), StartsWith(glued.path + ":2: mesh: expected white space after the closing quote"));
+  SceneText escape(kCamera + "mesh \"a\\nb.obj\" 0 0 0 1\n");
+  REQUIRE_THROWS_WITH(escape.load(), StartsWith(escape.path + ":2: mesh: expected \\\" or \\\\ after a backslash"));
+  SceneText short_line(kCamera + "mesh \"a b.obj\" 0 0 0\n");
+  REQUIRE_THROWS_WITH(short_line.load(), short_line.path + ":2: mesh: expected a file name and 4 numbers, found 4");
+}
+
+TEST_CASE("Scene file: a mesh path that is a loop of symbolic links says so", "[scene][scene_file][mesh]") {
+  TempFolder folder;
+  fs::create_symlink("loop2.obj", folder.path() / "loop1.obj");
+  fs::create_symlink("loop1.obj", folder.path() / "loop2.obj");
+  const std::string scene = folder.write("loop.scn", kCamera + "mesh loop1.obj 0 0 0 1\n");
+  std::vector<std::string> warnings;
+  REQUIRE_THROWS_WITH(raycast::load_scene(scene, warnings), scene + ":2: mesh: cannot read mesh '" +
+                                                                (folder.path() / "loop1.obj").string() +
+                                                                "': Too many levels of symbolic links");
 }
 
 TEST_CASE("Scene file: a mesh command naming a file that is not a mesh is an error at its line",
@@ -543,4 +662,23 @@ TEST_CASE("Scene file: the same kind of warning on many lines is one warning lis
   CHECK(file.warnings[0] == file.path + ":3,4,5,6,7,8,9,10,11,12,...: sphere: ignored extra values '0' " +
                                 "(and the like on 12 more lines)");
   CHECK_THAT(file.warnings[1], StartsWith(file.path + ":16: sphere: read '2.5x' as 2.5"));
+}
+
+TEST_CASE("Scene file: past 20 warnings only their count is printed, so the line after them stays in sight",
+          "[scene][scene_file][warnings]") {
+  std::vector<std::string> warnings;
+  for (int i = 1; i <= 25; ++i)
+    warnings.push_back("s.scn:" + std::to_string(i) + ": unknown command 'x" + std::to_string(i) + "' skipped");
+  std::string expected;
+  for (int i = 1; i <= 20; ++i) expected += "warning: " + warnings[i - 1] + "\n";
+  CHECK(raycast::warning_lines(warnings, false) == expected + "warning: ... and 5 more warnings\n");
+  CHECK_THAT(raycast::warning_lines(warnings, true),
+             StartsWith("raycast: error (--strict): s.scn:1: ") &&
+                 Contains("\nraycast: error (--strict): s.scn:20: ") &&
+                 Catch::EndsWith("\nraycast: error (--strict): ... and 5 more warnings\n") && !Contains("s.scn:21:"));
+  warnings.resize(21);
+  CHECK_THAT(raycast::warning_lines(warnings, false),
+             Catch::EndsWith("s.scn:20: unknown command 'x20' skipped\nwarning: ... and 1 more warning\n"));
+  warnings.resize(20);
+  CHECK(raycast::warning_lines(warnings, false) == expected);
 }

@@ -12,9 +12,10 @@
 
 #include "core/image_size.h"
 #include "scene/camera_line.h"
-#include "scene/mesh_loader.h"
-#include "scene/orientation.h"
 #include "scene/line_reader.h"
+#include "scene/mesh_loader.h"
+#include "scene/not_a_scene.h"
+#include "scene/orientation.h"
 #include "scene/warning_tally.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
@@ -37,6 +38,7 @@ class SceneReader {
 
  private:
   using Command = void (SceneReader::*)(LineReader&);
+  static const std::map<std::string, Command>& commands();  // the format's commands by name
 
   void read_line(const std::string& text, std::size_t line);
   void note_unknown(const std::string& name, std::size_t line);
@@ -55,7 +57,7 @@ class SceneReader {
   std::size_t current_material(const LineReader& reader);
   void add_shape(std::unique_ptr<Shape> shape, const LineReader& reader);
   void skip_degenerate(const std::string& kind, std::size_t count, std::size_t line);
-  std::optional<fs::path> resolve(const std::string& file) const;
+  std::optional<fs::path> resolve(const std::string& file, const LineReader& reader) const;
 
   Scene scene_;
   std::vector<std::string>& warnings_;
@@ -98,6 +100,15 @@ Scene SceneReader::read() {
   if (!in)
     throw SceneError(path + ": cannot open the scene file: " + (errno != 0 ? std::strerror(errno) : "it cannot be read"));
 
+  // A mesh or a binary file is refused before its lines draw thousands of warnings.
+  std::string head(kSceneHeadBytes, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  const auto is_command = [](const std::string& word) { return commands().count(word) > 0; };
+  if (const std::optional<std::string> refused = not_a_scene(path, head, is_command)) throw SceneError(*refused);
+  in.clear();
+  in.seekg(0);
+
   std::string text;
   std::size_t line = 0;
   while (std::getline(in, text)) read_line(text, ++line);
@@ -106,16 +117,20 @@ Scene SceneReader::read() {
   return std::move(scene_);
 }
 
-void SceneReader::read_line(const std::string& text, std::size_t line) {
+const std::map<std::string, SceneReader::Command>& SceneReader::commands() {
   static const std::map<std::string, Command> kCommands = {
       {"screen", &SceneReader::screen}, {"camera", &SceneReader::camera},     {"ambient", &SceneReader::ambient},
       {"brdf", &SceneReader::brdf},     {"light", &SceneReader::light},       {"sphere", &SceneReader::sphere},
       {"box", &SceneReader::box},       {"cylinder", &SceneReader::cylinder}, {"mesh", &SceneReader::mesh},
   };
+  return kCommands;
+}
+
+void SceneReader::read_line(const std::string& text, std::size_t line) {
   std::vector<std::string> tokens = split_tokens(text);
   if (tokens.empty() || tokens[0][0] == '#') return;
-  const auto command = kCommands.find(tokens[0]);
-  if (command == kCommands.end()) {
+  const auto command = commands().find(tokens[0]);
+  if (command == commands().end()) {
     note_unknown(tokens[0], line);
     return;
   }
@@ -179,7 +194,7 @@ void SceneReader::brdf(LineReader& reader) {
     material.ior = reader.next_float("ior");
   }
   // A file name may start with a digit ("8ball.png"); only a token that is all number is not one.
-  if (!reader.at_end() && !reader.next_is_whole_number()) material.texture = reader.next_word();
+  if (!reader.at_end() && !reader.next_is_whole_number()) material.texture = reader.next_file_name();
   reader.ignore_rest();
   material_ = scene_.materials.size();
   scene_.materials.push_back(material);
@@ -233,8 +248,11 @@ void SceneReader::cylinder(LineReader& reader) {
 }
 
 void SceneReader::mesh(LineReader& reader) {
-  reader.require(5, "a file name and 4 numbers");
-  const std::string file = reader.next_word();
+  reader.require(1, "a file name and 4 numbers");
+  // The name first: an unclosed quote takes the rest of the line, and saying so is clearer than a count.
+  const std::string file = reader.next_file_name();
+  if (reader.remaining() < 4)
+    reader.fail("expected a file name and 4 numbers, found " + std::to_string(reader.remaining() + 1));
   // A NUL byte would silently cut the name short when it reaches the file system.
   if (file.find('\0') != std::string::npos) reader.fail("expected a file name, found " + quoted(file));
   const Vec3 translation = reader.next_vec3("translation");
@@ -247,7 +265,7 @@ void SceneReader::mesh(LineReader& reader) {
   world_from_file.scale(scale);
   world_from_file.rotate(orientation.toRotationMatrix());
 
-  const std::optional<fs::path> found = resolve(file);
+  const std::optional<fs::path> found = resolve(file, reader);
   if (!found) {
     reader.fail("expected a mesh file, found no " + quoted(file) +
                 " beside the scene file or in the current directory");
@@ -291,15 +309,20 @@ void SceneReader::skip_degenerate(const std::string& kind, std::size_t count, st
 }
 
 // Beside the scene file first, so a scene folder can be run from anywhere; then the
-// current directory, which older course files assume.
-std::optional<fs::path> SceneReader::resolve(const std::string& file) const {
+// current directory, which older course files assume. A place whose status cannot be read for
+// another reason than its absence (a loop of symbolic links, a folder without permission) is an
+// error naming that reason: "found no FILE" would send the user looking in the wrong place.
+std::optional<fs::path> SceneReader::resolve(const std::string& file, const LineReader& reader) const {
   const fs::path given(file);
-  std::error_code error;
-  if (!given.is_absolute()) {
-    const fs::path beside = folder_ / given;
-    if (fs::exists(beside, error)) return beside;
-  }
-  if (fs::exists(given, error)) return given;
+  const auto there = [&](const fs::path& place) {
+    std::error_code error;
+    if (fs::exists(place, error)) return true;
+    if (error && error != std::errc::no_such_file_or_directory && error != std::errc::not_a_directory)
+      reader.fail("cannot read mesh '" + place.string() + "': " + error.message());
+    return false;
+  };
+  if (!given.is_absolute() && there(folder_ / given)) return folder_ / given;
+  if (there(given)) return given;
   return std::nullopt;
 }
 
@@ -314,8 +337,13 @@ std::string warning_count_text(std::size_t warning_count) {
 }
 
 std::string warning_lines(const std::vector<std::string>& warnings, bool strict) {
+  const std::string prefix = strict ? "raycast: error (--strict): " : "warning: ";
+  const std::size_t shown = std::min(warnings.size(), kPrintedWarnings);
   std::string text;
-  for (const std::string& warning : warnings) text += (strict ? "raycast: error (--strict): " : "warning: ") + warning + "\n";
+  for (std::size_t i = 0; i < shown; ++i) text += prefix + warnings[i] + "\n";
+  const std::size_t more = warnings.size() - shown;
+  if (more > 0)
+    text += prefix + "... and " + std::to_string(more) + (more == 1 ? " more warning\n" : " more warnings\n");
   return text;
 }
 
