@@ -77,7 +77,7 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   CHECK(json.at("rays_per_s") == 19200.0);  // 4800 rays in a quarter of a second
 }
 
-TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per ray, null counts for Embree",
+TEST_CASE("render.json: a cost pass adds its time, the mean and largest tests and ns per ray, null counts for Embree",
           "[json][render][cost]") {
   RenderRecord record = seven_shapes();
   CostSummary cost;
@@ -89,11 +89,14 @@ TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per r
   cost.ns_max = 900;
   record.cost = cost;
   record.cost_counted = true;
+  record.cost_pass_ms = 750;
   const ordered_json json = ordered_json::parse(render_json(record, 80, 60));
   const std::vector<std::string> keys = keys_of(json);
-  const std::vector<std::string> cost_keys(keys.end() - 6, keys.end());
-  CHECK(cost_keys == std::vector<std::string>{"box_tests_per_ray", "shape_tests_per_ray", "box_tests_per_ray_max",
-                                              "shape_tests_per_ray_max", "ns_per_ray", "ns_per_ray_max"});
+  const std::vector<std::string> cost_keys(keys.end() - 7, keys.end());
+  CHECK(cost_keys == std::vector<std::string>{"cost_pass_ms", "box_tests_per_ray", "shape_tests_per_ray",
+                                              "box_tests_per_ray_max", "shape_tests_per_ray_max", "ns_per_ray",
+                                              "ns_per_ray_max"});
+  CHECK(json.at("cost_pass_ms") == 750.0);
   CHECK(json.at("box_tests_per_ray") == 12.5);
   CHECK(json.at("shape_tests_per_ray") == 1.25);
   CHECK(json.at("box_tests_per_ray_max") == 40);

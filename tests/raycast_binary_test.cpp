@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -355,5 +357,28 @@ TEST_CASE("raycast --write: cost.pfm holds each pixel's box tests, shape tests a
     const Rgb8 expected = turbo(std::log(cost.values[top_left] + cost.values[top_left + 1]) / std::log(1e5));
     CHECK((png.values[0] == expected[0] && png.values[1] == expected[1] && png.values[2] == expected[2]));
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --write: the summary line and render.json give the cost pass's time beside the render's",
+          "[e2e][cost]") {
+  const fs::path dir = fresh_dir("cost_pass_time");
+  write_text(dir / "two.scn", "screen 160 120\ncamera 0 0 0 0.4 q 1 0 0 0\nsphere 0 0 -7 1.5\nsphere 1 0 -9 1\n");
+  const auto started = std::chrono::steady_clock::now();
+  const RunResult run = run_raycast(
+      "'" + (dir / "two.scn").string() + "' --accel linear --threads 1 --write '" + (dir / "out").string() + "'", dir);
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  INFO(run.out << run.err);
+  REQUIRE(run.status == 0);
+  const nlohmann::json render = nlohmann::json::parse(read_text(dir / "out" / "render.json"));
+  const double render_ms = render.at("render_ms"), cost_pass_ms = render.at("cost_pass_ms");
+  CHECK(cost_pass_ms > 0);
+  // Both passes ran inside the process, one after the other: together no longer than its life.
+  CHECK(render.at("build_ms").get<double>() + render_ms + cost_pass_ms < wall_ms);
+  const std::size_t at = run.out.find(", cost pass ");
+  REQUIRE(at != std::string::npos);
+  double printed_ms = -1;
+  REQUIRE(std::sscanf(run.out.c_str() + at, ", cost pass %lf ms ->", &printed_ms) == 1);
+  CHECK(printed_ms == Approx(cost_pass_ms).margin(0.051));  // printed to a tenth of a millisecond
   fs::remove_all(dir);
 }

@@ -15,10 +15,12 @@ namespace {
 void report_written(const Scene& scene, const Options& options, const ImageSize& size, const RenderedFrame& result) {
   const RenderStats& stats = result.record.stats;
   if (!options.quiet)
-    std::printf("%s: %dx%d, %zu shapes, %s, build %.1f ms, render %.1f ms on %d threads (%.2f Mrays/s) -> %s\n",
-                scene.path.c_str(), size.width, size.height, scene.shapes.size(), accel_name(options.accel).c_str(),
-                result.record.build_ms, stats.render_ms, stats.threads, rays_per_second(stats) / 1e6,
-                options.write_dir->c_str());
+    std::printf(
+        "%s: %dx%d, %zu shapes, %s, build %.1f ms, render %.1f ms on %d threads (%.2f Mrays/s), "
+        "cost pass %.1f ms -> %s\n",
+        scene.path.c_str(), size.width, size.height, scene.shapes.size(), accel_name(options.accel).c_str(),
+        result.record.build_ms, stats.render_ms, stats.threads, rays_per_second(stats) / 1e6,
+        result.record.cost_pass_ms, options.write_dir->c_str());
 }
 
 }  // namespace

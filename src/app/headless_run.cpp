@@ -147,10 +147,11 @@ int run_headless(const Scene& scene, const Options& options, const std::string& 
     folder.commit();
 
     if (!options.quiet)
-      std::fprintf(stderr, "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms -> %s\n",
+      std::fprintf(stderr,
+                   "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms, cost pass %.1f ms -> %s\n",
                    context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), width, height,
                    image_mode_name(state.mode).c_str(), accel_name(state.accel).c_str(), result.record.stats.render_ms,
-                   dir.c_str());
+                   result.record.cost_pass_ms, dir.c_str());
   } catch (const GlError& error) {  // no context, or GLEW could not load it
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

@@ -24,11 +24,12 @@ RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind ac
   Frame measured;
   options.cost = true;
   options.progress = [&](int done, int total) { bar.update(double(done) / total, "measuring every ray (cost image)"); };
-  render(scene, camera, *built.structure, width, height, measured, options);
+  const RenderStats cost_stats = render(scene, camera, *built.structure, width, height, measured, options);
   result.frame.cost = std::move(measured.cost);
   result.frame.cost_counted = measured.cost_counted;
   result.record.cost = summarize_cost(result.frame);
   result.record.cost_counted = result.frame.cost_counted;
+  result.record.cost_pass_ms = cost_stats.render_ms;
   result.built = std::move(built);
   return result;
 }

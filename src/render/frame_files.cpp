@@ -47,6 +47,7 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   if (record.cost) {  // Embree cannot count: its counts are null, its time is there
     const CostSummary& cost = *record.cost;
     const auto counted = [&](auto value) { return record.cost_counted ? Json(value) : Json(nullptr); };
+    json["cost_pass_ms"] = record.cost_pass_ms;
     json["box_tests_per_ray"] = counted(cost.box_tests_mean);
     json["shape_tests_per_ray"] = counted(cost.shape_tests_mean);
     json["box_tests_per_ray_max"] = counted(cost.box_tests_max);

@@ -25,6 +25,9 @@ struct RenderRecord {
   RenderStats stats;           // the render itself
   std::optional<CostSummary> cost;  // tests and ns per ray, from a cost pass apart from the timed one
   bool cost_counted = false;        // cost holds test counts (Embree's holds times only)
+  // The cost pass's wall time: it runs after the timed pass and takes about three times as long,
+  // so a summary giving render_ms alone hides most of the wait.
+  double cost_pass_ms = 0;
 };
 
 RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms, const RenderStats& stats);
