@@ -67,7 +67,7 @@ add_library(raycast_viewer STATIC viewer/glut_window.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_session raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
-add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
+add_library(raycast_app STATIC app/options.cpp app/interrupt.cpp app/progress_bar.cpp app/render_once.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
 target_link_libraries(raycast_app PUBLIC raycast_viewer PRIVATE CLI11::CLI11)
 
 add_executable(raycast app/main.cpp)

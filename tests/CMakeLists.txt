@@ -16,7 +16,7 @@ add_executable(raycast_tests test_main.cpp
   key_table_test.cpp overlay_text_test.cpp box_lines_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp viewer_session_test.cpp display_test.cpp
   glew_osmesa_test.cpp
   # the command lines of both programs, and the real binaries
-  options_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
+  options_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp interrupt_e2e_test.cpp
   # the benchmark's measurements: the sweep, memory, thread scaling
   sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)

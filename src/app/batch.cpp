@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/interrupt.h"
 #include "app/progress_bar.h"
 #include "app/render_once.h"
 #include "core/atomic_file.h"
@@ -45,6 +46,7 @@ int print_timing(const Scene& scene, const Options& options) {
   TimingOptions timing_options;
   timing_options.passes = *options.time_passes;
   timing_options.threads = options.threads > 0 ? options.threads : 1;  // the course's table is single-threaded
+  timing_options.cancel = &interrupt_flag();
   TimingResult result;
   {
     ProgressBar bar(!options.quiet);
@@ -57,8 +59,16 @@ int print_timing(const Scene& scene, const Options& options) {
     const ImageSize size = image_size(options, scene);
     result = run_timing(scene, size.width, size.height, timing_options);
   }
+  if (result.cancelled && result.passes_done() == 0) {
+    std::fprintf(stderr, "raycast --time: interrupted before the first pass ended\n");
+    return kExitInterrupted;
+  }
+  // Interrupted, the passes that finished are still worth seeing, as after the window's `t` cancel.
   std::fputs((options.json ? timing_json(result) + "\n" : timing_table(result)).c_str(), stdout);
-  return 0;
+  if (!result.cancelled) return 0;
+  std::fprintf(stderr, "raycast --time: interrupted after %d pass%s\n", result.passes_done(),
+               result.passes_done() == 1 ? "" : "es");
+  return kExitInterrupted;
 }
 
 }  // namespace raycast

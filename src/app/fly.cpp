@@ -1,11 +1,15 @@
 #include "app/fly.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <thread>
 
+#include "app/interrupt.h"
+#include "app/progress_bar.h"
 #include "core/json_text.h"
 #include "core/statistics.h"
 #include "core/stopwatch.h"
@@ -14,6 +18,8 @@
 
 namespace raycast {
 namespace {
+
+constexpr double kBarIntervalMs = 50;  // how often the progress bar moves within a frame
 
 // The value below which fraction of the sorted values lie (nearest rank).
 double percentile(std::vector<double> values, double fraction) {
@@ -28,19 +34,39 @@ double percentile(std::vector<double> values, double fraction) {
 int run_fly(const Scene& scene, const Options& options) {
   const ImageSize size = image_size(options, scene);
   const int frames = *options.fly_frames;
+  const std::atomic<bool>& interrupted = interrupt_flag();
   const BuiltAccelerator built = build_accelerator(options.accel, scene.shapes);
   RenderJob job(options.threads);
   std::vector<double> frame_ms;  // from start() to the finished frame, as the window waits for it
   int threads = 0;
   const Vec3 centre = scene_centre(scene);
-  for (int frame = 0; frame < frames; ++frame) {
-    const Camera camera = orbit_camera(scene.camera, centre, frame, frames);
-    const Stopwatch clock;
-    job.start(scene, camera, *built.structure, size.width, size.height);
-    std::optional<PassResult> pass;
-    while (!(pass = job.take_finished())) std::this_thread::sleep_for(std::chrono::microseconds(100));
-    frame_ms.push_back(clock.elapsed_ms());
-    threads = pass->stats.threads;
+  {
+    ProgressBar bar(!options.quiet);
+    for (int frame = 0; frame < frames && !interrupted; ++frame) {
+      const Camera camera = orbit_camera(scene.camera, centre, frame, frames);
+      const Stopwatch clock;
+      job.start(scene, camera, *built.structure, size.width, size.height);
+      const std::string label = "frame " + std::to_string(frame + 1) + " of " + std::to_string(frames);
+      std::optional<PassResult> pass;
+      Stopwatch since_drawn;
+      while (!(pass = job.take_finished())) {
+        if (interrupted) job.cancel();                     // reported as a cancelled pass on the next take
+        if (since_drawn.elapsed_ms() >= kBarIntervalMs) {  // a terminal need not be written every 100 us
+          const double rows = double(job.rows_done()) / std::max(1, job.rows_total());
+          bar.update((frame + rows) / frames, label);
+          since_drawn = Stopwatch();
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
+      if (pass->stats.cancelled) break;  // a frame cut short is no frame time
+      frame_ms.push_back(clock.elapsed_ms());
+      threads = pass->stats.threads;
+      bar.update(double(frame + 1) / frames, label);
+    }
+  }
+  if (interrupted && frame_ms.empty()) {
+    std::fprintf(stderr, "raycast --fly: interrupted before the first frame ended\n");
+    return kExitInterrupted;
   }
   const double median_ms = median(frame_ms), p95_ms = percentile(frame_ms, 0.95);
   const double fps = median_ms > 0 ? 1000.0 / median_ms : 0;
@@ -51,7 +77,7 @@ int run_fly(const Scene& scene, const Options& options) {
     json["width"] = size.width;
     json["height"] = size.height;
     json["threads"] = threads;
-    json["frames"] = frames;
+    json["frames"] = frame_ms.size();  // the frames done: fewer than asked after a Ctrl-C
     json["build_ms"] = built.build_ms;
     json["frame_ms"] = frame_ms;
     json["median_ms"] = median_ms;
@@ -59,12 +85,16 @@ int run_fly(const Scene& scene, const Options& options) {
     json["median_fps"] = fps;
     std::printf("%s\n", json_text(json).c_str());
   } else {
-    std::printf("%s: %d frames of %dx%d on an orbit, %s, %d thread%s (build %.1f ms)\n"
-                "frame ms: median %.2f, 95th percentile %.2f; %.1f fps (median)\n",
-                scene.path.c_str(), frames, size.width, size.height, accel_name(options.accel).c_str(), threads,
-                threads == 1 ? "" : "s", built.build_ms, median_ms, p95_ms, fps);
+    std::printf(
+        "%s: %d frames of %dx%d on an orbit, %s, %d thread%s (build %.1f ms)\n"
+        "frame ms: median %.2f, 95th percentile %.2f; %.1f fps (median)\n",
+        scene.path.c_str(), int(frame_ms.size()), size.width, size.height, accel_name(options.accel).c_str(), threads,
+        threads == 1 ? "" : "s", built.build_ms, median_ms, p95_ms, fps);
   }
-  return 0;
+  if (!interrupted) return 0;
+  // What finished is still worth seeing: the statistics above are of the frames done.
+  std::fprintf(stderr, "raycast --fly: interrupted after %zu of %d frames\n", frame_ms.size(), frames);
+  return kExitInterrupted;
 }
 
 }  // namespace raycast
