@@ -5,7 +5,7 @@
 # library of its own because the fuzz targets (tests/fuzz) need only this much, and their clang
 # build then compiles no accelerator or renderer.
 add_library(raycast_scene STATIC
-  core/atomic_file.cpp core/numbered_folder.cpp core/output_folder.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
+  core/atomic_file.cpp core/numbered_folder.cpp core/output_folder.cpp core/image_io.cpp core/image_memory.cpp core/memory_available.cpp core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp
   core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
   scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)

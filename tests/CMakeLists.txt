@@ -6,7 +6,7 @@ add_executable(raycast_tests test_main.cpp
   image_io_test.cpp parse_number_test.cpp option_suggestion_test.cpp next_float_test.cpp
   sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp accelerator_test.cpp bvh_test.cpp traversal_counts_test.cpp traversal_reference_test.cpp
   # scene files and meshes
-  camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
+  camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp memory_available_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
   distinct_vertices_test.cpp
   # what the renderer writes: render.json and the timing JSON; the timing's estimate and cancel
   json_output_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
@@ -59,6 +59,11 @@ add_test(NAME report_reuses_only_current_builds
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_build_reuse_test.sh
                  ${PROJECT_SOURCE_DIR}/report/current_release_build)
 set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
+
+# The size guard in a real cgroup of 1 GB (systemd-run --user, or a delegated cgroup v2 folder);
+# skipped, saying why, where none can be made.
+add_test(NAME memory_limit_in_cgroup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit_test.sh $<TARGET_FILE:raycast>)
+set_tests_properties(memory_limit_in_cgroup PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 # The real window in an Xvfb server of its own (xdotool, xwd, ImageMagick); skipped, with a
 # message, where no X server can be started.

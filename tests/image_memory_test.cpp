@@ -6,19 +6,24 @@
 
 using namespace raycast;
 
-TEST_CASE("Image memory: 48 bytes a pixel, refused above what is available, with the estimate", "[image_size]") {
-  CHECK(image_bytes(ImageSize{400, 300}) == 400ull * 300 * 48);
-  CHECK(image_bytes(ImageSize{16384, 16384}) == 16384ull * 16384 * 48);  // 12.9 GB: no int overflow
-  CHECK_FALSE(image_too_big(ImageSize{400, 300}, 400ull * 300 * 48));   // exactly enough
-  const std::optional<std::string> refused = image_too_big(ImageSize{16384, 16384}, 8'000'000'000ull);
+TEST_CASE("Image memory: a path's bytes a pixel, refused above what is available, with the estimate and its source",
+          "[image_size][memory]") {
+  CHECK(image_bytes(ImageSize{400, 300}, 80) == 400ull * 300 * 80);
+  CHECK(image_bytes(ImageSize{16384, 16384}, 80) == 16384ull * 16384 * 80);  // 21.5 GB: no int overflow
+  CHECK_FALSE(image_too_big(ImageSize{400, 300}, 80, MemoryAvailable{400ull * 300 * 80, "x"}));  // exactly enough
+  const std::optional<std::string> refused = image_too_big(
+      ImageSize{6000, 6000}, 80, MemoryAvailable{1'000'000'000ull, "cgroup v2 /box's limit minus its usage"});
   REQUIRE(refused);
   CHECK(*refused ==
-        "a 16384x16384 image needs about 12.9 GB for its buffers (48 bytes a pixel), more than the 8.0 GB this machine "
-        "has available");
+        "a 6000x6000 image needs about 2.9 GB for its buffers (80 bytes a pixel), more than the 1.0 GB available "
+        "(cgroup v2 /box's limit minus its usage)");
 }
 
-TEST_CASE("Image memory: the machine's available memory is read and plausible", "[image_size]") {
-  const std::optional<std::uint64_t> available = available_memory_bytes();
-  REQUIRE(available);  // Linux always has MemAvailable
-  CHECK(*available > 16ull << 20);
+TEST_CASE("Image memory: each way of making an image counts at least the frame it renders into",
+          "[image_size][memory]") {
+  // A frame holds 29 bytes a pixel (diffuse, depth, normal, hit); --write and the window keep two.
+  for (const std::uint64_t bytes :
+       {kTimeBytesPerPixel, kFlyBytesPerPixel, kWriteBytesPerPixel, kHeadlessBytesPerPixel, kWindowBytesPerPixel})
+    CHECK(bytes >= 29);
+  CHECK(kHeadlessBytesPerPixel >= kWriteBytesPerPixel);  // --headless writes all that --write writes, and more
 }

@@ -33,6 +33,15 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   return settings;
 }
 
+// What the run that options ask for holds per pixel at its peak (core/image_memory.h).
+std::uint64_t peak_bytes_per_pixel(const raycast::Options& options) {
+  if (options.time_passes) return raycast::kTimeBytesPerPixel;
+  if (options.fly_frames) return raycast::kFlyBytesPerPixel;
+  if (options.headless) return raycast::kHeadlessBytesPerPixel;
+  if (options.write_dir) return raycast::kWriteBytesPerPixel;
+  return raycast::kWindowBytesPerPixel;
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -66,9 +75,11 @@ int main(int argc, char* argv[]) {
       std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());
     }
     if (options.camera) scene.camera = *options.camera;
-    // Refused before a buffer is allocated, rather than failing halfway through a render.
-    if (const std::optional<std::uint64_t> available = available_memory_bytes()) {
-      if (const std::optional<std::string> too_big = image_too_big(image_size(options, scene), *available)) {
+    // Refused before a buffer is allocated, rather than failing halfway through a render (or
+    // being killed by the kernel without a word). The window checks its resizes itself.
+    if (const std::optional<MemoryAvailable> available = available_memory()) {
+      if (const std::optional<std::string> too_big =
+              image_too_big(image_size(options, scene), peak_bytes_per_pixel(options), *available)) {
         std::fprintf(stderr, "raycast: %s\n", too_big->c_str());
         return kExitBadInput;
       }

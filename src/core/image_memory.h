@@ -1,5 +1,5 @@
-// Whether an image's buffers fit in the memory this machine has free, asked before any is
-// allocated: a 16384 x 16384 frame needs about 13 GB, and running out halfway through a render
+// Whether an image's buffers fit in the memory this process may take, asked before any is
+// allocated: a 16384 x 16384 frame needs gigabytes, and running out halfway through a render
 // would cost the user the render and possibly the machine's other work.
 #pragma once
 
@@ -8,20 +8,28 @@
 #include <string>
 
 #include "core/image_size.h"
+#include "core/memory_available.h"
 
 namespace raycast {
 
-// What the program holds per pixel at most, rounded up: the frame's diffuse, depth, normal and
-// hit (29 bytes), and what writing or showing one image adds (an 8-bit copy, a float copy).
-constexpr std::uint64_t kImageBytesPerPixel = 48;
+// The peak memory of each way of making an image, per pixel: the largest resident set
+// (/usr/bin/time -v) at 4096 x 4096 minus that at 16 x 16 (the program and its libraries),
+// divided by the pixels, on Debian 12 with Mesa 22.3, and rounded up by about a tenth.
+// --write: 70.0 (also at 8192 x 8192): the frame (29), the cost pass's (41), the files' copies.
+constexpr std::uint64_t kWriteBytesPerPixel = 80;
+// --headless: 77 with OSMesa, 73 with EGL (81 on another machine): --write's, and the GL frames.
+constexpr std::uint64_t kHeadlessBytesPerPixel = 88;
+// The window (under Xvfb, llvmpipe): 69 showing a frame, 93 showing the cost image, 155 while
+// `p` writes the cost image's files (the render job's two frames, the copy p writes, the files'
+// bytes, the texture and the window's back buffer).
+constexpr std::uint64_t kWindowBytesPerPixel = 160;
+constexpr std::uint64_t kTimeBytesPerPixel = 32;  // --time: 28.9; one frame, passes one after another
+constexpr std::uint64_t kFlyBytesPerPixel = 64;   // --fly: 57.9; the render job's working and shown frames
 
-std::uint64_t image_bytes(ImageSize size);
+std::uint64_t image_bytes(ImageSize size, std::uint64_t bytes_per_pixel);
 
-// The kernel's estimate of the memory available to a new allocation (MemAvailable in
-// /proc/meminfo), or nothing where it cannot be read.
-std::optional<std::uint64_t> available_memory_bytes();
-
-// Nothing when an image of this size fits in available bytes; else why not, with the estimate.
-std::optional<std::string> image_too_big(ImageSize size, std::uint64_t available);
+// Nothing when an image of this size fits in what is available; else why not, with the estimate.
+std::optional<std::string> image_too_big(ImageSize size, std::uint64_t bytes_per_pixel,
+                                         const MemoryAvailable& available);
 
 }  // namespace raycast
