@@ -59,7 +59,7 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 # window itself (the only file that includes GLUT).
 add_library(raycast_session STATIC
   viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/box_lines.cpp
-  viewer/overlay_text.cpp viewer/viewer_session.cpp)
+  viewer/overlay_text.cpp viewer/render_size.cpp viewer/viewer_session.cpp)
 target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)

@@ -5,16 +5,19 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "core/image_memory.h"
 #include "render/colour_map.h"
 #include "render/orbit.h"
 #include "scene/camera_line.h"
@@ -651,4 +654,75 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   CHECK(v.job.running());
   run_until_idle(v);
   CHECK(v.frame_complete);
+}
+
+TEST_CASE("Render size: the window's own, unless memory or the texture limit forbid; then the largest with its aspect",
+          "[viewer][resize]") {
+  const std::uint64_t no_limit = std::numeric_limits<std::uint64_t>::max();
+  const RenderSize own = fitted_render_size(ImageSize{1000, 500}, 16384, no_limit, 100);
+  CHECK((own.size.width == 1000 && own.size.height == 500));
+  CHECK(own.note.empty());
+  // Memory for a quarter of each side: 250 x 125 pixels of 100 bytes.
+  const RenderSize quarter = fitted_render_size(ImageSize{1000, 500}, 16384, 250 * 125 * 100, 100);
+  CHECK((quarter.size.width == 250 && quarter.size.height == 125));
+  CHECK(quarter.note == "rendering at 250x125, not 1000x500: 0.0 GB of memory left (100 bytes a pixel)");
+  // A byte less, and it must be smaller, still of the same aspect within a pixel.
+  const RenderSize less = fitted_render_size(ImageSize{1000, 500}, 16384, 250 * 125 * 100 - 1, 100);
+  CHECK(std::uint64_t(less.size.width) * less.size.height * 100 <= 250 * 125 * 100 - 1);
+  CHECK(less.size.width >= 248);
+  CHECK(std::abs(less.size.height - less.size.width / 2) <= 1);
+  // The texture limit: 40000 x 10000 down to 16384 x 4096.
+  const RenderSize wide = fitted_render_size(ImageSize{40000, 10000}, 16384, no_limit, 100);
+  CHECK((wide.size.width == 16384 && wide.size.height == 4096));
+  CHECK(wide.note == "rendering at 16384x4096, not 40000x10000: the GL texture limit is 16384");
+  // No memory at all still renders a pixel.
+  const RenderSize none = fitted_render_size(ImageSize{1000, 500}, 0, 0, 100);
+  CHECK((none.size.width == 1 && none.size.height == 1));
+}
+
+TEST_CASE("Viewer session: a resize beyond the memory renders at the largest size that fits, and says so",
+          "[viewer][session][resize]") {
+  SmallSession session("resize_memory");
+  ViewerSession& v = session.v;
+  v.max_texture_side = 16384;
+  // 10 MB left: after the window's own buffers (8 bytes a pixel), room for 10e6 - 8 * 400 * 300 bytes.
+  v.memory_reader = [] { return std::optional<MemoryAvailable>(MemoryAvailable{10'000'000, "a test"}); };
+  CHECK_FALSE(window_resized(v, 400, 300, Clock::now()));
+  CHECK(v.resize_pending);
+  start_pass(v);
+  const double pixels = double(10'000'000 - 8 * 400 * 300) / kWindowBytesPerPixel;
+  CHECK(std::uint64_t(v.render_width) * v.render_height <= std::uint64_t(pixels));
+  CHECK(v.render_width >= int(std::sqrt(pixels * 4 / 3)) - 1);  // the largest of aspect 4:3
+  CHECK(std::abs(v.render_width * 3 - v.render_height * 4) <= 4);
+  CHECK(v.render_size_note.find("not 400x300") != std::string::npos);
+  run_until_idle(v);
+  REQUIRE(v.last_full);
+  CHECK(v.last_full->width == v.render_width);
+  // Back to a size that fits: the window's own, and no note.
+  v.memory_reader = [] { return std::optional<MemoryAvailable>(MemoryAvailable{1'000'000'000, "a test"}); };
+  CHECK_FALSE(window_resized(v, 80, 60, Clock::now()));
+  start_pass(v);
+  CHECK((v.render_width == 80 && v.render_height == 60));
+  CHECK(v.render_size_note.empty());
+  run_until_idle(v);
+}
+
+TEST_CASE("Viewer session: a window larger than GL can draw is shrunk to the largest that can be, with its aspect",
+          "[viewer][session][resize]") {
+  SmallSession session("resize_texture");
+  ViewerSession& v = session.v;
+  v.max_texture_side = 8192;
+  const std::optional<ImageSize> shrunk = window_resized(v, 32767, 16000, Clock::now());
+  REQUIRE(shrunk);
+  CHECK(shrunk->width == 8192);
+  CHECK(shrunk->height == int(16000.0 * 8192 / 32767));
+  CHECK(v.window_too_big);                                 // drawn nothing until the reshape arrives
+  CHECK((v.window_width == 64 && v.window_height == 48));  // still the old size
+  CHECK(v.window_size_note.find("GL draws at most 8192 pixels a side") != std::string::npos);
+  CHECK_FALSE(window_resized(v, shrunk->width, shrunk->height, Clock::now()));  // the reshape arrives
+  CHECK_FALSE(v.window_too_big);
+  CHECK(v.window_width == 8192);
+  CHECK_FALSE(v.window_size_note.empty());  // still said, until the user resizes again
+  CHECK_FALSE(window_resized(v, 100, 80, Clock::now()));
+  CHECK(v.window_size_note.empty());
 }

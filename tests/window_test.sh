@@ -5,6 +5,7 @@
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
 # image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
+# Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa.
 # Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
@@ -192,6 +193,25 @@ for step in $(seq 1 "${#kinds[@]}"); do
   [ "$kind" = linear ] && break
 done
 [ "$kind" = linear ] || fail "b never came round to linear"
+
+# Wider than GL can draw (llvmpipe: 16384 a side; at 32767 x 32767 it crashed): the window is
+# shrunk to the largest it can draw, with its aspect, and lives on. A thin window keeps the
+# render small.
+xdotool windowsize "$WID" 32767 240
+geometry=""
+for _ in $(seq 100); do
+  geometry=$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')
+  [ "$geometry" != 160x120 ] && [ "$geometry" != 32767x240 ] && break
+  sleep 0.02
+done
+shrunk_line=$(grep '^resize: window shrunk to ' "$TMP/stdout.txt" | tail -n1)
+[ -n "$shrunk_line" ] || fail "a resize to 32767x240 did not shrink the window (it is $geometry)"
+read -r side <<<"$(sed -n 's/.*GL draws at most \([0-9]*\) pixels a side$/\1/p' <<<"$shrunk_line")"
+[ "$shrunk_line" = "resize: window shrunk to ${side}x$((240 * side / 32767)) from 32767x240: GL draws at most $side pixels a side" ] ||
+  fail "the shrink said '$shrunk_line', not the width $side and the aspect kept"
+[ "$geometry" = "${side}x$((240 * side / 32767))" ] || fail "the window is $geometry after '$shrunk_line'"
+kill -0 "$RAYCAST_PID" 2>/dev/null || fail "raycast died after the resize to 32767x240"
+pass "a resize to 32767x240 shrinks the window to $geometry: $shrunk_line"
 
 xdotool windowsize "$WID" 240 120
 wait_image "$TMP/ref_wide/diffuse.png" "a resize to 240x120 renders again at that size (rx follows)"

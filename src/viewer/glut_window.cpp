@@ -65,7 +65,7 @@ void start_render_now(ViewerSession& v) {
 void on_display() {
   ViewerSession& v = g_window->session;
   Display* display = g_window->display.get();
-  if (!display) return;
+  if (!display || v.window_too_big) return;  // Mesa would crash drawing into it: wait for the reshape
   if (v.image_stale) {
     const ByteImage image = v.job.snapshot(v.state.mode, v.settings.depth_range, shown_cost_view(v));
     if (image.width > 0) {  // nothing to show before the first pass has started
@@ -81,6 +81,8 @@ void on_display() {
     lines = overlay_lines(v.scene_name, v.state, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0,
                           status_text(v));
     if (const std::string notice = warnings_notice(v); !notice.empty()) lines.insert(lines.begin() + 1, notice);
+    for (const std::string* note : {&v.render_size_note, &v.window_size_note})
+      if (!note->empty()) lines.insert(lines.begin() + 1, *note);
     for (const std::string& line : cost_lines(v)) lines.push_back(line);
     if (!boxes_line.empty()) lines.push_back(boxes_line);
     if (v.state.help)
@@ -95,10 +97,8 @@ void on_display() {
 
 void on_reshape(int width, int height) {
   ViewerSession& v = g_window->session;
-  v.window_width = std::max(1, width);
-  v.window_height = std::max(1, height);
-  v.resize_pending = v.window_width != v.render_width || v.window_height != v.render_height;
-  v.last_resize = Clock::now();
+  if (const std::optional<ImageSize> shrunk = window_resized(v, width, height, Clock::now()))
+    glutReshapeWindow(shrunk->width, shrunk->height);
   glutPostRedisplay();
 }
 
@@ -269,6 +269,9 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   try {
     init_glew("window");
     window.display = std::make_unique<Display>(find_shader_dir(executable_path));
+    GLint max_texture_side = 0;  // a larger render could not be shown, and llvmpipe crashed trying
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_side);
+    v.max_texture_side = max_texture_side;
   } catch (const std::runtime_error& error) {  // GlError or DisplayError
     std::fprintf(stderr, "raycast: %s\n", error.what());
     g_window = nullptr;

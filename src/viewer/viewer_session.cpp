@@ -4,25 +4,30 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/image_memory.h"
 #include "core/numbered_folder.h"
 #include "core/output_folder.h"
 #include "core/time_left.h"
 #include "render/frame_files.h"
 #include "render/orbit.h"
 #include "scene/camera_line.h"
-#include "viewer/camera_turn.h"
 #include "scene/scene_file.h"
+#include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
 #include "viewer/overlay_text.h"
 
 namespace raycast {
 
 ViewerSession::ViewerSession(Scene scene_, const ViewerSettings& settings_)
-    : scene(std::make_unique<Scene>(std::move(scene_))), settings(settings_), scene_loader(load_scene),
-      job(settings_.threads) {
+    : scene(std::make_unique<Scene>(std::move(scene_))),
+      settings(settings_),
+      scene_loader(load_scene),
+      job(settings_.threads),
+      memory_reader([] { return available_memory(); }) {
   scene_name = std::filesystem::path(scene->path).filename().string();
   state.accel = settings.accel;
   state.camera = state.home_camera = settings.camera.value_or(scene->camera);
@@ -36,6 +41,43 @@ bool busy(const ViewerSession& v) { return v.job.running() || v.timing.running()
 void request_render(ViewerSession& v, int step) {
   v.render_wanted = true;
   v.wanted_step = step;
+}
+
+std::optional<ImageSize> window_resized(ViewerSession& v, int width, int height, Clock::time_point now) {
+  width = std::max(1, width);
+  height = std::max(1, height);
+  v.window_too_big = v.max_texture_side > 0 && std::max(width, height) > v.max_texture_side;
+  if (v.window_too_big) {
+    const RenderSize fitted =
+        fitted_render_size(ImageSize{width, height}, v.max_texture_side, std::numeric_limits<std::uint64_t>::max(), 1);
+    v.shrunk_to = fitted.size;
+    v.window_size_note = "window shrunk to " + std::to_string(fitted.size.width) + "x" +
+                         std::to_string(fitted.size.height) + " from " + std::to_string(width) + "x" +
+                         std::to_string(height) + ": GL draws at most " + std::to_string(v.max_texture_side) +
+                         " pixels a side";
+    std::printf("resize: %s\n", v.window_size_note.c_str());
+    return fitted.size;
+  }
+  if (width != v.shrunk_to.width || height != v.shrunk_to.height) v.window_size_note.clear();
+  v.window_width = width;
+  v.window_height = height;
+  v.resize_pending = v.window_width != v.render_width || v.window_height != v.render_height;
+  v.last_resize = now;
+  return std::nullopt;
+}
+
+RenderSize render_size_for_window(const ViewerSession& v) {
+  const std::optional<MemoryAvailable> available = v.memory_reader ? v.memory_reader() : std::nullopt;
+  if (!available)
+    return fitted_render_size(ImageSize{v.window_width, v.window_height}, v.max_texture_side,
+                              std::numeric_limits<std::uint64_t>::max(), kWindowBytesPerPixel);
+  std::uint64_t budget = available->bytes;
+  if (v.buffers_held) budget += image_bytes(ImageSize{v.render_width, v.render_height}, kWindowBytesPerPixel);
+  // The window's own buffers grow with the window, whatever the render's size.
+  const std::uint64_t drawable = image_bytes(ImageSize{v.window_width, v.window_height}, kDrawableBytesPerPixel);
+  budget = budget > drawable ? budget - drawable : 0;
+  return fitted_render_size(ImageSize{v.window_width, v.window_height}, v.max_texture_side, budget,
+                            kWindowBytesPerPixel);
 }
 
 void camera_moved(ViewerSession& v) {
@@ -69,8 +111,16 @@ void start_render(ViewerSession& v) {
     return;
   }
   v.render_wanted = false;
-  v.render_width = v.window_width;
-  v.render_height = v.window_height;
+  if (v.window_width != v.fitted_width || v.window_height != v.fitted_height) {  // memory is read once a size
+    const RenderSize fitted = render_size_for_window(v);
+    if (!fitted.note.empty() && fitted.note != v.render_size_note) std::printf("resize: %s\n", fitted.note.c_str());
+    v.render_size_note = fitted.note;
+    v.render_width = fitted.size.width;
+    v.render_height = fitted.size.height;
+    v.fitted_width = v.window_width;
+    v.fitted_height = v.window_height;
+  }
+  v.buffers_held = true;
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
   v.pass_accel = v.state.accel;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,9 +13,11 @@
 #include <map>
 
 #include "accel/accel_kinds.h"
+#include "core/memory_available.h"
 #include "scene/scene.h"
 #include "viewer/box_lines.h"
 #include "viewer/render_job.h"
+#include "viewer/render_size.h"
 #include "viewer/scene_job.h"
 #include "viewer/timing_job.h"
 #include "viewer/viewer_settings.h"
@@ -28,6 +31,9 @@ constexpr int kPreviewStep = 4;              // a slow moving camera traces ever
 constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay full-size while moving (60 fps)
 constexpr double kTurnPerPixel = 0.004;      // radians of turn (or orbit) per pixel of mouse drag
 constexpr double kWheelFactor = 0.8;         // one wheel notch towards a point leaves this much of the distance
+// What a window pixel costs apart from the render's buffers (kWindowBytesPerPixel counts those):
+// Mesa's back buffer and the image it is sent to the X server in, 4 bytes each (an estimate).
+constexpr std::uint64_t kDrawableBytesPerPixel = 8;
 
 struct ViewerSession {  // everything the window knows, apart from its GL objects
   // Behind a pointer so that a reload replaces it without moving it: the accelerators refer to
@@ -44,6 +50,16 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   TimingJob timing;
   int window_width = 0, window_height = 0;  // the viewport, pixels
   int render_width = 0, render_height = 0;  // the size renders are made at
+  // What a new window size is checked against: the GL side sets the texture limit once it has
+  // a context; the memory comes from available_memory (tests give their own).
+  int max_texture_side = 0;  // GL_MAX_TEXTURE_SIZE; 0: not known, no limit
+  std::function<std::optional<MemoryAvailable>()> memory_reader;
+  int fitted_width = 0, fitted_height = 0;  // the window size render_width x render_height was fitted to
+  bool buffers_held = false;                // a pass has allocated the render job's frames
+  std::string render_size_note;             // why renders are smaller than the window, for the overlay
+  bool window_too_big = false;              // the window is larger than GL can draw: draw nothing until shrunk
+  ImageSize shrunk_to;                      // the size such a window was reshaped to
+  std::string window_size_note;             // that it was, for the overlay, until the next resize
   int pass_step = 1;                        // preview_step of the running pass
   bool render_wanted = false;               // start a pass on the next tick
   int wanted_step = 1;                      // its preview_step
@@ -78,6 +94,17 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
 
 bool busy(const ViewerSession& v);  // a render, a timing, a reload or a build is running
 void request_render(ViewerSession& v, int step);  // start a pass with this preview step on the next tick
+// The window became width x height (GLUT's reshape): a render at the new size follows once the
+// size has settled (resize_pending, last_resize = now). A window with a side above
+// max_texture_side cannot be drawn at all (llvmpipe crashed drawing into 32767 x 32767): then
+// nothing changes but window_too_big, and the answer is the largest size with its aspect that
+// can be, which the window must be reshaped to.
+std::optional<ImageSize> window_resized(ViewerSession& v, int width, int height, Clock::time_point now);
+// The size to render the window's size at: its own, or the largest with its aspect that fits
+// in max_texture_side and in the memory available (kWindowBytesPerPixel a pixel, after
+// kDrawableBytesPerPixel a window pixel; the frames the job holds now count as free, as the new
+// ones replace them). Reads the memory.
+RenderSize render_size_for_window(const ViewerSession& v);
 // The camera moved: render at full size if the last full frame took at most kFullFrameBudgetMs,
 // else a coarse preview, refined once the camera rests.
 void camera_moved(ViewerSession& v);
@@ -85,8 +112,10 @@ double frames_per_second(const ViewerSession& v);  // of the last full frame; 0 
 // The last full frame's stats if it was traced with the accelerator now chosen; after `b`, none
 // until the new one's frame ends (the overlay says "rendering…" rather than another's time).
 std::optional<RenderStats> shown_render_stats(const ViewerSession& v);
-// Cancels any timing and starts the requested pass; if its accelerator is not built yet, starts
-// building it instead (the pass starts once the build is taken in by scene_job_finished).
+// Cancels any timing and starts the requested pass, at render_size_for_window when the window's
+// size changed (a smaller size is printed once and noted in render_size_note); if its
+// accelerator is not built yet, starts building it instead (the pass starts once the build is
+// taken in by scene_job_finished).
 void start_render(ViewerSession& v);
 void write_images_when_ready(ViewerSession& v);   // `p`: now if the frame is complete, else after it
 // `r`: starts reading the scene file again in the background; while a reload or a build runs,
