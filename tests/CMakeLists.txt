@@ -66,8 +66,13 @@ add_test(NAME memory_limit_in_cgroup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memory_
 set_tests_properties(memory_limit_in_cgroup PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 # The real window in an Xvfb server of its own (xdotool, xwd, ImageMagick); skipped, with a
-# message, where no X server can be started.
-add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>)
+# message, where no X server can be started. The helper sends what a window manager's close
+# button does, which xdotool cannot.
+find_package(X11 REQUIRED)
+add_executable(raycast_wm_delete_window wm_delete_window.cpp)
+target_link_libraries(raycast_wm_delete_window PRIVATE raycast_options X11::X11)
+add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>
+                                        $<TARGET_FILE:raycast_wm_delete_window>)
 set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
 
 # The fuzz targets' replay of their seeds (tests/fuzz; the libFuzzer runs are a build of their own).

@@ -5,10 +5,15 @@
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
 # image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
-# Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa.
-# Usage: window_test.sh RAYCAST_BINARY. Exits 77 (CTest's skip) when there is no X server to run.
+# Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa, and that
+# however the window goes away the process ends: closed by the window manager (exit 0),
+# destroyed by another client (xdotool windowclose; exit 0), its X server killed (exit 1 with a
+# message).
+# Usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER. Exits 77 (CTest's skip) when
+# there is no X server to run.
 set -u
-RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY}
+RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
+WM_DELETE=${2:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
 
 skip() { echo "SKIP: $*"; exit 77; }
 # On a failure, the tail of raycast's stderr too: a sanitizer's report, or why it exited.
@@ -40,17 +45,22 @@ trap cleanup EXIT
 
 # ---- an X server of our own: -displayfd picks a free display number and reports it ----
 # -noreset: without it the server resets whenever its last client leaves (each xdotool call
-# here), and drops connections made meanwhile.
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>"$TMP/display" 2>"$TMP/xvfb.log" &
-XVFB_PID=$!
-for _ in $(seq 50); do
-  [ -s "$TMP/display" ] && break
-  kill -0 "$XVFB_PID" 2>/dev/null || break
-  sleep 0.1
-done
-[ -s "$TMP/display" ] || skip "Xvfb could not start: $(head -c 300 "$TMP/xvfb.log")"
-export DISPLAY=":$(head -n1 "$TMP/display")"
-echo "Xvfb on $DISPLAY"
+# here), and drops connections made meanwhile. A function: the last check kills the server and
+# starts another.
+start_xvfb() {
+  rm -f "$TMP/display"
+  Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>"$TMP/display" 2>"$TMP/xvfb.log" &
+  XVFB_PID=$!
+  for _ in $(seq 50); do
+    [ -s "$TMP/display" ] && break
+    kill -0 "$XVFB_PID" 2>/dev/null || break
+    sleep 0.1
+  done
+  [ -s "$TMP/display" ] || skip "Xvfb could not start: $(head -c 300 "$TMP/xvfb.log")"
+  export DISPLAY=":$(head -n1 "$TMP/display")"
+  echo "Xvfb on $DISPLAY"
+}
+start_xvfb
 
 # ---- a small scene and the images --write makes of it, the reference for every capture ----
 cat >"$TMP/small.scn" <<'EOF'
@@ -374,4 +384,50 @@ grep -q 'quitting while the scene is read again' "$TMP/stderr.txt" ||
   fail "q did not come during the reload; stderr: $(cat "$TMP/stderr.txt")"
 [ "$elapsed" -le 1000 ] || fail "q during a reload took $elapsed ms to exit (at most 1000 ms)"
 pass "q during the reload: raycast exited with status 0 after $elapsed ms"
+
+# ---- however the window goes away, the process ends ----
+# start_window NAME: raycast on small.scn, its window's id in WID.
+start_window() {
+  cp "$TMP/small.scn" "$TMP/$1.scn"
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    "$RAYCAST" "$TMP/$1.scn" --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
+  RAYCAST_PID=$!
+  WID=$(timeout 10 xdotool search --sync --name "^raycast .* $1\\.scn" | head -n1)
+  [ -n "$WID" ] || fail "no $1 window appeared within 10 s; stderr: $(cat "$TMP/stderr.txt")"
+  wait_title ' ms, [0-9]+ fps$' 15
+}
+# exit_status_within WHAT: waits up to 5 s for raycast to exit; sets status.
+exit_status_within() {
+  for _ in $(seq 250); do
+    kill -0 "$RAYCAST_PID" 2>/dev/null || break
+    sleep 0.02
+  done
+  kill -0 "$RAYCAST_PID" 2>/dev/null && fail "raycast still runs 5 s after $1"
+  wait "$RAYCAST_PID"
+  status=$?
+  RAYCAST_PID=""
+}
+
+start_window wm_close
+"$WM_DELETE" "$WID" || fail "the WM_DELETE_WINDOW helper failed"
+exit_status_within "a close by the window manager (WM_DELETE_WINDOW)"
+[ "$status" = 0 ] || fail "raycast exited with status $status after WM_DELETE_WINDOW; stderr: $(cat "$TMP/stderr.txt")"
+pass "closed by the window manager (WM_DELETE_WINDOW): raycast exited with status 0"
+
+start_window destroyed
+xdotool windowclose "$WID"
+exit_status_within "xdotool windowclose (XDestroyWindow)"
+[ "$status" = 0 ] || fail "raycast exited with status $status after its window was destroyed; stderr: $(cat "$TMP/stderr.txt")"
+grep -qx 'the window was destroyed: quitting' "$TMP/stdout.txt" || fail "raycast did not say its window was destroyed"
+pass "destroyed by another client (XDestroyWindow): raycast exited with status 0"
+
+start_window server_killed
+kill "$XVFB_PID"
+wait "$XVFB_PID" 2>/dev/null
+XVFB_PID=""
+exit_status_within "its X server was killed"
+[ "$status" = 1 ] || fail "raycast exited with status $status after its X server was killed, not 1"
+grep -q "^raycast: lost the connection to the X server ($DISPLAY); exiting$" "$TMP/stderr.txt" ||
+  fail "raycast did not say it lost the X server; stderr: $(cat "$TMP/stderr.txt")"
+pass "its X server killed: raycast exited with status 1 and said why"
 exit 0

@@ -26,12 +26,14 @@
 #include "viewer/viewer_session.h"
 
 // Last: Xlib's macros (Success, None, Status, ...) must not reach the headers above.
+#include <GL/glx.h>
 #include <X11/Xlib.h>
 
 namespace raycast {
 namespace {
 
 constexpr int kExitNoDisplay = 2;
+constexpr int kExitDisplayLost = 1;  // the X server went away under the window
 constexpr int kIdlePollMs = 30;  // how often the jobs are polled while nothing runs
 constexpr int kBusyPollMs = 2;   // ... and while a render runs: a finished frame reaches the screen at once
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
@@ -45,6 +47,62 @@ struct Window {
 };
 
 Window* g_window = nullptr;  // the one pointer GLUT's plain-function callbacks need
+
+// An X connection of our own, opened to see whether there is a display at all. It stays open
+// until GLUT has its own: an X server that has just lost its last client resets, and drops
+// connections made during the reset (Xvfb without -noreset does this), which would turn our
+// check into freeglut's "failed to open display".
+struct XConnectionCloser {
+  void operator()(::Display* x_display) const { XCloseDisplay(x_display); }  // Xlib's Display, not ours
+};
+using XConnection = std::unique_ptr<::Display, XConnectionCloser>;
+
+// A window destroyed by another client (XDestroyWindow, as `xdotool windowclose` does) is
+// reported only as a DestroyNotify event, which freeglut ignores: the process would run on
+// with no window. A connection of our own watches for it, polled by the timer.
+struct DestroyWatch {
+  XConnection connection;
+  ::Window window = 0;  // the GLUT window's X id
+  bool destroyed = false;
+};
+DestroyWatch g_destroy_watch;
+
+void watch_for_destroy(::Window window) {
+  g_destroy_watch.connection.reset(XOpenDisplay(nullptr));
+  if (!g_destroy_watch.connection) return;  // the window works without the watch
+  g_destroy_watch.window = window;
+  XSelectInput(g_destroy_watch.connection.get(), window, StructureNotifyMask);
+  XFlush(g_destroy_watch.connection.get());
+}
+
+bool window_destroyed() {
+  ::Display* x_display = g_destroy_watch.connection.get();
+  while (x_display && XPending(x_display) > 0) {
+    XEvent event;
+    XNextEvent(x_display, &event);
+    if (event.type == DestroyNotify && event.xdestroywindow.window == g_destroy_watch.window)
+      g_destroy_watch.destroyed = true;
+  }
+  return g_destroy_watch.destroyed;
+}
+
+// Once the window is gone, freeglut's own clean-up asks the server about it and is told
+// BadWindow (or BadDrawable): expected then, and not worth Xlib's default of exiting with 1.
+int (*g_default_x_error_handler)(::Display*, XErrorEvent*) = nullptr;
+int on_x_error(::Display* x_display, XErrorEvent* error) {
+  if (g_destroy_watch.destroyed && (error->error_code == BadWindow || error->error_code == BadDrawable)) return 0;
+  return g_default_x_error_handler ? g_default_x_error_handler(x_display, error) : 0;
+}
+
+// The X server went away (killed, or the connection dropped): nothing can be drawn any more.
+// Xlib calls this once and exits if it returns; a message saying why is better than XIO's.
+[[noreturn]] int on_x_connection_lost(::Display*) {
+  std::fprintf(stderr, "raycast: lost the connection to the X server (%s); exiting\n",
+               std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "no DISPLAY");
+  std::fflush(nullptr);
+  // The render threads may still run: no destructor may pull the scene from under them.
+  std::_Exit(kExitDisplayLost);
+}
 
 void quit(ViewerSession& v) {
   v.quitting = true;
@@ -187,6 +245,11 @@ void on_motion(int x, int y) {
 void on_timer(int) {
   ViewerSession& v = g_window->session;
   if (v.quitting) return;
+  if (window_destroyed()) {
+    std::printf("the window was destroyed: quitting\n");
+    quit(v);
+    return;
+  }
   const Clock::time_point now = Clock::now();
   if (v.resize_pending && now - v.last_resize >= kResizeSettle) {
     v.resize_pending = false;
@@ -223,6 +286,8 @@ void on_timer(int) {
   glutTimerFunc(active ? kBusyPollMs : kIdlePollMs, on_timer, 0);
 }
 
+// The window manager's close button (WM_DELETE_WINDOW): freeglut calls this, then returns from
+// its main loop (GLUT_ACTION_GLUTMAINLOOP_RETURNS), and run_window ends as after q.
 void on_close() {
   ViewerSession& v = g_window->session;
   v.quitting = true;
@@ -230,15 +295,6 @@ void on_close() {
   v.timing.request_cancel();
   g_window->display.reset();
 }
-
-// An X connection of our own, opened to see whether there is a display at all. It stays open
-// until GLUT has its own: an X server that has just lost its last client resets, and drops
-// connections made during the reset (Xvfb without -noreset does this), which would turn our
-// check into freeglut's "failed to open display".
-struct XConnectionCloser {
-  void operator()(::Display* x_display) const { XCloseDisplay(x_display); }  // Xlib's Display, not ours
-};
-using XConnection = std::unique_ptr<::Display, XConnectionCloser>;
 
 }  // namespace
 
@@ -266,6 +322,11 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   glutCreateWindow("raycast");
   x_check.reset();
   glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_RETURNS);
+  // However the window goes away, the process ends: closed (on_close), destroyed (the watch),
+  // or its X server gone (the IO error handler).
+  XSetIOErrorHandler(on_x_connection_lost);
+  g_default_x_error_handler = XSetErrorHandler(on_x_error);
+  watch_for_destroy(glXGetCurrentDrawable());
   try {
     init_glew("window");
     window.display = std::make_unique<Display>(find_shader_dir(executable_path));
@@ -305,6 +366,7 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
     std::_Exit(0);  // the job's thread still runs: no destructor may pull the scene from under it
   }
   g_window = nullptr;
+  g_destroy_watch.connection.reset();
   return 0;
 }
 
