@@ -689,7 +689,8 @@ TEST_CASE("Viewer session: a resize beyond the memory renders at the largest siz
   v.memory_reader = [] { return std::optional<MemoryAvailable>(MemoryAvailable{10'000'000, "a test"}); };
   CHECK_FALSE(window_resized(v, 400, 300, Clock::now()));
   CHECK(v.resize_pending);
-  start_pass(v);
+  const std::string printed = printed_by(session.folder.path, [&] { start_pass(v); });
+  CHECK(printed.rfind("resize: rendering at ", 0) == 0);
   const double pixels = double(10'000'000 - 8 * 400 * 300) / kWindowBytesPerPixel;
   CHECK(std::uint64_t(v.render_width) * v.render_height <= std::uint64_t(pixels));
   CHECK(v.render_width >= int(std::sqrt(pixels * 4 / 3)) - 1);  // the largest of aspect 4:3
@@ -712,8 +713,11 @@ TEST_CASE("Viewer session: a window larger than GL can draw is shrunk to the lar
   SmallSession session("resize_texture");
   ViewerSession& v = session.v;
   v.max_texture_side = 8192;
-  const std::optional<ImageSize> shrunk = window_resized(v, 32767, 16000, Clock::now());
+  std::optional<ImageSize> shrunk;
+  const std::string printed =
+      printed_by(session.folder.path, [&] { shrunk = window_resized(v, 32767, 16000, Clock::now()); });
   REQUIRE(shrunk);
+  CHECK(printed == "resize: window shrunk to 8192x4000 from 32767x16000: GL draws at most 8192 pixels a side\n");
   CHECK(shrunk->width == 8192);
   CHECK(shrunk->height == int(16000.0 * 8192 / 32767));
   CHECK(v.window_too_big);                                 // drawn nothing until the reshape arrives
