@@ -665,7 +665,10 @@ TEST_CASE("Render size: the window's own, unless memory or the texture limit for
   // Memory for a quarter of each side: 250 x 125 pixels of 100 bytes.
   const RenderSize quarter = fitted_render_size(ImageSize{1000, 500}, 16384, 250 * 125 * 100, 100);
   CHECK((quarter.size.width == 250 && quarter.size.height == 125));
-  CHECK(quarter.note == "rendering at 250x125, not 1000x500: 0.0 GB of memory left (100 bytes a pixel)");
+  CHECK(quarter.note == "rendering at 250x125, not 1000x500: 3.1 MB of memory left (100 bytes a pixel)");
+  // 1.2e8 of 8e8 pixels: each side times sqrt(0.15) = 0.3873.
+  const RenderSize big = fitted_render_size(ImageSize{40000, 20000}, 0, 12'000'000'000, 100);
+  CHECK(big.note == "rendering at 15491x7745, not 40000x20000: 12.0 GB of memory left (100 bytes a pixel)");
   // A byte less, and it must be smaller, still of the same aspect within a pixel.
   const RenderSize less = fitted_render_size(ImageSize{1000, 500}, 16384, 250 * 125 * 100 - 1, 100);
   CHECK(std::uint64_t(less.size.width) * less.size.height * 100 <= 250 * 125 * 100 - 1);

@@ -31,9 +31,11 @@ RenderSize fitted_render_size(ImageSize window, int max_texture_side, std::uint6
     size.height = std::max(1, int(size.width * height / width));
   }
   char note[200];
+  const bool gigabytes = budget_bytes >= 1'000'000'000;  // else megabytes: "0.0 GB" would say nothing
   if (memory_limited)
-    std::snprintf(note, sizeof note, "rendering at %dx%d, not %dx%d: %.1f GB of memory left (%d bytes a pixel)",
-                  size.width, size.height, int(width), int(height), double(budget_bytes) / 1e9, int(bytes_per_pixel));
+    std::snprintf(note, sizeof note, "rendering at %dx%d, not %dx%d: %.1f %s of memory left (%d bytes a pixel)",
+                  size.width, size.height, int(width), int(height), double(budget_bytes) / (gigabytes ? 1e9 : 1e6),
+                  gigabytes ? "GB" : "MB", int(bytes_per_pixel));
   else
     std::snprintf(note, sizeof note, "rendering at %dx%d, not %dx%d: the GL texture limit is %d", size.width,
                   size.height, int(width), int(height), max_texture_side);
