@@ -52,7 +52,10 @@ TEST_CASE("raycast --fly: a progress bar with the frame and the time left on a t
   const fs::path dir = fresh_temp_dir("raycast_interrupt_e2e", "fly_bar");
   const fs::path scene = slow_scene(dir);
   {
-    SpawnedProgram fly(RAYCAST_BINARY, {scene.string(), "--fly", "300", "--accel", "linear", "--threads", "1"}, dir);
+    // 320x240: frames slow enough (tens of ms at least) that 300 of them outlast the first second.
+    SpawnedProgram fly(RAYCAST_BINARY,
+                       {scene.string(), "--fly", "300", "--size", "320x240", "--accel", "linear", "--threads", "1"},
+                       dir);
     REQUIRE(fly.started());
     // The bar draws from the first second on, the time left once 1% is done (3 frames) too.
     CHECK(fly.wait_for_terminal_match("frame [0-9]+ of 300", 20));
