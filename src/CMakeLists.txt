@@ -6,8 +6,8 @@
 # build then compiles no accelerator or renderer.
 add_library(raycast_scene STATIC
   core/atomic_file.cpp core/file_name_text.cpp core/folder_journal.cpp core/folder_lock.cpp core/numbered_folder.cpp
-  core/output_folder.cpp core/writer_lease.cpp core/image_io.cpp core/image_memory.cpp core/image_size.cpp
-  core/option_suggestion.cpp core/parse_number.cpp core/statistics.cpp
+  core/output_folder.cpp core/writer_lease.cpp core/image_io.cpp core/image_memory.cpp core/memory_available.cpp
+  core/image_size.cpp core/option_suggestion.cpp core/parse_number.cpp core/statistics.cpp
   shapes/shape.cpp shapes/sphere.cpp shapes/box.cpp shapes/cylinder.cpp shapes/triangle.cpp shapes/triangle_mesh.cpp
   scene/camera.cpp scene/camera_line.cpp scene/orientation.cpp scene/line_reader.cpp scene/not_a_scene.cpp scene/scene_file.cpp scene/mesh_loader.cpp scene/distinct_vertices.cpp scene/isolated_call.cpp scene/mesh_file_check.cpp scene/mesh_transfer.cpp scene/warning_tally.cpp)
 target_include_directories(raycast_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -60,7 +60,7 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 # window itself (the only file that includes GLUT).
 add_library(raycast_session STATIC
   viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/box_lines.cpp
-  viewer/overlay_text.cpp viewer/viewer_session.cpp)
+  viewer/overlay_text.cpp viewer/render_size.cpp viewer/viewer_session.cpp)
 target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
@@ -68,7 +68,7 @@ add_library(raycast_viewer STATIC viewer/glut_window.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_session raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.
-add_library(raycast_app STATIC app/options.cpp app/progress_bar.cpp app/render_once.cpp app/thread_note.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
+add_library(raycast_app STATIC app/options.cpp app/interrupt.cpp app/progress_bar.cpp app/render_once.cpp app/thread_note.cpp app/batch.cpp app/fly.cpp app/headless_run.cpp)
 target_link_libraries(raycast_app PUBLIC raycast_viewer PRIVATE CLI11::CLI11)
 
 add_executable(raycast app/main.cpp)

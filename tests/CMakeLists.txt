@@ -6,17 +6,18 @@ add_executable(raycast_tests test_main.cpp
   image_io_test.cpp parse_number_test.cpp option_suggestion_test.cpp next_float_test.cpp
   sphere_test.cpp box_test.cpp cylinder_test.cpp triangle_test.cpp shape_bounds_test.cpp accelerator_test.cpp bvh_test.cpp traversal_counts_test.cpp traversal_reference_test.cpp
   # scene files and meshes
-  camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
+  camera_test.cpp camera_line_test.cpp cost_image_test.cpp orientation_test.cpp orbit_test.cpp worker_pool_test.cpp scene_file_test.cpp mesh_loader_test.cpp image_memory_test.cpp memory_available_test.cpp isolated_call_test.cpp mesh_isolation_test.cpp
   distinct_vertices_test.cpp
   # what the renderer writes: render.json and the timing JSON; the timing's estimate and cancel
   json_output_test.cpp file_name_text_test.cpp timing_table_test.cpp timing_estimate_test.cpp run_timing_test.cpp
-  # output folders: replaced whole or not at all (OutputFolder, and the binary on a full disk and under kills)
+  # output folders: written in place, whole or not at all (OutputFolder, and the binary on a full disk, under kills, beside other writers)
   output_folder_test.cpp output_folder_e2e_test.cpp
   # the application: keys, render jobs, the session, the display
   key_table_test.cpp overlay_text_test.cpp box_lines_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp viewer_session_test.cpp display_test.cpp
   glew_osmesa_test.cpp
   # the command lines of both programs, and the real binaries
   options_test.cpp thread_note_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
+  interrupt_e2e_test.cpp
   # the benchmark's measurements: the sweep, memory, thread scaling
   sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
@@ -60,9 +61,19 @@ add_test(NAME report_reuses_only_current_builds
                  ${PROJECT_SOURCE_DIR}/report/current_release_build)
 set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
 
+# The size guard in a real cgroup of 1 GB (systemd-run --user, or a delegated cgroup v2 folder);
+# skipped, saying why, where none can be made.
+add_test(NAME memory_limit_in_cgroup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit_test.sh $<TARGET_FILE:raycast>)
+set_tests_properties(memory_limit_in_cgroup PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
 # The real window in an Xvfb server of its own (xdotool, xwd, ImageMagick); skipped, with a
-# message, where no X server can be started.
-add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>)
+# message, where no X server can be started. The helper sends what a window manager's close
+# button does, which xdotool cannot.
+find_package(X11 REQUIRED)
+add_executable(raycast_wm_delete_window wm_delete_window.cpp)
+target_link_libraries(raycast_wm_delete_window PRIVATE raycast_options X11::X11)
+add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>
+                                        $<TARGET_FILE:raycast_wm_delete_window>)
 set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
 
 # The fuzz targets' replay of their seeds (tests/fuzz; the libFuzzer runs are a build of their own).

@@ -2,6 +2,8 @@
 // worked out by hand; numbers that read back exactly; null where JSON has no number.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -79,7 +81,7 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   CHECK(json.at("rays_per_s") == 19200.0);  // 4800 rays in a quarter of a second
 }
 
-TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per ray, null counts for Embree",
+TEST_CASE("render.json: a cost pass adds its time, the mean and largest tests and ns per ray, null counts for Embree",
           "[json][render][cost]") {
   RenderRecord record = seven_shapes();
   CostSummary cost;
@@ -91,11 +93,14 @@ TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per r
   cost.ns_max = 900;
   record.cost = cost;
   record.cost_counted = true;
+  record.cost_pass_ms = 750;
   const ordered_json json = ordered_json::parse(render_json(record, 80, 60));
   const std::vector<std::string> keys = keys_of(json);
-  const std::vector<std::string> cost_keys(keys.end() - 6, keys.end());
-  CHECK(cost_keys == std::vector<std::string>{"box_tests_per_ray", "shape_tests_per_ray", "box_tests_per_ray_max",
-                                              "shape_tests_per_ray_max", "ns_per_ray", "ns_per_ray_max"});
+  const std::vector<std::string> cost_keys(keys.end() - 7, keys.end());
+  CHECK(cost_keys == std::vector<std::string>{"cost_pass_ms", "box_tests_per_ray", "shape_tests_per_ray",
+                                              "box_tests_per_ray_max", "shape_tests_per_ray_max", "ns_per_ray",
+                                              "ns_per_ray_max"});
+  CHECK(json.at("cost_pass_ms") == 750.0);
   CHECK(json.at("box_tests_per_ray") == 12.5);
   CHECK(json.at("shape_tests_per_ray") == 1.25);
   CHECK(json.at("box_tests_per_ray_max") == 40);
@@ -108,6 +113,29 @@ TEST_CASE("render.json: a cost pass adds the mean and largest tests and ns per r
   CHECK(embree.at("box_tests_per_ray").is_null());
   CHECK(embree.at("shape_tests_per_ray_max").is_null());
   CHECK(embree.at("ns_per_ray") == 150.0);
+}
+
+TEST_CASE("render.json: the README lists its keys, in order, those of the cost pass too", "[json][render][readme]") {
+  // The README's "... and `render.json` (`scene`, `width`, ...)": the backquoted names inside the
+  // parentheses, but for the one-letter key `l` that it mentions.
+  std::ifstream in(RAYCAST_SOURCE_DIR "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t start = readme.find("`render.json` (`scene`");
+  REQUIRE(start != std::string::npos);
+  std::vector<std::string> listed;
+  int depth = 0;
+  for (std::size_t at = readme.find('(', start); at < readme.size(); ++at) {
+    if (readme[at] == '(') ++depth;
+    if (readme[at] == ')' && --depth == 0) break;
+    if (readme[at] != '`') continue;
+    const std::size_t end = readme.find('`', at + 1);
+    if (end - at - 1 > 1) listed.push_back(readme.substr(at + 1, end - at - 1));
+    at = end;
+  }
+  RenderRecord record = seven_shapes();
+  record.cost = CostSummary{};
+  record.cost_counted = true;
+  CHECK(listed == keys_of(ordered_json::parse(render_json(record, 80, 60))));
 }
 
 TEST_CASE("render.json: a non-finite time is written as null", "[json][render]") {
