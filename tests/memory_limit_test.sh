@@ -3,7 +3,8 @@
 # bytes a pixel, where the machine may have far more free) must be refused with exit 2 and a
 # message naming the cgroup, before anything is allocated, rather than killed by the kernel
 # (exit 137, no message). Runs the binary in such a cgroup through systemd-run --user --scope,
-# or in a child of a delegated cgroup v2 folder this user may write; exits 77 (CTest's skip),
+# in a child of a delegated cgroup v2 folder this user may write, or in a child of its cgroup v1
+# memory folder where it may make one; exits 77 (CTest's skip),
 # saying why, where neither is possible.
 # Usage: memory_limit_test.sh RAYCAST_BINARY
 set -u
@@ -52,6 +53,25 @@ if [ -z "$ran" ]; then
       ran="the cgroup v2 folder $CHILD with memory.max $LIMIT"
     else
       reasons+=("cannot set memory.max in $CHILD")
+    fi
+  fi
+fi
+# 3. A child of our own cgroup v1 memory folder, where this user may make one (root, say).
+if [ -z "$ran" ]; then
+  own_v1=$(sed -n 's/^[0-9]*:memory://p' /proc/self/cgroup)
+  base_v1="/sys/fs/cgroup/memory${own_v1%/}"
+  if [ -z "$own_v1" ] || [ ! -f "$base_v1/memory.limit_in_bytes" ]; then
+    reasons+=("no cgroup v1 memory folder of this process under /sys/fs/cgroup/memory")
+  elif ! mkdir "$base_v1/raycast-test-$$" 2>"$TMP/why"; then
+    reasons+=("cannot make a child of $base_v1: $(head -c 200 "$TMP/why")")
+  else
+    CHILD="$base_v1/raycast-test-$$"
+    if echo "$LIMIT" >"$CHILD/memory.limit_in_bytes" 2>/dev/null; then
+      (echo "$BASHPID" >"$CHILD/cgroup.procs" && exec "$RAYCAST" "${ARGS[@]}") >"$TMP/stdout" 2>"$TMP/stderr"
+      status=$?
+      ran="the cgroup v1 folder $CHILD with memory.limit_in_bytes $LIMIT"
+    else
+      reasons+=("cannot set memory.limit_in_bytes in $CHILD")
     fi
   fi
 fi
