@@ -35,6 +35,23 @@ if command -v systemd-run >/dev/null; then
 else
   reasons+=("systemd-run is not installed")
 fi
+# Runs raycast in a new child of the cgroup folder BASE with LIMIT written into its LIMIT_FILE;
+# says why not (in reasons) where the child cannot be made or limited.
+run_in_child_cgroup() {
+  local base=$1 limit_file=$2 kind=$3
+  if ! mkdir "$base/raycast-test-$$" 2>"$TMP/why"; then
+    reasons+=("cannot make a child of $base: $(head -c 200 "$TMP/why")")
+    return
+  fi
+  CHILD="$base/raycast-test-$$"
+  if ! echo "$LIMIT" >"$CHILD/$limit_file" 2>/dev/null; then
+    reasons+=("cannot set $limit_file in $CHILD")
+    return
+  fi
+  (echo "$BASHPID" >"$CHILD/cgroup.procs" && exec "$RAYCAST" "${ARGS[@]}") >"$TMP/stdout" 2>"$TMP/stderr"
+  status=$?
+  ran="the cgroup $kind folder $CHILD with $limit_file $LIMIT"
+}
 # 2. A child of our own cgroup v2 folder, where it is delegated to us (memory controller on).
 if [ -z "$ran" ]; then
   own=$(sed -n 's/^0:://p' /proc/self/cgroup)
@@ -43,36 +60,19 @@ if [ -z "$ran" ]; then
     reasons+=("no cgroup v2 folder of this process under /sys/fs/cgroup")
   elif ! grep -qw memory "$base/cgroup.subtree_control"; then
     reasons+=("the memory controller is not enabled for the children of $base")
-  elif ! mkdir "$base/raycast-test-$$" 2>"$TMP/why"; then
-    reasons+=("cannot make a child of $base: $(head -c 200 "$TMP/why")")
   else
-    CHILD="$base/raycast-test-$$"
-    if echo "$LIMIT" >"$CHILD/memory.max" 2>/dev/null; then
-      (echo "$BASHPID" >"$CHILD/cgroup.procs" && exec "$RAYCAST" "${ARGS[@]}") >"$TMP/stdout" 2>"$TMP/stderr"
-      status=$?
-      ran="the cgroup v2 folder $CHILD with memory.max $LIMIT"
-    else
-      reasons+=("cannot set memory.max in $CHILD")
-    fi
+    run_in_child_cgroup "$base" memory.max v2
   fi
 fi
 # 3. A child of our own cgroup v1 memory folder, where this user may make one (root, say).
 if [ -z "$ran" ]; then
+  [ -n "$CHILD" ] && rmdir "$CHILD" 2>/dev/null && CHILD=""
   own_v1=$(sed -n 's/^[0-9]*:memory://p' /proc/self/cgroup)
   base_v1="/sys/fs/cgroup/memory${own_v1%/}"
   if [ -z "$own_v1" ] || [ ! -f "$base_v1/memory.limit_in_bytes" ]; then
     reasons+=("no cgroup v1 memory folder of this process under /sys/fs/cgroup/memory")
-  elif ! mkdir "$base_v1/raycast-test-$$" 2>"$TMP/why"; then
-    reasons+=("cannot make a child of $base_v1: $(head -c 200 "$TMP/why")")
   else
-    CHILD="$base_v1/raycast-test-$$"
-    if echo "$LIMIT" >"$CHILD/memory.limit_in_bytes" 2>/dev/null; then
-      (echo "$BASHPID" >"$CHILD/cgroup.procs" && exec "$RAYCAST" "${ARGS[@]}") >"$TMP/stdout" 2>"$TMP/stderr"
-      status=$?
-      ran="the cgroup v1 folder $CHILD with memory.limit_in_bytes $LIMIT"
-    else
-      reasons+=("cannot set memory.limit_in_bytes in $CHILD")
-    fi
+    run_in_child_cgroup "$base_v1" memory.limit_in_bytes v1
   fi
 fi
 if [ -z "$ran" ]; then
