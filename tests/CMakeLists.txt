@@ -61,7 +61,8 @@ add_test(NAME report_reuses_only_current_builds
                  ${PROJECT_SOURCE_DIR}/report/current_release_build)
 set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
 
-# The size guard in a real cgroup of 1 GB (systemd-run --user, or a delegated cgroup v2 folder);
+# The size guard in a real cgroup of 1 GB (systemd-run --user, a delegated cgroup v2 folder, or
+# a child of the cgroup v1 memory folder);
 # skipped, saying why, where none can be made.
 add_test(NAME memory_limit_in_cgroup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit_test.sh $<TARGET_FILE:raycast>)
 set_tests_properties(memory_limit_in_cgroup PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

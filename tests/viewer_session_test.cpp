@@ -727,7 +727,7 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   CHECK(v.frame_complete);
 }
 
-TEST_CASE("Render size: the window's own, unless memory or the texture limit forbid; then the largest with its aspect",
+TEST_CASE("Render size: the window's own, unless memory or the texture limit forbid it, then the largest with its aspect",
           "[viewer][resize]") {
   const std::uint64_t no_limit = std::numeric_limits<std::uint64_t>::max();
   const RenderSize own = fitted_render_size(ImageSize{1000, 500}, 16384, no_limit, 100);
