@@ -35,9 +35,10 @@ add_dependencies(raycast_tests raycast raycast_bench)
 # instead of passing having run nothing.
 catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
 
-# GCC 12 warns inside libstdc++'s <regex>, which catch.hpp's runner instantiates, when the
-# sanitizers are on: a false positive in system headers, not in our code.
-set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 warns inside libstdc++'s <regex>, which catch.hpp's runner (and the terminal reader of
+# interrupt_e2e_test.cpp) instantiates, when the sanitizers are on: a false positive in system
+# headers, not in our code.
+set_source_files_properties(test_main.cpp interrupt_e2e_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # The report generator end to end on a tiny sweep, with this build's binaries (nothing is
 # rebuilt); it writes into a temporary folder and checks the committed report/ is untouched.

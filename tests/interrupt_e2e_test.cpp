@@ -52,14 +52,19 @@ TEST_CASE("raycast --fly: a progress bar with the frame and the time left on a t
   const fs::path dir = fresh_temp_dir("raycast_interrupt_e2e", "fly_bar");
   const fs::path scene = slow_scene(dir);
   {
-    // 320x240: frames slow enough (tens of ms at least) that 300 of them outlast the first second.
+    // Frames slow enough (tens of ms at least) that all of them outlast the first second, and
+    // few enough that 1% of them is soon done: under the sanitizers a frame is many times slower.
+#ifdef RAYCAST_SANITIZE
+    const std::string frames = "100", size = "160x120";
+#else
+    const std::string frames = "300", size = "320x240";
+#endif
     SpawnedProgram fly(RAYCAST_BINARY,
-                       {scene.string(), "--fly", "300", "--size", "320x240", "--accel", "linear", "--threads", "1"},
-                       dir);
+                       {scene.string(), "--fly", frames, "--size", size, "--accel", "linear", "--threads", "1"}, dir);
     REQUIRE(fly.started());
-    // The bar draws from the first second on, the time left once 1% is done (3 frames) too.
-    CHECK(fly.wait_for_terminal_match("frame [0-9]+ of 300", 20));
-    CHECK(fly.wait_for_terminal_text(" s left", 30));
+    // The bar draws from the first second on, the time left once 1% is done too.
+    CHECK(fly.wait_for_terminal_match("frame [0-9]+ of " + frames, 30));
+    CHECK(fly.wait_for_terminal_text(" s left", 60));
     INFO(fly.terminal_text());
     CHECK(fly.terminal_text().find("\r[") != std::string::npos);
     kill(fly.pid(), SIGINT);
