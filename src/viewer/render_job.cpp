@@ -20,7 +20,7 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
 }  // namespace
 
 void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-                      int preview_step, bool cost) {
+                      int preview_step, bool cost, const PassLabel& label) {
   cancel();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -38,8 +38,8 @@ void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerato
   started_ = Stopwatch();
   cancel_ = false;
   running_ = true;
-  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step, cost] {
-    run(scene, camera, accelerator, width, height, step, cost);
+  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step, cost, label] {
+    run(scene, camera, accelerator, width, height, step, cost, label);
   });
 }
 
@@ -49,7 +49,7 @@ void RenderJob::cancel() {
 }
 
 void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height,
-                    int preview_step, bool cost) {
+                    int preview_step, bool cost, PassLabel label) {
   RenderOptions options;
   options.threads = threads_;
   options.preview_step = preview_step;
@@ -67,6 +67,8 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
     dirty_ = true;
   };
   PassResult result;
+  result.label = label;
+  result.cost = cost;
   result.stats = render(scene, camera, accelerator, width, height, working_, options);
   result.stats.cancelled = result.stats.cancelled || cancel_;
   result.width = width;

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "accel/accel_kinds.h"
 #include "core/image_io.h"
 #include "core/stopwatch.h"
 #include "render/cost_image.h"
@@ -19,7 +20,16 @@
 namespace raycast {
 
 // How a pass that ended went.
+// What made a pass, carried with it so that whatever shows or writes its frame names the
+// accelerator that traced it, not the one chosen since.
+struct PassLabel {
+  AccelKind accel = AccelKind::kLinear;  // the structure it traced with
+  double build_ms = 0;                   // that structure's build time
+};
+
 struct PassResult {
+  PassLabel label;    // the accelerator that traced it, and its build time
+  bool cost = false;  // a cost pass: the frame holds every ray's cost
   RenderStats stats;  // time, rays, threads, and whether it was cancelled
   int width = 0;      // pixels
   int height = 0;
@@ -39,8 +49,9 @@ class RenderJob {
   // flag after every packet of 8 pixels, so this waits for one packet per thread at most. scene and accelerator
   // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
   // cost: a cost pass (RenderOptions::cost), which also measures every ray for the cost image.
+  // label: what accelerator is, handed back in the pass's result.
   void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-             int preview_step = 1, bool cost = false);
+             int preview_step = 1, bool cost = false, const PassLabel& label = {});
   void cancel();  // stops the running pass (if any) and joins it
 
   bool running() const { return running_.load(); }
@@ -65,7 +76,7 @@ class RenderJob {
 
  private:
   void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step,
-           bool cost);
+           bool cost, PassLabel label);
 
   const int threads_;                 // render threads per pass
   std::thread thread_;                // the running pass, if joinable

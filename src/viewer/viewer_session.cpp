@@ -92,9 +92,30 @@ double frames_per_second(const ViewerSession& v) {
 }
 
 std::optional<RenderStats> shown_render_stats(const ViewerSession& v) {
-  if (!v.last_full || v.last_full_accel != v.state.accel) return std::nullopt;
+  if (!v.last_full || v.last_full->label.accel != v.state.accel) return std::nullopt;
   return v.last_full->stats;
 }
+
+namespace {
+
+// The pass `p` waits for is cut short: it says so, once, and writes the next full frame.
+void pending_write_moves_on(ViewerSession& v, const std::string& why) {
+  if (!v.write_pending) return;
+  if (!v.pending_write_moved_on)
+    std::printf("p: the frame p was pressed for did not end (%s); writing the next full frame instead\n",
+                why.c_str());
+  v.pending_write_moved_on = true;
+  v.message = "p: writing the next full frame";
+}
+
+// A pass that has ended but was not taken in yet is taken in now, before a new pass drops it:
+// its frame may be the one `p` waits for.
+void take_in_ended_pass(ViewerSession& v) {
+  if (v.job.running()) return;
+  if (const std::optional<PassResult> ended = v.job.take_finished()) pass_finished(v, *ended);
+}
+
+}  // namespace
 
 void start_render(ViewerSession& v) {
   if (v.timing.running()) {
@@ -110,6 +131,7 @@ void start_render(ViewerSession& v) {
     if (v.scene_job.idle()) v.scene_job.start_build(v.scene->shapes, v.state.accel);
     return;
   }
+  take_in_ended_pass(v);
   v.render_wanted = false;
   if (v.window_width != v.fitted_width || v.window_height != v.fitted_height) {  // memory is read once a size
     const RenderSize fitted = render_size_for_window(v);
@@ -123,24 +145,26 @@ void start_render(ViewerSession& v) {
   v.buffers_held = true;
   v.pass_step = v.wanted_step;
   v.frame_complete = false;
-  v.pass_accel = v.state.accel;
+  if (v.job.running()) pending_write_moves_on(v, "a new render replaced it");
   v.job.start(*v.scene, v.state.camera, *built->second.structure, v.render_width, v.render_height, v.pass_step,
-              v.state.mode == ImageMode::kCost);
+              v.state.mode == ImageMode::kCost, PassLabel{v.state.accel, built->second.build_ms});
 }
 
 namespace {
 
+// Writes the last full pass's frame, labelled with what made it: the accelerator chosen since
+// may differ, and may not even be built yet.
 void write_images_now(ViewerSession& v) {
   const PassResult& pass = *v.last_full;
+  v.pending_write_moved_on = false;
   try {
-    const RenderRecord record =
-        render_record(*v.scene, pass.camera, v.state.accel, v.accelerators.at(v.state.accel).build_ms, pass.stats);
+    const RenderRecord record = render_record(*v.scene, pass.camera, pass.label.accel, pass.label.build_ms, pass.stats);
     const std::string dir = claim_numbered_folder(v.settings.write_dir);
     OutputFolder folder(dir, /*folder_is_new=*/true);  // a failed write takes the claimed folder back
     add_frame_files(folder, v.job.frame(), v.settings.depth_range, record);
     folder.commit();
     std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", folder.names().size(), pass.width, pass.height,
-                accel_name(v.state.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
+                accel_name(pass.label.accel).c_str(), std::filesystem::absolute(dir).string().c_str());
     v.message = "wrote " + dir + "/";
   } catch (const FileError& error) {
     std::fprintf(stderr, "raycast: %s\n", error.what());
@@ -194,6 +218,8 @@ void take_in_new_scene(ViewerSession& v, PreparedScene& prepared) {
     v.message = "reload failed (see terminal)";
     return;
   }
+  take_in_ended_pass(v);
+  if (v.job.running()) pending_write_moves_on(v, "the scene was reloaded");
   v.job.cancel();  // the job and the accelerators point into the old scene
   v.timing.cancel();
   v.accelerators.clear();
@@ -244,7 +270,7 @@ CostView shown_cost_view(const ViewerSession& v) { return accel_counts(v) ? v.st
 
 std::vector<std::string> cost_lines(const ViewerSession& v) {
   if (v.state.mode != ImageMode::kCost) return {};
-  const bool current = v.last_full && v.last_full_accel == v.state.accel && v.last_full->cost;
+  const bool current = v.last_full && v.last_full->label.accel == v.state.accel && v.last_full->cost;
   return cost_overlay_lines(accel_name(v.state.accel), accel_counts(v), shown_cost_view(v),
                             current ? v.last_full->cost : std::nullopt);
 }
@@ -326,12 +352,11 @@ void pass_finished(ViewerSession& v, const PassResult& pass) {
   }
   if (pass.preview_step != 1) return;
   v.last_full = pass;
-  v.last_full_accel = v.pass_accel;
   v.frame_complete = true;
   v.message.clear();
   if (!v.settings.quiet || v.print_next_time)
     std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", v.print_next_time ? "b: " : "",
-                accel_name(v.state.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
+                accel_name(pass.label.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
                 pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
   v.print_next_time = false;
   if (v.write_pending) {

@@ -76,9 +76,8 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   bool resume_after_timing = false;     // the timing interrupted a render
   bool frame_complete = false;          // the shown frame is one full pass
   bool image_stale = true;              // upload a new snapshot before drawing
-  std::optional<PassResult> last_full;  // the last complete full pass
-  AccelKind pass_accel = AccelKind::kLinear;       // what the running (or last started) pass traces with
-  AccelKind last_full_accel = AccelKind::kLinear;  // ... and what last_full traced with
+  std::optional<PassResult> last_full;  // the last complete full pass, with what traced it
+  bool pending_write_moved_on = false;  // the pass `p` waited for was replaced: it writes the next one
   std::string message;                  // the overlay's status when idle
   std::size_t warnings_to_show = 0;     // the scene file's warnings, noted in the overlay until a key
   std::string title;                    // what the title shows now
