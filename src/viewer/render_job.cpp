@@ -68,7 +68,6 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   };
   PassResult result;
   result.label = label;
-  result.cost = cost;
   result.stats = render(scene, camera, accelerator, width, height, working_, options);
   result.stats.cancelled = result.stats.cancelled || cancel_;
   result.width = width;

@@ -19,7 +19,6 @@
 
 namespace raycast {
 
-// How a pass that ended went.
 // What made a pass, carried with it so that whatever shows or writes its frame names the
 // accelerator that traced it, not the one chosen since.
 struct PassLabel {
@@ -27,9 +26,9 @@ struct PassLabel {
   double build_ms = 0;                   // that structure's build time
 };
 
+// How a pass that ended went.
 struct PassResult {
   PassLabel label;    // the accelerator that traced it, and its build time
-  bool cost = false;  // a cost pass: the frame holds every ray's cost
   RenderStats stats;  // time, rays, threads, and whether it was cancelled
   int width = 0;      // pixels
   int height = 0;
