@@ -32,8 +32,8 @@ struct PassResult {
   RenderStats stats;  // time, rays, threads, and whether it was cancelled
   int width = 0;      // pixels
   int height = 0;
-  int preview_step = 1;  // 1 for a full-resolution pass
-  Camera camera;         // the view it traced
+  int preview_step = 1;             // 1 for a full-resolution pass
+  Camera camera;                    // the view it traced
   std::optional<CostSummary> cost;  // a cost pass's mean and largest tests and times per ray
 };
 
@@ -54,8 +54,8 @@ class RenderJob {
   void cancel();  // stops the running pass (if any) and joins it
 
   bool running() const { return running_.load(); }
-  int rows_done() const { return rows_done_.load(); }    // rows (of blocks, for a preview) finished
-  int rows_total() const { return rows_total_.load(); }  // rows in the running or last pass
+  int rows_done() const { return rows_done_.load(); }                  // rows (of blocks, for a preview) finished
+  int rows_total() const { return rows_total_.load(); }                // rows in the running or last pass
   double elapsed_s() const { return started_.elapsed_ms() / 1000.0; }  // since the running (or last) pass started
 
   // True once after new rows reached the shown frame.
@@ -84,10 +84,10 @@ class RenderJob {
   std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
-  Stopwatch started_;  // when the running (or last) pass started; only start() sets it, on the caller's thread
-  Frame working_;                       // the renderer's frame; only the pass's thread touches it
-  mutable std::mutex mutex_;            // guards shown_ and finished_
-  Frame shown_;                         // rows copied out of working_ as they finish
+  Stopwatch started_;         // when the running (or last) pass started; only start() sets it, on the caller's thread
+  Frame working_;             // the renderer's frame; only the pass's thread touches it
+  mutable std::mutex mutex_;  // guards shown_ and finished_
+  Frame shown_;               // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
 };
 
