@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "accel/accel_kinds.h"
 #include "core/image_io.h"
 #include "core/stopwatch.h"
 #include "render/cost_image.h"
@@ -18,13 +19,21 @@
 
 namespace raycast {
 
+// What made a pass, carried with it so that whatever shows or writes its frame names the
+// accelerator that traced it, not the one chosen since.
+struct PassLabel {
+  AccelKind accel = AccelKind::kLinear;  // the structure it traced with
+  double build_ms = 0;                   // that structure's build time
+};
+
 // How a pass that ended went.
 struct PassResult {
+  PassLabel label;    // the accelerator that traced it, and its build time
   RenderStats stats;  // time, rays, threads, and whether it was cancelled
   int width = 0;      // pixels
   int height = 0;
-  int preview_step = 1;  // 1 for a full-resolution pass
-  Camera camera;         // the view it traced
+  int preview_step = 1;             // 1 for a full-resolution pass
+  Camera camera;                    // the view it traced
   std::optional<CostSummary> cost;  // a cost pass's mean and largest tests and times per ray
 };
 
@@ -39,13 +48,14 @@ class RenderJob {
   // flag after every packet of 8 pixels, so this waits for one packet per thread at most. scene and accelerator
   // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
   // cost: a cost pass (RenderOptions::cost), which also measures every ray for the cost image.
+  // label: what accelerator is, handed back in the pass's result.
   void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-             int preview_step = 1, bool cost = false);
+             int preview_step = 1, bool cost = false, const PassLabel& label = {});
   void cancel();  // stops the running pass (if any) and joins it
 
   bool running() const { return running_.load(); }
-  int rows_done() const { return rows_done_.load(); }    // rows (of blocks, for a preview) finished
-  int rows_total() const { return rows_total_.load(); }  // rows in the running or last pass
+  int rows_done() const { return rows_done_.load(); }                  // rows (of blocks, for a preview) finished
+  int rows_total() const { return rows_total_.load(); }                // rows in the running or last pass
   double elapsed_s() const { return started_.elapsed_ms() / 1000.0; }  // since the running (or last) pass started
 
   // True once after new rows reached the shown frame.
@@ -65,7 +75,7 @@ class RenderJob {
 
  private:
   void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step,
-           bool cost);
+           bool cost, PassLabel label);
 
   const int threads_;                 // render threads per pass
   std::thread thread_;                // the running pass, if joinable
@@ -74,10 +84,10 @@ class RenderJob {
   std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
-  Stopwatch started_;  // when the running (or last) pass started; only start() sets it, on the caller's thread
-  Frame working_;                       // the renderer's frame; only the pass's thread touches it
-  mutable std::mutex mutex_;            // guards shown_ and finished_
-  Frame shown_;                         // rows copied out of working_ as they finish
+  Stopwatch started_;         // when the running (or last) pass started; only start() sets it, on the caller's thread
+  Frame working_;             // the renderer's frame; only the pass's thread touches it
+  mutable std::mutex mutex_;  // guards shown_ and finished_
+  Frame shown_;               // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
 };
 
