@@ -128,7 +128,12 @@ TEST_CASE("Pass labels: a camera move after p writes the next frame with its own
   camera_moved(v);
   const std::string said = printed_by(session.folder.path, [&] { start_render(v); });
   CHECK_THAT(said, Catch::Contains("writing the next full frame instead"));
-  run_until_idle(v);  // the preview, then the full frame at rest
+  run_until_idle(v);  // the preview: the slow list moves in coarse frames
+  CHECK(v.write_pending);
+  REQUIRE(v.refine_pending);  // what the window's timer does once the camera rests
+  v.refine_pending = false;
+  request_render(v, 1);
+  run_until_idle(v);
   REQUIRE_FALSE(v.write_pending);
   REQUIRE(v.last_full);
   CHECK(v.last_full->camera.eye.z() == Approx(41));
