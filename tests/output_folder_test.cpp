@@ -365,3 +365,29 @@ TEST_CASE("Numbered folders: each claim makes the next number, never one that ex
   REQUIRE(names_in(base).size() == 2 + 100 + 2);  // 0002, 0003, the claims, notes and 0099
   fs::remove_all(scratch);
 }
+
+TEST_CASE("Output folder: render.json goes in last, so a reader who sees it finds the rest of its set in place",
+          "[output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output", "render_json_last");
+  const fs::path out = scratch / "out";
+  constexpr int kSets = 200;
+  write_set(out, "0", {"a.txt", "render.json", "z.txt"});
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (int set = 1; set <= kSets; ++set) write_set(out, std::to_string(set), {"a.txt", "render.json", "z.txt"});
+    done = true;
+  });
+  // The set a file belongs to, from its contents "SET:NAME".
+  const auto set_of = [&](const char* name) { return std::stoi(read_text(out / name)); };
+  int readings = 0, behind = 0;
+  while (!done) {
+    const int announced = set_of("render.json");
+    for (const char* name : {"a.txt", "z.txt"}) behind += set_of(name) < announced;
+    ++readings;
+  }
+  writer.join();
+  INFO(readings << " readings");
+  CHECK(behind == 0);
+  CHECK(set_of("render.json") == kSets);
+  fs::remove_all(scratch);
+}
