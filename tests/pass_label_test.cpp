@@ -130,10 +130,8 @@ TEST_CASE("Pass labels: a camera move after p writes the next frame with its own
   CHECK_THAT(said, Catch::Contains("writing the next full frame instead"));
   run_until_idle(v);  // the preview: the slow list moves in coarse frames
   CHECK(v.write_pending);
-  REQUIRE(v.refine_pending);  // what the window's timer does once the camera rests
-  v.refine_pending = false;
-  request_render(v, 1);
-  run_until_idle(v);
+  REQUIRE(v.refine_pending);
+  run_until_rested(v);
   REQUIRE_FALSE(v.write_pending);
   REQUIRE(v.last_full);
   CHECK(v.last_full->camera.eye.z() == Approx(41));

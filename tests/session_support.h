@@ -59,6 +59,16 @@ inline void run_until_idle(ViewerSession& v) {
   }
 }
 
+// run_until_idle, then what the window's timer does once a moved camera rests: a slow frame
+// (over kFullFrameBudgetMs, as a sanitizer build's may be) moves in previews, refined at rest.
+inline void run_until_rested(ViewerSession& v) {
+  run_until_idle(v);
+  if (!v.refine_pending) return;
+  v.refine_pending = false;
+  request_render(v, 1);
+  run_until_idle(v);
+}
+
 // Waits for the scene job and takes its result in, as the window's timer would.
 inline void finish_scene_job(ViewerSession& v) {
   while (v.scene_job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));

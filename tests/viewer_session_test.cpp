@@ -64,7 +64,7 @@ TEST_CASE("Viewer session: each p writes a new numbered folder and never over an
   const std::string first = file_text(dir / "out" / "0001" / "render.json");
   v.state.camera.eye += Vec3(0, 0, 1);  // a key moved the camera: the second set differs
   camera_moved(v);
-  run_until_idle(v);
+  run_until_rested(v);
   write_images_when_ready(v);
   CHECK(file_text(dir / "out" / "0001" / "render.json") == first);  // untouched
   const std::string second = file_text(dir / "out" / "0002" / "render.json");

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -53,8 +54,12 @@ bool holds(const fs::path& folder, const fs::path& path) {
 
 bool is_home(const fs::path& target) {
   if (const char* home = std::getenv("HOME"); home && *home && canonical_or_empty(home) == target) return true;
-  const passwd* user = ::getpwuid(::getuid());
-  return user && user->pw_dir && canonical_or_empty(user->pw_dir) == target;
+  // getpwuid_r: getpwuid's static result would race with a writer on another thread.
+  passwd entry;
+  passwd* user = nullptr;
+  std::vector<char> buffer(16384);
+  return ::getpwuid_r(::getuid(), &entry, buffer.data(), buffer.size(), &user) == 0 && user && user->pw_dir &&
+         canonical_or_empty(user->pw_dir) == target;
 }
 
 // Folders a render must not be written into: the images would land among a user's own files.
