@@ -29,6 +29,14 @@ extern char** environ;
 
 namespace {
 
+// The Release build runs every round; a sanitizer build, whose every raycast starts several
+// times slower, fewer: it looks for memory errors, which a few rounds meet as well.
+#ifdef RAYCAST_SANITIZE
+constexpr int kKills = 10, kRounds = 10;
+#else
+constexpr int kKills = 30, kRounds = 50;
+#endif
+
 const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal.png", "cost.png",   "diffuse.pfm",
                                             "depth.pfm",   "normal.pfm", "cost.pfm",   "render.json"};
 
@@ -151,7 +159,7 @@ TEST_CASE("raycast --write: killed at random moments, the folder holds one whole
   std::mt19937 random(20261213);
   std::uniform_real_distribution<double> moment(0.0, 1.0);
   int killed_midway = 0, finished = 0, mid_switch = 0;
-  for (int kill_number = 0; kill_number < 30; ++kill_number) {
+  for (int kill_number = 0; kill_number < kKills; ++kill_number) {
     const int width = kill_number % 2 == 0 ? 480 : 640;  // alternating sizes make a mixed set show
     const pid_t pid = spawn_raycast(write_args(width));
     std::this_thread::sleep_for(whole * moment(random));
@@ -238,7 +246,6 @@ TEST_CASE("raycast --write: two writers at once, with a program making files bes
   const std::string maker = "i=0; while [ ! -e '" + (scratch / "stop").string() + "' ]; do echo $i >'" + out.string() +
                             "/user-'$i; i=$((i+1)); sleep 0.002; done; echo $i >'" + (scratch / "made").string() + "'";
   const pid_t making = with_sub_folders ? spawn_shell(maker) : -1;
-  constexpr int kRounds = 50;
   int failures = 0;
   for (int round = 0; round < kRounds; ++round) {
     const pid_t first = spawn_raycast({"--write", out.string(), scene, "--quiet", "--size", "48x36"});
