@@ -90,8 +90,7 @@ void remove_abandoned_temporaries(int dir_fd) {
     if (!lease.empty() && name != lease) by_lease[lease].push_back(name);
   }
   for (const auto& [lease, temporaries] : by_lease) {
-    // A lease that can be locked now has no writer: its writer is gone (or never made it, and
-    // then these are files a dead writer made after removing its lease, before its temporaries).
+    // A lease nobody holds, or temporary files whose lease is gone, belong to a writer that died.
     const int fd = ::openat(dir_fd, lease.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
     if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd);
