@@ -179,9 +179,9 @@ TEST_CASE("render.json: a scene path that is not UTF-8 keeps every byte, the bad
 TEST_CASE("timing JSON: every key in order, with averages, medians and the speed-up by hand", "[json][timing]") {
   const ordered_json json = ordered_json::parse(timing_json(two_passes()));
   CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "threads", "passes", "linear_ms",
-                                                   "linear_avg_ms", "linear_median_ms", "linear_build_ms", "kdbvh_ms",
-                                                   "kdbvh_avg_ms", "kdbvh_median_ms", "kdbvh_build_ms",
-                                                   "kdbvh_speedup"});
+                                                  "linear_avg_ms", "linear_median_ms", "linear_build_ms", "kdbvh_ms",
+                                                  "kdbvh_avg_ms", "kdbvh_median_ms", "kdbvh_build_ms",
+                                                  "kdbvh_speedup"});
   CHECK(json.at("scene") == "two.scn");
   for (const char* key : {"width", "height", "threads", "passes"}) {
     INFO(key);

@@ -31,7 +31,6 @@ namespace {
 
 fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_e2e", name); }
 
-
 }  // namespace
 
 TEST_CASE("raycast --write: the depth of a one-sphere scene is the analytic distance at every pixel", "[e2e]") {
@@ -189,8 +188,8 @@ TEST_CASE("raycast --write: a broken scene exits 2, names the line, and writes n
 TEST_CASE("raycast --write: a mesh file Assimp aborts on exits 2 naming the scene line, and writes nothing",
           "[e2e][errors][isolation]") {
   const fs::path dir = fresh_dir("broken_mesh");
-  write_text(dir / "scene.scn", "screen 8 6\ncamera 0 0 5 0.5\nmesh " RAYCAST_TEST_DATA_DIR
-                                "/broken/triangulate-assert.ply 0 0 0 1\n");
+  write_text(dir / "scene.scn",
+             "screen 8 6\ncamera 0 0 5 0.5\nmesh " RAYCAST_TEST_DATA_DIR "/broken/triangulate-assert.ply 0 0 0 1\n");
   const RunResult run =
       run_raycast("'" + (dir / "scene.scn").string() + "' --write '" + (dir / "out").string() + "'", dir);
   CHECK(run.status == 2);
@@ -425,8 +424,7 @@ TEST_CASE("raycast: a scene's warnings end in one summary line, also with --quie
              Catch::EndsWith("raycast: 1 warning in " + scene + ": the picture may not be what the file means\n"));
   CHECK(fs::exists(dir / "out" / "render.json"));
 
-  const RunResult strict =
-      run_raycast("'" + scene + "' --strict --write '" + (dir / "strict_out").string() + "'", dir);
+  const RunResult strict = run_raycast("'" + scene + "' --strict --write '" + (dir / "strict_out").string() + "'", dir);
   CHECK(strict.status == 2);
   CHECK_THAT(strict.err, Catch::Contains("raycast: error (--strict): " + scene + ":4: unknown command"));
   CHECK_FALSE(fs::exists(dir / "strict_out"));

@@ -330,7 +330,8 @@ TEST_CASE("Scene file: numbers whose squares would overflow are errors at their 
   // whose norm overflows (every ray NaN).
   SceneText axis(kCamera + kBrdf + "cylinder 0 0 -5 1e160 1e160 1e160 0.5\n");
   REQUIRE_THROWS_WITH(axis.load(), StartsWith(axis.path + ":3: cylinder: expected axis x (a number of magnitude at "
-                                                          "most 1e100") && Contains("found '1e160'"));
+                                                          "most 1e100") &&
+                                       Contains("found '1e160'"));
   SceneText sphere(kCamera + kBrdf + "sphere 0 0 0 1e155\n");
   REQUIRE_THROWS_WITH(sphere.load(), StartsWith(sphere.path + ":3: sphere: ") && Contains("at most 1e100"));
   SceneText turned("camera 0 0 0 1 q 1e300 1e300 1e300 1e300\n");
@@ -652,9 +653,9 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
 
 TEST_CASE("Scene file: the same kind of warning on many lines is one warning listing the lines",
           "[scene][scene_file]") {
-  std::string text = kCamera + kBrdf;  // lines 1 and 2
+  std::string text = kCamera + kBrdf;                                                     // lines 1 and 2
   for (int i = 0; i < 13; ++i) text += "sphere " + std::to_string(3 * i) + " 0 0 1 0\n";  // lines 3..15: an extra 0
-  text += "sphere 0 9 0 2.5x\n";                                                        // line 16: another kind
+  text += "sphere 0 9 0 2.5x\n";                                                          // line 16: another kind
   SceneText file(text);
   const Scene scene = file.load();
   REQUIRE(scene.shapes.size() == 14);

@@ -26,10 +26,10 @@
 #include "render/orbit.h"
 #include "scene/camera_line.h"
 #include "scene/scene_file.h"
+#include "session_support.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
 #include "viewer/overlay_text.h"
-#include "session_support.h"
 #include "viewer/viewer_session.h"
 
 using namespace raycast;
@@ -47,8 +47,8 @@ TEST_CASE("Viewer session: p after a finished render writes the images at once",
 
   write_images_when_ready(v);
   REQUIRE_FALSE(v.write_pending);
-  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
-                           "render.json"})
+  for (const char* name :
+       {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm", "render.json"})
     CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
   CHECK(v.message == "wrote " + (dir / "out" / "0001").string() + "/");
 }
@@ -185,7 +185,7 @@ TEST_CASE("Viewer session: a reload that fails keeps the old scene, a good one r
   finish_scene_job(v);
   CHECK(v.scene->shapes.size() == 1);
   CHECK(v.message == "reloaded");
-  CHECK(v.state.camera.eye == Vec3(0, 0, 12));  // the new scene's camera: its line changed
+  CHECK(v.state.camera.eye == Vec3(0, 0, 12));          // the new scene's camera: its line changed
   CHECK(v.accelerators.count(AccelKind::kKdBvh) == 1);  // built by the reload, over the new shapes
   CHECK(v.render_wanted);
   run_until_idle(v);
@@ -381,7 +381,7 @@ TEST_CASE("Viewer session: after b the overlay shows no time until the new accel
   ViewerSession& v = session.v;
   request_render(v, 1);
   run_until_idle(v);
-  REQUIRE(shown_render_stats(v));  // kdbvh's frame
+  REQUIRE(shown_render_stats(v));             // kdbvh's frame
   v.state.accel = next_accel(v.state.accel);  // what b does, before its render starts
   CHECK_FALSE(shown_render_stats(v));         // not kdbvh's time beside the new name
   const std::vector<std::string> lines = overlay_lines("small.scn", v.state, 0, 0, status_text(v));
@@ -464,7 +464,8 @@ TEST_CASE("Viewer session: --camera's view is the home, also after r changes the
   fs::remove_all(dir);
 }
 
-TEST_CASE("Viewer session: l prints the view as a camera line and the render's screen line", "[viewer][session][camera]") {
+TEST_CASE("Viewer session: l prints the view as a camera line and the render's screen line",
+          "[viewer][session][camera]") {
   SmallSession session("view_text");
   ViewerSession& v = session.v;
   v.state.camera.eye = Vec3(0.25, -1, 10);
@@ -484,9 +485,9 @@ TEST_CASE("Viewer session: a right drag orbits around the point under the cursor
   const std::optional<Vec3> on_sphere = point_under(v, 39, 23);
   REQUIRE(on_sphere);
   CHECK(std::abs((*on_sphere - Vec3(1.5, 0, 0)).norm() - 1) < 1e-9);  // on its surface...
-  CHECK(on_sphere->z() > 0.9);                                         // ... the side facing the eye
-  CHECK_FALSE(point_under(v, 32, 23));  // between the spheres: the background
-  CHECK_FALSE(point_under(v, -1, 23));  // outside the window
+  CHECK(on_sphere->z() > 0.9);                                        // ... the side facing the eye
+  CHECK_FALSE(point_under(v, 32, 23));                                // between the spheres: the background
+  CHECK_FALSE(point_under(v, -1, 23));                                // outside the window
 
   start_orbit(v, 39, 23);
   REQUIRE(v.orbit_centre == *on_sphere);
@@ -635,8 +636,9 @@ TEST_CASE("Viewer session: a build that ended but is not taken in yet is not sta
   CHECK(v.frame_complete);
 }
 
-TEST_CASE("Render size: the window's own, unless memory or the texture limit forbid it, then the largest with its aspect",
-          "[viewer][resize]") {
+TEST_CASE(
+    "Render size: the window's own, unless memory or the texture limit forbid it, then the largest with its aspect",
+    "[viewer][resize]") {
   const std::uint64_t no_limit = std::numeric_limits<std::uint64_t>::max();
   const RenderSize own = fitted_render_size(ImageSize{1000, 500}, 16384, no_limit, 100);
   CHECK((own.size.width == 1000 && own.size.height == 500));

@@ -6,8 +6,8 @@
 
 namespace raycast {
 
-RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind accel, int width, int height,
-                          int threads, bool quiet) {
+RenderedFrame render_once(const Scene& scene, const Camera& camera, AccelKind accel, int width, int height, int threads,
+                          bool quiet) {
   BuiltAccelerator built = build_accelerator(accel, scene.shapes);
   ProgressBar bar(!quiet);
   RenderOptions options;

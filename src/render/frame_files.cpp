@@ -63,7 +63,8 @@ std::string render_json(const RenderRecord& record, int width, int height) {
 void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange& depth_range,
                      const RenderRecord& record) {
   for (const ImageMode mode : kImageModes)
-    folder.write(image_mode_name(mode) + ".png", png_bytes(frame.width, frame.height, to_rgb8(frame, mode, depth_range)));
+    folder.write(image_mode_name(mode) + ".png",
+                 png_bytes(frame.width, frame.height, to_rgb8(frame, mode, depth_range)));
   folder.write("diffuse.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.diffuse)));
   folder.write("depth.pfm", pfm_bytes(frame.width, frame.height, 1, frame.depth));
   folder.write("normal.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.normal)));
@@ -72,7 +73,8 @@ void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange&
     folder.write("cost.png", png_bytes(frame.width, frame.height, cost_rgb8(frame, view)));
     std::vector<float> channels;
     channels.reserve(frame.cost.size() * 3);
-    for (const RayCost& cost : frame.cost) channels.insert(channels.end(), {float(cost.box_tests), float(cost.shape_tests), cost.ns});
+    for (const RayCost& cost : frame.cost)
+      channels.insert(channels.end(), {float(cost.box_tests), float(cost.shape_tests), cost.ns});
     folder.write("cost.pfm", pfm_bytes(frame.width, frame.height, 3, channels));
   }
   folder.write("render.json", render_json(record, frame.width, frame.height) + "\n");

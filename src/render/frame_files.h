@@ -16,13 +16,13 @@ namespace raycast {
 
 // What render.json says about the render whose images lie beside it.
 struct RenderRecord {
-  std::string scene;           // the scene file
-  std::size_t shapes = 0;      // in the scene
-  std::size_t triangles = 0;   // of which mesh triangles
-  Camera camera;               // the view rendered (render.json holds it as a camera line)
+  std::string scene;          // the scene file
+  std::size_t shapes = 0;     // in the scene
+  std::size_t triangles = 0;  // of which mesh triangles
+  Camera camera;              // the view rendered (render.json holds it as a camera line)
   AccelKind accel = AccelKind::kLinear;
-  double build_ms = 0;         // building the accelerator, apart from the render
-  RenderStats stats;           // the render itself
+  double build_ms = 0;              // building the accelerator, apart from the render
+  RenderStats stats;                // the render itself
   std::optional<CostSummary> cost;  // tests and ns per ray, from a cost pass apart from the timed one
   bool cost_counted = false;        // cost holds test counts (Embree's holds times only)
   // The cost pass's wall time: it runs after the timed pass and takes about three times as long,
@@ -30,7 +30,8 @@ struct RenderRecord {
   double cost_pass_ms = 0;
 };
 
-RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms, const RenderStats& stats);
+RenderRecord render_record(const Scene& scene, const Camera& camera, AccelKind accel, double build_ms,
+                           const RenderStats& stats);
 
 // render.json's text for a frame of width x height pixels.
 std::string render_json(const RenderRecord& record, int width, int height);

@@ -42,12 +42,11 @@ void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int
 
 // Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
 void trace_packet(const Scene& scene, const ImageRays& camera, const Accelerator& accelerator, int x, int y, int step,
-                 Frame& frame) {
+                  Frame& frame) {
   Ray rays[kPacketPixels];
   std::optional<SceneHit> hits[kPacketPixels];
   int count = 0;
-  for (int px = x; px < frame.width && count < kPacketPixels; px += step)
-    rays[count++] = camera.ray(px, y);
+  for (int px = x; px < frame.width && count < kPacketPixels; px += step) rays[count++] = camera.ray(px, y);
   accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
   for (int i = 0; i < count; ++i) store_block(scene, hits[i], x + i * step, y, step, frame);
 }
@@ -66,7 +65,8 @@ void trace_packet_measured(const Scene& scene, const ImageRays& camera, const Ac
     const std::uint64_t cycles = read_cycle_counter() - start;
     store_block(scene, hit, px, y, step, frame);
     const RayCost cost{std::uint32_t(std::min<long long>(counts.box_tests, UINT32_MAX)),
-                       std::uint32_t(std::min<long long>(counts.shape_tests, UINT32_MAX)), float(double(cycles) * cycle_ns)};
+                       std::uint32_t(std::min<long long>(counts.shape_tests, UINT32_MAX)),
+                       float(double(cycles) * cycle_ns)};
     for (int by = y; by < std::min(y + step, frame.height); ++by)
       for (int bx = px; bx < std::min(px + step, frame.width); ++bx) frame.cost[frame.index(bx, by)] = cost;
   }

@@ -11,8 +11,8 @@
 namespace raycast {
 
 struct RenderOptions {
-  int threads = 0;                            // worker threads; 0 means one per hardware core
-  int preview_step = 1;                       // > 1: trace every step-th pixel of every step-th row and fill the block
+  int threads = 0;       // worker threads; 0 means one per hardware core
+  int preview_step = 1;  // > 1: trace every step-th pixel of every step-th row and fill the block
   // Also measure every ray into frame.cost: its tests through closest_hit_counted (for the
   // accelerators that count), then its time through a second, uncounted closest_hit between
   // two reads of the cycle counter. A separate path per packet, so the normal pass pays nothing.

@@ -73,8 +73,7 @@ std::string quoted(const std::string& token) {
   return "'" + text + (token.size() > kQuotedLength ? "...'" : "'");
 }
 
-LineReader::LineReader(std::string file, std::size_t line, std::vector<std::string> tokens,
-                       GroupedWarnings& warnings)
+LineReader::LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, GroupedWarnings& warnings)
     : file_(std::move(file)), line_(line), tokens_(std::move(tokens)), warnings_(&warnings) {
   if (tokens_.empty()) tokens_.emplace_back();
 }
@@ -127,7 +126,8 @@ double LineReader::next_number(const std::string& what) {
       fail("expected " + what + " (a number), found " + quoted(token) + ": " + quoted(rest) +
            " after the digits looks like more of the number (a letter O or l for a digit, a decimal comma), so " +
            token.substr(0, used) + " is probably not what was meant; write it with digits and a point");
-    warn("trailing text", "read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(rest) + ")");
+    warn("trailing text",
+         "read " + quoted(token) + " as " + token.substr(0, used) + " (ignored trailing " + quoted(rest) + ")");
   }
   ++next_;
   return value;

@@ -68,11 +68,11 @@ class LineReader {
   void warn(const std::string& kind, const std::string& message) const;
 
  private:
-  std::string file_;                    // scene file path as given, for messages
-  std::size_t line_;                    // 1-based line number in that file
-  std::vector<std::string> tokens_;     // the command and its values
-  std::size_t next_ = 1;                // index of the next token to read
-  GroupedWarnings* warnings_;           // where tolerated oddities are reported
+  std::string file_;                 // scene file path as given, for messages
+  std::size_t line_;                 // 1-based line number in that file
+  std::vector<std::string> tokens_;  // the command and its values
+  std::size_t next_ = 1;             // index of the next token to read
+  GroupedWarnings* warnings_;        // where tolerated oddities are reported
 };
 
 }  // namespace raycast

@@ -61,7 +61,7 @@ class SceneReader {
 
   Scene scene_;
   std::vector<std::string>& warnings_;
-  GroupedWarnings grouped_;  // the line reader's warnings, one per kind
+  GroupedWarnings grouped_;              // the line reader's warnings, one per kind
   fs::path folder_;                      // the scene file's folder, where meshes are looked for first
   std::optional<std::size_t> material_;  // index of the current material, none before brdf/light
   bool has_camera_ = false;
@@ -98,7 +98,8 @@ Scene SceneReader::read() {
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw SceneError(path + ": cannot open the scene file: " + (errno != 0 ? std::strerror(errno) : "it cannot be read"));
+    throw SceneError(path +
+                     ": cannot open the scene file: " + (errno != 0 ? std::strerror(errno) : "it cannot be read"));
 
   // A mesh or a binary file is refused before its lines draw thousands of warnings.
   std::string head(kSceneHeadBytes, '\0');

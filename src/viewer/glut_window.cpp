@@ -34,11 +34,11 @@ namespace {
 
 constexpr int kExitNoDisplay = 2;
 constexpr int kExitDisplayLost = 1;  // the X server went away under the window
-constexpr int kIdlePollMs = 30;  // how often the jobs are polled while nothing runs
-constexpr int kBusyPollMs = 2;   // ... and while a render runs: a finished frame reaches the screen at once
+constexpr int kIdlePollMs = 30;      // how often the jobs are polled while nothing runs
+constexpr int kBusyPollMs = 2;       // ... and while a render runs: a finished frame reaches the screen at once
 constexpr auto kResizeSettle = std::chrono::milliseconds(300);  // quiet time before a resize re-renders
 constexpr auto kMoveSettle = std::chrono::milliseconds(200);    // quiet time before a preview is refined
-constexpr double kQuitWaitS = 0.5;       // how long q waits for a reload or build to end
+constexpr double kQuitWaitS = 0.5;                              // how long q waits for a reload or build to end
 
 // The session and the GL objects that show it; the session itself holds no GL.
 struct Window {
@@ -204,8 +204,10 @@ void on_mouse(int button, int button_state, int x, int y) {
   ViewerSession& v = g_window->session;
   if (v.quitting) return;
   if (button == GLUT_RIGHT_BUTTON) {
-    if (button_state == GLUT_DOWN && !v.dragging) start_orbit(v, x, y);
-    else v.orbiting = false;
+    if (button_state == GLUT_DOWN && !v.dragging)
+      start_orbit(v, x, y);
+    else
+      v.orbiting = false;
     v.last_move = Clock::now();
     return;
   }

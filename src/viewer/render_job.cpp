@@ -28,8 +28,10 @@ void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerato
     // A pass at the same size draws over the last one, so the picture never flashes black.
     if (shown_.width != width || shown_.height != height) shown_.resize(width, height);
     // A normal pass leaves no cost behind that would belong to another view.
-    if (!cost) shown_.cost.clear();
-    else if (shown_.cost.size() != std::size_t(width) * height) shown_.cost.assign(std::size_t(width) * height, {});
+    if (!cost)
+      shown_.cost.clear();
+    else if (shown_.cost.size() != std::size_t(width) * height)
+      shown_.cost.assign(std::size_t(width) * height, {});
     shown_.cost_counted = cost && accelerator.counts_tests();
   }
   const int step = std::max(1, preview_step);

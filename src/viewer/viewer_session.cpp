@@ -102,8 +102,7 @@ namespace {
 void pending_write_moves_on(ViewerSession& v, const std::string& why) {
   if (!v.write_pending) return;
   if (!v.pending_write_moved_on)
-    std::printf("p: the frame p was pressed for did not end (%s); writing the next full frame instead\n",
-                why.c_str());
+    std::printf("p: the frame p was pressed for did not end (%s); writing the next full frame instead\n", why.c_str());
   v.pending_write_moved_on = true;
   v.message = "p: writing the next full frame";
 }
@@ -183,8 +182,9 @@ void write_images_when_ready(ViewerSession& v) {
 
 void reload(ViewerSession& v) {
   if (v.scene_job.running()) {
-    if (!v.reload_again) std::printf("r: %s; reading the file again when it ends\n",
-                                     v.scene_job.reloading() ? "a reload is running" : "an accelerator is being built");
+    if (!v.reload_again)
+      std::printf("r: %s; reading the file again when it ends\n",
+                  v.scene_job.reloading() ? "a reload is running" : "an accelerator is being built");
     v.reload_again = true;
     return;
   }
@@ -313,8 +313,8 @@ void start_orbit(ViewerSession& v, int x, int y) {
 
 void orbit_to(ViewerSession& v, int x, int y) {
   // As the left drag turns: right swings the eye so that the scene turns right, up looks up.
-  v.state.camera = orbited_camera(v.state.camera, v.orbit_centre, -(x - v.drag_x) * kTurnPerPixel,
-                                  -(y - v.drag_y) * kTurnPerPixel);
+  v.state.camera =
+      orbited_camera(v.state.camera, v.orbit_centre, -(x - v.drag_x) * kTurnPerPixel, -(y - v.drag_y) * kTurnPerPixel);
   v.drag_x = x;
   v.drag_y = y;
   camera_moved(v);
@@ -373,8 +373,8 @@ void timing_finished(ViewerSession& v, const TimingResult& result) {
   } else if (result.cancelled) {
     // What finished is still worth seeing: a long timing may be cancelled after the slow passes.
     std::fputs(timing_table(result).c_str(), stdout);
-    v.message = "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") +
-                " (table in terminal)";
+    v.message =
+        "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") + " (table in terminal)";
   } else {
     std::fputs(timing_table(result).c_str(), stdout);
     if (result.estimate)

@@ -91,7 +91,7 @@ struct ViewerSession {  // everything the window knows, apart from its GL object
   ViewerSession(Scene scene, const ViewerSettings& settings);
 };
 
-bool busy(const ViewerSession& v);  // a render, a timing, a reload or a build is running
+bool busy(const ViewerSession& v);                // a render, a timing, a reload or a build is running
 void request_render(ViewerSession& v, int step);  // start a pass with this preview step on the next tick
 // The window became width x height (GLUT's reshape): a render at the new size follows once the
 // size has settled (resize_pending, last_resize = now). A window with a side above
@@ -116,7 +116,7 @@ std::optional<RenderStats> shown_render_stats(const ViewerSession& v);
 // accelerator is not built yet, starts building it instead (the pass starts once the build is
 // taken in by scene_job_finished).
 void start_render(ViewerSession& v);
-void write_images_when_ready(ViewerSession& v);   // `p`: now if the frame is complete, else after it
+void write_images_when_ready(ViewerSession& v);  // `p`: now if the frame is complete, else after it
 // `r`: starts reading the scene file again in the background; while a reload or a build runs,
 // presses are gathered into one more reload after it.
 void reload(ViewerSession& v);
@@ -153,12 +153,12 @@ void orbit_to(ViewerSession& v, int x, int y);
 // never passes through the point.
 void wheel(ViewerSession& v, int x, int y, int notches);
 
-void start_timing(ViewerSession& v);              // `t`
+void start_timing(ViewerSession& v);  // `t`
 void pass_finished(ViewerSession& v, const PassResult& pass);
 void timing_finished(ViewerSession& v, const TimingResult& result);
 std::string status_text(const ViewerSession& v);  // the overlay's status line
 // "N warnings (see terminal)" while the last read scene's warnings are unacknowledged, else "".
 std::string warnings_notice(const ViewerSession& v);
-std::string title_text(const ViewerSession& v);   // the window title
+std::string title_text(const ViewerSession& v);  // the window title
 
 }  // namespace raycast
