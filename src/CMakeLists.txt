@@ -60,11 +60,12 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 # window itself (the only file that includes GLUT).
 add_library(raycast_session STATIC
   viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/box_lines.cpp
-  viewer/overlay_text.cpp viewer/render_size.cpp viewer/viewer_session.cpp)
+  viewer/overlay_text.cpp viewer/render_size.cpp viewer/schedule.cpp viewer/write_job.cpp viewer/viewer.cpp
+  viewer/viewer_view.cpp)
 target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
-add_library(raycast_viewer STATIC viewer/glut_window.cpp)
+add_library(raycast_viewer STATIC viewer/glut_window.cpp viewer/view_painter.cpp viewer/x_window_watch.cpp)
 target_link_libraries(raycast_viewer PUBLIC raycast_session raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
 # The command line (read with CLI11) and its front-ends: options, --write, --time, --headless, progress bar.

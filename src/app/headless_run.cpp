@@ -2,71 +2,48 @@
 
 #include <GL/glew.h>
 
+#include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <vector>
+#include <thread>
+#include <utility>
 
 #include "app/render_once.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/json_text.h"
 #include "core/output_folder.h"
-#include "gl/display.h"
 #include "gl/headless_context.h"
 #include "render/frame_files.h"
 #include "scene/camera_line.h"
-#include "viewer/box_lines.h"
 #include "viewer/key_table.h"
-#include "viewer/overlay_text.h"
+#include "viewer/view_painter.h"
+#include "viewer/viewer.h"
 
 namespace raycast {
 namespace {
 
 constexpr const char* kDefaultWriteDir = "out";
 
-std::string key_name(unsigned char key) {
-  if (key == '\t') return "Tab";
-  if (key == 27) return "Esc";
-  if (key == 8) return "Backspace";
-  if (key < 32 || key > 126) return "code " + std::to_string(int(key));
-  return std::string(1, char(key));
+// Feeds keys to the viewer as the window would get them; a quit key ends the sequence.
+void press_keys(Viewer& viewer, const std::string& keys) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    viewer.key(static_cast<unsigned char>(keys[i]));
+    if (viewer.quitting()) {
+      if (i + 1 < keys.size())
+        std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n",
+                     key_name(static_cast<unsigned char>(keys[i])).c_str(), keys.size() - i - 1);
+      return;
+    }
+  }
 }
 
-// Feeds keys to the window's handler. The render happens once, after every key, so keys that
-// re-render or move the camera simply shape that one render. Keys that act on the world outside
-// the frame say what they do here instead; a quit key ends the sequence.
-void apply_keys(ViewerState& state, const std::string& keys, int width, int height) {
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const unsigned char key = static_cast<unsigned char>(keys[i]);
-    const std::string name = key_name(key);
-    switch (handle_key(state, key, /*busy=*/false)) {
-      case ViewerAction::kNone:
-        std::fprintf(stderr, "raycast: --keys: '%s' is not a key; ignored\n", name.c_str());
-        break;
-      case ViewerAction::kRedraw:
-      case ViewerAction::kRender:
-      case ViewerAction::kMoveRender:
-      case ViewerAction::kCancel:  // nothing is running before the one render
-        break;
-      case ViewerAction::kTime:
-        std::fprintf(stderr, "raycast: --keys: '%s' (timing) is ignored headlessly; use --time\n", name.c_str());
-        break;
-      case ViewerAction::kWrite:
-        std::fprintf(stderr, "raycast: --keys: '%s' (write): --headless writes the images anyway\n", name.c_str());
-        break;
-      case ViewerAction::kReload:
-        std::fprintf(stderr, "raycast: --keys: '%s' (reload): the scene was just read; ignored\n", name.c_str());
-        break;
-      case ViewerAction::kPrintCamera:  // the view as the keys before it left it
-        std::fputs(view_text(state.camera, width, height).c_str(), stdout);
-        break;
-      case ViewerAction::kQuit:
-        if (i + 1 < keys.size())
-          std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n", name.c_str(),
-                       keys.size() - i - 1);
-        return;
-    }
+// What the window's timer does, until the viewer has nothing left to do.
+void tick_until_idle(Viewer& viewer) {
+  viewer.tick(Clock::now());
+  while (!viewer.idle()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    viewer.tick(Clock::now());
   }
 }
 
@@ -82,76 +59,68 @@ std::string window_json(const ViewerState& state, const std::string& backend, in
   return json_text(json) + "\n";
 }
 
-// Draws every image mode through the display, as the window would show it after 1, 2, 3 or 4
-// (the cost image as --keys left its view), and adds what the framebuffer holds to folder as
-// window-<mode>.png.
-void add_window_images(Display& display, const Scene& scene, const ViewerState& state, const RenderedFrame& result,
-                       const DepthRange& depth_range, OutputFolder& folder) {
-  const Frame& frame = result.frame;
-  const RenderStats& stats = result.record.stats;
-  const std::string scene_name = std::filesystem::path(scene.path).filename().string();
-  // v's boxes, over every image, as the window draws them.
-  const ShownBoxes boxes = shown_boxes(*result.built.structure, state.box_level);
-  LineSet box_line_set = box_lines(boxes.boxes);
-  project_lines(box_line_set, state.camera, frame.width, frame.height);
-  const CostView cost_view = frame.cost_counted ? state.cost_view : CostView::kTime;
-  const ScaleBar bar = cost_scale_bar(cost_view);
+// Shows every image mode as the window does after 1, 2, 3 and 4 (the cost image as the keys
+// left its view: 4 toggles it only when pressed in the cost mode), and adds the drawn pixels to
+// folder as window-<mode>.png.
+void add_window_images(Viewer& viewer, ViewPainter& painter, OutputFolder& folder) {
   for (ImageMode mode : kViewModes) {
-    if (mode == ImageMode::kCost && frame.cost.empty()) continue;
-    ViewerState shown = state;
-    shown.mode = mode;
-    std::vector<std::string> lines;
-    if (shown.overlay) {
-      lines = overlay_lines(scene_name, shown, stats.render_ms, rays_per_second(stats), "");
-      if (mode == ImageMode::kCost)
-        for (const std::string& line :
-             cost_overlay_lines(accel_name(shown.accel), frame.cost_counted, cost_view, result.record.cost))
-          lines.push_back(line);
-      if (shown.show_boxes) lines.push_back(boxes_line(accel_name(shown.accel), boxes));
-      if (shown.help)
-        for (const std::string& line : key_help_lines()) lines.push_back(line);
-    }
-    display.set_image(frame.width, frame.height,
-                      mode == ImageMode::kCost ? cost_rgb8(frame, cost_view) : to_rgb8(frame, mode, depth_range));
-    display.draw(frame.width, frame.height, lines, mode == ImageMode::kCost && shown.overlay ? &bar : nullptr,
-                 shown.show_boxes ? &box_line_set : nullptr);
+    viewer.key(mode_key(mode));
+    tick_until_idle(viewer);
+    const ViewerView view = viewer.view();
+    painter.paint(view);
     folder.write("window-" + image_mode_name(mode) + ".png",
-                 png_bytes(frame.width, frame.height, Display::read_pixels(frame.width, frame.height)));
+                 png_bytes(view.width, view.height, Display::read_pixels(view.width, view.height)));
   }
+}
+
+ViewerSettings headless_settings(const Options& options, ImageSize size) {
+  ViewerSettings settings;
+  settings.width = size.width;
+  settings.height = size.height;
+  settings.accel = options.accel;
+  settings.threads = options.threads;
+  settings.depth_range = options.depth_range;
+  settings.quiet = true;  // the files' render is reported below, not the viewer's passes
+  settings.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
+  settings.headless = true;
+  return settings;  // the scene's camera: main has put --camera's view in
 }
 
 }  // namespace
 
-int run_headless(const Scene& scene, const Options& options, const std::string& executable_path) {
-  const auto [width, height] = image_size(options, scene);
+int run_headless(Scene scene, const Options& options, const std::string& executable_path) {
+  const ImageSize size = image_size(options, scene);
   const std::string dir = options.write_dir.value_or(kDefaultWriteDir);
-
-  ViewerState state;
-  state.accel = options.accel;
-  state.camera = state.home_camera = scene.camera;  // main has put --camera's view in
-  state.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
-  apply_keys(state, options.keys, width, height);
+  Viewer viewer(std::move(scene), headless_settings(options, size));
+  press_keys(viewer, options.keys);
+  const ViewerState keys_left = viewer.state();
 
   try {
     // The context first: if there is none, say so before spending time on the render.
-    const std::unique_ptr<HeadlessContext> context =
-        make_headless_context(options.headless.value_or(""), width, height);
-    Display display(find_shader_dir(executable_path));
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(options.headless.value_or(""),
+                                                                           size.width, size.height);
+    ViewPainter painter(find_shader_dir(executable_path));
 
     OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once
-    const RenderedFrame result =
-        render_once(scene, state.camera, state.accel, width, height, options.threads, options.quiet);
-    add_frame_files(folder, result.frame, options.depth_range, result.record);
-    add_window_images(display, scene, state, result, options.depth_range, folder);
-    folder.write("window.json", window_json(state, context->name(), width, height));
+    double render_ms = 0, cost_pass_ms = 0;
+    {  // --write's files, for the view the keys left; their buffers go before the viewer renders
+      const RenderedFrame result = render_once(viewer.scene(), keys_left.camera, keys_left.accel, size.width,
+                                               size.height, options.threads, options.quiet);
+      add_frame_files(folder, result.frame, options.depth_range, result.record);
+      render_ms = result.record.stats.render_ms;
+      cost_pass_ms = result.record.cost_pass_ms;
+    }
+    tick_until_idle(viewer);
+    add_window_images(viewer, painter, folder);
+    folder.write("window.json", window_json(keys_left, context->name(), size.width, size.height));
     folder.commit();
 
     if (!options.quiet)
       std::fprintf(stderr,
                    "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms, cost pass %.1f ms -> %s\n",
-                   context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), width, height,
-                   image_mode_name(state.mode).c_str(), accel_name(state.accel).c_str(), result.record.stats.render_ms,
-                   result.record.cost_pass_ms, dir.c_str());
+                   context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), size.width,
+                   size.height, image_mode_name(keys_left.mode).c_str(), accel_name(keys_left.accel).c_str(),
+                   render_ms, cost_pass_ms, dir.c_str());
   } catch (const GlError& error) {  // no context, or GLEW could not load it
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

@@ -1,4 +1,4 @@
-// --headless: the window's drawing path in an offscreen context, written to files.
+// --headless: the window's controller and drawing path in an offscreen context, written to files.
 #pragma once
 
 #include <string>
@@ -8,9 +8,10 @@
 
 namespace raycast {
 
-// Renders scene once, applies options.keys through the viewer's key handler, draws each image
-// mode through the Display exactly as the window would, and writes window-<mode>.png beside
-// everything --write writes, into options.write_dir (default "out"). Returns the exit status.
-int run_headless(const Scene& scene, const Options& options, const std::string& executable_path);
+// Writes everything --write writes, rendered once for the view options.keys leave, and beside
+// it window-<mode>.png: the window's controller is fed options.keys through its key method,
+// ticked until idle, and its view of each image mode drawn through the window's own drawing
+// code. Into options.write_dir (default "out"). Returns the exit status.
+int run_headless(Scene scene, const Options& options, const std::string& executable_path);
 
 }  // namespace raycast

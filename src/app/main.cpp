@@ -93,7 +93,7 @@ int main(int argc, char* argv[]) {
 
     if (options.time_passes) return print_timing(scene, options);
     if (options.fly_frames) return run_fly(scene, options);
-    if (options.headless) return run_headless(scene, options, argv[0]);
+    if (options.headless) return run_headless(std::move(scene), options, argv[0]);
     if (options.write_dir) return write_images(scene, options);
     ViewerSettings settings = viewer_settings(options, scene);
     settings.warning_count = warnings.size();

@@ -168,12 +168,44 @@ std::string keys_for(KeyTopic topic) {
   return keys;
 }
 
-ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
-  if (key == 0) return ViewerAction::kNone;  // strchr would match the terminator
-  const unsigned char code = std::isupper(key) ? static_cast<unsigned char>(std::tolower(key)) : key;
+namespace {
+
+// The row key belongs to, matching upper case as lower; null for a key that is not bound.
+const KeyRule* rule_of(unsigned char key, unsigned char& code) {
+  if (key == 0) return nullptr;  // strchr would match the terminator
+  code = std::isupper(key) ? static_cast<unsigned char>(std::tolower(key)) : key;
   for (const KeyRule& rule : key_rules())
-    if (std::strchr(rule.codes, code)) return rule.apply(state, code, busy);
-  return ViewerAction::kNone;
+    if (std::strchr(rule.codes, code)) return &rule;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string key_name(unsigned char key) {
+  if (key == '\t') return "Tab";
+  if (key == kEsc) return "Esc";
+  if (key == '\b') return "Backspace";
+  if (key < 32 || key > 126) return "code " + std::to_string(int(key));
+  return std::string(1, char(key));
+}
+
+unsigned char mode_key(ImageMode mode) {
+  for (std::size_t i = 0; i < kViewModes.size(); ++i)
+    if (kViewModes[i] == mode) return static_cast<unsigned char>('1' + i);
+  return 0;
+}
+
+std::optional<KeyTopic> key_topic(unsigned char key) {
+  unsigned char code = 0;
+  const KeyRule* rule = rule_of(key, code);
+  if (!rule) return std::nullopt;
+  return rule->binding.topic;
+}
+
+ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
+  unsigned char code = 0;
+  const KeyRule* rule = rule_of(key, code);
+  return rule ? rule->apply(state, code, busy) : ViewerAction::kNone;
 }
 
 const std::vector<MouseBinding>& mouse_table() {

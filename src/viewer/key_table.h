@@ -2,6 +2,7 @@
 // the README's key section (a test checks the README against it). No GLUT here.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,14 @@ const std::vector<KeyBinding>& key_table();
 
 // The keys of the rows about topic, joined as help shows them ("1 2 3, m Tab").
 std::string keys_for(KeyTopic topic);
+
+// The key as a person reads it: "Tab", "Esc", "Backspace", "w", or "code 200".
+std::string key_name(unsigned char key);
+// The topic of the row key belongs to; none for a key that is not bound.
+std::optional<KeyTopic> key_topic(unsigned char key);
+
+// The key that shows mode: 1 2 3 4, in kViewModes' order.
+unsigned char mode_key(ImageMode mode);
 
 // Applies key to state and says what follows. busy: a render or timing is running (Esc then
 // cancels instead of quitting). Keys are GLUT's ASCII codes: 8 is Backspace, 9 Tab, 27 Esc.

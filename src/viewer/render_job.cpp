@@ -39,6 +39,7 @@ void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerato
   rows_total_ = (height + step - 1) / step;
   started_ = Stopwatch();
   cancel_ = false;
+  working_whole_ = false;
   running_ = true;
   thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step, cost, label] {
     run(scene, camera, accelerator, width, height, step, cost, label);
@@ -77,6 +78,7 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
   result.preview_step = preview_step;
   result.camera = camera;
   if (cost) result.cost = summarize_cost(working_);
+  working_whole_ = !result.stats.cancelled && preview_step == 1;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     finished_ = result;
@@ -99,6 +101,14 @@ bool RenderJob::shows_cost() const {
 Frame RenderJob::frame() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return shown_;
+}
+
+Frame RenderJob::take_frame() {
+  if (!running() && working_whole_.exchange(false)) {
+    if (thread_.joinable()) thread_.join();  // it has ended; joined so that nothing else touches working_
+    return std::move(working_);
+  }
+  return frame();
 }
 
 std::optional<PassResult> RenderJob::take_finished() {

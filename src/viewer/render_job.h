@@ -68,6 +68,10 @@ class RenderJob {
   // Whether the shown frame's cost comes from the latest pass: false once a normal pass starts.
   bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame
+  // The frame `p` writes, once no pass runs: the last pass's own buffers, moved out, when it was
+  // a full pass that ended uncut (the next pass renders into new ones), else a copy of the shown
+  // frame. Moving saves the window a copy of the largest thing it holds.
+  Frame take_frame();
 
   // The result of the pass that ended since the last call, once. A pass that start() cut
   // short is not reported; one stopped by cancel() is, with stats.cancelled set.
@@ -85,7 +89,8 @@ class RenderJob {
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
   Stopwatch started_;         // when the running (or last) pass started; only start() sets it, on the caller's thread
-  Frame working_;             // the renderer's frame; only the pass's thread touches it
+  Frame working_;             // the renderer's frame; only the pass's thread touches it while one runs
+  std::atomic<bool> working_whole_{false};  // working_ holds a full pass that ended uncut
   mutable std::mutex mutex_;  // guards shown_ and finished_
   Frame shown_;               // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken

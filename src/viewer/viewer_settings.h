@@ -22,6 +22,10 @@ struct ViewerSettings {
   std::optional<Camera> camera;         // --camera: the view instead of the file's, also after `r`
   bool strict = false;                  // --strict: a reload whose file has warnings fails
   std::size_t warning_count = 0;        // the first load's warnings, noted in the overlay
+  bool overlay = true;                  // the overlay starts on (`o` toggles it)
+  // --headless --keys: keys that act outside the frame (t, p, r) say so instead, help is not
+  // printed, and `b` prints no time.
+  bool headless = false;
 };
 
 }  // namespace raycast

@@ -1,0 +1,15 @@
+#include "viewer/view_painter.h"
+
+namespace raycast {
+
+void ViewPainter::paint(const ViewerView& view) {
+  if (!view.drawable) return;  // Mesa would crash drawing into it: the window is being shrunk
+  if (view.image && (!uploaded_ || view.image_version != uploaded_version_)) {
+    display_.set_image(view.image->width, view.image->height, view.image->values);
+    uploaded_version_ = view.image_version;
+    uploaded_ = true;
+  }
+  display_.draw(view.width, view.height, view.overlay, view.bar ? &*view.bar : nullptr, view.boxes);
+}
+
+}  // namespace raycast

@@ -1,0 +1,138 @@
+// What the controller shows: the picture in the shown mode, the overlay's lines, the cost
+// image's scale, v's boxes and the title, made from its state for the front-ends to draw.
+#include <algorithm>
+#include <cstdio>
+
+#include "core/time_left.h"
+#include "scene/scene_file.h"
+#include "viewer/key_table.h"
+#include "viewer/overlay_text.h"
+#include "viewer/viewer.h"
+
+namespace raycast {
+
+ViewerView Viewer::view() {
+  ViewerView view;
+  view.width = input_.window_width;
+  view.height = input_.window_height;
+  view.drawable = !input_.window_too_big;
+  view.title = title();
+  guarded("composing the window's picture", [&] {
+    if (results_.image_stale) {
+      ByteImage image = jobs_.render.snapshot(state_.mode, settings_.depth_range, shown_cost_view());
+      if (image.width > 0) {  // nothing to show before the first pass has started
+        results_.image = std::move(image);
+        ++results_.image_version;
+        results_.image_stale = false;
+      }
+    }
+    if (results_.image.width > 0) view.image = &results_.image;
+    view.image_version = results_.image_version;
+    std::string boxes_line;
+    view.boxes = boxes_to_draw(boxes_line);
+    if (!state_.overlay) return;
+    const std::optional<RenderStats> shown =
+        results_.last_full && results_.last_full->label.accel == state_.accel
+            ? std::optional<RenderStats>(results_.last_full->stats)
+            : std::nullopt;  // after `b`, no time until the new accelerator's frame ends
+    view.overlay = overlay_lines(scene_name_, state_, shown ? shown->render_ms : 0,
+                                 shown ? rays_per_second(*shown) : 0, status());
+    if (results_.warnings_to_show > 0)
+      view.overlay.insert(view.overlay.begin() + 1,
+                          warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
+    for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
+      if (!note->empty()) view.overlay.insert(view.overlay.begin() + 1, *note);
+    for (const std::string& line : cost_lines()) view.overlay.push_back(line);
+    if (!boxes_line.empty()) view.overlay.push_back(boxes_line);
+    if (state_.help)
+      for (const std::string& line : key_help_lines()) view.overlay.push_back(line);
+    if (state_.mode == ImageMode::kCost) view.bar = cost_scale_bar(shown_cost_view());
+  });
+  return view;
+}
+
+// Whether the accelerator in use counts its tests (one not built yet is taken to: it says once built).
+bool Viewer::accel_counts() const {
+  const auto built = accelerators_.find(state_.accel);
+  return built == accelerators_.end() || built->second.structure->counts_tests();
+}
+
+CostView Viewer::shown_cost_view() const { return accel_counts() ? state_.cost_view : CostView::kTime; }
+
+std::vector<std::string> Viewer::cost_lines() const {
+  if (state_.mode != ImageMode::kCost) return {};
+  const bool current = results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
+  return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(),
+                            current ? results_.last_full->cost : std::nullopt);
+}
+
+const LineSet* Viewer::boxes_to_draw(std::string& line) {
+  line.clear();
+  if (!state_.show_boxes) return nullptr;
+  const auto built = accelerators_.find(state_.accel);
+  if (built == accelerators_.end()) return nullptr;
+  const Accelerator* structure = built->second.structure.get();
+  if (structure != results_.boxes_of || state_.box_level != results_.boxes.level) {
+    results_.boxes = shown_boxes(*structure, state_.box_level);
+    state_.box_level = results_.boxes.level;  // . past the leaves stays at the leaves
+    results_.box_line_set = box_lines(results_.boxes.boxes);
+    results_.boxes_of = structure;
+  }
+  line = boxes_line(accel_name(state_.accel), results_.boxes);
+  project_lines(results_.box_line_set, state_.camera, input_.window_width, input_.window_height);
+  return &results_.box_line_set;
+}
+
+namespace {
+
+// "timing 40% (pass 2 kdbvh), 25 s left, about 42 s in all, Esc cancels".
+std::string timing_status(const TimingJob& timing) {
+  const double fraction = timing.fraction();
+  char text[128];
+  std::snprintf(text, sizeof text, "timing %d%% (%s)", int(100 * fraction + 1e-9), timing.stage().c_str());
+  std::string status = text;
+  const std::string left = time_left_text(fraction, timing.elapsed_s());
+  if (!left.empty()) status += ", " + left;
+  if (const std::optional<TimingEstimate> estimate = timing.estimate())
+    status += ", about " + duration_text(estimate->total_ms() / 1000) + " in all";
+  return status + ", Esc cancels";
+}
+
+}  // namespace
+
+std::string Viewer::status() const {
+  if (jobs_.timing.running()) return timing_status(jobs_.timing);
+  char text[160];
+  std::string status;
+  // The job may end between any two of these calls, so each answer is checked on its own.
+  if (jobs_.scene.reloading()) {
+    std::snprintf(text, sizeof text, "reloading %s\xe2\x80\xa6 %.0f s", scene_name_.c_str(), jobs_.scene.elapsed_s());
+    status = text;
+  } else if (const std::optional<AccelKind> building = jobs_.scene.building()) {
+    std::snprintf(text, sizeof text, "building %s\xe2\x80\xa6 %.1f s", accel_name(*building).c_str(),
+                  jobs_.scene.elapsed_s());
+    status = text;
+  }
+  if (jobs_.render.running()) {
+    const double fraction = double(jobs_.render.rows_done()) / std::max(1, jobs_.render.rows_total());
+    status += (status.empty() ? "" : ", ") +
+              progress_text(schedule_.stage() == Stage::kPreviewing ? "preview" : "rendering", fraction,
+                            jobs_.render.elapsed_s());
+  }
+  return status.empty() ? results_.message : status;
+}
+
+std::string Viewer::title() const {
+  std::string title = "raycast \xe2\x80\x94 " + scene_name_ + " \xe2\x80\x94 " + image_mode_name(state_.mode) +
+                      " \xe2\x80\x94 " + accel_name(state_.accel) + " \xe2\x80\x94 ";
+  char tail[64];
+  if (jobs_.render.running() || schedule_.pass_due() || !results_.last_full)
+    std::snprintf(tail, sizeof tail, "rendering %d%%",
+                  100 * jobs_.render.rows_done() / std::max(1, jobs_.render.rows_total()));
+  else
+    std::snprintf(tail, sizeof tail, "%.0f ms, %.0f fps", results_.last_full->stats.render_ms,
+                  results_.last_full->stats.render_ms > 0 ? 1000.0 / results_.last_full->stats.render_ms : 0.0);
+  return title + tail;
+}
+
+}  // namespace raycast
