@@ -25,18 +25,27 @@ Vec3f display_value(const Frame& frame, std::size_t i, ImageMode mode, const Dep
 
 }  // namespace
 
+namespace {
+
+// values as count copies of value. Buffers at least twice too big are given back: a window
+// that was once made huge would otherwise hold that much memory for as long as it runs.
+template <typename T>
+void assign_fitted(std::vector<T>& values, std::size_t count, const T& value) {
+  if (values.capacity() / 2 > count) std::vector<T>().swap(values);
+  values.assign(count, value);
+}
+
+}  // namespace
+
 void Frame::resize(int new_width, int new_height, bool with_cost) {
   width = new_width;
   height = new_height;
   const std::size_t count = std::size_t(width) * height;
-  diffuse.assign(count, Vec3f::Zero());
-  depth.assign(count, 0.0f);
-  normal.assign(count, Vec3f::Zero());
-  hit.assign(count, 0);
-  if (with_cost)
-    cost.assign(count, RayCost{});
-  else
-    cost.clear();
+  assign_fitted(diffuse, count, Vec3f(Vec3f::Zero()));
+  assign_fitted(depth, count, 0.0f);
+  assign_fitted(normal, count, Vec3f(Vec3f::Zero()));
+  assign_fitted(hit, count, std::uint8_t{0});
+  assign_fitted(cost, with_cost ? count : 0, RayCost{});
   cost_counted = false;
 }
 

@@ -189,6 +189,12 @@ std::string key_name(unsigned char key) {
   return std::string(1, char(key));
 }
 
+std::string bound_key_codes() {
+  std::string codes;
+  for (const KeyRule& rule : key_rules()) codes += rule.codes;
+  return codes;
+}
+
 unsigned char mode_key(ImageMode mode) {
   for (std::size_t i = 0; i < kViewModes.size(); ++i)
     if (kViewModes[i] == mode) return static_cast<unsigned char>('1' + i);

@@ -49,6 +49,9 @@ std::string key_name(unsigned char key);
 // The topic of the row key belongs to; none for a key that is not bound.
 std::optional<KeyTopic> key_topic(unsigned char key);
 
+// Every code the key table binds, lower case (upper case letters match too): for the monkey.
+std::string bound_key_codes();
+
 // The key that shows mode: 1 2 3 4, in kViewModes' order.
 unsigned char mode_key(ImageMode mode);
 

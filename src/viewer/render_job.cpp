@@ -19,44 +19,107 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
 
 }  // namespace
 
-void RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-                      int preview_step, bool cost, const PassLabel& label) {
-  cancel();
+RenderJob::RenderJob(int threads) : threads_(threads), thread_([this] { serve(); }) {}
+
+RenderJob::~RenderJob() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    finished_.reset();
-    // A pass at the same size draws over the last one, so the picture never flashes black.
-    if (shown_.width != width || shown_.height != height) shown_.resize(width, height);
-    // A normal pass leaves no cost behind that would belong to another view.
-    if (!cost)
-      shown_.cost.clear();
-    else if (shown_.cost.size() != std::size_t(width) * height)
-      shown_.cost.assign(std::size_t(width) * height, {});
-    shown_.cost_counted = cost && accelerator.counts_tests();
+    stopping_ = true;
+    pending_.reset();
+    cancel_ = true;
   }
-  const int step = std::max(1, preview_step);
-  rows_done_ = 0;
-  rows_total_ = (height + step - 1) / step;
-  started_ = Stopwatch();
-  cancel_ = false;
-  working_whole_ = false;
-  running_ = true;
-  thread_ = std::thread([this, &scene, camera, &accelerator, width, height, step, cost, label] {
-    run(scene, camera, accelerator, width, height, step, cost, label);
-  });
+  wake_.notify_all();
+  thread_.join();
+}
+
+std::uint64_t RenderJob::start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width,
+                               int height, int preview_step, bool cost, const PassLabel& label) {
+  std::uint64_t id = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    id = ++next_id_;
+    pending_ = Request{&scene, camera, &accelerator, width, height, std::max(1, preview_step), cost, label, id};
+    finished_.reset();
+    cancel_ = true;  // the running pass gives way
+    busy_ = true;
+  }
+  wake_.notify_all();
+  return id;
+}
+
+void RenderJob::request_cancel() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_.reset();
+  cancel_ = true;
+  busy_ = active_;
+  if (!active_) last_ended_ = next_id_;  // every pass asked for has ended or will never begin
 }
 
 void RenderJob::cancel() {
-  cancel_ = true;
-  if (thread_.joinable()) thread_.join();
+  request_cancel();
+  std::unique_lock<std::mutex> lock(mutex_);
+  rested_.wait(lock, [this] { return !active_; });
 }
 
-void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height,
-                    int preview_step, bool cost, PassLabel label) {
+double RenderJob::elapsed_s() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return started_.elapsed_ms() / 1000.0;
+}
+
+void RenderJob::serve() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stopping_ || pending_; });
+    if (stopping_) return;
+    const Request request = *pending_;
+    pending_.reset();
+    cancel_ = false;
+    active_ = true;
+    working_whole_ = false;
+    const std::size_t pixels = std::size_t(request.width) * request.height;
+    const bool new_size = shown_.width != request.width || shown_.height != request.height;
+    const bool new_cost = request.cost && !new_size && shown_.cost.size() != pixels;
+    lock.unlock();
+    // New buffers are made without the lock: zeroing a large frame takes long enough to hold up
+    // the window, which takes the lock to show the picture.
+    Frame fresh;
+    if (new_size) fresh.resize(request.width, request.height, request.cost);
+    std::vector<RayCost> cost;
+    if (new_cost) cost.assign(pixels, {});
+    lock.lock();
+    begin_shown_frame(request, new_size ? &fresh : nullptr, new_cost ? &cost : nullptr);
+    lock.unlock();
+    run(request);
+    fresh = Frame();  // the old buffers, given back without the lock
+    cost = {};
+    lock.lock();
+    active_ = false;
+    busy_ = pending_.has_value();
+    // Every id before the waiting pass's has ended or was replaced before it began.
+    last_ended_ = pending_ ? pending_->id - 1 : next_id_;
+    rested_.notify_all();
+  }
+}
+
+void RenderJob::begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost) {
+  // A pass at the same size draws over the last one, so the picture never flashes black.
+  if (fresh) std::swap(shown_, *fresh);
+  // A normal pass leaves no cost behind that would belong to another view.
+  if (!request.cost)
+    std::vector<RayCost>().swap(shown_.cost);
+  else if (cost)
+    std::swap(shown_.cost, *cost);
+  shown_.cost_counted = request.cost && request.accelerator->counts_tests();
+  rows_done_ = 0;
+  rows_total_ = (request.height + request.preview_step - 1) / request.preview_step;
+  started_ = Stopwatch();
+}
+
+void RenderJob::run(const Request& request) {
   RenderOptions options;
   options.threads = threads_;
-  options.preview_step = preview_step;
-  options.cost = cost;
+  options.preview_step = request.preview_step;
+  options.cost = request.cost;
   options.cancel = &cancel_;
   // Rows handed over are final and no worker writes them again, so reading them from
   // working_ while other workers fill other rows is safe.
@@ -70,20 +133,19 @@ void RenderJob::run(const Scene& scene, Camera camera, const Accelerator& accele
     dirty_ = true;
   };
   PassResult result;
-  result.label = label;
-  result.stats = render(scene, camera, accelerator, width, height, working_, options);
+  result.label = request.label;
+  result.stats = render(*request.scene, request.camera, *request.accelerator, request.width, request.height, working_,
+                        options);
   result.stats.cancelled = result.stats.cancelled || cancel_;
-  result.width = width;
-  result.height = height;
-  result.preview_step = preview_step;
-  result.camera = camera;
-  if (cost) result.cost = summarize_cost(working_);
-  working_whole_ = !result.stats.cancelled && preview_step == 1;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    finished_ = result;
-  }
-  running_ = false;
+  result.width = request.width;
+  result.height = request.height;
+  result.preview_step = request.preview_step;
+  result.camera = request.camera;
+  if (request.cost && !result.stats.cancelled) result.cost = summarize_cost(working_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  working_whole_ = !result.stats.cancelled && request.preview_step == 1;
+  // A pass that start() cut short is not reported: the one that replaced it will be.
+  if (!pending_) finished_ = result;
 }
 
 ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view) const {
@@ -104,11 +166,12 @@ Frame RenderJob::frame() const {
 }
 
 Frame RenderJob::take_frame() {
-  if (!running() && working_whole_.exchange(false)) {
-    if (thread_.joinable()) thread_.join();  // it has ended; joined so that nothing else touches working_
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!active_ && !pending_ && working_whole_) {  // the job's thread waits: working_ is free
+    working_whole_ = false;
     return std::move(working_);
   }
-  return frame();
+  return shown_;
 }
 
 std::optional<PassResult> RenderJob::take_finished() {

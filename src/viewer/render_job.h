@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -39,24 +40,29 @@ struct PassResult {
 
 class RenderJob {
  public:
-  explicit RenderJob(int threads) : threads_(threads) {}  // threads per pass; 0 = one per core
-  ~RenderJob() { cancel(); }
+  // threads: render threads per pass; 0 = one per core. The job's own thread waits for passes.
+  explicit RenderJob(int threads);
+  ~RenderJob();  // cancels, and waits for the pass in progress to stop
   RenderJob(const RenderJob&) = delete;
   RenderJob& operator=(const RenderJob&) = delete;
 
-  // Cancels and joins the running pass, then starts a new one. The renderer checks the cancel
-  // flag after every packet of 8 pixels, so this waits for one packet per thread at most. scene and accelerator
-  // must stay alive and unchanged until the pass ends (call cancel() before replacing them).
+  // Asks for a pass and returns at once: the running pass (if any) is told to stop and the new
+  // one begins as soon as it has (the renderer checks after every packet of 8 pixels). The
+  // caller never waits for a pass, however loaded the machine. scene and accelerator must stay
+  // alive and unchanged until last_ended() reaches the returned id.
   // cost: a cost pass (RenderOptions::cost), which also measures every ray for the cost image.
   // label: what accelerator is, handed back in the pass's result.
-  void start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
-             int preview_step = 1, bool cost = false, const PassLabel& label = {});
-  void cancel();  // stops the running pass (if any) and joins it
+  std::uint64_t start(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
+                      int preview_step = 1, bool cost = false, const PassLabel& label = {});
+  void request_cancel();  // the running pass, and any waiting to begin, stop soon; no wait
+  void cancel();          // request_cancel, then waits until no pass runs
 
-  bool running() const { return running_.load(); }
-  int rows_done() const { return rows_done_.load(); }                  // rows (of blocks, for a preview) finished
-  int rows_total() const { return rows_total_.load(); }                // rows in the running or last pass
-  double elapsed_s() const { return started_.elapsed_ms() / 1000.0; }  // since the running (or last) pass started
+  bool running() const { return busy_.load(); }  // a pass runs or waits to begin
+  // Every pass with an id up to this one has ended, or was replaced before it began.
+  std::uint64_t last_ended() const { return last_ended_.load(); }
+  int rows_done() const { return rows_done_.load(); }    // rows (of blocks, for a preview) finished
+  int rows_total() const { return rows_total_.load(); }  // rows in the running or last pass
+  double elapsed_s() const;                              // since the running (or last) pass began
 
   // True once after new rows reached the shown frame.
   bool take_dirty() { return dirty_.exchange(false); }
@@ -65,7 +71,7 @@ class RenderJob {
   // In the cost mode, view picks tests or time (time where the accelerator cannot count); black
   // until a cost pass has drawn.
   ByteImage snapshot(ImageMode mode, const DepthRange& depth_range, CostView view = CostView::kTests) const;
-  // Whether the shown frame's cost comes from the latest pass: false once a normal pass starts.
+  // Whether the shown frame's cost comes from the latest pass: false once a normal pass begins.
   bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame
   // The frame `p` writes, once no pass runs: the last pass's own buffers, moved out, when it was
@@ -74,26 +80,46 @@ class RenderJob {
   Frame take_frame();
 
   // The result of the pass that ended since the last call, once. A pass that start() cut
-  // short is not reported; one stopped by cancel() is, with stats.cancelled set.
+  // short is not reported; one stopped by cancel() or request_cancel() is, with stats.cancelled set.
   std::optional<PassResult> take_finished();
 
  private:
-  void run(const Scene& scene, Camera camera, const Accelerator& accelerator, int width, int height, int preview_step,
-           bool cost, PassLabel label);
+  struct Request {
+    const Scene* scene = nullptr;
+    Camera camera;
+    const Accelerator* accelerator = nullptr;
+    int width = 0, height = 0, preview_step = 1;
+    bool cost = false;
+    PassLabel label;
+    std::uint64_t id = 0;
+  };
+  void serve();  // the job's thread: runs requests until the job goes
+  void run(const Request& request);
+  // Under mutex_: the shown frame made ready for request, with fresh buffers if its size is new
+  // (else fresh is null), and cost's zeroed buffer if a cost pass of the same size needs one
+  // (else null); both made outside the lock.
+  void begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost);
 
   const int threads_;                 // render threads per pass
-  std::thread thread_;                // the running pass, if joinable
-  std::atomic<bool> cancel_{false};   // tells the renderer to stop
-  std::atomic<bool> running_{false};  // a pass is running
+  std::atomic<bool> cancel_{false};   // tells the running pass to stop
+  std::atomic<bool> busy_{false};     // active_ || pending_, for running() without the lock
   std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
-  Stopwatch started_;         // when the running (or last) pass started; only start() sets it, on the caller's thread
-  Frame working_;             // the renderer's frame; only the pass's thread touches it while one runs
-  std::atomic<bool> working_whole_{false};  // working_ holds a full pass that ended uncut
-  mutable std::mutex mutex_;  // guards shown_ and finished_
-  Frame shown_;               // rows copied out of working_ as they finish
+  std::atomic<std::uint64_t> last_ended_{0};
+  mutable std::mutex mutex_;          // guards everything below
+  std::condition_variable wake_;      // a request came, or the job goes
+  std::condition_variable rested_;    // no pass runs any more
+  std::optional<Request> pending_;    // the next pass, waiting for the running one to stop
+  bool active_ = false;               // a pass runs on the job's thread
+  bool stopping_ = false;             // the job goes: the thread ends
+  std::uint64_t next_id_ = 0;
+  Stopwatch started_;                 // when the running (or last) pass began
+  Frame working_;                     // the renderer's frame; the job's thread's while a pass runs
+  bool working_whole_ = false;        // working_ holds a full pass that ended uncut
+  Frame shown_;                       // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
+  std::thread thread_;                // last: it starts once everything above exists
 };
 
 }  // namespace raycast

@@ -56,6 +56,7 @@ void Viewer::guarded(const char* what, const std::function<void()>& fn) {
     if (error != results_.last_error)
       std::fprintf(stderr, "raycast: internal error while %s: %s; keeping the last frame\n", what, error.c_str());
     results_.last_error = error;
+    ++results_.internal_errors;
     results_.message = "internal error (see terminal)";
     results_.redraw = true;
     schedule_.cancelled();
@@ -291,7 +292,7 @@ void Viewer::start_pass() {
   results_.image_stale = true;
   if (jobs_.render.running()) cut_short("a new render replaced it");
   const int step = schedule_.wanted_step();
-  jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
+  jobs_.last_pass = jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
                      step, state_.mode == ImageMode::kCost, PassLabel{state_.accel, built->second.build_ms});
   schedule_.pass_started(step);
 }
@@ -343,9 +344,19 @@ void Viewer::poll_jobs() {
   if (const std::optional<TimingResult> result = jobs_.timing.take_finished()) timing_finished(*result);
   if (std::optional<PreparedScene> prepared = jobs_.scene.take_finished()) scene_job_finished(std::move(*prepared));
   if (const std::optional<WriteResult> written = jobs_.write.take_finished()) write_finished(*written);
-  if (!jobs_.timing.running() && !jobs_.retired.empty()) {
-    jobs_.timing.cancel();  // joins its ended thread before the scene it read goes
-    jobs_.retired.clear();
+  release_retired();
+}
+
+void Viewer::release_retired() {
+  for (auto retired = jobs_.retired.begin(); retired != jobs_.retired.end();) {
+    if (retired->timing_reads && !jobs_.timing.running()) {
+      jobs_.timing.cancel();  // joins its thread, which has ended: a new timing cannot start before
+      retired->timing_reads = false;
+    }
+    if (!retired->timing_reads && jobs_.render.last_ended() >= retired->last_pass)
+      retired = jobs_.retired.erase(retired);
+    else
+      ++retired;
   }
 }
 
@@ -353,7 +364,8 @@ void Viewer::pass_finished(const PassResult& pass) {
   results_.redraw = results_.image_stale = true;
   const bool write = schedule_.pass_ended(pass.preview_step, pass.stats.cancelled);
   if (pass.stats.cancelled) {
-    results_.message = "render cancelled";
+    // Esc's; a pass a reload or the timing stopped is followed by what replaced it.
+    if (schedule_.stage() == Stage::kResting) results_.message = "render cancelled";
     return;
   }
   if (pass.preview_step != 1) return;
@@ -410,12 +422,14 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   }
   take_in_ended_pass();
   if (jobs_.render.running()) cut_short("the scene was reloaded");
-  jobs_.render.cancel();  // the pass and the accelerators point into the old scene
-  // A timing cannot stop half-way through a build: the old scene stays until it has ended.
+  // The pass and the timing read the old scene and its structures: they stop soon, and those
+  // stay until they have (a timing cannot stop half-way through a build).
+  jobs_.render.request_cancel();
   jobs_.timing.request_cancel();
+  jobs_.retired.push_back(
+      Jobs::Retired{std::move(scene_), std::move(accelerators_), jobs_.last_pass, jobs_.timing.running()});
   accelerators_.clear();
   results_.boxes_of = nullptr;  // a new structure may come to lie where the old one was
-  if (jobs_.timing.running()) jobs_.retired.push_back(std::move(scene_));
   scene_ = std::move(prepared.scene);
   accelerators_.emplace(prepared.kind, std::move(prepared.built));
   keep_or_take_camera();
@@ -496,7 +510,7 @@ void Viewer::start_timing() {
     std::printf("t: the last timing is still stopping; press t again in a moment\n");
     return;
   }
-  if (jobs_.render.running()) jobs_.render.cancel();
+  jobs_.render.request_cancel();  // it stops soon; the timing need not wait for it
   schedule_.timing_started();
   const int threads = settings_.threads > 0 ? settings_.threads : 1;  // as --time: single-threaded
   std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s; building and estimating first...\n",
@@ -534,7 +548,7 @@ void Viewer::timing_finished(const TimingResult& result) {
 }
 
 void Viewer::cancel() {
-  jobs_.render.cancel();
+  jobs_.render.request_cancel();
   jobs_.timing.request_cancel();
   schedule_.cancelled();
   jobs_.write_queued = false;
@@ -543,8 +557,8 @@ void Viewer::cancel() {
 
 void Viewer::quit() {
   schedule_.quit();
-  jobs_.render.cancel();
-  jobs_.timing.request_cancel();  // stop() waits for it
+  jobs_.render.request_cancel();
+  jobs_.timing.request_cancel();  // stop() waits for both
 }
 
 void Viewer::start_orbit(int x, int y) {

@@ -108,6 +108,7 @@ class Viewer {
   const std::optional<PassResult>& last_full_pass() const { return results_.last_full; }
   bool frame_complete() const { return results_.frame_complete; }
   const std::string& message() const { return results_.message; }
+  std::size_t internal_errors() const { return results_.internal_errors; }  // reported by guarded() so far
   ImageSize render_size() const { return {input_.render_width, input_.render_height}; }
   ImageSize window_size() const { return {input_.window_width, input_.window_height}; }
   const std::string& render_size_note() const { return input_.render_size_note; }
@@ -142,8 +143,16 @@ class Viewer {
     TimingJob timing;
     SceneJob scene;  // a reload or a build
     WriteJob write;  // `p`'s files
-    bool write_queued = false;                  // `p` came while a write ran
-    std::vector<std::unique_ptr<Scene>> retired;  // replaced scenes a cancelled timing still reads
+    bool write_queued = false;  // `p` came while a write ran
+    std::uint64_t last_pass = 0;  // the id of the last pass started
+    // A scene a reload replaced, with its structures, kept until no job reads them any more.
+    struct Retired {
+      std::unique_ptr<Scene> scene;  // before the structures, which refer to its shapes: destroyed after them
+      std::map<AccelKind, BuiltAccelerator> accelerators;
+      std::uint64_t last_pass = 0;  // the last pass that may read them
+      bool timing_reads = false;    // a cancelled timing may still read the scene
+    };
+    std::vector<Retired> retired;
   };
   // What the passes, the timing and the writes left, and what the overlay says about them.
   struct Results {
@@ -154,6 +163,7 @@ class Viewer {
     std::string message;                  // the overlay's status when nothing runs
     std::size_t warnings_to_show = 0;     // the scene file's warnings, noted until a key
     std::string last_error;               // the last internal error, printed once
+    std::size_t internal_errors = 0;      // how many exceptions guarded() caught
     ByteImage image;                      // the shown mode's picture, as view() last made it
     std::uint64_t image_version = 0;
     bool image_stale = true;              // make image again before the next view
@@ -175,6 +185,7 @@ class Viewer {
   RenderSize render_size_for_window() const;
   void take_in_ended_pass();
   void poll_jobs();
+  void release_retired();  // the replaced scenes no job reads any more
   void pass_finished(const PassResult& pass);
   void timing_finished(const TimingResult& result);
   void scene_job_finished(PreparedScene prepared);
