@@ -77,6 +77,12 @@ target_link_libraries(raycast_wm_delete_window PRIVATE raycast_options X11::X11)
 add_test(NAME window_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:raycast>
                                         $<TARGET_FILE:raycast_wm_delete_window>)
 set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
+# The window against independent pictures: the default scene at twice its size and p's images
+# against --write's, --headless's pixels against the window's, and the scene file followed as
+# it is saved.
+add_test(NAME window_views_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_views_test.sh $<TARGET_FILE:raycast>
+                                              ${PROJECT_SOURCE_DIR}/scenes/testscene.scn)
+set_tests_properties(window_views_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # The fuzz targets' replay of their seeds (tests/fuzz; the libFuzzer runs are a build of their own).
 add_subdirectory(fuzz)

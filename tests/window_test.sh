@@ -14,53 +14,8 @@
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
 WM_DELETE=${2:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
-
-skip() { echo "SKIP: $*"; exit 77; }
-# On a failure, the tail of raycast's stderr too: a sanitizer's report, or why it exited.
-fail() {
-  echo "FAIL: $*"
-  if [ -s "${TMP:-/nonexistent}/stderr.txt" ]; then
-    echo "raycast's stderr ends:"
-    tail -n 60 "$TMP/stderr.txt" | sed 's/^/  /'
-  fi
-  exit 1
-}
-pass() { echo "ok: $*"; }
-now_ms() { echo $(($(date +%s%N) / 1000000)); }
-
-for tool in Xvfb xdotool xwd convert compare identify; do
-  command -v "$tool" >/dev/null || skip "$tool is not installed (Debian: xvfb xdotool x11-apps imagemagick)"
-done
-
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/raycast_window.XXXXXX")
-XVFB_PID=""
-RAYCAST_PID=""
-cleanup() {
-  [ -n "$RAYCAST_PID" ] && kill "$RAYCAST_PID" 2>/dev/null
-  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null
-  wait 2>/dev/null
-  rm -rf "$TMP"
-}
-trap cleanup EXIT
-
-# ---- an X server of our own: -displayfd picks a free display number and reports it ----
-# -noreset: without it the server resets whenever its last client leaves (each xdotool call
-# here), and drops connections made meanwhile. A function: the last check kills the server and
-# starts another.
-start_xvfb() {
-  rm -f "$TMP/display"
-  Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp -noreset 3>"$TMP/display" 2>"$TMP/xvfb.log" &
-  XVFB_PID=$!
-  for _ in $(seq 50); do
-    [ -s "$TMP/display" ] && break
-    kill -0 "$XVFB_PID" 2>/dev/null || break
-    sleep 0.1
-  done
-  [ -s "$TMP/display" ] || skip "Xvfb could not start: $(head -c 300 "$TMP/xvfb.log")"
-  export DISPLAY=":$(head -n1 "$TMP/display")"
-  echo "Xvfb on $DISPLAY"
-}
-start_xvfb
+# shellcheck source=tests/window_support.sh
+source "$(dirname "$0")/window_support.sh"
 
 # ---- a small scene and the images --write makes of it, the reference for every capture ----
 cat >"$TMP/small.scn" <<'EOF'
@@ -78,8 +33,6 @@ RANGE=(--depth-range 8 12)  # the spheres' fronts are 9 away, the box 10..11
 "$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 --quiet --size 240x120 --write "$TMP/ref_wide" ||
   fail "raycast --write --size failed"
 
-# differing_pixels A B: how many pixels differ by more than a little (the shaders may round).
-differing_pixels() { compare -metric AE -fuzz 1% "$1" "$2" null: 2>&1 | cut -d' ' -f1; }
 
 [ "$(differing_pixels "$TMP/ref/diffuse.png" "$TMP/ref/depth.png")" -gt 1000 ] ||
   fail "the reference diffuse and depth images are too alike for the test to tell them apart"
@@ -90,7 +43,7 @@ differing_pixels() { compare -metric AE -fuzz 1% "$1" "$2" null: 2>&1 | cut -d' 
 # module>"), so no suppression can name it; a bare freeglut program shows the same leaks.
 # Memory errors still abort, and the --write runs above keep leak checking.
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
-  "$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
+  "$RAYCAST" "$TMP/small.scn" "${RANGE[@]}" --threads 2 --scale 1 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
 RAYCAST_PID=$!
 WID=$(timeout 10 xdotool search --sync --name '^raycast' | head -n1)
 [ -n "$WID" ] || fail "no raycast window appeared within 10 s; stderr: $(cat "$TMP/stderr.txt")"
@@ -99,46 +52,6 @@ WID=$(timeout 10 xdotool search --sync --name '^raycast' | head -n1)
 xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
 xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
 
-title() { xdotool getwindowname "$WID"; }
-# wait_title REGEX SECONDS: until the title matches.
-wait_title() {
-  local deadline=$(($(now_ms) + $2 * 1000))
-  while [ "$(now_ms)" -lt "$deadline" ]; do
-    title | grep -Eq "$1" && return 0
-    sleep 0.05
-  done
-  fail "the title '$(title)' did not match /$1/ within $2 s"
-}
-capture() { xwd -id "$WID" -silent | convert xwd:- "png:$1"; }
-# wait_image REFERENCE WHAT: capture until the window shows REFERENCE; prints how long it took.
-wait_image() {
-  local start deadline diff=unknown
-  start=$(now_ms)
-  deadline=$((start + 5000))
-  while [ "$(now_ms)" -lt "$deadline" ]; do
-    capture "$TMP/shot.png"
-    diff=$(differing_pixels "$TMP/shot.png" "$1")
-    if [ "$diff" = 0 ]; then
-      pass "$2 (shown $(($(now_ms) - start)) ms after the key, capture included)"
-      return 0
-    fi
-    sleep 0.02
-  done
-  cp "$TMP/shot.png" "${KEEP_SHOTS:-$TMP}/failed_shot.png" 2>/dev/null
-  fail "$2: $diff pixels differ from $(basename "$1") after 5 s ($(identify -format '%wx%h' "$TMP/shot.png") capture)"
-}
-# key_and_wait_for KEY PATTERN FAILURE: presses KEY and waits up to 5 s for raycast's stdout
-# to gain a line matching PATTERN; fails with FAILURE if it does not.
-key_and_wait_for() {
-  local before
-  before=$(grep -c "$2" "$TMP/stdout.txt")
-  xdotool key "$1"
-  for _ in $(seq 100); do
-    [ "$(grep -c "$2" "$TMP/stdout.txt")" -gt "$before" ] && return 0
-    sleep 0.05
-  done
-  fail "$3"
-}
 keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; return 0; }
 # quit_and_wait WHAT: presses q and waits up to 5 s for raycast to exit with status 0; sets
 # elapsed (ms from the key to the exit).

@@ -83,6 +83,7 @@ ViewerSettings headless_settings(const Options& options, ImageSize size) {
   settings.quiet = true;  // the files' render is reported below, not the viewer's passes
   settings.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
   settings.headless = true;
+  settings.scale = options.scale.value_or(1);  // no screen to fit: the image's own size unless asked
   return settings;  // the scene's camera: main has put --camera's view in
 }
 
@@ -97,8 +98,8 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
 
   try {
     // The context first: if there is none, say so before spending time on the render.
-    const std::unique_ptr<HeadlessContext> context = make_headless_context(options.headless.value_or(""),
-                                                                           size.width, size.height);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(
+        options.headless.value_or(""), viewer.window_size().width, viewer.window_size().height);
     ViewPainter painter(find_shader_dir(executable_path));
 
     OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once

@@ -33,6 +33,8 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   settings.quiet = options.quiet;
   settings.strict = options.strict;
   settings.camera = options.camera;
+  settings.scale = options.scale.value_or(0);  // 0: the window chooses for its screen
+  settings.watch = options.watch;
   return settings;
 }
 

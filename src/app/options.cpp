@@ -8,6 +8,7 @@
 #include "core/parse_number.h"
 #include "scene/camera_line.h"
 #include "scene/scene_file.h"
+#include "viewer/window_scale.h"
 
 namespace raycast {
 namespace {
@@ -73,6 +74,11 @@ const std::vector<OptionSpec>& option_table() {
            fail(error.what());
          }
        }},
+      {"--scale", "N",
+       // kComfortableWindowWidth's value: the row's texts are literals.
+       "the window shows each pixel as NxN window pixels (default: the least N making it about 800 wide; 1: none)", 1, [](Options& o, const Words& a) { o.scale = parse_int("--scale", a[0], 1, kMaxWindowScale); }},
+      {"--no-watch", "", "the window does not read the scene file again when it (or a mesh it names) is saved", 0,
+       [](Options& o, const Words&) { o.watch = false; }},
       {"--write", "DIR", "render once, write the images and render.json into DIR, exit", 1,
        [](Options& o, const Words& a) {
          if (a[0].empty()) fail("--write: expected a folder, found an empty name");

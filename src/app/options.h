@@ -34,6 +34,8 @@ struct Options {
   std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
   bool overlay = false;                  // --overlay: headless frames include the text overlay
   std::optional<Camera> camera;          // --camera "X Y Z RY ORIENT...": the view instead of the file's
+  std::optional<int> scale;              // --scale N: window pixels per image pixel (default: fit about 800 wide)
+  bool watch = true;                     // --no-watch: the window does not reload the scene file when it is saved
 };
 
 // --size if given, else the scene's `screen`.

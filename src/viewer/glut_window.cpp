@@ -17,6 +17,7 @@
 #include "gl/glew_init.h"
 #include "viewer/view_painter.h"
 #include "viewer/viewer.h"
+#include "viewer/window_scale.h"
 #include "viewer/x_window_watch.h"
 
 namespace raycast {
@@ -134,12 +135,15 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // render times reach a pipe as they happen
 
-  Window window{Viewer(std::move(scene), settings), nullptr, ""};
+  // Window and context: OpenGL 3.3 core, entry points through GLEW; the scale for this screen.
+  glutInit(&argc, argv);
+  ViewerSettings scaled = settings;
+  if (scaled.scale <= 0)
+    scaled.scale = window_scale(ImageSize{settings.width, settings.height},
+                                ImageSize{glutGet(GLUT_SCREEN_WIDTH), glutGet(GLUT_SCREEN_HEIGHT)});
+  Window window{Viewer(std::move(scene), scaled), nullptr, ""};
   const WindowRegistration registration(window);
   Viewer& viewer = window.viewer;
-
-  // Window and context: OpenGL 3.3 core, entry points through GLEW.
-  glutInit(&argc, argv);
   glutInitContextVersion(3, 3);
   glutInitContextProfile(GLUT_CORE_PROFILE);
   glutInitDisplayMode(GLUT_RGBA | GLUT_DOUBLE);

@@ -33,8 +33,11 @@ Viewer::Viewer(Scene scene, const ViewerSettings& settings, ViewerHooks hooks)
   state_.accel = settings_.accel;
   state_.overlay = settings_.overlay;
   state_.camera = state_.home_camera = settings_.camera.value_or(scene_->camera);
-  input_.window_width = input_.render_width = settings_.width;
-  input_.window_height = input_.render_height = settings_.height;
+  settings_.scale = std::max(1, settings_.scale);
+  input_.render_width = settings_.width;
+  input_.render_height = settings_.height;
+  input_.window_width = settings_.width * settings_.scale;
+  input_.window_height = settings_.height * settings_.scale;
   results_.warnings_to_show = settings_.warning_count;
 }
 
@@ -237,9 +240,7 @@ std::optional<ImageSize> Viewer::resize(int width, int height) {
     if (width == input_.window_width && height == input_.window_height) return;
     input_.window_width = width;
     input_.window_height = height;
-    if (width != input_.render_width || height != input_.render_height || width != input_.fitted_width ||
-        height != input_.fitted_height)
-      schedule_.resized(now_);
+    schedule_.resized(now_);
   });
   return shrink;
 }
@@ -310,9 +311,12 @@ void Viewer::fit_render_size() {
 
 RenderSize Viewer::render_size_for_window() const {
   const ImageSize window{input_.window_width, input_.window_height};
+  const int scale = settings_.scale;  // the window's pixels per image pixel, rounded to the nearest
+  const ImageSize wanted{std::max(1, (window.width + scale / 2) / scale),
+                         std::max(1, (window.height + scale / 2) / scale)};
   const std::optional<MemoryAvailable> available = hooks_.memory();
   if (!available)
-    return fitted_render_size(window, max_texture_side_, std::numeric_limits<std::uint64_t>::max(),
+    return fitted_render_size(wanted, max_texture_side_, std::numeric_limits<std::uint64_t>::max(),
                               kWindowBytesPerPixel);
   std::uint64_t budget = available->bytes;
   // The frames the job holds now count as free: the new ones replace them.
@@ -321,7 +325,7 @@ RenderSize Viewer::render_size_for_window() const {
   // The window's own buffers grow with the window, whatever the render's size.
   const std::uint64_t drawable = image_bytes(window, kDrawableBytesPerPixel);
   budget = budget > drawable ? budget - drawable : 0;
-  return fitted_render_size(window, max_texture_side_, budget, kWindowBytesPerPixel);
+  return fitted_render_size(wanted, max_texture_side_, budget, kWindowBytesPerPixel);
 }
 
 // A pass that has ended but was not taken in yet is taken in now, before a new pass drops it:
@@ -590,7 +594,11 @@ std::optional<Vec3> Viewer::point_under(int x, int y) const {
   const auto built = accelerators_.find(state_.accel);
   if (built == accelerators_.end() || x < 0 || y < 0 || x >= input_.window_width || y >= input_.window_height)
     return std::nullopt;
-  const Ray ray = state_.camera.primary_ray(x, input_.window_height - 1 - y, input_.window_width, input_.window_height);
+  // The image pixel under the window pixel: the picture is stretched over the whole window.
+  const int width = input_.render_width, height = input_.render_height;
+  const int image_x = int(std::int64_t(x) * width / input_.window_width);
+  const int image_y = int(std::int64_t(y) * height / input_.window_height);
+  const Ray ray = state_.camera.primary_ray(image_x, height - 1 - image_y, width, height);
   const std::optional<SceneHit> hit = built->second.structure->closest_hit(ray, Interval{});
   if (!hit) return std::nullopt;
   return ray.at(hit->hit.t);

@@ -23,6 +23,9 @@ struct ViewerSettings {
   bool strict = false;                  // --strict: a reload whose file has warnings fails
   std::size_t warning_count = 0;        // the first load's warnings, noted in the overlay
   bool overlay = true;                  // the overlay starts on (`o` toggles it)
+  int scale = 1;                        // window pixels per image pixel, each way (--scale); the
+                                        // window takes 0 as: chosen for the screen (window_scale)
+  bool watch = true;                    // reload when the scene file or a mesh it names is saved
   // --headless --keys: keys that act outside the frame (t, p, r) say so instead, help is not
   // printed, and `b` prints no time.
   bool headless = false;
