@@ -33,7 +33,9 @@
 #include "viewer/viewer.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#include <sanitizer/allocator_interface.h>
+// The sanitizers' allocator replaces malloc's, and says what it holds here (declared as in
+// clang's sanitizer/allocator_interface.h, which GCC does not install).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #define RAYCAST_SANITIZER_ALLOCATOR 1
 #endif
 
@@ -119,16 +121,15 @@ class Monkey {
     if (viewer_->quitting()) restart();
   }
 
-  // Back at the starting size with memory to spare, everything settled and the frame complete.
+  // Back at the starting size with memory to spare, everything settled and the frame complete,
+  // after a frame with each accelerator: what is built and kept is then the same whenever this
+  // runs, and memory measured here can be compared.
   void settle_at_start_size() {
     memory_ = 4'000 * kMegabyte;
     resize(kStartWidth, kStartHeight);
-    const auto deadline = std::chrono::steady_clock::now() + 300s;
-    while (!(viewer_->idle() && viewer_->frame_complete())) {
-      if (viewer_->idle()) press('w');  // a cancelled frame: a camera key renders a new one
-      tick(5ms);
-      std::this_thread::sleep_for(1ms);
-      if (std::chrono::steady_clock::now() > deadline) FAIL("the viewer did not settle within 300 s" << recent());
+    for (std::size_t kind = 0; kind <= accel_table().size(); ++kind) {
+      if (kind > 0) press('b');
+      settle();
     }
   }
 
@@ -145,6 +146,17 @@ class Monkey {
 
  private:
   int uniform(int low, int high) { return std::uniform_int_distribution<int>(low, high)(random_); }
+
+  void settle() {
+    const auto deadline = std::chrono::steady_clock::now() + 300s;
+    while (!(viewer_->idle() && viewer_->frame_complete())) {
+      if (viewer_->idle()) press('w');  // a cancelled frame: a camera key renders a new one
+      tick(5ms);
+      std::this_thread::sleep_for(1ms);
+      if (std::chrono::steady_clock::now() > deadline) FAIL("the viewer did not settle within 300 s" << recent());
+    }
+    call("view", [&] { viewer_->view(); });  // as the window draws the frame: its picture is made at this size
+  }
 
   void make_viewer() {
     ViewerSettings settings;
@@ -269,21 +281,26 @@ unsigned monkey_seed() {
   return seed ? unsigned(std::strtoul(seed, nullptr, 10)) : 20261216u;
 }
 
-// stdout into a file for the while: the viewer prints a line for many of the events.
-struct StdoutToFile {
-  explicit StdoutToFile(const fs::path& path) {
-    std::fflush(stdout);
-    saved = ::dup(STDOUT_FILENO);
+// stdout and stderr into a file for the while: the viewer prints a line for many of the events
+// (the file stays where a sanitizer's report ends the process).
+struct OutputToFile {
+  explicit OutputToFile(const fs::path& path) {
+    std::fflush(nullptr);
     const int file = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(file, STDOUT_FILENO);
+    for (int stream : {STDOUT_FILENO, STDERR_FILENO}) {
+      saved[stream] = ::dup(stream);
+      ::dup2(file, stream);
+    }
     ::close(file);
   }
-  ~StdoutToFile() {
-    std::fflush(stdout);
-    ::dup2(saved, STDOUT_FILENO);
-    ::close(saved);
+  ~OutputToFile() {
+    std::fflush(nullptr);
+    for (int stream : {STDOUT_FILENO, STDERR_FILENO}) {
+      ::dup2(saved[stream], stream);
+      ::close(saved[stream]);
+    }
   }
-  int saved = -1;
+  int saved[3] = {-1, -1, -1};
 };
 
 }  // namespace
@@ -292,10 +309,11 @@ TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, n
           "[viewer][monkey]") {
   const unsigned seed = monkey_seed();
   INFO("seed " << seed << " (RAYCAST_MONKEY_SEED replays it)");
-  const fs::path log = fs::temp_directory_path() / ("raycast_monkey_stdout_" + std::to_string(::getpid()) + ".txt");
+  const fs::path log = fs::temp_directory_path() / ("raycast_monkey_output_" + std::to_string(::getpid()) + ".txt");
+  std::printf("monkey: seed %u; the viewer's output goes to %s\n", seed, log.c_str());
   std::uint64_t baseline = 0, final_bytes = 0;
   {
-    const StdoutToFile quiet(log);
+    const OutputToFile quiet(log);
     Monkey monkey(seed);
     for (int event = 0; event < kEvents; ++event) {
       monkey.run_event(event);
