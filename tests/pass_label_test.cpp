@@ -1,18 +1,19 @@
 // A frame knows what made it: `p` pressed during a pass writes that pass's frame under the
 // accelerator, build time, render time and camera of that pass, whatever `b`, `r` or a camera
-// move did before it ended; where the pass is cut short, the session says that it writes the
+// move did before it ended; where the pass is cut short, the viewer says that it writes the
 // next full frame, and writes that one under its own labels.
 #include <catch2/catch.hpp>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "scene/camera_line.h"
 #include "session_support.h"
-#include "viewer/viewer_session.h"
+#include "viewer/viewer.h"
 
 using namespace raycast;
 using namespace raycast::session_support;
@@ -21,45 +22,32 @@ namespace fs = std::filesystem;
 namespace {
 
 // render.json in folder against the pass that made the images, and its accelerator's own build.
-void check_labelled_by(const fs::path& folder, const PassResult& pass, const BuiltAccelerator& built) {
+void check_labelled_by(const fs::path& folder, const PassResult& pass, const BuiltAccelerator* built) {
+  REQUIRE(built);
   const nlohmann::json record = nlohmann::json::parse(file_text(folder / "render.json"));
   INFO(folder);
   CHECK(record.at("accel") == accel_name(pass.label.accel));
-  CHECK(record.at("build_ms") == built.build_ms);
-  CHECK(pass.label.build_ms == built.build_ms);
+  CHECK(record.at("build_ms") == built->build_ms);
+  CHECK(pass.label.build_ms == built->build_ms);
   CHECK(record.at("render_ms") == pass.stats.render_ms);
   CHECK(record.at("camera") == camera_line(pass.camera));
   CHECK(record.at("width") == pass.width);
 }
 
-// Waits for the running pass and takes it in, as the window's timer would, before anything else.
-PassResult finish_pass(ViewerSession& v) {
-  while (v.job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  const std::optional<PassResult> pass = v.job.take_finished();
-  REQUIRE(pass);
-  pass_finished(v, *pass);
-  return *pass;
+// Ticks until the viewer's first pass of the linear list is running (it is built at once).
+void start_slow_pass(Viewer& v, Clock::time_point& now) {
+  tick_until(v, now, [&] { return v.schedule().stage() == Stage::kRendering; });
+  REQUIRE(v.state().accel == AccelKind::kLinear);
+  REQUIRE(v.built(AccelKind::kLinear));
 }
 
-// A session on the grid of spheres with the linear list: a full pass lasts long enough (about
-// 4e7 sphere tests) to be running still when the next key comes.
-struct SlowSession {
-  explicit SlowSession(const std::string& name)
-      : folder{fresh_temp_dir("raycast_pass_label", name)}, v(load(), settings()) {}
-  Scene load() {
-    std::ofstream(folder.path / "many.scn") << many_spheres_scene();
-    return load_file(folder.path / "many.scn");
-  }
-  ViewerSettings settings() const {
-    ViewerSettings settings = small_settings(folder.path / "out");
-    settings.width = 64;
-    settings.height = 256;
-    settings.accel = AccelKind::kLinear;
-    return settings;
-  }
-  RemovedAtEnd folder;
-  ViewerSession v;
-};
+// Waits, without a tick, until the running pass has ended (the status no longer shows it).
+void wait_for_pass_end(const Viewer& v) {
+  const auto deadline = std::chrono::steady_clock::now() + kJobDeadline;
+  while (v.status().find("rendering") != std::string::npos && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(v.status().find("rendering") == std::string::npos);
+}
 
 }  // namespace
 
@@ -69,92 +57,99 @@ TEST_CASE("Pass labels: p then b writes the frame p was pressed for under its ow
     for (const AccelInfo& second : accel_table()) {
       if (first.kind == second.kind) continue;
       INFO(accel_name(first.kind) << " then b to " << accel_name(second.kind));
-      SmallSession session("p_then_b");
-      ViewerSession& v = session.v;
-      v.state.accel = first.kind;
-      v.state.mode = ImageMode::kCost;  // the cost pass of the reproduction
-      request_render(v, 1);
-      run_until_idle(v);  // first built, its first frame shown
+      SmallViewer session("p_then_b", [&](ViewerSettings& settings) { settings.accel = first.kind; });
+      Viewer& v = session.v;
+      Clock::time_point& now = session.now;
+      v.key('4');               // the cost pass of the reproduction
+      tick_until_idle(v, now);  // first built, its first frame shown
 
-      start_pass(v);
-      write_images_when_ready(v);  // p: the pass has not been taken in, so it waits
-      REQUIRE(v.write_pending);
-      v.state.accel = second.kind;  // b: second is not built yet, so its build starts
-      request_render(v, 1);
-      start_render(v);
-      REQUIRE(v.accelerators.count(second.kind) == 0);
-      const PassResult pass = finish_pass(v);  // the first's pass ends before second's build
-      REQUIRE_FALSE(v.write_pending);
+      // A resize asks for a full pass of the same view, whatever the last frame took; p comes
+      // while it runs, then b until second, which none has built yet.
+      CHECK_FALSE(v.resize(65, 48));
+      now += kResizeSettle;
+      v.tick(now);
+      REQUIRE(v.schedule().stage() == Stage::kRendering);
+      v.key('p');
+      REQUIRE(v.schedule().write() == WriteRequest::kWaiting);
+      while (v.state().accel != second.kind) v.key('b');
+      // The first's pass ends while second is being built, and waits for a tick to take it in
+      // (a build taken in first would start second's pass, which replaces it: see below).
+      wait_for_pass_end(v);
+      tick_until(v, now, [&] { return v.last_full_pass()->width == 65; });
+      const PassResult pass = *v.last_full_pass();
       REQUIRE(pass.label.accel == first.kind);
-      check_labelled_by(session.folder.path / "out" / "0001", pass, v.accelerators.at(first.kind));
-      CHECK_FALSE(shown_render_stats(v));  // not the first's time beside the second's name
+      CHECK(v.schedule().write() == WriteRequest::kNone);
+      CHECK_THAT(v.view().overlay,
+                 Catch::VectorContains(std::string("render: rendering\xe2\x80\xa6")));  // not the first's time
 
-      run_until_idle(v);  // second's build, then its own frame
-      REQUIRE(v.last_full->label.accel == second.kind);
-      CHECK(shown_render_stats(v));
+      tick_until_idle(v, now);  // the write, second's build, then its own frame
+      check_labelled_by(session.folder.path / "out" / "0001", pass, v.built(first.kind));
+      REQUIRE(v.last_full_pass()->label.accel == second.kind);
+      CHECK_FALSE(fs::exists(session.folder.path / "out" / "0002"));
     }
 }
 
 TEST_CASE("Pass labels: p then b to a built accelerator writes the next frame, says so, labels it right",
           "[viewer][session][labels]") {
-  SlowSession session("p_then_built_b");
-  ViewerSession& v = session.v;
-  v.state.accel = AccelKind::kBvh;
-  request_render(v, 1);
-  run_until_idle(v);  // the BVH built and its frame shown
-  v.state.accel = AccelKind::kLinear;
-  start_pass(v);  // the linear list: slow
-  write_images_when_ready(v);
-  REQUIRE(v.write_pending);
-  v.state.accel = AccelKind::kBvh;
-  request_render(v, 1);
-  const std::string said = printed_by(session.folder.path, [&] { start_render(v); });
+  SlowViewer session("p_then_built_b", AccelKind::kKdBvh);
+  Viewer& v = session.v;
+  Clock::time_point& now = session.now;
+  tick_until_idle(v, now);  // the KdBVH built and its frame shown
+  for (v.key('b'); v.state().accel != AccelKind::kLinear; v.key('b')) tick_until_idle(v, now);  // to the list
+  start_slow_pass(v, now);
+  v.key('p');
+  REQUIRE(v.schedule().write() == WriteRequest::kWaiting);
+  const std::string said = printed_by(session.folder.path, [&] { v.key('b'); });  // the KdBVH again, built
+  REQUIRE(v.state().accel == AccelKind::kKdBvh);
   CHECK_THAT(said, Catch::Contains("p: the frame p was pressed for did not end (a new render replaced it); "
                                    "writing the next full frame instead"));
-  CHECK(v.message == "p: writing the next full frame");
-  const PassResult pass = finish_pass(v);
-  REQUIRE(pass.label.accel == AccelKind::kBvh);
-  REQUIRE_FALSE(v.write_pending);
-  check_labelled_by(session.folder.path / "out" / "0001", pass, v.accelerators.at(AccelKind::kBvh));
+  CHECK(v.message() == "p: writing the next full frame");
+  tick_until_idle(v, now);
+  REQUIRE(v.last_full_pass()->label.accel == AccelKind::kKdBvh);
+  CHECK(v.schedule().write() == WriteRequest::kNone);
+  check_labelled_by(session.folder.path / "out" / "0001", *v.last_full_pass(), v.built(AccelKind::kKdBvh));
+  CHECK_FALSE(fs::exists(session.folder.path / "out" / "0002"));
 }
 
 TEST_CASE("Pass labels: a camera move after p writes the next frame with its own camera", "[viewer][session][labels]") {
-  SlowSession session("p_then_move");
-  ViewerSession& v = session.v;
-  start_pass(v);
-  write_images_when_ready(v);
-  REQUIRE(v.write_pending);
-  v.state.camera.eye += Vec3(0, 0, 1);
-  camera_moved(v);
-  const std::string said = printed_by(session.folder.path, [&] { start_render(v); });
+  SlowViewer session("p_then_move");
+  Viewer& v = session.v;
+  Clock::time_point& now = session.now;
+  start_slow_pass(v, now);
+  v.key('p');
+  REQUIRE(v.schedule().write() == WriteRequest::kWaiting);
+  const std::string said = printed_by(session.folder.path, [&] { v.key('s'); });  // back by 0.1
   CHECK_THAT(said, Catch::Contains("writing the next full frame instead"));
-  run_until_idle(v);  // the preview: the slow list moves in coarse frames
-  CHECK(v.write_pending);
-  REQUIRE(v.refine_pending);
-  run_until_rested(v);
-  REQUIRE_FALSE(v.write_pending);
-  REQUIRE(v.last_full);
-  CHECK(v.last_full->camera.eye.z() == Approx(41));
-  check_labelled_by(session.folder.path / "out" / "0001", *v.last_full, v.accelerators.at(AccelKind::kLinear));
+  // No frame has ended yet, so the move is previewed; the stepped clock waits for the preview.
+  REQUIRE(v.schedule().stage() == Stage::kPreviewing);
+  tick_until(
+      v, now, [&] { return v.schedule().stage() == Stage::kPreviewed; }, Clock::duration::zero());
+  CHECK(v.schedule().write() == WriteRequest::kWaitingMovedOn);  // a preview is not written
+  CHECK_FALSE(fs::exists(session.folder.path / "out"));
+  tick_until_idle(v, now);  // refined once the camera rests, and written
+  CHECK(v.schedule().write() == WriteRequest::kNone);
+  REQUIRE(v.last_full_pass());
+  CHECK(v.last_full_pass()->camera.eye.z() == Approx(40.1));
+  check_labelled_by(session.folder.path / "out" / "0001", *v.last_full_pass(), v.built(AccelKind::kLinear));
 }
 
 TEST_CASE("Pass labels: a reload after p writes the new scene's frame and says so", "[viewer][session][labels]") {
-  SlowSession session("p_then_reload");
-  ViewerSession& v = session.v;
-  start_pass(v);
-  write_images_when_ready(v);
-  REQUIRE(v.write_pending);
+  SlowViewer session("p_then_reload");
+  Viewer& v = session.v;
+  Clock::time_point& now = session.now;
+  start_slow_pass(v, now);
+  v.key('p');
+  REQUIRE(v.schedule().write() == WriteRequest::kWaiting);
   std::ofstream(session.folder.path / "many.scn") << many_spheres_scene() << "sphere 0 0 5 0.5\n";  // one more
-  reload(v);
-  while (v.scene_job.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  std::optional<PreparedScene> prepared = v.scene_job.take_finished();
-  REQUIRE(prepared);
-  REQUIRE(v.job.running());  // the pass p waits for is still running when the new scene comes in
-  const std::string said = printed_by(session.folder.path, [&] { scene_job_finished(v, std::move(*prepared)); });
+  // The new scene is read and its list built in moments, while the pass p waits for still runs.
+  const std::string said = printed_by(session.folder.path, [&] {
+    v.key('r');
+    tick_until(v, now, [&] { return v.scene().shapes.size() == std::size_t(kManySpheres + 1); });
+  });
   CHECK_THAT(said, Catch::Contains("p: the frame p was pressed for did not end (the scene was reloaded)"));
-  run_until_idle(v);
-  REQUIRE_FALSE(v.write_pending);
+  tick_until_idle(v, now);
+  CHECK(v.schedule().write() == WriteRequest::kNone);
   const nlohmann::json record = nlohmann::json::parse(file_text(session.folder.path / "out" / "0001" / "render.json"));
   CHECK(record.at("shapes") == kManySpheres + 1);
-  check_labelled_by(session.folder.path / "out" / "0001", *v.last_full, v.accelerators.at(AccelKind::kLinear));
+  check_labelled_by(session.folder.path / "out" / "0001", *v.last_full_pass(), v.built(AccelKind::kLinear));
 }
