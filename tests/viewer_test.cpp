@@ -205,6 +205,41 @@ TEST_CASE("Viewer: p during a render waits and writes when the full pass ends", 
   CHECK(v.message() == "wrote " + (dir / "out" / "0001").string() + "/");
 }
 
+TEST_CASE("Viewer: a finished write or timing is not idle until a tick has taken it in", "[viewer][session]") {
+  // --headless and these tests tick until idle() and then read what the jobs left: a job that
+  // ended after a tick's look at the jobs must not make the viewer idle before the next tick.
+  SmallViewer session("idle_waits", [](ViewerSettings& settings) {
+    settings.width = 16;  // a timing of moments
+    settings.height = 12;
+  });
+  Viewer& v = session.v;
+  const fs::path out = session.folder.path / "out";
+  tick_until_idle(v, session.now);
+  v.key('p');
+  // Without ticks: the write ends on its thread, and its folder is committed before it says so.
+  const auto deadline = std::chrono::steady_clock::now() + kJobDeadline;
+  while (!fs::exists(out / "0001" / "render.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(milliseconds(1));
+  REQUIRE(fs::exists(out / "0001" / "render.json"));
+  std::this_thread::sleep_for(milliseconds(50));  // the thread has ended
+  CHECK_FALSE(v.idle());
+  CHECK(v.message() == "p: writing\xe2\x80\xa6");
+  session.now += kTickStep;
+  v.tick(session.now);
+  CHECK(v.idle());
+  CHECK(v.message() == "wrote " + (out / "0001").string() + "/");
+
+  v.key('t');
+  while (starts_with(v.status(), "timing ") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(milliseconds(1));
+  REQUIRE_FALSE(starts_with(v.status(), "timing "));  // the timing's thread has ended...
+  CHECK_FALSE(v.idle());                              // ... but its table is not taken in yet
+  session.now += kTickStep;
+  v.tick(session.now);
+  CHECK(v.idle());
+  CHECK_THAT(v.message(), Catch::StartsWith("timing: linear "));
+}
+
 // ---- r: reading the scene again ----
 
 TEST_CASE("Viewer: a reload that fails keeps the old scene, a good one replaces it", "[viewer][session]") {

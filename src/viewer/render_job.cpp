@@ -111,6 +111,12 @@ Frame RenderJob::take_frame() {
   return frame();
 }
 
+bool RenderJob::idle() const {
+  if (running()) return false;  // (finished_ is set before running_ is cleared)
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_.has_value();
+}
+
 std::optional<PassResult> RenderJob::take_finished() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<PassResult> result;

@@ -54,6 +54,7 @@ class RenderJob {
   void cancel();  // stops the running pass (if any) and joins it
 
   bool running() const { return running_.load(); }
+  bool idle() const;                                                   // nothing runs and no result waits to be taken
   int rows_done() const { return rows_done_.load(); }                  // rows (of blocks, for a preview) finished
   int rows_total() const { return rows_total_.load(); }                // rows in the running or last pass
   double elapsed_s() const { return started_.elapsed_ms() / 1000.0; }  // since the running (or last) pass started

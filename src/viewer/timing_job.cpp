@@ -66,6 +66,12 @@ std::optional<TimingEstimate> TimingJob::estimate() const {
   return estimate_;
 }
 
+bool TimingJob::idle() const {
+  if (running()) return false;  // (finished_ is set before running_ is cleared)
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_.has_value();
+}
+
 std::optional<TimingResult> TimingJob::take_finished() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<TimingResult> result;

@@ -33,6 +33,7 @@ class TimingJob {
   bool cancel_requested() const { return cancel_.load(); }
 
   bool running() const { return running_.load(); }
+  bool idle() const;          // nothing runs and no result waits to be taken
   double fraction() const;    // work done, in [0, 1], each pass counted by its estimated time
   double elapsed_s() const;   // since the running (or last) timing started
   std::string stage() const;  // what is running, e.g. "pass 2 kdbvh"

@@ -68,7 +68,11 @@ bool Viewer::busy() const {
 }
 
 bool Viewer::idle() const {
-  return !busy() && !schedule_.picture_pending() && schedule_.write() == WriteRequest::kNone &&
+  // A job that has ended is not done with until a tick has taken its result in (the table, the
+  // message, a reload's scene); once quitting, none is taken in any more.
+  const bool taken_in =
+      schedule_.quitting() || (jobs_.render.idle() && jobs_.timing.idle() && jobs_.scene.idle() && jobs_.write.idle());
+  return !busy() && taken_in && !schedule_.picture_pending() && schedule_.write() == WriteRequest::kNone &&
          !schedule_.reload_queued() && !jobs_.write_queued;
 }
 

@@ -94,7 +94,7 @@ class Viewer {
   int poll_ms() const;         // how soon the next tick is wanted
   bool quitting() const { return schedule_.quitting(); }
   bool quit_asked() const { return quit_asked_; }  // a quit key came (--headless: the keys stop there)
-  bool idle() const;           // nothing runs, is wanted or waits: a headless run is done
+  bool idle() const;  // nothing runs, is wanted or waits to be taken in: a headless run is done
   // Stops the jobs so that the scene can go: the render at once; the timing, a reload or a
   // build, which cannot stop half-way, are waited for up to wait_s. False if one still runs:
   // then the viewer must not be destroyed (the process ends without it).

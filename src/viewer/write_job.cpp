@@ -45,6 +45,12 @@ bool WriteJob::wait_for(double seconds) {
   return !running();
 }
 
+bool WriteJob::idle() const {
+  if (running()) return false;  // (finished_ is set before running_ is cleared)
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_.has_value();
+}
+
 std::optional<WriteResult> WriteJob::take_finished() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<WriteResult> result;

@@ -32,13 +32,14 @@ class WriteJob {
   // nothing runs and no result waits.
   void start(Frame frame, const RenderRecord& record, const DepthRange& depth_range, const std::string& base);
   bool running() const { return running_.load(); }
+  bool idle() const;                            // nothing runs and no result waits to be taken
   bool wait_for(double seconds);                // true if no write runs any more
   std::optional<WriteResult> take_finished();   // the write that ended since the last call, once
 
  private:
   std::thread thread_;
   std::atomic<bool> running_{false};
-  std::mutex mutex_;  // guards finished_
+  mutable std::mutex mutex_;  // guards finished_
   std::optional<WriteResult> finished_;
 };
 
