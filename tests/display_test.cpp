@@ -288,6 +288,21 @@ TEST_CASE("raycast --headless --accel linear --keys 2b: the key handler picks th
   fs::remove_all(dir);
 }
 
+TEST_CASE("raycast --headless --keys 2q3: the keys after a quit key are not applied, and it says so",
+          "[display][e2e][keys]") {
+  const fs::path dir = fresh_dir("keys_quit");
+  write_text(dir / "tiny.scn", kTinyScene);
+  const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
+  const RunResult run =
+      run_raycast(scene + " --headless --keys 2q3 --quiet --write '" + (dir / "out").string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.err, Catch::Contains("raycast: --keys: 'q' (quit): the 1 keys after it are not applied\n"));
+  const nlohmann::json window = nlohmann::json::parse(read_text(dir / "out" / "window.json"));
+  CHECK(window.at("mode") == "depth");  // 2's, not 3's
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --headless --keys: l's camera line given back to --camera renders the same images bit for bit",
           "[display][e2e][camera]") {
   const fs::path dir = fresh_dir("camera_round_trip");

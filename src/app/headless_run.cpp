@@ -29,7 +29,7 @@ constexpr const char* kDefaultWriteDir = "out";
 void press_keys(Viewer& viewer, const std::string& keys) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     viewer.key(static_cast<unsigned char>(keys[i]));
-    if (viewer.quitting()) {
+    if (viewer.quit_asked()) {  // not quitting(): a headless viewer goes on to draw its frames
       if (i + 1 < keys.size())
         std::fprintf(stderr, "raycast: --keys: '%s' (quit): the %zu keys after it are not applied\n",
                      key_name(static_cast<unsigned char>(keys[i])).c_str(), keys.size() - i - 1);
