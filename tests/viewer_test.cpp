@@ -216,12 +216,12 @@ TEST_CASE("Viewer: a finished write or timing is not idle until a tick has taken
   const fs::path out = session.folder.path / "out";
   tick_until_idle(v, session.now);
   v.key('p');
-  // Without ticks: the write ends on its thread, and its folder is committed before it says so.
+  // Without ticks, the write ends on its thread (stop would no longer wait for anything).
   const auto deadline = std::chrono::steady_clock::now() + kJobDeadline;
-  while (!fs::exists(out / "0001" / "render.json") && std::chrono::steady_clock::now() < deadline)
+  while (v.unfinished_work() != "nothing" && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(milliseconds(1));
+  REQUIRE(v.unfinished_work() == "nothing");
   REQUIRE(fs::exists(out / "0001" / "render.json"));
-  std::this_thread::sleep_for(milliseconds(50));  // the thread has ended
   CHECK_FALSE(v.idle());
   CHECK(v.message() == "p: writing\xe2\x80\xa6");
   session.now += kTickStep;
@@ -238,6 +238,19 @@ TEST_CASE("Viewer: a finished write or timing is not idle until a tick has taken
   v.tick(session.now);
   CHECK(v.idle());
   CHECK_THAT(v.message(), Catch::StartsWith("timing: linear "));
+}
+
+TEST_CASE("Viewer: quitting waits for the files of a p pressed just before", "[viewer][session]") {
+  SmallViewer session("write_then_quit");
+  Viewer& v = session.v;
+  const fs::path& dir = session.folder.path;
+  tick_until_idle(v, session.now);
+  v.key('p');
+  v.key('q');
+  REQUIRE(v.quitting());
+  CHECK(v.stop(0));  // however short the wait for the other jobs, the images are worth one
+  for (const char* name : {"diffuse.png", "depth.pfm", "normal.pfm", "render.json"})
+    CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
 }
 
 // ---- r: reading the scene again ----
