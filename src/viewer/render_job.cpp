@@ -174,6 +174,12 @@ Frame RenderJob::take_frame() {
   return shown_;
 }
 
+bool RenderJob::idle() const {
+  if (running()) return false;  // (finished_ is set before busy_ is cleared)
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_.has_value();
+}
+
 std::optional<PassResult> RenderJob::take_finished() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<PassResult> result;

@@ -58,6 +58,7 @@ class RenderJob {
   void cancel();          // request_cancel, then waits until no pass runs
 
   bool running() const { return busy_.load(); }  // a pass runs or waits to begin
+  bool idle() const;                             // nothing runs and no result waits to be taken
   // Every pass with an id up to this one has ended, or was replaced before it began.
   std::uint64_t last_ended() const { return last_ended_.load(); }
   int rows_done() const { return rows_done_.load(); }    // rows (of blocks, for a preview) finished
