@@ -485,6 +485,33 @@ TEST_CASE("Scene file: a mesh path resolves beside the scene file first, then in
                       StartsWith(scene_path + ":3: mesh: ") && Contains("'m.obj'"));
 }
 
+TEST_CASE("Scene file: mesh_files lists the file each mesh command read, in file order, as found",
+          "[scene][scene_file][mesh]") {
+  TempFolder folder;
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  // One mesh beside the scene, one only in the folder the test runs from, one by its absolute
+  // path, and the first again: a name the reader found beside the scene is that folder's path.
+  const std::string mesh_lines =
+      "mesh beside.obj 0 0 0 1\n"
+      "mesh here.obj 0 0 0 1\n"
+      "mesh " +
+      kData +
+      "/tetrahedron.obj 0 0 0 1\n"
+      "sphere 0 0 0 1\n"
+      "mesh beside.obj 1 0 0 1\n";
+  const std::string scene_path = folder.write("scenes/room.scn", kCamera + kBrdf + mesh_lines);
+  const std::string beside = folder.write("scenes/beside.obj", triangle);
+  folder.write("here.obj", triangle);
+  const CurrentDirectory run_from(folder.path());
+  std::vector<std::string> warnings;
+
+  const Scene scene = raycast::load_scene(scene_path, warnings);
+  REQUIRE(scene.meshes.size() == 4);
+  CHECK_THAT(scene.mesh_files,
+             Equals(std::vector<std::string>{beside, "here.obj", kData + "/tetrahedron.obj", beside}));
+  CHECK(load_text(kCamera + "sphere 0 0 0 1\n").mesh_files.empty());
+}
+
 TEST_CASE("Scene file: a quoted mesh path may hold spaces, and escaped quotes and backslashes",
           "[scene][scene_file][mesh]") {
   TempFolder folder;

@@ -18,11 +18,15 @@ struct Scene {
   int width = 400;   // image size in pixels (`screen`)
   int height = 300;
   Camera camera;
-  Vec3f ambient = Vec3f::Zero();               // kept, unused by the three images
-  std::vector<Material> materials;             // every material the file defined (and the default)
+  Vec3f ambient = Vec3f::Zero();    // kept, unused by the three images
+  std::vector<Material> materials;  // every material the file defined (and the default)
   // One per `mesh` command: what its Triangle shapes refer to. Owned here, and declared before
   // shapes so that it is destroyed after them; behind pointers, so moving the Scene moves no mesh.
   std::vector<std::unique_ptr<TriangleMesh>> meshes;
+  // The file each mesh was read from, as the reader found it (beside the scene file or in the
+  // current directory), one per `mesh` command in file order: what the window watches besides
+  // the scene file, to read the scene again when one of them is saved.
+  std::vector<std::string> mesh_files;
   std::vector<std::unique_ptr<Shape>> shapes;  // in file order: earlier shapes win exact ties
   std::vector<std::size_t> material_of_shape;  // index into materials, one per shape
   std::size_t triangle_count = 0;              // how many of the shapes are mesh triangles

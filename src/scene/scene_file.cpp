@@ -285,6 +285,7 @@ void SceneReader::mesh(LineReader& reader) {
   for (auto& triangle : loaded.triangles) add_shape(std::move(triangle), reader);
   scene_.triangle_count += loaded.triangles.size();
   scene_.meshes.push_back(std::move(loaded.mesh));
+  scene_.mesh_files.push_back(found->string());
 }
 
 std::size_t SceneReader::current_material(const LineReader& reader) {
