@@ -55,12 +55,12 @@ if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
 endif()
 target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 
-# The window: its GL-free session, keys, background jobs and overlay text (a library of their
-# own, so that the ThreadSanitizer build tests the jobs without linking Mesa), and the GLUT
-# window itself (the only file that includes GLUT).
+# The window: its GL-free session, keys, background jobs, overlay text and file watch (a library
+# of their own, so that the ThreadSanitizer build tests the jobs without linking Mesa), and the
+# GLUT window itself (the only file that includes GLUT).
 add_library(raycast_session STATIC
   viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/box_lines.cpp
-  viewer/overlay_text.cpp viewer/render_size.cpp viewer/viewer_session.cpp)
+  viewer/overlay_text.cpp viewer/render_size.cpp viewer/viewer_session.cpp viewer/file_watch.cpp)
 target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)
