@@ -1,7 +1,8 @@
 # The tests of the code that runs on several threads, in a ThreadSanitizer build of their own
 # (RAYCAST_TSAN, scripts/test's build-tsan/): the worker pool, the window's render and timing
-# jobs and its session, and the accelerators, whose BVH is built on both cores. None of them
-# links GL (Mesa's own races are not ours to find), and nothing else is built here.
+# jobs, its session and its file watch, and the accelerators, whose BVH is built on both
+# cores. None of them links GL (Mesa's own races are not ours to find), and nothing else is
+# built here.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -21,7 +22,7 @@ endforeach()
 
 add_executable(raycast_tsan_tests
   ../test_main.cpp ../worker_pool_test.cpp ../render_job_test.cpp ../timing_job_test.cpp ../viewer_session_test.cpp
-  ../pass_label_test.cpp
+  ../pass_label_test.cpp ../file_watch_test.cpp
   ../bvh_test.cpp ../accelerator_test.cpp)
 target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
 # RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
