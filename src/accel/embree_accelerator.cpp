@@ -72,10 +72,23 @@ struct EmbreeAccelerator::Impl {
   }
 };
 
+namespace {
+
+#ifdef RAYCAST_TSAN
+// ThreadSanitizer cannot see how TBB hands memory from one of its threads to another (neither
+// library is built with it), and reports Embree's own hand-overs as races of whatever code of
+// ours is on the stack: under it, Embree works on the calling thread alone.
+constexpr const char* kDeviceConfig = "threads=1";
+#else
+constexpr const char* kDeviceConfig = nullptr;  // Embree's defaults: every core
+#endif
+
+}  // namespace
+
 EmbreeAccelerator::EmbreeAccelerator(const std::vector<std::unique_ptr<Shape>>& shapes)
     : impl_(std::make_unique<Impl>(shapes)) {
   Impl& e = *impl_;
-  e.device = rtcNewDevice(nullptr);
+  e.device = rtcNewDevice(kDeviceConfig);
   if (!e.device) throw std::runtime_error("embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   e.scene = rtcNewScene(e.device);
 
