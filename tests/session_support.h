@@ -50,6 +50,7 @@ inline ViewerSettings small_settings(const fs::path& write_dir) {
   settings.accel = AccelKind::kKdBvh;
   settings.threads = 2;
   settings.quiet = true;
+  settings.watch = false;  // these tests reload with r; the watch has tests of its own
   settings.write_dir = write_dir.string();
   return settings;
 }

@@ -270,7 +270,7 @@ sed 's/^/  /' "$TMP/stdout.txt"
 # was written on), long enough for the keys below to land while the reload runs.
 cp "$TMP/small.scn" "$TMP/reload.scn"
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
-  "$RAYCAST" "$TMP/reload.scn" --accel bvh --threads 2 >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
+  "$RAYCAST" "$TMP/reload.scn" --accel bvh --threads 2 --no-watch >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &
 RAYCAST_PID=$!
 # By its scene's name: the first window may not be gone from the server yet.
 WID=$(timeout 10 xdotool search --sync --name '^raycast .* reload\.scn' | head -n1)

@@ -81,3 +81,31 @@ capture "$TMP/shot.png"
   fail "the window and --headless differ in $(exact_pixels "$TMP/shot.png" "$TMP/headless/window-depth.png") pixels"
 pass "the window's pixels equal --headless's window-depth.png exactly (boxes on, scale 2)"
 quit
+
+# ---- the window follows its scene file as an editor saves it ----
+cp "$TMP/small.scn" "$TMP/watched.scn"
+sed 's/^brdf 0.2 0.3 0.9/brdf 0.9 0.8 0.1/; s/^sphere -1.5 0.6 0 1/sphere -1 0 0 1.4/' "$TMP/small.scn" >"$TMP/changed.scn"
+"$RAYCAST" "$TMP/small.scn" --threads 2 --quiet --write "$TMP/ref_small" || fail "raycast --write failed"
+"$RAYCAST" "$TMP/changed.scn" --threads 2 --quiet --write "$TMP/ref_changed" || fail "raycast --write failed"
+[ "$(exact_pixels "$TMP/ref_small/diffuse.png" "$TMP/ref_changed/diffuse.png")" -gt 1000 ] ||
+  fail "the two versions of the scene look too alike for the test to tell them apart"
+start "$TMP/watched.scn" --scale 1
+xdotool key --window "$WID" o
+wait_image "$TMP/ref_small/diffuse.png" "the watched scene's first picture"
+cp "$TMP/changed.scn" "$TMP/watched.scn"
+wait_image "$TMP/ref_changed/diffuse.png" "a save shows by itself, without a key"
+failures=$(grep -c 'reload failed' "$TMP/stderr.txt")
+printf 'screen 160 120\ncamera 0 0 10 0.4\nsphere 0 0\n' >"$TMP/watched.scn"  # half a sphere line
+for _ in $(seq 100); do
+  [ "$(grep -c 'reload failed' "$TMP/stderr.txt")" -gt "$failures" ] && break
+  sleep 0.05
+done
+[ "$(grep -c 'reload failed' "$TMP/stderr.txt")" = $((failures + 1)) ] ||
+  fail "a broken save did not fail its reload once: $(grep 'reload failed' "$TMP/stderr.txt")"
+sleep 0.3
+wait_image "$TMP/ref_changed/diffuse.png" "a broken save keeps the picture (and says why once)"
+rm "$TMP/watched.scn"
+sleep 0.3
+cp "$TMP/small.scn" "$TMP/watched.scn"
+wait_image "$TMP/ref_small/diffuse.png" "the file deleted and saved again shows"
+quit

@@ -39,6 +39,21 @@ Viewer::Viewer(Scene scene, const ViewerSettings& settings, ViewerHooks hooks)
   input_.window_width = settings_.width * settings_.scale;
   input_.window_height = settings_.height * settings_.scale;
   results_.warnings_to_show = settings_.warning_count;
+  if (settings_.watch && !settings_.headless) {
+    watch_ = std::make_unique<FileWatch>();
+    watch_scene_files();
+  }
+}
+
+void Viewer::watch_scene_files() {
+  if (!watch_) return;
+  std::vector<std::string> files = scene_->mesh_files;
+  files.insert(files.begin(), scene_->path);
+  const std::string before = watch_->error();
+  watch_->watch(files);
+  // Said when it changes: a folder that cannot be watched is not worth a line at every reload.
+  if (const std::string error = watch_->error(); !error.empty() && error != before)
+    std::fprintf(stderr, "raycast: %s; r reads the scene file again\n", error.c_str());
 }
 
 Viewer::~Viewer() { stop(0); }
@@ -262,6 +277,10 @@ void Viewer::tick(Clock::time_point now) {
     now_ = now;
     if (schedule_.quitting()) return;
     schedule_.tick(now, input_.dragging || input_.orbiting);
+    if (watch_ && watch_->changed(now)) {
+      std::printf("%s was saved: reading it again\n", scene_name_.c_str());
+      reload();
+    }
     poll_jobs();
     advance();
     if (busy()) results_.redraw = true;  // progress in the overlay
@@ -426,6 +445,7 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   if (!prepared.error.empty()) {
     std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
     results_.message = "reload failed (see terminal)";
+    watch_scene_files();  // takes up a folder that went away and came back
     return;
   }
   take_in_ended_pass();
@@ -441,6 +461,7 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   scene_ = std::move(prepared.scene);
   accelerators_.emplace(prepared.kind, std::move(prepared.built));
   keep_or_take_camera();
+  watch_scene_files();  // the new scene's meshes
   results_.message = "reloaded";
   results_.warnings_to_show = prepared.warnings.size();
   if (!prepared.warnings.empty())

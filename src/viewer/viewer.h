@@ -23,6 +23,7 @@
 #include "core/scale_bar.h"
 #include "scene/scene.h"
 #include "viewer/box_lines.h"
+#include "viewer/file_watch.h"
 #include "viewer/key_table.h"
 #include "viewer/render_job.h"
 #include "viewer/render_size.h"
@@ -117,6 +118,7 @@ class Viewer {
   std::string status() const;                           // the overlay's status line
   std::string title() const;
   std::vector<std::string> cost_lines() const;  // the overlay's lines about the cost image
+  std::string watch_line() const;               // the overlay's line about watching the scene's files
   // The point the ray through window pixel (x, y) hits first; none on the background or before
   // the accelerator in use is built.
   std::optional<Vec3> point_under(int x, int y) const;
@@ -204,6 +206,7 @@ class Viewer {
   void start_timing();
   void cancel();
   void quit();
+  void watch_scene_files();  // the scene file and the meshes it names, if watching
   void start_orbit(int x, int y);
   void turn_to(int x, int y);
   void orbit_to(int x, int y);
@@ -224,6 +227,7 @@ class Viewer {
   Schedule schedule_;
   Jobs jobs_;
   Results results_;
+  std::unique_ptr<FileWatch> watch_;  // the scene's files, reloaded when saved; null with --no-watch
   Clock::time_point now_{};  // the last tick's time: when input that came since happened
   int max_texture_side_ = 0;
   bool quit_asked_ = false;

@@ -2,6 +2,7 @@
 // image's scale, v's boxes and the title, made from its state for the front-ends to draw.
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "core/time_left.h"
 #include "scene/scene_file.h"
@@ -42,6 +43,7 @@ ViewerView Viewer::view() {
                           warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
     for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
       if (!note->empty()) view.overlay.insert(view.overlay.begin() + 1, *note);
+    if (const std::string line = watch_line(); !line.empty()) view.overlay.push_back(line);
     for (const std::string& line : cost_lines()) view.overlay.push_back(line);
     if (!boxes_line.empty()) view.overlay.push_back(boxes_line);
     if (state_.help)
@@ -58,6 +60,14 @@ bool Viewer::accel_counts() const {
 }
 
 CostView Viewer::shown_cost_view() const { return accel_counts() ? state_.cost_view : CostView::kTime; }
+
+std::string Viewer::watch_line() const {
+  if (!watch_ || !watch_->watching()) return "";
+  const std::size_t meshes = std::set<std::string>(scene_->mesh_files.begin(), scene_->mesh_files.end()).size();
+  return "watching " + scene_name_ +
+         (meshes == 0 ? "" : " and its " + std::to_string(meshes) + (meshes == 1 ? " mesh" : " meshes")) +
+         ": a save reloads it";
+}
 
 std::vector<std::string> Viewer::cost_lines() const {
   if (state_.mode != ImageMode::kCost) return {};

@@ -23,6 +23,7 @@ endforeach()
 add_executable(raycast_tsan_tests
   ../test_main.cpp ../worker_pool_test.cpp ../render_job_test.cpp ../timing_job_test.cpp ../schedule_test.cpp
   ../viewer_test.cpp ../pass_label_test.cpp ../viewer_monkey_test.cpp ../file_watch_test.cpp
+  ../viewer_watch_test.cpp
   ../bvh_test.cpp ../accelerator_test.cpp)
 target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
 # RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
