@@ -14,7 +14,7 @@ add_executable(raycast_tests test_main.cpp
   output_folder_test.cpp output_folder_e2e_test.cpp
   # the application: keys, render jobs, the viewer (the window's controller) and its schedule, the monkey, the file watch, the display
   key_table_test.cpp overlay_text_test.cpp box_lines_test.cpp camera_turn_test.cpp render_job_test.cpp timing_job_test.cpp
-  schedule_test.cpp viewer_test.cpp pass_label_test.cpp viewer_monkey_test.cpp file_watch_test.cpp viewer_watch_test.cpp
+  schedule_test.cpp viewer_test.cpp pass_label_test.cpp viewer_monkey_test.cpp file_watch_test.cpp viewer_watch_test.cpp window_scale_test.cpp
   display_test.cpp
   glew_osmesa_test.cpp
   # the command lines of both programs, and the real binaries

@@ -267,8 +267,8 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
 #else
       "--accel linear|kdbvh|bvh",
 #endif
-      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--camera \"X Y Z RY ORIENT...\"", "--write DIR", "--time P",
-      "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--strict", "--help"};
+      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--camera \"X Y Z RY ORIENT...\"", "--scale N", "--no-watch",
+      "--write DIR", "--time P", "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--strict", "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
@@ -282,4 +282,13 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--camera",
                      "0 0 1 0.5", "--write", "d", "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--strict", "--help"}) ==
         "(accepted)");
+}
+
+TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns the watch off", "[options][window]") {
+  CHECK_FALSE(parse({}).scale);
+  CHECK(parse({}).watch);
+  CHECK(parse({"--scale", "3"}).scale == 3);
+  CHECK_FALSE(parse({"--no-watch"}).watch);
+  CHECK(usage_error({"--scale", "0"}) == "--scale: expected a whole number from 1 to 16, found '0'");
+  CHECK(usage_error({"--scale", "2.5"}) == "--scale: expected a whole number from 1 to 16, found '2.5'");
 }

@@ -17,8 +17,9 @@ namespace raycast {
 // divided by the pixels, on Debian 12 with Mesa 22.3, and rounded up by about a tenth.
 // --write: 70.0 (also at 8192 x 8192): the frame (29), the cost pass's (41), the files' copies.
 constexpr std::uint64_t kWriteBytesPerPixel = 80;
-// --headless: 77 with OSMesa, 73 with EGL (81 on another machine): --write's, and the GL frames.
-constexpr std::uint64_t kHeadlessBytesPerPixel = 88;
+// --headless: 106 with OSMesa, 103 with EGL: --write's files, then the window's controller with
+// its render job's frames, the GL frames and the window images.
+constexpr std::uint64_t kHeadlessBytesPerPixel = 116;
 // The window (under Xvfb, llvmpipe): 69 showing a frame, 93 showing the cost image, 155 while
 // `p` writes the cost image's files (the render job's two frames, the copy p writes, the files'
 // bytes, the texture and the window's back buffer).
