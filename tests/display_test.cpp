@@ -15,13 +15,13 @@
 #include <unistd.h>
 
 #include "accel/accel_kinds.h"
+#include "core/image_io.h"
 #include "gl/display.h"
 #include "gl/headless_context.h"
-#include "core/image_io.h"
 #include "render/frame.h"
 #include "render/renderer.h"
-#include "scene/scene_file.h"
 #include "run_raycast.h"
+#include "scene/scene_file.h"
 #include "temp_dir.h"
 
 using namespace raycast;
@@ -30,7 +30,6 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) { return fresh_temp_dir("raycast_display", name); }
-
 
 // A sphere high on the left and a box low on the right: nothing is symmetric, so an image drawn
 // upside down or mirrored cannot pass for the right one. Depths span the default range 5..9.
@@ -63,7 +62,6 @@ void copy_shaders(const fs::path& to) {
   for (const char* name : {"display.vert", "display.frag", "overlay.vert", "overlay.frag"})
     fs::copy_file(fs::path(RAYCAST_SHADER_DIR) / name, to / name, fs::copy_options::overwrite_existing);
 }
-
 
 }  // namespace
 
@@ -251,7 +249,8 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
     INFO("backend " << backend);
     const fs::path out = dir / backend;
     const std::string scene = "'" + (dir / "tiny.scn").string() + "'";
-    const RunResult run = run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir);
+    const RunResult run =
+        run_raycast(scene + " --headless=" + backend + " --quiet --write '" + out.string() + "'", dir);
     INFO(run.err);
     REQUIRE(run.status == 0);
     for (ImageMode mode : kViewModes) {  // the cost image too: cost.png is its tests view
@@ -309,9 +308,8 @@ TEST_CASE("raycast --headless --keys: l's camera line given back to --camera ren
   // The default scene: its `x 76` orientation has irrational quaternion parts, and the keys
   // turn nothing but move the eye to places no short decimal names (0.1 steps from -6.6).
   const std::string scene = "'" RAYCAST_SOURCE_DIR "/scenes/testscene.scn'";
-  const RunResult moved = run_raycast(scene + " --headless --size 96x72 --quiet --keys 'wwd+ea-l' --write '" +
-                                          (dir / "moved").string() + "'",
-                                      dir);
+  const RunResult moved = run_raycast(
+      scene + " --headless --size 96x72 --quiet --keys 'wwd+ea-l' --write '" + (dir / "moved").string() + "'", dir);
   INFO(moved.err);
   REQUIRE(moved.status == 0);
   std::istringstream out(moved.out);
@@ -328,9 +326,8 @@ TEST_CASE("raycast --headless --keys: l's camera line given back to --camera ren
   CHECK(render.at("screen") == screen);
   CHECK(nlohmann::json::parse(read_text(dir / "moved" / "window.json")).at("camera") == camera);
 
-  const RunResult again =
-      run_raycast(scene + " --size 96x72 --quiet --camera '" + camera + "' --write '" + (dir / "again").string() + "'",
-                  dir);
+  const RunResult again = run_raycast(
+      scene + " --size 96x72 --quiet --camera '" + camera + "' --write '" + (dir / "again").string() + "'", dir);
   INFO(again.err);
   REQUIRE(again.status == 0);
   for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm"}) {
@@ -370,8 +367,8 @@ TEST_CASE("raycast --headless --keys v: the root box's edge is drawn on the pixe
     const fs::path with = dir / (backend + "_v"), without = dir / backend;
     REQUIRE(run_raycast(scene + " --headless=" + backend + " --quiet --keys v --write '" + with.string() + "'", dir)
                 .status == 0);
-    REQUIRE(run_raycast(scene + " --headless=" + backend + " --quiet --write '" + without.string() + "'", dir)
-                .status == 0);
+    REQUIRE(run_raycast(scene + " --headless=" + backend + " --quiet --write '" + without.string() + "'", dir).status ==
+            0);
     const ByteImage boxes = read_png((with / "window-diffuse.png").string());
     const ByteImage plain = read_png((without / "window-diffuse.png").string());
     CHECK(yellow_near(boxes, 40, 26, 1) > 0);
@@ -396,7 +393,8 @@ TEST_CASE("raycast --headless --keys v: a box around the eye is clipped at the n
   // w) it would land inside that rectangle, at columns 32 to 47 and rows 22 to 37, and the z
   // edges would cross it. Clipped, nothing yellow lies inside the far face's rectangle.
   const fs::path dir = fresh_dir("boxes_around_eye");
-  write_text(dir / "room.scn", "screen 80 60\ncamera 0 0 0 0.5\nbrdf 0.2 0.4 0.8 0 0 0 1\nbox -1 -1 -4 2 2 12\n"
+  write_text(dir / "room.scn",
+             "screen 80 60\ncamera 0 0 0 0.5\nbrdf 0.2 0.4 0.8 0 0 0 1\nbox -1 -1 -4 2 2 12\n"
              "sphere 0.5 0.5 -3 0.1\n");
   const std::string scene = "'" + (dir / "room.scn").string() + "'";
   const auto yellow_in = [](const ByteImage& image, int x0, int y0, int x1, int y1) {
@@ -418,9 +416,9 @@ TEST_CASE("raycast --headless --keys v: a box around the eye is clipped at the n
                   .status == 0);
       const ByteImage image = read_png((out / "window-diffuse.png").string());
       REQUIRE(image.width == 80);
-      CHECK(yellow_in(image, 39, 13, 40, 16) > 0);  // the far face's top edge, at row 14.5
-      CHECK(yellow_in(image, 39, 43, 40, 46) > 0);  // and its bottom edge, at row 44.5
-      CHECK(yellow_in(image, 23, 29, 26, 30) > 0);  // its left edge, at column 24.5
+      CHECK(yellow_in(image, 39, 13, 40, 16) > 0);   // the far face's top edge, at row 14.5
+      CHECK(yellow_in(image, 39, 43, 40, 46) > 0);   // and its bottom edge, at row 44.5
+      CHECK(yellow_in(image, 23, 29, 26, 30) > 0);   // its left edge, at column 24.5
       CHECK(yellow_in(image, 27, 17, 52, 42) == 0);  // inside it: nothing, the back face is clipped away
       CHECK(yellow_in(image, 9, 0, 11, 1) > 0);      // a z edge runs out to the top row
     }

@@ -52,9 +52,9 @@ TEST_CASE("Options: no arguments give the default scene and every default", "[op
 
 TEST_CASE("Options: every option sets its own field", "[options]") {
   const Options options =
-      parse({"--accel", "linear", "--size", "640x480", "--threads", "3", "--depth-range", "1.5", "20", "--write",
-             "out/dir", "--time", "4", "--json", "--headless=egl", "--keys", "2b", "--overlay", "--quiet", "--strict",
-             "--help"});
+      parse({"--accel", "linear",    "--size",  "640x480",  "--threads", "3",      "--depth-range",  "1.5",
+             "20",      "--write",   "out/dir", "--time",   "4",         "--json", "--headless=egl", "--keys",
+             "2b",      "--overlay", "--quiet", "--strict", "--help"});
   CHECK(options.scene_path == kDefaultScene);
   CHECK(options.accel == AccelKind::kLinear);
   CHECK(options.width == 640);
@@ -112,7 +112,8 @@ TEST_CASE("Options: --camera reads a scene file's camera values, and a bad one n
   CHECK(options.camera->orientation.coeffs() == Eigen::Vector4d(0.5, 0.5, 0.5, 0.5));  // as written
   CHECK_FALSE(parse({}).camera);
   CHECK(usage_error({"--camera", "1 2"}) ==
-        "--camera: expected at least 4 numbers, found 2 (expected \"X Y Z RY ORIENT...\", as a scene file's camera line)");
+        "--camera: expected at least 4 numbers, found 2 (expected \"X Y Z RY ORIENT...\", as a scene file's camera "
+        "line)");
   CHECK(usage_error({"--camera"}) == "--camera: expected \"X Y Z RY ORIENT...\" after it");
 }
 
@@ -267,8 +268,22 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
 #else
       "--accel linear|kdbvh|bvh",
 #endif
-      "--size WxH", "--threads N", "--depth-range NEAR FAR", "--camera \"X Y Z RY ORIENT...\"", "--scale N", "--no-watch",
-      "--write DIR", "--time P", "--fly N", "--json", "--headless[=osmesa|egl]", "--keys SEQUENCE", "--overlay", "--quiet", "--strict", "--help"};
+      "--size WxH",
+      "--threads N",
+      "--depth-range NEAR FAR",
+      "--camera \"X Y Z RY ORIENT...\"",
+      "--scale N",
+      "--no-watch",
+      "--write DIR",
+      "--time P",
+      "--fly N",
+      "--json",
+      "--headless[=osmesa|egl]",
+      "--keys SEQUENCE",
+      "--overlay",
+      "--quiet",
+      "--strict",
+      "--help"};
   std::vector<std::string> listed;  // each option line's option and arguments, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
@@ -279,9 +294,10 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
   }
   CHECK(listed == expected);
   // And every option listed is one that parses (the arguments here are examples).
-  CHECK(usage_error({"--accel", "linear", "--size", "1x1", "--threads", "1", "--depth-range", "0", "1", "--camera",
-                     "0 0 1 0.5", "--write", "d", "--time", "1", "--json", "--headless", "--keys", "k", "--overlay", "--quiet", "--strict", "--help"}) ==
-        "(accepted)");
+  CHECK(usage_error({"--accel",  "linear", "--size",     "1x1",       "--threads", "1",         "--depth-range",
+                     "0",        "1",      "--camera",   "0 0 1 0.5", "--write",   "d",         "--time",
+                     "1",        "--json", "--headless", "--keys",    "k",         "--overlay", "--quiet",
+                     "--strict", "--help"}) == "(accepted)");
 }
 
 TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns the watch off", "[options][window]") {

@@ -43,8 +43,8 @@ Schedule in_stage(Stage stage) {
   return schedule;
 }
 
-const Stage kAllStages[] = {Stage::kResting,    Stage::kPassWanted, Stage::kBuilding, Stage::kSettling,
-                            Stage::kRendering,  Stage::kPreviewing, Stage::kPreviewed, Stage::kTiming,
+const Stage kAllStages[] = {Stage::kResting,        Stage::kPassWanted, Stage::kBuilding,  Stage::kSettling,
+                            Stage::kRendering,      Stage::kPreviewing, Stage::kPreviewed, Stage::kTiming,
                             Stage::kTimingThenPass, Stage::kQuitting};
 
 }  // namespace
@@ -57,7 +57,8 @@ TEST_CASE("Schedule: the first frame is wanted from the start, full size", "[vie
   CHECK(schedule.picture_pending());
 }
 
-TEST_CASE("Schedule: a wanted pass starts, or waits for its build, and a full pass ends at rest", "[viewer][schedule]") {
+TEST_CASE("Schedule: a wanted pass starts, or waits for its build, and a full pass ends at rest",
+          "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kPassWanted);
   schedule.build_started();
   CHECK(schedule.stage() == Stage::kBuilding);
@@ -233,7 +234,8 @@ TEST_CASE("Schedule: p writes at once only a complete frame at rest", "[viewer][
   }
 }
 
-TEST_CASE("Schedule: p waits for the next full pass that ends uncut, whatever came before", "[viewer][schedule][write]") {
+TEST_CASE("Schedule: p waits for the next full pass that ends uncut, whatever came before",
+          "[viewer][schedule][write]") {
   Schedule schedule = in_stage(Stage::kRendering);
   REQUIRE_FALSE(schedule.write_requested(false));
   CHECK_FALSE(schedule.pass_ended(1, /*cancelled=*/true));  // cut short: not that one

@@ -53,8 +53,9 @@ constexpr std::uint64_t kMegabyte = 1'000'000;
 
 // The scene file's versions as an editor leaves it: two good ones, a typo, and one cut short.
 const std::string kSceneA = std::string(kSmallScene) + "cylinder 0 -1 0 0 2 0 0.3\n";
-const std::string kSceneB = "screen 64 48\ncamera 0.5 0.2 9 0.5\nbrdf 0.7 0.7 0.2 0 0 0 1\nsphere 0 0 0 1.2\n"
-                            "box -2 -2 -3 4 0.5 1\n";
+const std::string kSceneB =
+    "screen 64 48\ncamera 0.5 0.2 9 0.5\nbrdf 0.7 0.7 0.2 0 0 0 1\nsphere 0 0 0 1.2\n"
+    "box -2 -2 -3 4 0.5 1\n";
 const std::string kSceneTypo = "screen 64 48\ncamera 0 0 10 0.5\nspehre 0 0 0 1\n";
 
 // The memory the allocator hands out now: what a leak or a growing cache shows in.
@@ -201,17 +202,19 @@ class Monkey {
     fn();
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const ThreadTimes after = thread_times();
-    const double blocked_ms =
-        wall_ms - (after.running_ms - before.running_ms) - (after.waiting_ms - before.waiting_ms);
+    const double blocked_ms = wall_ms - (after.running_ms - before.running_ms) - (after.waiting_ms - before.waiting_ms);
     if (what != "stop" && blocked_ms > worst_blocked_ms_) {
       worst_blocked_ms_ = blocked_ms;
       worst_call_ = event.str();
     }
     if (what != "stop" && what != "view") worst_wall_ms_ = std::max(worst_wall_ms_, wall_ms);
-    if (viewer_ && viewer_->internal_errors() > 0) FAIL("an exception escaped into the viewer at " << event.str() << recent());
+    if (viewer_ && viewer_->internal_errors() > 0)
+      FAIL("an exception escaped into the viewer at " << event.str() << recent());
   }
 
-  void press(unsigned char key) { call("key " + key_name(key), [&] { viewer_->key(key); }); }
+  void press(unsigned char key) {
+    call("key " + key_name(key), [&] { viewer_->key(key); });
+  }
 
   void press_random_key() {
     static const std::string codes = bound_key_codes();
@@ -330,8 +333,8 @@ TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, n
     const Frame shown = viewer.frame();
     const BuiltAccelerator fresh = build_accelerator(viewer.state().accel, viewer.scene().shapes);
     Frame expected;
-    const RenderStats stats = render(viewer.scene(), viewer.state().camera, *fresh.structure, viewer.render_size().width,
-                                     viewer.render_size().height, expected);
+    const RenderStats stats = render(viewer.scene(), viewer.state().camera, *fresh.structure,
+                                     viewer.render_size().width, viewer.render_size().height, expected);
     REQUIRE_FALSE(stats.cancelled);
     INFO("accelerator " << accel_name(viewer.state().accel) << ", " << shown.width << "x" << shown.height);
     REQUIRE(shown.width == expected.width);

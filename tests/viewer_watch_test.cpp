@@ -25,13 +25,13 @@ void watching(ViewerSettings& settings) { settings.watch = true; }
 
 // Ticks until the scene has shape_count shapes and nothing is left to do.
 void tick_until_shapes(Viewer& v, Clock::time_point& now, std::size_t shape_count) {
-  tick_until(v, now, [&] { return v.scene().shapes.size() == shape_count && v.idle(); }, 10ms);
+  tick_until(
+      v, now, [&] { return v.scene().shapes.size() == shape_count && v.idle(); }, 10ms);
 }
 
 }  // namespace
 
-TEST_CASE("Viewer watch: a saved scene file shows by itself, and the overlay says it is watched",
-          "[viewer][watch]") {
+TEST_CASE("Viewer watch: a saved scene file shows by itself, and the overlay says it is watched", "[viewer][watch]") {
   SmallViewer session("watch_save", watching);
   Viewer& v = session.v;
   Clock::time_point now{};
@@ -85,7 +85,8 @@ TEST_CASE("Viewer watch: a broken save keeps the old scene, and the next good on
   tick_until_idle(v, now);
   const fs::path path = session.folder.path / "small.scn";
   std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0\n";  // two of a sphere's four numbers
-  tick_until(v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
+  tick_until(
+      v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
   CHECK(v.scene().shapes.size() == 3);
   // Nothing more happens until the next save: the error is not repeated.
   const std::string quiet = printed_by(session.folder.path, [&] {
@@ -106,7 +107,8 @@ TEST_CASE("Viewer watch: a file deleted and written again, as editors save, stil
   tick_until_idle(v, now);
   const fs::path path = session.folder.path / "small.scn";
   fs::remove(path);
-  tick_until(v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
+  tick_until(
+      v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
   CHECK(v.scene().shapes.size() == 3);  // gone: the old scene stays
   std::ofstream(path) << kOneSphere;
   tick_until_shapes(v, now, 1);
@@ -146,7 +148,8 @@ TEST_CASE("Viewer watch: --no-watch leaves a saved file alone until r", "[viewer
   }
   CHECK(v.scene().shapes.size() == 3);
   const std::vector<std::string> overlay = v.view().overlay;
-  CHECK(std::none_of(overlay.begin(), overlay.end(), [](const std::string& line) { return line.rfind("watching ", 0) == 0; }));
+  CHECK(std::none_of(overlay.begin(), overlay.end(),
+                     [](const std::string& line) { return line.rfind("watching ", 0) == 0; }));
   v.key('r');
   tick_until_shapes(v, now, 1);
 }

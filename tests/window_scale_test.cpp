@@ -16,7 +16,7 @@ TEST_CASE("Window scale: a 400x300 scene opens at 800x600 on a 1920x1080 screen"
 }
 
 TEST_CASE("Window scale: never larger than nine tenths of the screen, and never below 1", "[viewer][scale]") {
-  CHECK(window_scale(ImageSize{400, 300}, ImageSize{1024, 768}) == 2);  // 800x600 fits in 921x691
+  CHECK(window_scale(ImageSize{400, 300}, ImageSize{1024, 768}) == 2);    // 800x600 fits in 921x691
   CHECK(window_scale(ImageSize{200, 1000}, ImageSize{1920, 1080}) == 1);  // 4x would be 4000 tall
   CHECK(window_scale(ImageSize{300, 300}, ImageSize{1920, 1080}) == 3);   // 900x900 fits in 972 tall
   CHECK(window_scale(ImageSize{300, 400}, ImageSize{1920, 1080}) == 2);   // 3x would be 1200 tall

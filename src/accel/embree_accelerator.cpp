@@ -19,8 +19,8 @@ struct QueryContext {
   RTCIntersectContext embree;
   const Ray* ray;
   double t_min;
-  double best_t;                // the nearest hit of a user-geometry shape so far
-  std::uint32_t best_index;     // its scene index
+  double best_t;             // the nearest hit of a user-geometry shape so far
+  std::uint32_t best_index;  // its scene index
 };
 
 struct UserShapes {
@@ -31,8 +31,8 @@ struct UserShapes {
 void user_bounds(const RTCBoundsFunctionArguments* args) {
   const auto* user = static_cast<const UserShapes*>(args->geometryUserPtr);
   const Eigen::AlignedBox3f box = bounding_box((*user->shapes)[user->scene_index[args->primID]].get());
-  *args->bounds_o = RTCBounds{box.min().x(), box.min().y(), box.min().z(), 0,
-                              box.max().x(), box.max().y(), box.max().z(), 0};
+  *args->bounds_o =
+      RTCBounds{box.min().x(), box.min().y(), box.min().z(), 0, box.max().x(), box.max().y(), box.max().z(), 0};
 }
 
 // rtcIntersect1 calls this with one ray; the shape's own code decides, in double.
@@ -89,7 +89,8 @@ EmbreeAccelerator::EmbreeAccelerator(const std::vector<std::unique_ptr<Shape>>& 
     : impl_(std::make_unique<Impl>(shapes)) {
   Impl& e = *impl_;
   e.device = rtcNewDevice(kDeviceConfig);
-  if (!e.device) throw std::runtime_error("embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  if (!e.device)
+    throw std::runtime_error("embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   e.scene = rtcNewScene(e.device);
 
   std::vector<const Triangle*> triangles;

@@ -80,11 +80,11 @@ ViewerSettings headless_settings(const Options& options, ImageSize size) {
   settings.accel = options.accel;
   settings.threads = options.threads;
   settings.depth_range = options.depth_range;
-  settings.quiet = true;  // the files' render is reported below, not the viewer's passes
+  settings.quiet = true;               // the files' render is reported below, not the viewer's passes
   settings.overlay = options.overlay;  // headless frames match the renderer's PNGs unless asked; `o` toggles
   settings.headless = true;
   settings.scale = options.scale.value_or(1);  // no screen to fit: the image's own size unless asked
-  return settings;  // the scene's camera: main has put --camera's view in
+  return settings;                             // the scene's camera: main has put --camera's view in
 }
 
 }  // namespace
@@ -98,8 +98,8 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
 
   try {
     // The context first: if there is none, say so before spending time on the render.
-    const std::unique_ptr<HeadlessContext> context = make_headless_context(
-        options.headless.value_or(""), viewer.window_size().width, viewer.window_size().height);
+    const std::unique_ptr<HeadlessContext> context =
+        make_headless_context(options.headless.value_or(""), viewer.window_size().width, viewer.window_size().height);
     ViewPainter painter(find_shader_dir(executable_path));
 
     OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once
@@ -120,8 +120,8 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
       std::fprintf(stderr,
                    "raycast: headless (%s, %s): %dx%d, mode %s, accel %s, render %.1f ms, cost pass %.1f ms -> %s\n",
                    context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), size.width,
-                   size.height, image_mode_name(keys_left.mode).c_str(), accel_name(keys_left.accel).c_str(),
-                   render_ms, cost_pass_ms, dir.c_str());
+                   size.height, image_mode_name(keys_left.mode).c_str(), accel_name(keys_left.accel).c_str(), render_ms,
+                   cost_pass_ms, dir.c_str());
   } catch (const GlError& error) {  // no context, or GLEW could not load it
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

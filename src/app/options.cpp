@@ -76,7 +76,8 @@ const std::vector<OptionSpec>& option_table() {
        }},
       {"--scale", "N",
        // kComfortableWindowWidth's value: the row's texts are literals.
-       "the window shows each pixel as NxN window pixels (default: the least N making it about 800 wide; 1: none)", 1, [](Options& o, const Words& a) { o.scale = parse_int("--scale", a[0], 1, kMaxWindowScale); }},
+       "the window shows each pixel as NxN window pixels (default: the least N making it about 800 wide; 1: none)", 1,
+       [](Options& o, const Words& a) { o.scale = parse_int("--scale", a[0], 1, kMaxWindowScale); }},
       {"--no-watch", "", "the window does not read the scene file again when it (or a mesh it names) is saved", 0,
        [](Options& o, const Words&) { o.watch = false; }},
       {"--write", "DIR", "render once, write the images and render.json into DIR, exit", 1,
@@ -120,7 +121,8 @@ void take_leftovers(const std::vector<std::string>& words, Options& options) {
       options_ended = true;
       continue;
     }
-    if (!options_ended && word.rfind("--", 0) == 0) throw UsageError(unknown_option_message(word, option_names(option_table())));
+    if (!options_ended && word.rfind("--", 0) == 0)
+      throw UsageError(unknown_option_message(word, option_names(option_table())));
     if (scene_given) throw UsageError("expected one scene file, found a second: '" + word + "'");
     options.scene_path = word;
     scene_given = true;

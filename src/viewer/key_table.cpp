@@ -114,15 +114,17 @@ const std::vector<KeyRule>& key_rules() {
         "the cost image: tests per ray (box + shape); 4 again: time per ray (ns), Embree's only one"},
        cost_mode},
       {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
-      {"b", {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
+      {"b",
+       {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
        next_accelerator},
-      {"v", {KeyTopic::kBoxes, "v", "draw the tree's boxes over the picture (kdbvh, bvh), one level at a time"},
+      {"v",
+       {KeyTopic::kBoxes, "v", "draw the tree's boxes over the picture (kdbvh, bvh), one level at a time"},
        toggle_boxes},
-      {",.", {KeyTopic::kBoxes, ", .", "boxes one level up (towards the root) or down (towards the leaves, the last)"},
+      {",.",
+       {KeyTopic::kBoxes, ", .", "boxes one level up (towards the root) or down (towards the leaves, the last)"},
        change_box_level},
       {"t",
-       {KeyTopic::kTiming, "t",
-        "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},
+       {KeyTopic::kTiming, "t", "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
       {"wasdec", {KeyTopic::kCamera, "w a s d e c", "move forward, left, back, right, up, down"}, move},
       {"+-", {KeyTopic::kStep, "+ -", "double or halve the step of w a s d e c (the overlay shows it)"}, change_step},
@@ -142,7 +144,6 @@ const std::vector<KeyRule>& key_rules() {
   };
   return rules;
 }
-
 
 // The keys in a column as wide as the widest, then two blanks, so that no row's keys run into
 // its text ("w a s d e c" is 11 characters).

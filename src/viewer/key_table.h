@@ -14,16 +14,16 @@ constexpr int kTimingPasses = 5;  // the `t` key's passes per accelerator
 
 // What the caller must do after a key changed the state.
 enum class ViewerAction {
-  kNone,        // the key is not bound
-  kRedraw,      // draw again from the buffers already rendered (mode, overlay, help)
-  kRender,      // cancel any render in progress and render again (accelerator changed)
-  kMoveRender,  // the camera moved: cancel, render a coarse preview, then refine
-  kTime,        // run the timing of every accelerator
-  kWrite,       // write the current images as --write would
-  kReload,      // read the scene file again
-  kPrintCamera, // print the view as scene file lines
-  kCancel,      // Esc while busy: cancel the timing or render in progress
-  kQuit,        // leave the program
+  kNone,         // the key is not bound
+  kRedraw,       // draw again from the buffers already rendered (mode, overlay, help)
+  kRender,       // cancel any render in progress and render again (accelerator changed)
+  kMoveRender,   // the camera moved: cancel, render a coarse preview, then refine
+  kTime,         // run the timing of every accelerator
+  kWrite,        // write the current images as --write would
+  kReload,       // read the scene file again
+  kPrintCamera,  // print the view as scene file lines
+  kCancel,       // Esc while busy: cancel the timing or render in progress
+  kQuit,         // leave the program
 };
 
 // What a row of the table changes, so the overlay can show each setting beside its keys.

@@ -134,8 +134,8 @@ void RenderJob::run(const Request& request) {
   };
   PassResult result;
   result.label = request.label;
-  result.stats = render(*request.scene, request.camera, *request.accelerator, request.width, request.height, working_,
-                        options);
+  result.stats =
+      render(*request.scene, request.camera, *request.accelerator, request.width, request.height, working_, options);
   result.stats.cancelled = result.stats.cancelled || cancel_;
   result.width = request.width;
   result.height = request.height;

@@ -101,26 +101,26 @@ class RenderJob {
   // (else null); both made outside the lock.
   void begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost);
 
-  const int threads_;                 // render threads per pass
-  std::atomic<bool> cancel_{false};   // tells the running pass to stop
-  std::atomic<bool> busy_{false};     // active_ || pending_, for running() without the lock
-  std::atomic<bool> dirty_{false};    // rows arrived since take_dirty
+  const int threads_;                // render threads per pass
+  std::atomic<bool> cancel_{false};  // tells the running pass to stop
+  std::atomic<bool> busy_{false};    // active_ || pending_, for running() without the lock
+  std::atomic<bool> dirty_{false};   // rows arrived since take_dirty
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
   std::atomic<std::uint64_t> last_ended_{0};
-  mutable std::mutex mutex_;          // guards everything below
-  std::condition_variable wake_;      // a request came, or the job goes
-  std::condition_variable rested_;    // no pass runs any more
-  std::optional<Request> pending_;    // the next pass, waiting for the running one to stop
-  bool active_ = false;               // a pass runs on the job's thread
-  bool stopping_ = false;             // the job goes: the thread ends
+  mutable std::mutex mutex_;        // guards everything below
+  std::condition_variable wake_;    // a request came, or the job goes
+  std::condition_variable rested_;  // no pass runs any more
+  std::optional<Request> pending_;  // the next pass, waiting for the running one to stop
+  bool active_ = false;             // a pass runs on the job's thread
+  bool stopping_ = false;           // the job goes: the thread ends
   std::uint64_t next_id_ = 0;
-  Stopwatch started_;                 // when the running (or last) pass began
-  Frame working_;                     // the renderer's frame; the job's thread's while a pass runs
-  bool working_whole_ = false;        // working_ holds a full pass that ended uncut
-  Frame shown_;                       // rows copied out of working_ as they finish
+  Stopwatch started_;                   // when the running (or last) pass began
+  Frame working_;                       // the renderer's frame; the job's thread's while a pass runs
+  bool working_whole_ = false;          // working_ holds a full pass that ended uncut
+  Frame shown_;                         // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
-  std::thread thread_;                // last: it starts once everything above exists
+  std::thread thread_;                  // last: it starts once everything above exists
 };
 
 }  // namespace raycast

@@ -50,13 +50,13 @@ class Schedule {
   bool picture_pending() const;
 
   // Events from input: each moves from the stage it finds (no change in kQuitting).
-  void want_pass(int step);                       // a key changed the picture: a pass of this step
+  void want_pass(int step);                             // a key changed the picture: a pass of this step
   void camera_moved(bool fast, Clock::time_point now);  // fast: the last full frame is quick enough to repeat
   void resized(Clock::time_point now);
   // A button went down or up: a preview is refined only once kMoveSettle has passed after this.
   void mouse_pressed_or_released(Clock::time_point now) { last_move_ = now; }
-  void timing_started();                          // the viewer started `t`'s timing
-  void cancelled();                               // Esc: everything stops, `p` is forgotten
+  void timing_started();  // the viewer started `t`'s timing
+  void cancelled();       // Esc: everything stops, `p` is forgotten
   void quit();
   // `p`: true if the frame may be written now (it is complete and nothing is pending); else
   // the next full frame is written, and a pass is wanted if none is pending.
@@ -71,7 +71,9 @@ class Schedule {
   void pass_started(int step);
   // A pass ended: true if `p` waited for it (a full pass) and it should be written now.
   bool pass_ended(int step, bool cancelled);
-  void pass_cut_short() { if (write_ != WriteRequest::kNone) write_ = WriteRequest::kWaitingMovedOn; }
+  void pass_cut_short() {
+    if (write_ != WriteRequest::kNone) write_ = WriteRequest::kWaitingMovedOn;
+  }
   void timing_ended();
   void scene_replaced();  // a reload was taken in: a full pass of the new scene
 

@@ -116,9 +116,7 @@ bool Viewer::stop(double wait_s) {
   schedule_.quit();
   jobs_.render.cancel();
   jobs_.timing.request_cancel();
-  const auto ended = [&] {
-    return !jobs_.timing.running() && !jobs_.scene.running() && !jobs_.write.running();
-  };
+  const auto ended = [&] { return !jobs_.timing.running() && !jobs_.scene.running() && !jobs_.write.running(); };
   // A write is worth a longer wait than a reload: it holds the user's images.
   jobs_.write.wait_for(std::max(wait_s, kWriteWaitS));
   const Stopwatch waited;
@@ -244,8 +242,8 @@ std::optional<ImageSize> Viewer::resize(int width, int height) {
     height = std::max(1, height);
     input_.window_too_big = max_texture_side_ > 0 && std::max(width, height) > max_texture_side_;
     if (input_.window_too_big) {
-      const RenderSize fitted = fitted_render_size(ImageSize{width, height}, max_texture_side_,
-                                                   std::numeric_limits<std::uint64_t>::max(), 1);
+      const RenderSize fitted =
+          fitted_render_size(ImageSize{width, height}, max_texture_side_, std::numeric_limits<std::uint64_t>::max(), 1);
       input_.shrunk_to = fitted.size;
       input_.window_size_note = "window shrunk to " + std::to_string(fitted.size.width) + "x" +
                                 std::to_string(fitted.size.height) + " from " + std::to_string(width) + "x" +
@@ -316,8 +314,9 @@ void Viewer::start_pass() {
   results_.image_stale = true;
   if (jobs_.render.running()) cut_short("a new render replaced it");
   const int step = schedule_.wanted_step();
-  jobs_.last_pass = jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
-                     step, state_.mode == ImageMode::kCost, PassLabel{state_.accel, built->second.build_ms});
+  jobs_.last_pass =
+      jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
+                         step, state_.mode == ImageMode::kCost, PassLabel{state_.accel, built->second.build_ms});
   schedule_.pass_started(step);
 }
 
@@ -401,8 +400,8 @@ void Viewer::pass_finished(const PassResult& pass) {
   results_.message.clear();
   if (!settings_.quiet || results_.print_next_time)
     std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", results_.print_next_time ? "b: " : "",
-                accel_name(pass.label.accel).c_str(), pass.width, pass.height, pass.stats.render_ms,
-                pass.stats.threads, pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
+                accel_name(pass.label.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
+                pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
   results_.print_next_time = false;
   if (write) write_now();
 }
@@ -466,8 +465,7 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   results_.warnings_to_show = prepared.warnings.size();
   if (!prepared.warnings.empty())
     std::fprintf(stderr, "raycast: %s\n", warnings_summary(scene_->path, prepared.warnings.size()).c_str());
-  std::printf("r: reloaded %s (%zu shapes) in %.2f s\n", scene_->path.c_str(), scene_->shapes.size(),
-              prepared.seconds);
+  std::printf("r: reloaded %s (%zu shapes) in %.2f s\n", scene_->path.c_str(), scene_->shapes.size(), prepared.seconds);
   schedule_.scene_replaced();
 }
 
@@ -475,8 +473,8 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
 
 void Viewer::camera_moved() {
   // --keys move the camera before any frame exists, and only the last view is drawn: full passes.
-  const bool fast = settings_.headless ||
-                    (results_.last_full && results_.last_full->stats.render_ms <= kFullFrameBudgetMs);
+  const bool fast =
+      settings_.headless || (results_.last_full && results_.last_full->stats.render_ms <= kFullFrameBudgetMs);
   schedule_.camera_moved(fast, now_);
 }
 
@@ -526,8 +524,9 @@ void Viewer::reload() {
   const bool already_queued = schedule_.reload_queued();
   if (!schedule_.reload_requested(!jobs_.scene.idle())) {
     if (!already_queued)
-      std::printf("r: %s; reading the file again when it ends\n",
-                  jobs_.scene.building() && !jobs_.scene.reloading() ? "an accelerator is being built" : "a reload is running");
+      std::printf("r: %s; reading the file again when it ends\n", jobs_.scene.building() && !jobs_.scene.reloading()
+                                                                      ? "an accelerator is being built"
+                                                                      : "a reload is running");
     return;
   }
   schedule_.reload_started();

@@ -40,7 +40,7 @@ constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay fu
 constexpr double kTurnPerPixel = 0.004;      // radians of turn (or orbit) per pixel of mouse drag
 constexpr double kWheelFactor = 0.8;         // one wheel notch towards a point leaves this much of the distance
 constexpr int kIdlePollMs = 30;              // how often the window ticks while nothing runs
-constexpr double kWriteWaitS = 10;         // how long stopping waits for `p`'s files at least
+constexpr double kWriteWaitS = 10;           // how long stopping waits for `p`'s files at least
 constexpr int kBusyPollMs = 2;               // ... and while something does: a finished frame shows at once
 // What a window pixel costs apart from the render's buffers (kWindowBytesPerPixel counts those):
 // Mesa's back buffer and the image it is sent to the X server in, 4 bytes each (an estimate).
@@ -50,8 +50,8 @@ enum class MouseButton { kLeft, kRight, kOther };
 
 // Everything one frame of the window shows.
 struct ViewerView {
-  int width = 0, height = 0;  // the window (viewport), pixels
-  bool drawable = true;       // false while the window is larger than GL can draw (it is being shrunk)
+  int width = 0, height = 0;         // the window (viewport), pixels
+  bool drawable = true;              // false while the window is larger than GL can draw (it is being shrunk)
   const ByteImage* image = nullptr;  // the picture in the shown mode; null before the first pass
   std::uint64_t image_version = 0;   // changes whenever *image does: upload it again
   std::vector<std::string> overlay;  // the overlay's lines, top first; empty with the overlay off
@@ -62,7 +62,7 @@ struct ViewerView {
 
 // What the viewer reads from the world, replaceable in tests.
 struct ViewerHooks {
-  SceneLoader load;  // what `r` reads the scene file with (load_scene if empty)
+  SceneLoader load;                                        // what `r` reads the scene file with (load_scene if empty)
   std::function<std::optional<MemoryAvailable>()> memory;  // available_memory if empty
 };
 
@@ -79,7 +79,7 @@ class Viewer {
   void key(unsigned char key);  // GLUT's ASCII codes: 8 Backspace, 9 Tab, 27 Esc
   // Positions are window pixels, y = 0 the top row (as GLUT counts).
   void button(MouseButton button, bool down, int x, int y);
-  void motion(int x, int y);  // with a button down (GLUT's motion callback)
+  void motion(int x, int y);              // with a button down (GLUT's motion callback)
   void wheel(int notches, int x, int y);  // positive: towards the point under the cursor
   // The window became width x height. A size GL cannot draw is answered with the largest with
   // its aspect that it can, which the window must be reshaped to.
@@ -90,9 +90,9 @@ class Viewer {
   void set_max_texture_side(int side) { max_texture_side_ = side; }
 
   // ---- output ----
-  ViewerView view();           // everything the next frame shows (the picture converted as needed)
-  bool take_redraw();          // something view() shows has changed since the last call
-  int poll_ms() const;         // how soon the next tick is wanted
+  ViewerView view();    // everything the next frame shows (the picture converted as needed)
+  bool take_redraw();   // something view() shows has changed since the last call
+  int poll_ms() const;  // how soon the next tick is wanted
   bool quitting() const { return schedule_.quitting(); }
   bool quit_asked() const { return quit_asked_; }  // a quit key came (--headless: the keys stop there)
   bool idle() const;  // nothing runs, is wanted or waits to be taken in: a headless run is done
@@ -143,9 +143,9 @@ class Viewer {
     explicit Jobs(int threads) : render(threads) {}
     RenderJob render;
     TimingJob timing;
-    SceneJob scene;  // a reload or a build
-    WriteJob write;  // `p`'s files
-    bool write_queued = false;  // `p` came while a write ran
+    SceneJob scene;               // a reload or a build
+    WriteJob write;               // `p`'s files
+    bool write_queued = false;    // `p` came while a write ran
     std::uint64_t last_pass = 0;  // the id of the last pass started
     // A scene a reload replaced, with its structures, kept until no job reads them any more.
     struct Retired {
@@ -168,8 +168,8 @@ class Viewer {
     std::size_t internal_errors = 0;      // how many exceptions guarded() caught
     ByteImage image;                      // the shown mode's picture, as view() last made it
     std::uint64_t image_version = 0;
-    bool image_stale = true;              // make image again before the next view
-    bool redraw = true;                   // take_redraw's answer
+    bool image_stale = true;  // make image again before the next view
+    bool redraw = true;       // take_redraw's answer
     // v's boxes, kept while the view moves: made again when the structure or level changes.
     const Accelerator* boxes_of = nullptr;
     ShownBoxes boxes;
@@ -228,7 +228,7 @@ class Viewer {
   Jobs jobs_;
   Results results_;
   std::unique_ptr<FileWatch> watch_;  // the scene's files, reloaded when saved; null with --no-watch
-  Clock::time_point now_{};  // the last tick's time: when input that came since happened
+  Clock::time_point now_{};           // the last tick's time: when input that came since happened
   int max_texture_side_ = 0;
   bool quit_asked_ = false;
 };

@@ -12,8 +12,8 @@
 namespace raycast {
 
 struct ViewerSettings {
-  int width = 0;   // the window's first size, pixels: the scene's `screen` or --size
-  int height = 0;  // pixels
+  int width = 0;                        // the window's first size, pixels: the scene's `screen` or --size
+  int height = 0;                       // pixels
   AccelKind accel = AccelKind::kKdBvh;  // the first accelerator (`b` changes it)
   int threads = 0;                      // render threads; 0 = all cores (the timing uses 1)
   DepthRange depth_range;               // t shown black and white in the depth image

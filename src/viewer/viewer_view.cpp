@@ -36,8 +36,8 @@ ViewerView Viewer::view() {
         results_.last_full && results_.last_full->label.accel == state_.accel
             ? std::optional<RenderStats>(results_.last_full->stats)
             : std::nullopt;  // after `b`, no time until the new accelerator's frame ends
-    view.overlay = overlay_lines(scene_name_, state_, shown ? shown->render_ms : 0,
-                                 shown ? rays_per_second(*shown) : 0, status());
+    view.overlay =
+        overlay_lines(scene_name_, state_, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0, status());
     if (results_.warnings_to_show > 0)
       view.overlay.insert(view.overlay.begin() + 1,
                           warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
@@ -71,7 +71,8 @@ std::string Viewer::watch_line() const {
 
 std::vector<std::string> Viewer::cost_lines() const {
   if (state_.mode != ImageMode::kCost) return {};
-  const bool current = results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
+  const bool current =
+      results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
   return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(),
                             current ? results_.last_full->cost : std::nullopt);
 }
@@ -125,9 +126,9 @@ std::string Viewer::status() const {
   }
   if (jobs_.render.running()) {
     const double fraction = double(jobs_.render.rows_done()) / std::max(1, jobs_.render.rows_total());
-    status += (status.empty() ? "" : ", ") +
-              progress_text(schedule_.stage() == Stage::kPreviewing ? "preview" : "rendering", fraction,
-                            jobs_.render.elapsed_s());
+    status +=
+        (status.empty() ? "" : ", ") + progress_text(schedule_.stage() == Stage::kPreviewing ? "preview" : "rendering",
+                                                     fraction, jobs_.render.elapsed_s());
   }
   return status.empty() ? results_.message : status;
 }

@@ -14,11 +14,11 @@
 namespace raycast {
 
 struct WriteResult {
-  std::string dir;          // the numbered folder written (empty if none was claimed)
-  std::size_t files = 0;    // how many files it holds
+  std::string dir;        // the numbered folder written (empty if none was claimed)
+  std::size_t files = 0;  // how many files it holds
   int width = 0, height = 0;
   AccelKind accel = AccelKind::kLinear;
-  std::string error;        // non-empty: the write failed (FileError's text), and left no folder
+  std::string error;  // non-empty: the write failed (FileError's text), and left no folder
 };
 
 class WriteJob {
@@ -32,9 +32,9 @@ class WriteJob {
   // nothing runs and no result waits.
   void start(Frame frame, const RenderRecord& record, const DepthRange& depth_range, const std::string& base);
   bool running() const { return running_.load(); }
-  bool idle() const;                            // nothing runs and no result waits to be taken
-  bool wait_for(double seconds);                // true if no write runs any more
-  std::optional<WriteResult> take_finished();   // the write that ended since the last call, once
+  bool idle() const;                           // nothing runs and no result waits to be taken
+  bool wait_for(double seconds);               // true if no write runs any more
+  std::optional<WriteResult> take_finished();  // the write that ended since the last call, once
 
  private:
   std::thread thread_;
