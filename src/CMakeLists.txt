@@ -61,7 +61,7 @@ target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 add_library(raycast_session STATIC
   viewer/key_table.cpp viewer/render_job.cpp viewer/timing_job.cpp viewer/scene_job.cpp viewer/camera_turn.cpp viewer/box_lines.cpp
   viewer/overlay_text.cpp viewer/render_size.cpp viewer/window_scale.cpp viewer/schedule.cpp viewer/write_job.cpp viewer/viewer.cpp
-  viewer/viewer_view.cpp viewer/file_watch.cpp)
+  viewer/viewer_jobs.cpp viewer/viewer_actions.cpp viewer/viewer_view.cpp viewer/file_watch.cpp)
 target_link_libraries(raycast_session PUBLIC raycast_core)
 find_package(GLUT REQUIRED)
 find_package(X11 REQUIRED)

@@ -1,0 +1,180 @@
+// What the controller's keys and drags start: camera moves, the cost mode, p's write, r's
+// reload, t's timing, Esc, quitting, and the orbit and turn of the mouse.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <thread>
+#include <utility>
+#include "core/image_memory.h"
+#include "core/time_left.h"
+#include "render/orbit.h"
+#include "scene/camera_line.h"
+#include "scene/scene_file.h"
+#include "viewer/camera_turn.h"
+#include "viewer/key_table.h"
+#include "viewer/overlay_text.h"
+#include "viewer/viewer.h"
+
+namespace raycast {
+
+void Viewer::camera_moved() {
+  // --keys move the camera before any frame exists, and only the last view is drawn: full passes.
+  const bool fast =
+      settings_.headless || (results_.last_full && results_.last_full->stats.render_ms <= kFullFrameBudgetMs);
+  schedule_.camera_moved(fast, now_);
+}
+
+// The cost image needs a cost pass, if the shown frame is not one.
+void Viewer::mode_changed() {
+  if (state_.mode == ImageMode::kCost && !jobs_.render.shows_cost()) schedule_.want_pass(1);
+}
+
+void Viewer::write_when_ready() {
+  if (jobs_.write.running()) {
+    if (!jobs_.write_queued) std::printf("p: the last p's files are being written; this p follows them\n");
+    jobs_.write_queued = true;
+    return;
+  }
+  if (schedule_.write_requested(results_.frame_complete && results_.last_full.has_value())) return write_now();
+  std::printf("p: the render is not finished; writing when it is\n");
+}
+
+// Writes the last full pass's frame, labelled with what made it: the accelerator chosen since
+// may differ, and may not even be built yet.
+void Viewer::write_now() {
+  if (jobs_.write.running()) {
+    jobs_.write_queued = true;
+    return;
+  }
+  const PassResult& pass = *results_.last_full;
+  const RenderRecord record = render_record(*scene_, pass.camera, pass.label.accel, pass.label.build_ms, pass.stats);
+  jobs_.write.start(jobs_.render.take_frame(), record, settings_.depth_range, settings_.write_dir);
+  results_.message = "p: writing\xe2\x80\xa6";
+}
+
+void Viewer::write_finished(const WriteResult& result) {
+  results_.redraw = true;
+  if (!result.error.empty()) {
+    std::fprintf(stderr, "raycast: %s\n", result.error.c_str());
+    results_.message = "write failed (see terminal)";
+  } else {
+    std::printf("p: wrote %zu files (%dx%d, %s) into %s\n", result.files, result.width, result.height,
+                accel_name(result.accel).c_str(), std::filesystem::absolute(result.dir).string().c_str());
+    results_.message = "wrote " + result.dir + "/";
+  }
+  if (std::exchange(jobs_.write_queued, false)) write_when_ready();
+}
+
+void Viewer::reload() {
+  // Not while a job runs or its result waits to be taken in: starting one would drop that.
+  const bool already_queued = schedule_.reload_queued();
+  if (!schedule_.reload_requested(!jobs_.scene.idle())) {
+    if (!already_queued)
+      std::printf("r: %s; reading the file again when it ends\n", jobs_.scene.building() && !jobs_.scene.reloading()
+                                                                      ? "an accelerator is being built"
+                                                                      : "a reload is running");
+    return;
+  }
+  schedule_.reload_started();
+  jobs_.scene.start_reload(scene_->path, state_.accel, hooks_.load);
+}
+
+void Viewer::start_timing() {
+  if (jobs_.timing.running()) {  // a cancelled timing still finishing its pass
+    std::printf("t: the last timing is still stopping; press t again in a moment\n");
+    return;
+  }
+  jobs_.render.request_cancel();  // it stops soon; the timing need not wait for it
+  schedule_.timing_started();
+  const int threads = settings_.threads > 0 ? settings_.threads : 1;  // as --time: single-threaded
+  std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s; building and estimating first...\n",
+              accel_names(", ").c_str(), kTimingPasses, input_.render_width, input_.render_height, threads,
+              threads == 1 ? "" : "s");
+  std::fflush(stdout);
+  jobs_.timing.start(*scene_, input_.render_width, input_.render_height, kTimingPasses, threads,
+                     [](const TimingEstimate& estimate) {
+                       // On the timing's thread, before its first pass: one printf, which no other line splits.
+                       std::printf("t: %s\n", estimate_line(estimate).c_str());
+                       std::fflush(stdout);
+                     });
+}
+
+void Viewer::timing_finished(const TimingResult& result) {
+  const int done = result.passes_done();
+  if (result.cancelled && done == 0) {
+    std::printf("t: timing cancelled before its first pass ended\n");
+    results_.message = "timing cancelled before its first pass ended";
+  } else if (result.cancelled) {
+    // What finished is still worth seeing: a long timing may be cancelled after the slow passes.
+    std::fputs(timing_table(result).c_str(), stdout);
+    results_.message =
+        "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") + " (table in terminal)";
+  } else {
+    std::fputs(timing_table(result).c_str(), stdout);
+    if (result.estimate)
+      std::printf("t: took %s (expected about %s)\n", duration_text(result.elapsed_ms / 1000).c_str(),
+                  duration_text(result.estimate->total_ms() / 1000).c_str());
+    results_.message = timing_summary(result);
+  }
+  std::fflush(stdout);
+  results_.redraw = true;
+  schedule_.timing_ended();
+}
+
+void Viewer::cancel() {
+  jobs_.render.request_cancel();
+  jobs_.timing.request_cancel();
+  schedule_.cancelled();
+  jobs_.write_queued = false;
+  std::printf("Esc: cancelled\n");
+}
+
+void Viewer::quit() {
+  schedule_.quit();
+  jobs_.render.request_cancel();
+  jobs_.timing.request_cancel();  // stop() waits for both
+}
+
+void Viewer::start_orbit(int x, int y) {
+  input_.orbit_centre = point_under(x, y).value_or(scene_centre(*scene_));
+  input_.orbiting = true;
+  input_.drag_x = x;
+  input_.drag_y = y;
+}
+
+void Viewer::turn_to(int x, int y) {
+  // Dragging right turns the view right (a negative yaw about z); dragging up looks up.
+  state_.camera.orientation = turned_orientation(state_.camera.orientation, -(x - input_.drag_x) * kTurnPerPixel,
+                                                 -(y - input_.drag_y) * kTurnPerPixel);
+  input_.drag_x = x;
+  input_.drag_y = y;
+  camera_moved();
+}
+
+void Viewer::orbit_to(int x, int y) {
+  // As the left drag turns: right swings the eye so that the scene turns right, up looks up.
+  state_.camera = orbited_camera(state_.camera, input_.orbit_centre, -(x - input_.drag_x) * kTurnPerPixel,
+                                 -(y - input_.drag_y) * kTurnPerPixel);
+  input_.drag_x = x;
+  input_.drag_y = y;
+  camera_moved();
+}
+
+std::optional<Vec3> Viewer::point_under(int x, int y) const {
+  const auto built = accelerators_.find(state_.accel);
+  if (built == accelerators_.end() || x < 0 || y < 0 || x >= input_.window_width || y >= input_.window_height)
+    return std::nullopt;
+  // The image pixel under the window pixel: the picture is stretched over the whole window.
+  const int width = input_.render_width, height = input_.render_height;
+  const int image_x = int(std::int64_t(x) * width / input_.window_width);
+  const int image_y = int(std::int64_t(y) * height / input_.window_height);
+  const Ray ray = state_.camera.primary_ray(image_x, height - 1 - image_y, width, height);
+  const std::optional<SceneHit> hit = built->second.structure->closest_hit(ray, Interval{});
+  if (!hit) return std::nullopt;
+  return ray.at(hit->hit.t);
+}
+
+}  // namespace raycast
