@@ -55,7 +55,7 @@ if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
 endif()
 target_link_libraries(raycast_gl PUBLIC OpenGL::GL)
 
-# The window: its GL-free session, keys, background jobs, overlay text and file watch (a library
+# The window: its GL-free controller, keys, background jobs, overlay text and file watch (a library
 # of their own, so that the ThreadSanitizer build tests the jobs without linking Mesa), and the
 # GLUT window itself (the only file that includes GLUT).
 add_library(raycast_session STATIC

@@ -128,6 +128,8 @@ class Monkey {
   void settle_at_start_size() {
     memory_ = 4'000 * kMegabyte;
     resize(kStartWidth, kStartHeight);
+    std::ofstream(scene_path_) << kSceneA;  // the same scene each time, read again
+    press('r');
     for (std::size_t kind = 0; kind <= accel_table().size(); ++kind) {
       if (kind > 0) press('b');
       settle();
@@ -138,6 +140,7 @@ class Monkey {
   double worst_blocked_ms() const { return worst_blocked_ms_; }
   const std::string& worst_call() const { return worst_call_; }
   double worst_wall_ms() const { return worst_wall_ms_; }
+  double worst_view_ms() const { return worst_view_ms_; }
   int restarts() const { return restarts_; }
   std::string recent() const {
     std::string text = "\nthe last events:";
@@ -203,7 +206,9 @@ class Monkey {
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const ThreadTimes after = thread_times();
     const double blocked_ms = wall_ms - (after.running_ms - before.running_ms) - (after.waiting_ms - before.waiting_ms);
-    if (what != "stop" && blocked_ms > worst_blocked_ms_) {
+    // view() is the display's, not an input method: reported apart (it converts the picture).
+    if (what == "view") worst_view_ms_ = std::max(worst_view_ms_, blocked_ms);
+    if (what != "stop" && what != "view" && blocked_ms > worst_blocked_ms_) {
       worst_blocked_ms_ = blocked_ms;
       worst_call_ = event.str();
     }
@@ -274,7 +279,7 @@ class Monkey {
   int index_ = 0;
   int esc_in_ = 0;
   int restarts_ = 0;
-  double worst_blocked_ms_ = 0, worst_wall_ms_ = 0;
+  double worst_blocked_ms_ = 0, worst_wall_ms_ = 0, worst_view_ms_ = 0;
   std::string worst_call_;
   std::deque<std::string> recent_;
 };
@@ -344,8 +349,11 @@ TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, n
     CHECK(shown.diffuse == expected.diffuse);
     CHECK(shown.normal == expected.normal);
 
-    std::printf("monkey: %d events, %d restarts, worst blocked %.1f ms (%s), worst wall %.1f ms\n", kEvents,
-                monkey.restarts(), monkey.worst_blocked_ms(), monkey.worst_call().c_str(), monkey.worst_wall_ms());
+    std::printf(
+        "monkey: %d events, %d restarts, worst blocked %.1f ms (%s), worst wall %.1f ms, view() blocked at "
+        "most %.1f ms\n",
+        kEvents, monkey.restarts(), monkey.worst_blocked_ms(), monkey.worst_call().c_str(), monkey.worst_wall_ms(),
+        monkey.worst_view_ms());
     INFO("the worst call: " << monkey.worst_call() << monkey.recent());
     CHECK(monkey.worst_blocked_ms() < kBlockLimitMs);
   }

@@ -21,7 +21,7 @@ namespace raycast {
 
 // What a finished job hands over.
 struct PreparedScene {
-  bool reload = false;                // a reload (else a build for the session's scene)
+  bool reload = false;                // a reload (else a build for the viewer's scene)
   std::unique_ptr<Scene> scene;       // a reload's new scene; null for a build, or a reload that failed
   std::vector<std::string> warnings;  // the reader's, for a reload
   std::string error;                  // non-empty: the job failed (a reload's FILE:LINE: ...)

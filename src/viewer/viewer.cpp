@@ -92,8 +92,9 @@ bool Viewer::idle() const {
   // message, a reload's scene); once quitting, none is taken in any more.
   const bool taken_in =
       schedule_.quitting() || (jobs_.render.idle() && jobs_.timing.idle() && jobs_.scene.idle() && jobs_.write.idle());
-  return !busy() && taken_in && !schedule_.picture_pending() && schedule_.write() == WriteRequest::kNone &&
-         !schedule_.reload_queued() && !jobs_.write_queued;
+  const bool save_pending = watch_ && !schedule_.quitting() && watch_->settles_at().has_value();  // a reload follows
+  return !busy() && taken_in && !save_pending && !schedule_.picture_pending() &&
+         schedule_.write() == WriteRequest::kNone && !schedule_.reload_queued() && !jobs_.write_queued;
 }
 
 int Viewer::poll_ms() const { return busy() || schedule_.picture_pending() ? kBusyPollMs : kIdlePollMs; }
