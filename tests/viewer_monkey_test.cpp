@@ -136,6 +136,18 @@ class Monkey {
     }
   }
 
+  // What the viewer holds, settled at the starting size: the memory in use with it, less that
+  // once it is gone. A new viewer then goes on. (The process's own total also moves for reasons
+  // outside the viewer, a few bytes an event: libraries' caches, the allocator's per-thread state.)
+  std::uint64_t viewer_bytes() {
+    settle_at_start_size();
+    const std::uint64_t with = allocated_bytes();
+    viewer_.reset();
+    const std::uint64_t without = allocated_bytes();
+    make_viewer();
+    return with > without ? with - without : 0;
+  }
+
   const Viewer& viewer() const { return *viewer_; }
   double worst_blocked_ms() const { return worst_blocked_ms_; }
   const std::string& worst_call() const { return worst_call_; }
@@ -325,29 +337,27 @@ TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, n
     Monkey monkey(seed);
     for (int event = 0; event < kEvents; ++event) {
       monkey.run_event(event);
-      if (event + 1 == kBaselineEvent) {
-        monkey.settle_at_start_size();
-        baseline = allocated_bytes();
-      }
+      if (event + 1 == kBaselineEvent) baseline = monkey.viewer_bytes();
     }
     monkey.settle_at_start_size();
-    final_bytes = allocated_bytes();
 
-    // The last frame against a fresh render of the same view, scene and accelerator.
-    const Viewer& viewer = monkey.viewer();
-    const Frame shown = viewer.frame();
-    const BuiltAccelerator fresh = build_accelerator(viewer.state().accel, viewer.scene().shapes);
-    Frame expected;
-    const RenderStats stats = render(viewer.scene(), viewer.state().camera, *fresh.structure,
-                                     viewer.render_size().width, viewer.render_size().height, expected);
-    REQUIRE_FALSE(stats.cancelled);
-    INFO("accelerator " << accel_name(viewer.state().accel) << ", " << shown.width << "x" << shown.height);
-    REQUIRE(shown.width == expected.width);
-    REQUIRE(shown.height == expected.height);
-    CHECK(shown.hit == expected.hit);
-    CHECK(shown.depth == expected.depth);
-    CHECK(shown.diffuse == expected.diffuse);
-    CHECK(shown.normal == expected.normal);
+    {  // The last frame against a fresh render of the same view, scene and accelerator.
+      const Viewer& viewer = monkey.viewer();
+      const Frame shown = viewer.frame();
+      const BuiltAccelerator fresh = build_accelerator(viewer.state().accel, viewer.scene().shapes);
+      Frame expected;
+      const RenderStats stats = render(viewer.scene(), viewer.state().camera, *fresh.structure,
+                                       viewer.render_size().width, viewer.render_size().height, expected);
+      REQUIRE_FALSE(stats.cancelled);
+      INFO("accelerator " << accel_name(viewer.state().accel) << ", " << shown.width << "x" << shown.height);
+      REQUIRE(shown.width == expected.width);
+      REQUIRE(shown.height == expected.height);
+      CHECK(shown.hit == expected.hit);
+      CHECK(shown.depth == expected.depth);
+      CHECK(shown.diffuse == expected.diffuse);
+      CHECK(shown.normal == expected.normal);
+    }
+    final_bytes = monkey.viewer_bytes();  // the long-lived viewer's, then a new one's
 
     std::printf(
         "monkey: %d events, %d restarts, worst blocked %.1f ms (%s), worst wall %.1f ms, view() blocked at "
@@ -362,7 +372,7 @@ TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, n
   std::string line, summary;
   while (std::getline(in, line))
     if (line.rfind("monkey: ", 0) == 0) summary = line;
-  std::printf("%s\nmemory in use at 64x48: %.1f MB after event %d, %.1f MB at the end\n", summary.c_str(),
+  std::printf("%s\nthe viewer's memory in use at 64x48: %.3f MB after event %d, %.3f MB at the end\n", summary.c_str(),
               baseline / 1e6, kBaselineEvent, final_bytes / 1e6);
   fs::remove(log);
   CHECK(double(final_bytes) <= 1.2 * double(baseline));
