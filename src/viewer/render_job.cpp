@@ -76,19 +76,21 @@ void RenderJob::serve() {
     cancel_ = false;
     active_ = true;
     working_whole_ = false;
-    const std::size_t pixels = std::size_t(request.width) * request.height;
-    const bool new_size = shown_.width != request.width || shown_.height != request.height;
-    const bool new_cost = request.cost && !new_size && shown_.cost.size() != pixels;
     lock.unlock();
+    const std::size_t pixels = std::size_t(request.width) * request.height;
+    bool new_size = false, new_cost = false;
+    {
+      std::lock_guard<std::mutex> frame_lock(frame_mutex_);
+      new_size = shown_.width != request.width || shown_.height != request.height;
+      new_cost = request.cost && !new_size && shown_.cost.size() != pixels;
+    }
     // New buffers are made without the lock: zeroing a large frame takes long enough to hold up
     // the window, which takes the lock to show the picture.
     Frame fresh;
     if (new_size) fresh.resize(request.width, request.height, request.cost);
     std::vector<RayCost> cost;
     if (new_cost) cost.assign(pixels, {});
-    lock.lock();
     begin_shown_frame(request, new_size ? &fresh : nullptr, new_cost ? &cost : nullptr);
-    lock.unlock();
     run(request);
     fresh = Frame();  // the old buffers, given back without the lock
     cost = {};
@@ -102,6 +104,13 @@ void RenderJob::serve() {
 }
 
 void RenderJob::begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    started_ = Stopwatch();
+  }
+  rows_done_ = 0;
+  rows_total_ = (request.height + request.preview_step - 1) / request.preview_step;
+  std::lock_guard<std::mutex> frame_lock(frame_mutex_);
   // A pass at the same size draws over the last one, so the picture never flashes black.
   if (fresh) std::swap(shown_, *fresh);
   // A normal pass leaves no cost behind that would belong to another view.
@@ -110,9 +119,6 @@ void RenderJob::begin_shown_frame(const Request& request, Frame* fresh, std::vec
   else if (cost)
     std::swap(shown_.cost, *cost);
   shown_.cost_counted = request.cost && request.accelerator->counts_tests();
-  rows_done_ = 0;
-  rows_total_ = (request.height + request.preview_step - 1) / request.preview_step;
-  started_ = Stopwatch();
 }
 
 void RenderJob::run(const Request& request) {
@@ -126,7 +132,7 @@ void RenderJob::run(const Request& request) {
   options.rows_ready = [this](int first_y, int rows) {
     if (cancel_) return;  // a cancelled pass no longer changes the picture
     {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::lock_guard<std::mutex> lock(frame_mutex_);
       copy_rows(working_, shown_, first_y, rows);
     }
     ++rows_done_;
@@ -149,19 +155,19 @@ void RenderJob::run(const Request& request) {
 }
 
 ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(frame_mutex_);
   if (mode == ImageMode::kCost)
     return ByteImage{shown_.width, shown_.height, 3, cost_rgb8(shown_, shown_.cost_counted ? view : CostView::kTime)};
   return ByteImage{shown_.width, shown_.height, 3, to_rgb8(shown_, mode, depth_range)};
 }
 
 bool RenderJob::shows_cost() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(frame_mutex_);
   return !shown_.cost.empty();
 }
 
 Frame RenderJob::frame() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(frame_mutex_);
   return shown_;
 }
 
@@ -171,6 +177,7 @@ Frame RenderJob::take_frame() {
     working_whole_ = false;
     return std::move(working_);
   }
+  std::lock_guard<std::mutex> frame_lock(frame_mutex_);  // always after mutex_, never before
   return shown_;
 }
 

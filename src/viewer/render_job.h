@@ -96,7 +96,7 @@ class RenderJob {
   };
   void serve();  // the job's thread: runs requests until the job goes
   void run(const Request& request);
-  // Under mutex_: the shown frame made ready for request, with fresh buffers if its size is new
+  // The shown frame made ready for request, with fresh buffers if its size is new
   // (else fresh is null), and cost's zeroed buffer if a cost pass of the same size needs one
   // (else null); both made outside the lock.
   void begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost);
@@ -108,7 +108,10 @@ class RenderJob {
   std::atomic<int> rows_done_{0};
   std::atomic<int> rows_total_{0};
   std::atomic<std::uint64_t> last_ended_{0};
-  mutable std::mutex mutex_;        // guards everything below
+  // Two locks, so that starting or taking in a pass never waits for rows being copied into the
+  // picture (or the picture being converted for the screen): mutex_ guards the passes' state,
+  // frame_mutex_ the shown frame. Taken in that order when both are.
+  mutable std::mutex mutex_;        // guards everything below but shown_
   std::condition_variable wake_;    // a request came, or the job goes
   std::condition_variable rested_;  // no pass runs any more
   std::optional<Request> pending_;  // the next pass, waiting for the running one to stop
@@ -118,6 +121,7 @@ class RenderJob {
   Stopwatch started_;                   // when the running (or last) pass began
   Frame working_;                       // the renderer's frame; the job's thread's while a pass runs
   bool working_whole_ = false;          // working_ holds a full pass that ended uncut
+  mutable std::mutex frame_mutex_;      // guards shown_
   Frame shown_;                         // rows copied out of working_ as they finish
   std::optional<PassResult> finished_;  // the last pass's result, until taken
   std::thread thread_;                  // last: it starts once everything above exists
