@@ -130,6 +130,10 @@ class Monkey {
     resize(kStartWidth, kStartHeight);
     std::ofstream(scene_path_) << kSceneA;  // the same scene each time, read again
     press('r');
+    // The same view too: the cost mode keeps a cost buffer, v the boxes' lines, h the help.
+    if (viewer_->state().mode != ImageMode::kDiffuse) press('1');
+    if (viewer_->state().show_boxes) press('v');
+    if (viewer_->state().help) press('h');
     for (std::size_t kind = 0; kind <= accel_table().size(); ++kind) {
       if (kind > 0) press('b');
       settle();
