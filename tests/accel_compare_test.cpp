@@ -14,9 +14,10 @@ TEST_CASE("Accelerator comparison: every kind is validated and timed, the linear
   const std::filesystem::path dir = fresh_temp_dir("raycast_compare", "small");
   // Nothing lines up with the pixel grid: a ray through an exact edge is where float and double
   // may part, and on a small image one such pixel would be more than Embree's 0.1%.
-  std::ofstream(dir / "small.scn") << "screen 24 18\ncamera 0.05 0.03 6.1 0.5 x 3\nsphere -1.07 0.02 0.1 0.93\n"
-                                      "sphere 1.11 -0.04 -0.2 1.02\nbox -3.1 -2.9 -2.03 6.3 5.7 0.47\nmesh "
-                                      RAYCAST_TEST_DATA_DIR "/cube.ply 0.13 1.37 0.21 0.53 z 17\n";
+  std::ofstream(dir / "small.scn")
+      << "screen 24 18\ncamera 0.05 0.03 6.1 0.5 x 3\nsphere -1.07 0.02 0.1 0.93\n"
+         "sphere 1.11 -0.04 -0.2 1.02\nbox -3.1 -2.9 -2.03 6.3 5.7 0.47\nmesh " RAYCAST_TEST_DATA_DIR
+         "/cube.ply 0.13 1.37 0.21 0.53 z 17\n";
   const AccelComparison c = compare_accelerators((dir / "small.scn").string(), 3);
   CHECK(c.width == 24);
   CHECK(c.height == 18);

@@ -75,8 +75,8 @@ int require_agreement(const std::vector<std::unique_ptr<Shape>>& shapes, const B
       const std::optional<SceneHit> actual = others[k]->closest_hit(ray, Interval{});
       INFO("ray " << i << " from " << ray.origin.transpose() << " along " << ray.direction.transpose());
       INFO("linear: " << describe(expected) << ", " << kinds[k]->name << ": " << describe(actual));
-      const bool same_shape = expected.has_value() == actual.has_value() &&
-                              (!expected || expected->shape_index == actual->shape_index);
+      const bool same_shape =
+          expected.has_value() == actual.has_value() && (!expected || expected->shape_index == actual->shape_index);
       if (i % 4 == 0 && others[k]->counts_tests()) {
         // The counting path is another instantiation of the traversal: it must answer the same.
         TraversalCounts counts;
@@ -232,8 +232,8 @@ TEST_CASE("Accelerators: every kind finds the linear list's shape on the pixels 
         const std::optional<SceneHit>& expected = answers[std::size_t(y) * width + x];
         const std::optional<SceneHit> actual = other->closest_hit(ray, Interval{});
         hit_pixels += expected.has_value();
-        const bool same = expected.has_value() == actual.has_value() &&
-                          (!expected || expected->shape_index == actual->shape_index);
+        const bool same =
+            expected.has_value() == actual.has_value() && (!expected || expected->shape_index == actual->shape_index);
         if (info.exact) {
           INFO("pixel " << x << ", " << y);
           REQUIRE(same);
@@ -257,7 +257,8 @@ TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they ge
   const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
   std::mt19937 rng(99);
   std::vector<Ray> rays;
-  for (int i = 0; i < 203; ++i) rays.push_back(Ray{random_point(rng, region), random_unit(rng)});  // not a multiple of 8
+  for (int i = 0; i < 203; ++i)
+    rays.push_back(Ray{random_point(rng, region), random_unit(rng)});  // not a multiple of 8
   for (const AccelInfo& info : accel_table()) {
     INFO(info.name);
     const auto accel = info.make(shapes);

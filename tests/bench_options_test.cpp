@@ -47,9 +47,10 @@ TEST_CASE("Bench options: no arguments sweep both kinds with the report's defaul
 
 TEST_CASE("Bench options: every option sets its own field", "[bench][options]") {
   const BenchOptions options =
-      parse({"--sweep", "triangles", "--max-n", "1000", "--points-per-decade", "2", "--size", "32x24", "--passes", "7",
-             "--min-pass-ms", "2.5", "--linear-max-n", "300", "--seed", "42", "--bvh-stats", "my.scn", "--compare",
-             "a.scn", "--compare", "b.scn", "--builds", "9", "--json", "out.json", "--help"});
+      parse({"--sweep",     "triangles", "--max-n",       "1000",  "--points-per-decade", "2",     "--size",   "32x24",
+             "--passes",    "7",         "--min-pass-ms", "2.5",   "--linear-max-n",      "300",   "--seed",   "42",
+             "--bvh-stats", "my.scn",    "--compare",     "a.scn", "--compare",           "b.scn", "--builds", "9",
+             "--json",      "out.json",  "--help"});
   CHECK(options.sweeps == std::vector<SweepKind>{SweepKind::kTriangles});
   CHECK(options.max_n == 1000);
   CHECK(options.points_per_decade == 2);
@@ -103,9 +104,19 @@ TEST_CASE("Bench options: of several mistakes, the first on the command line is 
 TEST_CASE("Bench options: bench_usage_text lists every option of the table, one per line", "[bench][options][help]") {
   const std::string text = bench_usage_text();
   CHECK(text.rfind("usage: raycast_bench [options]\n", 0) == 0);
-  const std::vector<std::string> expected = {
-      "--sweep spheres|triangles|both|none", "--max-n N", "--points-per-decade K", "--size WxH", "--passes P",
-      "--min-pass-ms MS", "--linear-max-n N", "--seed S", "--bvh-stats SCENE", "--compare SCENE", "--builds B", "--json FILE", "--help"};
+  const std::vector<std::string> expected = {"--sweep spheres|triangles|both|none",
+                                             "--max-n N",
+                                             "--points-per-decade K",
+                                             "--size WxH",
+                                             "--passes P",
+                                             "--min-pass-ms MS",
+                                             "--linear-max-n N",
+                                             "--seed S",
+                                             "--bvh-stats SCENE",
+                                             "--compare SCENE",
+                                             "--builds B",
+                                             "--json FILE",
+                                             "--help"};
   std::vector<std::string> listed;  // each option line's option and value name, in order
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {

@@ -53,8 +53,8 @@ TEST_CASE("Boxes: every shape lies in a leaf box of either tree, and each level 
   std::uniform_real_distribution<double> coordinate(-20, 20), radius(0.2, 1.5);
   std::vector<std::unique_ptr<Shape>> shapes;
   for (int i = 0; i < 300; ++i)
-    shapes.push_back(std::make_unique<Sphere>(Vec3(coordinate(random), coordinate(random), coordinate(random)),
-                                              radius(random)));
+    shapes.push_back(
+        std::make_unique<Sphere>(Vec3(coordinate(random), coordinate(random), coordinate(random)), radius(random)));
   const KdBvh kdbvh(shapes);
   const Bvh bvh(shapes);
   for (const Accelerator* tree : {static_cast<const Accelerator*>(&kdbvh), static_cast<const Accelerator*>(&bvh)}) {

@@ -65,8 +65,7 @@ TEST_CASE("Cost: N shapes and the linear list make N shape tests at every pixel"
   }
 }
 
-TEST_CASE("Cost: a tree's pixels off the scene's box make exactly 1 box test, and the others more",
-          "[render][cost]") {
+TEST_CASE("Cost: a tree's pixels off the scene's box make exactly 1 box test, and the others more", "[render][cost]") {
   // The spheres span y in [-0.4, 0.4]; at the spheres the view reaches y = +-5, so the top and
   // bottom rows' rays pass far outside the root box.
   const Scene scene = row_of_spheres(7);
@@ -112,9 +111,9 @@ TEST_CASE("Cost: the cost pass gives the normal pass's images, and Embree's is t
 
 TEST_CASE("Cost: the log scales put their ends at 0 and 1 and a decade at each fifth", "[render][cost]") {
   CHECK(kTestsScale.position(1) == 0);
-  CHECK(kTestsScale.position(0) == 0);      // a pixel with no test at all
+  CHECK(kTestsScale.position(0) == 0);  // a pixel with no test at all
   CHECK(kTestsScale.position(1e5) == 1);
-  CHECK(kTestsScale.position(1e7) == 1);    // clamped
+  CHECK(kTestsScale.position(1e7) == 1);  // clamped
   CHECK(kTestsScale.position(1000) == Approx(0.6));
   CHECK(kTestsScale.position(std::sqrt(10.0) * 100) == Approx(0.5));
   CHECK(kTimeScale.position(10) == 0);
@@ -127,9 +126,9 @@ TEST_CASE("Cost: the log scales put their ends at 0 and 1 and a decade at each f
 TEST_CASE("Cost: the cost image colours every pixel by the table, the background too", "[render][cost]") {
   Frame frame;
   frame.resize(3, 1, /*with_cost=*/true);
-  frame.cost[0] = RayCost{0, 1, 20};                 // 1 test: the scale's start
-  frame.cost[1] = RayCost{300, 16, 0};               // 316 tests: about the middle
-  frame.cost[2] = RayCost{0, 100000, 1e6f};          // the scale's end
+  frame.cost[0] = RayCost{0, 1, 20};         // 1 test: the scale's start
+  frame.cost[1] = RayCost{300, 16, 0};       // 316 tests: about the middle
+  frame.cost[2] = RayCost{0, 100000, 1e6f};  // the scale's end
   const std::vector<std::uint8_t> tests = cost_rgb8(frame, CostView::kTests);
   const auto pixel = [](const std::vector<std::uint8_t>& rgb, int x) {
     return Rgb8{rgb[std::size_t(3 * x)], rgb[std::size_t(3 * x + 1)], rgb[std::size_t(3 * x + 2)]};
@@ -149,7 +148,7 @@ TEST_CASE("Cost: the cost image colours every pixel by the table, the background
 
 TEST_CASE("Colour map: every entry is Turbo's polynomial at i / 255, rounded", "[render][cost]") {
   // Google's published approximation, written out again here from its coefficients.
-  const auto channel = [](double x, const double (&c)[6]) {
+  const auto channel = [](double x, const double(&c)[6]) {
     const double value = c[0] + x * (c[1] + x * (c[2] + x * (c[3] + x * (c[4] + x * c[5]))));
     return std::clamp(std::lround(value * 255), 0L, 255L);
   };

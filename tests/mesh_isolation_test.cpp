@@ -45,15 +45,15 @@ struct Case {
 
 TEST_CASE("Broken meshes: each is a clear error at its scene line within seconds", "[mesh][isolation]") {
   const Case cases[] = {
-      {"no-end-header.ply", "the PLY header has no end_header line"},
-      {"truncated-bunny.ply", "the PLY header has no end_header line"},
-      {"no-end-header-crlf.ply", "the PLY header has no end_header line"},
-      {"end-header-with-trailing-text.ply", "the PLY header has no end_header line"},
-      {"segv-in-reader.ply", "the PLY header has no end_header line"},
-      {"triangulate-assert.ply", "the reader (Assimp) failed: it aborted"},
-      {"triangulate-assert.x", "the reader (Assimp) failed: it aborted"},
+    {"no-end-header.ply", "the PLY header has no end_header line"},
+    {"truncated-bunny.ply", "the PLY header has no end_header line"},
+    {"no-end-header-crlf.ply", "the PLY header has no end_header line"},
+    {"end-header-with-trailing-text.ply", "the PLY header has no end_header line"},
+    {"segv-in-reader.ply", "the PLY header has no end_header line"},
+    {"triangulate-assert.ply", "the reader (Assimp) failed: it aborted"},
+    {"triangulate-assert.x", "the reader (Assimp) failed: it aborted"},
 #if !defined(__SANITIZE_ADDRESS__)  // under ASan the child has no address-space limit
-      {"huge-allocation.x", "the reader (Assimp) failed: it needs more memory than the"},
+    {"huge-allocation.x", "the reader (Assimp) failed: it needs more memory than the"},
 #endif
   };
   for (const Case& c : cases) {

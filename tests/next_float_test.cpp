@@ -11,9 +11,17 @@ using namespace raycast;
 
 TEST_CASE("Next float: stepping the bits gives std::nextafter's neighbour", "[core][next_float]") {
   constexpr float kInf = std::numeric_limits<float>::infinity();
-  std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, std::numeric_limits<float>::denorm_min(),
-                               -std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min(),
-                               std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), 1e-30f, 3.5e7f};
+  std::vector<float> values = {0.0f,
+                               -0.0f,
+                               1.0f,
+                               -1.0f,
+                               std::numeric_limits<float>::denorm_min(),
+                               -std::numeric_limits<float>::denorm_min(),
+                               std::numeric_limits<float>::min(),
+                               std::numeric_limits<float>::max(),
+                               -std::numeric_limits<float>::max(),
+                               1e-30f,
+                               3.5e7f};
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> exponent(-40, 38);
   for (int i = 0; i < 2000; ++i) values.push_back((i % 2 ? 1 : -1) * std::pow(10.0f, exponent(rng)));

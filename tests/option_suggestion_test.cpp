@@ -26,7 +26,7 @@ TEST_CASE("nearest_name: within max(2, a third of the typed length) edits, the e
   CHECK(nearest_name("--sizes", names) == std::string("--size"));
   CHECK(nearest_name("--tize", names) == std::string("--size"));  // one edit from --size and from --time
   CHECK_FALSE(nearest_name("--frobnicate", names));
-  CHECK_FALSE(nearest_name("--abc", names));                       // 3 edits from --accel, allowed 2
+  CHECK_FALSE(nearest_name("--abc", names));                             // 3 edits from --accel, allowed 2
   CHECK(nearest_name("--thredsxx", names) == std::string("--threads"));  // 3 edits, and 10 / 3 = 3 allowed
   CHECK_FALSE(nearest_name("--a", {}));
 }

@@ -10,7 +10,7 @@ using namespace raycast;
 TEST_CASE("Orbit: every frame keeps the distance and height and looks at the scene's centre", "[render][orbit]") {
   Scene scene;
   scene.shapes.push_back(std::make_unique<Sphere>(Vec3(1, 2, 3), 1.0));  // centre (1, 2, 3)
-  scene.camera.eye = Vec3(4, 6, 5);  // 5 away horizontally (3-4-5), 2 above
+  scene.camera.eye = Vec3(4, 6, 5);                                      // 5 away horizontally (3-4-5), 2 above
   scene.camera.ry = 0.3;
   const Vec3 centre(1, 2, 3);
   REQUIRE((scene_centre(scene) - centre).norm() == Approx(0).margin(1e-12));
@@ -29,7 +29,8 @@ TEST_CASE("Orbit: every frame keeps the distance and height and looks at the sce
     CHECK(camera.ry == 0.3);
   }
   // Frame 0 is where the scene's camera stands; a quarter of the way round is 90 degrees on.
-  CHECK((orbit_camera(scene.camera, scene_centre(scene), 0, 8).eye - scene.camera.eye).norm() == Approx(0).margin(1e-12));
+  CHECK((orbit_camera(scene.camera, scene_centre(scene), 0, 8).eye - scene.camera.eye).norm() ==
+        Approx(0).margin(1e-12));
   const Vec3 quarter = orbit_camera(scene.camera, scene_centre(scene), 2, 8).eye - centre;
   CHECK(quarter.x() == Approx(-4.0));
   CHECK(quarter.y() == Approx(3.0));

@@ -23,8 +23,7 @@ void check_fits(const std::vector<std::string>& lines, bool with_bar) {
 
 }  // namespace
 
-TEST_CASE("Overlay text: the font's ASCII only, an ellipsis as three dots, any other character as one ?",
-          "[overlay]") {
+TEST_CASE("Overlay text: the font's ASCII only, an ellipsis as three dots, any other character as one ?", "[overlay]") {
   CHECK(overlay_printable("rendering\xe2\x80\xa6") == "rendering...");
   CHECK(overlay_printable("caf\xc3\xa9 \xe2\x80\x94 x") == "caf? ? x");  // two- and three-byte characters
   CHECK(overlay_printable("a\tb\x01") == "a b?");
@@ -32,8 +31,7 @@ TEST_CASE("Overlay text: the font's ASCII only, an ellipsis as three dots, any o
   CHECK(overlay_printable("plain [4]") == "plain [4]");
 }
 
-TEST_CASE("Overlay text: the width grows with the longest line, and leaves room for the bar's labels",
-          "[overlay]") {
+TEST_CASE("Overlay text: the width grows with the longest line, and leaves room for the bar's labels", "[overlay]") {
   // The checks below mean something only if the measure does.
   CHECK(overlay_width({"abcdefghij"}, false) > overlay_width({"abcde"}, false));
   CHECK(overlay_width({"abcde", "abcdefghij"}, false) == overlay_width({"abcdefghij"}, false));

@@ -12,9 +12,9 @@
 #include <unistd.h>
 
 #include "accel/accel_kinds.h"
-#include "viewer/render_job.h"
 #include "scene/scene_file.h"
 #include "test_scenes.h"
+#include "viewer/render_job.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
@@ -158,4 +158,3 @@ TEST_CASE("Render job: starting a new pass cancels the old one, which is never r
   render(small, small.camera, *fast, 64, 48, direct, RenderOptions{});
   require_same_frame(job.frame(), direct);
 }
-

@@ -113,7 +113,7 @@ TEST_CASE("Timing: the estimate is announced once, after every build and sample,
 
   const TimingEstimate& estimate = recorded.estimates.front();
   CHECK(estimate.passes == 2);
-  CHECK(estimate.sample_width == 3);  // columns 0, 8, 16 of 20
+  CHECK(estimate.sample_width == 3);   // columns 0, 8, 16 of 20
   CHECK(estimate.sample_height == 2);  // rows 0, 8 of 12
   CHECK(estimate.sample_pixels() == 6);
   REQUIRE(estimate.accels.size() == accel_table().size());

@@ -38,8 +38,8 @@ long long hits_by_linear_list(SweepKind kind, std::size_t n, const SweepSettings
 SweepPoint timed_point(std::size_t n, double linear_ms, double kdbvh_ms, double bvh_ms) {
   SweepPoint point;
   point.n = n;
-  for (auto [kind, ms] : {std::pair{AccelKind::kLinear, linear_ms}, {AccelKind::kKdBvh, kdbvh_ms},
-                          {AccelKind::kBvh, bvh_ms}}) {
+  for (auto [kind, ms] :
+       {std::pair{AccelKind::kLinear, linear_ms}, {AccelKind::kKdBvh, kdbvh_ms}, {AccelKind::kBvh, bvh_ms}}) {
     SweepAccel entry;
     entry.kind = kind;
     entry.ms = ms;

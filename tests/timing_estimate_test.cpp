@@ -89,7 +89,7 @@ TEST_CASE("Timing estimate: the announced line adds each structure's build, samp
   estimate.passes = 5;
   estimate.accels = {AccelEstimate{AccelKind::kLinear, 0, 100, 7000}, AccelEstimate{AccelKind::kKdBvh, 200, 5, 300}};
   CHECK(estimate.accel_ms(estimate.accels[0]) == Approx(35100));  // 0 + 100 + 5 * 7000
-  CHECK(estimate.accel_ms(estimate.accels[1]) == Approx(1705));    // 200 + 5 + 5 * 300
+  CHECK(estimate.accel_ms(estimate.accels[1]) == Approx(1705));   // 200 + 5 + 5 * 300
   CHECK(estimate.total_ms() == Approx(36805));
   CHECK(estimate_line(estimate) == "expected about 37 s: linear 35 s, kdbvh 1.7 s (each: build, sample and 5 passes)");
 }

@@ -38,8 +38,8 @@ TEST_CASE("Timing table: each tree's factor over the linear list and over the Kd
   r.height = 3;
   r.columns = {TimedAccel{AccelKind::kLinear, {90, 110}, 0.5}, TimedAccel{AccelKind::kKdBvh, {8, 12}, 3},
                TimedAccel{AccelKind::kBvh, {1, 3}, 2}};
-  CHECK(r.speedup(AccelKind::kKdBvh) == Approx(10));        // 100 / 10
-  CHECK(r.speedup(AccelKind::kBvh) == Approx(50));          // 100 / 2
+  CHECK(r.speedup(AccelKind::kKdBvh) == Approx(10));          // 100 / 10
+  CHECK(r.speedup(AccelKind::kBvh) == Approx(50));            // 100 / 2
   CHECK(r.speedup_over_kdbvh(AccelKind::kBvh) == Approx(5));  // 10 / 2
   const std::string table = timing_table(r);
   CHECK(table.find("kdbvh speedup factor 10.0 (of the averages; 10.0 of the medians)\n") != std::string::npos);
@@ -104,11 +104,10 @@ TEST_CASE("Timing table: a finished timing has no cancelled line and no done row
   CHECK(row_words(table, "avg") == Words{"avg", "90.0", "10.0"});
 }
 
-TEST_CASE("Progress text: the percentage done, then the time left once there is enough to go by",
-          "[core][progress]") {
-  CHECK(progress_text("rendering", 0.4, 2.0) == "rendering 40%, 3 s left");  // 2 s * 0.6 / 0.4
-  CHECK(progress_text("rendering", 0.4, 0.5) == "rendering 40%");            // too early to say
-  CHECK(progress_text("preview", 0.005, 30.0) == "preview 0%");              // too little done to say
+TEST_CASE("Progress text: the percentage done, then the time left once there is enough to go by", "[core][progress]") {
+  CHECK(progress_text("rendering", 0.4, 2.0) == "rendering 40%, 3 s left");     // 2 s * 0.6 / 0.4
+  CHECK(progress_text("rendering", 0.4, 0.5) == "rendering 40%");               // too early to say
+  CHECK(progress_text("preview", 0.005, 30.0) == "preview 0%");                 // too little done to say
   CHECK(progress_text("rendering", 0.999, 10.0) == "rendering 99%, 0 s left");  // 100% only when done
   CHECK(progress_text("rendering", 1.0, 10.0) == "rendering 100%, 0 s left");
   CHECK(time_left_text(0.1, 20.0) == "3 min left");  // 180 s

@@ -94,8 +94,8 @@ struct Walk {
 };
 
 bool reference_enters(const Ray& ray, const double lo[3], const double hi[3], double t_max, double& t_enter) {
-  constexpr double kSafety = 1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) /
-                                     (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
+  constexpr double kSafety =
+      1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) / (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
   double t0 = 0, t1 = std::min(t_max, std::numeric_limits<double>::max());
   for (int axis = 0; axis < 3; ++axis) {
     const double inverse = 1.0 / ray.direction[axis];

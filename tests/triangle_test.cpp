@@ -98,8 +98,7 @@ TEST_CASE("Triangle: the normal is the barycentric blend of the vertex normals",
   check_vec(at_b->normal, Vec3(1, 0, 0));
 }
 
-TEST_CASE("Triangle: a vertex whose normal is unusable (stored as zero) takes the face normal",
-          "[shapes][triangle]") {
+TEST_CASE("Triangle: a vertex whose normal is unusable (stored as zero) takes the face normal", "[shapes][triangle]") {
   // Normals a: none, b and c: +x; the face normal is (b - a) x (c - a) / |...| = +z. At (0.5, 1, 0)
   // the weights (0.25, 0.25, 0.5) blend 0.25 (0, 0, 1) + 0.75 (1, 0, 0), i.e. (3, 0, 1)/sqrt(10).
   const TriangleMesh mesh =

@@ -28,7 +28,8 @@ std::set<std::thread::id> run_together(WorkerPool& pool, int count, int& ticks) 
     std::lock_guard<std::mutex> lock(mutex);
     ids.insert(std::this_thread::get_id());
   };
-  pool.run(count, job, [&] { ++ticks; }, std::chrono::milliseconds(2));
+  pool.run(
+      count, job, [&] { ++ticks; }, std::chrono::milliseconds(2));
   REQUIRE(started.load() == count);
   return ids;
 }

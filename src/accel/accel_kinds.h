@@ -32,7 +32,7 @@ const AccelInfo& accel_info(AccelKind kind);
 std::string accel_name(AccelKind kind);
 std::optional<AccelKind> parse_accel_name(const std::string& name);
 std::string accel_names(const std::string& separator);  // "linear|kdbvh" for separator "|"
-AccelKind next_accel(AccelKind kind);                    // the next row, wrapping around
+AccelKind next_accel(AccelKind kind);                   // the next row, wrapping around
 // Kinds raycast knows but this build lacks (embree when libembree-dev was not found), so that
 // asking for one gets "not built in" rather than "unknown".
 std::vector<std::string> accels_not_built_in();

@@ -15,8 +15,8 @@ namespace {
 constexpr int kStackSize = 3 * 64;
 // pbrt's 1 + 2 gamma(3): the slab distances carry at most three roundings each, so growing the
 // far distance by this much never lets a box the ray really crosses look missed.
-constexpr double kSlabSafety = 1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) /
-                                       (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
+constexpr double kSlabSafety =
+    1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) / (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
 
 // What the traversal knows of its ray, computed once, each number in every lane.
 struct TraversalRay {
@@ -177,7 +177,7 @@ __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const R
 }
 
 __attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best,
-                                                                                  TraversalCounts& counts) const {
+                                                                                 TraversalCounts& counts) const {
   traverse<true>(nodes_, root_box_, primitives_, ray, best, &counts);
 }
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace raycast {
 namespace {
@@ -13,9 +13,9 @@ namespace {
 // of the nodes are near the leaves, and there the bins' set-up, not the shapes, is the cost.
 constexpr int kBins = 16;
 constexpr int kSmallRangeBins = 4;
-constexpr std::uint32_t kSmallRange = 16;  // shapes
-constexpr double kTraversalCost = 0.5;    // a box test, against 1.0 for a shape test
-constexpr int kMaxDepth = 60;             // below this every range becomes a leaf (the stack holds 64)
+constexpr std::uint32_t kSmallRange = 16;        // shapes
+constexpr double kTraversalCost = 0.5;           // a box test, against 1.0 for a shape test
+constexpr int kMaxDepth = 60;                    // below this every range becomes a leaf (the stack holds 64)
 constexpr std::uint32_t kParallelShapes = 4096;  // ranges smaller than this are not worth a thread
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
@@ -47,15 +47,15 @@ struct Bounds {
 };
 
 struct BuildShape {
-  Bounds box;             // the shape's bounds
-  double centroid[3];     // the box's centre: where the shape is binned
-  std::uint32_t index;    // position in the scene
+  Bounds box;           // the shape's bounds
+  double centroid[3];   // the box's centre: where the shape is binned
+  std::uint32_t index;  // position in the scene
 };
 
 struct Split {
-  int axis = -1;           // -1: no split better than a leaf
-  double position = 0;     // centroids below go left
-  double cost = 0;         // SAH cost of the split, in units of shape tests
+  int axis = -1;        // -1: no split better than a leaf
+  double position = 0;  // centroids below go left
+  double cost = 0;      // SAH cost of the split, in units of shape tests
 };
 
 class Builder {
@@ -89,8 +89,8 @@ class Builder {
     std::uint32_t middle = begin + count / 2;  // shapes that cannot be told apart: halve the range
     if (split.axis >= 0) {
       const auto goes_left = [&](const BuildShape& s) { return s.centroid[split.axis] < split.position; };
-      middle = std::uint32_t(std::partition(shapes_.begin() + begin, shapes_.begin() + end, goes_left) -
-                             shapes_.begin());
+      middle =
+          std::uint32_t(std::partition(shapes_.begin() + begin, shapes_.begin() + end, goes_left) - shapes_.begin());
       if (middle == begin || middle == end) middle = begin + count / 2;
     }
     const std::uint32_t children = used.fetch_add(2);

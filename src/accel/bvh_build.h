@@ -15,9 +15,9 @@ namespace raycast {
 // One node of the binary tree: a box that holds every shape below it, and either two children
 // (stored next to each other) or a range of leaf slots.
 struct BinaryNode {
-  double lo[3], hi[3];   // world space, grown by a hair so that rounding never loses a hit
-  std::uint32_t first;   // interior: the first child's index (the second follows); leaf: first slot
-  std::uint32_t count;   // leaf: how many slots; 0 for an interior node
+  double lo[3], hi[3];  // world space, grown by a hair so that rounding never loses a hit
+  std::uint32_t first;  // interior: the first child's index (the second follows); leaf: first slot
+  std::uint32_t count;  // leaf: how many slots; 0 for an interior node
 };
 
 // An allocator that leaves new elements uninitialised: the builder makes room for the 2n nodes a

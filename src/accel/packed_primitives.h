@@ -23,7 +23,7 @@ struct ClosestSoFar {
   // end until something is found, then one step past the best t, so that an exact tie is still
   // seen and settled by scene order. Kept up to date by take(): the loops read it all the time.
   double limit = 0;
-  std::uint32_t index = 0;     // scene index of the best shape (when found)
+  std::uint32_t index = 0;  // scene index of the best shape (when found)
   bool found = false;
 
   ClosestSoFar() = default;

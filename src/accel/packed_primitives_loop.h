@@ -39,11 +39,11 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
 
 // The `lanes` (1 to 4) slots from slot `block` on against one ray, whose origin
 // and direction are o and d in every lane.
-inline __attribute__((always_inline)) void PackedPrimitives::test_block(const LoadedBlock& loaded,
-                                                                      std::uint32_t block, std::uint32_t lanes,
-                                                                      const Lanes o[3], const Lanes d[3],
-                                                                      const Ray& ray, const Vec3& inverse_direction,
-                                                                      ClosestSoFar& best) const {
+inline __attribute__((always_inline)) void PackedPrimitives::test_block(const LoadedBlock& loaded, std::uint32_t block,
+                                                                        std::uint32_t lanes, const Lanes o[3],
+                                                                        const Lanes d[3], const Ray& ray,
+                                                                        const Vec3& inverse_direction,
+                                                                        ClosestSoFar& best) const {
   TriangleNumerators<Lanes> n;
   triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
   LaneMask may_hit;
@@ -73,9 +73,11 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(const Lo
 // Each block of four triangles is read once and tested against every ray of the packet while
 // it is in registers: the list is limited by how fast the triangles stream from memory, not by
 // the arithmetic.
-inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(
-    const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first, std::uint32_t count,
-    ClosestSoFar* best) const {
+inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(const Ray* rays,
+                                                                                     const Vec3* inverse_directions,
+                                                                                     int ray_count, std::uint32_t first,
+                                                                                     std::uint32_t count,
+                                                                                     ClosestSoFar* best) const {
   Lanes o[kMaxPacket][3], d[kMaxPacket][3];
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -93,8 +95,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
 }
 
 inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_ray(
-    const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3],
-    std::uint32_t first, std::uint32_t count, ClosestSoFar& best) const {
+    const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3], std::uint32_t first,
+    std::uint32_t count, ClosestSoFar& best) const {
   const std::uint32_t end = first + count;
   for (std::uint32_t block = first; block < end; block += kLanes)
     test_block(load_block(block), block, std::min<std::uint32_t>(kLanes, end - block), origin, direction, ray,

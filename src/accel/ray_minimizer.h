@@ -35,10 +35,10 @@ class RayMinimizer {
   std::size_t closest_index() const { return closest_index_; }
 
  private:
-  const Ray& ray_;          // the query ray, world space
-  Vec3 inverse_direction_;  // 1 / direction per axis (+-inf for a zero component)
-  Interval interval_;       // the accepted t range of the query
-  std::optional<Hit> closest_;      // the closest hit so far
+  const Ray& ray_;                 // the query ray, world space
+  Vec3 inverse_direction_;         // 1 / direction per axis (+-inf for a zero component)
+  Interval interval_;              // the accepted t range of the query
+  std::optional<Hit> closest_;     // the closest hit so far
   std::size_t closest_index_ = 0;  // its shape's position in the scene
 };
 

@@ -10,8 +10,7 @@
 
 namespace raycast {
 
-ProgressBar::ProgressBar(bool enabled)
-    : enabled_(enabled && isatty(STDERR_FILENO)) {}
+ProgressBar::ProgressBar(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
 
 void ProgressBar::update(double fraction, const std::string& label) {
   if (!enabled_) return;

@@ -30,8 +30,9 @@ Json scaling_json(const ThreadScaling& s) {
   json["one_thread_cpu_share"] = s.one_thread_cpu_share;
   json["all_threads_cpu_share"] = s.all_threads_cpu_share;
   json["too_loaded_to_tell"] = too_loaded_to_tell(s);
-  json["statistic"] = "median one-thread wall ms / median all-threads wall ms; cpu shares: median CPU ms / "
-                      "(median wall ms x threads)";
+  json["statistic"] =
+      "median one-thread wall ms / median all-threads wall ms; cpu shares: median CPU ms / "
+      "(median wall ms x threads)";
   return json;
 }
 
@@ -78,17 +79,17 @@ void time_counting(const Accelerator& structure, const std::vector<Ray>& sample,
 std::string counting_table(const AccelComparison& c) {
   std::string text;
   char line[256];
-  text += "counting, one ray at a time on one thread, CPU ns per ray, medians of the passes (the linear list: 1), "
-          "the rays spread over the frame:\n";
+  text +=
+      "counting, one ray at a time on one thread, CPU ns per ray, medians of the passes (the linear list: 1), "
+      "the rays spread over the frame:\n";
   std::snprintf(line, sizeof line, "%-8s %8s %12s %12s %18s\n", "", "rays", "uncounted", "counted",
                 "counted/uncounted");
   text += line;
   for (const ComparedAccel& k : c.kinds) {
     if (k.uncounted_ns_per_ray.empty()) continue;
     const double uncounted = median(k.uncounted_ns_per_ray), counted = median(k.counted_ns_per_ray);
-    std::snprintf(line, sizeof line, "%-8s %8d %12.1f %12.1f %17.2fx\n", accel_name(k.kind).c_str(),
-                  k.counting_rays, uncounted, counted,
-                  uncounted > 0 ? counted / uncounted : 0.0);
+    std::snprintf(line, sizeof line, "%-8s %8d %12.1f %12.1f %17.2fx\n", accel_name(k.kind).c_str(), k.counting_rays,
+                  uncounted, counted, uncounted > 0 ? counted / uncounted : 0.0);
     text += line;
   }
   return text;

@@ -19,12 +19,12 @@ namespace raycast {
 struct ComparedAccel {
   AccelKind kind = AccelKind::kLinear;
   double build_ms = 0;
-  int other_shape_pixels = 0;  // pixels where it disagreed with the linear list (see disagreements())
-  std::vector<double> one_thread_ms;          // wall time of each pass on the calling thread
-  std::vector<double> one_thread_cpu_ms;      // that thread's CPU time of each pass
-  std::vector<double> all_threads_ms;         // wall time of each pass through the renderer, every core
-  std::vector<double> all_threads_cpu_ms;     // the process's CPU time of each of those passes, all threads
-  std::optional<TestsPerRay> tests;           // per ray over the frame; none for Embree
+  int other_shape_pixels = 0;              // pixels where it disagreed with the linear list (see disagreements())
+  std::vector<double> one_thread_ms;       // wall time of each pass on the calling thread
+  std::vector<double> one_thread_cpu_ms;   // that thread's CPU time of each pass
+  std::vector<double> all_threads_ms;      // wall time of each pass through the renderer, every core
+  std::vector<double> all_threads_cpu_ms;  // the process's CPU time of each of those passes, all threads
+  std::optional<TestsPerRay> tests;        // per ray over the frame; none for Embree
   // One ray at a time over the counting sample, one thread, CPU ns per ray of each pass: through
   // the uncounted query the renderer uses, and through the counting one. Empty for Embree.
   int counting_rays = 0;  // how many: the linear list, a thousand times slower, takes fewer
@@ -34,9 +34,9 @@ struct ComparedAccel {
 
 struct AccelComparison {
   std::string scene;
-  int width = 0, height = 0;  // pixels: the scene's own `screen`
-  int threads = 0;            // of the all-threads passes
-  int hit_pixels = 0;         // pixels whose ray hits something (by the linear list)
+  int width = 0, height = 0;         // pixels: the scene's own `screen`
+  int threads = 0;                   // of the all-threads passes
+  int hit_pixels = 0;                // pixels whose ray hits something (by the linear list)
   std::vector<ComparedAccel> kinds;  // in accel_table() order
 };
 

@@ -19,8 +19,8 @@ class ValidationError : public std::runtime_error {
 using FrameAnswers = std::vector<std::optional<SceneHit>>;  // one closest hit (or none) per ray
 
 struct Agreement {
-  int other_shape_pixels = 0;               // rays answered differently (see count_disagreements)
-  std::optional<std::size_t> first_pixel;   // the first of them, for the error message
+  int other_shape_pixels = 0;              // rays answered differently (see count_disagreements)
+  std::optional<std::size_t> first_pixel;  // the first of them, for the error message
 };
 
 // Rays where answers differ from expected. An exact kind must find the same shape at the same

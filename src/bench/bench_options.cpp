@@ -47,8 +47,8 @@ void parse_size(const std::string& text, SweepSettings& sweep) {
 
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
-      {"--sweep", "spheres|triangles|both|none", "which crossover sweeps to run (default both)",
-       1, value_option([](BenchOptions& o, const std::string& v) {
+      {"--sweep", "spheres|triangles|both|none", "which crossover sweeps to run (default both)", 1,
+       value_option([](BenchOptions& o, const std::string& v) {
          if (v == "both")
            o.sweeps = {SweepKind::kSpheres, SweepKind::kTriangles};
          else if (v == "none")
@@ -58,36 +58,41 @@ const std::vector<OptionSpec>& option_table() {
          else
            fail("--sweep expects spheres, triangles, both or none, not '" + v + "'");
        })},
-      {"--max-n", "N", "largest shape count of a sweep (default 100000)",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.max_n = std::size_t(whole_number("--max-n", v, 1, 100000000)); })},
-      {"--points-per-decade", "K", "sweep points per factor of ten in N, log-spaced (default 5)",
-       1, value_option([](BenchOptions& o, const std::string& v) {
+      {"--max-n", "N", "largest shape count of a sweep (default 100000)", 1,
+       value_option([](BenchOptions& o, const std::string& v) {
+         o.max_n = std::size_t(whole_number("--max-n", v, 1, 100000000));
+       })},
+      {"--points-per-decade", "K", "sweep points per factor of ten in N, log-spaced (default 5)", 1,
+       value_option([](BenchOptions& o, const std::string& v) {
          o.points_per_decade = int(whole_number("--points-per-decade", v, 1, 100));
        })},
-      {"--size", "WxH", "pixels of each sweep frame, one ray each (default 64x48)",
-       1, value_option([](BenchOptions& o, const std::string& v) { parse_size(v, o.sweep); })},
-      {"--passes", "P", "timed passes per structure and N; the median is reported (default 3)",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.passes = int(whole_number("--passes", v, 1, 1000)); })},
-      {"--min-pass-ms", "MS", "a pass repeats the frame until it lasts this long (default 20)",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.sweep.min_pass_ms = positive_number("--min-pass-ms", v); })},
+      {"--size", "WxH", "pixels of each sweep frame, one ray each (default 64x48)", 1,
+       value_option([](BenchOptions& o, const std::string& v) { parse_size(v, o.sweep); })},
+      {"--passes", "P", "timed passes per structure and N; the median is reported (default 3)", 1,
+       value_option(
+           [](BenchOptions& o, const std::string& v) { o.sweep.passes = int(whole_number("--passes", v, 1, 1000)); })},
+      {"--min-pass-ms", "MS", "a pass repeats the frame until it lasts this long (default 20)", 1,
+       value_option(
+           [](BenchOptions& o, const std::string& v) { o.sweep.min_pass_ms = positive_number("--min-pass-ms", v); })},
       {"--linear-max-n", "N",
        "time the linear list only up to N shapes (default: every N); above it, the others are checked on every "
        "ceil(n/N)-th ray only",
        1, value_option([](BenchOptions& o, const std::string& v) {
          o.sweep.linear_max_n = std::size_t(whole_number("--linear-max-n", v, 1, 100000000));
        })},
-      {"--seed", "S", "seed of the sweep scenes (default 1)",
-       1, value_option([](BenchOptions& o, const std::string& v) {
+      {"--seed", "S", "seed of the sweep scenes (default 1)", 1,
+       value_option([](BenchOptions& o, const std::string& v) {
          o.sweep.seed = std::uint64_t(whole_number("--seed", v, 0, std::numeric_limits<long long>::max()));
        })},
-      {"--bvh-stats", "SCENE", "also report the KdBVH of SCENE: boxes, depth, build time",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.bvh_stats_scene = v; })},
-      {"--compare", "SCENE", "time every accelerator on SCENE at its own size, validated first; repeatable",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.compare_scenes.push_back(v); })},
-      {"--builds", "B", "KdBVH builds timed for --bvh-stats; the median is reported (default 5)",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.builds = int(whole_number("--builds", v, 1, 1000)); })},
-      {"--json", "FILE", "write every number as one JSON object into FILE",
-       1, value_option([](BenchOptions& o, const std::string& v) { o.json_path = v; })},
+      {"--bvh-stats", "SCENE", "also report the KdBVH of SCENE: boxes, depth, build time", 1,
+       value_option([](BenchOptions& o, const std::string& v) { o.bvh_stats_scene = v; })},
+      {"--compare", "SCENE", "time every accelerator on SCENE at its own size, validated first; repeatable", 1,
+       value_option([](BenchOptions& o, const std::string& v) { o.compare_scenes.push_back(v); })},
+      {"--builds", "B", "KdBVH builds timed for --bvh-stats; the median is reported (default 5)", 1,
+       value_option(
+           [](BenchOptions& o, const std::string& v) { o.builds = int(whole_number("--builds", v, 1, 1000)); })},
+      {"--json", "FILE", "write every number as one JSON object into FILE", 1,
+       value_option([](BenchOptions& o, const std::string& v) { o.json_path = v; })},
       {"--help", "", "list the options", 0, [](BenchOptions& o, const OptionWords&) { o.help = true; }},
   };
   return table;

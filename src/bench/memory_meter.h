@@ -22,8 +22,8 @@ struct MemoryUse {
 
 class MemoryMeter {
  public:
-  MemoryMeter();            // reads both figures now
-  MemoryUse used() const;   // their growth since the constructor
+  MemoryMeter();           // reads both figures now
+  MemoryUse used() const;  // their growth since the constructor
 
  private:
   struct Reading {

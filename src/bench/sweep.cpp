@@ -44,10 +44,10 @@ void check_agreement(const std::string& where, const AccelInfo& info, const Fram
   if (agrees_closely_enough(agreement, info.exact, point.validation.hit_pixels)) return;
   const std::size_t sample = *agreement.first_pixel, pixel = sample * point.validation.stride;
   throw ValidationError(where + ": " + info.name + " disagrees with the linear list on " +
-                        std::to_string(agreement.other_shape_pixels) + " of " +
-                        std::to_string(point.validation.rays) + " rays; first at pixel (" +
-                        std::to_string(pixel % width) + ", " + std::to_string(pixel / width) + "): linear finds " +
-                        describe(expected[sample]) + ", " + info.name + " finds " + describe(answers[sample]));
+                        std::to_string(agreement.other_shape_pixels) + " of " + std::to_string(point.validation.rays) +
+                        " rays; first at pixel (" + std::to_string(pixel % width) + ", " +
+                        std::to_string(pixel / width) + "): linear finds " + describe(expected[sample]) + ", " +
+                        info.name + " finds " + describe(answers[sample]));
 }
 
 // Every kind of accel_table(), each built and measured on its own.
@@ -98,8 +98,8 @@ void validate_every_kind(std::vector<BuiltKind>& built, const std::vector<Ray>& 
 
 // Passes take turns between the kinds, as raycast --time does, so that a slow spell of the
 // machine lands on all of them. The linear list is timed only where it was checked on every ray.
-void time_every_kind(const std::vector<BuiltKind>& built, const std::vector<Ray>& rays,
-                     const SweepSettings& settings, SweepPoint& point) {
+void time_every_kind(const std::vector<BuiltKind>& built, const std::vector<Ray>& rays, const SweepSettings& settings,
+                     SweepPoint& point) {
   const bool time_linear = point.validation.stride == 1;
   for (std::size_t k = 0; k < built.size(); ++k)
     if (time_linear || built[k].info->kind != AccelKind::kLinear)

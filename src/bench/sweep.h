@@ -30,13 +30,13 @@ struct SweepSettings {
 // One accelerator at one N.
 struct SweepAccel {
   AccelKind kind = AccelKind::kLinear;
-  double build_ms = 0;              // wall clock of the build, apart from the passes
-  MemoryUse memory;                 // what the built structure holds, beside the scene's shapes
-  int other_shape_pixels = 0;       // validation rays answered unlike the linear list (within the rule)
-  int frames_per_pass = 0;          // 0 when not timed
-  std::vector<double> pass_ms;      // wall ms per frame of each pass
-  std::vector<double> pass_cpu_ms;  // the thread's CPU ms per frame of each pass: less when it waited
-  std::optional<double> ms;         // median of pass_ms; none when not timed
+  double build_ms = 0;               // wall clock of the build, apart from the passes
+  MemoryUse memory;                  // what the built structure holds, beside the scene's shapes
+  int other_shape_pixels = 0;        // validation rays answered unlike the linear list (within the rule)
+  int frames_per_pass = 0;           // 0 when not timed
+  std::vector<double> pass_ms;       // wall ms per frame of each pass
+  std::vector<double> pass_cpu_ms;   // the thread's CPU ms per frame of each pass: less when it waited
+  std::optional<double> ms;          // median of pass_ms; none when not timed
   std::optional<TestsPerRay> tests;  // per ray, over the validation rays; none for Embree
 };
 
@@ -48,13 +48,13 @@ struct SweepValidation {
 };
 
 struct SweepPoint {
-  std::size_t n = 0;           // shapes in the scene
-  double size = 0;             // world units: sphere radius or triangle spread
-  MemoryUse scene_memory;      // the scene's shape objects, measured while making the scene
-  BvhShape tree;               // the KdBVH's boxes and depth
-  long long rays = 0;          // rays per frame, one per pixel
-  long long hit_pixels = 0;    // rays of the frame that hit a shape (by the KdBVH, validated)
-  SweepValidation validation;  // the rays the linear list answered to check the others
+  std::size_t n = 0;               // shapes in the scene
+  double size = 0;                 // world units: sphere radius or triangle spread
+  MemoryUse scene_memory;          // the scene's shape objects, measured while making the scene
+  BvhShape tree;                   // the KdBVH's boxes and depth
+  long long rays = 0;              // rays per frame, one per pixel
+  long long hit_pixels = 0;        // rays of the frame that hit a shape (by the KdBVH, validated)
+  SweepValidation validation;      // the rays the linear list answered to check the others
   std::vector<SweepAccel> accels;  // every kind of accel_table(), in its order
 };
 

@@ -14,7 +14,9 @@ std::vector<double> as_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 // nlohmann-json 3.11.2 knows no std::optional: nothing is null.
 template <typename Value>
-Json or_null(const std::optional<Value>& value) { return value ? Json(*value) : Json(nullptr); }
+Json or_null(const std::optional<Value>& value) {
+  return value ? Json(*value) : Json(nullptr);
+}
 
 std::optional<double> ms_of(const SweepPoint& p, AccelKind kind) {
   const SweepAccel* entry = find_accel(p, kind);
@@ -71,8 +73,9 @@ Json point_json(const SweepPoint& p) {
   json["validation"] = {{"stride", p.validation.stride},
                         {"rays", p.validation.rays},
                         {"hit_pixels", p.validation.hit_pixels},
-                        {"rule", "exact kinds: same shape and t on every ray checked; embree: other shape on at "
-                                 "most 0.1% of the hit rays"}};
+                        {"rule",
+                         "exact kinds: same shape and t on every ray checked; embree: other shape on at "
+                         "most 0.1% of the hit rays"}};
   json["scene_memory"] = memory_json(p.scene_memory, p.n);
   json["accels"] = Json::array();
   for (const SweepAccel& a : p.accels) json["accels"].push_back(accel_json(p, a));
@@ -118,11 +121,11 @@ std::string sweep_table_header(SweepKind kind, const SweepSettings& s) {
     std::snprintf(text, sizeof text, " %8s", info.name);
     names_build += text;
   }
-  std::snprintf(text, sizeof text, "%9s %-*s | %-*s | %7s %5s %6s %s\n", "", int(names_ms.size()) - 1,
-                "ms per frame", int(names_build.size()) - 1, "build ms", "KdBVH", "", "", "validated on");
+  std::snprintf(text, sizeof text, "%9s %-*s | %-*s | %7s %5s %6s %s\n", "", int(names_ms.size()) - 1, "ms per frame",
+                int(names_build.size()) - 1, "build ms", "KdBVH", "", "", "validated on");
   header += text;
-  std::snprintf(text, sizeof text, "%9s%s |%s | %7s %5s %6s %s\n", "N", names_ms.c_str(), names_build.c_str(),
-                "boxes", "depth", "hit %", "(rays)");
+  std::snprintf(text, sizeof text, "%9s%s |%s | %7s %5s %6s %s\n", "N", names_ms.c_str(), names_build.c_str(), "boxes",
+                "depth", "hit %", "(rays)");
   return header + text;
 }
 
@@ -162,8 +165,7 @@ std::string crossover_line(SweepKind kind, const Crossover& c) {
     std::snprintf(text, sizeof text, "%s crossover, linear vs %s: %s faster at every N measured, from N = %.0f\n",
                   sweep_kind_name(kind).c_str(), tree.c_str(), tree.c_str(), *c.n);
   else
-    std::snprintf(text, sizeof text,
-                  "%s crossover, linear vs %s: not reached (%s not faster at the largest N timed)\n",
+    std::snprintf(text, sizeof text, "%s crossover, linear vs %s: not reached (%s not faster at the largest N timed)\n",
                   sweep_kind_name(kind).c_str(), tree.c_str(), tree.c_str());
   return text;
 }

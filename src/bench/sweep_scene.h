@@ -21,7 +21,7 @@ std::optional<SweepKind> parse_sweep_kind(const std::string& name);
 
 struct SweepScene {
   SweepKind kind = SweepKind::kSpheres;
-  Camera camera;                               // eye at the origin looking down -z
+  Camera camera;  // eye at the origin looking down -z
   // The faces the triangles refer to (none for spheres): declared before shapes so that it
   // outlives them, behind a pointer so that moving the scene moves no mesh.
   std::unique_ptr<TriangleMesh> triangles = std::make_unique<TriangleMesh>();

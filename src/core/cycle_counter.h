@@ -18,9 +18,9 @@ inline std::uint64_t read_cycle_counter() {
 #if defined(__x86_64__) || defined(__i386__)
   return __rdtsc();
 #else
-  return std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                           std::chrono::steady_clock::now().time_since_epoch())
-                           .count());
+  return std::uint64_t(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count());
 #endif
 }
 

@@ -8,8 +8,8 @@
 namespace raycast {
 
 struct LineSet {
-  std::vector<float> world_xyz;                // x y z of each line's two ends, world space
-  std::array<float, 16> clip_from_world{};     // column-major, as OpenGL reads it
+  std::vector<float> world_xyz;                   // x y z of each line's two ends, world space
+  std::array<float, 16> clip_from_world{};        // column-major, as OpenGL reads it
   std::array<float, 3> colour{1.0f, 1.0f, 0.0f};  // RGB, 0..1
 };
 

@@ -11,7 +11,7 @@
 namespace raycast {
 
 struct ScaleBar {
-  std::vector<std::array<std::uint8_t, 3>> colours;   // left to right, in equal steps
+  std::vector<std::array<std::uint8_t, 3>> colours;  // left to right, in equal steps
   std::vector<std::pair<float, std::string>> ticks;  // a position in [0, 1] along the bar, and its label
 };
 

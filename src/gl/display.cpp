@@ -114,14 +114,14 @@ void add_text(std::vector<OverlayVertex>& triangles, float x, float y, std::stri
 
 // The overlay as triangles in font pixels: the backing first, then every glyph quad split in
 // two, then the bar (if any) under the text: its colours as opaque steps, its labels below.
-std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, const ScaleBar* bar,
-                                             float& width) {
+std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, const ScaleBar* bar, float& width) {
   std::vector<OverlayVertex> triangles;
   std::vector<std::string> texts;
   for (const std::string& line : lines) texts.push_back(overlay_printable(line));
   width = float(overlay_width(lines, bar != nullptr)) - 2 * kPadding;
   const float bar_top = kPadding + lines.size() * kLineHeight + 2;
-  const float height = bar ? bar_top + kBarHeight + 2 + kLineHeight + kPadding : lines.size() * kLineHeight + 2 * kPadding;
+  const float height =
+      bar ? bar_top + kBarHeight + 2 + kLineHeight + kPadding : lines.size() * kLineHeight + 2 * kPadding;
   add_rectangle(triangles, 0, 0, width + 2 * kPadding, height, {0, 0, 0, kBackingAlpha});
   for (std::size_t i = 0; i < texts.size(); ++i) add_text(triangles, kPadding, kPadding + i * kLineHeight, texts[i]);
   if (!bar || bar->colours.empty()) return triangles;
@@ -206,8 +206,8 @@ struct Display::Impl {
   GLuint line_vbo = 0;  // LineSet::world_xyz, refilled every draw
   GLint clip_from_world_uniform = -1;
   GLint line_colour_uniform = -1;
-  GLuint empty_vao = 0;        // the full-screen triangle needs no buffers, but core GL needs a VAO
-  GLuint texture = 0;          // the image, GL_RGB8, row 0 = top row
+  GLuint empty_vao = 0;  // the full-screen triangle needs no buffers, but core GL needs a VAO
+  GLuint texture = 0;    // the image, GL_RGB8, row 0 = top row
   GLuint overlay_vao = 0;
   GLuint overlay_vbo = 0;  // OverlayVertex triangles, refilled every draw
   int image_width = 0;     // pixels; 0 until set_image

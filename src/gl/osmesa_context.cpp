@@ -10,8 +10,8 @@
 #endif
 #include <GL/osmesa.h>
 
-#include "gl/glew_osmesa.h"
 #include "gl/glew_init.h"
+#include "gl/glew_osmesa.h"
 
 namespace raycast {
 namespace {

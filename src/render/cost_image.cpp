@@ -25,8 +25,7 @@ constexpr int kBarSteps = 64;  // colours in the overlay's bar: smooth at any si
 // "1", "10", "100", "1k", "10k", "100k" for tests; "10 ns" ... "100 us", "1 ms" for times.
 std::string tick_label(double value, CostView view) {
   const long long whole = std::llround(value);
-  if (view == CostView::kTests)
-    return whole >= 1000 ? std::to_string(whole / 1000) + "k" : std::to_string(whole);
+  if (view == CostView::kTests) return whole >= 1000 ? std::to_string(whole / 1000) + "k" : std::to_string(whole);
   if (whole >= 1000000) return std::to_string(whole / 1000000) + " ms";
   if (whole >= 1000) return std::to_string(whole / 1000) + " us";
   return std::to_string(whole) + " ns";

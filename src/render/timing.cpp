@@ -21,9 +21,7 @@ const TimedAccel& TimingResult::column(AccelKind kind) const {
   return *std::find_if(columns.begin(), columns.end(), [kind](const TimedAccel& c) { return c.kind == kind; });
 }
 
-double TimingResult::speedup(AccelKind kind) const {
-  return columns.front().average_ms() / column(kind).average_ms();
-}
+double TimingResult::speedup(AccelKind kind) const { return columns.front().average_ms() / column(kind).average_ms(); }
 
 double TimingResult::speedup_over_kdbvh(AccelKind kind) const {
   return column(AccelKind::kKdBvh).average_ms() / column(kind).average_ms();

@@ -25,9 +25,9 @@ struct TimedAccel {
 };
 
 struct TimingResult {
-  std::string scene;               // scene file
-  int width = 0, height = 0;       // pixels
-  int threads = 1;                 // render threads of every pass
+  std::string scene;                       // scene file
+  int width = 0, height = 0;               // pixels
+  int threads = 1;                         // render threads of every pass
   std::vector<TimedAccel> columns;         // in accel_table() order: columns[0] is the linear list
   bool cancelled = false;                  // stopped early: columns hold the passes that finished
   std::optional<TimingEstimate> estimate;  // what it was expected to take, once known

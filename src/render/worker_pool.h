@@ -29,10 +29,10 @@ class WorkerPool {
  private:
   void work();  // a pool thread's life: wait for a run, take a share of it, repeat
 
-  std::mutex run_mutex_;  // one run at a time
-  std::mutex mutex_;      // guards the members below
-  std::condition_variable wake_;  // a run started, or the pool is stopping
-  std::condition_variable done_;  // a share of the run finished
+  std::mutex run_mutex_;                        // one run at a time
+  std::mutex mutex_;                            // guards the members below
+  std::condition_variable wake_;                // a run started, or the pool is stopping
+  std::condition_variable done_;                // a share of the run finished
   const std::function<void()>* job_ = nullptr;  // the running job
   int wanted_ = 0;                              // threads the running job asked for
   int taken_ = 0;                               // shares handed out

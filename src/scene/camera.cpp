@@ -8,8 +8,12 @@ namespace raycast {
 // (_transformVector) is applied to the unnormalised orientation exactly as the course does.
 ImageRays Camera::image_rays(int width, int height) const {
   const double rx = ry * width / height;
-  return ImageRays{eye, rx * (orientation * Vec3::UnitX()), ry * (orientation * Vec3::UnitY()),
-                   -(orientation * Vec3::UnitZ()), width, height};
+  return ImageRays{eye,
+                   rx * (orientation * Vec3::UnitX()),
+                   ry * (orientation * Vec3::UnitY()),
+                   -(orientation * Vec3::UnitZ()),
+                   width,
+                   height};
 }
 
 // A pixel's ray runs along dx right + dy up + forward (image_rays), so a world point p with

@@ -8,10 +8,10 @@ namespace raycast {
 // The camera's axes scaled for one image size: what every primary ray of a frame shares, worked
 // out once per frame instead of once per pixel.
 struct ImageRays {
-  Vec3 eye;             // world space
-  Vec3 right, up;       // world space, spanning the image plane: rx and ry long
-  Vec3 forward;         // world space, the view direction
-  int width, height;    // pixels
+  Vec3 eye;           // world space
+  Vec3 right, up;     // world space, spanning the image plane: rx and ry long
+  Vec3 forward;       // world space, the view direction
+  int width, height;  // pixels
 
   Ray ray(int x, int y) const;  // through the centre of pixel (x, y), y = 0 the bottom row
 };

@@ -90,8 +90,8 @@ bool same_camera(const Camera& a, const Camera& b) {
   const auto same = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
   const Quat& p = a.orientation;
   const Quat& q = b.orientation;
-  return same(a.eye.x(), b.eye.x()) && same(a.eye.y(), b.eye.y()) && same(a.eye.z(), b.eye.z()) &&
-         same(a.ry, b.ry) && same(p.w(), q.w()) && same(p.x(), q.x()) && same(p.y(), q.y()) && same(p.z(), q.z());
+  return same(a.eye.x(), b.eye.x()) && same(a.eye.y(), b.eye.y()) && same(a.eye.z(), b.eye.z()) && same(a.ry, b.ry) &&
+         same(p.w(), q.w()) && same(p.x(), q.x()) && same(p.y(), q.y()) && same(p.z(), q.z());
 }
 
 }  // namespace raycast

@@ -7,11 +7,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <csignal>
-#include <chrono>
-#include <cstdio>
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <new>
 
@@ -22,7 +22,7 @@ namespace {
 constexpr char kDone = 'D';
 constexpr char kFailed = 'F';
 // Exit statuses of the child beside 0.
-constexpr int kExitFailed = 2;      // the work threw; the message follows the tag
+constexpr int kExitFailed = 2;       // the work threw; the message follows the tag
 constexpr int kExitOutOfMemory = 3;  // the work could not allocate within the limit
 constexpr int kExitWriteFailed = 4;  // the pipe broke (the parent gave up)
 
@@ -91,8 +91,9 @@ std::string describe_signal(int signal_number) {
     case SIGABRT: return "it aborted (a failed assertion in the reader)";
     case SIGFPE: return "it crashed (arithmetic exception)";
     case SIGILL: return "it crashed (illegal instruction)";
-    default: return std::string("it was killed by signal ") + std::to_string(signal_number) + " (" +
-                    ::strsignal(signal_number) + ")";
+    default:
+      return std::string("it was killed by signal ") + std::to_string(signal_number) + " (" +
+             ::strsignal(signal_number) + ")";
   }
 }
 

@@ -17,7 +17,7 @@ class IsolatedCallError : public std::runtime_error {
 };
 
 struct IsolationLimits {
-  double seconds = 10;                            // wall-clock time the child may take
+  double seconds = 10;                             // wall-clock time the child may take
   std::uint64_t address_space_bytes = 1ull << 32;  // memory it may map beyond what it inherits
 };
 

@@ -17,10 +17,10 @@ constexpr std::size_t kMaxHeaderBytes = 1 << 16;  // far above any real PLY head
 
 // Bytes of a PLY scalar type, 0 for a name PLY does not have.
 std::size_t ply_type_bytes(const std::string& type) {
-  static const std::map<std::string, std::size_t> sizes = {
-      {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2},
-      {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
-      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  static const std::map<std::string, std::size_t> sizes = {{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},
+                                                           {"short", 2}, {"ushort", 2},  {"int16", 2},  {"uint16", 2},
+                                                           {"int", 4},   {"uint", 4},    {"int32", 4},  {"uint32", 4},
+                                                           {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto found = sizes.find(type);
   return found == sizes.end() ? 0 : found->second;
 }
@@ -44,7 +44,8 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
   // The word alone on its line (trailing blanks and a Windows '\r' allowed): Assimp waits for
   // that token, so "end_headerx" hangs it just as a missing line does (found by fuzzing).
   std::size_t end = std::string::npos, line_end = std::string::npos;
-  for (std::size_t at = header.find("\nend_header"); at != std::string::npos; at = header.find("\nend_header", at + 1)) {
+  for (std::size_t at = header.find("\nend_header"); at != std::string::npos;
+       at = header.find("\nend_header", at + 1)) {
     const std::size_t next = header.find('\n', at + 1);
     if (next == std::string::npos) break;
     const std::size_t word_end = at + std::strlen("\nend_header");
@@ -55,8 +56,9 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
     }
   }
   if (end == std::string::npos)
-    refuse(file_path, "the PLY header has no end_header line: the file is cut short (an interrupted download?) "
-                      "or not a PLY file");
+    refuse(file_path,
+           "the PLY header has no end_header line: the file is cut short (an interrupted download?) "
+           "or not a PLY file");
   std::istringstream lines(header.substr(0, end));
   std::string line, format;
   std::vector<PlyElement> elements;

@@ -141,7 +141,6 @@ void check_readable(const std::string& file_path) {
   }
 }
 
-
 // Assimp's part, run in the child process: the file into one TriangleMesh.
 void read_with_assimp(const std::string& file_path, const Eigen::Affine3d& world_from_file, TriangleMesh& mesh,
                       std::size_t& degenerate_skipped) {

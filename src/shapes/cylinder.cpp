@@ -13,8 +13,7 @@ constexpr double kParallelTolerance = 1e-20;
 
 }  // namespace
 
-Cylinder::Cylinder(const Vec3& base, const Vec3& axis, double radius)
-    : base_(base), axis_(axis), radius_(radius) {}
+Cylinder::Cylinder(const Vec3& base, const Vec3& axis, double radius) : base_(base), axis_(axis), radius_(radius) {}
 
 // Split every vector into its part along the unit axis w and the part perpendicular to it.
 // The infinite side is |perp(o - B) + t perp(d)| = r, a quadratic solved like the sphere's,

@@ -24,8 +24,8 @@ class Cylinder final : public Shape {
   double radius() const { return radius_; }
 
  private:
-  Vec3 base_;       // world space, centre of the first end disc
-  Vec3 axis_;       // world space, base to the centre of the second end disc
+  Vec3 base_;      // world space, centre of the first end disc
+  Vec3 axis_;      // world space, base to the centre of the second end disc
   double radius_;  // world units
 };
 

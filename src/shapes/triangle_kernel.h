@@ -46,19 +46,20 @@ inline bool triangle_hit(const TriangleNumerators<double>& n, double t_min, doub
 
 // The same decision without dividing, for many triangles at once: may_hit is true (in each
 // lane) where triangle_hit may say yes, false only where it certainly says no. (Results go
-// through a reference, not a returned vector, whose passing depends on the SIMD of the caller.) Multiplying by the sign of
-// det turns each test into one on numerators; the margins cover the two roundings (1 / det,
-// then the product) that triangle_hit adds, and a product that underflows to -0.
+// through a reference, not a returned vector, whose passing depends on the SIMD of the caller.) Multiplying by the sign
+// of det turns each test into one on numerators; the margins cover the two roundings (1 / det, then the product) that
+// triangle_hit adds, and a product that underflows to -0.
 template <typename T, typename Mask>
 inline void triangle_may_hit(const TriangleNumerators<T>& n, double t_min, double t_max, Mask& may_hit) {
-  constexpr double kRounding = 1e-12;       // relative, far above the few ulps at stake
-  constexpr double kUnderflow = 1e-300;     // relative to |det|: u_num / det below this rounds to 0
+  constexpr double kRounding = 1e-12;    // relative, far above the few ulps at stake
+  constexpr double kUnderflow = 1e-300;  // relative to |det|: u_num / det below this rounds to 0
   const T sign = (n.det < 0.0) ? T{} - 1.0 : T{} + 1.0;
   const T abs_det = n.det * sign;
   const T u = n.u_num * sign, v = n.v_num * sign, t = n.t_num * sign;
   const T slack = abs_det * kUnderflow;
   may_hit = (n.det != 0.0) & (u >= -slack) & (v >= -slack) & (u + v <= abs_det * (1 + 4 * kRounding)) &
-         (t > abs_det * (t_min - std::abs(t_min) * kRounding)) & (t < abs_det * (t_max + std::abs(t_max) * kRounding));
+            (t > abs_det * (t_min - std::abs(t_min) * kRounding)) &
+            (t < abs_det * (t_max + std::abs(t_max) * kRounding));
 }
 
 }  // namespace raycast

@@ -24,8 +24,8 @@ ShownBoxes shown_boxes(const Accelerator& accelerator, int level) {
 
 std::string boxes_line(const std::string& accel, const ShownBoxes& shown) {
   if (shown.levels == 0) return "boxes: " + accel + " is not a tree (b: kdbvh or bvh)";
-  const std::string level = shown.leaves ? "the leaves (level " + std::to_string(shown.level) + ")"
-                                         : "level " + std::to_string(shown.level);
+  const std::string level =
+      shown.leaves ? "the leaves (level " + std::to_string(shown.level) + ")" : "level " + std::to_string(shown.level);
   return "boxes: " + accel + " " + level + " of 0.." + std::to_string(shown.levels) + ", " +
          std::to_string(shown.boxes.size()) + (shown.boxes.size() == 1 ? " box" : " boxes") + "  [v , .]";
 }

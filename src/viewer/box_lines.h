@@ -15,8 +15,8 @@ namespace raycast {
 // level box_levels() its leaves (the boxes holding shapes). level is clamped to that range.
 struct ShownBoxes {
   std::vector<Box3> boxes;
-  int level = 0;      // the level shown, after clamping
-  int levels = 0;     // the tree's levels of boxes (0: not a tree)
+  int level = 0;        // the level shown, after clamping
+  int levels = 0;       // the tree's levels of boxes (0: not a tree)
   bool leaves = false;  // the level shown is the leaves'
 };
 ShownBoxes shown_boxes(const Accelerator& accelerator, int level);

@@ -35,8 +35,7 @@ std::vector<std::string> cost_overlay_lines(const std::string& accel, bool count
   std::vector<std::string> lines;
   if (!counted) lines.push_back(accel + " does not count its tests: time per ray instead");
   lines.push_back(std::string("cost: ") + cost_scale(view).unit + " (" +
-                  (view == CostView::kTests ? "box + shape" : "cycle counter") +
-                  "), one log scale for all  [4]");
+                  (view == CostView::kTests ? "box + shape" : "cycle counter") + "), one log scale for all  [4]");
   char text[160];
   if (cost && view == CostView::kTests)
     std::snprintf(text, sizeof text, "tests per ray: mean %.1f (%.1f box + %.1f shape), max %u",

@@ -42,9 +42,9 @@ std::string scene_path() {
 bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
 
 void require_sound(const Scene& scene) {
-  require_property(scene.width >= 1 && scene.width <= kMaxImageSide && scene.height >= 1 &&
-                       scene.height <= kMaxImageSide,
-                   "the image size is within 1..kMaxImageSide");
+  require_property(
+      scene.width >= 1 && scene.width <= kMaxImageSide && scene.height >= 1 && scene.height <= kMaxImageSide,
+      "the image size is within 1..kMaxImageSide");
   require_property(scene.camera.ry > 0, "the camera's ry is positive");
   require_property(scene.material_of_shape.size() == scene.shapes.size(), "every shape has a material");
   for (std::size_t material : scene.material_of_shape)
