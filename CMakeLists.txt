@@ -9,6 +9,23 @@ option(RAYCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(RAYCAST_TSAN "Build with ThreadSanitizer; the tests are then only the threads' tests (tests/tsan)" OFF)
 option(RAYCAST_FUZZ "Build the libFuzzer targets (clang only); the tests are then only their runs (tests/fuzz)" OFF)
 option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
+option(RAYCAST_WERROR "Treat warnings as errors (the test command's builds)" OFF)
+option(RAYCAST_PRECOMPILE_HEADERS "Parse Eigen's and Catch's headers once a library, not once a file" ON)
+
+# Each sanitizer build is a build folder of its own (scripts/test): their runtimes cannot share a
+# process, and a build with two of them would test neither the way its tests expect.
+set(raycast_sanitizers "")
+foreach(option IN ITEMS RAYCAST_SANITIZE RAYCAST_TSAN RAYCAST_FUZZ)
+  if(${option})
+    list(APPEND raycast_sanitizers ${option})
+  endif()
+endforeach()
+list(LENGTH raycast_sanitizers raycast_sanitizer_count)
+if(raycast_sanitizer_count GREATER 1)
+  list(JOIN raycast_sanitizers " and " raycast_sanitizers)
+  message(FATAL_ERROR "${raycast_sanitizers} are on together: choose one, in a build folder of its own "
+                      "(scripts/test makes build-sanitize/, build-tsan/ and build-fuzz/)")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,7 +43,10 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(raycast_options INTERFACE)
 # -ffp-contract=off: a multiply-add fused on one code path and not on another would give the
 # same triangle two different t's (see src/shapes/triangle_kernel.h).
-target_compile_options(raycast_options INTERFACE -Wall -Wextra -ffp-contract=off)
+target_compile_options(raycast_options INTERFACE -Wall -Wextra -Wshadow -ffp-contract=off)
+if(RAYCAST_WERROR)
+  target_compile_options(raycast_options INTERFACE -Werror)
+endif()
 if(RAYCAST_SANITIZE)
   target_compile_options(raycast_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                    -fno-omit-frame-pointer)
@@ -46,6 +66,16 @@ if(RAYCAST_FUZZ)
                                                    -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Eigen's headers (and Catch's, in a test) take most of a file's compile time: with this, each
+# target parses them once, into a precompiled header of its own. The headers a file includes
+# are still the ones it names; these come first in every file of the target.
+function(raycast_precompile_headers target)
+  if(RAYCAST_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <memory> <optional>
+                                                <string> <vector> ${ARGN})
+  endif()
+endfunction()
 
 add_subdirectory(src)
 

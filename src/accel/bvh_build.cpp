@@ -62,8 +62,8 @@ class Builder {
  public:
   // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
   // uninitialised (BinaryNodes' allocator).
-  Builder(BinaryNodes& nodes, std::vector<BuildShape>& shapes, int max_leaf)
-      : nodes(nodes), shapes_(shapes), max_leaf_(max_leaf) {
+  Builder(BinaryNodes& tree, std::vector<BuildShape>& shapes, int max_leaf)
+      : nodes(tree), shapes_(shapes), max_leaf_(max_leaf) {
     nodes.resize(std::max<std::size_t>(1, 2 * shapes.size()));
   }
 

@@ -17,8 +17,8 @@
 #include "render/frame_files.h"
 #include "scene/camera_line.h"
 #include "viewer/key_table.h"
-#include "viewer/view_painter.h"
 #include "viewer/viewer.h"
+#include "window/view_painter.h"
 
 namespace raycast {
 namespace {

@@ -15,7 +15,7 @@
 #include "app/thread_note.h"
 #include "core/image_memory.h"
 #include "scene/scene_file.h"
-#include "viewer/glut_window.h"
+#include "window/glut_window.h"
 
 namespace {
 

@@ -42,7 +42,7 @@ void check_ply(const std::string& file_path, std::ifstream& in, std::uintmax_t f
   in.read(&header[0], std::streamsize(header.size()));
   header.resize(std::size_t(in.gcount()));
   // The word alone on its line (trailing blanks and a Windows '\r' allowed): Assimp waits for
-  // that token, so "end_headerx" hangs it just as a missing line does (found by fuzzing).
+  // that token, so "end_headerx" hangs it just as a missing line does.
   std::size_t end = std::string::npos, line_end = std::string::npos;
   for (std::size_t at = header.find("\nend_header"); at != std::string::npos;
        at = header.find("\nend_header", at + 1)) {

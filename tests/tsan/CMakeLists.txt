@@ -25,7 +25,7 @@ add_executable(raycast_tsan_tests
   ../viewer_test.cpp ../pass_label_test.cpp ../viewer_monkey_test.cpp ../file_watch_test.cpp
   ../viewer_watch_test.cpp
   ../bvh_test.cpp ../accelerator_test.cpp)
-target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
+target_link_libraries(raycast_tsan_tests PRIVATE raycast_viewer Catch2::Catch2)
 # RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)

@@ -1,4 +1,4 @@
-#include "viewer/x_window_watch.h"
+#include "window/x_window_watch.h"
 
 #include <GL/glx.h>
 #include <X11/Xlib.h>

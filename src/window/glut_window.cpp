@@ -1,7 +1,7 @@
 // The GLUT window: the only file that includes GLUT. Each callback only translates its event
 // into a call on the Viewer, the controller that owns the window's behaviour, and asks for a
 // redisplay; the display callback draws the viewer's view(); a timer ticks the viewer's clock.
-#include "viewer/glut_window.h"
+#include "window/glut_window.h"
 
 // GLEW must come before every other GL header, and clang-format must not sort it after them.
 #include <GL/glew.h>
@@ -15,10 +15,10 @@
 #include <utility>
 
 #include "gl/glew_init.h"
-#include "viewer/view_painter.h"
 #include "viewer/viewer.h"
 #include "viewer/window_scale.h"
-#include "viewer/x_window_watch.h"
+#include "window/view_painter.h"
+#include "window/x_window_watch.h"
 
 namespace raycast {
 namespace {

@@ -1,4 +1,4 @@
-#include "viewer/view_painter.h"
+#include "window/view_painter.h"
 
 namespace raycast {
 
