@@ -24,9 +24,9 @@ COURSE = {
     "crossover_quote": "only started to show effect after 31 objects",
 }
 
-# Issue 8's targets, which the page states beside the measured values.
+# The project's performance targets, which the page states beside the measured values.
 TARGETS = {
-    "source": "issue 8",
+    "source": "the project's performance targets",
     "bvh_vs_embree_max": 1.25,              # one-thread frame time, default scene and bunny close-up
     "linear_ns_per_test_max": 2.5,          # one thread, default scene
     "fly_bvh_median_fps_min": 60,           # 400x300, 2 threads, default scene
