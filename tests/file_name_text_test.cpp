@@ -13,7 +13,7 @@ using raycast::file_name_text;
 
 namespace {
 
-// The rule of README.md's render.json paragraph, read backwards.
+// The rule of src/app/README.md's render.json section, read backwards.
 std::string decoded(const std::string& text) {
   std::string bytes;
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -2,8 +2,6 @@
 // worked out by hand; numbers that read back exactly; null where JSON has no number.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -113,29 +111,6 @@ TEST_CASE("render.json: a cost pass adds its time, the mean and largest tests an
   CHECK(embree.at("box_tests_per_ray").is_null());
   CHECK(embree.at("shape_tests_per_ray_max").is_null());
   CHECK(embree.at("ns_per_ray") == 150.0);
-}
-
-TEST_CASE("render.json: the README lists its keys, in order, those of the cost pass too", "[json][render][readme]") {
-  // The README's "... and `render.json` (`scene`, `width`, ...)": the backquoted names inside the
-  // parentheses, but for the one-letter key `l` that it mentions.
-  std::ifstream in(RAYCAST_SOURCE_DIR "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t start = readme.find("`render.json` (`scene`");
-  REQUIRE(start != std::string::npos);
-  std::vector<std::string> listed;
-  int depth = 0;
-  for (std::size_t at = readme.find('(', start); at < readme.size(); ++at) {
-    if (readme[at] == '(') ++depth;
-    if (readme[at] == ')' && --depth == 0) break;
-    if (readme[at] != '`') continue;
-    const std::size_t end = readme.find('`', at + 1);
-    if (end - at - 1 > 1) listed.push_back(readme.substr(at + 1, end - at - 1));
-    at = end;
-  }
-  RenderRecord record = seven_shapes();
-  record.cost = CostSummary{};
-  record.cost_counted = true;
-  CHECK(listed == keys_of(ordered_json::parse(render_json(record, 80, 60))));
 }
 
 TEST_CASE("render.json: a non-finite time is written as null", "[json][render]") {

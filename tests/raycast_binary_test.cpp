@@ -281,7 +281,7 @@ TEST_CASE("raycast --write: a scene file name that is not UTF-8 can be read back
   REQUIRE(run.status == 0);
   const std::string scene = nlohmann::json::parse(read_text(dir / "out" / "render.json")).at("scene");
   CHECK(scene == (dir / "sc\\xe8ne \\\\ 1.scn").string());
-  // The README's rule backwards: "\\" is a backslash, "\xNN" the byte NN.
+  // src/app/README.md's rule backwards: "\\" is a backslash, "\xNN" the byte NN.
   std::string bytes;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (scene[i] != '\\') {

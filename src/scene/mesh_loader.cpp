@@ -193,7 +193,7 @@ LoadedMesh load_mesh(const std::string& file_path, const Eigen::Affine3d& world_
   check_readable(file_path);
   const std::uintmax_t file_bytes = check_mesh_file(file_path);
   // Assimp reads in a child process: a file it hangs, crashes or aborts on, or that asks it for
-  // more memory than the machine has, costs that child and not raycast (see the README).
+  // more memory than the machine has, costs that child and not raycast (see scenes/README.md).
   std::string answer;
   try {
     answer = call_isolated(
