@@ -20,6 +20,7 @@ add_executable(raycast_tests test_main.cpp
   # the command lines of both programs, and the real binaries
   options_test.cpp thread_note_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
   interrupt_e2e_test.cpp
+  e2e/documented_json_keys_test.cpp
   # the benchmark's measurements: the sweep, memory, thread scaling
   sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
