@@ -113,14 +113,22 @@ def build_description(binary):
                 "compiler": version[0] if version else "unknown", "compiler_path": "g++"}
     cache = cmake_cache(build_dir)
     build_type = cache.get("CMAKE_BUILD_TYPE", "")
-    # The Makefile generator writes the exact compile line's flags per target; the tracing code
-    # lives in raycast_core, so its flags are the ones that matter for the timings.
-    flags_make = build_dir / "src" / "CMakeFiles" / "raycast_core.dir" / "flags.make"
+    # The generators write the exact compile line's flags per target; the tracing code lives in
+    # raycast_accel, so its flags are the ones that matter for the timings.
     flags, source = None, None
+    flags_make = build_dir / "src" / "CMakeFiles" / "raycast_accel.dir" / "flags.make"
+    build_ninja = build_dir / "build.ninja"
     if flags_make.is_file():
         for line in flags_make.read_text().splitlines():
             if line.startswith("CXX_FLAGS = "):
-                flags, source = line[len("CXX_FLAGS = "):].strip(), "raycast_core's flags.make"
+                flags, source = line[len("CXX_FLAGS = "):].strip(), "raycast_accel's flags.make"
+    elif build_ninja.is_file():
+        # The object's build statement, then its indented variables up to the next statement.
+        statement = re.search(r"^build src/CMakeFiles/raycast_accel\.dir/accel/bvh\.cpp\.o:.*\n((?:[ ]+.*\n)*)",
+                              build_ninja.read_text(), re.MULTILINE)
+        found = statement and re.search(r"^[ ]+FLAGS = (.*)$", statement.group(1), re.MULTILINE)
+        if found:
+            flags, source = found.group(1).strip(), "build.ninja's FLAGS of accel/bvh.cpp"
     if flags is None:
         parts = [cache.get("CMAKE_CXX_FLAGS", ""), cache.get("CMAKE_CXX_FLAGS_" + build_type.upper(), "")]
         flags, source = " ".join(p for p in parts if p), "CMakeCache.txt (CMAKE_CXX_FLAGS and CMAKE_CXX_FLAGS_%s)" % build_type.upper()
