@@ -21,25 +21,25 @@ SHAPES = [
     ("sphere", "sphere C r",
      "‖o + t d − C‖² = r², a quadratic in t; the root that adds two same-signed terms is computed "
      "first and the other from Vieta's product, so neither cancels",
-     "C − (r, r, r) to C + (r, r, r)", "src/shapes/sphere.cpp", "tests/sphere_test.cpp",
+     "C − (r, r, r) to C + (r, r, r)", "src/shapes/sphere.cpp", "tests/shapes/sphere_test.cpp",
      ["Sphere: bounds are the centre plus and minus the radius",
       "Sphere: a ray from outside hits the near side with the outward normal"]),
     ("box", "box P D",
      "slab test: the overlap of the three t-ranges between each pair of face planes, entered at "
      "the largest entry and left at the smallest exit",
-     "min(P, P + D) to max(P, P + D), component-wise", "src/shapes/box.cpp", "tests/box_test.cpp",
+     "min(P, P + D) to max(P, P + D), component-wise", "src/shapes/box.cpp", "tests/shapes/box_test.cpp",
      ["Box: bounds are the two corners, ordered", "Box: a negative diagonal spans the same box"]),
     ("cylinder", "cylinder B A r",
      "the side is a quadratic in the plane perpendicular to the axis, kept where 0 ≤ (p − B)·â ≤ ‖A‖; "
      "the two end discs are planes kept within r of their centres; the nearest candidate wins",
      "min(B, B + A) − (r, r, r) to max(B, B + A) + (r, r, r): both end centres grown by r, loose for "
-     "a tilted axis but never too small", "src/shapes/cylinder.cpp", "tests/cylinder_test.cpp",
+     "a tilted axis but never too small", "src/shapes/cylinder.cpp", "tests/shapes/cylinder_test.cpp",
      ["Cylinder: bounds are the end centres grown by the radius",
       "Cylinder: a ray along the axis hits the near cap"]),
     ("triangle", "mesh FILE …",
      "Möller–Trumbore: o + t d = a + u e₁ + v e₂ solved by Cramer's rule, inside when u, v ≥ 0 and "
      "u + v ≤ 1; the normal blends the vertex normals by (1 − u − v, u, v)",
-     "min(a, b, c) to max(a, b, c), component-wise", "src/shapes/triangle.cpp", "tests/triangle_test.cpp",
+     "min(a, b, c) to max(a, b, c), component-wise", "src/shapes/triangle.cpp", "tests/shapes/triangle_test.cpp",
      ["Triangle: bounds are the vertices' component-wise extremes",
       "Triangle: a ray through the inside hits with the vertex normal"]),
 ]

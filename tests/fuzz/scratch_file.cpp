@@ -3,7 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "../temp_dir.h"
+#include "../support/temp_dir.h"
 
 namespace raycast {
 namespace {

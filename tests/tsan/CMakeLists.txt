@@ -21,13 +21,22 @@ foreach(source IN LISTS sources)
 endforeach()
 
 add_executable(raycast_tsan_tests
-  ../test_main.cpp ../worker_pool_test.cpp ../render_job_test.cpp ../timing_job_test.cpp ../schedule_test.cpp
-  ../viewer_test.cpp ../pass_label_test.cpp ../viewer_monkey_test.cpp ../file_watch_test.cpp
-  ../viewer_watch_test.cpp
-  ../bvh_test.cpp ../accelerator_test.cpp)
+  ../support/test_main.cpp
+  ../accel/accelerator_test.cpp
+  ../accel/bvh_test.cpp
+  ../render/worker_pool_test.cpp
+  ../viewer/file_watch_test.cpp
+  ../viewer/pass_label_test.cpp
+  ../viewer/render_job_test.cpp
+  ../viewer/schedule_test.cpp
+  ../viewer/timing_job_test.cpp
+  ../viewer/viewer_monkey_test.cpp
+  ../viewer/viewer_test.cpp
+  ../viewer/viewer_watch_test.cpp)
 target_link_libraries(raycast_tsan_tests PRIVATE raycast_session Catch2::Catch2)
+target_include_directories(raycast_tsan_tests PRIVATE ../support)
 # RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
-set_source_files_properties(../test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(../support/test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 catch_discover_tests(raycast_tsan_tests EXTRA_ARGS --warn NoTests)

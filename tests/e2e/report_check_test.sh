@@ -3,7 +3,7 @@
 # passes and says whether src/ changed since; one claiming a made-up commit, a commit of a side
 # branch, or no commit at all fails; outside a git checkout the check skips (exit 77).
 #
-#   tests/report_check_test.sh PATH/TO/report/check
+#   tests/e2e/report_check_test.sh PATH/TO/report/check
 set -euo pipefail
 
 check=$1

@@ -3,7 +3,7 @@
 # and figures into a temporary folder two levels deep, whose every relative link resolves there
 # (as does the same page made for report/ itself), and leaves the committed report/ untouched.
 #
-#   tests/report_test.sh REPO_ROOT [RAYCAST RAYCAST_BENCH]
+#   tests/e2e/report_test.sh REPO_ROOT [RAYCAST RAYCAST_BENCH]
 #
 # With the two binaries (CTest passes this build's), nothing is rebuilt; without them the
 # generator builds its own Release copy in the temporary folder.

@@ -10,7 +10,7 @@ set -u
 RAYCAST=${1:?usage: window_views_test.sh RAYCAST_BINARY SCENE}
 SCENE=${2:?usage: window_views_test.sh RAYCAST_BINARY SCENE}
 XVFB_SCREEN=1920x1080x24
-# shellcheck source=tests/window_support.sh
+# shellcheck source=tests/e2e/window_support.sh
 source "$(dirname "$0")/window_support.sh"
 cd "$TMP" || fail "cannot enter $TMP"  # p writes into out/ here
 

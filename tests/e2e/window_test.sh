@@ -14,7 +14,7 @@
 set -u
 RAYCAST=${1:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
 WM_DELETE=${2:?usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER}
-# shellcheck source=tests/window_support.sh
+# shellcheck source=tests/e2e/window_support.sh
 source "$(dirname "$0")/window_support.sh"
 
 # ---- a small scene and the images --write makes of it, the reference for every capture ----

@@ -3,7 +3,7 @@
 # with the same two targets: it says yes only to a Release build of this source folder whose
 # binaries have nothing to rebuild, and names the reason otherwise.
 #
-#   tests/report_build_reuse_test.sh PATH/TO/report/current_release_build
+#   tests/e2e/report_build_reuse_test.sh PATH/TO/report/current_release_build
 set -euo pipefail
 
 check=$1
