@@ -24,7 +24,8 @@ add_executable(raycast_tests test_main.cpp
   sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp
   # each module's own interface, in folders that mirror src/
   core/atomic_file_test.cpp core/folder_journal_test.cpp core/folder_lock_test.cpp core/numbered_folder_test.cpp
-  core/writer_lease_test.cpp core/image_size_test.cpp core/statistics_test.cpp)
+  core/writer_lease_test.cpp core/image_size_test.cpp core/statistics_test.cpp
+  shapes/shape_test.cpp shapes/triangle_mesh_test.cpp)
 # The shared helpers (temp_dir.h, shape_test_support.h, ...) by bare name from every test folder.
 target_include_directories(raycast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
