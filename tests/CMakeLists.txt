@@ -25,7 +25,9 @@ add_executable(raycast_tests test_main.cpp
   # each module's own interface, in folders that mirror src/
   core/atomic_file_test.cpp core/folder_journal_test.cpp core/folder_lock_test.cpp core/numbered_folder_test.cpp
   core/writer_lease_test.cpp core/image_size_test.cpp core/statistics_test.cpp
-  shapes/shape_test.cpp shapes/triangle_mesh_test.cpp)
+  shapes/shape_test.cpp shapes/triangle_mesh_test.cpp
+  scene/line_reader_test.cpp scene/not_a_scene_test.cpp scene/warning_tally_test.cpp scene/mesh_file_check_test.cpp
+  scene/mesh_transfer_test.cpp)
 # The shared helpers (temp_dir.h, shape_test_support.h, ...) by bare name from every test folder.
 target_include_directories(raycast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
