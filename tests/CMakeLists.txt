@@ -27,7 +27,9 @@ add_executable(raycast_tests test_main.cpp
   core/writer_lease_test.cpp core/image_size_test.cpp core/statistics_test.cpp
   shapes/shape_test.cpp shapes/triangle_mesh_test.cpp
   scene/line_reader_test.cpp scene/not_a_scene_test.cpp scene/warning_tally_test.cpp scene/mesh_file_check_test.cpp
-  scene/mesh_transfer_test.cpp)
+  scene/mesh_transfer_test.cpp
+  accel/linear_list_test.cpp accel/kdbvh_test.cpp accel/bvh_build_test.cpp accel/packed_primitives_test.cpp
+  accel/ray_minimizer_test.cpp accel/accel_kinds_test.cpp)
 # The shared helpers (temp_dir.h, shape_test_support.h, ...) by bare name from every test folder.
 target_include_directories(raycast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
