@@ -6,23 +6,38 @@ include(Catch)
 add_executable(raycast_tests
   support/test_main.cpp
   # core
+  core/atomic_file_test.cpp
   core/file_name_text_test.cpp
+  core/folder_journal_test.cpp
+  core/folder_lock_test.cpp
   core/image_io_test.cpp
   core/image_memory_test.cpp
+  core/image_size_test.cpp
   core/memory_available_test.cpp
   core/next_float_test.cpp
+  core/numbered_folder_test.cpp
   core/option_suggestion_test.cpp
   core/output_folder_test.cpp
   core/parse_number_test.cpp
+  core/statistics_test.cpp
+  core/writer_lease_test.cpp
   # shapes
   shapes/box_test.cpp
   shapes/cylinder_test.cpp
   shapes/shape_bounds_test.cpp
+  shapes/shape_test.cpp
   shapes/sphere_test.cpp
+  shapes/triangle_mesh_test.cpp
   shapes/triangle_test.cpp
   # accel
+  accel/accel_kinds_test.cpp
   accel/accelerator_test.cpp
+  accel/bvh_build_test.cpp
   accel/bvh_test.cpp
+  accel/kdbvh_test.cpp
+  accel/linear_list_test.cpp
+  accel/packed_primitives_test.cpp
+  accel/ray_minimizer_test.cpp
   accel/traversal_counts_test.cpp
   accel/traversal_reference_test.cpp
   # scene
@@ -30,10 +45,15 @@ add_executable(raycast_tests
   scene/camera_test.cpp
   scene/distinct_vertices_test.cpp
   scene/isolated_call_test.cpp
+  scene/line_reader_test.cpp
+  scene/mesh_file_check_test.cpp
   scene/mesh_isolation_test.cpp
   scene/mesh_loader_test.cpp
+  scene/mesh_transfer_test.cpp
+  scene/not_a_scene_test.cpp
   scene/orientation_test.cpp
   scene/scene_file_test.cpp
+  scene/warning_tally_test.cpp
   # render
   render/cost_image_test.cpp
   render/json_output_test.cpp
