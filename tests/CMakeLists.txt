@@ -105,6 +105,9 @@ if(RAYCAST_SANITIZE)
   target_compile_definitions(raycast_tests PRIVATE RAYCAST_SANITIZE)
 endif()
 add_dependencies(raycast_tests raycast raycast_bench)
+raycast_precompile_headers(raycast_tests <catch2/catch.hpp> <nlohmann/json.hpp>)
+# Catch's main defines CATCH_CONFIG_RUNNER before it includes catch.hpp, so it parses its own.
+set_source_files_properties(support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # --warn NoTests: a CTest entry that matches no Catch test (a name split at a ";", say) fails
 # instead of passing having run nothing.
 catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
@@ -114,27 +117,38 @@ catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
 # headers, not in our code.
 set_source_files_properties(support/test_main.cpp e2e/interrupt_e2e_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
-# The report generator end to end on a tiny sweep, with this build's binaries (nothing is
-# rebuilt); it writes into a temporary folder and checks the committed report/ is untouched.
-add_test(NAME report_generate_tiny
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_test.sh ${PROJECT_SOURCE_DIR}
-                 $<TARGET_FILE:raycast> $<TARGET_FILE:raycast_bench>)
-set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
+# CMake refuses two sanitizers in one build folder, before it looks for any package.
+add_test(NAME cmake_refuses_two_sanitizers
+         COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/two_sanitizers
+                 -DRAYCAST_SANITIZE=ON -DRAYCAST_TSAN=ON)
+set_tests_properties(cmake_refuses_two_sanitizers PROPERTIES
+                     PASS_REGULAR_EXPRESSION "RAYCAST_SANITIZE and RAYCAST_TSAN are on together" TIMEOUT 60)
 
-# The committed report names the commit it was measured on, which must be an ancestor of HEAD
-# (report/check also says whether src/ changed since); skipped outside a git checkout.
-add_test(NAME report_commit COMMAND ${PROJECT_SOURCE_DIR}/report/check)
-set_tests_properties(report_commit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30 LABELS report)
-# ...and report/check does fail, in a temporary repository, on a page measured elsewhere.
-add_test(NAME report_check_rejects_foreign_commits
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_check_test.sh ${PROJECT_SOURCE_DIR}/report/check)
-set_tests_properties(report_check_rejects_foreign_commits PROPERTIES TIMEOUT 60 LABELS report)
+# The report's tests check the generator's Python and shell, which no sanitizer sees into; the
+# benchmark they run is tested on its own (bench/), so a sanitizer build does not run them again.
+if(NOT RAYCAST_SANITIZE)
+  # The report generator end to end on a tiny sweep, with this build's binaries (nothing is
+  # rebuilt); it writes into a temporary folder and checks the committed report/ is untouched.
+  add_test(NAME report_generate_tiny
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:raycast> $<TARGET_FILE:raycast_bench>)
+  set_tests_properties(report_generate_tiny PROPERTIES TIMEOUT 180 LABELS report)
 
-# report/generate --tiny uses build/ only when it is an up-to-date Release build, on a toy project.
-add_test(NAME report_reuses_only_current_builds
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_build_reuse_test.sh
-                 ${PROJECT_SOURCE_DIR}/report/current_release_build)
-set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
+  # The committed report names the commit it was measured on, which must be an ancestor of HEAD
+  # (report/check also says whether src/ changed since); skipped outside a git checkout.
+  add_test(NAME report_commit COMMAND ${PROJECT_SOURCE_DIR}/report/check)
+  set_tests_properties(report_commit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30 LABELS report)
+  # ...and report/check does fail, in a temporary repository, on a page measured elsewhere.
+  add_test(NAME report_check_rejects_foreign_commits
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_check_test.sh ${PROJECT_SOURCE_DIR}/report/check)
+  set_tests_properties(report_check_rejects_foreign_commits PROPERTIES TIMEOUT 60 LABELS report)
+
+  # report/generate --tiny uses build/ only when it is an up-to-date Release build, on a toy project.
+  add_test(NAME report_reuses_only_current_builds
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_build_reuse_test.sh
+                   ${PROJECT_SOURCE_DIR}/report/current_release_build)
+  set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
+endif()
 
 # The size guard in a real cgroup of 1 GB (systemd-run --user, a delegated cgroup v2 folder, or
 # a child of the cgroup v1 memory folder);

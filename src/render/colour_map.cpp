@@ -8,7 +8,7 @@ namespace raycast {
 // Turbo, designed by Anton Mikhailov at Google (2019, Apache-2.0; "Turbo, An Improved Rainbow
 // Colormap for Visualization", Google AI blog, 20 August 2019). The 256 entries are Google's
 // published polynomial approximation of it (by Ruofei Du, the same licence) evaluated at i / 255
-// and rounded to 8 bits; tests/cost_image_test.cpp evaluates the polynomial again and checks
+// and rounded to 8 bits; tests/render/cost_image_test.cpp evaluates the polynomial again and checks
 // every entry. The approximation is a little darker than the original table at both ends.
 const std::array<Rgb8, kColourMapSize> kTurbo = {{
     {35, 23, 27},    {39, 26, 40},    {43, 28, 52},    {47, 30, 63},    {51, 32, 74},    {54, 35, 85},

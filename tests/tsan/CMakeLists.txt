@@ -39,4 +39,6 @@ target_include_directories(raycast_tsan_tests PRIVATE ../support)
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
 set_source_files_properties(../support/test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+raycast_precompile_headers(raycast_tsan_tests <catch2/catch.hpp>)
+set_source_files_properties(../support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 catch_discover_tests(raycast_tsan_tests EXTRA_ARGS --warn NoTests)
