@@ -21,7 +21,12 @@ add_executable(raycast_tests test_main.cpp
   options_test.cpp thread_note_test.cpp bench_options_test.cpp accel_compare_test.cpp raycast_binary_test.cpp
   interrupt_e2e_test.cpp
   # the benchmark's measurements: the sweep, memory, thread scaling
-  sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp)
+  sweep_test.cpp memory_meter_test.cpp thread_scaling_test.cpp
+  # each module's own tests, in folders that mirror src/
+  render/colour_map_test.cpp render/frame_test.cpp render/frame_files_test.cpp render/renderer_test.cpp
+  render/timing_test.cpp)
+# The shared helpers (temp_dir.h, session_support.h, ...) by bare name from every folder.
+target_include_directories(raycast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
