@@ -1,0 +1,257 @@
+// Viewer::view() for known states, the viewer driven as the window drives it (keys and ticks of
+// a stepped clock): the title, the overlay's lines in their order, the picture of a sphere seen
+// head-on in each mode, v's boxes, the cost image's colour bar, and the first load's warnings.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "session_support.h"
+#include "viewer/key_table.h"
+#include "viewer/viewer.h"
+
+using namespace raycast;
+using namespace raycast::session_support;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDash = " \xe2\x80\x94 ";  // the title's separator, an em dash between spaces
+
+// A sphere of radius 3 at the origin, seen from z = 10 in an odd-sized window, so that the
+// centre pixel's ray runs along the axis and meets the sphere at t = 7: the middle of the
+// default depth range [5, 9].
+constexpr const char* kSphereScene = "screen 33 25\ncamera 0 0 10 0.5\nbrdf 0.2 0.4 0.6 0 0 0 1\nsphere 0 0 0 3\n";
+
+struct SphereViewer {
+  explicit SphereViewer(const std::string& name)
+      : folder{fresh_temp_dir("raycast_viewer_view", name)}, v(load(), settings()) {}
+  Scene load() const {
+    std::ofstream(folder.path / "sphere.scn") << kSphereScene;
+    return load_file(folder.path / "sphere.scn");
+  }
+  ViewerSettings settings() const {
+    ViewerSettings settings = small_settings(folder.path / "out");
+    settings.width = 33;
+    settings.height = 25;
+    return settings;
+  }
+  RemovedAtEnd folder;
+  Viewer v;
+  Clock::time_point now{};
+};
+
+// The RGB of pixel (x, y) of a picture stored top row first, y counted from the bottom.
+std::vector<int> pixel(const ByteImage& image, int x, int y) {
+  const std::size_t i = (std::size_t(image.height - 1 - y) * image.width + x) * 3;
+  return {image.values[i], image.values[i + 1], image.values[i + 2]};
+}
+
+std::string render_line(const RenderStats& stats) {
+  char text[96];
+  std::snprintf(text, sizeof text, "render %.1f ms (%.0f fps), %.2f Mrays/s", stats.render_ms, 1000.0 / stats.render_ms,
+                rays_per_second(stats) / 1e6);
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("Viewer view: the title names the scene, mode and accelerator, then the frame's time once it ends",
+          "[viewer][viewer_view]") {
+  SmallViewer session("title");
+  Viewer& v = session.v;
+  const ViewerView first = v.view();
+  CHECK(first.title == "raycast" + kDash + "small.scn" + kDash + "diffuse" + kDash + "kdbvh" + kDash + "rendering 0%");
+  CHECK(first.image == nullptr);  // nothing to show before the first pass has started
+  CHECK((first.width == 64 && first.height == 48));
+  CHECK(first.drawable);
+
+  tick_until_idle(v, session.now);
+  REQUIRE(v.last_full_pass());
+  const double ms = v.last_full_pass()->stats.render_ms;
+  REQUIRE(ms > 0);
+  char tail[64];
+  std::snprintf(tail, sizeof tail, "%.0f ms, %.0f fps", ms, 1000.0 / ms);
+  CHECK(v.view().title == "raycast" + kDash + "small.scn" + kDash + "diffuse" + kDash + "kdbvh" + kDash + tail);
+  v.key('2');
+  CHECK(v.view().title == "raycast" + kDash + "small.scn" + kDash + "depth" + kDash + "kdbvh" + kDash + tail);
+}
+
+TEST_CASE("Viewer view: the overlay gives the scene, each setting beside its keys, the time and the help hint",
+          "[viewer][viewer_view]") {
+  SmallViewer session("overlay");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  REQUIRE(v.last_full_pass());
+  const std::vector<std::string> lines = v.view().overlay;
+  REQUIRE(lines.size() == 6);  // nothing running, so no status line
+  CHECK(lines[0] == "small.scn");
+  CHECK(lines[1] == "mode  diffuse  [" + keys_for(KeyTopic::kMode) + "]");
+  CHECK(lines[2] == "accel kdbvh  [" + keys_for(KeyTopic::kAccel) + "]");
+  CHECK(lines[3] == "step  0.1 per " + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]");
+  CHECK(lines[4] == render_line(v.last_full_pass()->stats));
+  CHECK(lines[5] == keys_for(KeyTopic::kHelp) + ": list the keys");
+
+  const std::string printed = printed_by(session.folder.path, [&] { v.key('h'); });  // h also prints the keys
+  const std::vector<std::string> help = key_help_lines();
+  const std::vector<std::string> with_help = v.view().overlay;
+  REQUIRE(with_help.size() == lines.size() + help.size());
+  CHECK(with_help[5] == keys_for(KeyTopic::kHelp) + ": hide the keys");
+  CHECK(std::equal(help.begin(), help.end(), with_help.begin() + 6));  // the key list last
+  CHECK_FALSE(printed.empty());
+
+  v.key('+');  // the step doubles, and the overlay says so
+  CHECK(v.view().overlay[3] ==
+        "step  0.2 per " + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]");
+}
+
+TEST_CASE("Viewer view: o hides the whole overlay but not the picture or the title", "[viewer][viewer_view]") {
+  SmallViewer session("overlay_off");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  const std::string title = v.view().title;
+  v.key('o');
+  const ViewerView hidden = v.view();
+  CHECK(hidden.overlay.empty());
+  CHECK_FALSE(hidden.bar);
+  CHECK(hidden.image != nullptr);
+  CHECK(hidden.title == title);
+  v.key('o');
+  CHECK_FALSE(v.view().overlay.empty());
+}
+
+TEST_CASE("Viewer view: the picture is a sphere seen head-on, in the mode shown", "[viewer][viewer_view]") {
+  SphereViewer session("sphere");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  const ViewerView diffuse = v.view();
+  REQUIRE(diffuse.image);
+  REQUIRE(diffuse.image->width == 33);
+  REQUIRE(diffuse.image->height == 25);
+  REQUIRE(diffuse.image->channels == 3);
+  CHECK(pixel(*diffuse.image, 16, 12) == std::vector<int>{51, 102, 153});  // KD (0.2, 0.4, 0.6)
+  CHECK(pixel(*diffuse.image, 0, 0) == std::vector<int>{0, 0, 0});         // the corners miss
+  CHECK(pixel(*diffuse.image, 32, 24) == std::vector<int>{0, 0, 0});
+  const std::uint64_t diffuse_version = diffuse.image_version;
+  CHECK(v.view().image_version == diffuse_version);  // nothing changed: nothing to upload again
+
+  v.key('2');
+  const ViewerView depth = v.view();
+  REQUIRE(depth.image);
+  CHECK(depth.image_version != diffuse_version);
+  // t = 10 - 3 = 7, half-way between the range's 5 and 9: 127.5, rounded up.
+  CHECK(pixel(*depth.image, 16, 12) == std::vector<int>{128, 128, 128});
+  CHECK(pixel(*depth.image, 0, 0) == std::vector<int>{0, 0, 0});
+
+  v.key('3');
+  const ViewerView normal = v.view();
+  REQUIRE(normal.image);
+  CHECK(pixel(*normal.image, 16, 12) == std::vector<int>{128, 128, 255});  // (0, 0, 1): facing the camera
+  // Left of the centre the normal leans to -x, right of it to +x.
+  CHECK(pixel(*normal.image, 12, 12)[0] < 128);
+  CHECK(pixel(*normal.image, 20, 12)[0] > 128);
+}
+
+TEST_CASE("Viewer view: v draws the KdBVH's root box, the scene's bounds, and the overlay names the level",
+          "[viewer][viewer_view][boxes]") {
+  SmallViewer session("boxes");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  CHECK(v.view().boxes == nullptr);  // v is off
+  v.key('v');
+  const ViewerView view = v.view();
+  REQUIRE(view.boxes);
+  const std::vector<float>& xyz = view.boxes->world_xyz;
+  REQUIRE(xyz.size() == 12 * 2 * 3);  // one box: twelve edges of two ends
+  // kSmallScene's spheres span x -2.5..2.5, y and z -1..1; its box x -3..3, y -3..-2, z -2..-1.
+  const float lows[3] = {-3, -3, -2}, highs[3] = {3, 1, 1};
+  for (int axis = 0; axis < 3; ++axis) {
+    INFO("axis " << axis);
+    float low = xyz[std::size_t(axis)], high = low;
+    for (std::size_t i = std::size_t(axis); i < xyz.size(); i += 3) {
+      low = std::min(low, xyz[i]);
+      high = std::max(high, xyz[i]);
+    }
+    CHECK(low == Approx(lows[axis]).margin(1e-5));
+    CHECK(high == Approx(highs[axis]).margin(1e-5));
+  }
+  const int levels = v.built(AccelKind::kKdBvh)->structure->box_levels();
+  CHECK(view.overlay.back() == "boxes: kdbvh level 0 of 0.." + std::to_string(levels) + ", 1 box  [v , .]");
+
+  // Moving the eye keeps the world's lines and projects them anew.
+  const std::array<float, 16> before = view.boxes->clip_from_world;
+  v.key('w');
+  const ViewerView moved = v.view();
+  REQUIRE(moved.boxes);
+  CHECK(moved.boxes->world_xyz == xyz);
+  CHECK(moved.boxes->clip_from_world != before);
+
+  v.key('v');
+  const ViewerView off = v.view();
+  CHECK(off.boxes == nullptr);
+  CHECK(off.overlay.back().rfind("boxes: ", 0) == std::string::npos);
+}
+
+TEST_CASE("Viewer view: v over the linear list draws nothing and says it is not a tree",
+          "[viewer][viewer_view][boxes]") {
+  SmallViewer session("boxes_linear", [](ViewerSettings& settings) { settings.accel = AccelKind::kLinear; });
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  v.key('v');
+  const ViewerView view = v.view();
+  REQUIRE(view.boxes);
+  CHECK(view.boxes->world_xyz.empty());
+  CHECK(view.overlay.back() == "boxes: linear is not a tree (b: kdbvh or bvh)");
+}
+
+TEST_CASE("Viewer view: the cost image brings its colour bar, the other modes none", "[viewer][viewer_view][cost]") {
+  SmallViewer session("cost_bar");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  CHECK_FALSE(v.view().bar);
+  v.key('4');
+  tick_until_idle(v, session.now);  // the cost pass
+  const ViewerView cost = v.view();
+  REQUIRE(cost.bar);
+  CHECK(cost.bar->colours.size() == 64);
+  CHECK(cost.title.find(kDash + "cost" + kDash) != std::string::npos);
+  v.key('1');
+  CHECK_FALSE(v.view().bar);
+}
+
+TEST_CASE("Viewer view: the first load's warnings are noted under the scene's name until a key",
+          "[viewer][viewer_view]") {
+  SmallViewer session("warnings", [](ViewerSettings& settings) { settings.warning_count = 2; });
+  Viewer& v = session.v;
+  const std::vector<std::string> lines = v.view().overlay;
+  REQUIRE(lines.size() >= 2);
+  CHECK(lines[0] == "small.scn");
+  CHECK(lines[1] == "2 warnings (see terminal); any key hides this");
+  v.key('1');
+  const std::vector<std::string> after = v.view().overlay;
+  CHECK(std::none_of(after.begin(), after.end(),
+                     [](const std::string& line) { return line.find("warnings") != std::string::npos; }));
+}
+
+// [!mayfail]: title() shows the last full frame's time whichever accelerator traced it, so right
+// after b the title gives the old accelerator's time beside the new one's name (the overlay
+// checks the frame's label and shows no time). Remove the tag once title() checks it too.
+TEST_CASE("Viewer view: after b the title gives no time until the new accelerator's frame ends",
+          "[viewer][viewer_view][!mayfail]") {
+  SmallViewer session("title_after_b");
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  std::string title;
+  printed_by(session.folder.path, [&] {  // b prints the new frame's time when it ends
+    v.key('b');
+    title = v.view().title;
+  });
+  const std::string prefix =
+      "raycast" + kDash + "small.scn" + kDash + "diffuse" + kDash + accel_name(v.state().accel) + kDash;
+  CHECK_THAT(title, Catch::StartsWith(prefix + "rendering "));
+  printed_by(session.folder.path, [&] { tick_until_idle(v, session.now); });
+  CHECK_THAT(v.view().title, Catch::StartsWith(prefix) && Catch::EndsWith(" fps"));
+}
