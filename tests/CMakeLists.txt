@@ -26,7 +26,9 @@ add_executable(raycast_tests test_main.cpp
   render/colour_map_test.cpp render/frame_test.cpp render/frame_files_test.cpp render/renderer_test.cpp
   render/timing_test.cpp
   viewer/render_size_test.cpp viewer/scene_job_test.cpp viewer/write_job_test.cpp viewer/viewer_view_test.cpp
-  app/progress_bar_test.cpp app/batch_test.cpp app/render_once_test.cpp)
+  app/progress_bar_test.cpp app/batch_test.cpp app/render_once_test.cpp
+  bench/crossover_test.cpp bench/sweep_report_test.cpp bench/bvh_stats_test.cpp bench/agreement_test.cpp
+  bench/measured_build_test.cpp)
 # The shared helpers (temp_dir.h, session_support.h, ...) by bare name from every folder.
 target_include_directories(raycast_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
