@@ -55,12 +55,17 @@ add_executable(raycast_tests
   scene/scene_file_test.cpp
   scene/warning_tally_test.cpp
   # render
+  render/colour_map_test.cpp
   render/cost_image_test.cpp
+  render/frame_files_test.cpp
+  render/frame_test.cpp
   render/json_output_test.cpp
   render/orbit_test.cpp
+  render/renderer_test.cpp
   render/run_timing_test.cpp
   render/timing_estimate_test.cpp
   render/timing_table_test.cpp
+  render/timing_test.cpp
   render/worker_pool_test.cpp
   # gl
   gl/display_test.cpp
@@ -73,19 +78,31 @@ add_executable(raycast_tests
   viewer/overlay_text_test.cpp
   viewer/pass_label_test.cpp
   viewer/render_job_test.cpp
+  viewer/render_size_test.cpp
+  viewer/scene_job_test.cpp
   viewer/schedule_test.cpp
   viewer/timing_job_test.cpp
   viewer/viewer_monkey_test.cpp
   viewer/viewer_test.cpp
+  viewer/viewer_view_test.cpp
   viewer/viewer_watch_test.cpp
   viewer/window_scale_test.cpp
+  viewer/write_job_test.cpp
   # app
+  app/batch_test.cpp
   app/options_test.cpp
+  app/progress_bar_test.cpp
+  app/render_once_test.cpp
   app/thread_note_test.cpp
   # bench
   bench/accel_compare_test.cpp
+  bench/agreement_test.cpp
   bench/bench_options_test.cpp
+  bench/bvh_stats_test.cpp
+  bench/crossover_test.cpp
+  bench/measured_build_test.cpp
   bench/memory_meter_test.cpp
+  bench/sweep_report_test.cpp
   bench/sweep_test.cpp
   bench/thread_scaling_test.cpp
   # e2e: the real binaries
