@@ -61,6 +61,19 @@ cp -r "$project" "$tmp/elsewhere"
 expect 1 "$tmp/elsewhere" "$tmp/elsewhere/build" "another source folder"
 expect 1 "$project" "$tmp/nothing" "not a configured CMake build"
 
+# The same with Ninja (scripts/configure's generator): its dry run says what it would build.
+if command -v ninja >/dev/null; then
+  cmake -S "$project" -B "$tmp/ninja" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$tmp/ninja" >/dev/null
+  expect 0 "$project" "$tmp/ninja"
+  cmake -S "$project" -B "$tmp/ninja" -DCMAKE_CXX_FLAGS=-O1 >/dev/null
+  expect 1 "$project" "$tmp/ninja" "has work to do"
+  cmake --build "$tmp/ninja" >/dev/null
+  expect 0 "$project" "$tmp/ninja"
+else
+  fail "ninja is missing (scripts/setup installs ninja-build)"
+fi
+
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed" >&2
   exit 1
