@@ -130,9 +130,10 @@ set_source_files_properties(support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEA
 catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
 
 # GCC 12 warns inside libstdc++'s <regex>, which catch.hpp's runner (and the terminal reader of
-# interrupt_e2e_test.cpp) instantiates, when the sanitizers are on: a false positive in system
-# headers, not in our code.
-set_source_files_properties(support/test_main.cpp e2e/interrupt_e2e_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# interrupt_e2e_test.cpp, and the lease name's pattern) instantiates, when the sanitizers are on:
+# a false positive in system headers, not in our code.
+set_source_files_properties(support/test_main.cpp e2e/interrupt_e2e_test.cpp core/writer_lease_test.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # CMake refuses two sanitizers in one build folder, before it looks for any package.
 add_test(NAME cmake_refuses_two_sanitizers
