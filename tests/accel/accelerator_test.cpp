@@ -6,6 +6,7 @@
 
 #include "accel/accel_kinds.h"
 #include "accel/ray_minimizer.h"
+#include "random_unit.h"
 #include "scene/scene_file.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
@@ -24,14 +25,6 @@ constexpr int kDefaultSceneRays = 600;  // the sanitizer build is ~20x slower
 #else
 constexpr int kDefaultSceneRays = 6000;
 #endif
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  Vec3 v;
-  do v = Vec3(normal(rng), normal(rng), normal(rng));
-  while (v.norm() < 1e-9);
-  return v.normalized();
-}
 
 Vec3 random_point(std::mt19937& rng, const Box3& box) {
   std::uniform_real_distribution<double> unit(0, 1);

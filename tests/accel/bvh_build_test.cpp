@@ -14,6 +14,7 @@
 #include "accel/bvh.h"
 #include "accel/bvh_build.h"
 #include "accel/linear_list.h"
+#include "random_unit.h"
 #include "shapes/box.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
@@ -81,14 +82,6 @@ std::optional<SceneHit> through_the_tree(const BvhBuild& build, const std::vecto
   };
   if (!build.nodes.empty()) visit(0);
   return best;
-}
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  Vec3 v;
-  do v = Vec3(normal(rng), normal(rng), normal(rng));
-  while (v.norm() < 1e-9);
-  return v.normalized();
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "accel/kdbvh.h"
 #include "accel/linear_list.h"
+#include "random_unit.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
@@ -18,14 +19,6 @@
 using namespace raycast;
 
 namespace {
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> normal;
-  Vec3 v;
-  do v = Vec3(normal(rng), normal(rng), normal(rng));
-  while (v.norm() < 1e-9);
-  return v.normalized();
-}
 
 // Spheres, boxes, cylinders and triangles scattered over [-10, 10]^3; faces go into mesh.
 std::vector<std::unique_ptr<Shape>> scattered_shapes(TriangleMesh& mesh, int count, unsigned seed) {

@@ -16,6 +16,7 @@
 
 #include "app/batch.h"
 #include "core/image_io.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -65,15 +66,6 @@ Printed printed(const fs::path& dir, Run run) {
   return result;
 }
 
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.front() != '.') names.insert(name);  // not the folder's own hidden lock and record of its set
-  }
-  return names;
-}
-
 Options small_options(const fs::path& write_dir) {
   Options options;
   options.accel = AccelKind::kLinear;
@@ -95,9 +87,9 @@ TEST_CASE("Batch: --write renders once into the folder at --size: the images, th
   CHECK(run.status == 0);
   CHECK(run.out.empty());  // quiet
   CHECK(run.err.empty());
-  CHECK(names_in(dir / "out") == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm",
-                                                       "depth.pfm", "normal.pfm", "cost.png", "cost.pfm",
-                                                       "render.json"});
+  CHECK(visible_names_in(dir / "out") == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm",
+                                                               "depth.pfm", "normal.pfm", "cost.png", "cost.pfm",
+                                                               "render.json"});
   const FloatImage depth = read_pfm((dir / "out" / "depth.pfm").string());
   CHECK((depth.width == 20 && depth.height == 10));  // --size, not the scene's 64 x 48
   const nlohmann::json json = nlohmann::json::parse(read_text(dir / "out" / "render.json"));

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "core/atomic_file.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 
@@ -22,12 +23,6 @@ using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::set<std::string> names_in(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
 
 ino_t inode_of(const fs::path& path) {
   struct stat status;

@@ -14,6 +14,7 @@
 
 #include "core/atomic_file.h"
 #include "core/folder_journal.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 
@@ -21,25 +22,6 @@ using namespace raycast;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::set<std::string> names_in(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
-
-// An open folder, closed at the end of the test.
-class OpenFolder {
- public:
-  explicit OpenFolder(const fs::path& path) : fd_(::open(path.c_str(), O_RDONLY | O_DIRECTORY)) { REQUIRE(fd_ >= 0); }
-  ~OpenFolder() { ::close(fd_); }
-  OpenFolder(const OpenFolder&) = delete;
-  OpenFolder& operator=(const OpenFolder&) = delete;
-  int fd() const { return fd_; }
-
- private:
-  int fd_;
-};
 
 // Writes bytes to folder/name and describes the file as written, recorded under recorded_name.
 WrittenFile write_described(const fs::path& folder, const std::string& name, const std::string& bytes,

@@ -8,21 +8,12 @@
 
 #include "core/atomic_file.h"
 #include "core/numbered_folder.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::set<std::string> names_in(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
-
-}  // namespace
 
 TEST_CASE("Numbered folder: the first claim makes base and the folders above it, then base/0001",
           "[core][numbered_folder]") {

@@ -21,6 +21,7 @@
 #include "core/folder_journal.h"
 #include "core/numbered_folder.h"
 #include "core/output_folder.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 
@@ -30,12 +31,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::set<std::string> kBookkeeping = {".raycast-lock", ".raycast-set"};  // raycast's hidden files
-
-std::set<std::string> names_in(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
-  return names;
-}
 
 std::set<std::string> with_bookkeeping(std::set<std::string> names) {
   names.insert(kBookkeeping.begin(), kBookkeeping.end());

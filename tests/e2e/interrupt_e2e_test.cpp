@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "folder_names.h"
 #include "spawned_program.h"
 #include "temp_dir.h"
 
@@ -25,12 +26,6 @@ fs::path slow_scene(const fs::path& dir) {
   for (int i = 0; i < 300; ++i) text << "sphere " << (i % 20) * 0.5 - 5 << " 0 " << (i / 20) * 0.5 - 4 << " 0.2\n";
   write_text(dir / "slow.scn", text.str());
   return dir / "slow.scn";
-}
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
-  return names;
 }
 
 // The words of the table's line that starts with first, or none.

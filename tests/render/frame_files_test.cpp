@@ -16,6 +16,7 @@
 
 #include "core/image_io.h"
 #include "core/output_folder.h"
+#include "folder_names.h"
 #include "render/frame_files.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -28,15 +29,6 @@ namespace {
 std::string bytes_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.front() != '.') names.insert(name);  // not the folder's own hidden lock and record of its set
-  }
-  return names;
 }
 
 // A 3 x 2 frame whose pixels all hit, each with its own values: depth 10 y + x + 1, so that
@@ -122,8 +114,8 @@ TEST_CASE("Frame files: render_record takes the scene's path and counts, the vie
 TEST_CASE("Frame files: a frame without a cost pass gives three PNG, three PFM and render.json, nothing else",
           "[render][frame_files]") {
   const fs::path dir = written("plain", numbered_frame(false), record_for_frame());
-  CHECK(names_in(dir) == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm",
-                                               "normal.pfm", "render.json"});
+  CHECK(visible_names_in(dir) == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm",
+                                                       "depth.pfm", "normal.pfm", "render.json"});
   fs::remove_all(dir.parent_path());
 }
 
@@ -172,8 +164,8 @@ TEST_CASE("Frame files: a cost pass adds cost.png and cost.pfm, whose channels a
   Frame frame = numbered_frame(true);
   frame.cost_counted = true;
   const fs::path dir = written("cost", frame, record_for_frame());
-  CHECK(names_in(dir).count("cost.png") == 1);
-  REQUIRE(names_in(dir).count("cost.pfm") == 1);
+  CHECK(visible_names_in(dir).count("cost.png") == 1);
+  REQUIRE(visible_names_in(dir).count("cost.pfm") == 1);
   const std::string cost = bytes_of(dir / "cost.pfm");
   const std::string header = "PF\n3 2\n-1.0\n";
   REQUIRE(cost.compare(0, header.size(), header) == 0);
@@ -195,8 +187,8 @@ TEST_CASE("Frame files: a cost that is not one per pixel writes no cost files", 
   Frame frame = numbered_frame(false);
   frame.cost.resize(2);  // a pass that stopped early, say: not an image
   const fs::path dir = written("partial_cost", frame, record_for_frame());
-  CHECK(names_in(dir).count("cost.png") == 0);
-  CHECK(names_in(dir).count("cost.pfm") == 0);
+  CHECK(visible_names_in(dir).count("cost.png") == 0);
+  CHECK(visible_names_in(dir).count("cost.pfm") == 0);
   fs::remove_all(dir.parent_path());
 }
 

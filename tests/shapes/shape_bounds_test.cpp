@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "random_unit.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
@@ -35,14 +36,6 @@ struct SurfaceCase {
 
 double uniform(std::mt19937& rng, double lo = 0, double hi = 1) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> gauss;
-  Vec3 v;
-  do v = Vec3(gauss(rng), gauss(rng), gauss(rng));
-  while (v.squaredNorm() < 1e-12);
-  return v.normalized();
 }
 
 SurfaceCase sphere_case(const Vec3& center, double radius) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/image_io.h"
+#include "folder_names.h"
 #include "session_support.h"
 #include "temp_dir.h"
 #include "viewer/write_job.h"
@@ -50,15 +51,6 @@ WriteResult written(WriteJob& job) {
   return *result;
 }
 
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.front() != '.') names.insert(name);  // not the folder's own hidden lock and record of its set
-  }
-  return names;
-}
-
 }  // namespace
 
 TEST_CASE("Write job: a new job is idle and has nothing to hand over", "[viewer][write_job]") {
@@ -79,7 +71,7 @@ TEST_CASE("Write job: a write fills base/0001 with the frame's files and says wh
   CHECK(result.error.empty());
   CHECK(fs::path(result.dir) == base / "0001");
   CHECK(result.files == 7);  // three PNG, three PFM and render.json
-  CHECK(names_in(result.dir).size() == 7);
+  CHECK(visible_names_in(result.dir).size() == 7);
   CHECK(result.width == 4);
   CHECK(result.height == 3);
   CHECK(result.accel == AccelKind::kBvh);
@@ -95,7 +87,7 @@ TEST_CASE("Write job: the files are the frame it was given, and a cost pass adds
   const WriteResult result = written(job);
   REQUIRE(result.error.empty());
   CHECK(result.files == 9);
-  CHECK(names_in(result.dir).count("cost.pfm") == 1);
+  CHECK(visible_names_in(result.dir).count("cost.pfm") == 1);
   const FloatImage depth = read_pfm((fs::path(result.dir) / "depth.pfm").string());
   REQUIRE(depth.width == 5);
   REQUIRE(depth.height == 2);
