@@ -137,7 +137,9 @@ std::string Viewer::title() const {
   std::string title = "raycast \xe2\x80\x94 " + scene_name_ + " \xe2\x80\x94 " + image_mode_name(state_.mode) +
                       " \xe2\x80\x94 " + accel_name(state_.accel) + " \xe2\x80\x94 ";
   char tail[64];
-  if (jobs_.render.running() || schedule_.pass_due() || !results_.last_full)
+  // A frame another accelerator traced (b was just pressed) has no time to give this one.
+  if (jobs_.render.running() || schedule_.pass_due() || !results_.last_full ||
+      results_.last_full->label.accel != state_.accel)
     std::snprintf(tail, sizeof tail, "rendering %d%%",
                   100 * jobs_.render.rows_done() / std::max(1, jobs_.render.rows_total()));
   else

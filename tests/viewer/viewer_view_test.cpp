@@ -236,11 +236,8 @@ TEST_CASE("Viewer view: the first load's warnings are noted under the scene's na
                      [](const std::string& line) { return line.find("warnings") != std::string::npos; }));
 }
 
-// [!mayfail]: title() shows the last full frame's time whichever accelerator traced it, so right
-// after b the title gives the old accelerator's time beside the new one's name (the overlay
-// checks the frame's label and shows no time). Remove the tag once title() checks it too.
 TEST_CASE("Viewer view: after b the title gives no time until the new accelerator's frame ends",
-          "[viewer][viewer_view][!mayfail]") {
+          "[viewer][viewer_view]") {
   SmallViewer session("title_after_b");
   Viewer& v = session.v;
   tick_until_idle(v, session.now);
