@@ -147,7 +147,12 @@ add_library(raycast_window STATIC
   window/x_window_watch.cpp)
 target_link_libraries(raycast_window PUBLIC raycast_viewer raycast_gl PRIVATE GLUT::GLUT X11::X11)
 
-# The command line (read with CLI11) and its front-ends: --write, --time, --fly, --headless.
+# The command-line parser both programs read their option tables with: a library of its own, so
+# that CLI11, slow to compile, is compiled once and not in the builds that have no program.
+add_library(raycast_command_line STATIC core/command_line.cpp)
+target_link_libraries(raycast_command_line PUBLIC raycast_core PRIVATE CLI11::CLI11)
+
+# The command line and its front-ends: --write, --time, --fly, --headless.
 add_library(raycast_app STATIC
   app/batch.cpp
   app/fly.cpp
@@ -157,7 +162,7 @@ add_library(raycast_app STATIC
   app/progress_bar.cpp
   app/render_once.cpp
   app/thread_note.cpp)
-target_link_libraries(raycast_app PUBLIC raycast_window PRIVATE CLI11::CLI11)
+target_link_libraries(raycast_app PUBLIC raycast_window PRIVATE raycast_command_line)
 
 add_executable(raycast app/main.cpp)
 target_link_libraries(raycast PRIVATE raycast_app)
@@ -179,7 +184,7 @@ add_library(raycast_bench_lib STATIC
   bench/sweep_report.cpp
   bench/sweep_scene.cpp
   bench/thread_scaling.cpp)
-target_link_libraries(raycast_bench_lib PUBLIC raycast_render PRIVATE CLI11::CLI11)
+target_link_libraries(raycast_bench_lib PUBLIC raycast_render PRIVATE raycast_command_line)
 
 add_executable(raycast_bench bench/bench_main.cpp)
 target_link_libraries(raycast_bench PRIVATE raycast_bench_lib)

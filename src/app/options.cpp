@@ -16,7 +16,7 @@ namespace {
 using Words = OptionWords;
 using OptionSpec = OptionRow<Options>;
 
-// Every option's message goes through CLI11 as a ValidationError; parse_options rethrows it.
+// Every option's message is an OptionFailure; parse_options rethrows it as a UsageError.
 [[noreturn]] void fail(const std::string& message) { fail_option(message); }
 
 std::string whole_number_message(const std::string& option, const std::string& text, int min_value, int max_value) {

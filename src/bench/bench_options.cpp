@@ -17,7 +17,7 @@ OptionSpec::Function value_option(std::function<void(BenchOptions&, const std::s
   return [apply](BenchOptions& o, const OptionWords& words) { apply(o, words[0]); };
 }
 
-// Every option's message goes through CLI11 as a ValidationError; parse_bench_options rethrows it.
+// Every option's message is an OptionFailure; parse_bench_options rethrows it as a BenchUsageError.
 [[noreturn]] void fail(const std::string& message) { fail_option(message); }
 
 std::string whole_number_message(const std::string& option, const std::string& text, long long low, long long high) {

@@ -1,15 +1,14 @@
 // The one way raycast and raycast_bench read their command lines: a table of option rows that
 // CLI11 parses (it counts each option's words and finds unknown ones) and that --help prints.
-// Our own messages, not CLI11's: a row's apply throws CLI::ValidationError with the text to show.
-// Header-only (a template over each program's options), so only the programs link CLI11.
+// Our own messages, not CLI11's: a row's apply throws OptionFailure with the text to show.
+// CLI11 itself is only in command_line.cpp, so it is compiled once, not in every program's table.
 #pragma once
 
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/option_suggestion.h"
 
@@ -25,11 +24,15 @@ struct OptionRow {
   std::string arguments;   // shown in --help, e.g. "WxH"; "" for a flag; "[=...]" for a value after '=' only
   const char* help;        // one line
   int argument_count = 0;  // words after the option; a flag (0) gets one word, what followed '=' or ""
-  Function apply;          // throws CLI::ValidationError with our message
+  Function apply;          // throws OptionFailure with our message
 };
 
-// Our messages travel through CLI11 as ValidationErrors; the parser rethrows them as Error.
-[[noreturn]] inline void fail_option(const std::string& message) { throw CLI::ValidationError(message); }
+// A row's apply throws this with our message; the parser rethrows it as the program's error.
+class OptionFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+[[noreturn]] inline void fail_option(const std::string& message) { throw OptionFailure(message); }
 
 template <typename Options>
 std::vector<std::string> option_names(const std::vector<OptionRow<Options>>& rows) {
@@ -38,45 +41,35 @@ std::vector<std::string> option_names(const std::vector<OptionRow<Options>>& row
   return names;
 }
 
-// Parses argv into options. Words CLI11 cannot place (unknown options, positional words, "--"),
-// in command-line order, go to take_leftovers, which throws Error for a mistake among them.
+// One row with its options bound: what the CLI11 side of the parser (command_line.cpp) needs.
+struct BoundOption {
+  std::string name;
+  int argument_count = 0;
+  bool takes_value_after_equals = false;  // a flag whose help shows "[=...]"
+  std::function<void(const OptionWords&)> apply;
+  std::string missing_message;  // when the command line ends before its arguments do
+};
+
+// Parses argv with CLI11, applying each option in command-line order. Words CLI11 cannot place
+// (unknown options, positional words, "--"), in command-line order, go to take_leftovers, which
+// throws for a mistake among them. Throws OptionFailure for any other mistake.
+void parse_bound_options(int argc, char* argv[], const std::vector<BoundOption>& options,
+                         const std::function<void(const std::vector<std::string>&)>& take_leftovers);
+
+// Parses argv into options, throwing Error with the message of the first mistake.
 // missing(row) is the message for an option whose arguments the command line ends before.
 template <typename Error, typename Options, typename Missing, typename Leftovers>
 void parse_command_line(int argc, char* argv[], const std::vector<OptionRow<Options>>& rows, Options& options,
                         const Missing& missing, const Leftovers& take_leftovers) {
-  CLI::App app;
-  app.set_help_flag();  // --help is a row of the table, and each program prints its own help
-  app.allow_extras();   // unknown options and positional words are left over for our messages
-  const std::vector<std::string> names = option_names(rows);
-  for (const OptionRow<Options>& row : rows) {
-    const CLI::callback_t callback = [&options, &row, &names](const CLI::results_t& words) {
-      // CLI11 would take "--quiet=VALUE" too; only a flag whose help shows "[=...]" takes a value.
-      if (row.argument_count == 0 && row.arguments.empty() && !words[0].empty())
-        fail_option(unknown_option_message(std::string(row.name) + "=" + words[0], names));
-      row.apply(options, words);
-      return true;
-    };
-    app.add_option(row.name, callback, row.help)
-        ->type_size(row.argument_count)  // CLI11 takes these words even when they start with "--"
-        ->trigger_on_parse();            // apply in command-line order: the first mistake is the one reported
-  }
+  std::vector<BoundOption> bound;
+  for (const OptionRow<Options>& row : rows)
+    bound.push_back({row.name, row.argument_count, row.argument_count == 0 && !row.arguments.empty(),
+                     [&options, &row](const OptionWords& words) { row.apply(options, words); }, missing(row)});
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    // CLI11 reads left to right: what it left over so far stood before this mistake, so a
-    // mistake among those is the first one and is reported instead.
-    take_leftovers(app.remaining());
-    // The one ArgumentMismatch CLI11 throws here, "NAME: N required TYPE missing", comes when the
-    // command line ends before an option's arguments do; NAME is the name we registered.
-    const std::string what = error.what();
-    if (dynamic_cast<const CLI::ArgumentMismatch*>(&error)) {
-      const std::string name = what.substr(0, what.find(':'));
-      for (const OptionRow<Options>& row : rows)
-        if (name == row.name) throw Error(missing(row));
-    }
-    throw Error(what);
+    parse_bound_options(argc, argv, bound, take_leftovers);
+  } catch (const OptionFailure& failure) {
+    throw Error(failure.what());
   }
-  take_leftovers(app.remaining());
 }
 
 // The --help lines of the rows: "  NAME ARGUMENTS", padded to column, then the help. A left part
