@@ -11,6 +11,7 @@ option(RAYCAST_FUZZ "Build the libFuzzer targets (clang only); the tests are the
 option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RAYCAST_WERROR "Treat warnings as errors (the test command's builds)" OFF)
 option(RAYCAST_PRECOMPILE_HEADERS "Parse Eigen's and Catch's headers once a library, not once a file" ON)
+option(RAYCAST_UNITY_TESTS "Compile each folder of tests as one file (tests/support/test_target.cmake)" ON)
 
 # Each sanitizer build is a build folder of its own (scripts/test): their runtimes cannot share a
 # process, and a build with two of them would test neither the way its tests expect.
@@ -67,13 +68,19 @@ if(RAYCAST_FUZZ)
   target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Eigen's headers (and Catch's, in a test) take most of a file's compile time: with this, each
-# target parses them once, into a precompiled header of its own. The headers a file includes
+# Eigen's headers (and Catch's, in a test) take most of a file's compile time: with this, they
+# are parsed once, into a precompiled header that every library of src/ shares (raycast_core's),
+# or, given more headers (a test's), into one of the target's own. The headers a file includes
 # are still the ones it names; these come first in every file of the target.
 function(raycast_precompile_headers target)
-  if(RAYCAST_PRECOMPILE_HEADERS)
+  if(NOT RAYCAST_PRECOMPILE_HEADERS)
+    return()
+  endif()
+  if(ARGN OR target STREQUAL "raycast_core")
     target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <memory> <optional>
                                                 <string> <vector> ${ARGN})
+  else()
+    target_precompile_headers(${target} REUSE_FROM raycast_core)
   endif()
 endfunction()
 

@@ -20,7 +20,7 @@ using namespace raycast;
 
 namespace {
 
-const Vec3 kDown(0, 0, -1);
+const Vec3 kStraightDown(0, 0, -1);
 
 Vec3 inverse(const Vec3& d) { return Vec3(1 / d.x(), 1 / d.y(), 1 / d.z()); }
 
@@ -104,7 +104,7 @@ TEST_CASE("Packed primitives: slots hold the shapes in the order given, each kno
 TEST_CASE("Packed primitives: any range of slots, of any length from any slot, finds the nearest of its own shapes",
           "[accel][packed_primitives]") {
   Stack stack;
-  const Ray ray{Vec3(0, 0, 10), kDown};
+  const Ray ray{Vec3(0, 0, 10), kStraightDown};
   const Vec3 inverse_direction = inverse(ray.direction);
   for (const std::vector<std::uint32_t>& order :
        {identity_order(13), std::vector<std::uint32_t>{9, 4, 11, 0, 12, 2, 7, 1, 10, 3, 8, 5, 6}}) {
@@ -128,7 +128,7 @@ TEST_CASE("Packed primitives: resolve gives the full hit of the best shape, its 
           "[accel][packed_primitives]") {
   Stack stack;
   const PackedPrimitives packed(stack.shapes, identity_order(13));
-  const Ray ray{Vec3(0, 0, 10), kDown};
+  const Ray ray{Vec3(0, 0, 10), kStraightDown};
   const Vec3 inverse_direction = inverse(ray.direction);
   ClosestSoFar best(Interval{});
   packed.closest_in_range(&ray, &inverse_direction, 1, 0, 13, &best);
@@ -150,8 +150,8 @@ TEST_CASE("Packed primitives: a packet of rays gets each ray its own answer", "[
   Vec3 inverse_directions[PackedPrimitives::kMaxPacket];
   ClosestSoFar best[PackedPrimitives::kMaxPacket];
   for (int r = 0; r < PackedPrimitives::kMaxPacket; ++r) {
-    rays[r] = Ray{Vec3(r == 7 ? 1.5 : 3.0 * r, 0, 10), kDown};
-    inverse_directions[r] = inverse(kDown);
+    rays[r] = Ray{Vec3(r == 7 ? 1.5 : 3.0 * r, 0, 10), kStraightDown};
+    inverse_directions[r] = inverse(kStraightDown);
     best[r] = ClosestSoFar(Interval{});
   }
   packed.closest_in_range(rays, inverse_directions, PackedPrimitives::kMaxPacket, 0, std::uint32_t(shapes.size()),
@@ -180,8 +180,8 @@ TEST_CASE("Packed primitives: on a tie the earlier scene shape wins whatever its
       std::make_unique<Triangle>(mesh, mesh.add_face(Vec3(-1, -1, -2), Vec3(2, -1, -2), Vec3(-1, 2, -2), up, up, up)));
   shapes.push_back(
       std::make_unique<Triangle>(mesh, mesh.add_face(Vec3(-1, -1, -2), Vec3(2, -1, -2), Vec3(-1, 2, -2), up, up, up)));
-  const Ray ray{Vec3::Zero(), kDown};
-  const Vec3 inverse_direction = inverse(kDown);
+  const Ray ray{Vec3::Zero(), kStraightDown};
+  const Vec3 inverse_direction = inverse(kStraightDown);
   // The spheres in reverse scene order in the slots: the tie still goes to scene shape 1.
   const PackedPrimitives spheres(shapes, {0, 3, 2, 1});
   ClosestSoFar best(Interval{});

@@ -56,9 +56,9 @@ TraversalCounts kdbvh_reference(const KdBvh& kdbvh, const Ray& ray) {
   const Tree& tree = kdbvh.tree();
   TraversalCounts counts;
   RayMinimizer minimizer(ray, Interval{});
-  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  constexpr float kNoBound = std::numeric_limits<float>::infinity();
   ++counts.box_tests;
-  if (!(minimizer.minimumOnVolume(tree.getVolume(tree.getRootIndex())) < kInfinity)) return counts;
+  if (!(minimizer.minimumOnVolume(tree.getVolume(tree.getRootIndex())) < kNoBound)) return counts;
   float minimum = std::numeric_limits<float>::max();
   using Entry = std::pair<float, Tree::Index>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> todo;

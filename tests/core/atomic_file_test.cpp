@@ -24,12 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-ino_t inode_of(const fs::path& path) {
-  struct stat status;
-  REQUIRE(::stat(path.c_str(), &status) == 0);
-  return status.st_ino;
-}
-
 // Bytes of every value, NULs and newlines among them: what is written must not be read as text.
 std::string all_bytes(std::size_t size) {
   std::string bytes(size, '\0');

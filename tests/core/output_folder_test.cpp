@@ -44,12 +44,6 @@ void write_set(const fs::path& dir, const std::string& contents,
   folder.commit();
 }
 
-ino_t inode_of(const fs::path& path) {
-  struct stat status;
-  REQUIRE(::stat(path.c_str(), &status) == 0);
-  return status.st_ino;
-}
-
 // A set that a writer killed after publishing its journal left: its files under temporary
 // names of a lease nobody holds, and the journal. The first `renamed` renames already done.
 void leave_killed_switch(const fs::path& out, const std::string& contents, std::size_t renamed) {

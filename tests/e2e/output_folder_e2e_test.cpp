@@ -41,7 +41,7 @@ const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal
                                             "depth.pfm",   "normal.pfm", "cost.pfm",   "render.json"};
 
 // The names in folder, but for raycast's own hidden bookkeeping (its lock and set record).
-std::set<std::string> names_in(const fs::path& folder) {
+std::set<std::string> names_but_bookkeeping(const fs::path& folder) {
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
   names.erase(".raycast-lock");
@@ -57,7 +57,7 @@ std::set<std::string> with(std::set<std::string> names, const std::set<std::stri
 // Checks that out holds the files of one render (and the user's, others), all of the size
 // render.json states, and returns that width.
 int width_of_consistent_set(const fs::path& out, const std::set<std::string>& others = {}) {
-  REQUIRE(names_in(out) == with(kRenderFiles, others));
+  REQUIRE(names_but_bookkeeping(out) == with(kRenderFiles, others));
   const nlohmann::json record = nlohmann::json::parse(read_text(out / "render.json"));
   const int width = record.at("width"), height = record.at("height");
   for (const char* name : {"diffuse.png", "depth.png", "normal.png", "cost.png"}) {
@@ -129,7 +129,7 @@ TEST_CASE("raycast --write: on a full disk it exits 1 naming the file, and the o
   CHECK_THAT(err, Catch::Contains("disk/out/") && Catch::Contains(": cannot write: "));
   CHECK_THAT(err, Catch::Contains(how.rfind("tmpfs", 0) == 0 ? "No space left on device" : "File too large"));
   REQUIRE(width_of_consistent_set(scratch / "after" / "out") == 64);
-  REQUIRE(names_in(scratch / "after") == std::set<std::string>{"out"});  // nothing beside it
+  REQUIRE(names_but_bookkeeping(scratch / "after") == std::set<std::string>{"out"});  // nothing beside it
   fs::remove_all(scratch);
 }
 
@@ -180,7 +180,7 @@ TEST_CASE("raycast --write: killed at random moments, the folder holds one whole
   waitpid(spawn_raycast(write_args(320)), &status, 0);
   REQUIRE(width_of_consistent_set(out, users) == 320);
   REQUIRE(read_text(out / "notes.txt") == "mine");
-  REQUIRE(names_in(scratch) == std::set<std::string>{"out", "scene.scn"});
+  REQUIRE(names_but_bookkeeping(scratch) == std::set<std::string>{"out", "scene.scn"});
   CHECK(killed_midway > 0);
   fs::remove_all(scratch);
 }
@@ -207,7 +207,7 @@ TEST_CASE("raycast --write: files named like outputs, and a headless set's extra
       run_raycast("'" + scene + "' --quiet --size 32x24 --write '" + (scratch / "mine").string() + "'", scratch);
   CHECK(refused.status == 1);
   CHECK_THAT(refused.err, Catch::Contains("mine/depth.png: is not a file raycast wrote there"));
-  REQUIRE(names_in(scratch / "mine") == std::set<std::string>{"depth.png"});
+  REQUIRE(names_but_bookkeeping(scratch / "mine") == std::set<std::string>{"depth.png"});
   REQUIRE(read_text(scratch / "mine" / "depth.png") == "my drawing");
   fs::remove_all(scratch);
 }
@@ -321,7 +321,7 @@ TEST_CASE("raycast --write and --headless refuse the root, the home and the curr
       CHECK_THAT(read_text(scratch / "err"), Catch::Contains(": cannot be the output folder: " + reason));
     }
   fs::remove(scratch / "err");
-  CHECK(names_in(scratch) == std::set<std::string>{"home", "scene.scn"});
+  CHECK(names_but_bookkeeping(scratch) == std::set<std::string>{"home", "scene.scn"});
   CHECK(fs::is_empty(scratch / "home"));
   fs::remove_all(scratch);
 }

@@ -4,7 +4,9 @@
 #include <string>
 
 #include "scene/mesh_loader.h"
+#include "shape_test_support.h"
 #include "shapes/triangle.h"
+#include "test_values.h"
 
 namespace {
 
@@ -13,17 +15,10 @@ using raycast::LoadedMesh;
 using raycast::Ray;
 using raycast::Vec3;
 
-const std::string kData = RAYCAST_TEST_DATA_DIR;
-
 Box3 bounds_of(const LoadedMesh& mesh) {
   Box3 box;  // empty
   for (const auto& triangle : mesh.triangles) box.extend(triangle->bounds());
   return box;
-}
-
-void require_near(const Vec3& actual, const Vec3& expected, double tolerance = 1e-12) {
-  CAPTURE(actual.transpose(), expected.transpose());
-  REQUIRE((actual - expected).norm() < tolerance);
 }
 
 // The hit of the ray with the mesh nearest its origin.
@@ -42,7 +37,7 @@ std::optional<raycast::Hit> closest_hit(const LoadedMesh& mesh, const Ray& ray) 
 }  // namespace
 
 TEST_CASE("Mesh loader: an OBJ tetrahedron keeps its four faces and vertices", "[scene][mesh]") {
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
   REQUIRE(mesh.triangles.size() == 4);
   REQUIRE(mesh.degenerate_skipped == 0);
   const Box3 box = bounds_of(mesh);
@@ -53,7 +48,7 @@ TEST_CASE("Mesh loader: an OBJ tetrahedron keeps its four faces and vertices", "
 TEST_CASE("Mesh loader: the triangles of a mesh share one TriangleMesh and its vertices", "[scene][mesh]") {
   // The OBJ reader gives every face corner its own vertex (12); the generated smooth normals
   // are one per position, so the four corners of the tetrahedron are stored once each.
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
   REQUIRE(mesh.mesh);
   CHECK(mesh.mesh->positions.size() == 4);
   CHECK(mesh.mesh->normals.size() == 4);
@@ -73,7 +68,7 @@ TEST_CASE("Mesh loader: the triangles of a mesh share one TriangleMesh and its v
 }
 
 TEST_CASE("Mesh loader: a PLY cube's eight vertices are stored once for its twelve triangles", "[scene][mesh]") {
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/cube.ply", Eigen::Affine3d::Identity());
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/cube.ply", Eigen::Affine3d::Identity());
   REQUIRE(mesh.triangles.size() == 12);
   CHECK(mesh.mesh->positions.size() == 8);
 }
@@ -86,7 +81,7 @@ TEST_CASE("Mesh loader: world_from_file moves every vertex", "[scene][mesh]") {
   world_from_file.translate(Vec3(1, 2, 3));
   world_from_file.scale(2.0);
   world_from_file.rotate(Eigen::AngleAxisd(EIGEN_PI / 2, Vec3::UnitZ()).toRotationMatrix());
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", world_from_file);
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/tetrahedron.obj", world_from_file);
   REQUIRE(mesh.triangles.size() == 4);
   const Box3 box = bounds_of(mesh);
   require_near(box.min(), Vec3(-1, 2, 3));
@@ -95,7 +90,7 @@ TEST_CASE("Mesh loader: world_from_file moves every vertex", "[scene][mesh]") {
 
 TEST_CASE("Mesh loader: an ASCII PLY cube of six quads becomes twelve triangles", "[scene][mesh]") {
   const Eigen::Affine3d down(Eigen::Translation3d(0, 0, -5));
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/cube.ply", down);
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/cube.ply", down);
   REQUIRE(mesh.triangles.size() == 12);
   const Box3 box = bounds_of(mesh);
   require_near(box.min(), Vec3(0, 0, -5));
@@ -110,19 +105,19 @@ TEST_CASE("Mesh loader: a DirectX frame hierarchy applies each node's transform 
           "[scene][mesh]") {
   // frames.x: the triangle (0,0,0) (1,0,0) (0,1,0) scaled by 2 in the inner frame, moved by
   // (10,0,0) in the outer one: (10,0,0) (12,0,0) (10,2,0).
-  const LoadedMesh plain = raycast::load_mesh(kData + "/frames.x", Eigen::Affine3d::Identity());
+  const LoadedMesh plain = raycast::load_mesh(raycast::kTestData + "/frames.x", Eigen::Affine3d::Identity());
   REQUIRE(plain.triangles.size() == 1);
   require_near(bounds_of(plain).min(), Vec3(10, 0, 0));
   require_near(bounds_of(plain).max(), Vec3(12, 2, 0));
   // world_from_file acts after the nodes: scaling by 3 gives (30,0,0) .. (36,6,0); applying it
   // before the outer translation would give (10,0,0) .. (16,6,0) instead.
-  const LoadedMesh scaled = raycast::load_mesh(kData + "/frames.x", Eigen::Affine3d(Eigen::Scaling(3.0)));
+  const LoadedMesh scaled = raycast::load_mesh(raycast::kTestData + "/frames.x", Eigen::Affine3d(Eigen::Scaling(3.0)));
   require_near(bounds_of(scaled).min(), Vec3(30, 0, 0));
   require_near(bounds_of(scaled).max(), Vec3(36, 6, 0));
 }
 
 TEST_CASE("Mesh loader: a file without normals gets smooth unit normals", "[scene][mesh]") {
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/tetrahedron.obj", Eigen::Affine3d::Identity());
   // Near the origin the bottom face's normal is the origin's vertex normal: the mean of the
   // three faces meeting there, -X, -Y and -Z, i.e. -(1,1,1)/sqrt(3). A flat normal would be -Z.
   const auto corner = closest_hit(mesh, Ray{Vec3(1e-3, 1e-3, -1), Vec3(0, 0, 1)});
@@ -151,7 +146,7 @@ TEST_CASE("Mesh loader: file normals follow the inverse transpose of a non-unifo
   // (2,-1,0) x (0,0,1) = (-1,-2,0), so +-(1,2,0)/sqrt(5); the inverse transpose
   // diag(1/2,1,1) takes (1,1,0) to (1/2,1,0), the same direction.
   const Eigen::Affine3d stretch(Eigen::Scaling(2.0, 1.0, 1.0));
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/slanted_normals.obj", stretch);
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/slanted_normals.obj", stretch);
   REQUIRE(mesh.triangles.size() == 1);
   const Vec3 expected = Vec3(1, 2, 0).normalized();
   const Vec3 centroid = Vec3(2, -1, 1) / 3;
@@ -162,7 +157,7 @@ TEST_CASE("Mesh loader: file normals follow the inverse transpose of a non-unifo
 }
 
 TEST_CASE("Mesh loader: zero-area faces are skipped and counted, lines are not faces", "[scene][mesh]") {
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/degenerate_face.obj", Eigen::Affine3d::Identity());
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/degenerate_face.obj", Eigen::Affine3d::Identity());
   REQUIRE(mesh.triangles.size() == 1);
   REQUIRE(mesh.degenerate_skipped == 1);
   require_near(bounds_of(mesh).max(), Vec3(1, 1, 0));
@@ -172,19 +167,19 @@ TEST_CASE("Mesh loader: a transform that flattens the mesh makes every face dege
   const Eigen::Affine3d flatten(Eigen::Scaling(1.0, 1.0, 0.0));
   // Projected onto z = 0 the bottom and slanted faces keep their area; the two side faces,
   // x = 0 and y = 0, collapse onto lines.
-  const LoadedMesh mesh = raycast::load_mesh(kData + "/tetrahedron.obj", flatten);
+  const LoadedMesh mesh = raycast::load_mesh(raycast::kTestData + "/tetrahedron.obj", flatten);
   REQUIRE(mesh.triangles.size() == 2);
   REQUIRE(mesh.degenerate_skipped == 2);
 }
 
 TEST_CASE("Mesh loader: missing, unreadable and non-mesh files are MeshErrors", "[scene][mesh]") {
   const Eigen::Affine3d identity = Eigen::Affine3d::Identity();
-  REQUIRE_THROWS_WITH(raycast::load_mesh(kData + "/no_such_mesh.obj", identity),
+  REQUIRE_THROWS_WITH(raycast::load_mesh(raycast::kTestData + "/no_such_mesh.obj", identity),
                       Catch::Contains("no_such_mesh.obj") && Catch::Contains("no such file"));
-  REQUIRE_THROWS_WITH(raycast::load_mesh(kData, identity), Catch::Contains("not a regular file"));
-  REQUIRE_THROWS_AS(raycast::load_mesh(kData + "/not_a_mesh.obj", identity), raycast::MeshError);
-  REQUIRE_THROWS_WITH(raycast::load_mesh(kData + "/lines_only.obj", identity),
+  REQUIRE_THROWS_WITH(raycast::load_mesh(raycast::kTestData, identity), Catch::Contains("not a regular file"));
+  REQUIRE_THROWS_AS(raycast::load_mesh(raycast::kTestData + "/not_a_mesh.obj", identity), raycast::MeshError);
+  REQUIRE_THROWS_WITH(raycast::load_mesh(raycast::kTestData + "/lines_only.obj", identity),
                       Catch::Contains("lines_only.obj") && Catch::Contains("no triangles"));
-  REQUIRE_THROWS_AS(raycast::load_mesh(kData + "/tetra_scene.scn", identity), raycast::MeshError);
+  REQUIRE_THROWS_AS(raycast::load_mesh(raycast::kTestData + "/tetra_scene.scn", identity), raycast::MeshError);
   REQUIRE_THROWS_AS(raycast::load_mesh("/dev/null", identity), raycast::MeshError);
 }

@@ -8,6 +8,8 @@
 
 #include "scene/line_reader.h"
 #include "scene/scene_file.h"
+#include "shape_test_support.h"
+#include "test_values.h"
 
 namespace {
 
@@ -21,8 +23,6 @@ using raycast::Scene;
 using raycast::SceneError;
 using raycast::Vec3;
 using raycast::Vec3f;
-
-const std::string kData = RAYCAST_TEST_DATA_DIR;
 
 // A fresh folder under the system's temporary directory, removed with everything in it.
 class TempFolder {
@@ -70,11 +70,6 @@ struct SceneText {
 };
 
 Scene load_text(const std::string& text) { return SceneText(text).load(); }
-
-void require_near(const Vec3& actual, const Vec3& expected) {
-  CAPTURE(actual.transpose(), expected.transpose());
-  REQUIRE((actual - expected).norm() < 1e-12);
-}
 
 void require_box(const Box3& box, const Vec3& min, const Vec3& max) {
   require_near(box.min(), min);
@@ -376,7 +371,7 @@ TEST_CASE("Scene file: a camera or mesh quaternion of unusable size is an error 
     REQUIRE_THROWS_WITH(camera.load(),
                         StartsWith(camera.path + ":2: camera: expected an orientation whose quaternion"));
     CHECK(camera.warnings.empty());
-    SceneText mesh(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 1 " + q + "\n");
+    SceneText mesh(kCamera + "mesh " + raycast::kTestData + "/tetrahedron.obj 0 0 0 1 " + q + "\n");
     REQUIRE_THROWS_WITH(mesh.load(), StartsWith(mesh.path + ":2: mesh: expected an orientation whose quaternion"));
   }
 }
@@ -392,7 +387,7 @@ TEST_CASE("Scene file: a mesh given as the scene is refused at once, with the sc
                           "file; to draw it, name it in a scene file after a camera line, as in: mesh \"" +
                           bunny + "\" 0 0 0 1");
   CHECK(warnings.empty());
-  const std::string obj = kData + "/tetrahedron.obj";
+  const std::string obj = raycast::kTestData + "/tetrahedron.obj";
   REQUIRE_THROWS_WITH(raycast::load_scene(obj, warnings),
                       StartsWith(obj + ": this looks like a mesh file, not a scene: 8 of its first 8 command lines "
                                        "are OBJ statements") &&
@@ -431,7 +426,7 @@ TEST_CASE("Scene file: a binary file, or one whose lines mostly start with no wo
 TEST_CASE("Scene file: every scene of the repository still loads", "[scene][scene_file][not_a_scene]") {
   const std::string root = RAYCAST_SOURCE_DIR;
   for (const std::string& path :
-       {root + "/scenes/testscene.scn", root + "/scenes/bunny_closeup.scn", kData + "/tetra_scene.scn"}) {
+       {root + "/scenes/testscene.scn", root + "/scenes/bunny_closeup.scn", raycast::kTestData + "/tetra_scene.scn"}) {
     CAPTURE(path);
     std::vector<std::string> warnings;
     CHECK_NOTHROW(raycast::load_scene(path, warnings));
@@ -440,12 +435,12 @@ TEST_CASE("Scene file: every scene of the repository still loads", "[scene][scen
 
 TEST_CASE("Scene file: a scene file that cannot be opened is an error", "[scene][scene_file]") {
   std::vector<std::string> warnings;
-  const std::string missing = kData + "/no_such_scene.scn";
+  const std::string missing = raycast::kTestData + "/no_such_scene.scn";
   // No line to name: the file, and the system's reason.
   REQUIRE_THROWS_WITH(raycast::load_scene(missing, warnings),
                       Equals(missing + ": cannot open the scene file: No such file or directory"));
-  REQUIRE_THROWS_WITH(raycast::load_scene(kData, warnings),
-                      Equals(kData + ": cannot open the scene file: not a regular file"));
+  REQUIRE_THROWS_WITH(raycast::load_scene(raycast::kTestData, warnings),
+                      Equals(raycast::kTestData + ": cannot open the scene file: not a regular file"));
 }
 
 // ---- meshes --------------------------------------------------------------------------------------
@@ -456,7 +451,7 @@ TEST_CASE("Scene file: mesh adds every triangle placed by Translate(T) Scale(S) 
   // vertices (0,0,0) (1,0,0) (0,1,0) (0,0,1) go to (0,0,0) (0,1,0) (-1,0,0) (0,0,1), scaled
   // by 2 and moved by (1,2,3): (1,2,3) (1,4,3) (-1,2,3) (1,2,5).
   std::vector<std::string> warnings;
-  const Scene scene = raycast::load_scene(kData + "/tetra_scene.scn", warnings);
+  const Scene scene = raycast::load_scene(raycast::kTestData + "/tetra_scene.scn", warnings);
   REQUIRE(warnings.empty());
   REQUIRE(scene.triangle_count == 4);
   REQUIRE(scene.shapes.size() == 4);
@@ -495,7 +490,7 @@ TEST_CASE("Scene file: mesh_files lists the file each mesh command read, in file
       "mesh beside.obj 0 0 0 1\n"
       "mesh here.obj 0 0 0 1\n"
       "mesh " +
-      kData +
+      raycast::kTestData +
       "/tetrahedron.obj 0 0 0 1\n"
       "sphere 0 0 0 1\n"
       "mesh beside.obj 1 0 0 1\n";
@@ -508,7 +503,7 @@ TEST_CASE("Scene file: mesh_files lists the file each mesh command read, in file
   const Scene scene = raycast::load_scene(scene_path, warnings);
   REQUIRE(scene.meshes.size() == 4);
   CHECK_THAT(scene.mesh_files,
-             Equals(std::vector<std::string>{beside, "here.obj", kData + "/tetrahedron.obj", beside}));
+             Equals(std::vector<std::string>{beside, "here.obj", raycast::kTestData + "/tetrahedron.obj", beside}));
   CHECK(load_text(kCamera + "sphere 0 0 0 1\n").mesh_files.empty());
 }
 
@@ -564,14 +559,14 @@ TEST_CASE("Scene file: a mesh command naming a file that is not a mesh is an err
           "[scene][scene_file][mesh]") {
   SceneText itself(kCamera + kBrdf + "mesh scene.scn 0 0 0 1\n");
   REQUIRE_THROWS_WITH(itself.load(), StartsWith(itself.path + ":3: mesh: ") && Contains("scene.scn"));
-  SceneText prose(kCamera + "mesh " + kData + "/not_a_mesh.obj 0 0 0 1\n");
+  SceneText prose(kCamera + "mesh " + raycast::kTestData + "/not_a_mesh.obj 0 0 0 1\n");
   REQUIRE_THROWS_WITH(prose.load(), StartsWith(prose.path + ":2: mesh: ") && Contains("not_a_mesh.obj"));
-  SceneText folder(kCamera + "mesh " + kData + " 0 0 0 1\n");
+  SceneText folder(kCamera + "mesh " + raycast::kTestData + " 0 0 0 1\n");
   REQUIRE_THROWS_WITH(folder.load(), StartsWith(folder.path + ":2: mesh: ") && Contains("not a regular file"));
 }
 
 TEST_CASE("Scene file: zero-area mesh triangles join the degenerate shapes warning", "[scene][scene_file][mesh]") {
-  SceneText file(kCamera + kBrdf + "mesh " + kData + "/degenerate_face.obj 0 0 0 1\nsphere 0 0 0 0\n");
+  SceneText file(kCamera + kBrdf + "mesh " + raycast::kTestData + "/degenerate_face.obj 0 0 0 1\nsphere 0 0 0 0\n");
   const Scene scene = file.load();
   REQUIRE(scene.triangle_count == 1);
   REQUIRE(file.warnings.size() == 1);
@@ -620,7 +615,8 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
       CHECK_NOTHROW(loads("screen " + token + " 10\n" + kCamera));
       CHECK_NOTHROW(loads("camera 0 0 0 1 a " + token + " 1 " + token + " 0\n"));
       CHECK_NOTHROW(loads(kCamera + "brdf " + token + " 0 0 0 0 0 " + token + " 1 1 1 " + token + "\n"));
-      CHECK_NOTHROW(loads(kCamera + "mesh " + kData + "/tetrahedron.obj 0 0 0 " + token + " q " + token + " 0 0 0\n"));
+      CHECK_NOTHROW(loads(kCamera + "mesh " + raycast::kTestData + "/tetrahedron.obj 0 0 0 " + token + " q " + token +
+                          " 0 0 0\n"));
     }
   }
   SECTION("a mesh command pointing at non-meshes") {
@@ -655,8 +651,8 @@ TEST_CASE("Scene file: no content makes the reader crash: it loads or throws Sce
                                            "2.9b",
                                            "abc",
                                            "16385",
-                                           kData + "/tetrahedron.obj",
-                                           kData + "/not_a_mesh.obj",
+                                           raycast::kTestData + "/tetrahedron.obj",
+                                           raycast::kTestData + "/not_a_mesh.obj",
                                            "scene.scn",
                                            "\xff\xfe",
                                            ""};

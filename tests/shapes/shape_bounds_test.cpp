@@ -17,12 +17,12 @@
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
+#include "test_values.h"
 
 namespace raycast {
 namespace {
 
 constexpr int kSamples = 2000;
-constexpr double kPi = 3.14159265358979323846;
 
 // A shape together with its analytic surface: a sampler and a distance-like test.
 struct SurfaceCase {

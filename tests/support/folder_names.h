@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -26,6 +27,13 @@ inline std::set<std::string> visible_names_in(const std::filesystem::path& folde
     if (name.front() != '.') names.insert(name);
   }
   return names;
+}
+
+// The folder's or file's inode: which one it is, whatever its name.
+inline ino_t inode_of(const std::filesystem::path& path) {
+  struct stat status;
+  REQUIRE(::stat(path.c_str(), &status) == 0);
+  return status.st_ino;
 }
 
 // An open folder, closed at the end of the test.

@@ -23,6 +23,7 @@
 #include "scene/scene_file.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
+#include "test_values.h"
 #include "viewer/viewer.h"
 
 namespace raycast {
@@ -30,8 +31,6 @@ namespace session_support {
 namespace fs = std::filesystem;
 
 constexpr auto kTickStep = std::chrono::milliseconds(2);  // of the stepped clock, per tick
-// Real time a job may take before a test gives up on it (a loaded sanitizer build is slow).
-constexpr auto kJobDeadline = std::chrono::seconds(300);
 
 inline std::string file_text(const fs::path& path) {
   std::ifstream in(path);

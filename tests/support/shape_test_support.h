@@ -15,6 +15,12 @@ inline void check_vec(const Vec3& actual, const Vec3& expected) {
   for (int i = 0; i < 3; ++i) CHECK(actual[i] == exactly(expected[i]));
 }
 
+// Stops the test unless actual is within tolerance of expected (their distance).
+inline void require_near(const Vec3& actual, const Vec3& expected, double tolerance = 1e-12) {
+  CAPTURE(actual.transpose(), expected.transpose());
+  REQUIRE((actual - expected).norm() < tolerance);
+}
+
 // A mesh of one face over three vertices of its own: a test's triangle that shares nothing is
 // Triangle(mesh, 0) over it, with the mesh kept alive beside it.
 inline TriangleMesh one_face_mesh(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal_a,

@@ -5,6 +5,7 @@
 # built here.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
+include(../support/test_target.cmake)
 
 # A target_clones function (the SIMD paths of src/accel) is picked by a resolver that runs while
 # the program is being loaded, before the TSan runtime has started, and GCC puts TSan's
@@ -38,7 +39,5 @@ target_include_directories(raycast_tsan_tests PRIVATE ../support)
 # RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
-set_source_files_properties(../support/test_main.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-raycast_precompile_headers(raycast_tsan_tests <catch2/catch.hpp>)
-set_source_files_properties(../support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+raycast_test_target(raycast_tsan_tests)
 catch_discover_tests(raycast_tsan_tests EXTRA_ARGS --warn NoTests)

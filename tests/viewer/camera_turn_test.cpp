@@ -3,13 +3,12 @@
 
 #include <cmath>
 
+#include "test_values.h"
 #include "viewer/camera_turn.h"
 
 using namespace raycast;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const Quat kLookAlongY(Eigen::AngleAxisd(kPi / 2, Vec3::UnitX()));
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "test_values.h"
 #include "viewer/key_table.h"
 
 using namespace raycast;
@@ -17,7 +18,6 @@ namespace {
 constexpr unsigned char kBackspace = 8;
 constexpr unsigned char kTab = 9;
 constexpr unsigned char kEsc = 27;
-constexpr double kPi = 3.14159265358979323846;
 
 // The `x 90` orientation of a scene file: a quarter turn about x, so the camera looks along
 // +y (forward = -(q z) = -(0, -1, 0)), its right is +x (q x = x) and its up is +z (q y = z).

@@ -13,6 +13,7 @@
 #include "session_support.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
+#include "test_values.h"
 #include "viewer/scene_job.h"
 
 using namespace raycast;
@@ -20,8 +21,6 @@ using namespace raycast::session_support;
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kWaitS = 300;  // a loaded sanitizer build may take long; a working job ends far sooner
 
 // Rays through a 9 x 7 grid of kSmallScene's view: what a structure must answer as the linear list does.
 void check_answers_like_linear_list(const Scene& scene, const Accelerator& structure) {
@@ -59,7 +58,7 @@ TEST_CASE("Scene job: a build hands over the kind asked for, answering as the li
   const Scene scene = load_text("scene_job_build", kSmallScene);
   SceneJob job;
   job.start_build(scene.shapes, AccelKind::kBvh);
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   CHECK_FALSE(job.idle());  // ended, but its result waits to be taken
   std::optional<PreparedScene> prepared = job.take_finished();
   REQUIRE(prepared);
@@ -75,7 +74,7 @@ TEST_CASE("Scene job: a build hands over the kind asked for, answering as the li
   CHECK_FALSE(job.take_finished());  // once
 
   job.start_build(scene.shapes, AccelKind::kKdBvh);  // the next job, once idle
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   prepared = job.take_finished();
   REQUIRE(prepared);
   CHECK(prepared->kind == AccelKind::kKdBvh);
@@ -98,7 +97,7 @@ TEST_CASE("Scene job: while a reload runs it says so and what it builds, and han
   CHECK_FALSE(job.take_finished());
 
   gate.allow_one();
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   CHECK_FALSE(job.reloading());
   CHECK_FALSE(job.building());
   std::optional<PreparedScene> prepared = job.take_finished();
@@ -122,7 +121,7 @@ TEST_CASE("Scene job: a reload of a broken file hands over its FILE:LINE error a
   std::ofstream(path) << "camera 0 0 10 0.5\nsphere 1 2\n";
   SceneJob job;
   job.start_reload(path.string(), AccelKind::kBvh, load_scene);
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   const std::optional<PreparedScene> prepared = job.take_finished();
   REQUIRE(prepared);
   CHECK(prepared->reload);
@@ -137,7 +136,7 @@ TEST_CASE("Scene job: any other exception on its thread becomes the job's error,
   job.start_reload("anything.scn", AccelKind::kKdBvh, [](const std::string&, std::vector<std::string>&) -> Scene {
     throw std::runtime_error("the disk went away");
   });
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   const std::optional<PreparedScene> prepared = job.take_finished();
   REQUIRE(prepared);
   CHECK(prepared->error == "the disk went away");

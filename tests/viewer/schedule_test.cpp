@@ -9,7 +9,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const Clock::time_point kStart{};  // the stepped clock's zero
+const Clock::time_point kScheduleStart{};  // the stepped clock's zero
 
 // A schedule brought into stage by the events the viewer would send.
 Schedule in_stage(Stage stage) {
@@ -22,13 +22,13 @@ Schedule in_stage(Stage stage) {
       schedule.pass_started(1);
       schedule.pass_ended(1, false);
       break;
-    case Stage::kSettling: schedule.resized(kStart); break;
+    case Stage::kSettling: schedule.resized(kScheduleStart); break;
     case Stage::kPreviewing:
-      schedule.camera_moved(/*fast=*/false, kStart);
+      schedule.camera_moved(/*fast=*/false, kScheduleStart);
       schedule.pass_started(kPreviewStep);
       break;
     case Stage::kPreviewed:
-      schedule.camera_moved(false, kStart);
+      schedule.camera_moved(false, kScheduleStart);
       schedule.pass_started(kPreviewStep);
       schedule.pass_ended(kPreviewStep, false);
       break;
@@ -88,35 +88,35 @@ TEST_CASE("Schedule: a build that ends after the wanted pass changed leaves the 
 
 TEST_CASE("Schedule: a slow camera moves in previews, refined once it has rested kMoveSettle", "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kResting);
-  schedule.camera_moved(/*fast=*/false, kStart);
+  schedule.camera_moved(/*fast=*/false, kScheduleStart);
   CHECK(schedule.stage() == Stage::kPassWanted);
   CHECK(schedule.wanted_step() == kPreviewStep);
   schedule.pass_started(kPreviewStep);
   CHECK(schedule.stage() == Stage::kPreviewing);
-  schedule.tick(kStart + kMoveSettle - 1ms, false);
+  schedule.tick(kScheduleStart + kMoveSettle - 1ms, false);
   CHECK(schedule.stage() == Stage::kPreviewing);
   schedule.pass_ended(kPreviewStep, false);
   CHECK(schedule.stage() == Stage::kPreviewed);
-  schedule.tick(kStart + kMoveSettle, /*dragging=*/true);  // a button still down: not at rest
+  schedule.tick(kScheduleStart + kMoveSettle, /*dragging=*/true);  // a button still down: not at rest
   CHECK(schedule.stage() == Stage::kPreviewed);
-  schedule.tick(kStart + kMoveSettle, false);
+  schedule.tick(kScheduleStart + kMoveSettle, false);
   CHECK(schedule.stage() == Stage::kPassWanted);
   CHECK(schedule.wanted_step() == 1);
 }
 
 TEST_CASE("Schedule: a preview still running when the camera rests gives way to the full pass", "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kPreviewing);
-  schedule.tick(kStart + kMoveSettle, false);
+  schedule.tick(kScheduleStart + kMoveSettle, false);
   CHECK(schedule.stage() == Stage::kPassWanted);
   CHECK(schedule.wanted_step() == 1);
 }
 
 TEST_CASE("Schedule: a button pressed or released restarts the rest before refining", "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kPreviewed);
-  schedule.mouse_pressed_or_released(kStart + 150ms);
-  schedule.tick(kStart + kMoveSettle, false);
+  schedule.mouse_pressed_or_released(kScheduleStart + 150ms);
+  schedule.tick(kScheduleStart + kMoveSettle, false);
   CHECK(schedule.stage() == Stage::kPreviewed);
-  schedule.tick(kStart + 150ms + kMoveSettle, false);
+  schedule.tick(kScheduleStart + 150ms + kMoveSettle, false);
   CHECK(schedule.stage() == Stage::kPassWanted);
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("Schedule: a fast camera renders full passes, and a move replaces any 
                      Stage::kPreviewed}) {
     INFO(stage_name(from));
     Schedule schedule = in_stage(from);
-    schedule.camera_moved(/*fast=*/true, kStart);
+    schedule.camera_moved(/*fast=*/true, kScheduleStart);
     CHECK(schedule.stage() == Stage::kPassWanted);
     CHECK(schedule.wanted_step() == 1);
   }
@@ -136,15 +136,15 @@ TEST_CASE("Schedule: a resize waits until the size has been still for kResizeSet
                      Stage::kPreviewed, Stage::kSettling}) {
     INFO(stage_name(from));
     Schedule schedule = in_stage(from);
-    schedule.resized(kStart + 100ms);
+    schedule.resized(kScheduleStart + 100ms);
     CHECK(schedule.stage() == Stage::kSettling);
     CHECK_FALSE(schedule.pass_due());
     schedule.want_pass(1);  // a key meanwhile: the settled size's pass will be full anyway
-    schedule.camera_moved(false, kStart + 150ms);
+    schedule.camera_moved(false, kScheduleStart + 150ms);
     CHECK(schedule.stage() == Stage::kSettling);
-    schedule.tick(kStart + 100ms + kResizeSettle - 1ms, false);
+    schedule.tick(kScheduleStart + 100ms + kResizeSettle - 1ms, false);
     CHECK(schedule.stage() == Stage::kSettling);
-    schedule.tick(kStart + 100ms + kResizeSettle, false);
+    schedule.tick(kScheduleStart + 100ms + kResizeSettle, false);
     CHECK(schedule.stage() == Stage::kPassWanted);
     CHECK(schedule.wanted_step() == 1);
   }
@@ -152,7 +152,7 @@ TEST_CASE("Schedule: a resize waits until the size has been still for kResizeSet
 
 TEST_CASE("Schedule: a resize during the timing renders the new size after it", "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kTiming);
-  schedule.resized(kStart);
+  schedule.resized(kScheduleStart);
   CHECK(schedule.stage() == Stage::kTimingThenPass);
   schedule.timing_ended();
   CHECK(schedule.stage() == Stage::kPassWanted);
@@ -175,7 +175,7 @@ TEST_CASE("Schedule: the timing rests after it if it started at rest, else rende
 TEST_CASE("Schedule: a pass wanted during the timing cancels it, and its late end changes nothing",
           "[viewer][schedule]") {
   Schedule schedule = in_stage(Stage::kTiming);
-  schedule.camera_moved(true, kStart);
+  schedule.camera_moved(true, kScheduleStart);
   CHECK(schedule.stage() == Stage::kPassWanted);
   schedule.pass_started(1);
   schedule.timing_ended();  // the cancelled timing stops a little later
@@ -201,12 +201,12 @@ TEST_CASE("Schedule: quitting is final", "[viewer][schedule]") {
     Schedule schedule = in_stage(from);
     schedule.quit();
     schedule.want_pass(1);
-    schedule.camera_moved(true, kStart);
-    schedule.resized(kStart);
+    schedule.camera_moved(true, kScheduleStart);
+    schedule.resized(kScheduleStart);
     schedule.timing_started();
     schedule.cancelled();
     schedule.scene_replaced();
-    schedule.tick(kStart + 1h, false);
+    schedule.tick(kScheduleStart + 1h, false);
     CHECK_FALSE(schedule.write_requested(true));
     CHECK_FALSE(schedule.reload_requested(false));
     CHECK(schedule.stage() == Stage::kQuitting);

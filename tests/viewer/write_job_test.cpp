@@ -12,6 +12,7 @@
 #include "folder_names.h"
 #include "session_support.h"
 #include "temp_dir.h"
+#include "test_values.h"
 #include "viewer/write_job.h"
 
 using namespace raycast;
@@ -19,8 +20,6 @@ using namespace raycast::session_support;
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kWaitS = 300;  // a loaded sanitizer build may be slow; a write of a few pixels ends far sooner
 
 // A w x h frame whose every pixel hit, at depth 1 + its index.
 Frame counted_frame(int w, int h, bool with_cost = false) {
@@ -45,7 +44,7 @@ RenderRecord record_of(AccelKind accel) {
 }
 
 WriteResult written(WriteJob& job) {
-  REQUIRE(job.wait_for(kWaitS));
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
   std::optional<WriteResult> result = job.take_finished();
   REQUIRE(result);
   return *result;
