@@ -132,10 +132,10 @@ catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
 # and the lease name's pattern instantiate, when the sanitizers are on: a false positive in
 # system headers, not in our code. In a unity build the warning belongs to the folder's file.
 if(RAYCAST_UNITY_TESTS)
-  target_compile_options(raycast_tests PRIVATE -Wno-maybe-uninitialized)
+  target_compile_options(raycast_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 else()
   set_source_files_properties(e2e/interrupt_e2e_test.cpp core/writer_lease_test.cpp
-                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+                              PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 # CMake refuses two sanitizers in one build folder, before it looks for any package.

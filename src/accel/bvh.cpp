@@ -6,6 +6,7 @@
 
 #include "accel/bvh_build.h"
 #include "accel/packed_primitives_loop.h"
+#include "accel/simd_clones.h"
 
 namespace raycast {
 namespace {
@@ -172,12 +173,11 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
     if (root.count[lane] != WideNode::kEmpty) root_box_.extend(lane_box(root, lane));
 }
 
-__attribute__((target_clones("avx2", "default"))) void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
+RAYCAST_SIMD_CLONES void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
   traverse<false>(nodes_, root_box_, primitives_, ray, best, nullptr);
 }
 
-__attribute__((target_clones("avx2", "default"))) void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best,
-                                                                                 TraversalCounts& counts) const {
+RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const {
   traverse<true>(nodes_, root_box_, primitives_, ray, best, &counts);
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "accel/packed_primitives_loop.h"
+#include "accel/simd_clones.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
@@ -90,9 +91,9 @@ void PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
 
 // Built twice, for AVX2 and for plain x86-64, and chosen when the program starts: the same
 // lane arithmetic either way, so the same answers.
-__attribute__((target_clones("avx2", "default"))) void PackedPrimitives::closest_in_range(
-    const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first, std::uint32_t count,
-    ClosestSoFar* best) const {
+RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, const Vec3* inverse_directions,
+                                                            int ray_count, std::uint32_t first, std::uint32_t count,
+                                                            ClosestSoFar* best) const {
   closest_in_range_inline(rays, inverse_directions, ray_count, first, count, best);
 }
 

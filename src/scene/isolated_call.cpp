@@ -1,4 +1,5 @@
 #include "scene/isolated_call.h"
+#include "core/sanitizers.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -57,7 +58,7 @@ bool write_all(int fd, const char* data, std::size_t size) {
   // reload), the child must not read on alone.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(kExitWriteFailed);  // it went before the line above
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(RAYCAST_UNDER_ASAN)
   // The limit counts what the child inherited too, so it is set above what is mapped already.
   // (Not under AddressSanitizer, whose shadow memory needs an unlimited address space; the time
   // limit still holds there.)

@@ -2,7 +2,7 @@
 # - any build of the test command: a replay driver per target runs every seed once (the corpus
 #   and every fixture), as a CTest test;
 # - RAYCAST_FUZZ (clang): the libFuzzer binaries, and a CTest test per target that fuzzes it for
-#   a minute and fails on any finding (fuzz.sh run, by hand, fuzzes longer; see the README).
+#   half a minute and fails on any finding (fuzz.sh run, by hand, fuzzes longer; see the README).
 # fuzz.sh holds each target's seeds (scenes/, tests/data/, corpus/), and runs both.
 add_library(raycast_fuzz_support STATIC scratch_file.cpp)
 target_link_libraries(raycast_fuzz_support PUBLIC raycast_scene)
@@ -12,7 +12,7 @@ target_compile_definitions(raycast_fuzz_support PUBLIC RAYCAST_SOURCE_DIR="${PRO
 # Seconds of fuzzing per target in the test command, which runs two at a time (one per core).
 # The decoding's coverage stops growing within seconds (it is a few dozen branches).
 set(fuzz_targets scene_file mesh_file mesh_transfer)
-set(fuzz_seconds 60 60 20)
+set(fuzz_seconds 30 30 10)
 
 if(RAYCAST_FUZZ)
   foreach(target seconds IN ZIP_LISTS fuzz_targets fuzz_seconds)

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/sanitizers.h"
 #include "scene/isolated_call.h"
 
 using namespace raycast;
@@ -66,7 +67,7 @@ TEST_CASE("Isolated call: a child that never finishes is stopped at the time lim
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
 }
 
-#if !defined(__SANITIZE_ADDRESS__)  // AddressSanitizer needs an unlimited address space: no limit there
+#if !defined(RAYCAST_UNDER_ASAN)  // AddressSanitizer needs an unlimited address space: no limit there
 TEST_CASE("Isolated call: the child cannot allocate beyond its memory limit", "[isolation]") {
   IsolationLimits limits;
   limits.address_space_bytes = std::uint64_t(256) << 20;

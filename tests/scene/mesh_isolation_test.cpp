@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "core/sanitizers.h"
 #include "scene/scene_file.h"
 
 using namespace raycast;
@@ -52,7 +53,7 @@ TEST_CASE("Broken meshes: each is a clear error at its scene line within seconds
     {"segv-in-reader.ply", "the PLY header has no end_header line"},
     {"triangulate-assert.ply", "the reader (Assimp) failed: it aborted"},
     {"triangulate-assert.x", "the reader (Assimp) failed: it aborted"},
-#if !defined(__SANITIZE_ADDRESS__)  // under ASan the child has no address-space limit
+#if !defined(RAYCAST_UNDER_ASAN)  // under ASan the child has no address-space limit
     {"huge-allocation.x", "the reader (Assimp) failed: it needs more memory than the"},
 #endif
   };

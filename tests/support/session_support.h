@@ -137,8 +137,8 @@ struct SmallViewer {
   Clock::time_point now{};
 };
 
-// The grid of spheres (many_spheres_scene) with the linear list, 64 x 256: a full pass, some
-// 4e7 sphere tests, is far over kFullFrameBudgetMs and lasts long enough to be running still
+// The grid of spheres (many_spheres_scene) with the linear list, 64 x kSlowFrameHeight: a full
+// pass is far over kFullFrameBudgetMs and lasts long enough to be running still
 // when the next key comes. Another accelerator may be given to start with.
 struct SlowViewer {
   explicit SlowViewer(const std::string& name, AccelKind accel = AccelKind::kLinear)
@@ -150,7 +150,7 @@ struct SlowViewer {
   ViewerSettings settings(AccelKind accel) const {
     ViewerSettings settings = small_settings(folder.path / "out");
     settings.width = 64;
-    settings.height = 256;
+    settings.height = kSlowFrameHeight;
     settings.accel = accel;
     return settings;
   }

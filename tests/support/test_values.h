@@ -14,6 +14,18 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr auto kJobDeadline = std::chrono::seconds(300);
 constexpr double kJobDeadlineSeconds = std::chrono::duration<double>(kJobDeadline).count();
 
+// A sanitizer build runs the code under test many times slower (ASan+UBSan some 10 to 20 times,
+// TSan more): a test whose work is heavy only so that it is slow takes a smaller size there.
+#ifdef RAYCAST_SANITIZE
+constexpr bool kSanitizerBuild = true;
+#else
+constexpr bool kSanitizerBuild = false;
+#endif
+
+// The rows of a slow frame, 64 wide, of many_spheres_scene with the linear list: some 4e7 sphere
+// tests, or a quarter of them under a sanitizer, which still takes far longer than 16 ms.
+constexpr int kSlowFrameHeight = kSanitizerBuild ? 64 : 256;
+
 // tests/data: meshes and scenes the tests read.
 inline const std::string kTestData = RAYCAST_TEST_DATA_DIR;
 

@@ -14,7 +14,7 @@ include(../support/test_target.cmake)
 # stacks of a report. Found by their text, so that a new file with clones is not missed.
 file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
 foreach(source IN LISTS sources)
-  file(STRINGS ${source} clones REGEX "target_clones")
+  file(STRINGS ${source} clones REGEX "target_clones|RAYCAST_SIMD_CLONES")
   if(clones)
     set_source_files_properties(${source} DIRECTORY ${PROJECT_SOURCE_DIR}/src
                                 PROPERTIES COMPILE_OPTIONS --param=tsan-instrument-func-entry-exit=0)

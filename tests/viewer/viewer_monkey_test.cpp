@@ -25,6 +25,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include "core/sanitizers.h"
 #include "render/renderer.h"
 #include "scene/scene_file.h"
 #include "temp_dir.h"
@@ -32,7 +33,7 @@
 #include "viewer/key_table.h"
 #include "viewer/viewer.h"
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(RAYCAST_UNDER_ASAN) || defined(RAYCAST_UNDER_TSAN)
 // The sanitizers' allocator replaces malloc's, and says what it holds here (declared as in
 // clang's sanitizer/allocator_interface.h, which GCC does not install).
 extern "C" std::size_t __sanitizer_get_current_allocated_bytes();

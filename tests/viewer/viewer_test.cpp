@@ -712,8 +712,8 @@ TEST_CASE("Viewer: a timing cancelled after some passes prints their table and s
   const RemovedAtEnd removed{dir};
   std::ofstream(dir / "many.scn") << many_spheres_scene();
   ViewerSettings settings = small_settings(dir / "out");
-  settings.width = 64;  // a linear-list pass of some 4e7 sphere tests; the trees' take moments
-  settings.height = 256;
+  settings.width = 64;  // a slow linear-list pass; the trees' take moments
+  settings.height = kSlowFrameHeight;
   Viewer v(load_file(dir / "many.scn"), settings);
   Clock::time_point now{};
   tick_until_idle(v, now);
