@@ -12,6 +12,7 @@
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
+#include "test_values.h"
 
 using namespace raycast;
 
@@ -183,8 +184,9 @@ TEST_CASE("Accelerators: every kind agrees with linear on random rays among rand
   TriangleMesh mesh;
   const auto shapes = random_shapes(mesh, 2000, 7);
   const Box3 region(Vec3::Constant(-12), Vec3::Constant(12));
-  const int hits = require_agreement(shapes, region, 20000, 11);
-  REQUIRE(hits > 2000);  // enough rays hit something for the comparison to mean anything
+  const int rays = kSanitizerBuild ? 5000 : 20000;
+  const int hits = require_agreement(shapes, region, rays, 11);
+  REQUIRE(hits > rays / 10);  // enough rays hit something for the comparison to mean anything
 }
 
 TEST_CASE("Accelerators: every kind agrees with linear on random and mesh-aimed rays in the default scene",

@@ -1,5 +1,5 @@
-// The monkey: a seeded random stream of 20,000 events into the window's controller, without
-// GL: every key of the key table, drags with both buttons, the wheel, resizes from 1x1 to
+// The monkey: a seeded random stream of 20,000 events (8,000 under TSan) into the window's
+// controller, without GL: every key of the key table, drags with both buttons, the wheel, resizes from 1x1 to
 // 4000x3000, the scene file rewritten (valid, broken, cut short, deleted) and read again, p,
 // t then Esc, b in the middle of passes and builds, and quitting (a new viewer then takes over).
 // It must show no escaped exception, no call that blocks longer than 50 ms, no growth of the
@@ -46,7 +46,12 @@ using namespace std::chrono_literals;
 
 namespace {
 
+// ThreadSanitizer runs the viewer's threads some twenty times slower: fewer events there.
+#if defined(RAYCAST_UNDER_TSAN)
+constexpr int kEvents = 8'000;
+#else
 constexpr int kEvents = 20'000;
+#endif
 constexpr int kBaselineEvent = 1'000;
 constexpr double kBlockLimitMs = 50;
 constexpr int kStartWidth = 64, kStartHeight = 48;
@@ -330,8 +335,10 @@ struct OutputToFile {
 
 }  // namespace
 
-TEST_CASE("Viewer monkey: 20,000 random events, no escaped error, no blocking, no growth, an exact last frame",
-          "[viewer][monkey]") {
+TEST_CASE(
+    "Viewer monkey: 20,000 random events (8,000 under TSan), "
+    "no escaped error, no blocking, no growth, an exact last frame",
+    "[viewer][monkey]") {
   const unsigned seed = monkey_seed();
   INFO("seed " << seed << " (RAYCAST_MONKEY_SEED replays it)");
   const fs::path log = fs::temp_directory_path() / ("raycast_monkey_output_" + std::to_string(::getpid()) + ".txt");

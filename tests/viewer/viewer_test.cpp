@@ -735,7 +735,8 @@ TEST_CASE("Viewer: a timing cancelled after some passes prints their table and s
   CHECK(done >= 1);
   const std::string passes = std::to_string(done) + (done == 1 ? " pass" : " passes");
   CHECK(v.message() == "timing cancelled after " + passes + " (table in terminal)");
-  CHECK_THAT(printed, Catch::Contains(v.scene().path + ", 64x256, 2 threads\ncancelled after " + passes +
+  const std::string size = ", 64x" + std::to_string(kSlowFrameHeight);
+  CHECK_THAT(printed, Catch::Contains(v.scene().path + size + ", 2 threads\ncancelled after " + passes +
                                       ": the passes that finished\n"));
 
   const std::string nothing = printed_by(dir, [&] {
@@ -745,7 +746,7 @@ TEST_CASE("Viewer: a timing cancelled after some passes prints their table and s
   });
   CHECK(v.message() == "timing cancelled before its first pass ended");
   CHECK(lines_equal_to(nothing, "t: timing cancelled before its first pass ended") == 1);
-  CHECK_THAT(nothing, !Catch::Contains(v.scene().path + ", 64x256"));  // no table of nothing
+  CHECK_THAT(nothing, !Catch::Contains(v.scene().path + size));  // no table of nothing
 }
 
 TEST_CASE("Viewer: a running timing's status gives the expected duration once it is known",
