@@ -8,13 +8,13 @@
 #   test file's anonymous namespace must therefore be unique in its folder; what several files
 #   need lives in support/. RAYCAST_UNITY_TESTS=OFF compiles every file on its own.
 # - The tests' own code at -O1 whatever the build type (the code under test keeps the build's):
-#   -O3 took twice as long to compile and sped up only the tests' glue. Not -O0: the linker keeps
-#   one copy of each inline function (Eigen's), the tests' own, and the code under test would
-#   call Eigen unoptimised, some ten times slower.
+#   -O3 took twice as long to compile and sped up only the tests' glue. Not -O0, nor Catch's
+#   main without the sanitizers: the linker keeps one copy of each inline function (Eigen's, the
+#   standard library's), often the tests' own, and the code under test would call it unoptimised
+#   (some ten times slower) or unchecked.
 # - CATCH_CONFIG_FAST_COMPILE: an assertion's expression is not wrapped in a try block of its
 #   own; an exception it throws still fails its test case, which Catch runs in one.
-# - Catch's main (support/test_main.cpp, the whole of Catch) at -O0, and without the
-#   sanitizers: Catch's own code is not what the sanitizer builds test.
+# - Catch's main (support/test_main.cpp, the whole of Catch) compiled once, on its own.
 function(raycast_test_target target)
   get_target_property(sources ${target} SOURCES)
   foreach(source IN LISTS sources)
@@ -36,6 +36,6 @@ function(raycast_test_target target)
   # GCC 12 warns inside libstdc++'s <regex>, which Catch's runner instantiates: a false positive.
   set_source_files_properties(${main} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON
                               SKIP_UNITY_BUILD_INCLUSION ON)
-  set_property(SOURCE ${main} TARGET_DIRECTORY ${target} APPEND PROPERTY COMPILE_OPTIONS -O0 -fno-sanitize=all
+  set_property(SOURCE ${main} TARGET_DIRECTORY ${target} APPEND PROPERTY COMPILE_OPTIONS
                                                                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endfunction()
