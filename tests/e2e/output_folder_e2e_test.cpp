@@ -18,6 +18,7 @@
 
 #include "core/image_io.h"
 #include "core/output_folder.h"
+#include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
@@ -42,8 +43,7 @@ const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal
 
 // The names in folder, but for raycast's own hidden bookkeeping (its lock and set record).
 std::set<std::string> names_but_bookkeeping(const fs::path& folder) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.insert(entry.path().filename().string());
+  std::set<std::string> names = names_in(folder);
   names.erase(".raycast-lock");
   names.erase(".raycast-set");
   return names;

@@ -13,6 +13,7 @@ namespace {
 using raycast::Box3;
 using raycast::LoadedMesh;
 using raycast::Ray;
+using raycast::require_near;
 using raycast::Vec3;
 
 Box3 bounds_of(const LoadedMesh& mesh) {

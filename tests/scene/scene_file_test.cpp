@@ -19,6 +19,7 @@ using Catch::Equals;
 using Catch::StartsWith;
 using raycast::Box3;
 using raycast::Ray;
+using raycast::require_near;
 using raycast::Scene;
 using raycast::SceneError;
 using raycast::Vec3;
