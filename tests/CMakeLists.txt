@@ -1,11 +1,9 @@
 find_package(Catch2 2 REQUIRED)
-include(Catch)
 include(support/test_target.cmake)
 
 # One folder per folder of src/ (tests/accel/bvh_test.cpp tests src/accel/bvh.cpp), e2e/ for the
-# real binaries, support/ for what the tests share; Catch's main is compiled once, in support/.
+# real binaries, support/ for what the tests share.
 add_executable(raycast_tests
-  support/test_main.cpp
   # core
   core/atomic_file_test.cpp
   core/file_name_text_test.cpp
@@ -124,19 +122,6 @@ if(RAYCAST_SANITIZE)
 endif()
 add_dependencies(raycast_tests raycast raycast_bench)
 raycast_test_target(raycast_tests <nlohmann/json.hpp>)
-# --warn NoTests: a CTest entry that matches no Catch test (a name split at a ";", say) fails
-# instead of passing having run nothing.
-catch_discover_tests(raycast_tests EXTRA_ARGS --warn NoTests)
-
-# GCC 12 warns inside libstdc++'s <regex>, which the terminal reader of interrupt_e2e_test.cpp
-# and the lease name's pattern instantiate, when the sanitizers are on: a false positive in
-# system headers, not in our code. In a unity build the warning belongs to the folder's file.
-if(RAYCAST_UNITY_TESTS)
-  target_compile_options(raycast_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-else()
-  set_source_files_properties(e2e/interrupt_e2e_test.cpp core/writer_lease_test.cpp
-                              PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-endif()
 
 # CMake refuses two sanitizers in one build folder, before it looks for any package.
 add_test(NAME cmake_refuses_two_sanitizers

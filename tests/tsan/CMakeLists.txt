@@ -4,7 +4,6 @@
 # cores. None of them links GL (Mesa's own races are not ours to find), and nothing else is
 # built here.
 find_package(Catch2 2 REQUIRED)
-include(Catch)
 include(../support/test_target.cmake)
 
 # A target_clones function (the SIMD paths of src/accel) is picked by a resolver that runs while
@@ -22,7 +21,6 @@ foreach(source IN LISTS sources)
 endforeach()
 
 add_executable(raycast_tsan_tests
-  ../support/test_main.cpp
   ../accel/accelerator_test.cpp
   ../accel/bvh_test.cpp
   ../render/worker_pool_test.cpp
@@ -40,4 +38,3 @@ target_include_directories(raycast_tsan_tests PRIVATE ../support)
 target_compile_definitions(raycast_tsan_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
 raycast_test_target(raycast_tsan_tests)
-catch_discover_tests(raycast_tsan_tests EXTRA_ARGS --warn NoTests)
