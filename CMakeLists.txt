@@ -7,7 +7,7 @@ endif()
 
 option(RAYCAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAYCAST_TSAN "Build with ThreadSanitizer; the tests are then only the threads' tests (tests/tsan)" OFF)
-option(RAYCAST_FUZZ "Build the libFuzzer targets (clang only); the tests are then only their runs (tests/fuzz)" OFF)
+option(RAYCAST_FUZZ "In the ASan+UBSan build (clang), the fuzz targets with libFuzzer (tests/fuzz)" OFF)
 option(RAYCAST_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RAYCAST_WERROR "Treat warnings as errors (the test command's builds)" OFF)
 option(RAYCAST_PRECOMPILE_HEADERS "Parse Eigen's and Catch's headers once a library, not once a file" ON)
@@ -16,7 +16,7 @@ option(RAYCAST_UNITY_TESTS "Compile each folder of tests as one file (tests/supp
 # Each sanitizer build is a build folder of its own (scripts/test): their runtimes cannot share a
 # process, and a build with two of them would test neither the way its tests expect.
 set(raycast_sanitizers "")
-foreach(option IN ITEMS RAYCAST_SANITIZE RAYCAST_TSAN RAYCAST_FUZZ)
+foreach(option IN ITEMS RAYCAST_SANITIZE RAYCAST_TSAN)
   if(${option})
     list(APPEND raycast_sanitizers ${option})
   endif()
@@ -25,7 +25,7 @@ list(LENGTH raycast_sanitizers raycast_sanitizer_count)
 if(raycast_sanitizer_count GREATER 1)
   list(JOIN raycast_sanitizers " and " raycast_sanitizers)
   message(FATAL_ERROR "${raycast_sanitizers} are on together: choose one, in a build folder of its own "
-                      "(scripts/test makes build-sanitize/, build-tsan/ and build-fuzz/)")
+                      "(scripts/test makes build-sanitize/ and build-tsan/)")
 endif()
 
 set(CMAKE_CXX_STANDARD 17)
@@ -58,42 +58,52 @@ if(RAYCAST_TSAN)
   target_compile_options(raycast_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(raycast_options INTERFACE -fsanitize=thread)
 endif()
-if(RAYCAST_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "RAYCAST_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
-  endif()
-  # Coverage for libFuzzer in everything we compile; the fuzz targets link libFuzzer itself.
-  target_compile_options(raycast_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(raycast_options INTERFACE -fsanitize=address,undefined)
+# libFuzzer joins the ASan+UBSan build, whose sanitizers it runs under; it needs clang.
+if(RAYCAST_FUZZ AND (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT RAYCAST_SANITIZE))
+  message(FATAL_ERROR "RAYCAST_FUZZ is a part of the ASan+UBSan build, with clang (libFuzzer): configure with "
+                      "-DRAYCAST_SANITIZE=ON -DCMAKE_CXX_COMPILER=clang++")
 endif()
+
+# libFuzzer's coverage goes in the code that the fuzz targets read (tests/fuzz): the scene reader,
+# the mesh loader and the parsing they share. Not in the shapes, whose intersections the other
+# tests run millions of times, nor in the rest: coverage everywhere made the build a fifth slower.
+set(raycast_fuzzed_libraries raycast_core raycast_scene)
 
 # Eigen's headers (and Catch's, in a test) take most of a file's compile time: with this, they
 # are parsed once, into a precompiled header that every library of src/ shares (raycast_core's),
 # or, given more headers (a test's), into one of the target's own. The headers a file includes
-# are still the ones it names; these come first in every file of the target.
+# are still the ones it names; these come first in every file of the target. A header is shared
+# only by libraries compiled alike, so with RAYCAST_FUZZ those without coverage share accel's.
 function(raycast_precompile_headers target)
   if(NOT RAYCAST_PRECOMPILE_HEADERS)
     return()
   endif()
-  if(ARGN OR target STREQUAL "raycast_core")
+  set(owner raycast_core)
+  if(RAYCAST_FUZZ AND NOT target IN_LIST raycast_fuzzed_libraries)
+    set(owner raycast_accel)
+  endif()
+  if(ARGN OR target STREQUAL owner)
     target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <memory> <optional>
                                                 <string> <vector> ${ARGN})
   else()
-    target_precompile_headers(${target} REUSE_FROM raycast_core)
+    target_precompile_headers(${target} REUSE_FROM ${owner})
   endif()
 endfunction()
 
 add_subdirectory(src)
 
-# The ThreadSanitizer and the fuzzing builds are third and fourth build folders beside the
-# Release and the ASan+UBSan ones (scripts/test): each builds and tests only its own part.
+if(RAYCAST_FUZZ)
+  foreach(library IN LISTS raycast_fuzzed_libraries)
+    target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+endif()
+
+# The ThreadSanitizer build is a third build folder beside the Release and the ASan+UBSan ones
+# (scripts/test): it builds and tests only its own part.
 if(RAYCAST_BUILD_TESTS)
   enable_testing()
   if(RAYCAST_TSAN)
     add_subdirectory(tests/tsan)
-  elseif(RAYCAST_FUZZ)
-    add_subdirectory(tests/fuzz)
   else()
     add_subdirectory(tests)
   endif()

@@ -1,8 +1,9 @@
-# The fuzz targets of the scene reader, the mesh loader and the mesh decoding, in two builds:
-# - any build of the test command: a replay driver per target runs every seed once (the corpus
-#   and every fixture), as a CTest test;
-# - RAYCAST_FUZZ (clang): the libFuzzer binaries, and a CTest test per target that fuzzes it for
-#   half a minute and fails on any finding (fuzz.sh run, by hand, fuzzes longer; see the README).
+# The fuzz targets of the scene reader, the mesh loader and the mesh decoding, in two ways:
+# - a replay driver per target runs every seed once (the corpus and every fixture), as a CTest
+#   test, in any build;
+# - with RAYCAST_FUZZ (the ASan+UBSan build, clang): the libFuzzer binaries instead, and a CTest
+#   test per target that fuzzes it, from the same seeds, and fails on any finding (fuzz.sh run,
+#   by hand, fuzzes longer; see tests/README.md).
 # fuzz.sh holds each target's seeds (scenes/, tests/data/, corpus/), and runs both.
 add_library(raycast_fuzz_support STATIC scratch_file.cpp)
 target_link_libraries(raycast_fuzz_support PUBLIC raycast_scene)
@@ -18,6 +19,7 @@ if(RAYCAST_FUZZ)
   foreach(target seconds IN ZIP_LISTS fuzz_targets fuzz_seconds)
     add_executable(fuzz_${target} ${target}_target.cpp)
     target_link_libraries(fuzz_${target} PRIVATE raycast_fuzz_support)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer-no-link)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     if(NOT target STREQUAL "mesh_transfer")  # the targets whose mesh loader forks
       target_sources(fuzz_${target} PRIVATE child_forgets_fuzzer.cpp)
@@ -27,7 +29,7 @@ if(RAYCAST_FUZZ)
     math(EXPR timeout "${seconds} + 120")
     set_tests_properties(fuzz_${target} PROPERTIES TIMEOUT ${timeout} LABELS fuzz)
   endforeach()
-  # The libFuzzer binaries alone: what scripts/test builds in build-fuzz/.
+  # The libFuzzer binaries alone, to fuzz by hand.
   add_custom_target(raycast_fuzzers)
   foreach(target IN LISTS fuzz_targets)
     add_dependencies(raycast_fuzzers fuzz_${target})
