@@ -11,14 +11,16 @@ include(../support/test_target.cmake)
 # function-entry hook in it too: the program dies before main. The files with clones go without
 # those hooks; their memory accesses are still checked, only their frames are missing from the
 # stacks of a report. Found by their text, so that a new file with clones is not missed.
-file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
-foreach(source IN LISTS sources)
-  file(STRINGS ${source} clones REGEX "target_clones|RAYCAST_SIMD_CLONES")
-  if(clones)
-    set_source_files_properties(${source} DIRECTORY ${PROJECT_SOURCE_DIR}/src
-                                PROPERTIES COMPILE_OPTIONS --param=tsan-instrument-func-entry-exit=0)
-  endif()
-endforeach()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang builds no clones (src/accel/simd_clones.h)
+  file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} clones REGEX "target_clones|RAYCAST_SIMD_CLONES")
+    if(clones)
+      set_source_files_properties(${source} DIRECTORY ${PROJECT_SOURCE_DIR}/src
+                                  PROPERTIES COMPILE_OPTIONS --param=tsan-instrument-func-entry-exit=0)
+    endif()
+  endforeach()
+endif()
 
 add_executable(raycast_tsan_tests
   ../accel/accelerator_test.cpp

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -46,14 +47,18 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// ThreadSanitizer runs the viewer's threads some twenty times slower: fewer events there.
+// ThreadSanitizer runs the viewer's threads some twenty times slower: fewer events there. Its
+// pthread_create also waits until the new thread has started, which on busy cores blocks the
+// caller (a job's first start, say) for a hundred milliseconds or more: a limit there that still
+// finds a call waiting for a render or a build to end.
 #if defined(RAYCAST_UNDER_TSAN)
 constexpr int kEvents = 8'000;
+constexpr double kBlockLimitMs = 500;
 #else
 constexpr int kEvents = 20'000;
+constexpr double kBlockLimitMs = 50;
 #endif
 constexpr int kBaselineEvent = 1'000;
-constexpr double kBlockLimitMs = 50;
 constexpr int kStartWidth = 64, kStartHeight = 48;
 constexpr std::uint64_t kMegabyte = 1'000'000;
 
@@ -345,13 +350,14 @@ TEST_CASE(
   std::printf("monkey: seed %u; the viewer's output goes to %s\n", seed, log.c_str());
   std::uint64_t baseline = 0, final_bytes = 0;
   {
-    const OutputToFile quiet(log);
+    std::optional<OutputToFile> quiet(std::in_place, log);
     Monkey monkey(seed);
     for (int event = 0; event < kEvents; ++event) {
       monkey.run_event(event);
       if (event + 1 == kBaselineEvent) baseline = monkey.viewer_bytes();
     }
     monkey.settle_at_start_size();
+    quiet.reset();  // Catch reports a failed check on stdout, which the log would take away
 
     {  // The last frame against a fresh render of the same view, scene and accelerator.
       const Viewer& viewer = monkey.viewer();
@@ -379,13 +385,8 @@ TEST_CASE(
     INFO("the worst call: " << monkey.worst_call() << monkey.recent());
     CHECK(monkey.worst_blocked_ms() < kBlockLimitMs);
   }
-  // The summary line, out of the log, for the test's output.
-  std::ifstream in(log);
-  std::string line, summary;
-  while (std::getline(in, line))
-    if (line.rfind("monkey: ", 0) == 0) summary = line;
-  std::printf("%s\nthe viewer's memory in use at 64x48: %.3f MB after event %d, %.3f MB at the end\n", summary.c_str(),
-              baseline / 1e6, kBaselineEvent, final_bytes / 1e6);
+  std::printf("the viewer's memory in use at 64x48: %.3f MB after event %d, %.3f MB at the end\n", baseline / 1e6,
+              kBaselineEvent, final_bytes / 1e6);
   fs::remove(log);
   CHECK(double(final_bytes) <= 1.2 * double(baseline));
 }
