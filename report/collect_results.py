@@ -14,7 +14,7 @@ import re
 import subprocess
 import sys
 
-# The course report's own figures, quoted beside ours and always labelled as theirs.
+# The course report's own figures, quoted beside ours and always named as the course report's.
 COURSE = {
     "source": "the course's \"Ray casting - Project 1\" report",
     "linear_ms": 21776,

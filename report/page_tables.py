@@ -66,7 +66,9 @@ def accel_build_ms(point, kind):
     return next((a["build_ms"] for a in point["accels"] if a["accel"] == kind), None)
 
 
-def timing_table(timing):
+def timing_table(timing, derived=True):
+    """The passes, their average and median, the builds and the factor of the averages (the
+    course's table); with derived, also the factors the page computes (medians, vs the KdBVH)."""
     kinds = [k for k in KINDS if k + "_ms" in timing]
     cells = lambda f: " | ".join(f(k) for k in kinds)
     rows = ["| pass | " + cells(lambda k: NAMES[k] + ", ms") + " |", "|---:|" + "---:|" * len(kinds)]
@@ -77,10 +79,11 @@ def timing_table(timing):
     rows.append("| build, ms (apart from the passes) | %s |" % cells(lambda k: ms(timing[k + "_build_ms"])))
     rows.append("| **factor vs the linear list** (averages) | %s |" % cells(
         lambda k: "1" if k == "linear" else "**%s**" % factor(timing[k + "_speedup"])))
-    rows.append("| factor vs the linear list (medians) | %s |" % cells(
-        lambda k: "1" if k == "linear" else factor(timing["linear_median_ms"] / timing[k + "_median_ms"])))
-    rows.append("| factor vs the KdBVH (averages) | %s |" % cells(
-        lambda k: factor(timing["kdbvh_avg_ms"] / timing[k + "_avg_ms"])))
+    if derived:
+        rows.append("| factor vs the linear list (medians) | %s |" % cells(
+            lambda k: "1" if k == "linear" else factor(timing["linear_median_ms"] / timing[k + "_median_ms"])))
+        rows.append("| factor vs the KdBVH (averages) | %s |" % cells(
+            lambda k: factor(timing["kdbvh_avg_ms"] / timing[k + "_avg_ms"])))
     return "\n".join(rows)
 
 

@@ -1,8 +1,8 @@
 """The report's page template and its named blocks, filled only when every placeholder matches a value.
 
-README.template.md is the page; sections/*.md hold the blocks the generator picks among, each
-headed by a line `<!-- block NAME -->`. The syntax is described at the top of the template, in an
-HTML comment that is not part of the page. Standard library only.
+README.template.md and BENCHMARKS.template.md are the pages; sections/*.md hold the blocks the
+generator picks among, each headed by a line `<!-- block NAME -->`. The syntax is described at the
+top of README.template.md, in an HTML comment that is not part of the page. Standard library only.
 """
 import re
 import string
@@ -11,6 +11,7 @@ import sys
 BLOCK = re.compile(r"^<!-- block ([\w.]+) -->\n", re.M)
 LEADING_COMMENT = re.compile(r"\A<!--.*?-->\n+", re.S)
 COMMENT = re.compile(r"<!--.*?-->\n?", re.S)
+PAGES = ("README", "BENCHMARKS")  # each NAME.template.md is written as NAME.md
 
 
 def fail(message):
@@ -61,7 +62,8 @@ class Templates:
         if set(self.blocks) != set(names):
             fail("sections/ lacks the blocks %s and has the blocks %s, which the generator never asks for" % (
                 sorted(set(names) - set(self.blocks)) or "(none)", sorted(set(self.blocks) - set(names)) or "(none)"))
-        self.page_text = LEADING_COMMENT.sub("", (folder / "README.template.md").read_text(), count=1)
+        self.page_texts = {name: LEADING_COMMENT.sub("", (folder / (name + ".template.md")).read_text(), count=1)
+                           for name in PAGES}
 
     def block(self, name, /, **values):
         if name not in self.blocks:
@@ -69,6 +71,17 @@ class Templates:
         text, where = self.blocks[name]
         return fill(text, values, where)
 
-    def page(self, values):
-        # An empty block leaves no blank lines behind: a run of them is one paragraph break.
-        return re.sub(r"\n{3,}", "\n\n", fill(self.page_text, values, "README.template.md"))
+    def pages(self, values):
+        """Each page filled with the values it names (a value may serve both pages): every
+        placeholder needs a value, and every value a placeholder on one page or the other."""
+        filled, named = {}, set()
+        for name, text in self.page_texts.items():
+            identifiers = set(string.Template(text).get_identifiers())
+            named |= identifiers
+            where = name + ".template.md"
+            own = {key: value for key, value in values.items() if key in identifiers}
+            # An empty block leaves no blank lines behind: a run of them is one paragraph break.
+            filled[name] = re.sub(r"\n{3,}", "\n\n", fill(text, own, where))
+        if set(values) - named:
+            fail("no placeholder on any page for the values %s" % sorted(set(values) - named))
+        return filled

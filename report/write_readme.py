@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the report's README.md (stdout) from results.json, README.template.md and sections/*.md.
+"""Writes the report's two pages, README.md (the lab report) and BENCHMARKS.md (the engineering
+record), from results.json, README.template.md, BENCHMARKS.template.md and sections/*.md.
 
-Usage: write_readme.py results.json REPO_ROOT OUT_DIR
+Usage: write_readme.py results.json REPO_ROOT OUT_DIR [WRITE_DIR]
 
-All the page's prose is Markdown: the page itself in README.template.md, and the sentences that
+The pages are written into WRITE_DIR (OUT_DIR when not given), their links made for OUT_DIR.
+
+All the pages' prose is Markdown: the pages themselves in the two templates, and the sentences that
 depend on the run as named blocks in sections/*.md (the syntax of both is at the top of the
 template). This file computes the values, formats the tables and picks which block says a thing;
 it holds no sentence. A placeholder without a value, a value without a placeholder, or a block
@@ -36,7 +39,7 @@ BLOCK_NAMES = """
     discussion.growth_unknown discussion.growth_faster discussion.growth_proportional discussion.growth_well_below
     discussion.growth_far_below discussion.caches discussion.caches_known discussion.caches_none
     discussion.small_favour_list discussion.small_noise discussion.kdbvh_fixed_cost discussion.crossover_at
-    discussion.crossover_unknown discussion.course""".split()
+    discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly""".split()
 TEMPLATES = page_template.Templates(pathlib.Path(__file__).resolve().parent, BLOCK_NAMES)
 block, fail = TEMPLATES.block, page_template.fail
 
@@ -147,8 +150,8 @@ def crossover_sentences(bench, course):
         n = sweep["crossover"]["n"]
         ratio, numbers = n / claim, {"kind": sweep["kind"], "n": "%.0f" % n}
         verdicts.append(block("crossover.course_within", **numbers) if 0.5 <= ratio <= 2 else
-                        block("crossover.course_earlier", times="%.1f" % (1 / ratio), **numbers) if ratio < 0.5 else
-                        block("crossover.course_later", times="%.1f" % ratio, **numbers))
+                        block("crossover.course_earlier", **numbers) if ratio < 0.5 else
+                        block("crossover.course_later", **numbers))
     sentences.append(block("crossover.course_found", claim=claim, verdicts="; ".join(verdicts)) if verdicts
                      else block("crossover.course_none", claim=claim))
     return "\n\n".join(sentences)
@@ -254,6 +257,30 @@ def discussion(r):
     return "\n\n".join(p for p in paragraphs if p is not None)
 
 
+def beyond_rows(r):
+    """The lab report's one table of what the project adds, each row linking to its full figures."""
+    one, fly, levels = r["timing_one_thread"], r["fly"].get("bvh"), r["box_levels"]
+    rows = [block("beyond.timing", **{k + "_ms": ms(one[k + "_avg_ms"]) for k in KINDS})]
+    if r["cost"]:
+        rows.append(block("beyond.cost", tests_per_ray=", ".join(
+            "%s %s + %s" % (NAMES[kind], tests_per_ray(c["box_tests_per_ray"]), tests_per_ray(c["shape_tests_per_ray"]))
+            for kind, c in r["cost"].items())))
+    if levels:
+        rows.append(block("beyond.boxes", level=middle_level(levels), levels=", ".join(str(n) for n in levels)))
+    if fly:
+        rows.append(block("beyond.fly", fps="%.0f" % fly["median_fps"], size=size(fly),
+                          threads=plural(fly["threads"], "thread")))
+    return "\n".join(rows)
+
+
+def tests_per_ray(tests):
+    return "%.1f" % tests if tests < 1000 else count(round(tests))
+
+
+def middle_level(levels):
+    return levels[len(levels) // 2]
+
+
 def values(r):
     """The template's placeholders, grouped in the order of the page."""
     report, machine, bench, scene, cost = r["report"], r["machine"], r["bench"], r["scene"], r["cost"]
@@ -281,7 +308,8 @@ def values(r):
         "bvh_build_ms": ms(bvh["build_median_ms"]), "bvh_builds": bvh["builds"],
         "timing_build_ms": ms(one["kdbvh_build_ms"]),
         "timing_size": size(one), "timing_passes": one["passes"], "timing_passes_text": passes(one["passes"]),
-        "timing_table_one": timing_table(one), "timing_table_all": timing_table(everything),
+        "timing_table_course": timing_table(one, derived=False), "timing_table_one": timing_table(one),
+        "timing_table_all": timing_table(everything),
         "course_rows": course_rows(one, everything), "course_linear_ms": count(course["linear_ms"]),
         "course_kdbvh_ms": count(course["kdbvh_ms"]), "course_speedup": count(course["speedup"]),
         "compare_passes_text": passes(len(r["compare"]["accelerators"][0]["kinds"][-1]["one_thread_ms"])),
@@ -308,6 +336,10 @@ def values(r):
         "cost_rows": cost_rows(cost), "cost_kinds": ", ".join(cost),
         "boxes_table": boxes_table(r["box_levels"]), "box_levels": ", ".join(str(n) for n in r["box_levels"]),
         "discussion": discussion(r),
+        "beyond_rows": beyond_rows(r),
+        "beyond_pictures": " ".join("![%s boxes, level %d](boxes_%s_%d.png)" % (kind, middle_level(r["box_levels"]), kind,
+                                                                             middle_level(r["box_levels"]))
+                                    for kind in ("kdbvh", "bvh")) if r["box_levels"] else "",
     })
     return v
 
@@ -343,9 +375,10 @@ def main():
     results = json.loads(pathlib.Path(sys.argv[1]).read_text())
     root = pathlib.Path(sys.argv[2]).resolve()
     out_dir = pathlib.Path(sys.argv[3]).resolve()
-    page = TEMPLATES.page(values(results))
-    check_citations(page, root)
-    sys.stdout.write(relink(page, root, out_dir))
+    write_dir = pathlib.Path(sys.argv[4] if len(sys.argv) > 4 else sys.argv[3])
+    for name, page in TEMPLATES.pages(values(results)).items():
+        check_citations(page, root)
+        (write_dir / (name + ".md")).write_text(relink(page, root, out_dir))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# report/generate end to end on a tiny sweep: it runs, writes a well-formed page, results.json
-# and figures into a temporary folder two levels deep, whose every relative link resolves there
-# (as does the same page made for report/ itself), and leaves the committed report/ untouched.
+# report/generate end to end on a tiny sweep: it runs and writes its two pages (the lab report,
+# README.md, in the course report's outline, and the engineering record, BENCHMARKS.md),
+# results.json and the figures into a temporary folder two levels deep. Every relative link of
+# both pages resolves there (and for the same pages made for report/ itself), every number of the
+# lab report traces to results.json, and the committed report/ is left untouched.
 #
 #   tests/e2e/report_test.sh REPO_ROOT [RAYCAST RAYCAST_BENCH]
 #
@@ -30,28 +32,47 @@ if ! "$root/report/generate" "${args[@]}" >"$tmp/log" 2>&1; then
 fi
 
 page="$out/README.md"
+record="$out/BENCHMARKS.md"
 [[ -s "$page" ]] || { echo "FAIL: no README.md in $out" >&2; exit 1; }
+[[ -s "$record" ]] || { echo "FAIL: no BENCHMARKS.md in $out" >&2; exit 1; }
 
-# Every section a lab report needs: the camera, the shapes, the tree, the timing, the images.
-for heading in "# Ray casting — Project 1: the lab report" "## How it was made" "## Ray casting" \
-               "## Intersection detection" "## The BVH" "## Our BVH and Embree" \
-               "## Timing: the course's table with every accelerator" "## The accelerator comparison" \
-               "## The crossover" "## Memory" "## The window's frame rate" "## What each change bought" \
-               "## The images" "## Discussion"; do
-  grep -qxF "$heading" "$page" || fail "README.md has no heading '$heading'"
-done
+# The headings of a page, in this order and no others at their levels (# to ###).
+check_outline() {  # check_outline PAGE HEADING...
+  local file=$1
+  shift
+  diff <(grep -E '^#{1,3} ' "$file") <(printf '%s\n' "$@") >&2 || fail "$file: not the outline above (< page, > expected)"
+}
+# The lab report follows the course report's outline; the engineering record holds the rest.
+check_outline "$page" "# Ray casting — Project 1: the lab report" "## Libraries" "## Ray casting" \
+  "## Intersection detection" "## BVH tree" "### The timing table" "### Where the tree starts to pay" \
+  "## Image processing" "## Beyond the course" "## How it was made"
+check_outline "$record" "# Ray casting: the engineering record" "## Our BVH and Embree" "## Timing on every core" \
+  "## The accelerator comparison" "## The crossover sweep" "## Memory" "## The window's frame rate" \
+  "## Where the work goes: the cost image and the tree's boxes" "## Discussion"
+lines=$(wc -l <"$page")
+[[ $lines -le 250 ]] || fail "README.md has $lines lines, more than 250"
 grep -qF "A tiny run" "$page" || fail "a tiny run's page does not say it is one"
-grep -qF "theirs" "$page" || fail "the course report's numbers are not labelled as theirs"
+grep -qF "| the course report |" "$page" || fail "the timing table has no row of the course report's numbers"
+if grep -nwiE "theirs|their scene|their machine" "$page" "$record"; then
+  fail "the course report's numbers are called theirs: the reader is writing that report"
+fi
 grep -qE "KdBVH is faster|no crossover" "$page" || fail "no crossover sentence"
 grep -qE "BVH is faster|no crossover\*\* for the BVH" "$page" || fail "no crossover sentence for the BVH"
-grep -qF "Measured during development" "$page" || fail "the development record is not labelled as such"
 for target in "1.25× Embree" "2.5 ns per ray–shape test" "60 fps" "300 bytes per triangle"; do
-  grep -qF "$target" "$page" || fail "the targets table does not state '$target'"
+  grep -qF "$target" "$record" || fail "the targets table does not state '$target'"
 done
+# Every number of the lab report is fixed text or a value of results.json; the check itself
+# fails on a number that is neither.
+python3 "$root/tests/e2e/report_numbers.py" "$page" "$out/results.json" "$root/report" >&2 ||
+  fail "README.md has numbers that results.json does not hold"
+(cat "$page"; echo "| made up | 12,345.67 |") >"$tmp/made_up.md"
+if python3 "$root/tests/e2e/report_numbers.py" "$tmp/made_up.md" "$out/results.json" "$root/report" >/dev/null; then
+  fail "report_numbers.py passed a number that is in no template and not in results.json"
+fi
 
 # No template leftovers: placeholders, braces, missing numbers.
-if grep -nE '[{}$]' "$page"; then fail "README.md has template leftovers ({, } or \$)"; fi
-if grep -niwE 'nan|none|null|todo|inf' "$page"; then fail "README.md has a missing number or a TODO"; fi
+if grep -nE '[{}$]' "$page" "$record"; then fail "a page has template leftovers ({, } or \$)"; fi
+if grep -niwE 'nan|none|null|todo|inf' "$page" "$record"; then fail "a page has a missing number or a TODO"; fi
 
 # The figures and images exist, are non-empty and are what their names say.
 for image in crossover.png diffuse.png depth.png normal.png; do
@@ -62,7 +83,7 @@ done
 
 # Every relative link of the page, its anchor stripped, names a file or folder that exists from
 # where the page is: here, and (the same results, written for it) in report/ itself.
-check_links() {  # check_links PAGE FOLDER
+check_links() {  # check_links PAGE FOLDER: at least 5 links into the repository and 5 beside it
   python3 - "$1" "$2" <<'PY' || fail "$1 (for $2) has links that do not resolve"
 import os, re, sys
 page, folder = sys.argv[1], sys.argv[2]
@@ -72,16 +93,19 @@ for t in broken:
     print("broken link: %s (from %s)" % (t, folder), file=sys.stderr)
 into_repository = [t for t in links if t.startswith("../")]
 beside = [t for t in links if "/" not in t]
-if len(into_repository) < 10 or len(beside) < 5:
+if len(into_repository) < 5 or len(beside) < 5:
     sys.exit("only %d links into the repository and %d beside the page: the pattern missed them"
              % (len(into_repository), len(beside)))
 sys.exit(1 if broken else 0)
 PY
 }
 check_links "$page" "$out"
-python3 "$root/report/write_readme.py" "$out/results.json" "$root" "$root/report" >"$tmp/page_for_report.md" ||
-  fail "write_readme.py could not write the page for report/"
-check_links "$tmp/page_for_report.md" "$root/report"
+check_links "$record" "$out"
+mkdir "$tmp/for_report"
+python3 "$root/report/write_readme.py" "$out/results.json" "$root" "$root/report" "$tmp/for_report" ||
+  fail "write_readme.py could not write the pages for report/"
+check_links "$tmp/for_report/README.md" "$root/report"
+check_links "$tmp/for_report/BENCHMARKS.md" "$root/report"
 
 # The commit row says whether src/ had uncommitted changes, as git counts them now.
 if changed=$(git -C "$root" status --porcelain -- src CMakeLists.txt 2>/dev/null | wc -l) &&
