@@ -40,7 +40,8 @@ record="$out/BENCHMARKS.md"
 check_outline() {  # check_outline PAGE HEADING...
   local file=$1
   shift
-  diff <(grep -E '^#{1,3} ' "$file") <(printf '%s\n' "$@") >&2 || fail "$file: not the outline above (< page, > expected)"
+  diff <(grep -E '^#{1,3} ' "$file") <(printf '%s\n' "$@") >&2 ||
+    fail "$file: not the outline above (< page, > expected)"
 }
 # The lab report follows the course report's outline; the engineering record holds the rest.
 check_outline "$page" "# Ray casting — Project 1: the lab report" "## Libraries" "## Ray casting" \
