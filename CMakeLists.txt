@@ -15,16 +15,8 @@ option(RAYCAST_UNITY_TESTS "Compile each folder of tests as one file (tests/supp
 
 # Each sanitizer build is a build folder of its own (scripts/test): their runtimes cannot share a
 # process, and a build with two of them would test neither the way its tests expect.
-set(raycast_sanitizers "")
-foreach(option IN ITEMS RAYCAST_SANITIZE RAYCAST_TSAN)
-  if(${option})
-    list(APPEND raycast_sanitizers ${option})
-  endif()
-endforeach()
-list(LENGTH raycast_sanitizers raycast_sanitizer_count)
-if(raycast_sanitizer_count GREATER 1)
-  list(JOIN raycast_sanitizers " and " raycast_sanitizers)
-  message(FATAL_ERROR "${raycast_sanitizers} are on together: choose one, in a build folder of its own "
+if(RAYCAST_SANITIZE AND RAYCAST_TSAN)
+  message(FATAL_ERROR "RAYCAST_SANITIZE and RAYCAST_TSAN are on together: choose one, in a build folder of its own "
                       "(scripts/test makes build-sanitize/ and build-tsan/)")
 endif()
 
