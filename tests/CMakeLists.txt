@@ -117,9 +117,6 @@ target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
   RAYCAST_BINARY="$<TARGET_FILE:raycast>"
   RAYCAST_BENCH_BINARY="$<TARGET_FILE:raycast_bench>")
-if(RAYCAST_SANITIZE)
-  target_compile_definitions(raycast_tests PRIVATE RAYCAST_SANITIZE)
-endif()
 add_dependencies(raycast_tests raycast raycast_bench)
 raycast_test_target(raycast_tests <nlohmann/json.hpp>)
 

@@ -6,6 +6,7 @@
 
 #include "accel/accel_kinds.h"
 #include "accel/ray_minimizer.h"
+#include "core/sanitizers.h"
 #include "random_unit.h"
 #include "scene/scene_file.h"
 #include "shapes/box.h"
@@ -21,7 +22,7 @@ namespace {
 // Each ray of the default scene costs the linear list 81,006 shape tests, so the rays are few
 // but aimed: half of them at a random shape's box (mostly mesh triangles, where the trees are
 // deep and hits are close together), half in random directions.
-#ifdef RAYCAST_SANITIZE
+#ifdef RAYCAST_UNDER_SANITIZER
 constexpr int kDefaultSceneRays = 600;  // the sanitizer build is ~20x slower
 #else
 constexpr int kDefaultSceneRays = 6000;
@@ -204,7 +205,7 @@ TEST_CASE("Accelerators: every kind finds the linear list's shape on the pixels 
           "[accel][oracle][scene]") {
   std::vector<std::string> warnings;
   const Scene scene = load_scene(RAYCAST_SOURCE_DIR "/scenes/testscene.scn", warnings);
-#ifdef RAYCAST_SANITIZE
+#ifdef RAYCAST_UNDER_SANITIZER
   const int width = 40, height = 30;
 #else
   const int width = 100, height = 75;

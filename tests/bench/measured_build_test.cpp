@@ -8,6 +8,7 @@
 #include "bench/frame_trace.h"
 #include "bench/measured_build.h"
 #include "bench/sweep_scene.h"
+#include "core/sanitizers.h"
 
 using namespace raycast;
 
@@ -61,7 +62,7 @@ TEST_CASE("Measured build: over no shapes every kind builds, and every ray misse
   }
 }
 
-#ifndef RAYCAST_SANITIZE  // AddressSanitizer's allocator is not glibc's: mallinfo2 does not see it
+#ifndef RAYCAST_UNDER_SANITIZER  // AddressSanitizer's allocator is not glibc's: mallinfo2 does not see it
 TEST_CASE("Measured build: the memory reported is what the structure holds, and all of it goes with it",
           "[bench][measured_build][memory]") {
   warm_up_every_kind();

@@ -6,6 +6,7 @@
 #include "bench/measured_build.h"
 #include "bench/memory_meter.h"
 #include "bench/sweep_scene.h"
+#include "core/sanitizers.h"
 
 using namespace raycast;
 
@@ -15,7 +16,7 @@ TEST_CASE("Memory: eight megabytes allocated and written show in both figures", 
   std::vector<char> block(kBytes, 1);  // written, so every page is resident
   const MemoryUse use = meter.used();
   CHECK(block.back() == 1);
-#ifndef RAYCAST_SANITIZE  // AddressSanitizer's allocator is not glibc's: mallinfo2 does not see it
+#ifndef RAYCAST_UNDER_SANITIZER  // AddressSanitizer's allocator is not glibc's: mallinfo2 does not see it
   CHECK(use.heap_bytes >= kBytes);
   CHECK(use.heap_bytes < kBytes + (1 << 20));
 #endif

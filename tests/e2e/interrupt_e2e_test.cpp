@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sanitizers.h"
 #include "folder_names.h"
 #include "spawned_program.h"
 #include "temp_dir.h"
@@ -49,7 +50,7 @@ TEST_CASE("raycast --fly: a progress bar with the frame and the time left on a t
   {
     // Frames slow enough (tens of ms at least) that all of them outlast the first second, and
     // few enough that 1% of them is soon done: under the sanitizers a frame is many times slower.
-#ifdef RAYCAST_SANITIZE
+#ifdef RAYCAST_UNDER_SANITIZER
     const std::string frames = "100", size = "160x120";
 #else
     const std::string frames = "300", size = "320x240";

@@ -18,6 +18,7 @@
 
 #include "core/image_io.h"
 #include "core/output_folder.h"
+#include "core/sanitizers.h"
 #include "folder_names.h"
 #include "run_raycast.h"
 #include "temp_dir.h"
@@ -32,7 +33,7 @@ namespace {
 
 // The Release build runs every round; a sanitizer build, whose every raycast starts several
 // times slower, fewer: it looks for memory errors, which a few rounds meet as well.
-#ifdef RAYCAST_SANITIZE
+#ifdef RAYCAST_UNDER_SANITIZER
 constexpr int kKills = 10, kRounds = 10;
 #else
 constexpr int kKills = 30, kRounds = 50;

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "core/sanitizers.h"
+
 namespace raycast {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -16,7 +18,7 @@ constexpr double kJobDeadlineSeconds = std::chrono::duration<double>(kJobDeadlin
 
 // A sanitizer build runs the code under test many times slower (ASan+UBSan some 10 to 20 times,
 // TSan more): a test whose work is heavy only so that it is slow takes a smaller size there.
-#ifdef RAYCAST_SANITIZE
+#ifdef RAYCAST_UNDER_SANITIZER
 constexpr bool kSanitizerBuild = true;
 #else
 constexpr bool kSanitizerBuild = false;

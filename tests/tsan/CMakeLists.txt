@@ -36,7 +36,6 @@ add_executable(raycast_tsan_tests
   ../viewer/viewer_watch_test.cpp)
 target_link_libraries(raycast_tsan_tests PRIVATE raycast_viewer Catch2::Catch2)
 target_include_directories(raycast_tsan_tests PRIVATE ../support)
-# RAYCAST_SANITIZE: the lighter workloads the tests keep for a sanitizer build.
 target_compile_definitions(raycast_tsan_tests PRIVATE
-  RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" RAYCAST_SANITIZE)
+  RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAYCAST_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 raycast_test_target(raycast_tsan_tests)

@@ -34,7 +34,7 @@
 #include "viewer/key_table.h"
 #include "viewer/viewer.h"
 
-#if defined(RAYCAST_UNDER_ASAN) || defined(RAYCAST_UNDER_TSAN)
+#ifdef RAYCAST_UNDER_SANITIZER
 // The sanitizers' allocator replaces malloc's, and says what it holds here (declared as in
 // clang's sanitizer/allocator_interface.h, which GCC does not install).
 extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
