@@ -16,6 +16,7 @@ add_library(raycast_core STATIC
   core/numbered_folder.cpp
   core/option_suggestion.cpp
   core/output_folder.cpp
+  core/overlay_font.cpp
   core/parse_number.cpp
   core/statistics.cpp
   core/writer_lease.cpp)
@@ -123,6 +124,7 @@ add_library(raycast_viewer STATIC
   viewer/camera_turn.cpp
   viewer/file_watch.cpp
   viewer/key_table.cpp
+  viewer/overlay_layout.cpp
   viewer/overlay_text.cpp
   viewer/render_job.cpp
   viewer/render_size.cpp

@@ -17,6 +17,7 @@ add_executable(raycast_tests
   core/numbered_folder_test.cpp
   core/option_suggestion_test.cpp
   core/output_folder_test.cpp
+  core/overlay_font_test.cpp
   core/parse_number_test.cpp
   core/statistics_test.cpp
   core/writer_lease_test.cpp
@@ -74,6 +75,7 @@ add_executable(raycast_tests
   viewer/camera_turn_test.cpp
   viewer/file_watch_test.cpp
   viewer/key_table_test.cpp
+  viewer/overlay_layout_test.cpp
   viewer/overlay_text_test.cpp
   viewer/pass_label_test.cpp
   viewer/render_job_test.cpp

@@ -17,6 +17,7 @@
 #include "render/frame_files.h"
 #include "scene/camera_line.h"
 #include "viewer/key_table.h"
+#include "viewer/overlay_layout.h"
 #include "viewer/viewer.h"
 #include "window/view_painter.h"
 
@@ -98,8 +99,10 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
 
   try {
     // The context first: if there is none, say so before spending time on the render.
-    const std::unique_ptr<HeadlessContext> context =
-        make_headless_context(options.headless.value_or(""), viewer.window_size().width, viewer.window_size().height);
+    // Tall enough for the cost view's strip under the picture; each view is drawn into its bottom rows.
+    const ImageSize picture = viewer.picture_size();
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(
+        options.headless.value_or(""), picture.width, picture.height + cost_strip_height(picture.width));
     ViewPainter painter(find_shader_dir(executable_path));
 
     OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once

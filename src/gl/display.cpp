@@ -16,17 +16,14 @@
 #include <stb/stb_easy_font.h>
 #pragma GCC diagnostic pop
 
+#include "core/overlay_font.h"
+
 namespace raycast {
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr float kLineHeight = 12;            // font pixels from one stb_easy_font line to the next
-constexpr float kPadding = 4;                // font pixels between the backing's edge and the text
 constexpr std::uint8_t kBackingAlpha = 170;  // dark enough to read white text over any image
-constexpr float kMaxOverlayShare = 0.6f;     // widest part of the viewport a doubled overlay may cover
-constexpr float kBarHeight = 10;             // font pixels of the colour bar
-constexpr float kMinBarWidth = 240;          // font pixels: room for its tick labels
 
 // One vertex as stb_easy_font writes it: position in font pixels, y down, and RGBA bytes.
 struct OverlayVertex {
@@ -102,8 +99,9 @@ void add_rectangle(std::vector<OverlayVertex>& out, float x0, float y0, float x1
 }
 
 // One line of white text with its top-left corner at (x, y), in font pixels.
-void add_text(std::vector<OverlayVertex>& triangles, float x, float y, std::string text) {
+void add_text(std::vector<OverlayVertex>& triangles, float x, float y, const std::string& line) {
   unsigned char white[4] = {255, 255, 255, 255};
+  std::string text = overlay_printable(line);
   // Each glyph is a few quads of four vertices; ~270 bytes a character, so 512 is ample.
   std::vector<OverlayVertex> quads(text.size() * 512 / sizeof(OverlayVertex) + 4);
   const int quad_count =
@@ -112,32 +110,24 @@ void add_text(std::vector<OverlayVertex>& triangles, float x, float y, std::stri
     for (int corner : {0, 1, 2, 0, 2, 3}) triangles.push_back(quads[std::size_t(q) * 4 + corner]);
 }
 
-// The overlay as triangles in font pixels: the backing first, then every glyph quad split in
-// two, then the bar (if any) under the text: its colours as opaque steps, its labels below.
-std::vector<OverlayVertex> overlay_triangles(const std::vector<std::string>& lines, const ScaleBar* bar, float& width) {
+// The laid-out overlay as triangles in font pixels (window pixels / scale): the backings first,
+// then the bar's colours as opaque steps, then every glyph quad split in two.
+std::vector<OverlayVertex> overlay_triangles(const OverlayLayout& overlay) {
+  const float s = overlay.scale;
   std::vector<OverlayVertex> triangles;
-  std::vector<std::string> texts;
-  for (const std::string& line : lines) texts.push_back(overlay_printable(line));
-  width = float(overlay_width(lines, bar != nullptr)) - 2 * kPadding;
-  const float bar_top = kPadding + lines.size() * kLineHeight + 2;
-  const float height =
-      bar ? bar_top + kBarHeight + 2 + kLineHeight + kPadding : lines.size() * kLineHeight + 2 * kPadding;
-  add_rectangle(triangles, 0, 0, width + 2 * kPadding, height, {0, 0, 0, kBackingAlpha});
-  for (std::size_t i = 0; i < texts.size(); ++i) add_text(triangles, kPadding, kPadding + i * kLineHeight, texts[i]);
-  if (!bar || bar->colours.empty()) return triangles;
-
-  const float steps = float(bar->colours.size());
-  for (std::size_t i = 0; i < bar->colours.size(); ++i) {
-    const std::array<std::uint8_t, 3>& c = bar->colours[i];
-    add_rectangle(triangles, kPadding + width * float(i) / steps, bar_top, kPadding + width * float(i + 1) / steps,
-                  bar_top + kBarHeight, {c[0], c[1], c[2], 255});
+  for (const OverlayBox& box : overlay.boxes)
+    add_rectangle(triangles, box.x / s, box.y / s, (box.x + box.width) / s, (box.y + box.height) / s,
+                  {0, 0, 0, box.opaque ? std::uint8_t(255) : kBackingAlpha});
+  if (overlay.bar) {
+    const OverlayBar& bar = *overlay.bar;
+    const float steps = float(bar.bar.colours.size());
+    for (std::size_t i = 0; i < bar.bar.colours.size(); ++i) {
+      const std::array<std::uint8_t, 3>& c = bar.bar.colours[i];
+      add_rectangle(triangles, (bar.x + bar.width * float(i) / steps) / s, bar.y / s,
+                    (bar.x + bar.width * float(i + 1) / steps) / s, (bar.y + bar.height) / s, {c[0], c[1], c[2], 255});
+    }
   }
-  for (const auto& [position, label] : bar->ticks) {
-    std::string text = overlay_printable(label);
-    const float label_width = float(stb_easy_font_width(text.data()));
-    const float x = std::clamp(kPadding + position * width - label_width / 2, kPadding, kPadding + width - label_width);
-    add_text(triangles, x, bar_top + kBarHeight + 2, text);
-  }
+  for (const OverlayText& text : overlay.texts) add_text(triangles, text.x / s, text.y / s, text.text);
   return triangles;
 }
 
@@ -150,37 +140,6 @@ std::string first_shader_dir(const std::vector<std::string>& candidate_dirs) {
     tried += "\n  " + dir;
   }
   throw DisplayError("cannot find display.vert and display.frag; tried:" + tried);
-}
-
-std::string overlay_printable(const std::string& line) {
-  static const std::string kEllipsis = "\xe2\x80\xa6";
-  std::string text;
-  for (std::size_t i = 0; i < line.size();) {
-    const unsigned char c = static_cast<unsigned char>(line[i]);
-    if (line.compare(i, kEllipsis.size(), kEllipsis) == 0) {
-      text += "...";
-      i += kEllipsis.size();
-    } else if (c >= 0x80) {
-      // One character of UTF-8 is one "?": its lead byte and the continuation bytes after it
-      // (stb_easy_font indexes its table by character - 32, and would read outside it).
-      text += '?';
-      for (++i; i < line.size() && (static_cast<unsigned char>(line[i]) & 0xC0) == 0x80; ++i) {
-      }
-    } else {
-      text += c == '\t' ? ' ' : c < 32 || c == 127 ? '?' : char(c);
-      ++i;
-    }
-  }
-  return text;
-}
-
-int overlay_width(const std::vector<std::string>& lines, bool with_bar) {
-  float width = with_bar ? kMinBarWidth : 0;
-  for (const std::string& line : lines) {
-    std::string text = overlay_printable(line);
-    width = std::max(width, float(stb_easy_font_width(text.data())));
-  }
-  return int(std::ceil(width + 2 * kPadding));
 }
 
 std::string find_shader_dir(const std::string& executable_path) {
@@ -227,8 +186,7 @@ struct Display::Impl {
     glDeleteProgram(image_program);
   }
 
-  void draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines,
-                    const ScaleBar* bar);
+  void draw_overlay(int viewport_width, int viewport_height, const OverlayLayout& overlay);
   void draw_lines(const LineSet& lines);
 };
 
@@ -289,14 +247,18 @@ void Display::set_image(int width, int height, const std::vector<std::uint8_t>& 
   impl_->image_height = height;
 }
 
-void Display::draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
-                   const ScaleBar* bar, const LineSet* lines) {
+void Display::draw(int viewport_width, int viewport_height, int picture_height, const OverlayLayout& overlay,
+                   const LineSet* lines) {
   glViewport(0, 0, viewport_width, viewport_height);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (impl_->image_width > 0) {
+  // The picture fills the window's top picture_height rows; a strip under it holds what must
+  // not cover it. GL counts rows from the bottom.
+  const int picture_rows = std::clamp(picture_height, 0, viewport_height);
+  glViewport(0, viewport_height - picture_rows, viewport_width, picture_rows);
+  if (impl_->image_width > 0 && picture_rows > 0) {
     glUseProgram(impl_->image_program);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, impl_->texture);
@@ -304,27 +266,22 @@ void Display::draw(int viewport_width, int viewport_height, const std::vector<st
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
   if (lines && !lines->world_xyz.empty()) impl_->draw_lines(*lines);
-  if (!overlay_lines.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay_lines, bar);
+  glViewport(0, 0, viewport_width, viewport_height);
+  if (!overlay.boxes.empty() || !overlay.texts.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
 }
 
-void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const std::vector<std::string>& lines,
-                                 const ScaleBar* bar) {
-  float text_width = 0;
-  const std::vector<OverlayVertex> triangles = overlay_triangles(lines, bar, text_width);
-  // Twice the font's size reads comfortably, but only in a window wide enough that the overlay
-  // still leaves most of the image in view; the font's own size is legible everywhere else.
-  const float scale = (text_width + 2 * kPadding) * 2 <= kMaxOverlayShare * viewport_width ? 2.0f : 1.0f;
-
+void Display::Impl::draw_overlay(int viewport_width, int viewport_height, const OverlayLayout& overlay) {
+  const std::vector<OverlayVertex> triangles = overlay_triangles(overlay);
   glBindVertexArray(overlay_vao);
   glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(triangles.size() * sizeof(OverlayVertex)), triangles.data(), GL_STREAM_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(overlay_program);
   glUniform2f(viewport_uniform, float(viewport_width), float(viewport_height));
-  glUniform1f(scale_uniform, scale);
+  glUniform1f(scale_uniform, overlay.scale);
   // Blending only here: the image itself must reach the screen unchanged.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

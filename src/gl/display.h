@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/line_set.h"
-#include "core/scale_bar.h"
+#include "core/overlay_layout.h"
 
 namespace raycast {
 
@@ -28,14 +28,6 @@ std::string find_shader_dir(const std::string& executable_path);
 // listing every candidate. find_shader_dir's search, apart so tests can make it fail.
 std::string first_shader_dir(const std::vector<std::string>& candidate_dirs);
 
-// What the overlay's font, which knows printable ASCII only, draws for line: "…" as "...", any
-// other character outside ASCII as one "?", a tab as a blank.
-std::string overlay_printable(const std::string& line);
-
-// The width in window pixels of the overlay's dark backing for lines at the font's own size,
-// with room for a colour bar's labels if with_bar: a window at least this wide shows them whole.
-int overlay_width(const std::vector<std::string>& lines, bool with_bar);
-
 class Display {
  public:
   // Needs a current OpenGL 3.3 core context with GLEW initialised. Reads and compiles the
@@ -48,11 +40,11 @@ class Display {
   // Uploads an 8-bit RGB image, top row first (as to_rgb8 gives it).
   void set_image(int width, int height, const std::vector<std::uint8_t>& rgb);
 
-  // Clears the viewport and draws the image over all of it, then the overlay lines (none when
-  // empty) in the top-left corner on a dark backing, and below them bar (a colour scale), if given.
-  // lines, if given, are drawn over the image and under the overlay.
-  void draw(int viewport_width, int viewport_height, const std::vector<std::string>& overlay_lines,
-            const ScaleBar* bar = nullptr, const LineSet* lines = nullptr);
+  // Clears the viewport and draws the image over its top picture_height rows (a strip under
+  // them, if any, is left to the overlay), lines (if given) over the image, then the overlay as
+  // laid out (core/overlay_layout.h) over both.
+  void draw(int viewport_width, int viewport_height, int picture_height, const OverlayLayout& overlay,
+            const LineSet* lines = nullptr);
 
   // The current framebuffer as 8-bit RGB, top row first (for headless output and tests).
   static std::vector<std::uint8_t> read_pixels(int width, int height);

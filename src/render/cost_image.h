@@ -35,24 +35,52 @@ constexpr LogScale kTimeScale{10, 1e6, "ns per ray"};
 
 const LogScale& cost_scale(CostView view);
 
-// The overlay's colour bar for view: the colour map from the scale's low end to its high end,
-// and a labelled tick at every power of ten ("1", "10", ... "100k"; "10 ns" ... "1 ms").
-ScaleBar cost_scale_bar(CostView view);
+// The mean, the smallest and the largest cost per ray of a frame's cost pass (zero without
+// one), and the time below which 99.9% of its rays took: a ray's time also counts the machine's
+// noise (an interrupt, a page fault), which lands on a few rays as a thousandfold.
+struct CostSummary {
+  double box_tests_mean = 0, shape_tests_mean = 0, ns_mean = 0;
+  std::uint32_t box_tests_max = 0, shape_tests_max = 0, tests_max = 0;  // tests: box + shape, of one ray
+  std::uint32_t tests_min = 0;
+  float ns_max = 0, ns_min = 0;
+  float ns_p999 = 0;  // the 99.9th percentile of the time per ray
+};
+CostSummary summarize_cost(const Frame& frame);
+
+// Which scale the cost image uses: its view's fixed one, the same for every accelerator (so
+// that `b` shows the same scene getting cheaper or dearer), or this frame's own, from its
+// smallest cost to its largest, which spreads a cheap frame over all the colours.
+enum class CostScaleKind { kFixed, kFrame };
+
+// How a frame's costs become colours: a log scale, and the cost above which every cost is
+// shown as that cost (infinity: none).
+struct CostColours {
+  LogScale scale;
+  double clamp_at;
+};
+
+// The colours of view on kind's scale for a frame summary describes (none: the fixed scale,
+// unclamped, as until a cost pass has ended). Times are clamped at the frame's 99.9th
+// percentile on either scale, so that the machine's noise does not speckle the picture; the
+// frame's own time scale ends there.
+CostColours cost_colours(CostView view, CostScaleKind kind, const CostSummary* summary);
+
+// The overlay's colour bar for colours: the colour map from the scale's low end to its high
+// end, a labelled tick at each end and at every power of ten between that is not crowding an
+// end ("1", "10", ... "100k"; "10 ns" ... "1 ms").
+ScaleBar cost_scale_bar(CostView view, const CostColours& colours);
+ScaleBar cost_scale_bar(CostView view);  // on the fixed scale
+
+// A cost as the overlay writes it: tests as "423" or "1.2k", times in ns, us or ms ("4.67 ms").
+std::string cost_value_text(double value, CostView view);
 
 // The value a pixel shows in view: its tests, or its nanoseconds.
 double cost_value(const RayCost& cost, CostView view);
 
-// The frame's cost in view through Turbo on the view's scale, 8-bit RGB, top row first; every
+// The frame's cost in view through Turbo on colours' scale, 8-bit RGB, top row first; every
 // pixel is coloured, the background too (a ray that misses still did its box tests). Black
 // where the frame has no cost (a pass made without RenderOptions::cost).
-std::vector<std::uint8_t> cost_rgb8(const Frame& frame, CostView view);
-
-// The mean and the largest cost per ray of a frame's cost pass (zero without one).
-struct CostSummary {
-  double box_tests_mean = 0, shape_tests_mean = 0, ns_mean = 0;
-  std::uint32_t box_tests_max = 0, shape_tests_max = 0, tests_max = 0;  // tests: box + shape, of one ray
-  float ns_max = 0;
-};
-CostSummary summarize_cost(const Frame& frame);
+std::vector<std::uint8_t> cost_rgb8(const Frame& frame, CostView view, const CostColours& colours);
+std::vector<std::uint8_t> cost_rgb8(const Frame& frame, CostView view);  // on the fixed scale, unclamped
 
 }  // namespace raycast

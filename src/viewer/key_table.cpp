@@ -40,6 +40,11 @@ ViewerAction cost_mode(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
+ViewerAction toggle_cost_scale(ViewerState& state, unsigned char, bool) {
+  state.cost_scale = state.cost_scale == CostScaleKind::kFixed ? CostScaleKind::kFrame : CostScaleKind::kFixed;
+  return ViewerAction::kRedraw;
+}
+
 ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
   const std::size_t current = std::size_t(state.mode);
   state.mode = kViewModes[(current + 1) % kViewModes.size()];
@@ -97,8 +102,14 @@ ViewerAction toggle_overlay(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
+// h shows the key list; again, its next page while there is one, then hides it.
 ViewerAction toggle_help(ViewerState& state, unsigned char, bool) {
-  state.help = !state.help;
+  if (state.help && state.help_page + 1 < state.help_pages) {
+    ++state.help_page;
+  } else {
+    state.help = !state.help;
+    state.help_page = 0;
+  }
   return ViewerAction::kRedraw;
 }
 
@@ -114,6 +125,10 @@ const std::vector<KeyRule>& key_rules() {
         "the cost image: tests per ray (box + shape); 4 again: time per ray (ns), Embree's only one"},
        cost_mode},
       {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
+      {"f",
+       {KeyTopic::kCostScale, "f",
+        "the cost image's scale: fixed, the same for every accelerator, or this frame's own, smallest to largest"},
+       toggle_cost_scale},
       {"b",
        {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
        next_accelerator},
@@ -139,7 +154,9 @@ const std::vector<KeyRule>& key_rules() {
        {KeyTopic::kReload, "r", "read the scene file again, in the background (an error keeps the old scene)"},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kReload; }},
       {"o", {KeyTopic::kOverlay, "o", "overlay on/off"}, toggle_overlay},
-      {"h", {KeyTopic::kHelp, "h", "list the keys (here and in the overlay)"}, toggle_help},
+      {"h",
+       {KeyTopic::kHelp, "h", "list the keys (here and in the overlay); again: the next page, if any, or hide them"},
+       toggle_help},
       {"q\x1b", {KeyTopic::kQuit, "q Esc", "quit; Esc first cancels a render or timing"}, quit},
   };
   return rules;

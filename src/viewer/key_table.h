@@ -27,7 +27,21 @@ enum class ViewerAction {
 };
 
 // What a row of the table changes, so the overlay can show each setting beside its keys.
-enum class KeyTopic { kMode, kAccel, kBoxes, kTiming, kCamera, kStep, kView, kWrite, kReload, kOverlay, kHelp, kQuit };
+enum class KeyTopic {
+  kMode,
+  kCostScale,
+  kAccel,
+  kBoxes,
+  kTiming,
+  kCamera,
+  kStep,
+  kView,
+  kWrite,
+  kReload,
+  kOverlay,
+  kHelp,
+  kQuit
+};
 
 constexpr double kMinMoveStep = 1e-9;  // + and - stop here: far below any scene's detail...
 constexpr double kMaxMoveStep = 1e9;   // ... and far beyond any scene's size, long before overflow

@@ -154,10 +154,15 @@ void RenderJob::run(const Request& request) {
   if (!pending_) finished_ = result;
 }
 
-ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view) const {
+ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view,
+                              const std::optional<CostColours>& colours) const {
   std::lock_guard<std::mutex> lock(frame_mutex_);
-  if (mode == ImageMode::kCost)
-    return ByteImage{shown_.width, shown_.height, 3, cost_rgb8(shown_, shown_.cost_counted ? view : CostView::kTime)};
+  if (mode == ImageMode::kCost) {
+    const CostView shown = shown_.cost_counted ? view : CostView::kTime;
+    const CostColours fixed = cost_colours(shown, CostScaleKind::kFixed, nullptr);
+    return ByteImage{shown_.width, shown_.height, 3,
+                     cost_rgb8(shown_, shown, colours && shown == view ? *colours : fixed)};
+  }
   return ByteImage{shown_.width, shown_.height, 3, to_rgb8(shown_, mode, depth_range)};
 }
 

@@ -71,7 +71,10 @@ class RenderJob {
   // previous pass of the same size left. All modes come from the same pass.
   // In the cost mode, view picks tests or time (time where the accelerator cannot count); black
   // until a cost pass has drawn.
-  ByteImage snapshot(ImageMode mode, const DepthRange& depth_range, CostView view = CostView::kTests) const;
+  // colours: the cost image's scale for view (the fixed one if none, or if the frame cannot
+  // show view).
+  ByteImage snapshot(ImageMode mode, const DepthRange& depth_range, CostView view = CostView::kTests,
+                     const std::optional<CostColours>& colours = std::nullopt) const;
   // Whether the shown frame's cost comes from the latest pass: false once a normal pass begins.
   bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame

@@ -19,6 +19,7 @@
 #include "scene/scene_file.h"
 #include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
+#include "viewer/overlay_layout.h"
 #include "viewer/overlay_text.h"
 
 namespace raycast {
@@ -256,6 +257,9 @@ std::optional<ImageSize> Viewer::resize(int width, int height) {
       return;
     }
     if (width != input_.shrunk_to.width || height != input_.shrunk_to.height) input_.window_size_note.clear();
+    // The strip under the picture is the window's too: the picture is what is left above it.
+    const bool strip = state_.mode == ImageMode::kCost && state_.overlay;
+    height = std::max(1, height - (strip ? cost_strip_height(width) : 0));
     if (width == input_.window_width && height == input_.window_height) return;
     input_.window_width = width;
     input_.window_height = height;

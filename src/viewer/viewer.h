@@ -25,6 +25,7 @@
 #include "viewer/box_lines.h"
 #include "viewer/file_watch.h"
 #include "viewer/key_table.h"
+#include "viewer/overlay_layout.h"
 #include "viewer/render_job.h"
 #include "viewer/render_size.h"
 #include "viewer/scene_job.h"
@@ -50,12 +51,15 @@ enum class MouseButton { kLeft, kRight, kOther };
 
 // Everything one frame of the window shows.
 struct ViewerView {
-  int width = 0, height = 0;         // the window (viewport), pixels
+  int width = 0, height = 0;         // the window (viewport), pixels: the picture and the strip under it
+  int picture_height = 0;            // the window's top rows the picture fills; a strip under them (the cost
+                                     // view's colour bar and lines) keeps those off the picture
   bool drawable = true;              // false while the window is larger than GL can draw (it is being shrunk)
   const ByteImage* image = nullptr;  // the picture in the shown mode; null before the first pass
   std::uint64_t image_version = 0;   // changes whenever *image does: upload it again
   std::vector<std::string> overlay;  // the overlay's lines, top first; empty with the overlay off
-  std::optional<ScaleBar> bar;       // the cost image's colour scale, under the overlay's lines
+  std::optional<ScaleBar> bar;       // the cost image's colour scale, in the strip under the picture
+  OverlayLayout layout;              // the overlay laid out in the window's pixels, what is drawn
   const LineSet* boxes = nullptr;    // v's boxes, projected by the camera; null with v off
   std::string title;
 };
@@ -111,7 +115,9 @@ class Viewer {
   const std::string& message() const { return results_.message; }
   std::size_t internal_errors() const { return results_.internal_errors; }  // reported by guarded() so far
   ImageSize render_size() const { return {input_.render_width, input_.render_height}; }
-  ImageSize window_size() const { return {input_.window_width, input_.window_height}; }
+  // The window: the picture and, in the cost view with the overlay on, the strip under it.
+  ImageSize window_size() const { return {input_.window_width, input_.window_height + strip_height()}; }
+  ImageSize picture_size() const { return {input_.window_width, input_.window_height}; }
   const std::string& render_size_note() const { return input_.render_size_note; }
   const BuiltAccelerator* built(AccelKind kind) const;  // null until built
   Frame frame() const { return jobs_.render.frame(); }  // a copy of the shown frame
@@ -126,7 +132,7 @@ class Viewer {
  private:
   // The window's input as it stands: its size and the mouse.
   struct Input {
-    int window_width = 0, window_height = 0;  // the viewport, pixels
+    int window_width = 0, window_height = 0;  // the picture's part of the window, pixels
     int render_width = 0, render_height = 0;  // the size passes are made at
     int fitted_width = 0, fitted_height = 0;  // the window size the render size was fitted to
     std::string render_size_note;             // why renders are smaller than the window
@@ -158,15 +164,16 @@ class Viewer {
   };
   // What the passes, the timing and the writes left, and what the overlay says about them.
   struct Results {
-    std::optional<PassResult> last_full;  // the last complete full pass, with what traced it
-    bool frame_complete = false;          // the shown frame is one full pass of the current view
-    bool buffers_held = false;            // a pass has allocated the render job's frames
-    bool print_next_time = false;         // `b`: print the next full pass's time even if quiet
-    std::string message;                  // the overlay's status when nothing runs
-    std::size_t warnings_to_show = 0;     // the scene file's warnings, noted until a key
-    std::string last_error;               // the last internal error, printed once
-    std::size_t internal_errors = 0;      // how many exceptions guarded() caught
-    ByteImage image;                      // the shown mode's picture, as view() last made it
+    std::optional<PassResult> last_full;   // the last complete full pass, with what traced it
+    std::optional<PassResult> last_plain;  // ... of those, the last that was not a cost pass: the render's time
+    bool frame_complete = false;           // the shown frame is one full pass of the current view
+    bool buffers_held = false;             // a pass has allocated the render job's frames
+    bool print_next_time = false;          // `b`: print the next full pass's time even if quiet
+    std::string message;                   // the overlay's status when nothing runs
+    std::size_t warnings_to_show = 0;      // the scene file's warnings, noted until a key
+    std::string last_error;                // the last internal error, printed once
+    std::size_t internal_errors = 0;       // how many exceptions guarded() caught
+    ByteImage image;                       // the shown mode's picture, as view() last made it
     std::uint64_t image_version = 0;
     bool image_stale = true;  // make image again before the next view
     bool redraw = true;       // take_redraw's answer
@@ -212,7 +219,11 @@ class Viewer {
   void orbit_to(int x, int y);
 
   const LineSet* boxes_to_draw(std::string& line);
+  int strip_height() const;  // the window's rows under the picture: the cost view's strip, or none
+  void add_overlay(ViewerView& view, const std::string& boxes_line);
   CostView shown_cost_view() const;
+  CostColours shown_cost_colours() const;
+  const PassResult* current_cost_pass() const;  // the last full pass, if a cost pass of the shown accelerator
   bool accel_counts() const;
 
   // Behind a pointer so that a reload replaces it without moving it: the accelerators refer to

@@ -129,12 +129,15 @@ void Viewer::pass_finished(const PassResult& pass) {
   }
   if (pass.preview_step != 1) return;
   results_.last_full = pass;
+  if (!pass.cost) results_.last_plain = pass;
   results_.frame_complete = true;
   results_.message.clear();
+  // A cost pass's time is said as one: it measures every ray, and is not what a render takes.
   if (!settings_.quiet || results_.print_next_time)
-    std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", results_.print_next_time ? "b: " : "",
-                accel_name(pass.label.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
-                pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
+    std::printf("%s%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", results_.print_next_time ? "b: " : "",
+                pass.cost ? "cost pass, " : "", accel_name(pass.label.accel).c_str(), pass.width, pass.height,
+                pass.stats.render_ms, pass.stats.threads, pass.stats.threads == 1 ? "" : "s",
+                rays_per_second(pass.stats) / 1e6);
   results_.print_next_time = false;
   if (write) write_now();
 }

@@ -10,16 +10,19 @@
 namespace raycast {
 
 struct ViewerState {
-  ImageMode mode = ImageMode::kDiffuse;   // the image on screen
-  CostView cost_view = CostView::kTests;  // what the cost image shows: tests or time per ray
-  AccelKind accel = AccelKind::kKdBvh;    // the structure renders use
-  bool overlay = true;                    // the text overlay is drawn
-  bool help = false;                      // the overlay lists the keys
-  bool show_boxes = false;                // v: the tree's boxes drawn over the picture
-  int box_level = 0;                      // their level (, and . move it); the leaves past the last
-  Camera camera;                          // the view; starts as the scene's camera
-  Camera home_camera;                     // what Backspace returns to: the file's camera, or --camera's
-  double move_step = 0.1;                 // world units one w/a/s/d/e/c press moves the eye (+ and - double, halve)
+  ImageMode mode = ImageMode::kDiffuse;              // the image on screen
+  CostView cost_view = CostView::kTests;             // what the cost image shows: tests or time per ray
+  CostScaleKind cost_scale = CostScaleKind::kFixed;  // ... on the fixed scale or the frame's own
+  AccelKind accel = AccelKind::kKdBvh;               // the structure renders use
+  bool overlay = true;                               // the text overlay is drawn
+  bool help = false;                                 // the overlay lists the keys
+  int help_page = 0;                                 // the page of the key list shown, from 0 (h steps through them)
+  int help_pages = 1;                                // how many the window's size makes: the window sets it
+  bool show_boxes = false;                           // v: the tree's boxes drawn over the picture
+  int box_level = 0;                                 // their level (, and . move it); the leaves past the last
+  Camera camera;                                     // the view; starts as the scene's camera
+  Camera home_camera;                                // what Backspace returns to: the file's camera, or --camera's
+  double move_step = 0.1;  // world units one w/a/s/d/e/c press moves the eye (+ and - double, halve)
 };
 
 }  // namespace raycast

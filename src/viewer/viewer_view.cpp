@@ -15,12 +15,14 @@ namespace raycast {
 ViewerView Viewer::view() {
   ViewerView view;
   view.width = input_.window_width;
-  view.height = input_.window_height;
+  view.picture_height = input_.window_height;
+  view.height = input_.window_height + strip_height();
   view.drawable = !input_.window_too_big;
   view.title = title();
   guarded("composing the window's picture", [&] {
     if (results_.image_stale) {
-      ByteImage image = jobs_.render.snapshot(state_.mode, settings_.depth_range, shown_cost_view());
+      ByteImage image =
+          jobs_.render.snapshot(state_.mode, settings_.depth_range, shown_cost_view(), shown_cost_colours());
       if (image.width > 0) {  // nothing to show before the first pass has started
         results_.image = std::move(image);
         ++results_.image_version;
@@ -31,26 +33,54 @@ ViewerView Viewer::view() {
     view.image_version = results_.image_version;
     std::string boxes_line;
     view.boxes = boxes_to_draw(boxes_line);
-    if (!state_.overlay) return;
-    const std::optional<RenderStats> shown =
-        results_.last_full && results_.last_full->label.accel == state_.accel
-            ? std::optional<RenderStats>(results_.last_full->stats)
-            : std::nullopt;  // after `b`, no time until the new accelerator's frame ends
-    view.overlay =
-        overlay_lines(scene_name_, state_, shown ? shown->render_ms : 0, shown ? rays_per_second(*shown) : 0, status());
-    if (results_.warnings_to_show > 0)
-      view.overlay.insert(view.overlay.begin() + 1,
-                          warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
-    for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
-      if (!note->empty()) view.overlay.insert(view.overlay.begin() + 1, *note);
-    if (const std::string line = watch_line(); !line.empty()) view.overlay.push_back(line);
-    for (const std::string& line : cost_lines()) view.overlay.push_back(line);
-    if (!boxes_line.empty()) view.overlay.push_back(boxes_line);
-    if (state_.help)
-      for (const std::string& line : key_help_lines()) view.overlay.push_back(line);
-    if (state_.mode == ImageMode::kCost) view.bar = cost_scale_bar(shown_cost_view());
+    if (state_.overlay) add_overlay(view, boxes_line);
   });
   return view;
+}
+
+// The overlay's lines, laid out for the window: the settings top left, the key list under them
+// (or alone, in pages), the cost view's bar and lines in the strip under the picture.
+void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line) {
+  // The plain render's time, not the cost pass's, which measures every ray and is slower;
+  // after `b`, no time until the new accelerator's frame ends.
+  const PassResult* plain =
+      results_.last_plain && results_.last_plain->label.accel == state_.accel ? &*results_.last_plain : nullptr;
+  const PassResult* cost_pass = current_cost_pass();
+  OverlayContent content;
+  content.lines =
+      overlay_lines(scene_name_, state_, plain ? plain->stats.render_ms : 0, plain ? rays_per_second(plain->stats) : 0,
+                    status(), cost_pass ? cost_pass->stats.render_ms : 0);
+  if (results_.warnings_to_show > 0)
+    content.lines.insert(content.lines.begin() + 1,
+                         warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
+  for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
+    if (!note->empty()) content.lines.insert(content.lines.begin() + 1, *note);
+  if (const std::string line = watch_line(); !line.empty()) content.lines.push_back(line);
+  if (!boxes_line.empty()) content.lines.push_back(boxes_line);
+  if (state_.mode == ImageMode::kCost) {
+    content.strip_lines = cost_lines();
+    if (cost_pass) content.strip_lines.push_back(cost_pass_line(cost_pass->stats.render_ms));
+    content.bar = cost_scale_bar(shown_cost_view(), shown_cost_colours());
+    view.bar = content.bar;
+  }
+  if (state_.help) {
+    for (const KeyBinding& binding : key_table()) content.help.emplace_back(binding.keys, binding.description);
+    for (const MouseBinding& binding : mouse_table()) content.help.emplace_back(binding.gesture, binding.description);
+    content.help_page = state_.help_page;
+  }
+  OverlayFit fit = lay_out_overlay(content, input_.window_width, input_.window_height);
+  view.layout = std::move(fit.layout);
+  // h steps through the pages this window's size makes.
+  state_.help_pages = std::max(1, fit.help_pages);
+  state_.help_page = std::min(state_.help_page, state_.help_pages - 1);
+  view.overlay = content.lines;
+  view.overlay.insert(view.overlay.end(), content.strip_lines.begin(), content.strip_lines.end());
+  if (state_.help)
+    for (const std::string& line : key_help_lines()) view.overlay.push_back(line);
+}
+
+int Viewer::strip_height() const {
+  return state_.mode == ImageMode::kCost && state_.overlay ? cost_strip_height(input_.window_width) : 0;
 }
 
 // Whether the accelerator in use counts its tests (one not built yet is taken to: it says once built).
@@ -60,6 +90,18 @@ bool Viewer::accel_counts() const {
 }
 
 CostView Viewer::shown_cost_view() const { return accel_counts() ? state_.cost_view : CostView::kTime; }
+
+// The last cost pass, if it is the shown accelerator's latest full pass.
+const PassResult* Viewer::current_cost_pass() const {
+  const bool current =
+      results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
+  return current ? &*results_.last_full : nullptr;
+}
+
+CostColours Viewer::shown_cost_colours() const {
+  const PassResult* pass = current_cost_pass();
+  return cost_colours(shown_cost_view(), state_.cost_scale, pass ? &*pass->cost : nullptr);
+}
 
 std::string Viewer::watch_line() const {
   if (!watch_ || !watch_->watching()) return "";
@@ -71,10 +113,9 @@ std::string Viewer::watch_line() const {
 
 std::vector<std::string> Viewer::cost_lines() const {
   if (state_.mode != ImageMode::kCost) return {};
-  const bool current =
-      results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
-  return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(),
-                            current ? results_.last_full->cost : std::nullopt);
+  const PassResult* pass = current_cost_pass();
+  return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(), state_.cost_scale,
+                            shown_cost_colours(), pass ? pass->cost : std::nullopt);
 }
 
 const LineSet* Viewer::boxes_to_draw(std::string& line) {
@@ -137,14 +178,18 @@ std::string Viewer::title() const {
   std::string title = "raycast \xe2\x80\x94 " + scene_name_ + " \xe2\x80\x94 " + image_mode_name(state_.mode) +
                       " \xe2\x80\x94 " + accel_name(state_.accel) + " \xe2\x80\x94 ";
   char tail[64];
+  const PassResult* plain =
+      results_.last_plain && results_.last_plain->label.accel == state_.accel ? &*results_.last_plain : nullptr;
   // A frame another accelerator traced (b was just pressed) has no time to give this one.
   if (jobs_.render.running() || schedule_.pass_due() || !results_.last_full ||
       results_.last_full->label.accel != state_.accel)
     std::snprintf(tail, sizeof tail, "rendering %d%%",
                   100 * jobs_.render.rows_done() / std::max(1, jobs_.render.rows_total()));
+  else if (plain)  // the plain render's time, also after a cost pass
+    std::snprintf(tail, sizeof tail, "%.0f ms, %.0f fps", plain->stats.render_ms,
+                  plain->stats.render_ms > 0 ? 1000.0 / plain->stats.render_ms : 0.0);
   else
-    std::snprintf(tail, sizeof tail, "%.0f ms, %.0f fps", results_.last_full->stats.render_ms,
-                  results_.last_full->stats.render_ms > 0 ? 1000.0 / results_.last_full->stats.render_ms : 0.0);
+    std::snprintf(tail, sizeof tail, "cost pass %.0f ms", results_.last_full->stats.render_ms);
   return title + tail;
 }
 

@@ -54,7 +54,12 @@ void after_event() {
 void on_display() {
   if (!live_viewer() || !g_window->painter) return;
   try {
-    g_window->painter->paint(g_window->viewer.view());
+    const ViewerView view = g_window->viewer.view();
+    // The cost view's strip under the picture grows the window by its height, and leaving it
+    // shrinks the window back: the picture keeps its size and nothing is drawn over it.
+    if (view.drawable && (view.width != glutGet(GLUT_WINDOW_WIDTH) || view.height != glutGet(GLUT_WINDOW_HEIGHT)))
+      glutReshapeWindow(view.width, view.height);
+    g_window->painter->paint(view);
     glutSwapBuffers();
   } catch (const std::exception& error) {  // a GL error: the next frame may draw again
     std::fprintf(stderr, "raycast: internal error while drawing the window: %s\n", error.what());

@@ -9,7 +9,7 @@ void ViewPainter::paint(const ViewerView& view) {
     uploaded_version_ = view.image_version;
     uploaded_ = true;
   }
-  display_.draw(view.width, view.height, view.overlay, view.bar ? &*view.bar : nullptr, view.boxes);
+  display_.draw(view.width, view.height, view.picture_height, view.layout, view.boxes);
 }
 
 }  // namespace raycast

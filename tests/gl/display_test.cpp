@@ -18,11 +18,13 @@
 #include "core/image_io.h"
 #include "gl/display.h"
 #include "gl/headless_context.h"
+#include "render/cost_image.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "run_raycast.h"
 #include "scene/scene_file.h"
 #include "temp_dir.h"
+#include "viewer/overlay_layout.h"
 
 using namespace raycast;
 namespace fs = std::filesystem;
@@ -87,7 +89,7 @@ TEST_CASE("Display: a synthetic image comes back pixel for pixel, top row first"
     CHECK(context->name() == backend);
     Display display(RAYCAST_SHADER_DIR);
     display.set_image(width, height, image);
-    display.draw(width, height, {});
+    display.draw(width, height, height, {});
     CHECK(Display::read_pixels(width, height) == image);
   }
 }
@@ -104,7 +106,7 @@ TEST_CASE("Display: each image mode drawn through the shaders equals the CPU ima
       // The image must have content, or matching it would prove nothing.
       REQUIRE(std::count(expected.begin(), expected.end(), 0) < long(expected.size()) * 3 / 4);
       display.set_image(frame.width, frame.height, expected);
-      display.draw(frame.width, frame.height, {});
+      display.draw(frame.width, frame.height, frame.height, {});
       const std::vector<std::uint8_t> drawn = Display::read_pixels(frame.width, frame.height);
       REQUIRE(drawn.size() == expected.size());
       REQUIRE(largest_channel_difference(drawn, expected) <= 1);
@@ -113,28 +115,34 @@ TEST_CASE("Display: each image mode drawn through the shaders equals the CPU ima
   fs::remove_all(dir);
 }
 
-TEST_CASE("Display: a scale bar is drawn under the overlay's text, its colours in order, left to right",
+TEST_CASE("Display: the cost strip is drawn under the picture, its bar's colours in order, the picture untouched",
           "[display][overlay][cost]") {
-  const int width = 400, height = 200;
-  const std::vector<std::uint8_t> grey(std::size_t(width) * height * 3, 128);
-  ScaleBar bar;
-  bar.colours = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};  // three steps: red, green, blue
-  bar.ticks = {{0.0f, "1"}, {1.0f, "100k"}};
+  const int width = 400, picture_height = 200;
+  const int height = picture_height + cost_strip_height(width);
+  const std::vector<std::uint8_t> grey(std::size_t(width) * picture_height * 3, 128);
+  OverlayContent content;
+  content.strip_lines = {"cost: tests per ray", "tests per ray: mean 82.1, max 423"};
+  content.bar = ScaleBar{};
+  content.bar->colours = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};  // three steps: red, green, blue
+  content.bar->ticks = {{0.0f, "1"}, {1.0f, "100k"}};
+  const OverlayLayout layout = lay_out_overlay(content, width, picture_height).layout;
   for (const std::string& backend : headless_backends()) {
     INFO("backend " << backend);
     const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
     Display display(RAYCAST_SHADER_DIR);
-    display.set_image(width, height, grey);
-    display.draw(width, height, {"cost"}, &bar);
+    display.set_image(width, picture_height, grey);
+    display.draw(width, height, picture_height, layout);
     const std::vector<std::uint8_t> drawn = Display::read_pixels(width, height);
-    // The row through the bar: pure red, then green, then blue, each a run, in that order.
+    // Every pixel of the picture is the image's: the strip covers none of it.
+    CHECK(std::all_of(drawn.begin(), drawn.begin() + std::ptrdiff_t(grey.size()), [](int v) { return v == 128; }));
+    // The row through the bar, in the strip: pure red, then green, then blue, each a run, in that order.
     int bar_row = -1;
-    for (int y = 0; y < 80 && bar_row < 0; ++y)
+    for (int y = 0; y < height && bar_row < 0; ++y)
       for (int x = 0; x < 100 && bar_row < 0; ++x) {
         const std::uint8_t* p = &drawn[(std::size_t(y) * width + x) * 3];
         if (p[0] == 255 && p[1] == 0 && p[2] == 0) bar_row = y;
       }
-    REQUIRE(bar_row > 0);
+    REQUIRE(bar_row >= picture_height);
     std::string order;
     for (int x = 0; x < width; ++x) {
       const std::uint8_t* p = &drawn[(std::size_t(bar_row) * width + x) * 3];
@@ -145,12 +153,12 @@ TEST_CASE("Display: a scale bar is drawn under the overlay's text, its colours i
       if (colour != '.' && (order.empty() || order.back() != colour)) order += colour;
     }
     CHECK(order == "rgb");
-    // Without the bar, none of its colours anywhere.
-    display.draw(width, height, {"cost"});
-    const std::vector<std::uint8_t> plain = Display::read_pixels(width, height);
-    int red = 0;
-    for (std::size_t i = 0; i < plain.size(); i += 3) red += plain[i] == 255 && plain[i + 1] == 0 && plain[i + 2] == 0;
-    CHECK(red == 0);
+    // The strip is opaque black where there is no bar or text, and its text is white.
+    int white = 0;
+    for (int y = bar_row + 12; y < height; ++y)
+      for (int x = 0; x < width; ++x) white += drawn[(std::size_t(y) * width + x) * 3] > 200;
+    CHECK(white > 20);
+    CHECK(drawn[(std::size_t(height - 1) * width + width - 1) * 3] == 0);
   }
 }
 
@@ -158,12 +166,15 @@ TEST_CASE("Display: the overlay darkens and writes in the top-left corner and le
           "[display][overlay]") {
   const int width = 200, height = 150;
   const std::vector<std::uint8_t> grey(std::size_t(width) * height * 3, 128);
+  OverlayContent content;
+  content.lines = {"scene.scn", "mode depth"};
+  const OverlayLayout layout = lay_out_overlay(content, width, height).layout;
   for (const std::string& backend : headless_backends()) {
     INFO("backend " << backend);
     const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
     Display display(RAYCAST_SHADER_DIR);
     display.set_image(width, height, grey);
-    display.draw(width, height, {"scene.scn", "mode depth"});
+    display.draw(width, height, height, layout);
     const std::vector<std::uint8_t> drawn = Display::read_pixels(width, height);
     auto at = [&](int x, int y) { return drawn[(std::size_t(y) * width + x) * 3]; };
 
@@ -173,7 +184,7 @@ TEST_CASE("Display: the overlay darkens and writes in the top-left corner and le
     for (int y = 0; y < 30; ++y)
       for (int x = 0; x < 80; ++x) white += at(x, y) > 200;
     CHECK(white > 20);
-    // Two short lines with their backing take about 70 x 32 font pixels, twice that if doubled:
+    // Two short lines with their backing take about 70 x 32 font pixels:
     // everything right of x = 150 or below y = 70 is untouched.
     int changed = 0;
     for (int y = 0; y < height; ++y)
@@ -267,6 +278,37 @@ TEST_CASE("raycast --headless: window-<mode>.png equals the renderer's <mode>.pn
     CHECK(window.at("width") == 64);
     CHECK(window.at("height") == 48);
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --headless --overlay: the cost view's picture is the cost image, its bar in a strip under it",
+          "[display][e2e][cost]") {
+  const fs::path dir = fresh_dir("cost_strip");
+  write_text(dir / "tiny.scn", kTinyScene);
+  const fs::path out = dir / "out";
+  const int width = 400, height = 300;
+  const RunResult run = run_raycast("'" + (dir / "tiny.scn").string() +
+                                        "' --size 400x300 --headless --overlay --quiet --write '" + out.string() + "'",
+                                    dir);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const ByteImage renderer = read_png((out / "cost.png").string());
+  const ByteImage window = read_png((out / "window-cost.png").string());
+  REQUIRE((renderer.width == width && renderer.height == height));
+  // The window grew by the strip; the picture kept its size.
+  REQUIRE((window.width == width && window.height == height + cost_strip_height(width)));
+  // Under the settings in the top-left corner (a few lines), every pixel of the picture is the
+  // cost image's own: the bar and the cost lines cover none of it.
+  const std::size_t row_bytes = std::size_t(width) * 3, first_row = height / 2;
+  CHECK(std::equal(window.values.begin() + std::ptrdiff_t(first_row * row_bytes),
+                   window.values.begin() + std::ptrdiff_t(height * row_bytes),
+                   renderer.values.begin() + std::ptrdiff_t(first_row * row_bytes)));
+  // The strip holds the bar: Turbo's dark red top end, which the picture (a few tests a ray) lacks.
+  const std::array<std::uint8_t, 3> top = cost_scale_bar(CostView::kTests).colours.back();
+  int top_colour = 0;
+  for (std::size_t i = std::size_t(height) * row_bytes; i < window.values.size(); i += 3)
+    top_colour += window.values[i] == top[0] && window.values[i + 1] == top[1] && window.values[i + 2] == top[2];
+  CHECK(top_colour > 0);
   fs::remove_all(dir);
 }
 

@@ -293,8 +293,8 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, 4, m Tab, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, m Tab, f, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {

@@ -1,10 +1,9 @@
-// The overlay's lines as its font draws them, and that they fit the default scene's 400-pixel
-// window: measured by the display's own overlay_width, at the font's own size, which is what a
-// window that narrow uses.
+// The overlay's lines, and that each fits the default scene's 400-pixel window on one row
+// (overlay_layout_test.cpp checks that longer ones wrap to fit any window).
 #include <catch2/catch.hpp>
 
 #include "accel/accel_kinds.h"
-#include "gl/display.h"
+#include "core/overlay_font.h"
 #include "viewer/box_lines.h"
 #include "viewer/overlay_text.h"
 
@@ -14,30 +13,14 @@ namespace {
 
 constexpr int kWindowWidth = 400;  // scenes/testscene.scn's screen
 
-void check_fits(const std::vector<std::string>& lines, bool with_bar) {
+void check_fits(const std::vector<std::string>& lines) {
   for (const std::string& line : lines) {
     INFO(line);
-    CHECK(overlay_width({line}, with_bar) <= kWindowWidth);
+    CHECK(overlay_text_width(line) + 2 * kOverlayPadding <= kWindowWidth);
   }
 }
 
 }  // namespace
-
-TEST_CASE("Overlay text: the font's ASCII only, an ellipsis as three dots, any other character as one ?", "[overlay]") {
-  CHECK(overlay_printable("rendering\xe2\x80\xa6") == "rendering...");
-  CHECK(overlay_printable("caf\xc3\xa9 \xe2\x80\x94 x") == "caf? ? x");  // two- and three-byte characters
-  CHECK(overlay_printable("a\tb\x01") == "a b?");
-  CHECK(overlay_printable("\xe2\x80") == "?");  // a character cut short
-  CHECK(overlay_printable("plain [4]") == "plain [4]");
-}
-
-TEST_CASE("Overlay text: the width grows with the longest line, and leaves room for the bar's labels", "[overlay]") {
-  // The checks below mean something only if the measure does.
-  CHECK(overlay_width({"abcdefghij"}, false) > overlay_width({"abcde"}, false));
-  CHECK(overlay_width({"abcde", "abcdefghij"}, false) == overlay_width({"abcdefghij"}, false));
-  CHECK(overlay_width({std::string(80, 'm')}, false) > kWindowWidth);
-  CHECK(overlay_width({"a"}, true) > overlay_width({"a"}, false));
-}
 
 TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel window", "[overlay]") {
   for (const AccelInfo& info : accel_table()) {
@@ -45,8 +28,8 @@ TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel
     ViewerState state;
     state.accel = info.kind;
     state.move_step = 0.125;
-    check_fits(overlay_lines("testscene.scn", state, 1234.5, 1.25e6, ""), false);
-    check_fits(overlay_lines("testscene.scn", state, 0, 0, ""), false);  // still rendering
+    check_fits(overlay_lines("testscene.scn", state, 1234.5, 1.25e6, ""));
+    check_fits(overlay_lines("testscene.scn", state, 0, 0, ""));  // still rendering
     // The largest numbers the default scene gives: the linear list's 81,006 tests per ray, and
     // a ray's time at the top of the time scale.
     CostSummary cost;
@@ -55,15 +38,19 @@ TEST_CASE("Overlay text: every setting line and every cost line fits a 400-pixel
     cost.tests_max = 81006;
     cost.ns_mean = 471000;
     cost.ns_max = 1e6;
-    for (CostView view : {CostView::kTests, CostView::kTime}) {
-      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, cost), true);
-      check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, std::nullopt), true);
-    }
+    cost.ns_p999 = 2100;
+    for (CostView view : {CostView::kTests, CostView::kTime})
+      for (CostScaleKind kind : {CostScaleKind::kFixed, CostScaleKind::kFrame}) {
+        const CostColours colours = cost_colours(view, kind, &cost);
+        check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, kind, colours, cost));
+        check_fits(cost_overlay_lines(info.name, info.kind != AccelKind::kEmbree, view, kind, colours, std::nullopt));
+      }
+    check_fits({cost_pass_line(4651.5)});
     ShownBoxes boxes;
     boxes.levels = 16;
     boxes.level = 16;
     boxes.leaves = true;
     boxes.boxes.resize(12345);
-    check_fits({boxes_line(info.name, boxes), boxes_line(info.name, ShownBoxes{})}, false);
+    check_fits({boxes_line(info.name, boxes), boxes_line(info.name, ShownBoxes{})});
   }
 }

@@ -797,7 +797,7 @@ TEST_CASE("Viewer: 4 renders a cost pass, and the overlay gives its scale and me
   CHECK(v.last_full_pass()->cost->box_tests_mean == 0);
   const std::vector<std::string> lines = v.cost_lines();
   REQUIRE(lines.size() == 2);
-  CHECK_THAT(lines[0], Catch::Contains("tests per ray (box + shape), one log scale for all"));
+  CHECK_THAT(lines[0], Catch::Contains("tests per ray, box + shape: log 1 to 100k, fixed"));
   CHECK_THAT(lines[1], Catch::Contains("mean 3.0 (0.0 box + 3.0 shape), max 3"));
 
   // The image: every pixel coloured, the background too, by 3 tests on the shared scale.
@@ -811,8 +811,8 @@ TEST_CASE("Viewer: 4 renders a cost pass, and the overlay gives its scale and me
   v.key('4');  // again: time per ray, from the same pass
   CHECK(v.state().cost_view == CostView::kTime);
   CHECK(v.schedule().stage() == Stage::kResting);  // already a cost pass: nothing to render
-  CHECK_THAT(v.cost_lines()[0], Catch::Contains("ns per ray (cycle counter), one log scale for all"));
-  CHECK_THAT(v.cost_lines()[1], Catch::StartsWith("ns per ray: mean "));
+  CHECK_THAT(v.cost_lines()[0], Catch::Contains("time per ray (cycles): log 10 ns to 1 ms, fixed"));
+  CHECK_THAT(v.cost_lines()[1], Catch::StartsWith("time per ray: mean "));
 }
 
 TEST_CASE("Viewer: after b the overlay shows no time until the new accelerator's frame ends", "[viewer][session]") {

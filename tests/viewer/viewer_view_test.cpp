@@ -4,11 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "render/colour_map.h"
 #include "session_support.h"
 #include "viewer/key_table.h"
 #include "viewer/viewer.h"
@@ -251,4 +253,126 @@ TEST_CASE("Viewer view: after b the title gives no time until the new accelerato
   CHECK_THAT(title, Catch::StartsWith(prefix + "rendering "));
   printed_by(session.folder.path, [&] { tick_until_idle(v, session.now); });
   CHECK_THAT(v.view().title, Catch::StartsWith(prefix) && Catch::EndsWith(" fps"));
+}
+
+namespace {
+
+// The colour a cost shows at on a log scale from low to high, worked out here from the scale's
+// definition (position log(value / low) / log(high / low), clamped to [0, 1]), not by LogScale.
+Rgb8 colour_on_log_scale(double value, double low, double high) {
+  const double position = value <= low ? 0 : std::min(1.0, std::log(value / low) / std::log(high / low));
+  return turbo(position);
+}
+
+bool any_line_has(const std::vector<std::string>& lines, const std::string& part) {
+  return std::any_of(lines.begin(), lines.end(),
+                     [&](const std::string& line) { return line.find(part) != std::string::npos; });
+}
+
+bool pixel_is(const ByteImage& image, std::size_t pixel, const Rgb8& colour) {
+  return image.values[pixel * 3] == colour[0] && image.values[pixel * 3 + 1] == colour[1] &&
+         image.values[pixel * 3 + 2] == colour[2];
+}
+
+}  // namespace
+
+TEST_CASE("Viewer view: f spreads the cost image from the frame's fewest tests to its most, f again fixes it",
+          "[viewer][viewer_view][cost]") {
+  SmallViewer session("frame_scale");  // kdbvh: the rays' tests differ from pixel to pixel
+  Viewer& v = session.v;
+  v.key('4');
+  tick_until_idle(v, session.now);
+  const Frame frame = v.frame();
+  REQUIRE(frame.cost.size() == std::size_t(frame.width) * frame.height);
+  std::uint32_t fewest = ~0u, most = 0;
+  for (const RayCost& cost : frame.cost) {
+    fewest = std::min(fewest, cost.box_tests + cost.shape_tests);
+    most = std::max(most, cost.box_tests + cost.shape_tests);
+  }
+  REQUIRE(most > 2 * fewest);  // a spread worth spreading
+  for (const bool own : {true, false}) {
+    v.key('f');
+    REQUIRE(v.state().cost_scale == (own ? CostScaleKind::kFrame : CostScaleKind::kFixed));
+    const ViewerView view = v.view();
+    REQUIRE(view.image);
+    const double low = own ? std::max(1u, fewest) : 1, high = own ? most : 1e5;
+    std::size_t wrong = 0;
+    for (int y = 0; y < frame.height; ++y)
+      for (int x = 0; x < frame.width; ++x) {
+        const RayCost& cost = frame.cost[frame.index(x, y)];
+        const std::size_t shown = std::size_t(frame.height - 1 - y) * frame.width + x;  // top row first
+        wrong += !pixel_is(*view.image, shown, colour_on_log_scale(cost.box_tests + cost.shape_tests, low, high));
+      }
+    CHECK(wrong == 0);
+    CHECK(any_line_has(v.cost_lines(), own ? "log " + std::to_string(std::max(1u, fewest)) + " to " +
+                                                 std::to_string(most) + ", this frame's"
+                                           : "log 1 to 100k, fixed"));
+    REQUIRE(view.bar);
+    CHECK(view.bar->ticks.front().second == (own ? std::to_string(std::max(1u, fewest)) : "1"));
+  }
+}
+
+TEST_CASE("Viewer view: the time view clamps the slowest 0.1% of rays at the frame's 99.9th percentile",
+          "[viewer][viewer_view][cost]") {
+  SmallViewer session("time_clamp");
+  Viewer& v = session.v;
+  v.key('4');
+  v.key('4');  // time per ray
+  tick_until_idle(v, session.now);
+  const Frame frame = v.frame();
+  std::vector<float> times;
+  for (const RayCost& cost : frame.cost) times.push_back(cost.ns);
+  std::sort(times.begin(), times.end());
+  // The nearest rank: 99.9% of the rays took at most this long.
+  const double p999 = times[std::size_t(std::ceil(0.999 * double(times.size()))) - 1];
+  for (const bool own : {false, true}) {
+    if (own) v.key('f');
+    const ViewerView view = v.view();
+    REQUIRE(view.image);
+    const double low = own ? std::max(1.0, double(times.front())) : 10, high = own ? std::max(p999, 2 * low) : 1e6;
+    std::size_t wrong = 0;
+    for (int y = 0; y < frame.height; ++y)
+      for (int x = 0; x < frame.width; ++x) {
+        const double ns = std::min(double(frame.cost[frame.index(x, y)].ns), p999);
+        wrong += !pixel_is(*view.image, std::size_t(frame.height - 1 - y) * frame.width + x,
+                           colour_on_log_scale(ns, low, high));
+      }
+    CHECK(wrong == 0);
+  }
+  // Times in ns, us or ms, never as a raw count of nanoseconds.
+  const std::string summary = v.cost_lines()[1];
+  CHECK_THAT(summary, Catch::StartsWith("time per ray: mean "));
+  CHECK((summary.find(" ns") != std::string::npos || summary.find(" us") != std::string::npos));
+  if (times.back() > 2 * p999) CHECK_THAT(summary, Catch::Contains(", noisy: clamped at "));
+}
+
+TEST_CASE("Viewer view: the cost pass's time is said apart, and the render's own stays in the overlay and title",
+          "[viewer][viewer_view][cost]") {
+  SmallViewer session("cost_time", [](ViewerSettings& settings) { settings.quiet = false; });
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  REQUIRE(v.last_full_pass());
+  REQUIRE_FALSE(v.last_full_pass()->cost);
+  const RenderStats plain = v.last_full_pass()->stats;
+  const std::string printed = printed_by(session.folder.path, [&] {
+    v.key('4');
+    tick_until_idle(v, session.now);
+  });
+  REQUIRE(v.last_full_pass()->cost);
+  const double cost_ms = v.last_full_pass()->stats.render_ms;
+  CHECK_THAT(printed, Catch::StartsWith("cost pass, kdbvh: 64x48 in "));
+  const ViewerView cost = v.view();
+  CHECK(std::count(cost.overlay.begin(), cost.overlay.end(), render_line(plain)) ==
+        1);  // the plain render's time, not the cost pass's
+  char cost_line[32];
+  std::snprintf(cost_line, sizeof cost_line, "cost pass %.0f ms (", cost_ms);
+  CHECK(any_line_has(cost.overlay, cost_line));
+  CHECK(cost.title.find(kDash + "kdbvh" + kDash) != std::string::npos);
+  char title_tail[32];
+  std::snprintf(title_tail, sizeof title_tail, "%.0f ms, ", plain.render_ms);
+  CHECK(cost.title.find(title_tail) != std::string::npos);
+  v.key('1');  // the frame is the cost pass's; the time shown stays the render's
+  const ViewerView back = v.view();
+  CHECK(std::count(back.overlay.begin(), back.overlay.end(), render_line(plain)) == 1);
+  CHECK_FALSE(any_line_has(back.overlay, "cost pass"));
 }
