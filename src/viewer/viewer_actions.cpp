@@ -38,8 +38,14 @@ void Viewer::write_when_ready() {
     jobs_.write_queued = true;
     return;
   }
-  if (schedule_.write_requested(results_.frame_complete && results_.last_full.has_value())) return write_now();
-  std::printf("p: the render is not finished; writing when it is\n");
+  // p writes what --write writes, the cost files too: a frame of a plain pass is measured again
+  // by a cost pass first (start_pass makes the pass p waits for one).
+  const bool complete = results_.frame_complete && results_.last_full.has_value();
+  if (schedule_.write_requested(complete && results_.last_full->cost.has_value())) return write_now();
+  if (complete)
+    std::printf("p: measuring every ray first, for cost.png and cost.pfm (as --write does)\n");
+  else
+    std::printf("p: the render is not finished; writing when it is\n");
 }
 
 // Writes the last full pass's frame, labelled with what made it: the accelerator chosen since
@@ -50,8 +56,21 @@ void Viewer::write_now() {
     return;
   }
   const PassResult& pass = *results_.last_full;
-  const RenderRecord record = render_record(*scene_, pass.camera, pass.label.accel, pass.label.build_ms, pass.stats);
-  jobs_.write.start(jobs_.render.take_frame(), record, settings_.depth_range, settings_.write_dir);
+  // As --write: render_ms is the plain pass's, when one rendered the same view, and the cost
+  // pass's time and summary are apart.
+  const std::optional<PassResult>& plain = results_.last_plain;
+  const bool plain_of_view = plain && pass.cost && plain->label.accel == pass.label.accel &&
+                             same_camera(plain->camera, pass.camera) && plain->width == pass.width &&
+                             plain->height == pass.height;
+  RenderRecord record = render_record(*scene_, pass.camera, pass.label.accel, pass.label.build_ms,
+                                      plain_of_view ? plain->stats : pass.stats);
+  Frame frame = jobs_.render.take_frame();
+  if (pass.cost) {
+    record.cost = pass.cost;
+    record.cost_counted = frame.cost_counted;
+    record.cost_pass_ms = pass.stats.render_ms;
+  }
+  jobs_.write.start(std::move(frame), record, settings_.depth_range, settings_.write_dir);
   results_.message = "p: writing\xe2\x80\xa6";
 }
 

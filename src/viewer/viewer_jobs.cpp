@@ -49,7 +49,8 @@ void Viewer::start_pass() {
   const int step = schedule_.wanted_step();
   jobs_.last_pass =
       jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
-                         step, state_.mode == ImageMode::kCost, PassLabel{state_.accel, built->second.build_ms});
+                         step, state_.mode == ImageMode::kCost || schedule_.write() != WriteRequest::kNone,
+                         PassLabel{state_.accel, built->second.build_ms});
   schedule_.pass_started(step);
 }
 

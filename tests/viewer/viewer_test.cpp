@@ -20,10 +20,13 @@
 
 #include <sys/resource.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/image_memory.h"
 #include "core/output_folder.h"
 #include "render/colour_map.h"
 #include "render/orbit.h"
+#include "run_raycast.h"
 #include "scene/camera_line.h"
 #include "session_support.h"
 #include "test_scenes.h"
@@ -65,22 +68,73 @@ int lines_equal_to(const std::string& text, const std::string& wanted) {
 
 // ---- p: the images ----
 
-TEST_CASE("Viewer: p after a finished render writes the images at once", "[viewer][session]") {
+TEST_CASE("Viewer: p after a finished cost pass writes the images at once", "[viewer][session]") {
   SmallViewer session("write_now");
   Viewer& v = session.v;
   const fs::path& dir = session.folder.path;
+  v.key('4');
   tick_until_idle(v, session.now);
   REQUIRE(v.frame_complete());
+  REQUIRE(v.last_full_pass()->cost);
 
   v.key('p');
   CHECK(v.schedule().write() == WriteRequest::kNone);  // it waits for no frame...
   CHECK(v.schedule().stage() == Stage::kResting);      // ... and asks for none
   CHECK(v.message() == "p: writing\xe2\x80\xa6");
   tick_until_idle(v, session.now);  // the write runs on a thread of its own
-  for (const char* name :
-       {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm", "render.json"})
+  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
+                           "cost.png", "cost.pfm", "render.json"})
     CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
   CHECK(v.message() == "wrote " + (dir / "out" / "0001").string() + "/");
+}
+
+TEST_CASE("Viewer: p after a plain render measures every ray first, then writes the cost files too",
+          "[viewer][session]") {
+  SmallViewer session("write_after_cost_pass");
+  Viewer& v = session.v;
+  const fs::path& dir = session.folder.path;
+  tick_until_idle(v, session.now);
+  REQUIRE(v.frame_complete());
+  REQUIRE_FALSE(v.last_full_pass()->cost);
+  const RenderStats plain = v.last_full_pass()->stats;
+  const std::string said = printed_by(dir, [&] { v.key('p'); });
+  CHECK_THAT(said, Catch::Contains("p: measuring every ray first"));
+  CHECK(v.schedule().write() == WriteRequest::kWaiting);
+  tick_until_idle(v, session.now);
+  REQUIRE(v.last_full_pass()->cost);
+  CHECK(fs::is_regular_file(dir / "out" / "0001" / "cost.png"));
+  const nlohmann::json json = nlohmann::json::parse(file_text(dir / "out" / "0001" / "render.json"));
+  // As --write: the plain render's time, and the cost pass's apart.
+  CHECK(json.at("render_ms").get<double>() == Approx(plain.render_ms));
+  CHECK(json.at("cost_pass_ms").get<double>() == Approx(v.last_full_pass()->stats.render_ms));
+  CHECK(json.at("shape_tests_per_ray").get<double>() == Approx(v.last_full_pass()->cost->shape_tests_mean));
+}
+
+TEST_CASE("Viewer: p writes the files --write writes, by name, in every image mode", "[viewer][session]") {
+  SmallViewer session("write_every_mode");
+  Viewer& v = session.v;
+  const fs::path& dir = session.folder.path;
+  const RunResult run =
+      run_raycast("'" + (dir / "small.scn").string() + "' --quiet --write '" + (dir / "written").string() + "'", dir);
+  REQUIRE(run.status == 0);
+  std::set<std::string> written;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir / "written"))
+    written.insert(entry.path().filename().string());
+  REQUIRE(written.count("cost.png") == 1);
+  int set = 0;
+  for (ImageMode mode : kViewModes) {
+    INFO(image_mode_name(mode));
+    v.key(mode_key(mode));
+    tick_until_idle(v, session.now);
+    v.key('p');
+    tick_until_idle(v, session.now);
+    char folder[8];
+    std::snprintf(folder, sizeof folder, "%04d", ++set);
+    std::set<std::string> by_p;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir / "out" / folder))
+      by_p.insert(entry.path().filename().string());
+    CHECK(by_p == written);
+  }
 }
 
 TEST_CASE("Viewer: each p writes a new numbered folder and never over an earlier one's files", "[viewer][session]") {
@@ -214,6 +268,7 @@ TEST_CASE("Viewer: a finished write or timing is not idle until a tick has taken
   });
   Viewer& v = session.v;
   const fs::path out = session.folder.path / "out";
+  v.key('4');  // a cost pass: p has nothing to measure first
   tick_until_idle(v, session.now);
   v.key('p');
   // Without ticks, the write ends on its thread (stop would no longer wait for anything).
@@ -244,6 +299,7 @@ TEST_CASE("Viewer: quitting waits for the files of a p pressed just before", "[v
   SmallViewer session("write_then_quit");
   Viewer& v = session.v;
   const fs::path& dir = session.folder.path;
+  v.key('4');  // a cost pass: p writes at once (after a plain one, q would cancel the cost pass p waits for)
   tick_until_idle(v, session.now);
   v.key('p');
   v.key('q');
