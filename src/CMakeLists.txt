@@ -124,6 +124,7 @@ add_library(raycast_viewer STATIC
   viewer/camera_turn.cpp
   viewer/file_watch.cpp
   viewer/key_table.cpp
+  viewer/move_step.cpp
   viewer/overlay_layout.cpp
   viewer/overlay_text.cpp
   viewer/render_job.cpp

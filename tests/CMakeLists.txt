@@ -75,6 +75,7 @@ add_executable(raycast_tests
   viewer/camera_turn_test.cpp
   viewer/file_watch_test.cpp
   viewer/key_table_test.cpp
+  viewer/move_step_test.cpp
   viewer/overlay_layout_test.cpp
   viewer/overlay_text_test.cpp
   viewer/pass_label_test.cpp

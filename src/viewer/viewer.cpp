@@ -19,6 +19,7 @@
 #include "scene/scene_file.h"
 #include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
+#include "viewer/move_step.h"
 #include "viewer/overlay_layout.h"
 #include "viewer/overlay_text.h"
 
@@ -35,6 +36,7 @@ Viewer::Viewer(Scene scene, const ViewerSettings& settings, ViewerHooks hooks)
   state_.accel = settings_.accel;
   state_.overlay = settings_.overlay;
   state_.camera = state_.home_camera = settings_.camera.value_or(scene_->camera);
+  state_.move_step = scene_move_step(*scene_);
   settings_.scale = std::max(1, settings_.scale);
   input_.render_width = settings_.width;
   input_.render_height = settings_.height;

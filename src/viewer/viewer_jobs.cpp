@@ -15,6 +15,7 @@
 #include "scene/scene_file.h"
 #include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
+#include "viewer/move_step.h"
 #include "viewer/overlay_text.h"
 #include "viewer/viewer.h"
 
@@ -190,6 +191,12 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   // stay until they have (a timing cannot stop half-way through a build).
   jobs_.render.request_cancel();
   jobs_.timing.request_cancel();
+  // A scene of another size starts again from its own step; the same size keeps + and -'s.
+  const double old_step = scene_move_step(*scene_), new_step = scene_move_step(*prepared.scene);
+  if (new_step != old_step) {
+    state_.move_step = new_step;
+    std::printf("r: the scene's size changed: w a s d e c move %g a step\n", new_step);
+  }
   jobs_.retired.push_back(
       Jobs::Retired{std::move(scene_), std::move(accelerators_), jobs_.last_pass, jobs_.timing.running()});
   accelerators_.clear();

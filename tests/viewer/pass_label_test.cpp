@@ -118,7 +118,7 @@ TEST_CASE("Pass labels: a camera move after p writes the next frame with its own
   start_slow_pass(v, now);
   v.key('p');
   REQUIRE(v.schedule().write() == WriteRequest::kWaiting);
-  const std::string said = printed_by(session.folder.path, [&] { v.key('s'); });  // back by 0.1
+  const std::string said = printed_by(session.folder.path, [&] { v.key('s'); });  // back by a step
   CHECK_THAT(said, Catch::Contains("writing the next full frame instead"));
   // No frame has ended yet, so the move is previewed; the stepped clock waits for the preview.
   REQUIRE(v.schedule().stage() == Stage::kPreviewing);
@@ -129,7 +129,7 @@ TEST_CASE("Pass labels: a camera move after p writes the next frame with its own
   tick_until_idle(v, now);  // refined once the camera rests, and written
   CHECK(v.schedule().write() == WriteRequest::kNone);
   REQUIRE(v.last_full_pass());
-  CHECK(v.last_full_pass()->camera.eye.z() == Approx(40.1));
+  CHECK(v.last_full_pass()->camera.eye.z() == Approx(40 + v.state().move_step));
   check_labelled_by(session.folder.path / "out" / "0001", *v.last_full_pass(), v.built(AccelKind::kLinear));
 }
 

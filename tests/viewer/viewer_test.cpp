@@ -145,14 +145,16 @@ TEST_CASE("Viewer: each p writes a new numbered folder and never over an earlier
   v.key('p');
   tick_until_idle(v, session.now);
   const std::string first = file_text(dir / "out" / "0001" / "render.json");
-  v.key('w');  // forward by the step, 0.1: the second set differs
+  v.key('w');  // forward by the step: the second set differs
   tick_until_idle(v, session.now);
   v.key('p');
   tick_until_idle(v, session.now);
   CHECK(file_text(dir / "out" / "0001" / "render.json") == first);  // untouched
   const std::string second = file_text(dir / "out" / "0002" / "render.json");
   CHECK(second != first);
-  CHECK_THAT(second, Catch::Contains("\"camera\":\"camera 0 0 9.9 0.5 q 1 0 0 0\""));
+  Camera forward = v.state().home_camera;  // w moved the eye a step along -z
+  forward.eye.z() -= v.state().move_step;
+  CHECK_THAT(second, Catch::Contains("\"camera\":\"" + camera_line(forward) + "\""));
   CHECK_THAT(first, Catch::Contains("\"camera\":\"camera 0 0 10 0.5 q 1 0 0 0\""));
 
   // Numbers go on after the highest there, even past a gap or from an earlier run; other
@@ -209,7 +211,7 @@ TEST_CASE("Viewer: two windows pressing p at once, beside a --write into out, ne
       folders.insert(folder.string());
       INFO(folder);
       CHECK_THAT(file_text(folder / "render.json"),
-                 Catch::Contains(window == 0 ? "camera 0 0 10 0.5" : "camera 0 0 10.1 0.5"));
+                 Catch::Contains(camera_line(window == 0 ? first.v.state().camera : second.state().camera)));
       CHECK(fs::is_regular_file(folder / "depth.pfm"));
     }
   }
@@ -496,13 +498,17 @@ TEST_CASE("Viewer: l prints the view as a camera line and the render's screen li
   SmallViewer session("view_text");
   Viewer& v = session.v;
   tick_until_idle(v, session.now);
-  v.key('d');  // right by 0.1, twice, and down by 0.1
+  v.key('d');  // right by a step, twice, and down by one
   v.key('d');
   v.key('c');
   CHECK_FALSE(v.resize(80, 60));
   tick_until_idle(v, session.now);  // the new size settles and is rendered
   const std::string text = printed_by(session.folder.path, [&] { v.key('l'); });
-  CHECK_THAT(text, Catch::Contains("\ncamera 0.2 -0.1 10 0.5 q 1 0 0 0\nscreen 80 60\n"));
+  // The file's camera looks along -z with y up: right is +x, down is -y, each sum exact.
+  const double step = v.state().move_step;
+  Camera moved = v.state().home_camera;
+  moved.eye = Vec3(step + step, -step, 10);
+  CHECK_THAT(text, Catch::Contains("\n" + camera_line(moved) + "\nscreen 80 60\n"));
 }
 
 TEST_CASE("Viewer: a right drag orbits around the point under the cursor, which stays under it",
@@ -636,7 +642,7 @@ TEST_CASE("Viewer: a moving camera renders full frames when they take at most 16
     tick_until_idle(v, session.now);                  // the preview, refined once the camera rests
     REQUIRE(v.last_full_pass());
     CHECK(v.last_full_pass()->preview_step == 1);
-    CHECK(v.last_full_pass()->camera.eye.z() == Approx(9.9));
+    CHECK(v.last_full_pass()->camera.eye.z() == Approx(10 - v.state().move_step));
   }
   SECTION("the small scene: whatever its frame took decides") {
     SmallViewer session("motion_small");

@@ -93,7 +93,16 @@ TEST_CASE("Viewer view: the overlay gives the scene, each setting beside its key
   CHECK(lines[0] == "small.scn");
   CHECK(lines[1] == "mode  diffuse  [" + keys_for(KeyTopic::kMode) + "]");
   CHECK(lines[2] == "accel kdbvh  [" + keys_for(KeyTopic::kAccel) + "]");
-  CHECK(lines[3] == "step  0.1 per " + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]");
+  // The small scene's box: unit spheres at (+-1.5, 0, 0) and a 6 x 1 x 1 box from (-3, -3, -2),
+  // so from (-3, -3, -2) to (3, 1, 1): the first step is a hundredth of its diagonal.
+  CHECK(v.state().move_step == Approx(0.01 * std::sqrt(6.0 * 6.0 + 4.0 * 4.0 + 3.0 * 3.0)));
+  const double first_step = v.state().move_step;
+  const auto step_line = [](double step) {
+    char text[32];
+    std::snprintf(text, sizeof text, "step  %g per ", step);
+    return text + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]";
+  };
+  CHECK(lines[3] == step_line(v.state().move_step));
   CHECK(lines[4] == render_line(v.last_full_pass()->stats));
   CHECK(lines[5] == keys_for(KeyTopic::kHelp) + ": list the keys");
 
@@ -106,8 +115,7 @@ TEST_CASE("Viewer view: the overlay gives the scene, each setting beside its key
   CHECK_FALSE(printed.empty());
 
   v.key('+');  // the step doubles, and the overlay says so
-  CHECK(v.view().overlay[3] ==
-        "step  0.2 per " + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]");
+  CHECK(v.view().overlay[3] == step_line(2 * first_step));
 }
 
 TEST_CASE("Viewer view: o hides the whole overlay but not the picture or the title", "[viewer][viewer_view]") {
