@@ -13,6 +13,14 @@ fail() {
   exit 1
 }
 pass() { echo "ok: $*"; }
+# no_x_error WHAT: neither raycast's stderr nor xdotool's ($TMP/xdotool.txt) holds an X error.
+no_x_error() {
+  local file
+  for file in "$TMP/stderr.txt" "$TMP/xdotool.txt"; do
+    [ -f "$file" ] && grep -q 'X Error\|BadWindow\|BadDrawable' "$file" && fail "an X error $1: $(cat "$file")"
+  done
+  return 0
+}
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 
 for tool in Xvfb xdotool xwd convert compare identify; do

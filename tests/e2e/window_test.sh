@@ -6,7 +6,7 @@
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
 # image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
 # Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa, and that
-# however the window goes away the process ends: closed by the window manager (exit 0),
+# however the window goes away the process ends (and q after a resize prints no X error): closed by the window manager (exit 0),
 # destroyed by another client (xdotool windowclose; exit 0), its X server killed (exit 1 with a
 # message).
 # Usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER. Exits 77 (CTest's skip) when
@@ -56,7 +56,7 @@ keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; re
 # quit_and_wait WHAT: presses q and waits up to 5 s for raycast to exit with status 0; sets
 # elapsed (ms from the key to the exit).
 quit_and_wait() {
-  xdotool key q
+  xdotool key q 2>"$TMP/xdotool.txt"
   local start status
   start=$(now_ms)
   for _ in $(seq 250); do
@@ -260,6 +260,7 @@ wait_image "$TMP/ref_wide/diffuse.png" "v again hides the boxes: the window show
 pass "v draws the tree's boxes ($lit yellow pixels) and v again hides them"
 
 quit_and_wait "q"
+no_x_error "on quitting after the resizes"
 pass "q: raycast exited with status 0 after $elapsed ms"
 echo "stdout of the window:"
 sed 's/^/  /' "$TMP/stdout.txt"
@@ -320,6 +321,21 @@ exit_status_within() {
   status=$?
   RAYCAST_PID=""
 }
+
+# ---- a resize, then q: no X error, from raycast or from xdotool ----
+start_window resize_quit
+xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
+xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
+xdotool windowsize "$WID" 240 120
+# The first frame's time, then the resized frame's (at the window's scale for this screen).
+for _ in $(seq 100); do
+  [ "$(grep -c '^kdbvh: ' "$TMP/stdout.txt")" -ge 2 ] && break
+  sleep 0.05
+done
+[ "$(grep -c '^kdbvh: ' "$TMP/stdout.txt")" -ge 2 ] || fail "the resize to 240x120 rendered nothing: $(cat "$TMP/stdout.txt")"
+quit_and_wait "q after a resize"
+no_x_error "after a resize and q"
+pass "q after a resize exits with status 0 and no X error"
 
 start_window wm_close
 "$WM_DELETE" "$WID" || fail "the WM_DELETE_WINDOW helper failed"

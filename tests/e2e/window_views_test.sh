@@ -31,12 +31,17 @@ start() {
 }
 # quit: q, a clean exit, and an X server of its own for the next window (a new window may get
 # the old one's id, which confused xdotool's view of it).
+# q goes through XTEST to the focused window, not --window: xdotool's --window sends the press
+# and the release with XSendEvent, and the release then names the window that the press has
+# just made raycast destroy, which xdotool reports as its own BadWindow (X_SendEvent).
 quit() {
-  xdotool key --window "$WID" q 2>/dev/null
+  xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
+  xdotool key q 2>"$TMP/xdotool.txt"
   wait "$RAYCAST_PID"
   local status=$?
   RAYCAST_PID=""
   [ "$status" = 0 ] || fail "raycast exited with status $status"
+  no_x_error "on quitting"
   kill "$XVFB_PID"
   wait "$XVFB_PID" 2>/dev/null
   start_xvfb
