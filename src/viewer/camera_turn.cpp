@@ -1,5 +1,8 @@
 #include "viewer/camera_turn.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace raycast {
 
 // orientation maps camera axes to world axes. A rotation applied on the left acts in world
@@ -10,6 +13,8 @@ Quat turned_orientation(const Quat& orientation, double yaw_radians, double pitc
   const Quat pitch(Eigen::AngleAxisd(pitch_radians, Vec3::UnitX()));
   return yaw * orientation * pitch;
 }
+
+double turn_per_pixel(double ry, int window_height) { return 2 * std::atan(ry) / std::max(1, window_height); }
 
 // The world rotation R = yaw * pitch-about-the-camera's-right, applied on the left of the
 // orientation, is turned_orientation's yaw * q * pitch (exactly so for a unit q); applying R to the eye's offset from

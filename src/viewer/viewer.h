@@ -38,11 +38,11 @@
 namespace raycast {
 
 constexpr double kFullFrameBudgetMs = 16.0;  // frames at most this slow stay full-size while moving (60 fps)
-constexpr double kTurnPerPixel = 0.004;      // radians of turn (or orbit) per pixel of mouse drag
-constexpr double kWheelFactor = 0.8;         // one wheel notch towards a point leaves this much of the distance
-constexpr int kIdlePollMs = 30;              // how often the window ticks while nothing runs
-constexpr double kWriteWaitS = 10;           // how long stopping waits for `p`'s files at least
-constexpr int kBusyPollMs = 2;               // ... and while something does: a finished frame shows at once
+constexpr double kOrbitPerPixel = 0.004;  // radians of orbit per pixel of a right drag (the left drag: turn_per_pixel)
+constexpr double kWheelFactor = 0.8;      // one wheel notch towards a point leaves this much of the distance
+constexpr int kIdlePollMs = 30;           // how often the window ticks while nothing runs
+constexpr double kWriteWaitS = 10;        // how long stopping waits for `p`'s files at least
+constexpr int kBusyPollMs = 2;            // ... and while something does: a finished frame shows at once
 // What a window pixel costs apart from the render's buffers (kWindowBytesPerPixel counts those):
 // Mesa's back buffer and the image it is sent to the X server in, 4 bytes each (an estimate).
 constexpr std::uint64_t kDrawableBytesPerPixel = 8;

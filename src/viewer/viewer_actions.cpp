@@ -166,8 +166,9 @@ void Viewer::start_orbit(int x, int y) {
 
 void Viewer::turn_to(int x, int y) {
   // Dragging right turns the view right (a negative yaw about z); dragging up looks up.
-  state_.camera.orientation = turned_orientation(state_.camera.orientation, -(x - input_.drag_x) * kTurnPerPixel,
-                                                 -(y - input_.drag_y) * kTurnPerPixel);
+  const double rate = turn_per_pixel(state_.camera.ry, input_.window_height);
+  state_.camera.orientation =
+      turned_orientation(state_.camera.orientation, -(x - input_.drag_x) * rate, -(y - input_.drag_y) * rate);
   input_.drag_x = x;
   input_.drag_y = y;
   camera_moved();
@@ -175,8 +176,8 @@ void Viewer::turn_to(int x, int y) {
 
 void Viewer::orbit_to(int x, int y) {
   // As the left drag turns: right swings the eye so that the scene turns right, up looks up.
-  state_.camera = orbited_camera(state_.camera, input_.orbit_centre, -(x - input_.drag_x) * kTurnPerPixel,
-                                 -(y - input_.drag_y) * kTurnPerPixel);
+  state_.camera = orbited_camera(state_.camera, input_.orbit_centre, -(x - input_.drag_x) * kOrbitPerPixel,
+                                 -(y - input_.drag_y) * kOrbitPerPixel);
   input_.drag_x = x;
   input_.drag_y = y;
   camera_moved();

@@ -1,12 +1,16 @@
-// Turning the view with the mouse, checked on the `x 90` camera (forward +y, right +x, up +z).
+// Turning the view with the mouse, checked on the `x 90` camera (forward +y, right +x, up +z),
+// and the window's left drag, whose rate follows the window's size.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
+#include "session_support.h"
 #include "test_values.h"
 #include "viewer/camera_turn.h"
 
 using namespace raycast;
+using namespace raycast::session_support;
 
 namespace {
 
@@ -97,4 +101,40 @@ TEST_CASE("Camera orbit: a positive pitch takes the eye below the centre, lookin
   require_vector(tilted.eye, Vec3(0, -5 * std::sqrt(3.0) / 2, -2.5));
   require_vector(forward_of(tilted.orientation), Vec3(0, std::sqrt(3.0) / 2, 0.5));
   REQUIRE(orbited.eye.z() == Approx(0).margin(1e-12));  // yaw alone keeps the height
+}
+
+TEST_CASE("Camera turn: a drag across the window's height turns by the vertical field of view", "[viewer][camera]") {
+  // ry = 1: the image plane's half-height equals its distance, a field of view of 90 degrees.
+  CHECK(turn_per_pixel(1.0, 100) * 100 == Approx(kPi / 2));
+  CHECK(turn_per_pixel(1.0, 200) == Approx(turn_per_pixel(1.0, 100) / 2));  // the same drag, twice the pixels
+  CHECK(turn_per_pixel(0.5, 48) * 48 == Approx(2 * std::atan(0.5)));
+  CHECK(std::isfinite(turn_per_pixel(0.5, 0)));  // a window of no height yet
+}
+
+TEST_CASE(
+    "Camera turn: the window's left drag from its top to its bottom looks down by the field of view, "
+    "at any window size",
+    "[viewer][camera][session]") {
+  for (const int scale : {1, 4}) {
+    INFO("window " << 64 * scale << "x" << 48 * scale);
+    SmallViewer session("drag_" + std::to_string(scale));  // camera 0 0 10 0.5: looking along -z
+    Viewer& v = session.v;
+    v.resize(64 * scale, 48 * scale);
+    tick_until_idle(v, session.now);
+    const Vec3 before = forward_of(v.state().camera.orientation).normalized();
+    v.button(MouseButton::kLeft, true, 32 * scale, 0);
+    v.motion(32 * scale, 48 * scale);
+    v.button(MouseButton::kLeft, false, 32 * scale, 48 * scale);
+    const Vec3 after = forward_of(v.state().camera.orientation).normalized();
+    CHECK(std::acos(std::clamp(before.dot(after), -1.0, 1.0)) == Approx(2 * std::atan(0.5)));
+    CHECK(after.y() < 0);  // down: the camera's up is +y
+    // Across the width: the horizontal angle the same pixels make, 64 / 48 of it.
+    v.button(MouseButton::kLeft, true, 0, 24 * scale);
+    const Quat start = v.state().camera.orientation;
+    v.motion(64 * scale, 24 * scale);
+    const Quat turned = v.state().camera.orientation;
+    CHECK(start.angularDistance(turned) == Approx(64.0 / 48.0 * 2 * std::atan(0.5)));
+    v.button(MouseButton::kLeft, false, 64 * scale, 24 * scale);
+    tick_until_idle(v, session.now);
+  }
 }
