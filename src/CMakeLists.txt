@@ -83,6 +83,7 @@ add_library(raycast_render STATIC
   render/orbit.cpp
   render/renderer.cpp
   render/timing.cpp
+  render/timing_cells.cpp
   render/timing_estimate.cpp
   render/timing_table.cpp
   render/worker_pool.cpp)

@@ -24,6 +24,11 @@ void report_written(const Scene& scene, const Options& options, const ImageSize&
         result.record.cost_pass_ms, options.write_dir->c_str());
 }
 
+std::string timing_text(const TimingResult& result, const Options& options) {
+  if (options.json) return timing_json(result) + "\n";
+  return options.markdown ? timing_markdown(result) : timing_table(result);
+}
+
 }  // namespace
 
 int write_images(const Scene& scene, const Options& options) {
@@ -46,6 +51,7 @@ int print_timing(const Scene& scene, const Options& options) {
   TimingOptions timing_options;
   timing_options.passes = *options.time_passes;
   timing_options.threads = options.threads > 0 ? options.threads : 1;  // the course's table is single-threaded
+  timing_options.kinds = options.accel_list;                           // empty: every structure
   timing_options.cancel = &interrupt_flag();
   TimingResult result;
   {
@@ -59,12 +65,13 @@ int print_timing(const Scene& scene, const Options& options) {
     const ImageSize size = image_size(options, scene);
     result = run_timing(scene, size.width, size.height, timing_options);
   }
-  if (result.cancelled && result.passes_done() == 0) {
-    std::fprintf(stderr, "raycast --time: interrupted before the first pass ended\n");
+  if (!result.measured_anything()) {
+    std::fprintf(stderr, "raycast --time: interrupted while %s: nothing was measured yet\n", result.stopped_in.c_str());
     return kExitInterrupted;
   }
-  // Interrupted, the passes that finished are still worth seeing, as after the window's `t` cancel.
-  std::fputs((options.json ? timing_json(result) + "\n" : timing_table(result)).c_str(), stdout);
+  // Interrupted, what was measured is still worth seeing: the builds, the estimate's samples and
+  // the passes that finished, as after the window's `t` cancel.
+  std::fputs(timing_text(result, options).c_str(), stdout);
   if (!result.cancelled) return 0;
   std::fprintf(stderr, "raycast --time: interrupted after %d pass%s\n", result.passes_done(),
                result.passes_done() == 1 ? "" : "es");

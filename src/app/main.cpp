@@ -27,6 +27,7 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   const raycast::ImageSize size = image_size(options, scene);
   settings.width = size.width;
   settings.height = size.height;
+  settings.size_given = options.width.has_value();
   settings.accel = options.accel;
   settings.threads = options.threads;
   settings.depth_range = options.depth_range;

@@ -36,18 +36,39 @@ double parse_double(const std::string& option, const std::string& text) {
   return *value;
 }
 
+AccelKind parse_one_accel(const std::string& name) {
+  for (const std::string& missing : accels_not_built_in())
+    if (name == missing)
+      fail("--accel: " + missing + " is not built in (its library was not found when raycast was configured; " +
+           "scripts/setup installs it)");
+  const std::optional<AccelKind> kind = parse_accel_name(name);
+  if (!kind) fail("--accel: expected one of " + accel_names(", ") + ", found '" + name + "'");
+  return *kind;
+}
+
+// "bvh,embree": each name once; one name is the common case.
+std::vector<AccelKind> parse_accel_list(const std::string& text) {
+  std::vector<AccelKind> kinds;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (name.empty() && text.find(',') != std::string::npos)
+      fail("--accel: expected a structure's name before and after each comma, found '" + text + "'");
+    const AccelKind kind = parse_one_accel(name);
+    if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end())
+      fail("--accel: " + name + " is named twice in '" + text + "'");
+    kinds.push_back(kind);
+    if (comma == std::string::npos) return kinds;
+    start = comma + 1;
+  }
+}
+
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
-      {"--accel", accel_names("|"), "acceleration structure (default kdbvh)", 1,
-       [](Options& o, const Words& a) {
-         const std::optional<AccelKind> kind = parse_accel_name(a[0]);
-         for (const std::string& missing : accels_not_built_in())
-           if (a[0] == missing)
-             fail("--accel: " + missing + " is not built in (its library was not found when raycast was configured; " +
-                  "scripts/setup installs it)");
-         if (!kind) fail("--accel: expected one of " + accel_names(", ") + ", found '" + a[0] + "'");
-         o.accel = *kind;
-       }},
+      {"--accel", accel_names("|"),
+       "acceleration structure (default kdbvh); with --time a comma-separated list, e.g. bvh,embree (default: all)", 1,
+       [](Options& o, const Words& a) { o.accel_list = parse_accel_list(a[0]); }},
       {"--size", "WxH", "image size in pixels, overriding the scene's screen", 1,
        [](Options& o, const Words& a) {
          const ImageSizeText parsed = parse_image_size(a[0]);
@@ -85,12 +106,15 @@ const std::vector<OptionSpec>& option_table() {
          if (a[0].empty()) fail("--write: expected a folder, found an empty name");
          o.write_dir = a[0];
        }},
-      {"--time", "P", "time P passes with every accelerator (the linear list first), print the table", 1,
+      {"--time", "P",
+       "time P passes with each structure of --accel (default all, the linear list first), print the table", 1,
        [](Options& o, const Words& a) { o.time_passes = parse_int("--time", a[0], 1, 1000); }},
       {"--fly", "N", "render N frames on an orbit around the scene as the window would; print frame times", 1,
        [](Options& o, const Words& a) { o.fly_frames = parse_int("--fly", a[0], 1, 100000); }},
       {"--json", "", "with --time or --fly: print one JSON object instead of the table", 0,
        [](Options& o, const Words&) { o.json = true; }},
+      {"--markdown", "", "with --time: print the table as a Markdown table, for a report", 0,
+       [](Options& o, const Words&) { o.markdown = true; }},
       // The one option whose value comes only after '=': "--headless SCENE" keeps SCENE a scene.
       {"--headless", "[=osmesa|egl]", "draw the window's frames without a window, into --write DIR (default out/)", 0,
        [](Options& o, const Words& a) {
@@ -144,6 +168,15 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
       [&options](const std::vector<std::string>& leftovers) { take_leftovers(leftovers, options); });
   if (options.json && !options.time_passes && !options.fly_frames)
     throw UsageError("--json: only goes with --time P or --fly N");
+  if (options.markdown && !options.time_passes) throw UsageError("--markdown: only goes with --time P");
+  if (options.markdown && options.json) throw UsageError("--markdown: does not go with --json (choose one)");
+  if (options.accel_list.size() > 1 && !options.time_passes) {
+    std::string names;
+    for (const AccelKind kind : options.accel_list) names += (names.empty() ? "" : ",") + accel_name(kind);
+    throw UsageError("--accel: a list of structures (" + names +
+                     ") only goes with --time P; the window, --write, --headless and --fly take one");
+  }
+  if (options.accel_list.size() == 1) options.accel = options.accel_list.front();
   if ((!options.keys.empty() || options.overlay) && !options.headless)
     throw UsageError(std::string(options.overlay ? "--overlay" : "--keys") + ": only goes with --headless");
   return options;

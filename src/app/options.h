@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "accel/accel_kinds.h"
 #include "core/image_size.h"
@@ -19,7 +20,8 @@ class UsageError : public std::runtime_error {
 
 struct Options {
   std::string scene_path;                // SCENE, or the default scene
-  AccelKind accel = AccelKind::kKdBvh;   // --accel
+  AccelKind accel = AccelKind::kKdBvh;   // --accel (its one structure)
+  std::vector<AccelKind> accel_list;     // --accel's names, in its order: --time may take several
   std::optional<int> width, height;      // --size WxH, overriding the scene's `screen`
   int threads = 0;                       // --threads; 0 = all cores
   DepthRange depth_range;                // --depth-range NEAR FAR
@@ -27,9 +29,10 @@ struct Options {
   bool strict = false;                   // --strict: the scene file's warnings are errors
   bool help = false;                     // --help
   std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
-  std::optional<int> time_passes;        // --time P: the timing table of every accelerator
+  std::optional<int> time_passes;        // --time P: the timing table of --accel's structures (default all)
   std::optional<int> fly_frames;         // --fly N: frames of the orbit benchmark
   bool json = false;                     // --json: the timing as one JSON object
+  bool markdown = false;                 // --markdown: the timing as a Markdown table
   std::optional<std::string> headless;   // --headless[=osmesa|egl]: draw without a window ("" = default backend)
   std::string keys;                      // --keys SEQUENCE: key presses applied before a headless draw
   bool overlay = false;                  // --overlay: headless frames include the text overlay

@@ -17,18 +17,38 @@ int TimingResult::passes_done() const {
   return done;
 }
 
-const TimedAccel& TimingResult::column(AccelKind kind) const {
-  return *std::find_if(columns.begin(), columns.end(), [kind](const TimedAccel& c) { return c.kind == kind; });
+bool TimingResult::measured_anything() const { return !columns.empty(); }
+
+bool TimingResult::estimate_complete() const { return estimate && estimate->accels.size() == columns.size(); }
+
+const TimedAccel* TimingResult::find_column(AccelKind kind) const {
+  for (const TimedAccel& column : columns)
+    if (column.kind == kind) return &column;
+  return nullptr;
 }
 
-double TimingResult::speedup(AccelKind kind) const { return columns.front().average_ms() / column(kind).average_ms(); }
+bool TimingResult::timed(AccelKind kind) const {
+  const TimedAccel* column = find_column(kind);
+  return column && !column->pass_ms.empty();
+}
 
-double TimingResult::speedup_over_kdbvh(AccelKind kind) const {
-  return column(AccelKind::kKdBvh).average_ms() / column(kind).average_ms();
+double TimingResult::speedup(AccelKind kind) const {
+  return find_column(AccelKind::kLinear)->average_ms() / find_column(kind)->average_ms();
 }
 
 double TimingResult::median_speedup(AccelKind kind) const {
-  return columns.front().median_ms() / column(kind).median_ms();
+  return find_column(AccelKind::kLinear)->median_ms() / find_column(kind)->median_ms();
+}
+
+double TimingResult::speedup_over_kdbvh(AccelKind kind) const {
+  return find_column(AccelKind::kKdBvh)->average_ms() / find_column(kind)->average_ms();
+}
+
+std::vector<AccelKind> timed_kinds(const std::vector<AccelKind>& asked) {
+  std::vector<AccelKind> kinds;
+  for (const AccelInfo& info : accel_table())
+    if (asked.empty() || std::find(asked.begin(), asked.end(), info.kind) != asked.end()) kinds.push_back(info.kind);
+  return kinds;
 }
 
 namespace {
@@ -39,38 +59,50 @@ void report(const TimingOptions& options, double fraction, const std::string& st
   if (options.progress) options.progress(fraction, stage);
 }
 
-// Builds every kind into structures and result's columns; false if cancelled on the way.
+// Builds each kind into structures and result's columns; false if cancelled on the way.
 bool build_all(const Scene& scene, const TimingOptions& options, std::vector<std::unique_ptr<Accelerator>>& structures,
                TimingResult& result) {
-  for (const AccelInfo& info : accel_table()) {
+  for (const AccelKind kind : timed_kinds(options.kinds)) {
+    result.stopped_in = "building " + accel_name(kind);
     if (cancel_requested(options)) return false;
-    report(options, 0, "building " + accel_name(info.kind));
-    BuiltAccelerator built = build_accelerator(info.kind, scene.shapes);
+    report(options, 0, result.stopped_in);
+    BuiltAccelerator built = build_accelerator(kind, scene.shapes);
     structures.push_back(std::move(built.structure));
-    result.columns.push_back(TimedAccel{info.kind, {}, built.build_ms});
+    result.columns.push_back(TimedAccel{kind, {}, built.build_ms, false});
   }
   return true;
 }
 
-// Traces each structure's sample; nothing if cancelled on the way. The samples are not passes
-// and count in no column. They leave the caches warm for the first timed pass, which is fine:
-// the passes measure tracing in the steady state, and the kinds take turns between passes anyway.
-std::optional<TimingEstimate> estimate_all(const Scene& scene, int width, int height, const TimingOptions& options,
-                                           const std::vector<std::unique_ptr<Accelerator>>& structures,
-                                           const TimingResult& result) {
-  TimingEstimate estimate;
+// Traces each structure's sample into result's estimate; false if cancelled on the way (the
+// estimate then holds the samples that ended). The samples are not passes and count in no
+// column. They leave the caches warm for the first timed pass, which is fine: the passes measure
+// tracing in the steady state, and the kinds take turns between passes anyway.
+bool estimate_all(const Scene& scene, int width, int height, const TimingOptions& options,
+                  const std::vector<std::unique_ptr<Accelerator>>& structures, TimingResult& result) {
+  TimingEstimate& estimate = result.estimate.emplace();
   estimate.passes = options.passes;
   estimate.sample_width = sample_extent(width);
   estimate.sample_height = sample_extent(height);
   for (std::size_t k = 0; k < structures.size(); ++k) {
     const TimedAccel& column = result.columns[k];
-    report(options, 0, "estimating with " + accel_name(column.kind));
+    result.stopped_in = "estimating with " + accel_name(column.kind);
+    report(options, 0, result.stopped_in);
     const std::optional<double> sample_ms = trace_sample_ms(scene, *structures[k], width, height, options.cancel);
-    if (!sample_ms) return std::nullopt;
+    if (!sample_ms) return false;
     estimate.accels.push_back(AccelEstimate{column.kind, column.build_ms, *sample_ms,
-                                            frame_ms_from_sample(*sample_ms, width, height, result.threads)});
+                                            frame_ms_from_sample(*sample_ms, width, height, result.threads), false});
   }
-  return estimate;
+  return true;
+}
+
+// Asks options.skip of each structure, marking its column and its estimate.
+void choose_skipped(const TimingOptions& options, TimingResult& result) {
+  if (!options.skip) return;
+  for (std::size_t k = 0; k < result.columns.size(); ++k) {
+    AccelEstimate& accel = result.estimate->accels[k];
+    accel.skipped = options.skip(accel, *result.estimate);
+    result.columns[k].skipped = accel.skipped;
+  }
 }
 
 // Where in the whole timing a pass is, in estimated milliseconds: so that "N s left" counts a
@@ -82,15 +114,19 @@ struct ProgressWeights {
 
   explicit ProgressWeights(const TimingEstimate& estimate) {
     for (const AccelEstimate& accel : estimate.accels) {
-      pass_ms.push_back(accel.frame_ms);
+      pass_ms.push_back(accel.skipped ? 0 : accel.frame_ms);
       before_ms += accel.build_ms + accel.sample_ms;
     }
     total_ms = estimate.total_ms();
     if (total_ms > 0) return;
     // Nothing measurable (a clock too coarse for an empty scene): count the passes instead.
-    std::fill(pass_ms.begin(), pass_ms.end(), 1.0);
     before_ms = 0;
-    total_ms = double(pass_ms.size()) * estimate.passes;
+    total_ms = 0;
+    for (std::size_t k = 0; k < pass_ms.size(); ++k) {
+      pass_ms[k] = estimate.accels[k].skipped ? 0 : 1.0;
+      total_ms += pass_ms[k] * estimate.passes;
+    }
+    if (total_ms == 0) total_ms = 1;  // every structure skipped: no passes to count
   }
 };
 
@@ -111,8 +147,8 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
 
   std::vector<std::unique_ptr<Accelerator>> structures;
   if (!build_all(scene, options, structures, result)) return stop(true);
-  result.estimate = estimate_all(scene, width, height, options, structures, result);
-  if (!result.estimate) return stop(true);
+  if (!estimate_all(scene, width, height, options, structures, result)) return stop(true);
+  choose_skipped(options, result);
   if (options.estimated) options.estimated(*result.estimate);
 
   // Passes take turns between the kinds, so that a slow spell on a shared machine hits every
@@ -122,7 +158,9 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
   Frame frame;
   for (int pass = 0; pass < options.passes; ++pass) {
     for (std::size_t k = 0; k < structures.size(); ++k) {
+      if (result.columns[k].skipped) continue;
       const std::string stage = "pass " + std::to_string(pass + 1) + " " + accel_name(result.columns[k].kind);
+      result.stopped_in = stage;
       report(options, done_ms / weights.total_ms, stage);
       RenderOptions render_options;
       render_options.threads = options.threads;
@@ -140,6 +178,7 @@ TimingResult run_timing(const Scene& scene, int width, int height, const TimingO
       done_ms += weights.pass_ms[k];
     }
   }
+  result.stopped_in.clear();
   return stop(false);
 }
 

@@ -12,8 +12,18 @@ constexpr int kPacketRays = 8;  // rays traced together, as the renderer's packe
 
 }  // namespace
 
-double TimingEstimate::accel_ms(const AccelEstimate& accel) const {
+const AccelEstimate* TimingEstimate::find(AccelKind kind) const {
+  for (const AccelEstimate& accel : accels)
+    if (accel.kind == kind) return &accel;
+  return nullptr;
+}
+
+double TimingEstimate::planned_ms(const AccelEstimate& accel) const {
   return accel.build_ms + accel.sample_ms + passes * accel.frame_ms;
+}
+
+double TimingEstimate::accel_ms(const AccelEstimate& accel) const {
+  return accel.skipped ? accel.build_ms + accel.sample_ms : planned_ms(accel);
 }
 
 double TimingEstimate::total_ms() const {
@@ -51,9 +61,13 @@ double frame_ms_from_sample(double sample_ms, int width, int height, int threads
 
 std::string estimate_line(const TimingEstimate& estimate) {
   std::string line = "expected about " + duration_text(estimate.total_ms() / 1000) + ":";
-  for (const AccelEstimate& accel : estimate.accels)
-    line += std::string(&accel == &estimate.accels.front() ? " " : ", ") + accel_name(accel.kind) + " " +
-            duration_text(estimate.accel_ms(accel) / 1000);
+  bool first = true;
+  for (const AccelEstimate& accel : estimate.accels) {
+    if (accel.skipped) continue;
+    line +=
+        std::string(first ? " " : ", ") + accel_name(accel.kind) + " " + duration_text(estimate.accel_ms(accel) / 1000);
+    first = false;
+  }
   const std::string passes = std::to_string(estimate.passes) + (estimate.passes == 1 ? " pass" : " passes");
   return line + " (each: build, sample and " + passes + ")";
 }

@@ -27,15 +27,19 @@ struct AccelEstimate {
   double build_ms = 0;   // building the structure, measured
   double sample_ms = 0;  // tracing the sample, measured
   double frame_ms = 0;   // one full pass, extrapolated from the sample
+  bool skipped = false;  // left out of the passes (TimingOptions::skip): only built and sampled
 };
 
 struct TimingEstimate {
   int passes = 0;                           // timed passes of each structure
   int sample_width = 0, sample_height = 0;  // the sample's columns and rows, pixels
-  std::vector<AccelEstimate> accels;        // in accel_table() order
+  std::vector<AccelEstimate> accels;        // in accel_table() order; those sampled
 
   int sample_pixels() const { return sample_width * sample_height; }
-  double accel_ms(const AccelEstimate& accel) const;  // its build, its sample and its passes
+  const AccelEstimate* find(AccelKind kind) const;  // null if kind was not sampled
+  // Its build, its sample and its passes: what it would take timed, skipped or not.
+  double planned_ms(const AccelEstimate& accel) const;
+  double accel_ms(const AccelEstimate& accel) const;  // planned_ms, without the passes of a skipped one
   double total_ms() const;                            // the whole timing: every accel_ms
 };
 
@@ -52,7 +56,8 @@ std::optional<double> trace_sample_ms(const Scene& scene, const Accelerator& acc
 // the rows shared out evenly.
 double frame_ms_from_sample(double sample_ms, int width, int height, int threads);
 
-// "expected about 42 s: linear 38 s, kdbvh 1.5 s, ... (each: build and 5 passes)".
+// "expected about 42 s: linear 38 s, kdbvh 1.5 s, ... (each: build and 5 passes)"; the
+// skipped kinds are not listed.
 std::string estimate_line(const TimingEstimate& estimate);
 
 }  // namespace raycast

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/time_left.h"
+#include "viewer/viewer_settings.h"
+
 namespace raycast {
 namespace {
 
@@ -13,7 +16,9 @@ constexpr unsigned char kEsc = 27;
 // One row of the key table: the codes that trigger it, how help shows it, and what it does.
 // handle_key, key_table and key_help_lines all read this one list, so they cannot disagree.
 struct KeyRule {
-  const char* codes;  // GLUT ASCII codes, letters in lower case (upper case matches too)
+  // GLUT ASCII codes, letters in lower case; an upper case letter matches its lower case, unless
+  // a row binds the upper case itself (T, apart from t).
+  const char* codes;
   KeyBinding binding;
   ViewerAction (*apply)(ViewerState& state, unsigned char key, bool busy);
 };
@@ -124,8 +129,14 @@ const std::vector<KeyRule>& key_rules() {
        {KeyTopic::kBoxes, ", .", "boxes one level up (towards the root) or down (towards the leaves, the last)"},
        change_box_level},
       {"t",
-       {KeyTopic::kTiming, "t", "time every accelerator, " + std::to_string(kTimingPasses) + " passes each (table)"},
+       {KeyTopic::kTiming, "t",
+        "time every accelerator, " + std::to_string(kTimingPasses) +
+            " passes each, at the scene's size (table); the linear list only if expected under " +
+            duration_text(kLinearSkipS)},
        [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
+      {"T",
+       {KeyTopic::kTiming, "T", "as t, and the linear list however long it takes"},
+       [](ViewerState&, unsigned char, bool) { return ViewerAction::kTimeAll; }},
       {"wasdec", {KeyTopic::kCamera, "w a s d e c", "move forward, left, back, right, up, down"}, move},
       {"+-", {KeyTopic::kStep, "+ -", "double or halve the step of w a s d e c (the overlay shows it)"}, change_step},
       {"l",
@@ -171,13 +182,21 @@ std::string keys_for(KeyTopic topic) {
 
 namespace {
 
-// The row key belongs to, matching upper case as lower; null for a key that is not bound.
-const KeyRule* rule_of(unsigned char key, unsigned char& code) {
-  if (key == 0) return nullptr;  // strchr would match the terminator
-  code = std::isupper(key) ? static_cast<unsigned char>(std::tolower(key)) : key;
+const KeyRule* rule_binding(unsigned char code) {
   for (const KeyRule& rule : key_rules())
     if (std::strchr(rule.codes, code)) return &rule;
   return nullptr;
+}
+
+// The row key belongs to: the one binding it, else for an upper case letter the one binding its
+// lower case; null for a key that is not bound.
+const KeyRule* rule_of(unsigned char key, unsigned char& code) {
+  if (key == 0) return nullptr;  // strchr would match the terminator
+  code = key;
+  if (const KeyRule* rule = rule_binding(code)) return rule;
+  if (!std::isupper(key)) return nullptr;
+  code = static_cast<unsigned char>(std::tolower(key));
+  return rule_binding(code);
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ enum class ViewerAction {
   kRedraw,       // draw again from the buffers already rendered (mode, overlay, help)
   kRender,       // cancel any render in progress and render again (accelerator changed)
   kMoveRender,   // the camera moved: cancel, render a coarse preview, then refine
-  kTime,         // run the timing of every accelerator
+  kTime,         // run the timing of every accelerator, but a linear list too slow to wait for
+  kTimeAll,      // run the timing of every accelerator, however long the linear list takes
   kWrite,        // write the current images as --write would
   kReload,       // read the scene file again
   kPrintCamera,  // print the view as scene file lines
@@ -49,7 +50,8 @@ std::string key_name(unsigned char key);
 // The topic of the row key belongs to; none for a key that is not bound.
 std::optional<KeyTopic> key_topic(unsigned char key);
 
-// Every code the key table binds, lower case (upper case letters match too): for the monkey.
+// Every code the key table binds (an upper case letter no row binds matches its lower case): for
+// the monkey.
 std::string bound_key_codes();
 
 // The key that shows mode: 1 2 3 4, in kViewModes' order.

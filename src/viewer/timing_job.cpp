@@ -1,9 +1,26 @@
 #include "viewer/timing_job.h"
 
+#include "core/time_left.h"
+
 namespace raycast {
 
-void TimingJob::start(const Scene& scene, int width, int height, int passes, int threads,
-                      std::function<void(const TimingEstimate&)> on_estimate) {
+bool skip_slow_linear(const AccelEstimate& accel, const TimingEstimate& estimate, double limit_s) {
+  return accel.kind == AccelKind::kLinear && estimate.planned_ms(accel) > limit_s * 1000;
+}
+
+std::string skipped_text(const AccelEstimate& accel, const TimingEstimate& estimate) {
+  return accel_name(accel.kind) + " skipped: expected about " + duration_text(estimate.planned_ms(accel) / 1000) +
+         "; T times every structure";
+}
+
+std::string skipped_notes(const TimingEstimate& estimate) {
+  std::string notes;
+  for (const AccelEstimate& accel : estimate.accels)
+    if (accel.skipped) notes += "; " + skipped_text(accel, estimate);
+  return notes;
+}
+
+void TimingJob::start(const Scene& scene, int width, int height, TimingOptions options) {
   cancel();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -15,10 +32,8 @@ void TimingJob::start(const Scene& scene, int width, int height, int passes, int
   }
   cancel_ = false;
   running_ = true;
-  thread_ = std::thread([this, &scene, width, height, passes, threads, on_estimate = std::move(on_estimate)] {
-    TimingOptions options;
-    options.passes = passes;
-    options.threads = threads;
+  thread_ = std::thread([this, &scene, width, height, options = std::move(options)]() mutable {
+    std::function<void(const TimingEstimate&)> on_estimate = std::move(options.estimated);
     options.cancel = &cancel_;
     options.progress = [this](double fraction, const std::string& stage) {
       std::lock_guard<std::mutex> lock(mutex_);

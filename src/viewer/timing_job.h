@@ -1,5 +1,6 @@
-// The `t` key's work: the timing of every accelerator (the --time table) on a background
-// thread, which the GUI thread polls and cancels without ever waiting for it.
+// The `t` and `T` keys' work: the timing of the accelerators (the --time table) on a background
+// thread, which the GUI thread polls and cancels without ever waiting for it; and t's rule for
+// leaving out a linear list too slow to wait for.
 #pragma once
 
 #include <atomic>
@@ -15,6 +16,14 @@
 
 namespace raycast {
 
+// t's rule: accel is left out when it is the linear list and its build, sample and passes are
+// expected to take more than limit_s. The trees are always timed: they are what the timing is for.
+bool skip_slow_linear(const AccelEstimate& accel, const TimingEstimate& estimate, double limit_s);
+// "linear skipped: expected about 23 min; T times every structure", for the terminal and overlay.
+std::string skipped_text(const AccelEstimate& accel, const TimingEstimate& estimate);
+// skipped_text of each structure the estimate skipped, each after "; ".
+std::string skipped_notes(const TimingEstimate& estimate);
+
 class TimingJob {
  public:
   TimingJob() = default;
@@ -22,10 +31,11 @@ class TimingJob {
   TimingJob(const TimingJob&) = delete;
   TimingJob& operator=(const TimingJob&) = delete;
 
-  // Cancels and joins any running timing, then starts one. scene must outlive it. on_estimate,
-  // if given, is called on the timing's thread once the estimate is known, before the first pass.
-  void start(const Scene& scene, int width, int height, int passes, int threads,
-             std::function<void(const TimingEstimate&)> on_estimate = {});
+  // Cancels and joins any running timing, then starts one. scene must outlive it. options'
+  // passes, threads, kinds and skip are used as given; its estimated, if given, is called on the
+  // timing's thread once the estimate is known, before the first pass; cancel and progress are
+  // the job's own.
+  void start(const Scene& scene, int width, int height, TimingOptions options);
   void cancel();  // stops the running timing (if any) and joins it
   // Asks the running timing to stop without waiting (the GUI thread never blocks on it);
   // running() turns false once the pass in progress has seen the flag.

@@ -163,11 +163,12 @@ void Viewer::act(ViewerAction action, unsigned char key) {
       return;
     case ViewerAction::kMoveRender: camera_moved(); return;
     case ViewerAction::kTime:
+    case ViewerAction::kTimeAll:
       if (headless)
         std::fprintf(stderr, "raycast: --keys: '%s' (timing) is ignored headlessly; use --time\n",
                      key_name(key).c_str());
       else
-        start_timing();
+        start_timing(action == ViewerAction::kTimeAll);
       return;
     case ViewerAction::kWrite:
       if (headless)

@@ -203,7 +203,8 @@ class Viewer {
   void write_now();
   void write_finished(const WriteResult& result);
   void reload();
-  void start_timing();
+  void start_timing(bool every_structure);  // false: t's rule leaves out a slow linear list
+  ImageSize timing_size() const;            // the scene's screen, or --size
   void cancel();
   void quit();
   void watch_scene_files();  // the scene file and the meshes it names, if watching

@@ -82,42 +82,62 @@ void Viewer::reload() {
   jobs_.scene.start_reload(scene_->path, state_.accel, hooks_.load);
 }
 
-void Viewer::start_timing() {
+ImageSize Viewer::timing_size() const {
+  // Not the window's: a zoomed window would make the course's table of another size, and the
+  // linear list's passes many times as long.
+  if (settings_.size_given) return {settings_.width, settings_.height};
+  return {scene_->width, scene_->height};
+}
+
+void Viewer::start_timing(bool every_structure) {
   if (jobs_.timing.running()) {  // a cancelled timing still finishing its pass
     std::printf("t: the last timing is still stopping; press t again in a moment\n");
     return;
   }
   jobs_.render.request_cancel();  // it stops soon; the timing need not wait for it
   schedule_.timing_started();
-  const int threads = settings_.threads > 0 ? settings_.threads : 1;  // as --time: single-threaded
+  const ImageSize size = timing_size();
+  TimingOptions options;
+  options.passes = kTimingPasses;
+  options.threads = settings_.threads > 0 ? settings_.threads : 1;  // as --time: single-threaded
   std::printf("t: timing %s, %d passes each, %dx%d, %d thread%s; building and estimating first...\n",
-              accel_names(", ").c_str(), kTimingPasses, input_.render_width, input_.render_height, threads,
-              threads == 1 ? "" : "s");
+              accel_names(", ").c_str(), kTimingPasses, size.width, size.height, options.threads,
+              options.threads == 1 ? "" : "s");
   std::fflush(stdout);
-  jobs_.timing.start(*scene_, input_.render_width, input_.render_height, kTimingPasses, threads,
-                     [](const TimingEstimate& estimate) {
-                       // On the timing's thread, before its first pass: one printf, which no other line splits.
-                       std::printf("t: %s\n", estimate_line(estimate).c_str());
-                       std::fflush(stdout);
-                     });
+  if (!every_structure) {
+    const double limit_s = settings_.linear_skip_s;
+    options.skip = [limit_s](const AccelEstimate& accel, const TimingEstimate& estimate) {
+      return skip_slow_linear(accel, estimate, limit_s);
+    };
+  }
+  options.estimated = [](const TimingEstimate& estimate) {
+    // On the timing's thread, before its first pass: one printf, which no other line splits.
+    std::string lines = "t: " + estimate_line(estimate) + "\n";
+    for (const AccelEstimate& accel : estimate.accels)
+      if (accel.skipped) lines += "t: " + skipped_text(accel, estimate) + "\n";
+    std::fputs(lines.c_str(), stdout);
+    std::fflush(stdout);
+  };
+  jobs_.timing.start(*scene_, size.width, size.height, std::move(options));
 }
 
 void Viewer::timing_finished(const TimingResult& result) {
   const int done = result.passes_done();
-  if (result.cancelled && done == 0) {
-    std::printf("t: timing cancelled before its first pass ended\n");
-    results_.message = "timing cancelled before its first pass ended";
+  if (!result.measured_anything()) {
+    std::printf("t: timing cancelled while %s: nothing was measured yet\n", result.stopped_in.c_str());
+    results_.message = "timing cancelled: nothing was measured yet";
   } else if (result.cancelled) {
-    // What finished is still worth seeing: a long timing may be cancelled after the slow passes.
+    // What was measured is still worth seeing: the builds, the estimate's samples, and the passes
+    // that finished (a long timing may be cancelled after the slow ones).
     std::fputs(timing_table(result).c_str(), stdout);
-    results_.message =
-        "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") + " (table in terminal)";
+    results_.message = "timing cancelled after " + std::to_string(done) + (done == 1 ? " pass" : " passes") +
+                       " (partial table in terminal)";
   } else {
     std::fputs(timing_table(result).c_str(), stdout);
     if (result.estimate)
       std::printf("t: took %s (expected about %s)\n", duration_text(result.elapsed_ms / 1000).c_str(),
                   duration_text(result.estimate->total_ms() / 1000).c_str());
-    results_.message = timing_summary(result);
+    results_.message = timing_summary(result) + (result.estimate ? skipped_notes(*result.estimate) : "");
   }
   std::fflush(stdout);
   results_.redraw = true;

@@ -11,9 +11,12 @@
 
 namespace raycast {
 
+constexpr double kLinearSkipS = 120;  // `t` leaves out a linear list expected to take longer (`T` does not)
+
 struct ViewerSettings {
   int width = 0;                        // the window's first size, pixels: the scene's `screen` or --size
   int height = 0;                       // pixels
+  bool size_given = false;              // --size chose width x height: `t` times at it, not at the scene's screen
   AccelKind accel = AccelKind::kKdBvh;  // the first accelerator (`b` changes it)
   int threads = 0;                      // render threads; 0 = all cores (the timing uses 1)
   DepthRange depth_range;               // t shown black and white in the depth image
@@ -26,6 +29,7 @@ struct ViewerSettings {
   int scale = 1;                        // window pixels per image pixel, each way (--scale); the
                                         // window takes 0 as: chosen for the screen (window_scale)
   bool watch = true;                    // reload when the scene file or a mesh it names is saved
+  double linear_skip_s = kLinearSkipS;  // `t`'s limit for the linear list, seconds (tests lower it)
   // --headless --keys: keys that act outside the frame (t, p, r) say so instead, help is not
   // printed, and `b` prints no time.
   bool headless = false;

@@ -104,9 +104,9 @@ std::string timing_status(const TimingJob& timing) {
   std::string status = text;
   const std::string left = time_left_text(fraction, timing.elapsed_s());
   if (!left.empty()) status += ", " + left;
-  if (const std::optional<TimingEstimate> estimate = timing.estimate())
-    status += ", about " + duration_text(estimate->total_ms() / 1000) + " in all";
-  return status + ", Esc cancels";
+  const std::optional<TimingEstimate> estimate = timing.estimate();
+  if (estimate) status += ", about " + duration_text(estimate->total_ms() / 1000) + " in all";
+  return status + ", Esc cancels" + (estimate ? skipped_notes(*estimate) : "");
 }
 
 }  // namespace

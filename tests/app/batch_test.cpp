@@ -176,3 +176,21 @@ TEST_CASE("Batch: --time prints the table on stdout, and without --quiet the est
   CHECK_THAT(run.err, Catch::EndsWith(" (each: build, sample and 1 pass)\n"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("Batch: --time --markdown --accel prints the Markdown table of the structures asked for",
+          "[app][batch][timing][markdown]") {
+  const fs::path dir = fresh_temp_dir("raycast_batch", "time_markdown");
+  const Scene scene = load_text("batch_time_markdown", kSmallScene);
+  Options options = small_options(dir / "unused");
+  options.write_dir.reset();
+  options.time_passes = 1;
+  options.markdown = true;
+  options.accel_list = {AccelKind::kBvh, AccelKind::kLinear};
+  const Printed run = printed(dir, [&] { return print_timing(scene, options); });
+  CHECK(run.status == 0);
+  INFO(run.out);
+  CHECK_THAT(run.out, Catch::Contains("\n\n| pass | linear ms | bvh ms |\n|---|---:|---:|\n| 1 | "));
+  CHECK_THAT(run.out, Catch::Contains("\n- bvh speedup factor "));
+  CHECK_THAT(run.out, !Catch::Contains("kdbvh"));
+  fs::remove_all(dir);
+}

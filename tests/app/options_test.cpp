@@ -238,6 +238,10 @@ TEST_CASE("Options: options that only go with another say which", "[options][err
   CHECK(usage_error({"--keys", "2b"}) == "--keys: only goes with --headless");
   CHECK(usage_error({"--overlay"}) == "--overlay: only goes with --headless");
   CHECK(usage_error({"--time", "2", "--json"}) == "(accepted)");
+  CHECK(usage_error({"--markdown"}) == "--markdown: only goes with --time P");
+  CHECK(usage_error({"--markdown", "--fly", "3"}) == "--markdown: only goes with --time P");
+  CHECK(usage_error({"--markdown", "--time", "2", "--json"}) == "--markdown: does not go with --json (choose one)");
+  CHECK(usage_error({"--time", "2", "--markdown"}) == "(accepted)");
   CHECK(usage_error({"--keys", "2b", "--overlay", "--headless"}) == "(accepted)");
 }
 
@@ -278,6 +282,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
       "--time P",
       "--fly N",
       "--json",
+      "--markdown",
       "--headless[=osmesa|egl]",
       "--keys SEQUENCE",
       "--overlay",
@@ -307,4 +312,40 @@ TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns 
   CHECK_FALSE(parse({"--no-watch"}).watch);
   CHECK(usage_error({"--scale", "0"}) == "--scale: expected a whole number from 1 to 16, found '0'");
   CHECK(usage_error({"--scale", "2.5"}) == "--scale: expected a whole number from 1 to 16, found '2.5'");
+}
+
+TEST_CASE("Options: --accel takes a list with --time, each name once, in the order typed", "[options][accel]") {
+  const Options both = parse({"--time", "1", "--accel", "bvh,kdbvh"});
+  CHECK(both.accel_list == std::vector<AccelKind>{AccelKind::kBvh, AccelKind::kKdBvh});
+  CHECK(parse({"--time", "1"}).accel_list.empty());  // every structure, the course's table
+  const Options one = parse({"--accel", "bvh"});
+  CHECK(one.accel == AccelKind::kBvh);  // one name: the window's, --write's, ... structure
+  CHECK(one.accel_list == std::vector<AccelKind>{AccelKind::kBvh});
+  CHECK(parse({"--accel=linear,bvh", "--time", "3"}).accel_list ==
+        std::vector<AccelKind>{AccelKind::kLinear, AccelKind::kBvh});
+}
+
+TEST_CASE("Options: a list of structures anywhere but --time, a repeated or unknown name, an empty one: errors",
+          "[options][accel][errors]") {
+  const std::string only_time = " only goes with --time P; the window, --write, --headless and --fly take one";
+  CHECK(usage_error({"--accel", "bvh,kdbvh"}) == "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--accel", "bvh,kdbvh", "--write", "out"}) ==
+        "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--accel", "linear,bvh", "--fly", "3"}) ==
+        "--accel: a list of structures (linear,bvh)" + only_time);
+  CHECK(usage_error({"--accel", "bvh,kdbvh", "--headless"}) == "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,kdbvh,bvh"}) == "--accel: bvh is named twice in 'bvh,kdbvh,bvh'");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,octree"}) ==
+        "--accel: expected one of linear, kdbvh, bvh, embree, found 'octree'");
+#else
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,octree"}) ==
+        "--accel: expected one of linear, kdbvh, bvh, found 'octree'");
+#endif
+  for (const char* list : {"bvh,", ",bvh", "bvh,,kdbvh", ","})
+    CHECK(usage_error({"--time", "1", "--accel", list}) ==
+          "--accel: expected a structure's name before and after each comma, found '" + std::string(list) + "'");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--time", "1", "--accel", ""}) == "--accel: expected one of linear, kdbvh, bvh, embree, found ''");
+#endif
 }

@@ -390,6 +390,86 @@ TEST_CASE("raycast --time --json: one JSON object with the course table's number
   fs::remove_all(dir);
 }
 
+// The header row's "NAME ms" cells of a plain --time table: the structures it timed, in order.
+std::vector<std::string> timed_names(const std::string& table) {
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("pass ", 0) != 0) continue;
+    std::istringstream words(line.substr(5));
+    std::vector<std::string> names;
+    for (std::string name, unit; words >> name >> unit;) names.push_back(name);
+    return names;
+  }
+  return {};
+}
+
+TEST_CASE("raycast --time 1 --accel LIST: rows for exactly the structures listed, at the scene's size",
+          "[e2e][timing]") {
+  const fs::path dir = fresh_dir("timing_list");
+  const std::string scene = "'" RAYCAST_TEST_DATA_DIR "/tetra_scene.scn'";
+#ifdef RAYCAST_HAVE_EMBREE
+  const std::string list = "bvh,embree";
+  const std::vector<std::string> expected = {"bvh", "embree"};
+#else
+  const std::string list = "bvh,linear";  // the table's order, not the list's
+  const std::vector<std::string> expected = {"linear", "bvh"};
+#endif
+  const RunResult run = run_raycast(scene + " --time 1 --quiet --accel " + list, dir);
+  INFO(run.out << run.err);
+  REQUIRE(run.status == 0);
+  CHECK(run.out.rfind(RAYCAST_TEST_DATA_DIR "/tetra_scene.scn, 64x48, 1 thread\n", 0) == 0);  // its screen line
+  CHECK(timed_names(run.out) == expected);
+  for (const char* absent : {"kdbvh", "speedup factor"}) CHECK(run.out.find(absent) == std::string::npos);
+
+  const RunResult sized = run_raycast(scene + " --time 1 --quiet --accel kdbvh --size 20x10 --json", dir);
+  REQUIRE(sized.status == 0);
+  const nlohmann::json json = nlohmann::json::parse(sized.out);
+  CHECK(json.at("width") == 20);
+  CHECK(json.at("kdbvh_ms").size() == 1);
+  CHECK_FALSE(json.contains("linear_ms"));
+  CHECK_FALSE(json.contains("bvh_ms"));
+
+  for (const char* bad : {"--accel bvh,kdbvh --write out", "--time 1 --accel bvh,bvh", "--time 1 --accel bvh,oct",
+                          "--markdown", "--time 1 --markdown --json"}) {
+    const RunResult refused = run_raycast(scene + " " + bad, dir);
+    INFO(bad << ": " << refused.err);
+    CHECK(refused.status == 2);
+    CHECK(refused.err.rfind("raycast: ", 0) == 0);
+    CHECK(refused.out.empty());
+  }
+  CHECK_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --time --markdown: a GitHub table, its header, separator and rows of one width",
+          "[e2e][timing][markdown]") {
+  const fs::path dir = fresh_dir("timing_markdown");
+  const RunResult run =
+      run_raycast("'" RAYCAST_TEST_DATA_DIR "/tetra_scene.scn' --time 2 --quiet --markdown --accel linear,kdbvh", dir);
+  INFO(run.out << run.err);
+  REQUIRE(run.status == 0);
+  std::istringstream lines(run.out);
+  std::vector<std::string> table;  // the lines that start with '|', which must be one block
+  std::string previous = "(start)";
+  for (std::string line; std::getline(lines, line); previous = line) {
+    if (line.empty() || line[0] != '|') continue;
+    if (table.empty()) CHECK(previous.empty());  // GitHub needs a blank line before a table
+    table.push_back(line);
+  }
+  REQUIRE(table.size() >= 3);
+  CHECK(table[0] == "| pass | linear ms | kdbvh ms |");
+  CHECK(table[1] == "|---|---:|---:|");
+  for (const std::string& row : table) {
+    INFO(row);
+    CHECK(std::count(row.begin(), row.end(), '|') == 4);  // three cells each
+    CHECK(row.back() == '|');
+  }
+  CHECK(table[2].rfind("| 1 | ", 0) == 0);
+  CHECK(table[3].rfind("| 2 | ", 0) == 0);
+  CHECK(run.out.find("\n- kdbvh speedup factor ") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("raycast --fly N --json: N frames on the orbit, their times and the median frame rate", "[e2e][fly]") {
   const fs::path dir = fresh_dir("fly");
   write_text(dir / "two.scn", "screen 32 24\ncamera 0 -8 1 0.4 x 90\nsphere 0 0 0 1.5\nsphere 1 0 1 1\n");

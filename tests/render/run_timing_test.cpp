@@ -73,11 +73,22 @@ TEST_CASE("Timing: cancelled at the start of a pass, it keeps exactly the passes
   }
   CHECK(result.passes_done() == int(accel_table().size() + bvh));
   CHECK(result.estimate);  // known before the first pass
-  CHECK(timing_table(result).find("cancelled after " + std::to_string(result.passes_done()) + " passes") !=
-        std::string::npos);
+  const std::string table = timing_table(result);
+  INFO(table);
+  CHECK(table.find("partial: cancelled after " + std::to_string(result.passes_done()) +
+                   " passes, in pass 2 bvh; the passes that finished\n") != std::string::npos);
+  // The estimate's figures of every structure, after the passes: each a number.
+  for (const char* label : {"\nsample ", "\nest "}) {
+    const std::size_t row = table.find(label);
+    REQUIRE(row != std::string::npos);
+    const std::string line = table.substr(row + 1, table.find('\n', row + 1) - row - 1);
+    CHECK(line.find(" - ") == std::string::npos);
+    CHECK(line.find("not timed") == std::string::npos);
+  }
 }
 
-TEST_CASE("Timing: cancelled while estimating, it has no passes and no estimate", "[render][timing][cancel]") {
+TEST_CASE("Timing: cancelled while estimating, it keeps the builds and the samples that ended",
+          "[render][timing][cancel]") {
   const Scene scene = load_text("timing_cancel_estimate", kSmallScene);
   std::atomic<bool> cancel{false};
   TimingOptions options;
@@ -88,12 +99,110 @@ TEST_CASE("Timing: cancelled while estimating, it has no passes and no estimate"
   };
   bool announced = false;
   options.estimated = [&announced](const TimingEstimate&) { announced = true; };
-  const TimingResult result = run_timing(scene, 16, 12, options);
+  const TimingResult result = run_timing(scene, 20, 12, options);
   CHECK(result.cancelled);
-  CHECK_FALSE(result.estimate);
+  CHECK(result.stopped_in == "estimating with kdbvh");
   CHECK_FALSE(announced);
   CHECK(result.passes_done() == 0);
   CHECK(result.columns.size() == accel_table().size());  // the builds had finished
+  REQUIRE(result.estimate);
+  REQUIRE(result.estimate->accels.size() == 1);  // the linear list's sample, before the KdBVH's
+  CHECK(result.estimate->accels.front().kind == AccelKind::kLinear);
+  CHECK_FALSE(result.estimate_complete());
+
+  const std::string table = timing_table(result);
+  INFO(table);
+  CHECK(table.find("partial: cancelled after 0 passes, while estimating with kdbvh; builds and samples that ended\n") !=
+        std::string::npos);
+  CHECK(table.find("\nbuild ") != std::string::npos);
+  CHECK(table.find("(3x2 of 20x12 pixels)") != std::string::npos);  // every 8th: columns 0, 8, 16; rows 0, 8
+}
+
+TEST_CASE("Timing: cancelled once the estimate is known, before a pass ends, it shows the whole estimate",
+          "[render][timing][cancel][estimate]") {
+  const Scene scene = load_text("timing_cancel_first_pass", kSmallScene);
+  std::atomic<bool> cancel{false};
+  TimingOptions options;
+  options.passes = 3;
+  options.cancel = &cancel;
+  options.estimated = [&cancel](const TimingEstimate&) { cancel = true; };  // just before pass 1
+  const TimingResult result = run_timing(scene, 20, 12, options);
+  CHECK(result.cancelled);
+  CHECK(result.passes_done() == 0);
+  CHECK(result.stopped_in == "pass 1 linear");
+  CHECK(result.estimate_complete());
+  const std::string table = timing_table(result);
+  INFO(table);
+  CHECK(table.find("partial: cancelled after 0 passes, in pass 1 linear; the passes that finished\n") !=
+        std::string::npos);
+  CHECK(table.find("\navg ") != std::string::npos);
+  CHECK(table.find("not timed") != std::string::npos);
+  for (const TimedAccel& column : result.columns) {
+    const AccelEstimate* accel = result.estimate->find(column.kind);
+    REQUIRE(accel);
+    CHECK(accel->frame_ms == Approx(accel->sample_ms * (20 * 12) / 6.0));  // 3x2 sample pixels, one thread
+  }
+  const std::string markdown = timing_markdown(result);
+  CHECK(markdown.find("\npartial: cancelled after 0 passes") != std::string::npos);
+  CHECK(markdown.find("\n| est | ") != std::string::npos);
+}
+
+TEST_CASE("Timing: cancelled during the builds, it keeps the structures built", "[render][timing][cancel]") {
+  const Scene scene = load_text("timing_cancel_build", kSmallScene);
+  std::atomic<bool> cancel{false};
+  TimingOptions options;
+  options.passes = 3;
+  options.cancel = &cancel;
+  // A build cannot stop half-way: the KdBVH's ends, and the next one is not begun.
+  options.progress = [&cancel](double, const std::string& stage) {
+    if (stage == "building kdbvh") cancel = true;
+  };
+  const TimingResult result = run_timing(scene, 16, 12, options);
+  CHECK(result.cancelled);
+  CHECK(result.measured_anything());
+  REQUIRE(result.columns.size() == 2);
+  CHECK(result.columns[1].kind == AccelKind::kKdBvh);
+  CHECK_FALSE(result.estimate);
+  const std::string table = timing_table(result);
+  INFO(table);
+  CHECK(table.find("partial: cancelled after 0 passes, while building ") != std::string::npos);
+  CHECK(table.find("\nbuild ") != std::string::npos);
+  CHECK(table.find("\nsample") == std::string::npos);  // no sample was traced
+}
+
+TEST_CASE("Timing: cancelled before anything ended, it says nothing was measured", "[render][timing][cancel]") {
+  const Scene scene = load_text("timing_cancel_nothing", kSmallScene);
+  const std::atomic<bool> cancel{true};
+  TimingOptions options;
+  options.cancel = &cancel;
+  const TimingResult result = run_timing(scene, 16, 12, options);
+  CHECK(result.cancelled);
+  CHECK_FALSE(result.measured_anything());
+  CHECK(result.stopped_in == "building linear");
+  CHECK(timing_table(result) == result.scene +
+                                    ", 16x12, 1 thread\ncancelled while building linear: nothing was "
+                                    "measured yet\n");
+}
+
+TEST_CASE("Timing: only the structures asked for are built and timed, in the accelerator table's order",
+          "[render][timing]") {
+  const Scene scene = load_text("timing_kinds", kSmallScene);
+  TimingOptions options;
+  options.passes = 2;
+  options.kinds = {AccelKind::kBvh, AccelKind::kKdBvh};  // as typed, not in table order
+  const TimingResult result = run_timing(scene, 16, 12, options);
+  REQUIRE(result.columns.size() == 2);
+  CHECK(result.columns[0].kind == AccelKind::kKdBvh);
+  CHECK(result.columns[1].kind == AccelKind::kBvh);
+  for (const TimedAccel& column : result.columns) CHECK(column.pass_ms.size() == 2);
+  REQUIRE(result.estimate);
+  CHECK(result.estimate->accels.size() == 2);
+  CHECK_FALSE(result.find_column(AccelKind::kLinear));
+  const std::string table = timing_table(result);
+  INFO(table);
+  CHECK(table.find("linear") == std::string::npos);
+  CHECK(table.find("speedup factor") == std::string::npos);  // no linear list to compare with
+  CHECK(table.find("bvh: ") != std::string::npos);           // but the factor over the KdBVH
 }
 
 TEST_CASE("Timing: the estimate is announced once, after every build and sample, before the first pass",

@@ -1,7 +1,8 @@
-// The timing table's factors, from hand-made pass times, also of a cancelled timing; and the
-// time left of a progress line.
+// The timing table's factors, from hand-made pass times, also of a cancelled timing; its
+// estimate rows, its skipped columns, the Markdown table; and the time left of a progress line.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +29,51 @@ std::vector<std::string> row_words(const std::string& table, const std::string& 
 }
 
 using Words = std::vector<std::string>;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The cells of a Markdown table row "| a | b |": {"a", "b"}; empty if line is not one.
+std::vector<std::string> markdown_cells(const std::string& line) {
+  if (line.size() < 2 || line.front() != '|' || line.back() != '|') return {};
+  std::vector<std::string> cells;
+  std::size_t start = 1;
+  for (std::size_t bar = line.find('|', start); bar != std::string::npos; bar = line.find('|', start)) {
+    std::string cell = line.substr(start, bar - start);
+    cell.erase(0, cell.find_first_not_of(' '));
+    cell.erase(cell.find_last_not_of(' ') + 1);
+    cells.push_back(cell);
+    start = bar + 1;
+  }
+  return cells;
+}
+
+// A cancelled timing by hand: the KdBVH's pass 1 done, its pass 2 stopped; the samples of
+// 3x2 pixels of a 20x12 frame.
+TimingResult cancelled_by_hand() {
+  TimingResult r;
+  r.scene = "hand_made.scn";
+  r.width = 20;
+  r.height = 12;
+  r.threads = 1;
+  r.cancelled = true;
+  r.stopped_in = "pass 2 kdbvh";
+  r.columns = {TimedAccel{AccelKind::kLinear, {90, 110}, 0.5, false}, TimedAccel{AccelKind::kKdBvh, {10}, 3, false},
+               TimedAccel{AccelKind::kBvh, {2}, 2, false}};
+  TimingEstimate estimate;
+  estimate.passes = 5;
+  estimate.sample_width = 3;
+  estimate.sample_height = 2;
+  estimate.accels = {AccelEstimate{AccelKind::kLinear, 0.5, 2.5, 100, false},
+                     AccelEstimate{AccelKind::kKdBvh, 3, 0.25, 10, false},
+                     AccelEstimate{AccelKind::kBvh, 2, 0.05, 2, false}};
+  r.estimate = estimate;
+  return r;
+}
 
 }  // namespace
 
@@ -118,4 +164,76 @@ TEST_CASE("Duration text: as precise as a person waiting needs", "[core][progres
   CHECK(duration_text(1.54) == "1.5 s");
   CHECK(duration_text(42.2) == "42 s");
   CHECK(duration_text(760) == "13 min");  // 12.7 min
+}
+
+TEST_CASE("Timing table: a cancelled timing is labelled partial and gives each structure's sample and estimate",
+          "[render][timing][cancel][estimate]") {
+  const TimingResult r = cancelled_by_hand();
+  const std::string table = timing_table(r);
+  INFO(table);
+  CHECK(lines_of(table).at(0) == "hand_made.scn, 20x12, 1 thread");
+  CHECK(lines_of(table).at(1) == "partial: cancelled after 4 passes, in pass 2 kdbvh; the passes that finished");
+  CHECK(row_words(table, "done") == Words{"done", "2", "1", "1"});
+  CHECK(row_words(table, "sample") == Words{"sample", "2.5", "0.2", "0.1"});  // %.1f of 2.5, 0.25, 0.05
+  CHECK(row_words(table, "est") == Words{"est", "100.0", "10.0", "2.0"});
+  CHECK(table.find("sample: an estimate's sample, every 8th pixel of every 8th row (3x2 of 20x12 pixels)") !=
+        std::string::npos);
+  CHECK(table.find("an estimate, not a timed pass") != std::string::npos);
+}
+
+TEST_CASE("Timing table: a finished timing has no estimate rows", "[render][timing][estimate]") {
+  TimingResult r = cancelled_by_hand();
+  r.cancelled = false;
+  const std::string table = timing_table(r);
+  CHECK(row_words(table, "sample").empty());
+  CHECK(row_words(table, "est").empty());
+  CHECK(table.find("partial") == std::string::npos);
+}
+
+TEST_CASE("Timing table: a skipped column says so, with its expected time, and has no factor",
+          "[render][timing][estimate]") {
+  TimingResult r = cancelled_by_hand();
+  r.cancelled = false;
+  r.columns[0].pass_ms.clear();
+  r.columns[0].skipped = true;
+  r.estimate->accels[0].skipped = true;
+  r.estimate->accels[0].frame_ms = 276000;  // 4.6 min a pass: 23 min for five
+  const std::string table = timing_table(r);
+  INFO(table);
+  CHECK(row_words(table, "avg") == Words{"avg", "skipped", "10.0", "2.0"});
+  CHECK(row_words(table, "est") == Words{"est", "276000.0", "10.0", "2.0"});
+  CHECK(table.find("linear skipped: expected about 23 min (build, sample and 5 passes)\n") != std::string::npos);
+  CHECK(table.find("speedup factor") == std::string::npos);
+  CHECK(table.find("bvh: 5.00 times the KdBVH's speed\n") != std::string::npos);
+  CHECK(timing_summary(r) == "timing: kdbvh 10.0 ms, bvh 2.0 ms");
+}
+
+TEST_CASE("Timing table: as Markdown, a GitHub table with the plain table's columns and rows",
+          "[render][timing][markdown]") {
+  for (const bool cancelled : {false, true}) {
+    TimingResult r = cancelled_by_hand();
+    r.cancelled = cancelled;
+    r.scene = "my_scene*2.scn";
+    const std::string markdown = timing_markdown(r);
+    INFO(markdown);
+    const std::vector<std::string> lines = lines_of(markdown);
+    CHECK(lines.at(0) == "my\\_scene\\*2.scn, 20x12, 1 thread");  // read as the name, not as emphasis
+    const auto header = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l[0] == '|'; });
+    REQUIRE(header != lines.end());
+    CHECK((header == lines.begin() || (header - 1)->empty()));  // a table needs a blank line above it
+    CHECK(markdown_cells(*header) == Words{"pass", "linear ms", "kdbvh ms", "bvh ms"});
+    REQUIRE(header + 1 != lines.end());
+    CHECK(*(header + 1) == "|---|---:|---:|---:|");
+    // Every row of the plain table is a row here, with the same cells.
+    std::size_t rows = 0;
+    for (auto line = header + 2; line != lines.end() && !line->empty(); ++line, ++rows) {
+      const std::vector<std::string> cells = markdown_cells(*line);
+      REQUIRE(cells.size() == 4);
+      const std::vector<std::string> plain = row_words(timing_table(r), cells[0]);
+      CHECK(plain.size() >= 4);
+      CHECK(plain.front() == cells.front());
+    }
+    CHECK(rows == (cancelled ? 2u + 1 + 3 + 2 : 2u + 3));  // passes, done, avg med build, sample est
+    CHECK(markdown.find("- kdbvh speedup factor 10.0 (of the averages; 10.0 of the medians)\n") != std::string::npos);
+  }
 }

@@ -50,11 +50,24 @@ TEST_CASE("Timing: speed-ups over the linear list by the averages and by the med
   CHECK(result.speedup(AccelKind::kLinear) == 1);
 }
 
-TEST_CASE("Timing: column finds a kind wherever it stands, and passes_done counts every column's passes",
+TEST_CASE("Timing: the kinds to time are those asked, each once, in the table's order; none asked is all",
+          "[render][timing]") {
+  std::vector<AccelKind> all;
+  for (const AccelInfo& info : accel_table()) all.push_back(info.kind);
+  CHECK(timed_kinds({}) == all);
+  CHECK(timed_kinds({AccelKind::kBvh, AccelKind::kLinear}) ==
+        std::vector<AccelKind>{AccelKind::kLinear, AccelKind::kBvh});
+  CHECK(timed_kinds({AccelKind::kKdBvh}) == std::vector<AccelKind>{AccelKind::kKdBvh});
+}
+
+TEST_CASE("Timing: find_column finds a kind wherever it stands, and passes_done counts every column's passes",
           "[render][timing]") {
   TimingResult result = three_columns();
-  CHECK(result.column(AccelKind::kBvh).build_ms == 2.5);
-  CHECK(result.column(AccelKind::kKdBvh).build_ms == 1.5);
+  CHECK(result.find_column(AccelKind::kBvh)->build_ms == 2.5);
+  CHECK(result.find_column(AccelKind::kKdBvh)->build_ms == 1.5);
+  CHECK_FALSE(result.find_column(AccelKind::kEmbree));  // not in these columns
+  CHECK(result.timed(AccelKind::kBvh));
+  CHECK_FALSE(result.timed(AccelKind::kEmbree));
   CHECK(result.passes_done() == 9);
   result.columns[2].pass_ms.pop_back();  // cancelled during bvh's third pass
   CHECK(result.passes_done() == 8);

@@ -195,9 +195,9 @@ TEST_CASE("Keys: q quits, and Esc cancels while busy and quits when idle", "[vie
   REQUIRE(same_state(state, before));
 }
 
-TEST_CASE("Keys: upper-case letters act like lower-case ones", "[viewer][keys]") {
+TEST_CASE("Keys: upper-case letters act like lower-case ones, but for T", "[viewer][keys]") {
   ViewerState lower = looking_along_y(), upper = looking_along_y();
-  for (const char key : std::string("mbwasdecohtprq")) {
+  for (const char key : std::string("mbwasdecohprq")) {
     INFO("key " << key);
     const ViewerAction lower_action = handle_key(lower, static_cast<unsigned char>(key), false);
     const ViewerAction upper_action = handle_key(upper, static_cast<unsigned char>(std::toupper(key)), false);
@@ -205,6 +205,22 @@ TEST_CASE("Keys: upper-case letters act like lower-case ones", "[viewer][keys]")
     REQUIRE(upper_action == lower_action);
     REQUIRE(same_state(upper, lower));
   }
+}
+
+TEST_CASE("Keys: T is a row of its own, timing every structure, where t may leave the linear list out",
+          "[viewer][keys][timing]") {
+  ViewerState state = looking_along_y();
+  const ViewerState before = state;
+  CHECK(handle_key(state, 't', false) == ViewerAction::kTime);
+  CHECK(handle_key(state, 'T', false) == ViewerAction::kTimeAll);
+  CHECK(same_state(state, before));
+  CHECK(key_topic('T') == KeyTopic::kTiming);
+  CHECK(keys_for(KeyTopic::kTiming) == "t, T");
+  CHECK(key_name('T') == "T");
+  CHECK(bound_key_codes().find('T') != std::string::npos);
+  // Every other upper-case letter is still its lower case's: only a row naming it takes it.
+  CHECK(handle_key(state, 'B', false) == ViewerAction::kRender);
+  CHECK(handle_key(state, 'Z', false) == ViewerAction::kNone);
 }
 
 TEST_CASE("Keys: + and - double and halve the move step, within bounds, and only redraw", "[viewer][keys][camera]") {
@@ -293,8 +309,8 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, 4, m Tab, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, m Tab, b, v, , ., t, T, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {

@@ -714,6 +714,7 @@ TEST_CASE("Viewer: a timing cancelled after some passes prints their table and s
   ViewerSettings settings = small_settings(dir / "out");
   settings.width = 64;  // a slow linear-list pass; the trees' take moments
   settings.height = kSlowFrameHeight;
+  settings.size_given = true;  // as --size: the timing's size too
   Viewer v(load_file(dir / "many.scn"), settings);
   Clock::time_point now{};
   tick_until_idle(v, now);
@@ -734,19 +735,84 @@ TEST_CASE("Viewer: a timing cancelled after some passes prints their table and s
   REQUIRE(std::sscanf(v.message().c_str(), "timing cancelled after %d pass", &done) == 1);
   CHECK(done >= 1);
   const std::string passes = std::to_string(done) + (done == 1 ? " pass" : " passes");
-  CHECK(v.message() == "timing cancelled after " + passes + " (table in terminal)");
+  CHECK(v.message() == "timing cancelled after " + passes + " (partial table in terminal)");
   const std::string size = ", 64x" + std::to_string(kSlowFrameHeight);
-  CHECK_THAT(printed, Catch::Contains(v.scene().path + size + ", 2 threads\ncancelled after " + passes +
-                                      ": the passes that finished\n"));
+  CHECK_THAT(printed,
+             Catch::Contains(v.scene().path + size + ", 2 threads\npartial: cancelled after " + passes + ", in pass "));
+  CHECK_THAT(printed, Catch::Contains("\nsample "));  // the estimate's figures, labelled
+  CHECK_THAT(printed, Catch::Contains("\nest "));
 
-  const std::string nothing = printed_by(dir, [&] {
+  const std::string early = printed_by(dir, [&] {
     v.key('t');
-    v.key(27);  // Esc during the first pass
+    v.key(27);  // Esc at once: during the builds or the estimate, before any pass
     tick_until_idle(v, now);
   });
-  CHECK(v.message() == "timing cancelled before its first pass ended");
-  CHECK(lines_equal_to(nothing, "t: timing cancelled before its first pass ended") == 1);
-  CHECK_THAT(nothing, !Catch::Contains(v.scene().path + size));  // no table of nothing
+  INFO(early);
+  // Whether the linear list's build had ended when the timing saw Esc depends on the machine:
+  // either nothing was measured and that is said, or the builds (and samples) that ended are shown.
+  if (v.message() == "timing cancelled: nothing was measured yet") {
+    CHECK(lines_equal_to(early, "t: timing cancelled while building linear: nothing was measured yet") == 1);
+    CHECK_THAT(early, !Catch::Contains(v.scene().path + size));  // no table of nothing
+  } else {
+    CHECK(v.message() == "timing cancelled after 0 passes (partial table in terminal)");
+    CHECK_THAT(early, Catch::Contains(v.scene().path + size + ", 2 threads\npartial: cancelled after 0 passes, "));
+    CHECK_THAT(early, Catch::Contains("\nbuild "));
+  }
+}
+
+TEST_CASE("Viewer: t times at the scene's screen size, whatever the window's size", "[viewer][session][timing]") {
+  SmallViewer session("timing_size");  // kSmallScene: screen 64 48
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  v.resize(800, 600);  // the student zoomed the window
+  tick_until_idle(v, session.now);
+  REQUIRE(v.render_size().width == 800);  // the window renders at its size...
+  const std::string printed = printed_by(session.folder.path, [&] {
+    v.key('t');
+    tick_until_idle(v, session.now);
+  });
+  INFO(printed);
+  CHECK_THAT(printed,
+             Catch::Contains(", 64x48, 2 threads; building and estimating first"));  // ...the timing at the screen's
+  CHECK_THAT(printed, Catch::Contains(v.scene().path + ", 64x48, 2 threads\npass "));
+  CHECK_THAT(v.message(), Catch::StartsWith("timing: linear "));  // 64x48 of three shapes: no reason to skip it
+}
+
+TEST_CASE("Viewer: t leaves out a linear list expected over the limit and says so, T times it anyway",
+          "[viewer][session][timing]") {
+  // A limit of no time: any linear list is over it, so the rule is seen on a scene of moments.
+  SmallViewer session("timing_skip", [](ViewerSettings& settings) { settings.linear_skip_s = 0; });
+  Viewer& v = session.v;
+  tick_until_idle(v, session.now);
+  const std::string skipped = printed_by(session.folder.path, [&] {
+    v.key('t');
+    tick_until_idle(v, session.now);
+  });
+  INFO(skipped);
+  CHECK_THAT(v.message(), Catch::StartsWith("timing: kdbvh "));
+  CHECK_THAT(v.message(), Catch::Contains("; linear skipped: expected about "));
+  CHECK_THAT(v.message(), Catch::EndsWith("; T times every structure"));
+  CHECK_THAT(skipped, Catch::Contains("\nt: linear skipped: expected about "));
+  std::istringstream lines(skipped);
+  bool avg_seen = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("avg ", 0) != 0) continue;
+    avg_seen = true;
+    std::istringstream words(line);
+    std::string label, first;
+    words >> label >> first;
+    CHECK(first == "skipped");  // the linear list's column
+  }
+  CHECK(avg_seen);
+
+  const std::string every = printed_by(session.folder.path, [&] {
+    v.key('T');
+    tick_until_idle(v, session.now);
+  });
+  INFO(every);
+  CHECK_THAT(v.message(), Catch::StartsWith("timing: linear "));
+  CHECK_THAT(v.message(), !Catch::Contains("skipped"));
+  CHECK_THAT(every, !Catch::Contains("skipped"));
 }
 
 TEST_CASE("Viewer: a running timing's status gives the expected duration once it is known",
