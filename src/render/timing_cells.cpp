@@ -66,16 +66,17 @@ void add_pass_rows(const TimingResult& r, TimingCells& cells) {
 // The sample and est rows, and the note saying what they are: for a timing whose passes are not
 // all there, where they are the best figures known.
 void add_estimate_rows(const TimingResult& r, TimingCells& cells) {
-  if (!r.estimate || (!r.cancelled && !any_skipped(r))) return;
+  if (!r.estimate || r.estimate->accels.empty() || (!r.cancelled && !any_skipped(r))) return;
   const TimingEstimate& e = *r.estimate;
   cells.rows.push_back(estimate_row(r, "sample", [](const AccelEstimate& a) { return a.sample_ms; }));
   cells.rows.push_back(estimate_row(r, "est", [](const AccelEstimate& a) { return a.frame_ms; }));
-  char note[256];
+  char note[160];
   std::snprintf(note, sizeof note,
-                "sample: an estimate's sample, every %dth pixel of every %dth row (%dx%d of %dx%d pixels), traced "
-                "once; est: one pass extrapolated from it (ms), an estimate, not a timed pass",
+                "sample: the estimate's sample, every %dth pixel of every %dth row (%dx%d of %dx%d pixels), traced "
+                "once (ms)",
                 kSampleStep, kSampleStep, e.sample_width, e.sample_height, r.width, r.height);
   cells.notes.push_back(note);
+  cells.notes.push_back("est: one pass extrapolated from the sample (ms): an estimate, not a timed pass");
   for (const AccelEstimate& accel : e.accels)
     if (accel.skipped)
       cells.notes.push_back(accel_name(accel.kind) + " skipped: expected about " +

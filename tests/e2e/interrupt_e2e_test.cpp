@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "accel/accel_kinds.h"
 #include "core/sanitizers.h"
 #include "folder_names.h"
 #include "spawned_program.h"
@@ -127,5 +128,35 @@ TEST_CASE("raycast --time: Ctrl-C prints the table of the passes done and exits 
   CHECK(timing.terminal_text().find("raycast --time: interrupted after " + std::to_string(passes) + " passes") !=
         std::string::npos);
   CHECK(names_in(dir) == std::set<std::string>{"slow.scn", "spawned_stdout.txt"});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --time: Ctrl-C in the first pass prints the partial table of the builds and the estimate",
+          "[e2e][timing][interrupt][estimate]") {
+  const fs::path dir = fresh_temp_dir("raycast_interrupt_e2e", "time_first_pass");
+  const fs::path scene = slow_scene(dir);
+  // A hundred times the scene's pixels: the linear list's first pass lasts many seconds, its
+  // sample (a 64th of it) well under one.
+  SpawnedProgram timing(RAYCAST_BINARY, {scene.string(), "--time", "5", "--size", "1600x1200"}, dir);
+  REQUIRE(timing.started());
+  REQUIRE(timing.wait_for_terminal_match("pass 1 linear", 60));
+  kill(timing.pid(), SIGINT);
+  REQUIRE(timing.wait_exit(60) == 130);
+  const std::string table = timing.stdout_text();
+  INFO(table << timing.terminal_text());
+  CHECK(table.find("partial: cancelled after 0 passes, in pass 1 linear; the passes that finished\n") !=
+        std::string::npos);
+  const std::size_t structures = accel_table().size();
+  std::vector<std::string> none_done(structures + 1, "0");
+  none_done[0] = "done";
+  CHECK(row_words(table, "done") == none_done);
+  for (const char* label : {"build", "sample", "est"}) {
+    const std::vector<std::string> row = row_words(table, label);
+    INFO(label);
+    REQUIRE(row.size() == structures + 1);  // the label, then a number for each structure
+    for (std::size_t k = 1; k < row.size(); ++k) CHECK(std::stod(row[k]) >= 0);
+  }
+  CHECK(table.find("(200x150 of 1600x1200 pixels)") != std::string::npos);
+  CHECK(timing.terminal_text().find("raycast --time: interrupted after 0 passes") != std::string::npos);
   fs::remove_all(dir);
 }

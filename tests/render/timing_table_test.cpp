@@ -176,9 +176,10 @@ TEST_CASE("Timing table: a cancelled timing is labelled partial and gives each s
   CHECK(row_words(table, "done") == Words{"done", "2", "1", "1"});
   CHECK(row_words(table, "sample") == Words{"sample", "2.5", "0.2", "0.1"});  // %.1f of 2.5, 0.25, 0.05
   CHECK(row_words(table, "est") == Words{"est", "100.0", "10.0", "2.0"});
-  CHECK(table.find("sample: an estimate's sample, every 8th pixel of every 8th row (3x2 of 20x12 pixels)") !=
+  CHECK(table.find("\nsample: the estimate's sample, every 8th pixel of every 8th row (3x2 of 20x12 pixels), "
+                   "traced once (ms)\n") != std::string::npos);
+  CHECK(table.find("\nest: one pass extrapolated from the sample (ms): an estimate, not a timed pass\n") !=
         std::string::npos);
-  CHECK(table.find("an estimate, not a timed pass") != std::string::npos);
 }
 
 TEST_CASE("Timing table: a finished timing has no estimate rows", "[render][timing][estimate]") {
