@@ -60,7 +60,6 @@ struct TimingOptions {
   // ("building bvh", "estimating with kdbvh", "pass 2 linear"); once at the start of each pass
   // too. The fraction counts each pass by its estimated time: 0 until the estimate is known.
   std::function<void(double fraction, const std::string& stage)> progress;
-  // Called on the calling thread once the estimate is known, before the first timed pass.
   // Called on the calling thread once the estimate is known (its skipped marks set), before the
   // first timed pass.
   std::function<void(const TimingEstimate& estimate)> estimated;
