@@ -45,9 +45,13 @@ add_library(raycast_scene STATIC
   scene/line_reader.cpp
   scene/mesh_file_check.cpp
   scene/mesh_loader.cpp
+  scene/mesh_name_hint.cpp
   scene/mesh_transfer.cpp
   scene/not_a_scene.cpp
+  scene/number_fields.cpp
   scene/orientation.cpp
+  scene/scene_commands.cpp
+  scene/scene_error.cpp
   scene/scene_file.cpp
   scene/warning_tally.cpp)
 target_link_libraries(raycast_scene PUBLIC raycast_shapes PRIVATE assimp::assimp)

@@ -48,9 +48,13 @@ add_executable(raycast_tests
   scene/mesh_file_check_test.cpp
   scene/mesh_isolation_test.cpp
   scene/mesh_loader_test.cpp
+  scene/mesh_name_hint_test.cpp
   scene/mesh_transfer_test.cpp
   scene/not_a_scene_test.cpp
+  scene/number_fields_test.cpp
   scene/orientation_test.cpp
+  scene/scene_error_test.cpp
+  scene/scene_file_errors_test.cpp
   scene/scene_file_test.cpp
   scene/warning_tally_test.cpp
   # render
@@ -108,7 +112,8 @@ add_executable(raycast_tests
   e2e/documented_json_keys_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/output_folder_e2e_test.cpp
-  e2e/raycast_binary_test.cpp)
+  e2e/raycast_binary_test.cpp
+  e2e/scene_errors_e2e_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
 target_include_directories(raycast_tests PRIVATE support)
 target_compile_definitions(raycast_tests PRIVATE

@@ -70,7 +70,7 @@ int main(int argc, char* argv[]) {
       scene = load_scene(options.scene_path, warnings);
     } catch (const SceneError& error) {
       std::fputs(warning_lines(warnings, /*strict=*/false).c_str(), stderr);
-      std::fprintf(stderr, "raycast: %s\n", error.what());
+      std::fputs(error_lines(error, "raycast: ").c_str(), stderr);
       return kExitBadInput;
     }
     if (!warnings.empty()) {

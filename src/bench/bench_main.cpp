@@ -66,7 +66,7 @@ int main(int argc, char* argv[]) {
       std::fputs(bvh_report_table(report).c_str(), stdout);
       bvh_json = bvh_report_json(report);
     } catch (const SceneError& error) {
-      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
       return kExitBadInput;
     } catch (const std::runtime_error& error) {
       std::fprintf(stderr, "raycast_bench: %s\n", error.what());
@@ -81,7 +81,7 @@ int main(int argc, char* argv[]) {
       std::fputs(comparison_table(comparison).c_str(), stdout);
       comparisons_json.push_back(comparison_json(comparison));
     } catch (const SceneError& error) {
-      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+      std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
       return kExitBadInput;
     } catch (const ValidationError& error) {
       std::fprintf(stderr, "raycast_bench: %s\n", error.what());

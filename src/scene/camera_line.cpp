@@ -54,11 +54,10 @@ std::string view_text(const Camera& camera, int width, int height) {
 
 Camera read_camera(LineReader& reader) {
   Camera camera;
-  reader.require(4, "at least 4 numbers");
-  camera.eye = reader.next_vec3("eye");
-  const std::string ry_token = reader.peek();
-  camera.ry = reader.next_number("ry");
-  if (!(camera.ry > 0)) reader.fail("expected ry (a positive number), found " + quoted(ry_token));
+  const Numbers numbers = read_command_numbers(reader);
+  camera.eye = numbers.point(0);
+  camera.ry = numbers.number(1);
+  if (!(camera.ry > 0)) reader.fail("expected ry (a positive number), found " + quoted(numbers.token(1)));
   camera.orientation = parse_orientation(reader);
   return camera;
 }

@@ -8,14 +8,11 @@
 #include <cstring>
 #include <utility>
 
-#include "scene/scene_file.h"
+#include "scene/scene_error.h"
 
 namespace raycast {
 
 namespace {
-
-// Messages quote at most this many bytes of a token, so a megabyte of junk stays one line.
-constexpr std::size_t kQuotedLength = 40;
 
 // How many bytes of the token std::strtod reads as a number (0: none), and that number.
 std::size_t leading_number(const std::string& token, double& value) {
@@ -64,13 +61,13 @@ std::string quoted_file_name(const std::string& name) {
   return token + "\"";
 }
 
-std::string quoted(const std::string& token) {
-  std::string text = token.substr(0, kQuotedLength);
+std::string quoted(const std::string& token, std::size_t longest) {
+  std::string text = token.substr(0, longest);
   for (char& c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte < 0x20 || byte == 0x7f) c = '?';
   }
-  return "'" + text + (token.size() > kQuotedLength ? "...'" : "'");
+  return "'" + text + (token.size() > longest ? "...'" : "'");
 }
 
 LineReader::LineReader(std::string file, std::size_t line, std::vector<std::string> tokens, GroupedWarnings& warnings)
@@ -157,6 +154,24 @@ Vec3f LineReader::next_color(const std::string& what) {
   c.y() = next_float(what + " green");
   c.z() = next_float(what + " blue");
   return c;
+}
+
+Numbers LineReader::next_numbers(const NumberFields& fields, bool more_may_follow, const std::string& after) {
+  const std::size_t needed = number_count(fields);
+  if (remaining() < needed)
+    fail("expected " + std::string(more_may_follow ? "at least " : "") + std::to_string(needed) + " numbers" + after +
+         " (" + field_list(fields) + "), found " + std::to_string(remaining()) + ": " +
+         missing_fields(fields, remaining()) + " missing");
+  Numbers numbers;
+  for (const NumberField& field : fields) {
+    const bool is_float = field.kind == FieldKind::kFloat || field.kind == FieldKind::kColour;
+    for (const std::string& name : component_names(field)) {
+      const std::string token = peek();
+      numbers.add(token, is_float ? next_float(name) : next_number(name));
+    }
+    numbers.end_field();
+  }
+  return numbers;
 }
 
 std::size_t LineReader::numbers_ahead() const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "scene/number_fields.h"
 #include "scene/warning_tally.h"
 
 namespace raycast {
@@ -19,8 +20,12 @@ std::vector<std::string> split_tokens(const std::string& line);
 // name as a scene file's quoted file name: in double quotes, each '"' and '\' after a backslash.
 std::string quoted_file_name(const std::string& name);
 
-// A token made safe to quote in a message: unprintable bytes become '?', long ones are cut.
-std::string quoted(const std::string& token);
+// Messages quote at most this many bytes of a token, so a megabyte of junk stays one line.
+constexpr std::size_t kQuotedLength = 40;
+
+// A token made safe to quote in a message: unprintable bytes become '?', and past longest bytes
+// it is cut.
+std::string quoted(const std::string& token, std::size_t longest = kQuotedLength);
 
 // Reads the values of one command line. tokens[0] is the command; reading starts after it.
 // Errors throw SceneError "FILE:LINE: COMMAND: ..."; tolerated oddities append a warning.
@@ -55,6 +60,11 @@ class LineReader {
   float next_float(const std::string& what);  // as next_number, within float range
   Vec3 next_vec3(const std::string& what);    // three numbers, "WHAT x", "WHAT y", "WHAT z"
   Vec3f next_color(const std::string& what);  // three floats, "WHAT red", "WHAT green", "WHAT blue"
+  // The numbers of fields in order, each read as next_number (next_float for a float kind)
+  // under its name. Fewer tokens than they need is an error naming what is missing:
+  // "COMMAND: expected [at least ]N numbers[ after] (FIELDS), found K: MISSING missing" ("at
+  // least" when more_may_follow; after: " after the file name", say).
+  Numbers next_numbers(const NumberFields& fields, bool more_may_follow, const std::string& after = "");
   // How many of the next tokens in a row have a leading number (next_number reads them).
   std::size_t numbers_ahead() const;
   // Whether the next token is a number and nothing else.

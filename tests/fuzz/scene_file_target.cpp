@@ -1,6 +1,6 @@
 // libFuzzer target: the .scn reader (load_scene) on a file of the fuzzer's bytes. Properties: no
-// crash, hang or leak; either a scene that keeps the reader's promises or a SceneError, and every
-// message starting with the file's name (FILE:LINE).
+// crash, hang or leak; either a scene that keeps the reader's promises or a SceneError listing at
+// most kPrintedMessages errors, and every message starting with the file's name (FILE:LINE).
 //
 // Mesh lines that name a small mesh of scenes/ or tests/data/ load it, through the mesh
 // loader's child process; the large ones (the bunny, the torus knot) are left out, because an
@@ -68,6 +68,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require_sound(load_scene(path, warnings));
   } catch (const SceneError& error) {
     require_property(starts_with(error.what(), path + ":"), "a SceneError starts with FILE:LINE");
+    require_property(
+        !error.listed().empty() && error.listed().size() <= kPrintedMessages && error.count() >= error.listed().size(),
+        "a SceneError lists from one to kPrintedMessages errors and counts them all");
+    for (const std::string& listed : error.listed())
+      require_property(starts_with(listed, path + ":"), "every listed error starts with FILE:LINE");
   }
   for (const std::string& warning : warnings)
     require_property(starts_with(warning, path + ":"), "a warning starts with FILE:LINE");

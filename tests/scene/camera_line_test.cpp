@@ -66,7 +66,8 @@ TEST_CASE("Camera line: a bad --camera names what it expected, and trailing text
     }
     return std::string("no error");
   };
-  CHECK_THAT(message("1 2 3"), Catch::Contains("--camera: expected at least 4 numbers, found 3"));
+  CHECK_THAT(message("1 2 3"),
+             Catch::Contains("--camera: expected at least 4 numbers (eye x y z, ry), found 3: ry missing"));
   CHECK_THAT(message("1 2 3 -0.5"), Catch::Contains("--camera: expected ry (a positive number)"));
   CHECK_THAT(message("1 2 3 0.3 w 4"), Catch::Contains("expected an orientation item"));
   CHECK_THAT(message("1 2 3 0.3 x 4O"), Catch::Contains("looks like more of the number"));

@@ -96,6 +96,12 @@ TEST_CASE("Line reader: numbers are read in turn, and a bad one is an error at F
   Line few("box 1 2");
   CHECK_THROWS_WITH(few.reader.require(6, "6 numbers"), "room.scn:12: box: expected 6 numbers, found 2");
   CHECK_NOTHROW(few.reader.require(2, "2 numbers"));
+  const raycast::NumberFields box = {{"corner", FieldKind::kPoint}, {"diagonal", FieldKind::kPoint}};
+  CHECK_THROWS_WITH(few.reader.next_numbers(box, false),
+                    "room.scn:12: box: expected 6 numbers (corner x y z, diagonal x y z), found 2: corner z, "
+                    "diagonal x y z missing");
+  CHECK_THROWS_WITH(few.reader.next_numbers(box, true, " after the name"),
+                    StartsWith("room.scn:12: box: expected at least 6 numbers after the name (corner"));
 }
 
 TEST_CASE("Line reader: magnitudes up to 1e100 are numbers, larger ones and non-finite ones are errors",
@@ -154,4 +160,29 @@ TEST_CASE("Line reader: values left over are one warning quoting them, and the r
   Line empty("");
   CHECK(empty.reader.command().empty());
   CHECK(empty.reader.at_end());
+}
+
+TEST_CASE("Line reader: next_numbers reads each field under its name, in order", "[scene][line_reader]") {
+  const NumberFields cylinder = {
+      {"base", FieldKind::kPoint}, {"axis", FieldKind::kPoint}, {"radius", FieldKind::kNumber}};
+  Line line("cylinder 1 2 3 4 5 6 0.50");
+  const Numbers numbers = line.reader.next_numbers(cylinder, false);
+  CHECK(numbers.point(0) == Vec3(1, 2, 3));
+  CHECK(numbers.point(1) == Vec3(4, 5, 6));
+  CHECK(numbers.number(2) == 0.5);
+  CHECK(numbers.token(2) == "0.50");
+  CHECK(line.reader.at_end());
+
+  Line bad("cylinder 1 2 3 4 abc 6 1");
+  CHECK_THROWS_WITH(bad.reader.next_numbers(cylinder, false),
+                    "room.scn:12: cylinder: expected axis y (a number), found 'abc'");
+  // A colour and a float field are floats: 1e39 is a double no float holds.
+  const NumberFields material = {{"kd", FieldKind::kColour}, {"alpha", FieldKind::kFloat}};
+  Line colour("brdf 0.25 0.5 1 20");
+  const Numbers read = colour.reader.next_numbers(material, false);
+  CHECK(read.colour(0) == Vec3f(0.25f, 0.5f, 1.0f));
+  CHECK(read.real(1) == 20.0f);
+  Line huge("brdf 0.25 0.5 1 1e39");
+  CHECK_THROWS_WITH(huge.reader.next_numbers(material, false),
+                    "room.scn:12: brdf: expected alpha (a number within float range), found '1e39'");
 }

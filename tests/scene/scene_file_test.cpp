@@ -265,12 +265,13 @@ TEST_CASE("Scene file: values after those a command takes are ignored, with a wa
 }
 
 TEST_CASE("Scene file: an unknown command is skipped with one warning listing all its lines", "[scene][scene_file]") {
-  SceneText file(kCamera + "foo 1\nbar\nfoo\nfoo 2 3\n");
+  // Names no typo away from a command (those are errors: scene_file_errors_test.cpp).
+  SceneText file(kCamera + "texture 1\nplane\ntexture\ntexture 2 3\n");
   const Scene scene = file.load();
   REQUIRE(scene.shapes.empty());
   REQUIRE(file.warnings.size() == 2);
-  REQUIRE(file.warnings[0] == file.path + ":2,4,5: unknown command 'foo' skipped");
-  REQUIRE(file.warnings[1] == file.path + ":3: unknown command 'bar' skipped");
+  REQUIRE(file.warnings[0] == file.path + ":2,4,5: unknown command 'texture' skipped");
+  REQUIRE(file.warnings[1] == file.path + ":3: unknown command 'plane' skipped");
 }
 
 TEST_CASE("Scene file: degenerate shapes are skipped and counted in one warning at the end", "[scene][scene_file]") {
@@ -298,13 +299,18 @@ TEST_CASE("Scene file: a value that is not a number is an error naming line, exp
 
 TEST_CASE("Scene file: too few values is an error saying how many were expected and found", "[scene][scene_file]") {
   SceneText sphere(kCamera + kBrdf + "sphere 0 0 0\n");
-  REQUIRE_THROWS_WITH(sphere.load(), sphere.path + ":3: sphere: expected 4 numbers, found 3");
+  REQUIRE_THROWS_WITH(sphere.load(),
+                      sphere.path + ":3: sphere: expected 4 numbers (centre x y z, radius), found 3: radius missing");
   SceneText brdf(kCamera + "brdf 1 1 1 0 0\n");
-  REQUIRE_THROWS_WITH(brdf.load(), brdf.path + ":2: brdf: expected at least 7 numbers, found 5");
+  REQUIRE_THROWS_WITH(brdf.load(), brdf.path +
+                                       ":2: brdf: expected at least 7 numbers (kd red green blue, ks red green blue, "
+                                       "alpha), found 5: ks blue, alpha missing");
   SceneText camera("camera 0 0\n");
-  REQUIRE_THROWS_WITH(camera.load(), camera.path + ":1: camera: expected at least 4 numbers, found 2");
-  SceneText mesh(kCamera + "mesh tetrahedron.obj 0 0 0\n");
-  REQUIRE_THROWS_WITH(mesh.load(), StartsWith(mesh.path + ":2: mesh: expected a file name and 4 numbers"));
+  REQUIRE_THROWS_WITH(
+      camera.load(),
+      camera.path + ":1: camera: expected at least 4 numbers (eye x y z, ry), found 2: eye z, ry missing");
+  SceneText mesh(kCamera + "mesh\n");
+  REQUIRE_THROWS_WITH(mesh.load(), mesh.path + ":2: mesh: expected a file name and 4 numbers, found 0");
 }
 
 TEST_CASE("Scene file: NaN, infinity and overflowing numbers are errors", "[scene][scene_file]") {
@@ -542,7 +548,9 @@ TEST_CASE("Scene file: a badly quoted mesh path is an error at its line saying w
   SceneText escape(kCamera + "mesh \"a\\nb.obj\" 0 0 0 1\n");
   REQUIRE_THROWS_WITH(escape.load(), StartsWith(escape.path + ":2: mesh: expected \\\" or \\\\ after a backslash"));
   SceneText short_line(kCamera + "mesh \"a b.obj\" 0 0 0\n");
-  REQUIRE_THROWS_WITH(short_line.load(), short_line.path + ":2: mesh: expected a file name and 4 numbers, found 4");
+  REQUIRE_THROWS_WITH(short_line.load(), short_line.path +
+                                             ":2: mesh: expected at least 4 numbers after the file name (translation "
+                                             "x y z, scale), found 3: scale missing");
 }
 
 TEST_CASE("Scene file: a mesh path that is a loop of symbolic links says so", "[scene][scene_file][mesh]") {
