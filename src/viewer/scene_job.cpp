@@ -21,6 +21,8 @@ void SceneJob::start_reload(const std::string& path, AccelKind kind, SceneLoader
           prepared.scene = std::make_unique<Scene>(load(path, prepared.warnings));
         } catch (const SceneError& error) {
           prepared.error = error.what();
+          prepared.error_count = error.count();
+          prepared.error_lines = raycast::error_lines(error, "raycast: ");
           return prepared;
         }
         // Built where the scene will stay: the structure refers to this very shapes vector.

@@ -24,7 +24,9 @@ struct PreparedScene {
   bool reload = false;                // a reload (else a build for the viewer's scene)
   std::unique_ptr<Scene> scene;       // a reload's new scene; null for a build, or a reload that failed
   std::vector<std::string> warnings;  // the reader's, for a reload
-  std::string error;                  // non-empty: the job failed (a reload's FILE:LINE: ...)
+  std::string error;                  // non-empty: the job failed (a reload's first FILE:LINE: ...)
+  std::size_t error_count = 0;        // a reload's scene errors in all, the first one included
+  std::string error_lines;            // those errors as the terminal shows them (scene_error.h), one a line
   AccelKind kind = AccelKind::kLinear;
   BuiltAccelerator built;  // over the new scene's shapes (a reload) or the given ones (a build)
   double seconds = 0;      // the whole job

@@ -175,8 +175,16 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   std::fputs(warning_lines(prepared.warnings, settings_.strict).c_str(), stderr);
   if (strict_failure) prepared.error = warnings_summary(scene_->path, prepared.warnings.size()) + " (--strict)";
   if (!prepared.error.empty()) {
-    std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
-    results_.message = "reload failed (see terminal)";
+    if (prepared.error_lines.empty())
+      std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
+    else
+      std::fprintf(stderr, "%sraycast: reload failed, keeping the old scene\n", prepared.error_lines.c_str());
+    // The first error in full, where the user looks: often the only one, and the one to fix first.
+    const std::size_t more = prepared.error_count > 1 ? prepared.error_count - 1 : 0;
+    results_.message = "reload failed: " + prepared.error;
+    if (more > 0)
+      results_.message +=
+          " (and " + std::to_string(more) + (more == 1 ? " more error" : " more errors") + " in the terminal)";
     watch_scene_files();  // takes up a folder that went away and came back
     return;
   }

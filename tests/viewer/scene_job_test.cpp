@@ -131,6 +131,25 @@ TEST_CASE("Scene job: a reload of a broken file hands over its FILE:LINE error a
   CHECK_FALSE(prepared->built.structure);
 }
 
+TEST_CASE("Scene job: a reload of a file with several errors hands over the first, the count and every line",
+          "[viewer][scene_job]") {
+  const RemovedAtEnd folder{fresh_temp_dir("raycast_scene_job", "errors")};
+  const fs::path path = folder.path / "errors.scn";
+  std::ofstream(path) << "camera 0 0 10 0.5\nsphere 1 2 3\nspehre 0 0 0 1\n";
+  SceneJob job;
+  job.start_reload(path.string(), AccelKind::kBvh, load_scene);
+  REQUIRE(job.wait_for(kJobDeadlineSeconds));
+  const std::optional<PreparedScene> prepared = job.take_finished();
+  REQUIRE(prepared);
+  const std::string first =
+      path.string() + ":2: sphere: expected 4 numbers (centre x y z, radius), found 3: radius missing";
+  const std::string second = path.string() + ":3: unknown command 'spehre' (did you mean sphere?)";
+  CHECK(prepared->error == first);
+  CHECK(prepared->error_count == 2);
+  CHECK(prepared->error_lines == "raycast: " + first + "\nraycast: " + second + "\n");
+  CHECK_FALSE(prepared->scene);
+}
+
 TEST_CASE("Scene job: any other exception on its thread becomes the job's error, not a crash", "[viewer][scene_job]") {
   SceneJob job;
   job.start_reload("anything.scn", AccelKind::kKdBvh, [](const std::string&, std::vector<std::string>&) -> Scene {

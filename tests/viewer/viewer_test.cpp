@@ -267,11 +267,16 @@ TEST_CASE("Viewer: a reload that fails keeps the old scene, a good one replaces 
   tick_until_idle(v, now);
   REQUIRE(v.scene().shapes.size() == 3);
 
-  std::ofstream(path) << "screen 64 48\nsphere 0 0\n";  // a sphere with two of its four numbers
+  std::ofstream(path) << "screen 64 48\nsphere 0 0\n";  // a sphere with two of its four numbers, and no camera
   v.key('r');
   tick_until_idle(v, now);
   CHECK(v.scene().shapes.size() == 3);
-  CHECK(v.message() == "reload failed (see terminal)");
+  // The first error in full where the user looks, and how many more the terminal lists.
+  const std::string failed = "reload failed: " + path.string() +
+                             ":2: sphere: expected 4 numbers (centre x y z, radius), found 2: centre z, radius "
+                             "missing (and 1 more error in the terminal)";
+  CHECK(v.message() == failed);
+  CHECK(has_line(v.view().overlay, failed));
   CHECK(v.schedule().stage() == Stage::kResting);  // nothing to render: the picture is the old scene's
 
   std::ofstream(path) << "screen 64 48\ncamera 0 0 12 0.5\nsphere 0 0 0 1\n";
@@ -364,11 +369,13 @@ TEST_CASE("Viewer: a reload notes its warnings in the overlay, and with --strict
   Viewer strict(load_file(path), settings);  // (the file's warning, read by the test)
   Clock::time_point strict_now{};
   tick_until_idle(strict, strict_now);  // its first frame, which would clear the message below
+  // Two warnings: the unknown command, and the shapes before any brdf.
   std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nfrobnicate\nsphere 0 0 0 1\nsphere 2 0 0 1\n";
   strict.key('r');
   tick_until_idle(strict, strict_now);
   CHECK(strict.scene().shapes.size() == 1);  // the old scene kept
-  CHECK(strict.message() == "reload failed (see terminal)");
+  CHECK(strict.message() ==
+        "reload failed: 2 warnings in " + path.string() + ": the picture may not be what the file means (--strict)");
 }
 
 // ---- the camera ----

@@ -85,8 +85,10 @@ TEST_CASE("Viewer watch: a broken save keeps the old scene, and the next good on
   tick_until_idle(v, now);
   const fs::path path = session.folder.path / "small.scn";
   std::ofstream(path) << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0\n";  // two of a sphere's four numbers
+  const std::string failed = "reload failed: " + path.string() +
+                             ":3: sphere: expected 4 numbers (centre x y z, radius), found 2: centre z, radius missing";
   tick_until(
-      v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
+      v, now, [&] { return v.message() == failed && v.idle(); }, 10ms);
   CHECK(v.scene().shapes.size() == 3);
   // Nothing more happens until the next save: the error is not repeated.
   const std::string quiet = printed_by(session.folder.path, [&] {
@@ -107,8 +109,10 @@ TEST_CASE("Viewer watch: a file deleted and written again, as editors save, stil
   tick_until_idle(v, now);
   const fs::path path = session.folder.path / "small.scn";
   fs::remove(path);
+  const std::string failed =
+      "reload failed: " + path.string() + ": cannot open the scene file: No such file or directory";
   tick_until(
-      v, now, [&] { return v.message() == "reload failed (see terminal)" && v.idle(); }, 10ms);
+      v, now, [&] { return v.message() == failed && v.idle(); }, 10ms);
   CHECK(v.scene().shapes.size() == 3);  // gone: the old scene stays
   std::ofstream(path) << kOneSphere;
   tick_until_shapes(v, now, 1);
