@@ -158,6 +158,12 @@ if(NOT RAYCAST_SANITIZE)
   set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
 endif()
 
+# scripts/run with a scene file and without a display, in a temporary copy of the repository's
+# layout whose set-up and build steps are stand-ins: nothing is rebuilt, build/ and out/ stay.
+add_test(NAME run_script_with_a_scene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_script_test.sh ${PROJECT_SOURCE_DIR}/scripts/run $<TARGET_FILE:raycast>)
+set_tests_properties(run_script_with_a_scene PROPERTIES TIMEOUT 60)
+
 # The size guard in a real cgroup of 1 GB (systemd-run --user, a delegated cgroup v2 folder, or
 # a child of the cgroup v1 memory folder);
 # skipped, saying why, where none can be made.
