@@ -112,8 +112,8 @@ TEST_CASE("Options: --camera reads a scene file's camera values, and a bad one n
   CHECK(options.camera->orientation.coeffs() == Eigen::Vector4d(0.5, 0.5, 0.5, 0.5));  // as written
   CHECK_FALSE(parse({}).camera);
   CHECK(usage_error({"--camera", "1 2"}) ==
-        "--camera: expected at least 4 numbers, found 2 (expected \"X Y Z RY ORIENT...\", as a scene file's camera "
-        "line)");
+        "--camera: expected at least 4 numbers (eye x y z, ry), found 2: eye z, ry missing (expected \"X Y Z RY "
+        "ORIENT...\", as a scene file's camera line)");
   CHECK(usage_error({"--camera"}) == "--camera: expected \"X Y Z RY ORIENT...\" after it");
 }
 
