@@ -14,6 +14,7 @@ namespace fs = std::filesystem;
 
 std::string mesh_name_hint(const fs::path& scene_folder, const std::string& file) {
   const fs::path given(file);
+  if (given.filename().string().size() > kHintedNameLength) return "";
   fs::path folder = given.is_absolute() ? given.parent_path() : scene_folder / given.parent_path();
   if (folder.empty()) folder = ".";  // a scene named without a folder is in the current one
   std::vector<std::string> names;

@@ -20,6 +20,18 @@
 
 namespace raycast {
 
+namespace {
+
+// The first error in full, where the user looks: often the only one, and the one to fix first.
+std::string failed_reload_message(const PreparedScene& prepared) {
+  const std::size_t more = prepared.error_count > 1 ? prepared.error_count - 1 : 0;
+  if (more == 0) return "reload failed: " + prepared.error;
+  return "reload failed: " + prepared.error + " (and " + std::to_string(more) +
+         (more == 1 ? " more error" : " more errors") + " in the terminal)";
+}
+
+}  // namespace
+
 void Viewer::advance() {
   if (schedule_.pass_due()) start_pass();
 }
@@ -179,12 +191,7 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
       std::fprintf(stderr, "raycast: reload failed, keeping the old scene: %s\n", prepared.error.c_str());
     else
       std::fprintf(stderr, "%sraycast: reload failed, keeping the old scene\n", prepared.error_lines.c_str());
-    // The first error in full, where the user looks: often the only one, and the one to fix first.
-    const std::size_t more = prepared.error_count > 1 ? prepared.error_count - 1 : 0;
-    results_.message = "reload failed: " + prepared.error;
-    if (more > 0)
-      results_.message +=
-          " (and " + std::to_string(more) + (more == 1 ? " more error" : " more errors") + " in the terminal)";
+    results_.message = failed_reload_message(prepared);
     watch_scene_files();  // takes up a folder that went away and came back
     return;
   }

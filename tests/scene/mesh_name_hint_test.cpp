@@ -26,3 +26,12 @@ TEST_CASE("Mesh name hint: a name a typo away from a file in its folder names th
   CHECK(raycast::mesh_name_hint(folder, "missing/bunny.ply").empty());
   fs::remove_all(folder);
 }
+
+TEST_CASE("Mesh name hint: a name longer than any worth comparing gets none", "[scene][mesh_name_hint]") {
+  const fs::path folder = raycast::fresh_temp_dir("raycast_mesh_hint", "long");
+  const std::string name(raycast::kHintedNameLength, 'a');
+  std::ofstream(folder / name) << "x";
+  CHECK(raycast::mesh_name_hint(folder, name + "b").empty());
+  CHECK(raycast::mesh_name_hint(folder, name.substr(1) + "b") == " (did you mean '" + name + "'?)");
+  fs::remove_all(folder);
+}
