@@ -105,6 +105,7 @@ void SceneReader::note_unknown(const std::string& name, std::size_t line) {
   if (meant) {
     add_error(scene_.path + ":" + std::to_string(line) + ": unknown command " + quoted(name) + " (did you mean " +
               *meant + "?)");
+    stand_in_for(*meant);  // "camra ...": no "no camera command" too
     return;
   }
   LineTally& tally = unknown_[name];
@@ -123,7 +124,7 @@ void SceneReader::add_error(const std::string& message) {
 
 // What a line in error meant to set counts as set, so that the lines after it are not blamed
 // for its absence: no "no camera command" after a bad camera line, no default material's
-// warning for the shapes after a bad brdf or light.
+// warning for the shapes after a bad brdf or light (or a misspelt one, such as brfd).
 void SceneReader::stand_in_for(const std::string& command) {
   if (command == "camera") has_camera_ = true;
   if (command == "brdf" || command == "light") {

@@ -154,6 +154,12 @@ TEST_CASE("Scene file errors: a line in error does not make the lines after it e
     CHECK_THAT(shapes.first, StartsWith(shapes.at(2)));
     CHECK(shapes.warnings.empty());
   }
+  // A misspelt camera or brdf line stands for the command it was meant to be, alike.
+  ErrorScene misspelt("misspelt", "camra 0 0 5 0.5\nbrfd 0.5 0.5 0.5 0 0 0 1\nsphere 0 0 0 1\n");
+  REQUIRE_FALSE(misspelt.read());
+  CHECK(misspelt.listed == std::vector<std::string>{misspelt.at(1) + "unknown command 'camra' (did you mean camera?)",
+                                                    misspelt.at(2) + "unknown command 'brfd' (did you mean brdf?)"});
+  CHECK(misspelt.warnings.empty());
   // The good lines after an error are read as before: only the bad line is reported.
   ErrorScene screen("screen", "screen 64 0\ncamera 0 0 5 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\nsphere 0 0 0 1\n");
   REQUIRE_FALSE(screen.read());
