@@ -23,6 +23,19 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kLongestTypo = 32;  // longer unknown command names are not compared with the commands
 
+// Sure enough to be meant misspelt that the line is an error, not a command of a later project:
+// one edit in a short name, up to a third of the letters in a longer one (spehre), or two
+// neighbouring letters swapped (brfd), which the edit distance counts as two. "fog" is two edits
+// from box, but as likely a command of its own.
+bool surely_misspelt(const std::string& typed, const std::string& meant) {
+  if (edit_distance(typed, meant) <= std::max<std::size_t>(1, typed.size() / 3)) return true;
+  if (typed.size() != meant.size()) return false;
+  std::size_t first = 0;  // the first letter that differs
+  while (first < typed.size() && typed[first] == meant[first]) ++first;
+  return first + 1 < typed.size() && typed[first] == meant[first + 1] && typed[first + 1] == meant[first] &&
+         typed.compare(first + 2, std::string::npos, meant, first + 2, std::string::npos) == 0;
+}
+
 }  // namespace
 
 Scene SceneReader::read() {
@@ -93,18 +106,18 @@ void SceneReader::read_line(const std::string& text, std::size_t line) {
   }
 }
 
-// A command one typo away from a known one (spehre) is that command misspelt, and the shape it
-// meant would be quietly missing: an error that names it. Any other is a command of a later
-// project, which course files carry: one warning per name keeps the list short.
+// A command surely misspelt (spehre) would quietly leave out the shape it meant: an error that
+// names the command. Any other is a command of a later project, which course files carry: one
+// warning per name keeps the list short, with the nearest command when there is one.
 void SceneReader::note_unknown(const std::string& name, std::size_t line) {
   std::vector<std::string> known;
   for (const auto& command : commands()) known.push_back(command.first);
   // A word far longer than any command is no typo of one (the distance is at least the
   // difference in length), and comparing a megabyte of junk with each would take long.
   const std::optional<std::string> meant = name.size() <= kLongestTypo ? nearest_name(name, known) : std::nullopt;
-  if (meant) {
-    add_error(scene_.path + ":" + std::to_string(line) + ": unknown command " + quoted(name) + " (did you mean " +
-              *meant + "?)");
+  const std::string hint = meant ? " (did you mean " + *meant + "?)" : "";
+  if (meant && surely_misspelt(name, *meant)) {
+    add_error(scene_.path + ":" + std::to_string(line) + ": unknown command " + quoted(name) + hint);
     stand_in_for(*meant);  // "camra ...": no "no camera command" too
     return;
   }
@@ -114,7 +127,8 @@ void SceneReader::note_unknown(const std::string& name, std::size_t line) {
     warnings_.emplace_back();
   }
   tally.add(line);
-  warnings_[tally.warning] = scene_.path + ":" + tally.line_list() + ": unknown command " + quoted(name) + " skipped";
+  warnings_[tally.warning] =
+      scene_.path + ":" + tally.line_list() + ": unknown command " + quoted(name) + " skipped" + hint;
 }
 
 void SceneReader::add_error(const std::string& message) {

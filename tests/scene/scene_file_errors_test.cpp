@@ -196,7 +196,7 @@ TEST_CASE("Scene file errors: a file that is not a scene is one message, not a l
   CHECK(warnings.empty());
 }
 
-TEST_CASE("Scene file errors: an unknown command a typo away from one is an error naming it, others warn",
+TEST_CASE("Scene file errors: an unknown command surely misspelt is an error naming the command, others warn",
           "[scene][scene_file_errors]") {
   ErrorScene file("unknown", kView + "shpere 0 0 0 1\ncylnder 0 0 0 0 0 1 1\nBox 0 0 0 1 1 1\ntexture 1\n");
   REQUIRE_FALSE(file.read());
@@ -205,6 +205,14 @@ TEST_CASE("Scene file errors: an unknown command a typo away from one is an erro
                                                 file.at(6) + "unknown command 'Box' (did you mean box?)"});
   // A name far from every command is a command of a later project, which course files carry.
   CHECK(file.warnings == std::vector<std::string>{file.at(7) + "unknown command 'texture' skipped"});
+  // Two neighbouring letters swapped is a typo; two letters of three changed may be a command of
+  // its own, so it warns, with the nearest command.
+  ErrorScene swapped("swapped", kView + "mehs cube.x 0 0 0 1\nbxo 0 0 0 1 1 1\nfog 0.1\n");
+  REQUIRE_FALSE(swapped.read());
+  CHECK(swapped.listed == std::vector<std::string>{swapped.at(4) + "unknown command 'mehs' (did you mean mesh?)",
+                                                   swapped.at(5) + "unknown command 'bxo' (did you mean box?)"});
+  CHECK(swapped.warnings ==
+        std::vector<std::string>{swapped.at(6) + "unknown command 'fog' skipped (did you mean box?)"});
   ErrorScene later("later", kView + "frobnicate 1 2\nsphere 0 0 0 1\n");
   CHECK(later.read());
   CHECK(later.warnings == std::vector<std::string>{later.at(4) + "unknown command 'frobnicate' skipped"});
