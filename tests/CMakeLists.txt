@@ -48,9 +48,13 @@ add_executable(raycast_tests
   scene/mesh_file_check_test.cpp
   scene/mesh_isolation_test.cpp
   scene/mesh_loader_test.cpp
+  scene/mesh_name_hint_test.cpp
   scene/mesh_transfer_test.cpp
   scene/not_a_scene_test.cpp
+  scene/number_fields_test.cpp
   scene/orientation_test.cpp
+  scene/scene_error_test.cpp
+  scene/scene_file_errors_test.cpp
   scene/scene_file_test.cpp
   scene/warning_tally_test.cpp
   # render
@@ -108,7 +112,8 @@ add_executable(raycast_tests
   e2e/documented_json_keys_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/output_folder_e2e_test.cpp
-  e2e/raycast_binary_test.cpp)
+  e2e/raycast_binary_test.cpp
+  e2e/scene_errors_e2e_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
 target_include_directories(raycast_tests PRIVATE support)
 target_compile_definitions(raycast_tests PRIVATE
@@ -152,6 +157,12 @@ if(NOT RAYCAST_SANITIZE)
                    ${PROJECT_SOURCE_DIR}/report/current_release_build)
   set_tests_properties(report_reuses_only_current_builds PROPERTIES TIMEOUT 120 LABELS report)
 endif()
+
+# scripts/run with a scene file and without a display, in a temporary copy of the repository's
+# layout whose set-up and build steps are stand-ins: nothing is rebuilt, build/ and out/ stay.
+add_test(NAME run_script_with_a_scene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_script_test.sh ${PROJECT_SOURCE_DIR}/scripts/run $<TARGET_FILE:raycast>)
+set_tests_properties(run_script_with_a_scene PROPERTIES TIMEOUT 60)
 
 # The size guard in a real cgroup of 1 GB (systemd-run --user, a delegated cgroup v2 folder, or
 # a child of the cgroup v1 memory folder);
