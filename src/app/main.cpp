@@ -27,6 +27,7 @@ raycast::ViewerSettings viewer_settings(const raycast::Options& options, const r
   const raycast::ImageSize size = image_size(options, scene);
   settings.width = size.width;
   settings.height = size.height;
+  settings.size_given = options.width.has_value();
   settings.accel = options.accel;
   settings.threads = options.threads;
   settings.depth_range = options.depth_range;
@@ -70,7 +71,7 @@ int main(int argc, char* argv[]) {
       scene = load_scene(options.scene_path, warnings);
     } catch (const SceneError& error) {
       std::fputs(warning_lines(warnings, /*strict=*/false).c_str(), stderr);
-      std::fprintf(stderr, "raycast: %s\n", error.what());
+      std::fputs(error_lines(error, "raycast: ").c_str(), stderr);
       return kExitBadInput;
     }
     if (!warnings.empty()) {
