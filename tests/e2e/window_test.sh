@@ -4,7 +4,7 @@
 # title names the accelerator after b, that a resize renders again at the new size, that a
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
-# image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
+# image (the background coloured too) and that o there grows the window by the strip under the picture, that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
 # Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa, and that
 # however the window goes away the process ends (and q after a resize prints no X error): closed by the window manager (exit 0),
 # destroyed by another client (xdotool windowclose; exit 0), its X server killed (exit 1 with a
@@ -216,6 +216,34 @@ done
 [ "$corner" != "srgb(0,0,0)" ] && [ "$corner" != "black" ] || fail "4 did not colour the background: corner $corner"
 keep cost
 pass "4: the cost image colours the background too (corner $corner)"
+
+# o with the cost image: the colour bar and its lines go into a strip under the picture, and
+# the window grows by it (80 pixels at the font's own size: the bar, its labels and 5 rows of
+# 12); o again hides the overlay and the window shrinks back. The picture keeps its size.
+read -r width height <<<"$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: \([0-9]*\)x\([0-9]*\)/\1 \2/p')"
+xdotool key o
+grown=""
+for _ in $(seq 100); do
+  grown=$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')
+  [ "$grown" = "${width}x$((height + 80))" ] && break
+  sleep 0.05
+done
+[ "$grown" = "${width}x$((height + 80))" ] || fail "o in the cost view made the window $grown, not ${width}x$((height + 80))"
+capture "$TMP/shot.png"
+keep cost_strip
+# The strip's bar reaches Turbo's dark red top end (its last step, 144 12 0), which the picture
+# of a few tests a ray lacks.
+red=$(convert "$TMP/shot.png" -crop "${width}x80+0+$height" +repage -fill white -opaque 'srgb(144,12,0)' \
+  -fill black +opaque white -format '%[fx:mean*w*h]' info:)
+[ "${red%.*}" -gt 0 ] || fail "the strip under the picture holds no colour bar"
+xdotool key o
+for _ in $(seq 100); do
+  [ "$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')" = "${width}x$height" ] && break
+  sleep 0.05
+done
+[ "$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')" = "${width}x$height" ] ||
+  fail "o again did not shrink the window back to ${width}x$height"
+pass "o in the cost view grows the window by the strip under the picture, o again shrinks it back"
 
 # v: the tree's boxes as pure yellow lines over the picture; v again hides them. b first: the
 # accelerator came round to the linear list above, which is no tree.

@@ -4,6 +4,7 @@
 // picture. Widths are the font's own (stb_easy_font_width), the measure the display draws by.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -216,6 +217,22 @@ TEST_CASE("Overlay layout: the window's own overlay fits it at every size, mode 
         v.key('h');
       }
       CHECK_FALSE(v.state().help);  // the last page's h hides the keys
+    }
+    // The long status lines the window really makes: the timing's result, a failed reload's error.
+    v.key('t');
+    tick_until_idle(v, session.now);
+    const std::string timing = v.status();
+    std::ofstream(session.folder.path / "small.scn") << "screen 64 48\ncamera 0 0 10 0.5\nsphere 0 0\n";
+    v.key('r');
+    tick_until_idle(v, session.now);
+    const std::string error = v.status();
+    CHECK(overlay_text_width(timing) > 200);  // long enough to need wrapping at 200x150
+    CHECK(overlay_text_width(error) > 200);
+    for (ImageMode mode : kViewModes) {
+      v.key(mode_key(mode));
+      const ViewerView view = v.view();
+      INFO(size.width << "x" << size.height << ", " << image_mode_name(mode) << ", status " << error);
+      check_inside(view.layout, view.width, view.picture_height, view.height);
     }
   }
 }
