@@ -187,3 +187,62 @@ TEST_CASE("Cost: the overlay's colour bar runs through the map with a labelled t
   for (const auto& tick : time.ticks) labels.push_back(tick.second);
   CHECK(labels == std::vector<std::string>{"10 ns", "100 ns", "1 us", "10 us", "100 us", "1 ms"});
 }
+
+TEST_CASE("Cost: the summary's fewest tests, fastest ray and the time 99.9% of the rays stay under",
+          "[render][cost]") {
+  Frame frame;
+  frame.resize(100, 10, /*with_cost=*/true);
+  for (std::size_t i = 0; i < frame.cost.size(); ++i)
+    frame.cost[i] = RayCost{std::uint32_t(i % 10), 5, i == 7 ? 4.5e6f : 100.0f + float(i % 3)};
+  const CostSummary summary = summarize_cost(frame);
+  CHECK(summary.tests_min == 5);
+  CHECK(summary.tests_max == 14);
+  CHECK(summary.ns_min == 100);
+  CHECK(summary.ns_max == 4.5e6f);
+  // 1000 rays: the 999th fastest (nearest rank) is one of the 102 ns rays; the one slow ray is noise.
+  CHECK(summary.ns_p999 == 102);
+}
+
+TEST_CASE("Cost: the frame's own scale runs from its fewest tests to its most, and times clamp at the 99.9th "
+          "percentile on either scale",
+          "[render][cost]") {
+  CostSummary summary;
+  summary.tests_min = 17;
+  summary.tests_max = 423;
+  summary.ns_min = 50;
+  summary.ns_p999 = 2100;
+  const CostColours fixed_tests = cost_colours(CostView::kTests, CostScaleKind::kFixed, &summary);
+  CHECK((fixed_tests.scale.low == 1 && fixed_tests.scale.high == 1e5 && std::isinf(fixed_tests.clamp_at)));
+  const CostColours own_tests = cost_colours(CostView::kTests, CostScaleKind::kFrame, &summary);
+  CHECK((own_tests.scale.low == 17 && own_tests.scale.high == 423));
+  const CostColours fixed_time = cost_colours(CostView::kTime, CostScaleKind::kFixed, &summary);
+  CHECK((fixed_time.scale.low == 10 && fixed_time.scale.high == 1e6 && fixed_time.clamp_at == 2100));
+  const CostColours own_time = cost_colours(CostView::kTime, CostScaleKind::kFrame, &summary);
+  CHECK((own_time.scale.low == 50 && own_time.scale.high == 2100 && own_time.clamp_at == 2100));
+  // No summary yet: the fixed scale, unclamped, whichever was chosen.
+  CHECK(std::isinf(cost_colours(CostView::kTime, CostScaleKind::kFrame, nullptr).clamp_at));
+
+  // A ray slower than the clamp shows as the clamp: the 4.5 ms ray as 2.1 us on the fixed scale.
+  Frame frame;
+  frame.resize(2, 1, /*with_cost=*/true);
+  frame.cost[0] = RayCost{0, 1, 4.5e6f};
+  frame.cost[1] = RayCost{0, 1, 2100};
+  const std::vector<std::uint8_t> time = cost_rgb8(frame, CostView::kTime, fixed_time);
+  CHECK(std::equal(time.begin(), time.begin() + 3, time.begin() + 3));
+  const Rgb8 expected = kTurbo[std::size_t(std::lround(std::log10(2100.0 / 10) / 5 * 255))];
+  CHECK(std::equal(expected.begin(), expected.end(), time.begin()));
+
+  // The bar of the frame's own scale: its ends and the power of ten between them.
+  std::vector<std::string> labels;
+  for (const auto& tick : cost_scale_bar(CostView::kTests, own_tests).ticks) labels.push_back(tick.second);
+  CHECK(labels == std::vector<std::string>{"17", "100", "423"});
+}
+
+TEST_CASE("Cost: costs are written in tests, ns, us and ms, never as a raw count of nanoseconds", "[render][cost]") {
+  CHECK(cost_value_text(423, CostView::kTests) == "423");
+  CHECK(cost_value_text(1234, CostView::kTests) == "1.23k");
+  CHECK(cost_value_text(1e5, CostView::kTests) == "100k");
+  CHECK(cost_value_text(850, CostView::kTime) == "850 ns");
+  CHECK(cost_value_text(2100, CostView::kTime) == "2.1 us");
+  CHECK(cost_value_text(4667973, CostView::kTime) == "4.67 ms");
+}
