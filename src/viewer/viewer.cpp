@@ -155,7 +155,8 @@ void Viewer::act(ViewerAction action, unsigned char key) {
       if (headless) std::fprintf(stderr, "raycast: --keys: '%s' is not a key; ignored\n", key_name(key).c_str());
       return;
     case ViewerAction::kRedraw:
-      if (key_topic(key) == KeyTopic::kHelp && !headless)
+      // Once, when the list appears: the terminal has room for all of it, and its pages are the overlay's.
+      if (key_topic(key) == KeyTopic::kHelp && !headless && state_.help && state_.help_page == 0)
         for (const std::string& line : key_help_lines()) std::printf("  %s\n", line.c_str());
       mode_changed();
       results_.image_stale = true;
