@@ -14,8 +14,8 @@ Quat turned_orientation(const Quat& orientation, double yaw_radians, double pitc
 
 // The radians one window pixel of a left drag turns the view: a drag across the window's
 // height turns it by the camera's vertical field of view (2 atan ry), so that what is under the
-// cursor stays about under it, in a small window as in a large one. A fixed rate a pixel turned
-// a large window's view half round for a drag across it.
+// cursor stays about under it, in a small window as in a large one (a fixed rate a pixel would turn
+// a large window's view half round for a drag across it).
 double turn_per_pixel(double ry, int window_height);
 
 // The right drag: the same yaw and pitch turn the eye around centre too, so the camera swings

@@ -218,8 +218,8 @@ keep cost
 pass "4: the cost image colours the background too (corner $corner)"
 
 # o with the cost image: the colour bar and its lines go into a strip under the picture, and
-# the window grows by it (80 pixels at the font's own size: the bar, its labels and 5 rows of
-# 12); o again hides the overlay and the window shrinks back. The picture keeps its size.
+# the window grows by it (80 pixels at the font's own size: the padding, the bar, a row of
+# labels and 4 rows of text, 12 each); o again hides the overlay and the window shrinks back. The picture keeps its size.
 read -r width height <<<"$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: \([0-9]*\)x\([0-9]*\)/\1 \2/p')"
 xdotool key o
 grown=""

@@ -188,8 +188,7 @@ TEST_CASE("Cost: the overlay's colour bar runs through the map with a labelled t
   CHECK(labels == std::vector<std::string>{"10 ns", "100 ns", "1 us", "10 us", "100 us", "1 ms"});
 }
 
-TEST_CASE("Cost: the summary's fewest tests, fastest ray and the time 99.9% of the rays stay under",
-          "[render][cost]") {
+TEST_CASE("Cost: the summary's fewest tests, fastest ray and the time 99.9% of the rays stay under", "[render][cost]") {
   Frame frame;
   frame.resize(100, 10, /*with_cost=*/true);
   for (std::size_t i = 0; i < frame.cost.size(); ++i)
@@ -203,9 +202,10 @@ TEST_CASE("Cost: the summary's fewest tests, fastest ray and the time 99.9% of t
   CHECK(summary.ns_p999 == 102);
 }
 
-TEST_CASE("Cost: the frame's own scale runs from its fewest tests to its most, and times clamp at the 99.9th "
-          "percentile on either scale",
-          "[render][cost]") {
+TEST_CASE(
+    "Cost: the frame's own scale runs from its fewest tests to its most, and times clamp at the 99.9th "
+    "percentile on either scale",
+    "[render][cost]") {
   CostSummary summary;
   summary.tests_min = 17;
   summary.tests_max = 423;
