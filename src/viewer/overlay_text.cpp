@@ -19,7 +19,7 @@ std::vector<std::string> overlay_lines(const std::string& scene_name, const View
   lines.push_back("mode  " + image_mode_name(state.mode) + "  [" + keys_for(KeyTopic::kMode) + "]");
   lines.push_back("accel " + accel_name(state.accel) + "  [" + keys_for(KeyTopic::kAccel) + "]");
   char step[96];
-  std::snprintf(step, sizeof step, "step  %g per %s  [%s]", state.move_step, keys_for(KeyTopic::kCamera).c_str(),
+  std::snprintf(step, sizeof step, "step  %.3g per %s  [%s]", state.move_step, keys_for(KeyTopic::kCamera).c_str(),
                 keys_for(KeyTopic::kStep).c_str());
   lines.push_back(step);
   char timing[96];

@@ -97,12 +97,11 @@ TEST_CASE("Viewer view: the overlay gives the scene, each setting beside its key
   // so from (-3, -3, -2) to (3, 1, 1): the first step is a hundredth of its diagonal.
   CHECK(v.state().move_step == Approx(0.01 * std::sqrt(6.0 * 6.0 + 4.0 * 4.0 + 3.0 * 3.0)));
   const double first_step = v.state().move_step;
-  const auto step_line = [](double step) {
-    char text[32];
-    std::snprintf(text, sizeof text, "step  %g per ", step);
-    return text + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]";
+  // Three digits are enough to see a step change: sqrt(61) / 100 = 0.078102...
+  const auto step_line = [](const std::string& step) {
+    return "step  " + step + " per " + keys_for(KeyTopic::kCamera) + "  [" + keys_for(KeyTopic::kStep) + "]";
   };
-  CHECK(lines[3] == step_line(v.state().move_step));
+  CHECK(lines[3] == step_line("0.0781"));
   CHECK(lines[4] == render_line(v.last_full_pass()->stats));
   CHECK(lines[5] == keys_for(KeyTopic::kHelp) + ": list the keys");
 
@@ -115,7 +114,8 @@ TEST_CASE("Viewer view: the overlay gives the scene, each setting beside its key
   CHECK_FALSE(printed.empty());
 
   v.key('+');  // the step doubles, and the overlay says so
-  CHECK(v.view().overlay[3] == step_line(2 * first_step));
+  CHECK(v.state().move_step == 2 * first_step);
+  CHECK(v.view().overlay[3] == step_line("0.156"));
 }
 
 TEST_CASE("Viewer view: o hides the whole overlay but not the picture or the title", "[viewer][viewer_view]") {
