@@ -78,10 +78,13 @@ endif()
 add_library(raycast_render STATIC
   render/colour_map.cpp
   render/cost_image.cpp
+  render/depth_span.cpp
+  render/frame_check.cpp
   render/frame.cpp
   render/frame_files.cpp
   render/orbit.cpp
   render/renderer.cpp
+  render/shape_colour.cpp
   render/timing.cpp
   render/timing_estimate.cpp
   render/timing_table.cpp
@@ -155,6 +158,8 @@ target_link_libraries(raycast_command_line PUBLIC raycast_core PRIVATE CLI11::CL
 # The command line and its front-ends: --write, --time, --fly, --headless.
 add_library(raycast_app STATIC
   app/batch.cpp
+  app/check_report.cpp
+  app/check_run.cpp
   app/fly.cpp
   app/headless_run.cpp
   app/interrupt.cpp

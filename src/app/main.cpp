@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/batch.h"
+#include "app/check_run.h"
 #include "app/fly.h"
 #include "app/headless_run.h"
 #include "app/options.h"
@@ -96,6 +97,7 @@ int main(int argc, char* argv[]) {
     if (options.time_passes) return print_timing(scene, options);
     if (options.fly_frames) return run_fly(scene, options);
     if (options.headless) return run_headless(std::move(scene), options, argv[0]);
+    if (options.check_dir) return run_check(scene, options);
     if (options.write_dir) return write_images(scene, options);
     ViewerSettings settings = viewer_settings(options, scene);
     settings.warning_count = warnings.size();

@@ -58,13 +58,17 @@ const std::vector<OptionSpec>& option_table() {
        }},
       {"--threads", "N", "render threads (default: all cores; --time: 1)", 1,
        [](Options& o, const Words& a) { o.threads = parse_int("--threads", a[0], 1, 1024); }},
-      {"--depth-range", "NEAR FAR", "t shown black and white in the depth image (default 5 9)", 2,
+      {"--depth-range", "NEAR FAR|auto",
+       "t shown black and white in the depth image (default 5 9; auto: each frame's nearest and farthest hit)", 2,
        [](Options& o, const Words& a) {
+         o.depth_range.automatic = a[0] == "auto";
+         if (o.depth_range.automatic) return;
          o.depth_range.near_t = parse_double("--depth-range", a[0]);
          o.depth_range.far_t = parse_double("--depth-range", a[1]);
          if (!(o.depth_range.far_t > o.depth_range.near_t))
            fail("--depth-range: expected NEAR < FAR, found " + a[0] + " " + a[1]);
-       }},
+       },
+       "auto"},
       {"--camera", "\"X Y Z RY ORIENT...\"",
        "the view instead of the scene file's camera line, in its syntax (the window's l prints one)", 1,
        [](Options& o, const Words& a) {
@@ -84,6 +88,12 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const Words& a) {
          if (a[0].empty()) fail("--write: expected a folder, found an empty name");
          o.write_dir = a[0];
+       }},
+      {"--check", "DIR",
+       "compare your depth and normal images in DIR with this program's, report where they differ (exit 1)", 1,
+       [](Options& o, const Words& a) {
+         if (a[0].empty()) fail("--check: expected a folder, found an empty name");
+         o.check_dir = a[0];
        }},
       {"--time", "P", "time P passes with every accelerator (the linear list first), print the table", 1,
        [](Options& o, const Words& a) { o.time_passes = parse_int("--time", a[0], 1, 1000); }},

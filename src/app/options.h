@@ -27,6 +27,7 @@ struct Options {
   bool strict = false;                   // --strict: the scene file's warnings are errors
   bool help = false;                     // --help
   std::optional<std::string> write_dir;  // --write DIR: render once into DIR and exit
+  std::optional<std::string> check_dir;  // --check DIR: compare the images in DIR with this program's
   std::optional<int> time_passes;        // --time P: the timing table of every accelerator
   std::optional<int> fly_frames;         // --fly N: frames of the orbit benchmark
   bool json = false;                     // --json: the timing as one JSON object

@@ -25,6 +25,9 @@ struct OptionRow {
   const char* help;        // one line
   int argument_count = 0;  // words after the option; a flag (0) gets one word, what followed '=' or ""
   Function apply;          // throws OptionFailure with our message
+  // A word that may stand alone for all argument_count words ("--depth-range auto"); apply then
+  // gets it argument_count times. Null: none.
+  const char* alone = nullptr;
 };
 
 // A row's apply throws this with our message; the parser rethrows it as the program's error.
@@ -48,6 +51,7 @@ struct BoundOption {
   bool takes_value_after_equals = false;  // a flag whose help shows "[=...]"
   std::function<void(const OptionWords&)> apply;
   std::string missing_message;  // when the command line ends before its arguments do
+  std::string alone;            // OptionRow::alone, "" for none
 };
 
 // Parses argv with CLI11, applying each option in command-line order. Words CLI11 cannot place
@@ -64,7 +68,8 @@ void parse_command_line(int argc, char* argv[], const std::vector<OptionRow<Opti
   std::vector<BoundOption> bound;
   for (const OptionRow<Options>& row : rows)
     bound.push_back({row.name, row.argument_count, row.argument_count == 0 && !row.arguments.empty(),
-                     [&options, &row](const OptionWords& words) { row.apply(options, words); }, missing(row)});
+                     [&options, &row](const OptionWords& words) { row.apply(options, words); }, missing(row),
+                     row.alone ? row.alone : ""});
   try {
     parse_bound_options(argc, argv, bound, take_leftovers);
   } catch (const OptionFailure& failure) {

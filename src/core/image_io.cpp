@@ -1,14 +1,18 @@
 #include "core/image_io.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include "core/atomic_file.h"
+#include "core/parse_number.h"
 
 namespace raycast {
 namespace {
@@ -55,21 +59,59 @@ void write_pfm(const std::string& path, int width, int height, int channels, con
   write_file_atomically(path, pfm_bytes(width, height, channels, values));
 }
 
+namespace {
+
+// The header's next white-space separated word, skipping any run of white space before it.
+std::string next_header_word(const std::string& bytes, std::size_t& at) {
+  while (at < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[at]))) ++at;
+  const std::size_t start = at;
+  while (at < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[at])) && at - start < 32) ++at;
+  return bytes.substr(start, at - start);
+}
+
+}  // namespace
+
+// The header is "PF" (three channels) or "Pf" (one), the width, the height and the scale, as
+// text separated by white space, then exactly one white-space byte before the floats; a
+// negative scale means little-endian floats, a positive one big-endian.
 FloatImage read_pfm(const std::string& path) {
   const std::string bytes = read_whole_file(path);
-  std::istringstream header(bytes);
-  std::string magic;
+  const std::string expected = "; expected a PFM file: PF or Pf, the width, the height and the scale, then the floats";
+  std::size_t at = 0;
+  const std::string magic = next_header_word(bytes, at);
+  if (magic != "PF" && magic != "Pf")
+    throw FileError(path + ": starts with '" + magic.substr(0, 8) + "', not PF or Pf" + expected);
   FloatImage image;
-  double scale = 0;
-  header >> magic >> image.width >> image.height >> scale;
-  if (!header || (magic != "PF" && magic != "Pf") || image.width <= 0 || image.height <= 0 || scale >= 0)
-    throw FileError(path + ": not a little-endian PFM file");
   image.channels = magic == "PF" ? 3 : 1;
-  const std::size_t offset = std::size_t(header.tellg()) + 1;  // one white-space byte ends the header
-  image.values.resize(std::size_t(image.width) * image.height * image.channels);
-  if (bytes.size() != offset + image.values.size() * sizeof(float))
-    throw FileError(path + ": PFM data size does not match its header");
-  std::memcpy(image.values.data(), bytes.data() + offset, image.values.size() * sizeof(float));
+  const std::string width = next_header_word(bytes, at), height = next_header_word(bytes, at);
+  const std::optional<long long> w = parse_whole_number(width, 1, 1 << 20), h = parse_whole_number(height, 1, 1 << 20);
+  if (!w || !h) throw FileError(path + ": size '" + width + " " + height + "' is not two whole numbers" + expected);
+  const std::string scale_text = next_header_word(bytes, at);
+  const std::optional<double> scale = parse_finite_number(scale_text);
+  if (!scale || *scale == 0)
+    throw FileError(path + ": scale '" + scale_text + "' is not a non-zero number (negative: little-endian)" +
+                    expected);
+  if (at >= bytes.size()) throw FileError(path + ": ends after its header, before the floats" + expected);
+  const std::size_t offset = at + 1;  // one white-space byte ends the header
+  image.width = int(*w);
+  image.height = int(*h);
+  const std::size_t count = std::size_t(*w) * std::size_t(*h) * std::size_t(image.channels);
+  if (bytes.size() - offset != count * sizeof(float))
+    throw FileError(path + ": holds " + std::to_string(bytes.size() - offset) + " bytes of floats, expected " +
+                    std::to_string(count * sizeof(float)) + " (" + width + " x " + height + " x " +
+                    std::to_string(image.channels) + " channel" + (image.channels == 1 ? "" : "s") + " x 4 bytes)");
+  image.values.resize(count);
+  std::memcpy(image.values.data(), bytes.data() + offset, count * sizeof(float));
+  const bool big_endian_file = *scale > 0;
+  const std::uint16_t probe = 1;
+  const bool little_endian_machine = *reinterpret_cast<const std::uint8_t*>(&probe) == 1;
+  if (big_endian_file == little_endian_machine)
+    for (float& value : image.values) {
+      std::uint32_t word;
+      std::memcpy(&word, &value, sizeof word);
+      word = (word >> 24) | ((word >> 8) & 0xff00u) | ((word << 8) & 0xff0000u) | (word << 24);
+      std::memcpy(&value, &word, sizeof word);
+    }
   return image;
 }
 

@@ -32,7 +32,8 @@ struct ByteImage {
   std::vector<std::uint8_t> values;  // top row first
 };
 
-// Readers for tests and tools; throw FileError on anything malformed.
+// Readers for tests, tools and --check; throw FileError naming the file and what was expected
+// on anything malformed. read_pfm takes either byte order (the scale's sign).
 FloatImage read_pfm(const std::string& path);
 ByteImage read_png(const std::string& path);
 

@@ -113,9 +113,18 @@ SetRecord final_files(const std::vector<FolderJournal::Rename>& files) {
 }  // namespace
 
 OutputFolder::OutputFolder(const std::string& dir, bool folder_is_new) : dir_(dir) {
+  open_folder(folder_is_new, /*refuse_unsuitable_folders=*/true);
+}
+
+OutputFolder::OutputFolder(const std::string& dir, const SetScope& scope) : dir_(dir), only_prefix_(scope.only_prefix) {
+  open_folder(/*folder_is_new=*/false, /*refuse_unsuitable_folders=*/false);
+}
+
+void OutputFolder::open_folder(bool folder_is_new, bool refuse_unsuitable_folders) {
+  const std::string& dir = dir_;
   if (dir.empty()) throw FileError("the output folder has no name");
   const fs::path target = resolved_target(dir);
-  refuse_unsuitable(dir, target);
+  if (refuse_unsuitable_folders) refuse_unsuitable(dir, target);
   if (exists_here(target) && !fs::is_directory(target)) throw FileError(dir + ": exists and is not a folder");
   std::error_code error;
   fs::create_directories(target.parent_path(), error);
@@ -173,13 +182,24 @@ void OutputFolder::commit() {
                       "it; move it away, or write into another folder");
   }
 
+  // A set of only some names keeps the previous set's other files, still recorded as raycast's.
+  SetRecord replaced, others;
+  for (const WrittenFile& file : previous) {
+    if (file.name.rfind(only_prefix_, 0) == 0)
+      replaced.push_back(file);
+    else if (is_unchanged(dir_fd_, file))
+      others.push_back(file);
+  }
+  SetRecord record = final_files(written_);
+  record.insert(record.end(), others.begin(), others.end());
+
   FolderJournal journal;
   journal.renames = in_rename_order(written_);
   const std::string record_shown = dir_ + "/" + kSetRecordFileName;
   const std::string record_temporary = lease_->temporary_name(".set");
   journal.renames.push_back({record_temporary, write_new_file(dir_fd_, record_temporary, kSetRecordFileName,
-                                                              set_record_text(final_files(written_)), record_shown)});
-  journal.previous = previous;
+                                                              set_record_text(record), record_shown)});
+  journal.previous = replaced;
 
   const std::string journal_temporary = lease_->temporary_name(".journal");
   write_new_file(dir_fd_, journal_temporary, kJournalFileName, journal_text(journal), dir_ + "/" + kJournalFileName);

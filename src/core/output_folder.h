@@ -21,6 +21,11 @@ namespace raycast {
 
 class WriterLease;
 
+// The files of a folder a set replaces: only those whose names begin with only_prefix.
+struct SetScope {
+  std::string only_prefix;
+};
+
 class OutputFolder {
  public:
   // Opens the folder dir for a new set (creating it, with its parents, if missing), finishes a
@@ -29,6 +34,11 @@ class OutputFolder {
   // committed into it. Refuses (FileError) a dir that is not a folder, the root folder, the
   // home folder and a folder that is or holds the current folder.
   explicit OutputFolder(const std::string& dir, bool folder_is_new = false);
+  // A set that replaces only the folder's files whose names begin with scope.only_prefix (the
+  // previous set's others stay, and stay raycast's), for files added beside a user's own, as
+  // --check adds check-*.png and check.json to the folder of images it checks. As it can only
+  // add or replace files of those names, any folder may take it (none is refused as unsuitable).
+  OutputFolder(const std::string& dir, const SetScope& scope);
   // Without commit(), removes its temporary files: dir is left as it was.
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -50,7 +60,10 @@ class OutputFolder {
  private:
   void remove_if_still_empty();
 
+  void open_folder(bool folder_is_new, bool refuse_unsuitable_folders);
+
   std::string dir_;                     // the output folder, as named
+  std::string only_prefix_;             // the set replaces only files named so; "" for all
   std::string target_;                  // the output folder, absolute, symbolic links resolved
   int dir_fd_ = -1;                     // the output folder, open: every file operation is relative to it
   bool remove_when_abandoned_ = false;  // the folder is new: without a commit it goes again

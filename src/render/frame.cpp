@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/depth_span.h"
+#include "render/shape_colour.h"
+
 namespace raycast {
 namespace {
 
@@ -18,6 +21,10 @@ Vec3f display_value(const Frame& frame, std::size_t i, ImageMode mode, const Dep
       return Vec3f::Constant(float(range.grey(frame.depth[i])));
     }
     case ImageMode::kNormal: return (frame.normal[i] + Vec3f::Ones()) * 0.5f;
+    case ImageMode::kId: {
+      const Rgb8 colour = shape_colour(std::uint32_t(frame.shape_group[i]));
+      return Vec3f(colour[0], colour[1], colour[2]) / 255.0f;
+    }
     case ImageMode::kCost: break;  // not a per-hit value: cost_image.h draws it
   }
   return Vec3f::Zero();
@@ -45,12 +52,17 @@ void Frame::resize(int new_width, int new_height, bool with_cost) {
   assign_fitted(depth, count, 0.0f);
   assign_fitted(normal, count, Vec3f(Vec3f::Zero()));
   assign_fitted(hit, count, std::uint8_t{0});
+  assign_fitted(shape, count, std::int32_t{-1});
+  assign_fitted(shape_group, count, std::int32_t{-1});
   assign_fitted(cost, with_cost ? count : 0, RayCost{});
   cost_counted = false;
 }
 
-std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& depth_range) {
+std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& requested_range) {
   std::vector<std::uint8_t> rgb(std::size_t(frame.width) * frame.height * 3, 0);
+  const DepthRange depth_range = mode == ImageMode::kDepth && requested_range.automatic
+                                     ? depth_range_in_use(requested_range, hit_depth_span(frame))
+                                     : requested_range;
   for (int y = 0; y < frame.height; ++y) {
     const int row_from_top = frame.height - 1 - y;
     for (int x = 0; x < frame.width; ++x) {

@@ -46,6 +46,11 @@ std::string render_json(const RenderRecord& record, int width, int height) {
   json["build_ms"] = record.build_ms;
   json["render_ms"] = record.stats.render_ms;
   json["rays_per_s"] = rays_per_second(record.stats);
+  json["hit_t_min"] = record.hit_t ? Json(record.hit_t->nearest) : Json(nullptr);
+  json["hit_t_max"] = record.hit_t ? Json(record.hit_t->farthest) : Json(nullptr);
+  json["depth_png_near"] = record.depth_png.near_t;
+  json["depth_png_far"] = record.depth_png.far_t;
+  json["depth_range_auto"] = record.depth_png.automatic;
   if (record.cost) {  // Embree cannot count: its counts are null, its time is there
     const CostSummary& cost = *record.cost;
     const auto counted = [&](auto value) { return record.cost_counted ? Json(value) : Json(nullptr); };
@@ -68,6 +73,9 @@ void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange&
   folder.write("diffuse.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.diffuse)));
   folder.write("depth.pfm", pfm_bytes(frame.width, frame.height, 1, frame.depth));
   folder.write("normal.pfm", pfm_bytes(frame.width, frame.height, 3, flatten(frame.normal)));
+  // Floats hold every whole number below 2^24 exactly: scene indices beyond it would round.
+  folder.write("id.pfm",
+               pfm_bytes(frame.width, frame.height, 1, std::vector<float>(frame.shape.begin(), frame.shape.end())));
   if (frame.cost.size() == std::size_t(frame.width) * frame.height) {
     const CostView view = frame.cost_counted ? CostView::kTests : CostView::kTime;
     folder.write("cost.png", png_bytes(frame.width, frame.height, cost_rgb8(frame, view)));
@@ -77,7 +85,10 @@ void add_frame_files(OutputFolder& folder, const Frame& frame, const DepthRange&
       channels.insert(channels.end(), {float(cost.box_tests), float(cost.shape_tests), cost.ns});
     folder.write("cost.pfm", pfm_bytes(frame.width, frame.height, 3, channels));
   }
-  folder.write("render.json", render_json(record, frame.width, frame.height) + "\n");
+  RenderRecord described = record;
+  described.hit_t = hit_depth_span(frame);
+  described.depth_png = depth_range_in_use(depth_range, described.hit_t);
+  folder.write("render.json", render_json(described, frame.width, frame.height) + "\n");
 }
 
 }  // namespace raycast

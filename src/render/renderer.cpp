@@ -20,6 +20,8 @@ constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerato
 // Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
 // 1 x 1 block for a full-resolution pass).
 void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
+  const ShapeSource* source = closest ? scene.source_of(closest->shape_index) : nullptr;
+  const std::int32_t group = std::int32_t(source ? source->first_shape : closest ? closest->shape_index : 0);
   const int x_end = std::min(x + step, frame.width);
   const int y_end = std::min(y + step, frame.height);
   for (int by = y; by < y_end; ++by) {
@@ -30,12 +32,16 @@ void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int
         frame.depth[i] = 0.0f;
         frame.normal[i] = Vec3f::Zero();
         frame.hit[i] = 0;
+        frame.shape[i] = -1;
+        frame.shape_group[i] = -1;
         continue;
       }
       frame.diffuse[i] = scene.material_of(closest->shape_index).display_color();
       frame.depth[i] = float(closest->hit.t);
       frame.normal[i] = closest->hit.normal.cast<float>();
       frame.hit[i] = 1;
+      frame.shape[i] = std::int32_t(closest->shape_index);
+      frame.shape_group[i] = group;
     }
   }
 }

@@ -2,6 +2,7 @@
 // their triangles refer to.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +13,16 @@
 #include "shapes/triangle_mesh.h"
 
 namespace raycast {
+
+// One shape command of the scene file (sphere, box, cylinder, mesh) and the shapes it made:
+// how a shape is named to the user ("sphere line 12") and how a mesh's triangles are told apart
+// from another mesh's.
+struct ShapeSource {
+  std::size_t line = 0;         // in the scene file, from 1
+  std::size_t first_shape = 0;  // scene index of the first shape it made
+  std::size_t shape_count = 0;  // 1, or a mesh's triangles
+  std::string command;          // "sphere", "box", "cylinder" or "mesh", in lower case
+};
 
 struct Scene {
   std::string path;  // the scene file it was read from
@@ -30,8 +41,21 @@ struct Scene {
   std::vector<std::unique_ptr<Shape>> shapes;  // in file order: earlier shapes win exact ties
   std::vector<std::size_t> material_of_shape;  // index into materials, one per shape
   std::size_t triangle_count = 0;              // how many of the shapes are mesh triangles
+  // The file's shape commands in file order, each naming the run of shapes it made; empty for a
+  // scene built in code rather than read from a file.
+  std::vector<ShapeSource> sources;
 
   const Material& material_of(std::size_t shape_index) const { return materials[material_of_shape[shape_index]]; }
+
+  // The command that made shape shape_index, or null when sources does not cover it.
+  const ShapeSource* source_of(std::size_t shape_index) const {
+    const auto after =
+        std::upper_bound(sources.begin(), sources.end(), shape_index,
+                         [](std::size_t index, const ShapeSource& source) { return index < source.first_shape; });
+    if (after == sources.begin()) return nullptr;
+    const ShapeSource& source = *(after - 1);
+    return shape_index - source.first_shape < source.shape_count ? &source : nullptr;
+  }
 };
 
 }  // namespace raycast

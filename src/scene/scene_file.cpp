@@ -1,6 +1,7 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -298,6 +299,12 @@ std::size_t SceneReader::current_material(const LineReader& reader) {
 }
 
 void SceneReader::add_shape(std::unique_ptr<Shape> shape, const LineReader& reader) {
+  if (scene_.sources.empty() || scene_.sources.back().line != reader.line()) {
+    std::string command = reader.command();
+    std::transform(command.begin(), command.end(), command.begin(), [](unsigned char c) { return std::tolower(c); });
+    scene_.sources.push_back({reader.line(), scene_.shapes.size(), 0, command});
+  }
+  ++scene_.sources.back().shape_count;
   scene_.material_of_shape.push_back(current_material(reader));
   scene_.shapes.push_back(std::move(shape));
 }

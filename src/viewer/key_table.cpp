@@ -40,6 +40,11 @@ ViewerAction cost_mode(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
+ViewerAction id_mode(ViewerState& state, unsigned char, bool) {
+  state.mode = ImageMode::kId;
+  return ViewerAction::kRedraw;
+}
+
 ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
   const std::size_t current = std::size_t(state.mode);
   state.mode = kViewModes[(current + 1) % kViewModes.size()];
@@ -113,7 +118,8 @@ const std::vector<KeyRule>& key_rules() {
        {KeyTopic::kMode, "4",
         "the cost image: tests per ray (box + shape); 4 again: time per ray (ns), Embree's only one"},
        cost_mode},
-      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
+      {"5", {KeyTopic::kMode, "5", "the id image: one colour per shape (per mesh for its triangles)"}, id_mode},
+      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the five)"}, next_mode},
       {"b",
        {KeyTopic::kAccel, "b", "next accelerator (" + accel_names(", ") + "); prints the render time"},
        next_accelerator},

@@ -13,6 +13,8 @@ void copy_rows(const Frame& from, Frame& to, int first_y, int rows) {
   std::copy(from.depth.begin() + begin, from.depth.begin() + end, to.depth.begin() + begin);
   std::copy(from.normal.begin() + begin, from.normal.begin() + end, to.normal.begin() + begin);
   std::copy(from.hit.begin() + begin, from.hit.begin() + end, to.hit.begin() + begin);
+  std::copy(from.shape.begin() + begin, from.shape.begin() + end, to.shape.begin() + begin);
+  std::copy(from.shape_group.begin() + begin, from.shape_group.begin() + end, to.shape_group.begin() + begin);
   if (!from.cost.empty() && to.cost.size() == from.cost.size())
     std::copy(from.cost.begin() + begin, from.cost.begin() + end, to.cost.begin() + begin);
 }
@@ -159,6 +161,11 @@ ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, Cos
   if (mode == ImageMode::kCost)
     return ByteImage{shown_.width, shown_.height, 3, cost_rgb8(shown_, shown_.cost_counted ? view : CostView::kTime)};
   return ByteImage{shown_.width, shown_.height, 3, to_rgb8(shown_, mode, depth_range)};
+}
+
+std::optional<DepthSpan> RenderJob::shown_depth_span() const {
+  std::lock_guard<std::mutex> lock(frame_mutex_);
+  return hit_depth_span(shown_);
 }
 
 bool RenderJob::shows_cost() const {

@@ -15,6 +15,7 @@
 #include "core/image_io.h"
 #include "core/stopwatch.h"
 #include "render/cost_image.h"
+#include "render/depth_span.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 
@@ -72,6 +73,8 @@ class RenderJob {
   // In the cost mode, view picks tests or time (time where the accelerator cannot count); black
   // until a cost pass has drawn.
   ByteImage snapshot(ImageMode mode, const DepthRange& depth_range, CostView view = CostView::kTests) const;
+  // The t of the shown frame's hits (what --depth-range auto maps to black and white).
+  std::optional<DepthSpan> shown_depth_span() const;
   // Whether the shown frame's cost comes from the latest pass: false once a normal pass begins.
   bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame

@@ -118,6 +118,7 @@ class Viewer {
   std::string status() const;                           // the overlay's status line
   std::string title() const;
   std::vector<std::string> cost_lines() const;  // the overlay's lines about the cost image
+  std::string depth_line() const;               // the depth mode's range in use, else ""
   std::string watch_line() const;               // the overlay's line about watching the scene's files
   // The point the ray through window pixel (x, y) hits first; none on the background or before
   // the accelerator in use is built.

@@ -44,6 +44,7 @@ ViewerView Viewer::view() {
     for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
       if (!note->empty()) view.overlay.insert(view.overlay.begin() + 1, *note);
     if (const std::string line = watch_line(); !line.empty()) view.overlay.push_back(line);
+    if (const std::string line = depth_line(); !line.empty()) view.overlay.push_back(line);
     for (const std::string& line : cost_lines()) view.overlay.push_back(line);
     if (!boxes_line.empty()) view.overlay.push_back(boxes_line);
     if (state_.help)
@@ -75,6 +76,13 @@ std::vector<std::string> Viewer::cost_lines() const {
       results_.last_full && results_.last_full->label.accel == state_.accel && results_.last_full->cost;
   return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(),
                             current ? results_.last_full->cost : std::nullopt);
+}
+
+std::string Viewer::depth_line() const {
+  if (state_.mode != ImageMode::kDepth) return "";
+  const std::optional<DepthSpan> span = jobs_.render.shown_depth_span();
+  return depth_range_text(depth_range_in_use(settings_.depth_range, span), settings_.depth_range.automatic,
+                          span.has_value());
 }
 
 const LineSet* Viewer::boxes_to_draw(std::string& line) {
