@@ -56,8 +56,11 @@ add_executable(raycast_tests
   # render
   render/colour_map_test.cpp
   render/cost_image_test.cpp
+  render/depth_span_test.cpp
+  render/frame_check_test.cpp
   render/frame_files_test.cpp
   render/frame_test.cpp
+  render/id_image_test.cpp
   render/json_output_test.cpp
   render/orbit_test.cpp
   render/renderer_test.cpp

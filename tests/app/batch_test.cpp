@@ -87,9 +87,9 @@ TEST_CASE("Batch: --write renders once into the folder at --size: the images, th
   CHECK(run.status == 0);
   CHECK(run.out.empty());  // quiet
   CHECK(run.err.empty());
-  CHECK(visible_names_in(dir / "out") == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm",
-                                                               "depth.pfm", "normal.pfm", "cost.png", "cost.pfm",
-                                                               "render.json"});
+  CHECK(visible_names_in(dir / "out") == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "id.png",
+                                                               "diffuse.pfm", "depth.pfm", "normal.pfm", "id.pfm",
+                                                               "cost.png", "cost.pfm", "render.json"});
   const FloatImage depth = read_pfm((dir / "out" / "depth.pfm").string());
   CHECK((depth.width == 20 && depth.height == 10));  // --size, not the scene's 64 x 48
   const nlohmann::json json = nlohmann::json::parse(read_text(dir / "out" / "render.json"));

@@ -193,7 +193,7 @@ TEST_CASE("Options: an option at the end without its arguments says what it expe
   CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh|bvh after it");
 #endif
   CHECK(usage_error({"--threads"}) == "--threads: expected N after it");
-  CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR after it");
+  CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR|auto after it");
   CHECK(usage_error({"--write"}) == "--write: expected DIR after it");
   CHECK(usage_error({"--quiet", "--time"}) == "--time: expected P after it");
   CHECK(usage_error({"--keys"}) == "--keys: expected SEQUENCE after it");
@@ -270,11 +270,12 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
 #endif
       "--size WxH",
       "--threads N",
-      "--depth-range NEAR FAR",
+      "--depth-range NEAR FAR|auto",
       "--camera \"X Y Z RY ORIENT...\"",
       "--scale N",
       "--no-watch",
       "--write DIR",
+      "--check DIR",
       "--time P",
       "--fly N",
       "--json",

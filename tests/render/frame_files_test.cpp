@@ -111,11 +111,12 @@ TEST_CASE("Frame files: render_record takes the scene's path and counts, the vie
   CHECK(record.cost_pass_ms == 0);
 }
 
-TEST_CASE("Frame files: a frame without a cost pass gives three PNG, three PFM and render.json, nothing else",
+TEST_CASE("Frame files: a frame without a cost pass gives four PNG, four PFM and render.json, nothing else",
           "[render][frame_files]") {
   const fs::path dir = written("plain", numbered_frame(false), record_for_frame());
-  CHECK(visible_names_in(dir) == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "diffuse.pfm",
-                                                       "depth.pfm", "normal.pfm", "render.json"});
+  CHECK(visible_names_in(dir) == std::set<std::string>{"diffuse.png", "depth.png", "normal.png", "id.png",
+                                                       "diffuse.pfm", "depth.pfm", "normal.pfm", "id.pfm",
+                                                       "render.json"});
   fs::remove_all(dir.parent_path());
 }
 
@@ -207,6 +208,8 @@ TEST_CASE("Frame files: render.json is one line of JSON with the frame's size, e
   CHECK(json.at("height") == 2);
   CHECK(json.at("accel") == "linear");
   CHECK(json.at("rays_per_s") == 1500.0);  // 6 rays in 4 ms
+  record.hit_t = hit_depth_span(numbered_frame(false));
+  record.depth_png = DepthRange{};
   CHECK(text == render_json(record, 3, 2) + "\n");
   fs::remove_all(dir.parent_path());
 }

@@ -58,7 +58,8 @@ TEST_CASE("render.json: every key in order, with the record's values", "[json][r
   const ordered_json json = ordered_json::parse(text);
   CHECK(keys_of(json) == std::vector<std::string>{"scene", "width", "height", "camera", "screen", "accel", "threads",
                                                   "threads_requested", "shapes", "triangles", "build_ms", "render_ms",
-                                                  "rays_per_s"});
+                                                  "rays_per_s", "hit_t_min", "hit_t_max", "depth_png_near",
+                                                  "depth_png_far", "depth_range_auto"});
   // As scene file lines: the quaternion is written as q W X Y Z, the screen is the image's.
   CHECK(json.at("camera") == "camera 0.5 -6.6 2.6 0.32 q 0.9 0.1 0 -0.25");
   CHECK(json.at("screen") == "screen 80 60");

@@ -69,7 +69,7 @@ TEST_CASE("Keys: 1 2 3 choose the diffuse, depth and normal image and only redra
   REQUIRE(same_state(state, expected));
 }
 
-TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> cost -> diffuse", "[viewer][keys]") {
+TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> cost -> id -> diffuse", "[viewer][keys]") {
   for (const unsigned char key : {static_cast<unsigned char>('m'), kTab}) {
     ViewerState state;
     REQUIRE(state.mode == ImageMode::kDiffuse);
@@ -80,8 +80,20 @@ TEST_CASE("Keys: m and Tab step diffuse -> depth -> normal -> cost -> diffuse", 
     REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
     REQUIRE(state.mode == ImageMode::kCost);
     REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
+    REQUIRE(state.mode == ImageMode::kId);
+    REQUIRE(handle_key(state, key, false) == ViewerAction::kRedraw);
     REQUIRE(state.mode == ImageMode::kDiffuse);
   }
+}
+
+TEST_CASE("Keys: 5 shows the id image, from any mode, and mode_key names it 5", "[viewer][keys]") {
+  for (const unsigned char from : {'1', '2', '3', '4', '5'}) {
+    ViewerState state;
+    handle_key(state, from, false);
+    REQUIRE(handle_key(state, '5', false) == ViewerAction::kRedraw);
+    CHECK(state.mode == ImageMode::kId);
+  }
+  CHECK(mode_key(ImageMode::kId) == '5');
 }
 
 TEST_CASE("Keys: 4 shows the cost image, and 4 again switches it between tests and time per ray", "[viewer][keys]") {
@@ -262,7 +274,7 @@ TEST_CASE("Keys: v shows the tree's boxes, and , and . move their level, never a
 
 TEST_CASE("Keys: an unbound key changes nothing", "[viewer][keys]") {
   const ViewerState before = looking_along_y();
-  const int unbound[] = {'z', 'x', 'Z', ' ', '0', '5', '\r', 0, 127, 200, 255};
+  const int unbound[] = {'z', 'x', 'Z', ' ', '0', '6', '\r', 0, 127, 200, 255};
   for (const int key : unbound) {
     INFO("key " << key);
     ViewerState state = before;
@@ -293,8 +305,8 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, 4, m Tab, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 1 + 2 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, 5, m Tab, b, v, , ., t, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 1 + 2 + 1 + 1 + 2 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {

@@ -69,8 +69,8 @@ TEST_CASE("Write job: a write fills base/0001 with the frame's files and says wh
   const WriteResult result = written(job);
   CHECK(result.error.empty());
   CHECK(fs::path(result.dir) == base / "0001");
-  CHECK(result.files == 7);  // three PNG, three PFM and render.json
-  CHECK(visible_names_in(result.dir).size() == 7);
+  CHECK(result.files == 9);  // four PNG, four PFM and render.json
+  CHECK(visible_names_in(result.dir).size() == 9);
   CHECK(result.width == 4);
   CHECK(result.height == 3);
   CHECK(result.accel == AccelKind::kBvh);
@@ -85,7 +85,7 @@ TEST_CASE("Write job: the files are the frame it was given, and a cost pass adds
   job.start(counted_frame(5, 2, /*with_cost=*/true), record_of(AccelKind::kKdBvh), DepthRange{}, base.string());
   const WriteResult result = written(job);
   REQUIRE(result.error.empty());
-  CHECK(result.files == 9);
+  CHECK(result.files == 11);
   CHECK(visible_names_in(result.dir).count("cost.pfm") == 1);
   const FloatImage depth = read_pfm((fs::path(result.dir) / "depth.pfm").string());
   REQUIRE(depth.width == 5);
