@@ -108,6 +108,7 @@ add_executable(raycast_tests
   bench/sweep_test.cpp
   bench/thread_scaling_test.cpp
   # e2e: the real binaries
+  e2e/check_e2e_test.cpp
   e2e/documented_json_keys_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/output_folder_e2e_test.cpp

@@ -45,6 +45,16 @@ std::string run_ok(const std::string& binary, const std::string& arguments, cons
   return read_file(out_file);
 }
 
+// Runs `binary arguments` as run_ok does, but accepts the exit status expected instead of 0.
+void run_expecting(int expected, const std::string& binary, const std::string& arguments, const fs::path& scratch) {
+  const fs::path err_file = scratch / "stderr.txt";
+  const std::string command = "'" + binary + "' " + arguments + " >/dev/null 2>'" + err_file.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  INFO(command << "\nstderr: " << read_file(err_file));
+  REQUIRE(WIFEXITED(raw));
+  REQUIRE(WEXITSTATUS(raw) == expected);
+}
+
 // A scratch folder with a small scene: spheres, a box and a mesh, placed off the pixel grid, so
 // that no ray runs exactly along an edge where Embree's float and our double may part.
 fs::path scratch_with_scene(const std::string& name) {
@@ -232,6 +242,26 @@ TEST_CASE("Documented JSON keys: window.json lists every key raycast --headless 
   run_ok(RAYCAST_BINARY,
          "'" + (dir / "small.scn").string() + "' --headless --quiet --write '" + (dir / "out").string() + "'", dir);
   check_flat_object(read_file(dir / "out" / "window.json"), "src/app/README.md", "### `--headless` and `window.json`");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Documented JSON keys: check.json lists every key raycast --check writes, its shapes' too",
+          "[e2e][json][docs][check]") {
+  // The student's images: the scene with its first sphere moved, so that shapes[] is not empty.
+  const fs::path dir = scratch_with_scene("check");
+  std::string moved = read_file(dir / "small.scn");
+  moved.replace(moved.find("sphere -1.07"), 12, "sphere -0.57");
+  std::ofstream(dir / "moved.scn") << moved;
+  run_ok(RAYCAST_BINARY, "'" + (dir / "moved.scn").string() + "' --quiet --write '" + (dir / "mine").string() + "'",
+         dir);
+  run_expecting(1, RAYCAST_BINARY,
+                "'" + (dir / "small.scn").string() + "' --quiet --check '" + (dir / "mine").string() + "'", dir);
+  std::map<std::string, std::vector<std::string>> objects = objects_of(read_file(dir / "mine" / "check.json"));
+  REQUIRE(objects.count("shapes[]") == 1);
+  check_keys("check.json", first_column(key_table_of("src/app/README.md", "### `check.json`")), objects.at(""));
+  check_keys("check.json shapes[]", first_column(key_table_of("src/app/README.md", "### `check.json`: `shapes[]`")),
+             objects.at("shapes[]"));
+  CHECK(objects.size() == 2);  // no object without a table
   fs::remove_all(dir);
 }
 
