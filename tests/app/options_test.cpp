@@ -309,3 +309,26 @@ TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns 
   CHECK(usage_error({"--scale", "0"}) == "--scale: expected a whole number from 1 to 16, found '0'");
   CHECK(usage_error({"--scale", "2.5"}) == "--scale: expected a whole number from 1 to 16, found '2.5'");
 }
+
+TEST_CASE("Options: --depth-range auto takes one word, and NEAR FAR still two", "[options][depth]") {
+  const Options automatic = parse({"--depth-range", "auto", "my.scn"});
+  CHECK(automatic.depth_range.automatic);
+  CHECK(automatic.scene_path == "my.scn");  // not taken as a second word of the range
+  CHECK(parse({"--depth-range=auto"}).depth_range.automatic);
+  CHECK_FALSE(parse({}).depth_range.automatic);  // the course's 5 9 stays the default
+  const Options fixed = parse({"--depth-range", "auto", "--depth-range", "2", "3"});
+  CHECK_FALSE(fixed.depth_range.automatic);  // the last one given counts
+  CHECK(fixed.depth_range.near_t == 2.0);
+  CHECK(fixed.depth_range.far_t == 3.0);
+  // "auto" as another option's value, or after "--", is left alone.
+  CHECK(parse({"--keys", "--depth-range", "--headless", "auto"}).scene_path == "auto");
+  CHECK(parse({"--", "--depth-range=auto"}).scene_path == "--depth-range=auto");
+  CHECK(usage_error({"--depth-range", "far", "9"}) == "--depth-range: expected a number, found 'far'");
+}
+
+TEST_CASE("Options: --check takes a folder, and says so when it is empty", "[options][check]") {
+  CHECK(parse({"--check", "mine"}).check_dir == std::string("mine"));
+  CHECK_FALSE(parse({}).check_dir);
+  CHECK(usage_error({"--check", ""}) == "--check: expected a folder, found an empty name");
+  CHECK(usage_error({"--check"}) == "--check: expected DIR after it");
+}

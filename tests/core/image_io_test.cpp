@@ -113,3 +113,38 @@ TEST_CASE("Images: the depth mapping stays finite for ranges wider than the larg
   CHECK(to_rgb8(frame, ImageMode::kDepth, symmetric)[0] == 128);
   CHECK(to_rgb8(frame, ImageMode::kDepth, DepthRange{-1e308, 1.5e308})[0] == 102);  // 0.4 * 255 = 102
 }
+
+TEST_CASE("Images: a big-endian PFM (positive scale) reads as the same floats", "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "big_endian");
+  // 1.5f is 0x3fc00000 and -2.0f 0xc0000000: written here most significant byte first.
+  write_text(dir / "be.pfm", std::string("Pf\n2 1\n1.0\n") + std::string("\x3f\xc0\x00\x00\xc0\x00\x00\x00", 8));
+  const FloatImage image = read_pfm((dir / "be.pfm").string());
+  CHECK(image.channels == 1);
+  CHECK(image.values == std::vector<float>{1.5f, -2.0f});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: a malformed PFM is refused naming the file and what was expected", "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "malformed");
+  const auto refusal = [&](const std::string& bytes) {
+    write_text(dir / "x.pfm", bytes);
+    try {
+      read_pfm((dir / "x.pfm").string());
+    } catch (const FileError& error) {
+      return std::string(error.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string file = (dir / "x.pfm").string();
+  CHECK(refusal("P6\n2 1\n255\n") ==
+        file +
+            ": starts with 'P6', not PF or Pf; expected a PFM file: PF or Pf, the width, the height and the "
+            "scale, then the floats");
+  CHECK_THAT(refusal("Pf\n2 x\n-1\n"), Catch::StartsWith(file + ": size '2 x' is not two whole numbers"));
+  CHECK_THAT(refusal("Pf\n2 1\n0\n"), Catch::StartsWith(file + ": scale '0' is not a non-zero number"));
+  CHECK_THAT(refusal("Pf\n2 1\n-1"), Catch::StartsWith(file + ": ends after its header, before the floats"));
+  CHECK(refusal("Pf\n2 1\n-1\nabc") == file + ": holds 3 bytes of floats, expected 8 (2 x 1 x 1 channel x 4 bytes)");
+  CHECK_THAT(refusal("PF\n99999999 99999999\n-1\n"), Catch::StartsWith(file + ": size '99999999 99999999'"));
+  CHECK_THAT(refusal(""), Catch::StartsWith(file + ": starts with '', not PF or Pf"));
+  fs::remove_all(dir);
+}

@@ -130,6 +130,55 @@ TEST_CASE("Output folder: files of the previous set that the new set lacks go, s
   fs::remove_all(scratch);
 }
 
+TEST_CASE("Output folder: a set scoped to a prefix replaces only its names, the previous set's others stay raycast's",
+          "[output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output", "scoped");
+  const fs::path out = scratch / "out";
+  write_set(out, "render", {"depth.pfm", "render.json"});
+  write_text(out / "mine.txt", "the user's");
+  const auto write_scoped = [&](const std::string& contents, const std::vector<std::string>& names) {
+    OutputFolder folder(out.string(), SetScope{"check"});
+    for (const std::string& name : names) folder.write(name, contents + ":" + name);
+    folder.commit();
+  };
+  write_scoped("first", {"check.json", "check-depth.png"});
+  REQUIRE(names_in(out) == with_bookkeeping({"depth.pfm", "render.json", "mine.txt", "check.json", "check-depth.png"}));
+  write_scoped("second", {"check.json"});  // the scoped set's own previous file goes, nothing else
+  REQUIRE(names_in(out) == with_bookkeeping({"depth.pfm", "render.json", "mine.txt", "check.json"}));
+  REQUIRE(read_text(out / "check.json") == "second:check.json");
+  REQUIRE(read_text(out / "depth.pfm") == "render:depth.pfm");
+  // The render's files are still raycast's: a whole set replaces them, and the check's file too.
+  write_set(out, "again", {"depth.pfm", "render.json"});
+  REQUIRE(names_in(out) == with_bookkeeping({"depth.pfm", "render.json", "mine.txt"}));
+  REQUIRE(read_text(out / "depth.pfm") == "again:depth.pfm");
+  REQUIRE(read_text(out / "mine.txt") == "the user's");
+  fs::remove_all(scratch);
+}
+
+TEST_CASE("Output folder: a scoped set may go into the current folder, and never touches the user's files there",
+          "[output]") {
+  const fs::path scratch = fresh_temp_dir("raycast_output", "scoped_here");
+  write_text(scratch / "depth.pfm", "the user's image");
+  write_text(scratch / "check.json", "the user's own notes");
+  const fs::path before = fs::current_path();
+  fs::current_path(scratch);
+  {
+    OutputFolder folder(".", SetScope{"check"});
+    folder.write("check-depth.png", "ours");
+    folder.commit();
+  }
+  {
+    OutputFolder folder(".", SetScope{"check"});
+    folder.write("check.json", "ours");
+    CHECK_THROWS_WITH(folder.commit(), Catch::Contains("is not a file raycast wrote there"));
+  }
+  fs::current_path(before);
+  REQUIRE(read_text(scratch / "depth.pfm") == "the user's image");
+  REQUIRE(read_text(scratch / "check.json") == "the user's own notes");
+  REQUIRE(read_text(scratch / "check-depth.png") == "ours");
+  fs::remove_all(scratch);
+}
+
 TEST_CASE("Output folder: a file the user made, replaced or changed at a set's name is never written over",
           "[output]") {
   const fs::path scratch = fresh_temp_dir("raycast_output", "foreign");

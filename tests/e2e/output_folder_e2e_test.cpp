@@ -39,8 +39,9 @@ constexpr int kKills = 10, kRounds = 10;
 constexpr int kKills = 30, kRounds = 50;
 #endif
 
-const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",  "normal.png", "cost.png",   "diffuse.pfm",
-                                            "depth.pfm",   "normal.pfm", "cost.pfm",   "render.json"};
+const std::set<std::string> kRenderFiles = {"diffuse.png", "depth.png",   "normal.png", "id.png",
+                                            "cost.png",    "diffuse.pfm", "depth.pfm",  "normal.pfm",
+                                            "id.pfm",      "cost.pfm",    "render.json"};
 
 // The names in folder, but for raycast's own hidden bookkeeping (its lock and set record).
 std::set<std::string> names_but_bookkeeping(const fs::path& folder) {
@@ -61,12 +62,12 @@ int width_of_consistent_set(const fs::path& out, const std::set<std::string>& ot
   REQUIRE(names_but_bookkeeping(out) == with(kRenderFiles, others));
   const nlohmann::json record = nlohmann::json::parse(read_text(out / "render.json"));
   const int width = record.at("width"), height = record.at("height");
-  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "cost.png"}) {
+  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "id.png", "cost.png"}) {
     const ByteImage png = read_png((out / name).string());
     INFO(name);
     REQUIRE((png.width == width && png.height == height));
   }
-  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm", "cost.pfm"}) {
+  for (const char* name : {"diffuse.pfm", "depth.pfm", "normal.pfm", "id.pfm", "cost.pfm"}) {
     const FloatImage pfm = read_pfm((out / name).string());
     INFO(name);
     REQUIRE((pfm.width == width && pfm.height == height));

@@ -77,8 +77,8 @@ TEST_CASE("Viewer: p after a finished render writes the images at once", "[viewe
   CHECK(v.schedule().stage() == Stage::kResting);      // ... and asks for none
   CHECK(v.message() == "p: writing\xe2\x80\xa6");
   tick_until_idle(v, session.now);  // the write runs on a thread of its own
-  for (const char* name :
-       {"diffuse.png", "depth.png", "normal.png", "diffuse.pfm", "depth.pfm", "normal.pfm", "render.json"})
+  for (const char* name : {"diffuse.png", "depth.png", "normal.png", "id.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
+                           "id.pfm", "render.json"})
     CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
   CHECK(v.message() == "wrote " + (dir / "out" / "0001").string() + "/");
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/shape_colour.h"
 #include "session_support.h"
 #include "viewer/key_table.h"
 #include "viewer/viewer.h"
@@ -27,8 +28,8 @@ const std::string kDash = " \xe2\x80\x94 ";  // the title's separator, an em das
 constexpr const char* kSphereScene = "screen 33 25\ncamera 0 0 10 0.5\nbrdf 0.2 0.4 0.6 0 0 0 1\nsphere 0 0 0 3\n";
 
 struct SphereViewer {
-  explicit SphereViewer(const std::string& name)
-      : folder{fresh_temp_dir("raycast_viewer_view", name)}, v(load(), settings()) {}
+  explicit SphereViewer(const std::string& name, bool auto_depth = false)
+      : auto_depth_range(auto_depth), folder{fresh_temp_dir("raycast_viewer_view", name)}, v(load(), settings()) {}
   Scene load() const {
     std::ofstream(folder.path / "sphere.scn") << kSphereScene;
     return load_file(folder.path / "sphere.scn");
@@ -37,8 +38,10 @@ struct SphereViewer {
     ViewerSettings settings = small_settings(folder.path / "out");
     settings.width = 33;
     settings.height = 25;
+    settings.depth_range.automatic = auto_depth_range;
     return settings;
   }
+  bool auto_depth_range;
   RemovedAtEnd folder;
   Viewer v;
   Clock::time_point now{};
@@ -153,6 +156,46 @@ TEST_CASE("Viewer view: the picture is a sphere seen head-on, in the mode shown"
   // Left of the centre the normal leans to -x, right of it to +x.
   CHECK(pixel(*normal.image, 12, 12)[0] < 128);
   CHECK(pixel(*normal.image, 20, 12)[0] > 128);
+}
+
+TEST_CASE("Viewer view: the depth mode's overlay names the range, auto's the frame's own",
+          "[viewer][viewer_view][depth]") {
+  const auto depth_lines = [](const std::vector<std::string>& overlay) {
+    std::vector<std::string> lines;
+    for (const std::string& line : overlay)
+      if (line.rfind("depth: ", 0) == 0) lines.push_back(line);
+    return lines;
+  };
+  SphereViewer fixed("depth_fixed");
+  tick_until_idle(fixed.v, fixed.now);
+  CHECK(depth_lines(fixed.v.view().overlay).empty());  // only in the depth mode
+  fixed.v.key('2');
+  CHECK(depth_lines(fixed.v.view().overlay) == std::vector<std::string>{"depth: t 5 to 9"});
+
+  SphereViewer automatic("depth_auto", /*auto_depth=*/true);
+  tick_until_idle(automatic.v, automatic.now);
+  automatic.v.key('2');
+  const ViewerView view = automatic.v.view();
+  // The nearest hit, t = 10 - 3 = 7 on the axis, is black; the farthest (the sphere's rim) white.
+  REQUIRE(view.image);
+  CHECK(pixel(*view.image, 16, 12) == std::vector<int>{0, 0, 0});
+  const std::vector<std::string> lines = depth_lines(view.overlay);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind("depth: t 7 to ", 0) == 0);
+  CHECK(lines[0].find("(auto)") != std::string::npos);
+}
+
+TEST_CASE("Viewer view: 5 shows the id image, the sphere in its colour and the misses black",
+          "[viewer][viewer_view][id]") {
+  SphereViewer session("id");
+  tick_until_idle(session.v, session.now);
+  session.v.key('5');
+  const ViewerView view = session.v.view();
+  REQUIRE(view.image);
+  const Rgb8 colour = shape_colour(0);  // the scene's one shape, scene index 0
+  CHECK(pixel(*view.image, 16, 12) == std::vector<int>{colour[0], colour[1], colour[2]});
+  CHECK(pixel(*view.image, 0, 0) == std::vector<int>{0, 0, 0});
+  CHECK(view.overlay[1].rfind("mode  id  [", 0) == 0);
 }
 
 TEST_CASE("Viewer view: v draws the KdBVH's root box, the scene's bounds, and the overlay names the level",
