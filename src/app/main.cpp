@@ -44,7 +44,7 @@ std::uint64_t peak_bytes_per_pixel(const raycast::Options& options) {
   if (options.time_passes) return raycast::kTimeBytesPerPixel;
   if (options.fly_frames) return raycast::kFlyBytesPerPixel;
   if (options.headless) return raycast::kHeadlessBytesPerPixel;
-  if (options.write_dir) return raycast::kWriteBytesPerPixel;
+  if (options.write_dir || options.check_dir) return raycast::kWriteBytesPerPixel;  // --check: no cost pass
   return raycast::kWindowBytesPerPixel;
 }
 

@@ -15,17 +15,18 @@ namespace raycast {
 // The peak memory of each way of making an image, per pixel: the largest resident set
 // (/usr/bin/time -v) at 4096 x 4096 minus that at 16 x 16 (the program and its libraries),
 // divided by the pixels, on Debian 12 with Mesa 22.3, and rounded up by about a tenth.
-// --write: 70.0 (also at 8192 x 8192): the frame (29), the cost pass's (41), the files' copies.
-constexpr std::uint64_t kWriteBytesPerPixel = 80;
-// --headless: 106 with OSMesa, 103 with EGL: --write's files, then the window's controller with
-// its render job's frames, the GL frames and the window images.
-constexpr std::uint64_t kHeadlessBytesPerPixel = 116;
-// The window (under Xvfb, llvmpipe): 69 showing a frame, 93 showing the cost image, 155 while
-// `p` writes the cost image's files (the render job's two frames, the copy p writes, the files'
-// bytes, the texture and the window's back buffer).
-constexpr std::uint64_t kWindowBytesPerPixel = 160;
-constexpr std::uint64_t kTimeBytesPerPixel = 32;  // --time: 28.9; one frame, passes one after another
-constexpr std::uint64_t kFlyBytesPerPixel = 64;   // --fly: 57.9; the render job's working and shown frames
+// --write: 85.8: the frame (37), the cost pass's (49), the files' copies.
+constexpr std::uint64_t kWriteBytesPerPixel = 95;
+// --headless: 119.2 with OSMesa: --write's files, then the window's controller with its render
+// job's frames, the GL frames and the window images.
+constexpr std::uint64_t kHeadlessBytesPerPixel = 132;
+// The window (under Xvfb, llvmpipe): 155 while `p` wrote the cost image's files when a frame held
+// 29 bytes a pixel (the render job's two frames, the copy p writes, the files' bytes, the texture
+// and the window's back buffer); the shape indices of the id image add 8 to each of the three
+// frames: 179, not measured again.
+constexpr std::uint64_t kWindowBytesPerPixel = 197;
+constexpr std::uint64_t kTimeBytesPerPixel = 41;  // --time: 36.8; one frame, passes one after another
+constexpr std::uint64_t kFlyBytesPerPixel = 82;   // --fly: 73.8; the render job's working and shown frames
 
 std::uint64_t image_bytes(ImageSize size, std::uint64_t bytes_per_pixel);
 

@@ -21,9 +21,9 @@ TEST_CASE("Image memory: a path's bytes a pixel, refused above what is available
 
 TEST_CASE("Image memory: each way of making an image counts at least the frame it renders into",
           "[image_size][memory]") {
-  // A frame holds 29 bytes a pixel (diffuse, depth, normal, hit); --write and the window keep two.
+  // A frame holds 37 bytes a pixel (diffuse, depth, normal, hit, shape, shape group); --write and the window keep two.
   for (const std::uint64_t bytes :
        {kTimeBytesPerPixel, kFlyBytesPerPixel, kWriteBytesPerPixel, kHeadlessBytesPerPixel, kWindowBytesPerPixel})
-    CHECK(bytes >= 29);
+    CHECK(bytes >= 37);
   CHECK(kHeadlessBytesPerPixel >= kWriteBytesPerPixel);  // --headless writes all that --write writes, and more
 }

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The size guard in a cgroup of 1 GB: raycast --size 6000x6000 --write (about 2.9 GB at 80
+# The size guard in a cgroup of 1 GB: raycast --size 6000x6000 --write (about 3.4 GB at 95
 # bytes a pixel, where the machine may have far more free) must be refused with exit 2 and a
 # message naming the cgroup, before anything is allocated, rather than killed by the kernel
 # (exit 137, no message). Runs the binary in such a cgroup through systemd-run --user --scope,
@@ -84,7 +84,7 @@ fi
 echo "ran in $ran: exit $status"
 sed 's/^/  stderr: /' "$TMP/stderr"
 [ "$status" = 2 ] || { echo "FAIL: exit $status, not 2"; exit 1; }
-grep -q '^raycast: a 6000x6000 image needs about 2.9 GB for its buffers (80 bytes a pixel), more than the .* available (cgroup ' \
+grep -q '^raycast: a 6000x6000 image needs about 3.4 GB for its buffers (95 bytes a pixel), more than the .* available (cgroup ' \
   "$TMP/stderr" || { echo "FAIL: the message does not give the estimate and name the cgroup"; exit 1; }
 [ ! -e "$TMP/out" ] || { echo "FAIL: the output folder was made"; exit 1; }
 echo "ok: refused with exit 2, naming the cgroup, nothing written"
