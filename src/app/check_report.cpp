@@ -55,7 +55,6 @@ std::vector<std::string> check_report_lines(const CheckResult& result, std::size
 std::string check_json(const CheckResult& result, const std::string& scene_path, const std::string& dir,
                        const CheckTolerance& tolerance) {
   const bool depth = result.depth_image.size() > 0, normal = result.normal_image.size() > 0;
-  const bool normal_png = normal && result.compared.back() == "normal.png";
   Json json;
   json["scene"] = file_name_text(scene_path);
   json["dir"] = file_name_text(dir);
@@ -73,7 +72,7 @@ std::string check_json(const CheckResult& result, const std::string& scene_path,
   json["normal_pixels"] = json_or_null(normal, result.normal);
   json["normal_off_max_degrees"] = json_or_null(normal, result.normal_off_max);
   json["normal_tolerance_degrees"] =
-      json_or_null(normal, normal_png ? tolerance.normal_png_degrees : tolerance.normal_degrees);
+      json_or_null(normal, result.normal_in_png ? tolerance.normal_png_degrees : tolerance.normal_degrees);
   json["shapes"] = Json::array();
   for (const ShapeDifferences& shape : result.shapes) {
     Json entry;

@@ -30,6 +30,7 @@ int grey_of(const ByteImage& image, std::size_t top_index) { return image.values
 TheirPixel their_pixel(const TheirImages& theirs, std::size_t bottom, std::size_t top, int our_grey,
                        const CheckTolerance& tolerance) {
   TheirPixel pixel;
+  if (theirs.depth_grey && !theirs.depth_t) pixel.grey = grey_of(*theirs.depth_grey, top);
   if (theirs.normal) {
     const float* n = &theirs.normal->values[bottom * 3];
     pixel.normal = Vec3(n[0], n[1], n[2]);
@@ -45,10 +46,8 @@ TheirPixel their_pixel(const TheirImages& theirs, std::size_t bottom, std::size_
     pixel.hit = !(*pixel.normal == Vec3::Zero());
   } else {
     // Black is a miss or a hit at the near end of the range: it agrees with either where ours is black too.
-    pixel.grey = grey_of(*theirs.depth_grey, top);
     pixel.hit = *pixel.grey > tolerance.depth_grey_levels || (our_grey >= 0 && our_grey <= tolerance.depth_grey_levels);
   }
-  if (theirs.depth_grey && !theirs.depth_t) pixel.grey = grey_of(*theirs.depth_grey, top);
   return pixel;
 }
 
@@ -181,6 +180,7 @@ CheckResult check_frame(const Scene& scene, const Frame& ours, const DepthRange&
   result.width = ours.width;
   result.height = ours.height;
   result.depth_in_grey = !theirs.depth_t && theirs.depth_grey;
+  result.normal_in_png = !theirs.normal && theirs.normal_rgb;
   if (theirs.depth_t) result.compared.push_back("depth.pfm");
   if (result.depth_in_grey) result.compared.push_back("depth.png");
   if (theirs.normal) result.compared.push_back("normal.pfm");

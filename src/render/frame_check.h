@@ -49,6 +49,7 @@ struct CheckResult {
   int width = 0, height = 0;             // pixels
   std::vector<std::string> compared;     // the student's files compared, e.g. depth.pfm, normal.png
   bool depth_in_grey = false;            // depth came from a PNG: its differences are grey levels
+  bool normal_in_png = false;            // the normals came from a PNG (its tolerance is wider)
   long long missed = 0;                  // pixels ours hit and yours did not
   long long extra = 0;                   // pixels yours hit and ours did not
   long long depth = 0;                   // pixels both hit, depths differing

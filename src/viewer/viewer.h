@@ -169,8 +169,9 @@ class Viewer {
     std::size_t internal_errors = 0;      // how many exceptions guarded() caught
     ByteImage image;                      // the shown mode's picture, as view() last made it
     std::uint64_t image_version = 0;
-    bool image_stale = true;  // make image again before the next view
-    bool redraw = true;       // take_redraw's answer
+    std::optional<DepthSpan> image_depth_span;  // the t of the hits in image's frame (the depth line's auto range)
+    bool image_stale = true;                    // make image again before the next view
+    bool redraw = true;                         // take_redraw's answer
     // v's boxes, kept while the view moves: made again when the structure or level changes.
     const Accelerator* boxes_of = nullptr;
     ShownBoxes boxes;

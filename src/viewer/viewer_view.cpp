@@ -23,6 +23,8 @@ ViewerView Viewer::view() {
       ByteImage image = jobs_.render.snapshot(state_.mode, settings_.depth_range, shown_cost_view());
       if (image.width > 0) {  // nothing to show before the first pass has started
         results_.image = std::move(image);
+        // Once per new picture, not per view: it reads every pixel.
+        if (state_.mode == ImageMode::kDepth) results_.image_depth_span = jobs_.render.shown_depth_span();
         ++results_.image_version;
         results_.image_stale = false;
       }
@@ -80,7 +82,7 @@ std::vector<std::string> Viewer::cost_lines() const {
 
 std::string Viewer::depth_line() const {
   if (state_.mode != ImageMode::kDepth) return "";
-  const std::optional<DepthSpan> span = jobs_.render.shown_depth_span();
+  const std::optional<DepthSpan>& span = results_.image_depth_span;
   return depth_range_text(depth_range_in_use(settings_.depth_range, span), settings_.depth_range.automatic,
                           span.has_value());
 }
