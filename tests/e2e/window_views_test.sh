@@ -53,8 +53,8 @@ convert "$TMP/ref/diffuse.png" -scale 200% "$TMP/ref_2x.png"
 wait_image "$TMP/ref_2x.png" "the picture is --write's diffuse.png at twice its size, nearest texels"
 key_and_wait_for p '^p: wrote' "p wrote nothing within 5 s: $(grep '^p:' "$TMP/stdout.txt")"
 folder=$(sed -n 's/^p: wrote .* into //p' "$TMP/stdout.txt" | tail -n1)
-grep -q '^p: wrote 7 files (400x300, ' "$TMP/stdout.txt" || fail "p did not write 400x300 images: $(grep '^p:' "$TMP/stdout.txt")"
-for image in diffuse depth normal; do
+grep -q '^p: wrote 9 files (400x300, ' "$TMP/stdout.txt" || fail "p did not write 400x300 images: $(grep '^p:' "$TMP/stdout.txt")"
+for image in diffuse depth normal id; do
   [ "$(exact_pixels "$folder/$image.png" "$TMP/ref/$image.png")" = 0 ] ||
     fail "p's $image.png in the 800x600 window differs from --write's"
 done
