@@ -69,6 +69,16 @@ std::string next_header_word(const std::string& bytes, std::size_t& at) {
   return bytes.substr(start, at - start);
 }
 
+// Each float's four bytes in the reverse order.
+void swap_bytes(std::vector<float>& values) {
+  for (float& value : values) {
+    std::uint32_t word;
+    std::memcpy(&word, &value, sizeof word);
+    word = (word >> 24) | ((word >> 8) & 0xff00u) | ((word << 8) & 0xff0000u) | (word << 24);
+    std::memcpy(&value, &word, sizeof word);
+  }
+}
+
 }  // namespace
 
 // The header is "PF" (three channels) or "Pf" (one), the width, the height and the scale, as
@@ -102,16 +112,9 @@ FloatImage read_pfm(const std::string& path) {
                     std::to_string(image.channels) + " channel" + (image.channels == 1 ? "" : "s") + " x 4 bytes)");
   image.values.resize(count);
   std::memcpy(image.values.data(), bytes.data() + offset, count * sizeof(float));
-  const bool big_endian_file = *scale > 0;
   const std::uint16_t probe = 1;
   const bool little_endian_machine = *reinterpret_cast<const std::uint8_t*>(&probe) == 1;
-  if (big_endian_file == little_endian_machine)
-    for (float& value : image.values) {
-      std::uint32_t word;
-      std::memcpy(&word, &value, sizeof word);
-      word = (word >> 24) | ((word >> 8) & 0xff00u) | ((word << 8) & 0xff0000u) | (word << 24);
-      std::memcpy(&value, &word, sizeof word);
-    }
+  if ((*scale > 0) == little_endian_machine) swap_bytes(image.values);  // a big-endian file here, or the reverse
   return image;
 }
 

@@ -110,6 +110,9 @@ struct PixelCheck {
 
   void run(std::size_t bottom, std::size_t top, const TheirPixel& theirs) const;
   void mark_hit_mismatch(std::size_t top, bool ours_hit) const;
+  // How far off a pixel both hit is, when beyond the tolerance: t or grey levels, degrees.
+  std::optional<double> depth_off(std::size_t bottom, std::size_t top, const TheirPixel& theirs) const;
+  std::optional<double> normal_off(std::size_t bottom, const TheirPixel& theirs) const;
 };
 
 void PixelCheck::mark_hit_mismatch(std::size_t top, bool ours_hit) const {
@@ -117,48 +120,49 @@ void PixelCheck::mark_hit_mismatch(std::size_t top, bool ours_hit) const {
     if (!image->empty()) paint(*image, top, 255, ours_hit ? 255 : 0, ours_hit ? 0 : 255);
 }
 
+std::optional<double> PixelCheck::depth_off(std::size_t bottom, std::size_t top, const TheirPixel& theirs) const {
+  if (theirs.t) {
+    const double off = std::abs(*theirs.t - ours.depth[bottom]);
+    if (off > tolerance.depth_relative * std::max(1.0, double(ours.depth[bottom]))) return off;
+  } else if (theirs.grey) {
+    const int off = std::abs(*theirs.grey - int(our_depth_rgb[top * 3]));
+    if (off > tolerance.depth_grey_levels) return double(off);
+  }
+  return std::nullopt;
+}
+
+std::optional<double> PixelCheck::normal_off(std::size_t bottom, const TheirPixel& theirs) const {
+  if (!theirs.normal) return std::nullopt;
+  const double angle = angle_degrees(*theirs.normal, ours.normal[bottom].cast<double>());
+  return angle > normal_allowed ? std::optional<double>(angle) : std::nullopt;
+}
+
 void PixelCheck::run(std::size_t bottom, std::size_t top, const TheirPixel& theirs) const {
   const bool ours_hit = ours.hit[bottom] != 0;
   if (ours_hit != theirs.hit) {
     mark_hit_mismatch(top, ours_hit);
-    if (ours_hit) {
-      ++result.missed;
-      ++differences_of(scene, std::size_t(ours.shape[bottom]), shapes).missed;
-    } else {
-      ++result.extra;
-    }
+    if (ours_hit) ++differences_of(scene, std::size_t(ours.shape[bottom]), shapes).missed;
+    ++(ours_hit ? result.missed : result.extra);
     return;
   }
   if (!ours_hit) return;
-  ShapeDifferences* shape = nullptr;
-  const auto entry = [&]() -> ShapeDifferences& {
-    if (!shape) shape = &differences_of(scene, std::size_t(ours.shape[bottom]), shapes);
-    return *shape;
-  };
-  std::optional<double> depth_off;
-  if (theirs.t) {
-    const double off = std::abs(*theirs.t - ours.depth[bottom]);
-    if (off > tolerance.depth_relative * std::max(1.0, double(ours.depth[bottom]))) depth_off = off;
-  } else if (theirs.grey) {
-    const int off = std::abs(*theirs.grey - int(our_depth_rgb[top * 3]));
-    if (off > tolerance.depth_grey_levels) depth_off = off;
-  }
-  if (depth_off) {
+  const std::optional<double> depth = depth_off(bottom, top, theirs);
+  const std::optional<double> normal = normal_off(bottom, theirs);
+  if (!depth && !normal) return;
+  ShapeDifferences& shape = differences_of(scene, std::size_t(ours.shape[bottom]), shapes);
+  if (depth) {
     ++result.depth;
-    ++entry().depth;
-    result.depth_off_max = std::max(result.depth_off_max, *depth_off);
-    entry().depth_off_max = std::max(entry().depth_off_max, *depth_off);
+    ++shape.depth;
+    result.depth_off_max = std::max(result.depth_off_max, *depth);
+    shape.depth_off_max = std::max(shape.depth_off_max, *depth);
     paint(result.depth_image, top, 255, 0, 0);
   }
-  if (theirs.normal) {
-    const double angle = angle_degrees(*theirs.normal, ours.normal[bottom].cast<double>());
-    if (angle > normal_allowed) {
-      ++result.normal;
-      ++entry().normal;
-      result.normal_off_max = std::max(result.normal_off_max, angle);
-      entry().normal_off_max = std::max(entry().normal_off_max, angle);
-      paint(result.normal_image, top, 255, 0, 0);
-    }
+  if (normal) {
+    ++result.normal;
+    ++shape.normal;
+    result.normal_off_max = std::max(result.normal_off_max, *normal);
+    shape.normal_off_max = std::max(shape.normal_off_max, *normal);
+    paint(result.normal_image, top, 255, 0, 0);
   }
 }
 

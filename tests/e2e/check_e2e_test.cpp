@@ -133,6 +133,11 @@ TEST_CASE("raycast --check: no images, a wrong size or a malformed PFM exit 2 na
   const RunResult magic = check(dir, "broken");
   CHECK(magic.status == 2);
   CHECK(magic.err.find("broken/depth.pfm: starts with 'P6', not PF or Pf") != std::string::npos);
+  fs::remove(dir / "broken" / "depth.pfm");
+  write_text(dir / "broken" / "normal.png", "not a PNG at all");
+  const RunResult png = check(dir, "broken");
+  CHECK(png.status == 2);
+  CHECK(png.err.find("broken/normal.png: cannot read PNG") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "broken" / "check.json"));  // bad input writes nothing
   fs::remove_all(dir);
 }
