@@ -92,6 +92,7 @@ add_executable(raycast_tests
   viewer/write_job_test.cpp
   # app
   app/batch_test.cpp
+  app/check_report_test.cpp
   app/options_test.cpp
   app/progress_bar_test.cpp
   app/render_once_test.cpp
