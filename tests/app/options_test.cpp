@@ -112,8 +112,8 @@ TEST_CASE("Options: --camera reads a scene file's camera values, and a bad one n
   CHECK(options.camera->orientation.coeffs() == Eigen::Vector4d(0.5, 0.5, 0.5, 0.5));  // as written
   CHECK_FALSE(parse({}).camera);
   CHECK(usage_error({"--camera", "1 2"}) ==
-        "--camera: expected at least 4 numbers, found 2 (expected \"X Y Z RY ORIENT...\", as a scene file's camera "
-        "line)");
+        "--camera: expected at least 4 numbers (eye x y z, ry), found 2: eye z, ry missing (expected \"X Y Z RY "
+        "ORIENT...\", as a scene file's camera line)");
   CHECK(usage_error({"--camera"}) == "--camera: expected \"X Y Z RY ORIENT...\" after it");
 }
 
@@ -238,6 +238,10 @@ TEST_CASE("Options: options that only go with another say which", "[options][err
   CHECK(usage_error({"--keys", "2b"}) == "--keys: only goes with --headless");
   CHECK(usage_error({"--overlay"}) == "--overlay: only goes with --headless");
   CHECK(usage_error({"--time", "2", "--json"}) == "(accepted)");
+  CHECK(usage_error({"--markdown"}) == "--markdown: only goes with --time P");
+  CHECK(usage_error({"--markdown", "--fly", "3"}) == "--markdown: only goes with --time P");
+  CHECK(usage_error({"--markdown", "--time", "2", "--json"}) == "--markdown: does not go with --json (choose one)");
+  CHECK(usage_error({"--time", "2", "--markdown"}) == "(accepted)");
   CHECK(usage_error({"--keys", "2b", "--overlay", "--headless"}) == "(accepted)");
 }
 
@@ -279,6 +283,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
       "--time P",
       "--fly N",
       "--json",
+      "--markdown",
       "--headless[=osmesa|egl]",
       "--keys SEQUENCE",
       "--overlay",
@@ -331,4 +336,40 @@ TEST_CASE("Options: --check takes a folder, and says so when it is empty", "[opt
   CHECK_FALSE(parse({}).check_dir);
   CHECK(usage_error({"--check", ""}) == "--check: expected a folder, found an empty name");
   CHECK(usage_error({"--check"}) == "--check: expected DIR after it");
+}
+
+TEST_CASE("Options: --accel takes a list with --time, each name once, in the order typed", "[options][accel]") {
+  const Options both = parse({"--time", "1", "--accel", "bvh,kdbvh"});
+  CHECK(both.accel_list == std::vector<AccelKind>{AccelKind::kBvh, AccelKind::kKdBvh});
+  CHECK(parse({"--time", "1"}).accel_list.empty());  // every structure, the course's table
+  const Options one = parse({"--accel", "bvh"});
+  CHECK(one.accel == AccelKind::kBvh);  // one name: the window's, --write's, ... structure
+  CHECK(one.accel_list == std::vector<AccelKind>{AccelKind::kBvh});
+  CHECK(parse({"--accel=linear,bvh", "--time", "3"}).accel_list ==
+        std::vector<AccelKind>{AccelKind::kLinear, AccelKind::kBvh});
+}
+
+TEST_CASE("Options: a list of structures anywhere but --time, a repeated or unknown name, an empty one: errors",
+          "[options][accel][errors]") {
+  const std::string only_time = " only goes with --time P; the window, --write, --headless and --fly take one";
+  CHECK(usage_error({"--accel", "bvh,kdbvh"}) == "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--accel", "bvh,kdbvh", "--write", "out"}) ==
+        "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--accel", "linear,bvh", "--fly", "3"}) ==
+        "--accel: a list of structures (linear,bvh)" + only_time);
+  CHECK(usage_error({"--accel", "bvh,kdbvh", "--headless"}) == "--accel: a list of structures (bvh,kdbvh)" + only_time);
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,kdbvh,bvh"}) == "--accel: bvh is named twice in 'bvh,kdbvh,bvh'");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,octree"}) ==
+        "--accel: expected one of linear, kdbvh, bvh, embree, found 'octree'");
+#else
+  CHECK(usage_error({"--time", "1", "--accel", "bvh,octree"}) ==
+        "--accel: expected one of linear, kdbvh, bvh, found 'octree'");
+#endif
+  for (const char* list : {"bvh,", ",bvh", "bvh,,kdbvh", ","})
+    CHECK(usage_error({"--time", "1", "--accel", list}) ==
+          "--accel: expected a structure's name before and after each comma, found '" + std::string(list) + "'");
+#ifdef RAYCAST_HAVE_EMBREE
+  CHECK(usage_error({"--time", "1", "--accel", ""}) == "--accel: expected one of linear, kdbvh, bvh, embree, found ''");
+#endif
 }
