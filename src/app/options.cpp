@@ -193,8 +193,9 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
 }
 
 std::string usage_text(const std::string& program, const std::string& default_scene) {
-  std::string text = "usage: " + program + " [SCENE] [options]\n" + "Casts one ray per pixel through SCENE (default " +
-                     default_scene + ") and shows or writes\nits diffuse, depth and normal images.\n\noptions:\n";
+  std::string text =
+      "usage: " + program + " [SCENE] [options]\n" + "Casts one ray per pixel through SCENE (default " + default_scene +
+      ") and shows or writes\nits diffuse, depth, normal and id images, or checks yours (--check).\n\noptions:\n";
   text += option_help_lines(option_table(), 26, /*wrap_long=*/false);
   return text;
 }
