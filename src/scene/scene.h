@@ -21,7 +21,7 @@ struct ShapeSource {
   std::size_t line = 0;         // in the scene file, from 1
   std::size_t first_shape = 0;  // scene index of the first shape it made
   std::size_t shape_count = 0;  // 1, or a mesh's triangles
-  std::string command;          // "sphere", "box", "cylinder" or "mesh", in lower case
+  std::string command;          // "sphere", "box", "cylinder" or "mesh"
 };
 
 struct Scene {
