@@ -3,6 +3,7 @@
 
 #include <cfloat>
 #include <filesystem>
+#include <random>
 
 #include <unistd.h>
 
@@ -146,5 +147,35 @@ TEST_CASE("Images: a malformed PFM is refused naming the file and what was expec
   CHECK(refusal("Pf\n2 1\n-1\nabc") == file + ": holds 3 bytes of floats, expected 8 (2 x 1 x 1 channel x 4 bytes)");
   CHECK_THAT(refusal("PF\n99999999 99999999\n-1\n"), Catch::StartsWith(file + ": size '99999999 99999999'"));
   CHECK_THAT(refusal(""), Catch::StartsWith(file + ": starts with '', not PF or Pf"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: a PFM cut short or with bytes changed anywhere is read whole or refused, never half",
+          "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "mutated");
+  const std::string valid = pfm_bytes(3, 2, 1, {1, 2, 3, 4, 5, 6});
+  std::mt19937 random(20261217);  // seeded: the same inputs every run
+  int read = 0, refused = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string bytes = valid;
+    if (trial % 2 == 0) {
+      bytes.resize(random() % (valid.size() + 1));
+    } else {
+      const char alphabet[] = "PFf0123456789 -.e\n\t+xX";
+      for (int change = 0; change < 1 + int(random() % 3); ++change)
+        bytes[random() % bytes.size()] = alphabet[random() % (sizeof alphabet - 1)];
+    }
+    write_text(dir / "m.pfm", bytes);
+    try {
+      const FloatImage image = read_pfm((dir / "m.pfm").string());
+      CHECK(image.values.size() == std::size_t(image.width) * image.height * image.channels);
+      ++read;
+    } catch (const FileError& error) {
+      CHECK_THAT(error.what(), Catch::StartsWith((dir / "m.pfm").string() + ": "));
+      ++refused;
+    }
+  }
+  CHECK(read > 0);
+  CHECK(refused > 0);
   fs::remove_all(dir);
 }
