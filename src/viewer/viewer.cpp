@@ -19,6 +19,8 @@
 #include "scene/scene_file.h"
 #include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
+#include "viewer/move_step.h"
+#include "viewer/overlay_layout.h"
 #include "viewer/overlay_text.h"
 
 namespace raycast {
@@ -34,6 +36,7 @@ Viewer::Viewer(Scene scene, const ViewerSettings& settings, ViewerHooks hooks)
   state_.accel = settings_.accel;
   state_.overlay = settings_.overlay;
   state_.camera = state_.home_camera = settings_.camera.value_or(scene_->camera);
+  state_.move_step = scene_move_step(*scene_);
   settings_.scale = std::max(1, settings_.scale);
   input_.render_width = settings_.width;
   input_.render_height = settings_.height;
@@ -152,7 +155,8 @@ void Viewer::act(ViewerAction action, unsigned char key) {
       if (headless) std::fprintf(stderr, "raycast: --keys: '%s' is not a key; ignored\n", key_name(key).c_str());
       return;
     case ViewerAction::kRedraw:
-      if (key_topic(key) == KeyTopic::kHelp && !headless)
+      // Once, when the list appears: the terminal has room for all of it, and its pages are the overlay's.
+      if (key_topic(key) == KeyTopic::kHelp && !headless && state_.help && state_.help_page == 0)
         for (const std::string& line : key_help_lines()) std::printf("  %s\n", line.c_str());
       mode_changed();
       results_.image_stale = true;
@@ -257,6 +261,9 @@ std::optional<ImageSize> Viewer::resize(int width, int height) {
       return;
     }
     if (width != input_.shrunk_to.width || height != input_.shrunk_to.height) input_.window_size_note.clear();
+    // The strip under the picture is the window's too: the picture is what is left above it.
+    const bool strip = state_.mode == ImageMode::kCost && state_.overlay;
+    height = std::max(1, height - (strip ? cost_strip_height(width) : 0));
     if (width == input_.window_width && height == input_.window_height) return;
     input_.window_width = width;
     input_.window_height = height;

@@ -15,6 +15,7 @@
 #include "scene/scene_file.h"
 #include "viewer/camera_turn.h"
 #include "viewer/key_table.h"
+#include "viewer/move_step.h"
 #include "viewer/overlay_text.h"
 #include "viewer/viewer.h"
 
@@ -61,7 +62,8 @@ void Viewer::start_pass() {
   const int step = schedule_.wanted_step();
   jobs_.last_pass =
       jobs_.render.start(*scene_, state_.camera, *built->second.structure, input_.render_width, input_.render_height,
-                         step, state_.mode == ImageMode::kCost, PassLabel{state_.accel, built->second.build_ms});
+                         step, state_.mode == ImageMode::kCost || schedule_.write() != WriteRequest::kNone,
+                         PassLabel{state_.accel, built->second.build_ms});
   schedule_.pass_started(step);
 }
 
@@ -141,12 +143,15 @@ void Viewer::pass_finished(const PassResult& pass) {
   }
   if (pass.preview_step != 1) return;
   results_.last_full = pass;
+  if (!pass.cost) results_.last_plain = pass;
   results_.frame_complete = true;
   results_.message.clear();
+  // A cost pass's time is said as one: it measures every ray, and is not what a render takes.
   if (!settings_.quiet || results_.print_next_time)
-    std::printf("%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", results_.print_next_time ? "b: " : "",
-                accel_name(pass.label.accel).c_str(), pass.width, pass.height, pass.stats.render_ms, pass.stats.threads,
-                pass.stats.threads == 1 ? "" : "s", rays_per_second(pass.stats) / 1e6);
+    std::printf("%s%s%s: %dx%d in %.1f ms on %d thread%s (%.3g Mrays/s)\n", results_.print_next_time ? "b: " : "",
+                pass.cost ? "cost pass, " : "", accel_name(pass.label.accel).c_str(), pass.width, pass.height,
+                pass.stats.render_ms, pass.stats.threads, pass.stats.threads == 1 ? "" : "s",
+                rays_per_second(pass.stats) / 1e6);
   results_.print_next_time = false;
   if (write) write_now();
 }
@@ -201,6 +206,12 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
   // stay until they have (a timing cannot stop half-way through a build).
   jobs_.render.request_cancel();
   jobs_.timing.request_cancel();
+  // A scene of another size starts again from its own step; the same size keeps + and -'s.
+  const double old_step = scene_move_step(*scene_), new_step = scene_move_step(*prepared.scene);
+  if (new_step != old_step) {
+    state_.move_step = new_step;
+    std::printf("r: the scene's size changed: w a s d e c move %g a step\n", new_step);
+  }
   jobs_.retired.push_back(
       Jobs::Retired{std::move(scene_), std::move(accelerators_), jobs_.last_pass, jobs_.timing.running()});
   accelerators_.clear();

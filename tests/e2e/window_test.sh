@@ -4,9 +4,9 @@
 # title names the accelerator after b, that a resize renders again at the new size, that a
 # drag turns the view, that a right drag orbits and the wheel moves the eye (checked through the
 # camera line l prints), that Backspace returns to the file's camera, that 4 shows the cost
-# image (the background coloured too), that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
+# image (the background coloured too) and that o there grows the window by the strip under the picture, that v draws the tree's boxes, . and , step through their levels, v hides them, that q exits with status 0, and that a reload runs in the background.
 # Also that a resize wider than GL can draw shrinks the window instead of crashing Mesa, and that
-# however the window goes away the process ends: closed by the window manager (exit 0),
+# however the window goes away the process ends (and q after a resize prints no X error): closed by the window manager (exit 0),
 # destroyed by another client (xdotool windowclose; exit 0), its X server killed (exit 1 with a
 # message).
 # Usage: window_test.sh RAYCAST_BINARY WM_DELETE_WINDOW_HELPER. Exits 77 (CTest's skip) when
@@ -56,7 +56,7 @@ keep() { [ -n "${KEEP_SHOTS:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOTS/$1.png"; re
 # quit_and_wait WHAT: presses q and waits up to 5 s for raycast to exit with status 0; sets
 # elapsed (ms from the key to the exit).
 quit_and_wait() {
-  xdotool key q
+  xdotool key q 2>"$TMP/xdotool.txt"
   local start status
   start=$(now_ms)
   for _ in $(seq 250); do
@@ -217,6 +217,34 @@ done
 keep cost
 pass "4: the cost image colours the background too (corner $corner)"
 
+# o with the cost image: the colour bar and its lines go into a strip under the picture, and
+# the window grows by it (80 pixels at the font's own size: the padding, the bar, a row of
+# labels and 4 rows of text, 12 each); o again hides the overlay and the window shrinks back. The picture keeps its size.
+read -r width height <<<"$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: \([0-9]*\)x\([0-9]*\)/\1 \2/p')"
+xdotool key o
+grown=""
+for _ in $(seq 100); do
+  grown=$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')
+  [ "$grown" = "${width}x$((height + 80))" ] && break
+  sleep 0.05
+done
+[ "$grown" = "${width}x$((height + 80))" ] || fail "o in the cost view made the window $grown, not ${width}x$((height + 80))"
+capture "$TMP/shot.png"
+keep cost_strip
+# The strip's bar reaches Turbo's dark red top end (its last step, 144 12 0), which the picture
+# of a few tests a ray lacks.
+red=$(convert "$TMP/shot.png" -crop "${width}x80+0+$height" +repage -fill white -opaque 'srgb(144,12,0)' \
+  -fill black +opaque white -format '%[fx:mean*w*h]' info:)
+[ "${red%.*}" -gt 0 ] || fail "the strip under the picture holds no colour bar"
+xdotool key o
+for _ in $(seq 100); do
+  [ "$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')" = "${width}x$height" ] && break
+  sleep 0.05
+done
+[ "$(xdotool getwindowgeometry "$WID" | sed -n 's/.*Geometry: //p')" = "${width}x$height" ] ||
+  fail "o again did not shrink the window back to ${width}x$height"
+pass "o in the cost view grows the window by the strip under the picture, o again shrinks it back"
+
 # v: the tree's boxes as pure yellow lines over the picture; v again hides them. b first: the
 # accelerator came round to the linear list above, which is no tree.
 yellow_pixels() { convert "$1" -fill black +opaque 'rgb(255,255,0)' -fill white -opaque 'rgb(255,255,0)' -format '%[fx:int(mean*w*h+0.5)]' info:; }
@@ -260,6 +288,7 @@ wait_image "$TMP/ref_wide/diffuse.png" "v again hides the boxes: the window show
 pass "v draws the tree's boxes ($lit yellow pixels) and v again hides them"
 
 quit_and_wait "q"
+no_x_error "on quitting after the resizes"
 pass "q: raycast exited with status 0 after $elapsed ms"
 echo "stdout of the window:"
 sed 's/^/  /' "$TMP/stdout.txt"
@@ -320,6 +349,21 @@ exit_status_within() {
   status=$?
   RAYCAST_PID=""
 }
+
+# ---- a resize, then q: no X error, from raycast or from xdotool ----
+start_window resize_quit
+xdotool windowmove --sync "$WID" 0 0 2>/dev/null || xdotool windowmove "$WID" 0 0
+xdotool windowfocus --sync "$WID" 2>/dev/null || xdotool windowfocus "$WID"
+xdotool windowsize "$WID" 240 120
+# The first frame's time, then the resized frame's (at the window's scale for this screen).
+for _ in $(seq 100); do
+  [ "$(grep -c '^kdbvh: ' "$TMP/stdout.txt")" -ge 2 ] && break
+  sleep 0.05
+done
+[ "$(grep -c '^kdbvh: ' "$TMP/stdout.txt")" -ge 2 ] || fail "the resize to 240x120 rendered nothing: $(cat "$TMP/stdout.txt")"
+quit_and_wait "q after a resize"
+no_x_error "after a resize and q"
+pass "q after a resize exits with status 0 and no X error"
 
 start_window wm_close
 "$WM_DELETE" "$WID" || fail "the WM_DELETE_WINDOW helper failed"

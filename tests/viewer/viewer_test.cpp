@@ -20,10 +20,13 @@
 
 #include <sys/resource.h>
 
+#include <nlohmann/json.hpp>
+
 #include "core/image_memory.h"
 #include "core/output_folder.h"
 #include "render/colour_map.h"
 #include "render/orbit.h"
+#include "run_raycast.h"
 #include "scene/camera_line.h"
 #include "session_support.h"
 #include "test_scenes.h"
@@ -65,12 +68,14 @@ int lines_equal_to(const std::string& text, const std::string& wanted) {
 
 // ---- p: the images ----
 
-TEST_CASE("Viewer: p after a finished render writes the images at once", "[viewer][session]") {
+TEST_CASE("Viewer: p after a finished cost pass writes the images at once", "[viewer][session]") {
   SmallViewer session("write_now");
   Viewer& v = session.v;
   const fs::path& dir = session.folder.path;
+  v.key('4');
   tick_until_idle(v, session.now);
   REQUIRE(v.frame_complete());
+  REQUIRE(v.last_full_pass()->cost);
 
   v.key('p');
   CHECK(v.schedule().write() == WriteRequest::kNone);  // it waits for no frame...
@@ -78,9 +83,58 @@ TEST_CASE("Viewer: p after a finished render writes the images at once", "[viewe
   CHECK(v.message() == "p: writing\xe2\x80\xa6");
   tick_until_idle(v, session.now);  // the write runs on a thread of its own
   for (const char* name : {"diffuse.png", "depth.png", "normal.png", "id.png", "diffuse.pfm", "depth.pfm", "normal.pfm",
-                           "id.pfm", "render.json"})
+                           "id.pfm", "cost.png", "cost.pfm", "render.json"})
     CHECK(fs::is_regular_file(dir / "out" / "0001" / name));
   CHECK(v.message() == "wrote " + (dir / "out" / "0001").string() + "/");
+}
+
+TEST_CASE("Viewer: p after a plain render measures every ray first, then writes the cost files too",
+          "[viewer][session]") {
+  SmallViewer session("write_after_cost_pass");
+  Viewer& v = session.v;
+  const fs::path& dir = session.folder.path;
+  tick_until_idle(v, session.now);
+  REQUIRE(v.frame_complete());
+  REQUIRE_FALSE(v.last_full_pass()->cost);
+  const RenderStats plain = v.last_full_pass()->stats;
+  const std::string said = printed_by(dir, [&] { v.key('p'); });
+  CHECK_THAT(said, Catch::Contains("p: measuring every ray first"));
+  CHECK(v.schedule().write() == WriteRequest::kWaiting);
+  tick_until_idle(v, session.now);
+  REQUIRE(v.last_full_pass()->cost);
+  CHECK(fs::is_regular_file(dir / "out" / "0001" / "cost.png"));
+  const nlohmann::json json = nlohmann::json::parse(file_text(dir / "out" / "0001" / "render.json"));
+  // As --write: the plain render's time, and the cost pass's apart.
+  CHECK(json.at("render_ms").get<double>() == Approx(plain.render_ms));
+  CHECK(json.at("cost_pass_ms").get<double>() == Approx(v.last_full_pass()->stats.render_ms));
+  CHECK(json.at("shape_tests_per_ray").get<double>() == Approx(v.last_full_pass()->cost->shape_tests_mean));
+}
+
+TEST_CASE("Viewer: p writes the files --write writes, by name, in every image mode", "[viewer][session]") {
+  SmallViewer session("write_every_mode");
+  Viewer& v = session.v;
+  const fs::path& dir = session.folder.path;
+  const RunResult run =
+      run_raycast("'" + (dir / "small.scn").string() + "' --quiet --write '" + (dir / "written").string() + "'", dir);
+  REQUIRE(run.status == 0);
+  std::set<std::string> written;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir / "written"))
+    written.insert(entry.path().filename().string());
+  REQUIRE(written.count("cost.png") == 1);
+  int set = 0;
+  for (ImageMode mode : kViewModes) {
+    INFO(image_mode_name(mode));
+    v.key(mode_key(mode));
+    tick_until_idle(v, session.now);
+    v.key('p');
+    tick_until_idle(v, session.now);
+    char folder[8];
+    std::snprintf(folder, sizeof folder, "%04d", ++set);
+    std::set<std::string> by_p;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir / "out" / folder))
+      by_p.insert(entry.path().filename().string());
+    CHECK(by_p == written);
+  }
 }
 
 TEST_CASE("Viewer: each p writes a new numbered folder and never over an earlier one's files", "[viewer][session]") {
@@ -91,14 +145,16 @@ TEST_CASE("Viewer: each p writes a new numbered folder and never over an earlier
   v.key('p');
   tick_until_idle(v, session.now);
   const std::string first = file_text(dir / "out" / "0001" / "render.json");
-  v.key('w');  // forward by the step, 0.1: the second set differs
+  v.key('w');  // forward by the step: the second set differs
   tick_until_idle(v, session.now);
   v.key('p');
   tick_until_idle(v, session.now);
   CHECK(file_text(dir / "out" / "0001" / "render.json") == first);  // untouched
   const std::string second = file_text(dir / "out" / "0002" / "render.json");
   CHECK(second != first);
-  CHECK_THAT(second, Catch::Contains("\"camera\":\"camera 0 0 9.9 0.5 q 1 0 0 0\""));
+  Camera forward = v.state().home_camera;  // w moved the eye a step along -z
+  forward.eye.z() -= v.state().move_step;
+  CHECK_THAT(second, Catch::Contains("\"camera\":\"" + camera_line(forward) + "\""));
   CHECK_THAT(first, Catch::Contains("\"camera\":\"camera 0 0 10 0.5 q 1 0 0 0\""));
 
   // Numbers go on after the highest there, even past a gap or from an earlier run; other
@@ -155,7 +211,7 @@ TEST_CASE("Viewer: two windows pressing p at once, beside a --write into out, ne
       folders.insert(folder.string());
       INFO(folder);
       CHECK_THAT(file_text(folder / "render.json"),
-                 Catch::Contains(window == 0 ? "camera 0 0 10 0.5" : "camera 0 0 10.1 0.5"));
+                 Catch::Contains(camera_line(window == 0 ? first.v.state().camera : second.state().camera)));
       CHECK(fs::is_regular_file(folder / "depth.pfm"));
     }
   }
@@ -214,6 +270,7 @@ TEST_CASE("Viewer: a finished write or timing is not idle until a tick has taken
   });
   Viewer& v = session.v;
   const fs::path out = session.folder.path / "out";
+  v.key('4');  // a cost pass: p has nothing to measure first
   tick_until_idle(v, session.now);
   v.key('p');
   // Without ticks, the write ends on its thread (stop would no longer wait for anything).
@@ -244,6 +301,7 @@ TEST_CASE("Viewer: quitting waits for the files of a p pressed just before", "[v
   SmallViewer session("write_then_quit");
   Viewer& v = session.v;
   const fs::path& dir = session.folder.path;
+  v.key('4');  // a cost pass: p writes at once (after a plain one, q would cancel the cost pass p waits for)
   tick_until_idle(v, session.now);
   v.key('p');
   v.key('q');
@@ -447,13 +505,17 @@ TEST_CASE("Viewer: l prints the view as a camera line and the render's screen li
   SmallViewer session("view_text");
   Viewer& v = session.v;
   tick_until_idle(v, session.now);
-  v.key('d');  // right by 0.1, twice, and down by 0.1
+  v.key('d');  // right by a step, twice, and down by one
   v.key('d');
   v.key('c');
   CHECK_FALSE(v.resize(80, 60));
   tick_until_idle(v, session.now);  // the new size settles and is rendered
   const std::string text = printed_by(session.folder.path, [&] { v.key('l'); });
-  CHECK_THAT(text, Catch::Contains("\ncamera 0.2 -0.1 10 0.5 q 1 0 0 0\nscreen 80 60\n"));
+  // The file's camera looks along -z with y up: right is +x, down is -y, each sum exact.
+  const double step = v.state().move_step;
+  Camera moved = v.state().home_camera;
+  moved.eye = Vec3(step + step, -step, 10);
+  CHECK_THAT(text, Catch::Contains("\n" + camera_line(moved) + "\nscreen 80 60\n"));
 }
 
 TEST_CASE("Viewer: a right drag orbits around the point under the cursor, which stays under it",
@@ -587,7 +649,7 @@ TEST_CASE("Viewer: a moving camera renders full frames when they take at most 16
     tick_until_idle(v, session.now);                  // the preview, refined once the camera rests
     REQUIRE(v.last_full_pass());
     CHECK(v.last_full_pass()->preview_step == 1);
-    CHECK(v.last_full_pass()->camera.eye.z() == Approx(9.9));
+    CHECK(v.last_full_pass()->camera.eye.z() == Approx(10 - v.state().move_step));
   }
   SECTION("the small scene: whatever its frame took decides") {
     SmallViewer session("motion_small");
@@ -870,7 +932,7 @@ TEST_CASE("Viewer: 4 renders a cost pass, and the overlay gives its scale and me
   CHECK(v.last_full_pass()->cost->box_tests_mean == 0);
   const std::vector<std::string> lines = v.cost_lines();
   REQUIRE(lines.size() == 2);
-  CHECK_THAT(lines[0], Catch::Contains("tests per ray (box + shape), one log scale for all"));
+  CHECK_THAT(lines[0], Catch::Contains("tests per ray, box + shape: log 1 to 100k, fixed"));
   CHECK_THAT(lines[1], Catch::Contains("mean 3.0 (0.0 box + 3.0 shape), max 3"));
 
   // The image: every pixel coloured, the background too, by 3 tests on the shared scale.
@@ -884,8 +946,8 @@ TEST_CASE("Viewer: 4 renders a cost pass, and the overlay gives its scale and me
   v.key('4');  // again: time per ray, from the same pass
   CHECK(v.state().cost_view == CostView::kTime);
   CHECK(v.schedule().stage() == Stage::kResting);  // already a cost pass: nothing to render
-  CHECK_THAT(v.cost_lines()[0], Catch::Contains("ns per ray (cycle counter), one log scale for all"));
-  CHECK_THAT(v.cost_lines()[1], Catch::StartsWith("ns per ray: mean "));
+  CHECK_THAT(v.cost_lines()[0], Catch::Contains("time per ray (cycles): log 10 ns to 1 ms, fixed"));
+  CHECK_THAT(v.cost_lines()[1], Catch::StartsWith("time per ray: mean "));
 }
 
 TEST_CASE("Viewer: after b the overlay shows no time until the new accelerator's frame ends", "[viewer][session]") {
