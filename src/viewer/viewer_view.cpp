@@ -52,13 +52,14 @@ void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line) {
   content.lines =
       overlay_lines(scene_name_, state_, plain ? plain->stats.render_ms : 0, plain ? rays_per_second(plain->stats) : 0,
                     status(), cost_pass ? cost_pass->stats.render_ms : 0);
+  // Under the mode line, which it belongs to.
+  if (const std::string line = depth_line(); !line.empty()) content.lines.insert(content.lines.begin() + 2, line);
   if (results_.warnings_to_show > 0)
     content.lines.insert(content.lines.begin() + 1,
                          warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
   for (const std::string* note : {&input_.render_size_note, &input_.window_size_note})
     if (!note->empty()) content.lines.insert(content.lines.begin() + 1, *note);
   if (const std::string line = watch_line(); !line.empty()) content.lines.push_back(line);
-  if (const std::string line = depth_line(); !line.empty()) content.lines.push_back(line);
   if (!boxes_line.empty()) content.lines.push_back(boxes_line);
   if (state_.mode == ImageMode::kCost) {
     content.strip_lines = cost_lines();
