@@ -61,8 +61,11 @@ add_executable(raycast_tests
   # render
   render/colour_map_test.cpp
   render/cost_image_test.cpp
+  render/depth_span_test.cpp
+  render/frame_check_test.cpp
   render/frame_files_test.cpp
   render/frame_test.cpp
+  render/id_image_test.cpp
   render/json_output_test.cpp
   render/orbit_test.cpp
   render/renderer_test.cpp
@@ -96,6 +99,7 @@ add_executable(raycast_tests
   viewer/write_job_test.cpp
   # app
   app/batch_test.cpp
+  app/check_report_test.cpp
   app/options_test.cpp
   app/progress_bar_test.cpp
   app/render_once_test.cpp
@@ -112,6 +116,7 @@ add_executable(raycast_tests
   bench/sweep_test.cpp
   bench/thread_scaling_test.cpp
   # e2e: the real binaries
+  e2e/check_e2e_test.cpp
   e2e/documented_json_keys_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/output_folder_e2e_test.cpp

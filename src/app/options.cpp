@@ -79,13 +79,17 @@ const std::vector<OptionSpec>& option_table() {
        }},
       {"--threads", "N", "render threads (default: all cores; --time: 1)", 1,
        [](Options& o, const Words& a) { o.threads = parse_int("--threads", a[0], 1, 1024); }},
-      {"--depth-range", "NEAR FAR", "t shown black and white in the depth image (default 5 9)", 2,
+      {"--depth-range", "NEAR FAR|auto",
+       "t shown black and white in the depth image (default 5 9; auto: each frame's nearest and farthest hit)", 2,
        [](Options& o, const Words& a) {
+         o.depth_range.automatic = a[0] == "auto";
+         if (o.depth_range.automatic) return;
          o.depth_range.near_t = parse_double("--depth-range", a[0]);
          o.depth_range.far_t = parse_double("--depth-range", a[1]);
          if (!(o.depth_range.far_t > o.depth_range.near_t))
            fail("--depth-range: expected NEAR < FAR, found " + a[0] + " " + a[1]);
-       }},
+       },
+       "auto"},
       {"--camera", "\"X Y Z RY ORIENT...\"",
        "the view instead of the scene file's camera line, in its syntax (the window's l prints one)", 1,
        [](Options& o, const Words& a) {
@@ -105,6 +109,12 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const Words& a) {
          if (a[0].empty()) fail("--write: expected a folder, found an empty name");
          o.write_dir = a[0];
+       }},
+      {"--check", "DIR",
+       "compare your depth and normal images in DIR with this program's, report where they differ (exit 1)", 1,
+       [](Options& o, const Words& a) {
+         if (a[0].empty()) fail("--check: expected a folder, found an empty name");
+         o.check_dir = a[0];
        }},
       {"--time", "P",
        "time P passes with each structure of --accel (default all, the linear list first), print the table", 1,
@@ -183,8 +193,9 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
 }
 
 std::string usage_text(const std::string& program, const std::string& default_scene) {
-  std::string text = "usage: " + program + " [SCENE] [options]\n" + "Casts one ray per pixel through SCENE (default " +
-                     default_scene + ") and shows or writes\nits diffuse, depth and normal images.\n\noptions:\n";
+  std::string text =
+      "usage: " + program + " [SCENE] [options]\n" + "Casts one ray per pixel through SCENE (default " + default_scene +
+      ") and shows or writes\nits diffuse, depth, normal and id images, or checks yours (--check).\n\noptions:\n";
   text += option_help_lines(option_table(), 26, /*wrap_long=*/false);
   return text;
 }

@@ -170,7 +170,22 @@ std::size_t SceneReader::current_material(const LineReader& reader) {
   return *material_;
 }
 
+namespace {
+
+// The command a shape comes from, by its type: the line's own word may be a misspelling read as it.
+const char* command_of(const Shape* shape) {
+  if (exactly<Sphere>(shape)) return "sphere";
+  if (exactly<Box>(shape)) return "box";
+  if (exactly<Cylinder>(shape)) return "cylinder";
+  return "mesh";
+}
+
+}  // namespace
+
 void SceneReader::add_shape(std::unique_ptr<Shape> shape, const LineReader& reader) {
+  if (scene_.sources.empty() || scene_.sources.back().line != reader.line())
+    scene_.sources.push_back({reader.line(), scene_.shapes.size(), 0, command_of(shape.get())});
+  ++scene_.sources.back().shape_count;
   scene_.material_of_shape.push_back(current_material(reader));
   scene_.shapes.push_back(std::move(shape));
 }

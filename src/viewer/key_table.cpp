@@ -45,6 +45,11 @@ ViewerAction cost_mode(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
+ViewerAction id_mode(ViewerState& state, unsigned char, bool) {
+  state.mode = ImageMode::kId;
+  return ViewerAction::kRedraw;
+}
+
 ViewerAction toggle_cost_scale(ViewerState& state, unsigned char, bool) {
   state.cost_scale = state.cost_scale == CostScaleKind::kFixed ? CostScaleKind::kFrame : CostScaleKind::kFixed;
   return ViewerAction::kRedraw;
@@ -129,7 +134,8 @@ const std::vector<KeyRule>& key_rules() {
        {KeyTopic::kMode, "4",
         "the cost image: tests per ray (box + shape); 4 again: time per ray (ns), Embree's only one"},
        cost_mode},
-      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the four)"}, next_mode},
+      {"5", {KeyTopic::kMode, "5", "the id image: one colour per shape (per mesh for its triangles)"}, id_mode},
+      {"m\t", {KeyTopic::kMode, "m Tab", "next image mode (of the five)"}, next_mode},
       {"f",
        {KeyTopic::kCostScale, "f",
         "the cost image's scale: fixed, the same for every accelerator, or this frame's own, smallest to largest"},

@@ -124,6 +124,7 @@ class Viewer {
   std::string status() const;                           // the overlay's status line
   std::string title() const;
   std::vector<std::string> cost_lines() const;  // the overlay's lines about the cost image
+  std::string depth_line() const;               // the depth mode's range in use, else ""
   std::string watch_line() const;               // the overlay's line about watching the scene's files
   // The point the ray through window pixel (x, y) hits first; none on the background or before
   // the accelerator in use is built.
@@ -175,8 +176,9 @@ class Viewer {
     std::size_t internal_errors = 0;       // how many exceptions guarded() caught
     ByteImage image;                       // the shown mode's picture, as view() last made it
     std::uint64_t image_version = 0;
-    bool image_stale = true;  // make image again before the next view
-    bool redraw = true;       // take_redraw's answer
+    std::optional<DepthSpan> image_depth_span;  // the t of the hits in image's frame (the depth line's auto range)
+    bool image_stale = true;                    // make image again before the next view
+    bool redraw = true;                         // take_redraw's answer
     // v's boxes, kept while the view moves: made again when the structure or level changes.
     const Accelerator* boxes_of = nullptr;
     ShownBoxes boxes;

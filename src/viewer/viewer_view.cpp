@@ -25,6 +25,8 @@ ViewerView Viewer::view() {
           jobs_.render.snapshot(state_.mode, settings_.depth_range, shown_cost_view(), shown_cost_colours());
       if (image.width > 0) {  // nothing to show before the first pass has started
         results_.image = std::move(image);
+        // Once per new picture, not per view: it reads every pixel.
+        if (state_.mode == ImageMode::kDepth) results_.image_depth_span = jobs_.render.shown_depth_span();
         ++results_.image_version;
         results_.image_stale = false;
       }
@@ -50,6 +52,8 @@ void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line) {
   content.lines =
       overlay_lines(scene_name_, state_, plain ? plain->stats.render_ms : 0, plain ? rays_per_second(plain->stats) : 0,
                     status(), cost_pass ? cost_pass->stats.render_ms : 0);
+  // Under the mode line, which it belongs to.
+  if (const std::string line = depth_line(); !line.empty()) content.lines.insert(content.lines.begin() + 2, line);
   if (results_.warnings_to_show > 0)
     content.lines.insert(content.lines.begin() + 1,
                          warning_count_text(results_.warnings_to_show) + " (see terminal); any key hides this");
@@ -116,6 +120,13 @@ std::vector<std::string> Viewer::cost_lines() const {
   const PassResult* pass = current_cost_pass();
   return cost_overlay_lines(accel_name(state_.accel), accel_counts(), shown_cost_view(), state_.cost_scale,
                             shown_cost_colours(), pass ? pass->cost : std::nullopt);
+}
+
+std::string Viewer::depth_line() const {
+  if (state_.mode != ImageMode::kDepth) return "";
+  const std::optional<DepthSpan>& span = results_.image_depth_span;
+  return depth_range_text(depth_range_in_use(settings_.depth_range, span), settings_.depth_range.automatic,
+                          span.has_value());
 }
 
 const LineSet* Viewer::boxes_to_draw(std::string& line) {

@@ -193,7 +193,7 @@ TEST_CASE("Options: an option at the end without its arguments says what it expe
   CHECK(usage_error({"--accel"}) == "--accel: expected linear|kdbvh|bvh after it");
 #endif
   CHECK(usage_error({"--threads"}) == "--threads: expected N after it");
-  CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR after it");
+  CHECK(usage_error({"--depth-range", "5"}) == "--depth-range: expected NEAR FAR|auto after it");
   CHECK(usage_error({"--write"}) == "--write: expected DIR after it");
   CHECK(usage_error({"--quiet", "--time"}) == "--time: expected P after it");
   CHECK(usage_error({"--keys"}) == "--keys: expected SEQUENCE after it");
@@ -274,11 +274,12 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
 #endif
       "--size WxH",
       "--threads N",
-      "--depth-range NEAR FAR",
+      "--depth-range NEAR FAR|auto",
       "--camera \"X Y Z RY ORIENT...\"",
       "--scale N",
       "--no-watch",
       "--write DIR",
+      "--check DIR",
       "--time P",
       "--fly N",
       "--json",
@@ -312,6 +313,29 @@ TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns 
   CHECK_FALSE(parse({"--no-watch"}).watch);
   CHECK(usage_error({"--scale", "0"}) == "--scale: expected a whole number from 1 to 16, found '0'");
   CHECK(usage_error({"--scale", "2.5"}) == "--scale: expected a whole number from 1 to 16, found '2.5'");
+}
+
+TEST_CASE("Options: --depth-range auto takes one word, and NEAR FAR still two", "[options][depth]") {
+  const Options automatic = parse({"--depth-range", "auto", "my.scn"});
+  CHECK(automatic.depth_range.automatic);
+  CHECK(automatic.scene_path == "my.scn");  // not taken as a second word of the range
+  CHECK(parse({"--depth-range=auto"}).depth_range.automatic);
+  CHECK_FALSE(parse({}).depth_range.automatic);  // the course's 5 9 stays the default
+  const Options fixed = parse({"--depth-range", "auto", "--depth-range", "2", "3"});
+  CHECK_FALSE(fixed.depth_range.automatic);  // the last one given counts
+  CHECK(fixed.depth_range.near_t == 2.0);
+  CHECK(fixed.depth_range.far_t == 3.0);
+  // "auto" as another option's value, or after "--", is left alone.
+  CHECK(parse({"--keys", "--depth-range", "--headless", "auto"}).scene_path == "auto");
+  CHECK(parse({"--", "--depth-range=auto"}).scene_path == "--depth-range=auto");
+  CHECK(usage_error({"--depth-range", "far", "9"}) == "--depth-range: expected a number, found 'far'");
+}
+
+TEST_CASE("Options: --check takes a folder, and says so when it is empty", "[options][check]") {
+  CHECK(parse({"--check", "mine"}).check_dir == std::string("mine"));
+  CHECK_FALSE(parse({}).check_dir);
+  CHECK(usage_error({"--check", ""}) == "--check: expected a folder, found an empty name");
+  CHECK(usage_error({"--check"}) == "--check: expected DIR after it");
 }
 
 TEST_CASE("Options: --accel takes a list with --time, each name once, in the order typed", "[options][accel]") {

@@ -3,6 +3,7 @@
 
 #include <cfloat>
 #include <filesystem>
+#include <random>
 
 #include <unistd.h>
 
@@ -112,4 +113,69 @@ TEST_CASE("Images: the depth mapping stays finite for ranges wider than the larg
   frame.depth[0] = 7.0f;
   CHECK(to_rgb8(frame, ImageMode::kDepth, symmetric)[0] == 128);
   CHECK(to_rgb8(frame, ImageMode::kDepth, DepthRange{-1e308, 1.5e308})[0] == 102);  // 0.4 * 255 = 102
+}
+
+TEST_CASE("Images: a big-endian PFM (positive scale) reads as the same floats", "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "big_endian");
+  // 1.5f is 0x3fc00000 and -2.0f 0xc0000000: written here most significant byte first.
+  write_text(dir / "be.pfm", std::string("Pf\n2 1\n1.0\n") + std::string("\x3f\xc0\x00\x00\xc0\x00\x00\x00", 8));
+  const FloatImage image = read_pfm((dir / "be.pfm").string());
+  CHECK(image.channels == 1);
+  CHECK(image.values == std::vector<float>{1.5f, -2.0f});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: a malformed PFM is refused naming the file and what was expected", "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "malformed");
+  const auto refusal = [&](const std::string& bytes) {
+    write_text(dir / "x.pfm", bytes);
+    try {
+      read_pfm((dir / "x.pfm").string());
+    } catch (const FileError& error) {
+      return std::string(error.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string file = (dir / "x.pfm").string();
+  CHECK(refusal("P6\n2 1\n255\n") ==
+        file +
+            ": starts with 'P6', not PF or Pf; expected a PFM file: PF or Pf, the width, the height and the "
+            "scale, then the floats");
+  CHECK_THAT(refusal("Pf\n2 x\n-1\n"), Catch::StartsWith(file + ": size '2 x' is not two whole numbers"));
+  CHECK_THAT(refusal("Pf\n2 1\n0\n"), Catch::StartsWith(file + ": scale '0' is not a non-zero number"));
+  CHECK_THAT(refusal("Pf\n2 1\n-1"), Catch::StartsWith(file + ": ends after its header, before the floats"));
+  CHECK(refusal("Pf\n2 1\n-1\nabc") == file + ": holds 3 bytes of floats, expected 8 (2 x 1 x 1 channel x 4 bytes)");
+  CHECK_THAT(refusal("PF\n99999999 99999999\n-1\n"), Catch::StartsWith(file + ": size '99999999 99999999'"));
+  CHECK_THAT(refusal(""), Catch::StartsWith(file + ": starts with '', not PF or Pf"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("Images: a PFM cut short or with bytes changed anywhere is read whole or refused, never half",
+          "[image][pfm]") {
+  const fs::path dir = fresh_temp_dir("raycast_image_io", "mutated");
+  const std::string valid = pfm_bytes(3, 2, 1, {1, 2, 3, 4, 5, 6});
+  std::mt19937 random(20261217);  // seeded: the same inputs every run
+  int read = 0, refused = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string bytes = valid;
+    if (trial % 2 == 0) {
+      bytes.resize(random() % (valid.size() + 1));
+    } else {
+      const char alphabet[] = "PFf0123456789 -.e\n\t+xX";
+      for (int change = 0; change < 1 + int(random() % 3); ++change)
+        bytes[random() % bytes.size()] = alphabet[random() % (sizeof alphabet - 1)];
+    }
+    write_text(dir / "m.pfm", bytes);
+    try {
+      const FloatImage image = read_pfm((dir / "m.pfm").string());
+      CHECK(image.values.size() == std::size_t(image.width) * image.height * image.channels);
+      ++read;
+    } catch (const FileError& error) {
+      CHECK_THAT(error.what(), Catch::StartsWith((dir / "m.pfm").string() + ": "));
+      ++refused;
+    }
+  }
+  CHECK(read > 0);
+  CHECK(refused > 0);
+  fs::remove_all(dir);
 }
