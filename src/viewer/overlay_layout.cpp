@@ -61,6 +61,17 @@ Block help_block(const std::pair<std::string, std::string>& entry, float keys_wi
   return block;
 }
 
+// A row ending in "..." after its last whole word that leaves room for the dots: cut inside a
+// word, "max 3731" would read as "max 373...", another number.
+std::string ended_row(std::string text, float width) {
+  while (overlay_text_width(text + kEllipsis) > width) {
+    const std::size_t blank = text.find_last_of(' ');
+    if (blank == std::string::npos || blank == 0) return shorten_text(text + kEllipsis, width);
+    text.erase(blank);
+  }
+  return text + kEllipsis;
+}
+
 // A block cut to its first rows rows, the last of them ending in "...".
 void cut_block(Block& block, int rows, float width) {
   if (block.rows <= rows) return;
@@ -68,7 +79,7 @@ void cut_block(Block& block, int rows, float width) {
       std::remove_if(block.pieces.begin(), block.pieces.end(), [&](const Piece& piece) { return piece.row >= rows; }),
       block.pieces.end());
   for (Piece& piece : block.pieces)
-    if (piece.row == rows - 1) piece.text = shorten_text(piece.text + kEllipsis, width - piece.x);
+    if (piece.row == rows - 1) piece.text = ended_row(piece.text, width - piece.x);
   block.rows = rows;
 }
 

@@ -162,6 +162,28 @@ TEST_CASE("Overlay layout: the cost strip lies under the picture, as tall for a 
   }
 }
 
+TEST_CASE("Overlay layout: a strip cut short ends after a whole word, never inside a number", "[overlay][cost]") {
+  OverlayContent content;
+  content.bar = cost_scale_bar(CostView::kTests);
+  // Eleven words of seven digits: far more rows than the strip holds at 200 pixels.
+  std::string numbers;
+  for (int i = 0; i < 11 * kStripTextRows; ++i) numbers += (i ? " " : "") + std::to_string(1234567 + i);
+  content.strip_lines = {numbers};
+  const OverlayLayout layout = lay_out_overlay(content, 200, 150).layout;
+  std::vector<std::string> cut;
+  for (const OverlayText& text : layout.texts)
+    if (text.text.size() > 3 && text.text.compare(text.text.size() - 3, 3, "...") == 0) cut.push_back(text.text);
+  REQUIRE(cut.size() == 1);
+  INFO(cut[0]);
+  std::string kept = cut[0].substr(0, cut[0].size() - 3);
+  kept.erase(0, kept.find_first_not_of(' '));  // a continuing row is indented
+  // What is left before the dots is whole words of the line, the last one complete.
+  CHECK(numbers.find(kept) != std::string::npos);
+  CHECK(kept.size() >= 7);
+  CHECK(kept.back() != ' ');
+  CHECK(numbers[numbers.find(kept) + kept.size()] == ' ');
+}
+
 TEST_CASE("Overlay layout: every line fits at 200x150, 400x300 and 800x600, in every mode, help on and off",
           "[overlay]") {
   CostSummary cost;
