@@ -1,6 +1,8 @@
 #include "accel/accel_kinds.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "accel/bvh.h"
 #ifdef RAYCAST_HAVE_EMBREE
@@ -35,7 +37,13 @@ const std::vector<AccelInfo>& accel_table() {
 
 const AccelInfo& accel_info(AccelKind kind) {
   const std::vector<AccelInfo>& table = accel_table();
-  return *std::find_if(table.begin(), table.end(), [kind](const AccelInfo& info) { return info.kind == kind; });
+  const auto found =
+      std::find_if(table.begin(), table.end(), [kind](const AccelInfo& info) { return info.kind == kind; });
+  // Only a kind this build lacks (kEmbree without Embree) can be missing; parse_accel_name never
+  // gives one, so reaching here is a caller's mistake, not the user's.
+  if (found == table.end())
+    throw std::invalid_argument("accel_info: accelerator kind " + std::to_string(int(kind)) + " is not built in");
+  return *found;
 }
 
 std::string accel_name(AccelKind kind) { return accel_info(kind).name; }

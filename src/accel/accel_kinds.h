@@ -28,6 +28,7 @@ struct AccelInfo {
 // The first is the linear list: the reference the others are checked and timed against.
 const std::vector<AccelInfo>& accel_table();
 
+// The row of kind; std::invalid_argument for a kind this build lacks.
 const AccelInfo& accel_info(AccelKind kind);
 std::string accel_name(AccelKind kind);
 std::optional<AccelKind> parse_accel_name(const std::string& name);

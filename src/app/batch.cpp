@@ -17,11 +17,11 @@ void report_written(const Scene& scene, const Options& options, const ImageSize&
   const RenderStats& stats = result.record.stats;
   if (!options.quiet)
     std::printf(
-        "%s: %dx%d, %zu shapes, %s, build %.1f ms, render %.1f ms on %d threads (%.2f Mrays/s), "
+        "%s: %dx%d, %zu shapes, %s, build %.1f ms, render %.1f ms on %d thread%s (%.2f Mrays/s), "
         "cost pass %.1f ms -> %s\n",
         scene.path.c_str(), size.width, size.height, scene.shapes.size(), accel_name(options.accel).c_str(),
-        result.record.build_ms, stats.render_ms, stats.threads, rays_per_second(stats) / 1e6,
-        result.record.cost_pass_ms, options.write_dir->c_str());
+        result.record.build_ms, stats.render_ms, stats.threads, stats.threads == 1 ? "" : "s",
+        rays_per_second(stats) / 1e6, result.record.cost_pass_ms, options.write_dir->c_str());
 }
 
 std::string timing_text(const TimingResult& result, const Options& options) {

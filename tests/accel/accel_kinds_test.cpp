@@ -72,6 +72,8 @@ TEST_CASE("Accelerator kinds: a kind this build lacks is known by name but parse
     CHECK_FALSE(parse_accel_name(missing));
     CHECK(accel_names("|").find(missing) == std::string::npos);
   }
+  // A kind outside the table is refused with an exception, not looked up past its end.
+  CHECK_THROWS_AS(accel_info(static_cast<AccelKind>(99)), std::invalid_argument);
 }
 
 TEST_CASE("Accelerator kinds: next_accel visits every kind once in the table's order, then the list again",

@@ -109,7 +109,7 @@ TEST_CASE("Batch: --write without --quiet says in one line what it rendered and 
   const Printed run = printed(dir, [&] { return write_images(scene, options); });
   CHECK(run.status == 0);
   CHECK_THAT(run.out, Catch::StartsWith(scene.path + ": 64x48, 3 shapes, linear, build "));
-  CHECK_THAT(run.out, Catch::Contains(" on 1 threads ("));
+  CHECK_THAT(run.out, Catch::Contains(" on 1 thread ("));
   CHECK_THAT(run.out, Catch::EndsWith(" -> " + (dir / "out").string() + "\n"));
   CHECK(run.out.find('\n') == run.out.size() - 1);
   CHECK(run.err.empty());  // not a terminal: no progress bar
