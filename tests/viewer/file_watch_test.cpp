@@ -22,14 +22,14 @@
 using namespace raycast;
 namespace fs = std::filesystem;
 using Catch::Contains;
-using Clock = FileWatch::Clock;
+using WatchClock = FileWatch::Clock;
 using std::chrono::milliseconds;
 
 namespace {
 
-const Clock::time_point kStart = Clock::now();
+const WatchClock::time_point kStart = WatchClock::now();
 
-Clock::time_point at_ms(int ms) { return kStart + milliseconds(ms); }  // the stepped clock
+WatchClock::time_point at_ms(int ms) { return kStart + milliseconds(ms); }  // the stepped clock
 
 // A scratch folder of the test's own, removed afterwards.
 struct Scratch {
@@ -47,7 +47,7 @@ void write_file(const fs::path& path, const std::string& text) { std::ofstream(p
 // caused it returns, so this is at once; the loop, up to a generous deadline, only spares the
 // test from relying on that. Nothing read at now can have settled yet.
 template <typename Condition>
-void read_until(FileWatch& watch, Clock::time_point now, Condition condition) {
+void read_until(FileWatch& watch, WatchClock::time_point now, Condition condition) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   for (;;) {
     REQUIRE_FALSE(watch.changed(now));
@@ -58,14 +58,14 @@ void read_until(FileWatch& watch, Clock::time_point now, Condition condition) {
 }
 
 // Reads the watch at now until it has read an event for a watched file there.
-void await_event(FileWatch& watch, Clock::time_point now) {
+void await_event(FileWatch& watch, WatchClock::time_point now) {
   read_until(watch, now, [&] { return watch.settles_at() == now + FileWatch::kSettle; });
 }
 
 // No change for watch in what the test just did. Once witness, which watches the file the test
 // wrote last, has seen it, everything before it is queued for watch too: one write queues its
 // event for every watcher at once, and in order.
-void require_no_change(FileWatch& watch, FileWatch& witness, Clock::time_point now) {
+void require_no_change(FileWatch& watch, FileWatch& witness, WatchClock::time_point now) {
   await_event(witness, now);
   CHECK_FALSE(watch.changed(now));
   CHECK_FALSE(watch.settles_at());
