@@ -88,13 +88,13 @@ wait_image() {
   cp "$TMP/shot.png" "${KEEP_SHOTS:-$TMP}/failed_shot.png" 2>/dev/null
   fail "$2: $diff pixels differ from $(basename "$1") after 5 s ($(identify -format '%wx%h' "$TMP/shot.png") capture)"
 }
-# key_and_wait_for KEY PATTERN FAILURE: presses KEY and waits up to 5 s for raycast's stdout
-# to gain a line matching PATTERN; fails with FAILURE if it does not.
+# key_and_wait_for KEY PATTERN FAILURE [SECONDS]: presses KEY and waits up to SECONDS (5) for
+# raycast's stdout to gain a line matching PATTERN; fails with FAILURE if it does not.
 key_and_wait_for() {
   local before
   before=$(grep -c "$2" "$TMP/stdout.txt")
   xdotool key "$1"
-  for _ in $(seq 100); do
+  for _ in $(seq $((${4:-5} * 20))); do
     [ "$(grep -c "$2" "$TMP/stdout.txt")" -gt "$before" ] && return 0
     sleep 0.05
   done

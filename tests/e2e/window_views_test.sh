@@ -56,7 +56,9 @@ pass "a 400x300 scene opens at 800x600 on a 1920x1080 screen"
 xdotool key --window "$WID" o
 convert "$TMP/ref/diffuse.png" -scale 200% "$TMP/ref_2x.png"
 wait_image "$TMP/ref_2x.png" "the picture is --write's diffuse.png at twice its size, nearest texels"
-key_and_wait_for p '^p: wrote' "p wrote nothing within 5 s: $(grep '^p:' "$TMP/stdout.txt")"
+# On a plain frame p first runs the cost pass of the view (its files are --write's), which takes
+# seconds under the sanitizers.
+key_and_wait_for p '^p: wrote' "p wrote nothing within 60 s: $(grep '^p:' "$TMP/stdout.txt")" 60
 folder=$(sed -n 's/^p: wrote .* into //p' "$TMP/stdout.txt" | tail -n1)
 grep -q '^p: wrote 11 files (400x300, ' "$TMP/stdout.txt" || fail "p did not write --write's 11 files at 400x300: $(grep '^p:' "$TMP/stdout.txt")"
 [ "$(cd "$folder" && ls | sort | tr '\n' ' ')" = "$(cd "$TMP/ref" && ls | sort | tr '\n' ' ')" ] ||
