@@ -85,6 +85,7 @@ add_executable(raycast_tests
   viewer/move_step_test.cpp
   viewer/overlay_layout_test.cpp
   viewer/overlay_text_test.cpp
+  viewer/p_writes_as_write_test.cpp
   viewer/pass_label_test.cpp
   viewer/render_job_test.cpp
   viewer/render_size_test.cpp

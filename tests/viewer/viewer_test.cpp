@@ -26,7 +26,6 @@
 #include "core/output_folder.h"
 #include "render/colour_map.h"
 #include "render/orbit.h"
-#include "run_raycast.h"
 #include "scene/camera_line.h"
 #include "session_support.h"
 #include "test_scenes.h"
@@ -108,33 +107,6 @@ TEST_CASE("Viewer: p after a plain render measures every ray first, then writes 
   CHECK(json.at("render_ms").get<double>() == Approx(plain.render_ms));
   CHECK(json.at("cost_pass_ms").get<double>() == Approx(v.last_full_pass()->stats.render_ms));
   CHECK(json.at("shape_tests_per_ray").get<double>() == Approx(v.last_full_pass()->cost->shape_tests_mean));
-}
-
-TEST_CASE("Viewer: p writes the files --write writes, by name, in every image mode", "[viewer][session]") {
-  SmallViewer session("write_every_mode");
-  Viewer& v = session.v;
-  const fs::path& dir = session.folder.path;
-  const RunResult run =
-      run_raycast("'" + (dir / "small.scn").string() + "' --quiet --write '" + (dir / "written").string() + "'", dir);
-  REQUIRE(run.status == 0);
-  std::set<std::string> written;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir / "written"))
-    written.insert(entry.path().filename().string());
-  REQUIRE(written.count("cost.png") == 1);
-  int set = 0;
-  for (ImageMode mode : kViewModes) {
-    INFO(image_mode_name(mode));
-    v.key(mode_key(mode));
-    tick_until_idle(v, session.now);
-    v.key('p');
-    tick_until_idle(v, session.now);
-    char folder[8];
-    std::snprintf(folder, sizeof folder, "%04d", ++set);
-    std::set<std::string> by_p;
-    for (const fs::directory_entry& entry : fs::directory_iterator(dir / "out" / folder))
-      by_p.insert(entry.path().filename().string());
-    CHECK(by_p == written);
-  }
 }
 
 TEST_CASE("Viewer: each p writes a new numbered folder and never over an earlier one's files", "[viewer][session]") {
