@@ -134,6 +134,13 @@ target_compile_definitions(raycast_tests PRIVATE
 add_dependencies(raycast_tests raycast raycast_bench)
 raycast_test_target(raycast_tests <nlohmann/json.hpp>)
 
+# No test case's name holds ';': a name is a CTest argument, and CMake would split it there into
+# two filters that each match nothing and pass. The listing must name a known case, so that an
+# empty one cannot pass.
+add_test(NAME test_names_have_no_semicolon COMMAND raycast_tests --list-test-names-only)
+set_tests_properties(test_names_have_no_semicolon PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Accelerator kinds: the table lists linear first" FAIL_REGULAR_EXPRESSION "[\;]")
+
 # CMake refuses two sanitizers in one build folder, before it looks for any package.
 add_test(NAME cmake_refuses_two_sanitizers
          COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/two_sanitizers

@@ -50,7 +50,7 @@ TEST_CASE("Timing: speed-ups over the linear list by the averages and by the med
   CHECK(result.speedup(AccelKind::kLinear) == 1);
 }
 
-TEST_CASE("Timing: the kinds to time are those asked, each once, in the table's order; none asked is all",
+TEST_CASE("Timing: the kinds to time are those asked, each once, in the table's order, and none asked is all",
           "[render][timing]") {
   std::vector<AccelKind> all;
   for (const AccelInfo& info : accel_table()) all.push_back(info.kind);
