@@ -66,7 +66,8 @@ add_library(raycast_accel STATIC
   accel/kdbvh.cpp
   accel/linear_list.cpp
   accel/packed_primitives.cpp
-  accel/ray_minimizer.cpp)
+  accel/ray_minimizer.cpp
+  accel/ray_walk.cpp)
 target_link_libraries(raycast_accel PUBLIC raycast_shapes Threads::Threads)
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
 find_package(embree 3 CONFIG QUIET)
@@ -88,6 +89,7 @@ add_library(raycast_render STATIC
   render/frame.cpp
   render/frame_files.cpp
   render/orbit.cpp
+  render/ray_inspection.cpp
   render/renderer.cpp
   render/shape_colour.cpp
   render/timing.cpp

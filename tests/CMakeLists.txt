@@ -68,6 +68,7 @@ add_executable(raycast_tests
   render/id_image_test.cpp
   render/json_output_test.cpp
   render/orbit_test.cpp
+  render/ray_inspection_test.cpp
   render/renderer_test.cpp
   render/run_timing_test.cpp
   render/timing_estimate_test.cpp

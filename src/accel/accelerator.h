@@ -10,6 +10,8 @@
 
 namespace raycast {
 
+struct RayWalk;  // ray_walk.h
+
 // A hit together with the index of its shape in the scene's shape list.
 struct SceneHit {
   Hit hit;
@@ -54,6 +56,11 @@ class Accelerator {
                                                       TraversalCounts& /*counts*/) const {
     return closest_hit(ray, interval);
   }
+
+  // closest_hit_counted, also recording in walk every test it made, in order, and what came of
+  // it (ray_walk.h): the same traversal, so walk.counts are what the counted query adds. A
+  // structure that cannot tell its steps sets walk.steps_known false and gives only the hit.
+  virtual std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const;
 };
 
 }  // namespace raycast

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 #include "accel/bvh_build.h"
 #include "accel/packed_primitives_loop.h"
+#include "accel/ray_walk.h"
 #include "accel/simd_clones.h"
 
 namespace raycast {
@@ -52,7 +54,7 @@ inline unsigned enter_children(const TraversalRay& r, const WideNode& node, doub
 // Whether the ray enters box within [0, t_max]: enter_children's arithmetic for one box (the
 // same far-distance safety, the same finite far end), so that the root's box never misses a
 // ray that one of its children's boxes would take.
-bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, double t_max) {
+bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, double t_max, double& t_enter) {
   double t0 = 0.0, t1 = std::min(t_max, std::numeric_limits<double>::max());
   for (int axis = 0; axis < 3; ++axis) {
     const double t_lo = (box.min()[axis] - ray.origin[axis]) * inverse_direction[axis];
@@ -63,6 +65,7 @@ bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, 
     t0 = t_near > t0 ? t_near : t0;
     t1 = t_far < t1 ? t_far : t1;
   }
+  t_enter = t0;
   return t0 <= t1;
 }
 
@@ -79,17 +82,99 @@ struct Pending {
   double t_enter;  // where the ray enters its box: skipped once the best hit is nearer
 };
 
-// The traversal itself, written once: with kCounting it also adds up the tests it makes, in an
-// instantiation of its own, so that the uncounted one carries no counting at all.
+double best_t(const ClosestSoFar& best) { return best.found ? best.t : std::numeric_limits<double>::infinity(); }
+
+// What the traversal tells as it goes: nothing (closest_hit), the number of its tests (the cost
+// image's counted query), or each test in order (the inspector's walk, which counts them by the
+// same code).
+struct NoTraversalObserver : NoShapeObserver {
+  void root_tested(const Box3& /*box*/, bool /*entered*/, double /*t_enter*/, const ClosestSoFar& /*best*/) {}
+  void children_tested(const WideNode& /*node*/, unsigned /*entered*/, const Lanes& /*t_enter*/,
+                       const ClosestSoFar& /*best*/) {}
+  void visiting(const Pending& /*pending*/) {}
+  void passed_over(const Pending& /*pending*/, const ClosestSoFar& /*best*/) {}
+};
+
+struct CountingObserver : NoTraversalObserver {
+  explicit CountingObserver(TraversalCounts& counts) : counts(counts) {}
+  void root_tested(const Box3& /*box*/, bool /*entered*/, double /*t_enter*/, const ClosestSoFar& /*best*/) {
+    ++counts.box_tests;
+  }
+  void children_tested(const WideNode& node, unsigned /*entered*/, const Lanes& /*t_enter*/,
+                       const ClosestSoFar& /*best*/) {
+    for (int lane = 0; lane < WideNode::kWidth; ++lane) counts.box_tests += node.count[lane] != WideNode::kEmpty;
+  }
+  void visiting(const Pending& pending) { counts.shape_tests += pending.count; }  // a leaf tests its shapes
+  TraversalCounts& counts;
+};
+
+// Every box and shape tested, into a walk. A box the ray enters waits (on the stack, or as the
+// next to visit) until it is visited, opened, or passed over, skipped.
+class WalkingObserver : public CountingObserver {
+ public:
+  static constexpr bool kWatches = true;
+  explicit WalkingObserver(RayWalk& walk) : CountingObserver(walk.counts), recorder_(walk) {}
+
+  void root_tested(const Box3& box, bool entered, double t_enter, const ClosestSoFar& best) {
+    CountingObserver::root_tested(box, entered, t_enter, best);
+    const std::size_t step = recorder_.add_box(box, 0, entered ? t_enter : kNoT, best_t(best));
+    if (entered) waiting_[key(Pending{0, 0, t_enter})] = {step, 0};
+  }
+  void children_tested(const WideNode& node, unsigned entered, const Lanes& t_enter, const ClosestSoFar& best) {
+    CountingObserver::children_tested(node, entered, t_enter, best);
+    for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+      if (node.count[lane] == WideNode::kEmpty) continue;
+      const bool in = (entered >> lane) & 1;
+      const std::size_t step =
+          recorder_.add_box(lane_box(node, lane), level_ + 1, in ? t_enter[lane] : kNoT, best_t(best));
+      if (in) waiting_[key(Pending{node.child[lane], node.count[lane], 0})] = {step, level_ + 1};
+    }
+  }
+  void visiting(const Pending& pending) {
+    CountingObserver::visiting(pending);
+    const auto found = waiting_.find(key(pending));
+    if (found == waiting_.end()) return;
+    recorder_.opened(found->second.step);
+    level_ = found->second.level;
+    waiting_.erase(found);
+  }
+  void passed_over(const Pending& pending, const ClosestSoFar& best) {
+    const auto found = waiting_.find(key(pending));
+    if (found == waiting_.end()) return;
+    recorder_.skipped(found->second.step, best_t(best));
+    waiting_.erase(found);
+  }
+  void tested(std::uint32_t scene_index, bool took, double t, double best_before) {
+    recorder_.add_shape(scene_index, took, t, best_before);
+  }
+
+ private:
+  struct Waiting {
+    std::size_t step;
+    int level;
+  };
+  // A child of the tree once per walk: a node by its index, a leaf by its slots.
+  static std::uint64_t key(const Pending& pending) { return std::uint64_t(pending.count) << 32 | pending.child; }
+
+  WalkRecorder recorder_;
+  std::unordered_map<std::uint64_t, Waiting> waiting_;
+  int level_ = 0;  // the level of the box being visited
+};
+
+// The traversal itself, written once and told to an observer: the uncounted, counted and walked
+// queries are instantiations of it, so the uncounted one carries no counting at all and the
+// walk's tests are the counted query's.
 // The root's own box is tested first, with the reciprocals the traversal needs anyway, so that
 // a ray that misses the whole scene makes one box test, not one per child of the root.
-template <bool kCounting>
+template <typename Observer>
 inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
-                                                    ClosestSoFar& best, TraversalCounts* counts) {
+                                                    ClosestSoFar& best, Observer& observer) {
   const Vec3 inverse(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
-  if constexpr (kCounting) ++counts->box_tests;
-  if (!enters_box(ray, inverse, root_box, best.search_limit())) return;
+  double root_enter = 0;
+  const bool enters_root = enters_box(ray, inverse, root_box, best.search_limit(), root_enter);
+  observer.root_tested(root_box, enters_root, root_enter, best);
+  if (!enters_root) return;
   TraversalRay r;
   for (int axis = 0; axis < 3; ++axis) {
     r.origin[axis] = Lanes{} + ray.origin[axis];
@@ -100,13 +185,12 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
   int depth = 0;
   Pending current{0, 0, 0};  // the root node
   for (;;) {
+    observer.visiting(current);
     if (current.count == 0) {
       const WideNode& node = nodes[current.child];
       Lanes t_enter;
       unsigned entered = enter_children(r, node, best.search_limit(), t_enter);
-      if constexpr (kCounting) {
-        for (int lane = 0; lane < WideNode::kWidth; ++lane) counts->box_tests += node.count[lane] != WideNode::kEmpty;
-      }
+      observer.children_tested(node, entered, t_enter, best);
       if (entered != 0) {
         // The entered children, nearest first (ties in lane order); the nearest is visited next
         // and the others wait, the farthest deepest in the stack. One or two entered children
@@ -137,8 +221,8 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
         continue;
       }
     } else {
-      if constexpr (kCounting) counts->shape_tests += current.count;
-      primitives.closest_in_range_of_ray(ray, inverse, r.origin, r.direction, current.child, current.count, best);
+      primitives.closest_in_range_of_ray(ray, inverse, r.origin, r.direction, current.child, current.count, best,
+                                         observer);
     }
     // Next: the nearest waiting child that can still hold the answer.
     bool found_next = false;
@@ -149,6 +233,7 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
         found_next = true;
         break;
       }
+      observer.passed_over(next, best);
     }
     if (!found_next) return;
   }
@@ -174,11 +259,20 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
 }
 
 RAYCAST_SIMD_CLONES void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
-  traverse<false>(nodes_, root_box_, primitives_, ray, best, nullptr);
+  NoTraversalObserver nothing;
+  traverse(nodes_, root_box_, primitives_, ray, best, nothing);
 }
 
 RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const {
-  traverse<true>(nodes_, root_box_, primitives_, ray, best, &counts);
+  CountingObserver counting(counts);
+  traverse(nodes_, root_box_, primitives_, ray, best, counting);
+}
+
+// Not cloned: the walk is one ray at a time, for a person to read, and both builds of the lane
+// code compute the same bits.
+void Bvh::find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const {
+  WalkingObserver walking(walk);
+  traverse(nodes_, root_box_, primitives_, ray, best, walking);
 }
 
 namespace {
@@ -233,6 +327,13 @@ std::optional<SceneHit> Bvh::closest_hit_counted(const Ray& ray, const Interval&
   if (nodes_.empty()) return std::nullopt;
   ClosestSoFar best(interval);
   find_closest_counted(ray, best, counts);
+  return primitives_.resolve(ray, best);
+}
+
+std::optional<SceneHit> Bvh::closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const {
+  if (nodes_.empty()) return std::nullopt;
+  ClosestSoFar best(interval);
+  find_closest_walked(ray, best, walk);
   return primitives_.resolve(ray, best);
 }
 

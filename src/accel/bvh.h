@@ -24,6 +24,8 @@ class Bvh final : public Accelerator {
   bool counts_tests() const override { return true; }
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
+  std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval,
+                                             RayWalk& walk) const override;
 
   int box_levels() const override;  // the root's box, then each level of wide nodes' children
   std::vector<Box3> boxes_at_level(int level) const override;
@@ -38,6 +40,7 @@ class Bvh final : public Accelerator {
   // The traversal, built for AVX2 and for plain x86-64 (bvh.cpp); counts only in the second.
   void find_closest(const Ray& ray, ClosestSoFar& best) const;
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
+  void find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const;
 
   std::vector<WideNode> nodes_;  // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <numeric>
 
+#include "accel/packed_primitives_loop.h"
+#include "accel/ray_walk.h"
+
 namespace raycast {
 namespace {
 
@@ -26,10 +29,42 @@ std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& 
   return primitives_.resolve(ray, best);
 }
 
+void LinearList::count_tests(TraversalCounts& counts) const {
+  counts.shape_tests += static_cast<long long>(shape_count_);  // a list has no boxes and skips nothing
+}
+
 std::optional<SceneHit> LinearList::closest_hit_counted(const Ray& ray, const Interval& interval,
                                                         TraversalCounts& counts) const {
-  counts.shape_tests += static_cast<long long>(shape_count_);  // a list has no boxes and skips nothing
+  count_tests(counts);
   return closest_hit(ray, interval);
+}
+
+namespace {
+
+// Every shape the list tests, into a walk.
+struct WalkingShapeObserver {
+  static constexpr bool kWatches = true;
+  WalkRecorder recorder;
+  void tested(std::uint32_t scene_index, bool took, double t, double best_before) {
+    recorder.add_shape(scene_index, took, t, best_before);
+  }
+};
+
+}  // namespace
+
+std::optional<SceneHit> LinearList::closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const {
+  count_tests(walk.counts);
+  ClosestSoFar best(interval);
+  const Vec3 inverse_direction = inverse(ray.direction);
+  Lanes origin[3], direction[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    origin[axis] = Lanes{} + ray.origin[axis];
+    direction[axis] = Lanes{} + ray.direction[axis];
+  }
+  WalkingShapeObserver observer{WalkRecorder(walk)};
+  primitives_.closest_in_range_of_ray(ray, inverse_direction, origin, direction, 0, std::uint32_t(primitives_.size()),
+                                      best, observer);
+  return primitives_.resolve(ray, best);
 }
 
 void LinearList::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,

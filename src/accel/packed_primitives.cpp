@@ -58,7 +58,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   }
 }
 
-void PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot,
+bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot,
                                      ClosestSoFar& best) const {
   // Ties must still be seen, so the interval reaches one step past the best t.
   const Interval interval{best.t_min, best.search_limit()};
@@ -86,7 +86,9 @@ void PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     case Kind::kTriangle:
     case Kind::kNothing: break;
   }
-  if (hit && best.improved_by(t, scene_index_[slot])) best.take(t, scene_index_[slot]);
+  if (!hit || !best.improved_by(t, scene_index_[slot])) return false;
+  best.take(t, scene_index_[slot]);
+  return true;
 }
 
 // Built twice, for AVX2 and for plain x86-64, and chosen when the program starts: the same

@@ -40,6 +40,13 @@ struct ClosestSoFar {
   double search_limit() const { return limit; }
 };
 
+// What the packed loops tell of each shape they test: nothing (the queries), or every shape in
+// order (ray_walk's recorder), which then also sees the shapes a block's early exit would skip.
+struct NoShapeObserver {
+  static constexpr bool kWatches = false;
+  void tested(std::uint32_t /*scene_index*/, bool /*took*/, double /*t*/, double /*best_before*/) {}
+};
+
 class PackedPrimitives {
  public:
   // Packs shapes[order[0]], shapes[order[1]], ... into slots 0, 1, ...
@@ -57,10 +64,12 @@ class PackedPrimitives {
   // The same, inline (packed_primitives_loop.h), for a caller built for its own SIMD.
   inline void closest_in_range_inline(const Ray* rays, const Vec3* inverse_directions, int ray_count,
                                       std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const;
-  // The same for one ray whose origin and direction the caller holds in every lane already.
+  // The same for one ray whose origin and direction the caller holds in every lane already,
+  // telling observer of each shape tested.
+  template <typename ShapeObserver>
   inline void closest_in_range_of_ray(const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3],
                                       const Lanes direction[3], std::uint32_t first, std::uint32_t count,
-                                      ClosestSoFar& best) const;
+                                      ClosestSoFar& best, ShapeObserver& observer) const;
 
   // The full hit record of best (found) from its shape: t is bit for bit best.t, since the
   // shape runs the same intersection code.
@@ -71,9 +80,12 @@ class PackedPrimitives {
 
   struct LoadedBlock;
   inline LoadedBlock load_block(std::uint32_t block) const;
+  template <typename ShapeObserver>
   inline void test_block(const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const Lanes o[3],
-                         const Lanes d[3], const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best) const;
-  void test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
+                         const Lanes d[3], const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best,
+                         ShapeObserver& observer) const;
+  // Tests an analytic shape's slot; true when it became the best.
+  bool test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, for resolve()
   // Triangle data by component, one entry per slot plus kLanes of padding, so that four slots read

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "accel/lanes.h"
 #include "accel/packed_primitives.h"
@@ -38,12 +39,15 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
 }
 
 // The `lanes` (1 to 4) slots from slot `block` on against one ray, whose origin
-// and direction are o and d in every lane.
+// and direction are o and d in every lane. A watching ShapeObserver (ray_walk's) is told of every
+// slot tested, in slot order, and whether it became the best.
+template <typename ShapeObserver>
 inline __attribute__((always_inline)) void PackedPrimitives::test_block(const LoadedBlock& loaded, std::uint32_t block,
                                                                         std::uint32_t lanes, const Lanes o[3],
                                                                         const Lanes d[3], const Ray& ray,
                                                                         const Vec3& inverse_direction,
-                                                                        ClosestSoFar& best) const {
+                                                                        ClosestSoFar& best,
+                                                                        ShapeObserver& observer) const {
   TriangleNumerators<Lanes> n;
   triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
   LaneMask may_hit;
@@ -51,22 +55,26 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(const Lo
   // Only the first `lanes` lanes are this range's: the others belong to the next slots.
   const unsigned in_range = (1u << lanes) - 1;
   const unsigned candidates = lane_bits(may_hit) & in_range;
-  if ((candidates | (loaded.analytic & in_range)) == 0) return;
+  if (!ShapeObserver::kWatches && (candidates | (loaded.analytic & in_range)) == 0) return;
   // In slot order, so that within a block the earlier scene shape also wins a tie. Each
   // candidate's decision is triangle_hit on its lane's numerators, exactly as Triangle::intersect
   // decides.
   for (std::uint32_t lane = 0; lane < lanes; ++lane) {
     const std::uint32_t slot = block + lane;
+    const double best_before = best.found ? best.t : std::numeric_limits<double>::infinity();
+    bool took = false;
     if ((loaded.analytic >> lane) & 1) {
-      test_analytic(ray, inverse_direction, slot, best);
-      continue;
+      took = test_analytic(ray, inverse_direction, slot, best);
+    } else if ((candidates >> lane) & 1) {
+      const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
+      double t = 0, u = 0, v = 0;
+      if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
+          best.improved_by(t, scene_index_[slot])) {
+        best.take(t, scene_index_[slot]);
+        took = true;
+      }
     }
-    if (!((candidates >> lane) & 1)) continue;
-    const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
-    double t = 0, u = 0, v = 0;
-    if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
-        best.improved_by(t, scene_index_[slot]))
-      best.take(t, scene_index_[slot]);
+    if constexpr (ShapeObserver::kWatches) observer.tested(scene_index_[slot], took, best.t, best_before);
   }
 }
 
@@ -78,6 +86,7 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
                                                                                      int ray_count, std::uint32_t first,
                                                                                      std::uint32_t count,
                                                                                      ClosestSoFar* best) const {
+  NoShapeObserver no_shape_observer;
   Lanes o[kMaxPacket][3], d[kMaxPacket][3];
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -90,17 +99,18 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
     for (int r = 0; r < ray_count; ++r)
-      test_block(loaded, block, lanes, o[r], d[r], rays[r], inverse_directions[r], best[r]);
+      test_block(loaded, block, lanes, o[r], d[r], rays[r], inverse_directions[r], best[r], no_shape_observer);
   }
 }
 
+template <typename ShapeObserver>
 inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_ray(
     const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3], std::uint32_t first,
-    std::uint32_t count, ClosestSoFar& best) const {
+    std::uint32_t count, ClosestSoFar& best, ShapeObserver& observer) const {
   const std::uint32_t end = first + count;
   for (std::uint32_t block = first; block < end; block += kLanes)
     test_block(load_block(block), block, std::min<std::uint32_t>(kLanes, end - block), origin, direction, ray,
-               inverse_direction, best);
+               inverse_direction, best, observer);
 }
 
 }  // namespace raycast

@@ -33,8 +33,7 @@ RayMinimizer::RayMinimizer(const Ray& ray, const Interval& interval)
     : ray_(ray), inverse_direction_(ray.direction.cwiseInverse()), interval_(interval) {}
 
 RayMinimizer::Scalar RayMinimizer::minimumOnVolume(const Eigen::AlignedBox3f& box) const {
-  const double t_max = closest_ ? closest_->t : interval_.max;
-  const std::optional<double> entry = ray_box_entry(ray_, inverse_direction_, box, t_max);
+  const std::optional<double> entry = ray_box_entry(ray_, inverse_direction_, box, t_max());
   if (!entry) return kFloatInfinity;
   // Round down to float, then one more step down, so that a box entered at exactly the best
   // t still counts as "below the minimum" and its tied shapes are examined.

@@ -34,12 +34,14 @@ class RayMinimizer {
   const std::optional<Hit>& closest() const { return closest_; }
   std::size_t closest_index() const { return closest_index_; }
 
- private:
+ protected:
   const Ray& ray_;                 // the query ray, world space
   Vec3 inverse_direction_;         // 1 / direction per axis (+-inf for a zero component)
   Interval interval_;              // the accepted t range of the query
   std::optional<Hit> closest_;     // the closest hit so far
   std::size_t closest_index_ = 0;  // its shape's position in the scene
+
+  double t_max() const { return closest_ ? closest_->t : interval_.max; }  // what a box must be entered within
 };
 
 // The same minimizer, counting what Eigen asks of it: every box and every shape it tests. A type
