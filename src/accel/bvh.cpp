@@ -96,7 +96,7 @@ struct NoTraversalObserver : NoShapeObserver {
 };
 
 struct CountingObserver : NoTraversalObserver {
-  explicit CountingObserver(TraversalCounts& counts) : counts(counts) {}
+  explicit CountingObserver(TraversalCounts& into) : counts(into) {}
   void root_tested(const Box3& /*box*/, bool /*entered*/, double /*t_enter*/, const ClosestSoFar& /*best*/) {
     ++counts.box_tests;
   }

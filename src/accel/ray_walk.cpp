@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace raycast {
 
@@ -59,11 +60,41 @@ void WalkRecorder::add_shape(std::size_t scene_index, bool took, double t, doubl
   walk_.steps.push_back(step);
 }
 
-void label_farther_shapes(RayWalk& walk, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray,
-                          const Interval& interval) {
+namespace {
+
+// Where the ray enters box at t >= 0 over its whole length, if it does (the slab test in the
+// comparison form: a NaN from a ray lying in a face plane never narrows the interval).
+std::optional<double> whole_ray_entry(const Ray& ray, const Box3& box) {
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    const double inverse = 1.0 / ray.direction[axis];
+    double t_near = (box.min()[axis] - ray.origin[axis]) * inverse;
+    double t_far = (box.max()[axis] - ray.origin[axis]) * inverse;
+    if (t_near > t_far) std::swap(t_near, t_far);
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  if (!(t0 <= t1)) return std::nullopt;
+  return t0;
+}
+
+}  // namespace
+
+void label_beyond_best(RayWalk& walk, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray,
+                       const Interval& interval) {
   const Interval whole_ray{interval.min, std::numeric_limits<double>::infinity()};
   for (WalkStep& step : walk.steps) {
-    if (step.is_box || step.outcome != WalkOutcome::kMiss || step.shape >= shapes.size()) continue;
+    if (step.is_box) {
+      if (step.outcome != WalkOutcome::kMissed || std::isinf(step.best)) continue;
+      const std::optional<double> entry = whole_ray_entry(ray, step.box);
+      if (entry && *entry >= step.best) {
+        step.outcome = WalkOutcome::kSkipped;
+        step.t = *entry;
+        step.best_when_skipped = step.best;
+      }
+      continue;
+    }
+    if (step.outcome != WalkOutcome::kMiss || step.shape >= shapes.size()) continue;
     if (const std::optional<Hit> hit = shapes[step.shape]->intersect(ray, whole_ray)) {
       step.outcome = WalkOutcome::kFarther;
       step.t = hit->t;
@@ -71,12 +102,7 @@ void label_farther_shapes(RayWalk& walk, const std::vector<std::unique_ptr<Shape
   }
 }
 
-}  // namespace raycast
-
-namespace raycast {
-
-std::optional<SceneHit> Accelerator::closest_hit_walked(const Ray& ray, const Interval& interval,
-                                                        RayWalk& walk) const {
+std::optional<SceneHit> Accelerator::closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const {
   walk.steps_known = false;
   return closest_hit(ray, interval);
 }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "accel/accelerator.h"
@@ -14,8 +15,8 @@ namespace raycast {
 
 enum class WalkOutcome : std::uint8_t {
   kOpened,   // a box the ray entered, whose children were then tested
-  kSkipped,  // a box the ray entered, passed over because the best hit so far is nearer
-  kMissed,   // a box the ray does not enter (within the best hit so far)
+  kSkipped,  // a box the ray enters, passed over because the best hit so far is nearer
+  kMissed,   // a box the ray does not enter at all
   kHit,      // a shape hit nearer than the best so far: the new best
   kFarther,  // a shape the ray hits, but not nearer than the best so far
   kMiss,     // a shape the ray does not hit
@@ -63,7 +64,7 @@ class WalkRecorder {
   void opened(std::size_t step);
   void skipped(std::size_t step, double best);
   // A shape tested: took says whether it became the best, at t. A shape that did not is
-  // recorded as a miss; label_farther_shapes tells the farther ones apart afterwards.
+  // recorded as a miss; label_beyond_best tells the farther ones apart afterwards.
   void add_shape(std::size_t scene_index, bool took, double t, double best);
 
   const WalkStep& step(std::size_t index) const { return walk_.steps[index]; }
@@ -73,9 +74,11 @@ class WalkRecorder {
   RayWalk& walk_;
 };
 
-// The shapes of walk that missed within the best so far but that the ray hits beyond it:
-// outcome kFarther, with their t (each shape's own intersection, over the whole ray).
-void label_farther_shapes(RayWalk& walk, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray,
-                          const Interval& interval);
+// What the traversal could not tell, since it stops looking beyond the best hit so far: a box it
+// found missed that the ray does enter, beyond the best, is skipped (its t where the ray enters
+// it); a shape that missed that the ray does hit, beyond the best, is farther (its t, from the
+// shape's own intersection over the whole ray).
+void label_beyond_best(RayWalk& walk, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray,
+                       const Interval& interval);
 
 }  // namespace raycast

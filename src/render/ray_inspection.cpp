@@ -29,6 +29,7 @@ std::string t_text(double t) {
 }
 
 const char* kind_of(const Shape* shape) {
+  if (!shape) return "shape";
   if (exactly<Triangle>(shape)) return "triangle";
   if (exactly<Sphere>(shape)) return "sphere";
   if (exactly<Box>(shape)) return "box";
@@ -62,10 +63,7 @@ std::string box_line(const PixelInspection& inspection, std::size_t index) {
                      grouped(inspection.walk.box_steps()) + ", level " + std::to_string(step.level) + ": ";
   const bool queued = !std::isnan(step.bound);
   switch (step.outcome) {
-    case WalkOutcome::kMissed:
-      line += "missed";
-      if (!std::isinf(step.best)) line += " (within the best so far, " + t_text(step.best) + ")";
-      break;
+    case WalkOutcome::kMissed: line += "missed"; break;
     case WalkOutcome::kOpened:
       line += "entered at t " + t_text(step.t);
       if (queued) line += ", queued with bound " + t_text(step.bound);
@@ -115,7 +113,7 @@ PixelInspection inspect_pixel(const Scene& scene, const Camera& camera, int widt
   // The renderer counts rows from the bottom.
   inspection.ray = camera.image_rays(width, height).ray(x, height - 1 - y);
   inspection.hit = accelerator.closest_hit_walked(inspection.ray, Interval{}, inspection.walk);
-  label_farther_shapes(inspection.walk, scene.shapes, inspection.ray, Interval{});
+  label_beyond_best(inspection.walk, scene.shapes, inspection.ray, Interval{});
   return inspection;
 }
 
@@ -138,9 +136,9 @@ std::string describe_step(const Scene& scene, const PixelInspection& inspection,
 std::string walk_summary(const Scene& scene, const PixelInspection& inspection) {
   const RayWalk& walk = inspection.walk;
   std::string line = inspection.accel + ", pixel " + std::to_string(inspection.x) + ", " + std::to_string(inspection.y);
-  const std::string hit = inspection.hit ? shape_label(scene, inspection.hit->shape_index) + " at t " +
-                                               t_text(inspection.hit->hit.t)
-                                         : "nothing";
+  const std::string hit =
+      inspection.hit ? shape_label(scene, inspection.hit->shape_index) + " at t " + t_text(inspection.hit->hit.t)
+                     : "nothing";
   if (!walk.steps_known) return line + ": " + inspection.accel + " cannot tell its steps, only the hit: " + hit;
   if (is_linear(inspection)) {
     std::size_t hits = 0;
@@ -166,8 +164,8 @@ std::string walk_table(const Scene& scene, const PixelInspection& inspection, st
   std::string table = walk_summary(scene, inspection) + "\n";
   if (!inspection.walk.steps_known) return table;
   char row[160];
-  std::snprintf(row, sizeof row, "%8s  %-5s  %9s  %5s  %10s  %-8s  %10s\n", "step", "kind", "id", "level", "t", "outcome",
-                "best");
+  std::snprintf(row, sizeof row, "%8s  %-5s  %9s  %5s  %10s  %-8s  %10s\n", "step", "kind", "id", "level", "t",
+                "outcome", "best");
   table += row;
   const std::vector<std::size_t> shown = steps_to_show(inspection);
   std::size_t rows = 0;
@@ -191,7 +189,8 @@ Json inspection_json(const PixelInspection& inspection) {
   Json json;
   json["pixel"] = Json::array({inspection.x, inspection.y});
   json["accel"] = inspection.accel;
-  json["ray"] = Json{{"origin", vector_json(inspection.ray.origin)}, {"direction", vector_json(inspection.ray.direction)}};
+  json["ray"] =
+      Json{{"origin", vector_json(inspection.ray.origin)}, {"direction", vector_json(inspection.ray.direction)}};
   json["steps_known"] = inspection.walk.steps_known;
   Json steps = Json::array();
   for (const WalkStep& step : inspection.walk.steps) {
@@ -229,8 +228,8 @@ std::optional<PixelChoice> parse_pixel(const std::string& text, std::string& err
   const std::optional<long long> x = comma == std::string::npos ? std::nullopt : number(text.substr(0, comma));
   const std::optional<long long> y = comma == std::string::npos ? std::nullopt : number(text.substr(comma + 1));
   if (!x || !y) {
-    error = "expected the pixel as X,Y, two whole numbers counted from the top left (such as 200,150), not '" + text +
-            "'";
+    error =
+        "expected the pixel as X,Y, two whole numbers counted from the top left (such as 200,150), not '" + text + "'";
     return std::nullopt;
   }
   return PixelChoice{int(*x), int(*y)};

@@ -26,8 +26,10 @@ std::string mixed_scene() {
   std::ostringstream text;
   text << "screen 48 36\ncamera 0 0 14 0.5\nbrdf 0.5 0.5 0.5 0 0 0 1\n";
   for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 6; ++j) text << "sphere " << (i - 3.5) * 1.3 << ' ' << (j - 2.5) * 1.3 << ' ' << (i + j) % 3 << " 0.45\n";
-  text << "box -5 -4 -3 10 8 0.5\nbox -1 -1 1 0.7 0.7 0.7\ncylinder 2 -2 0 0.5 0.5 2 0.3\ncylinder -3 2 1 0 0 1.5 0.4\n";
+    for (int j = 0; j < 6; ++j)
+      text << "sphere " << (i - 3.5) * 1.3 << ' ' << (j - 2.5) * 1.3 << ' ' << (i + j) % 3 << " 0.45\n";
+  text
+      << "box -5 -4 -3 10 8 0.5\nbox -1 -1 1 0.7 0.7 0.7\ncylinder 2 -2 0 0.5 0.5 2 0.3\ncylinder -3 2 1 0 0 1.5 0.4\n";
   text << "mesh " << RAYCAST_SOURCE_DIR << "/scenes/octahedron.obj 1 1 2 1.5\n";
   text << "mesh " << RAYCAST_SOURCE_DIR << "/scenes/octahedron.obj -2 -1 2.5 1 x 30\n";
   return text.str();
@@ -47,7 +49,7 @@ PixelInspection walk_of(const Accelerator& accelerator, const std::string& name,
   inspection.accel = name;
   inspection.ray = ray;
   inspection.hit = accelerator.closest_hit_walked(ray, Interval{}, inspection.walk);
-  label_farther_shapes(inspection.walk, shapes, ray, Interval{});
+  label_beyond_best(inspection.walk, shapes, ray, Interval{});
   return inspection;
 }
 
@@ -150,7 +152,8 @@ TEST_CASE("Inspector: the linear list's walk is every shape in scene order, each
   // Stepping goes from hit to hit; the summary counts the shapes the ray hits.
   CHECK(steps_to_show(walk) == std::vector<std::size_t>{0, 1, 2});
   const Scene none;
-  CHECK(walk_summary(none, walk).find("4 shapes tested, 3 hit, the nearest is sphere 0 at t 9") != std::string::npos);
+  // A scene without sources names a shape by its index alone.
+  CHECK(walk_summary(none, walk).find(": 4 shapes tested, 3 hit, the nearest is shape 0 at t 9") != std::string::npos);
 
   // Met farthest first: each is the new best in turn.
   std::vector<std::unique_ptr<Shape>> reversed;
@@ -189,31 +192,30 @@ TEST_CASE("Inspector: a tree's walk opens its root's box first, and a ray that m
       const WalkStep& step = down.walk.steps[i];
       if (!step.is_box) continue;
       CHECK(step.level >= 1);
-      CHECK(step.level < tree->box_levels() + 1);
+      CHECK(step.level < tree->box_levels());
     }
-    // Nearest first: the hit comes before any farther shape, and some box beyond it is skipped.
+    // Some box beyond the hit is skipped, once the hit was found, where the ray enters it.
     std::size_t skipped = 0;
-    bool hit_seen = false;
     for (const WalkStep& step : down.walk.steps) {
-      if (!step.is_box && step.outcome == WalkOutcome::kHit) hit_seen = true;
-      if (step.is_box && step.outcome == WalkOutcome::kSkipped) {
-        ++skipped;
-        CHECK(hit_seen);
-      }
+      if (!step.is_box || step.outcome != WalkOutcome::kSkipped) continue;
+      ++skipped;
+      CHECK(step.best_when_skipped == Approx(9));
+      CHECK(step.t > 9);
+      CHECK(step.t == Approx(10 - step.box.max().z()));  // straight down: where it reaches the box's top
     }
     CHECK(skipped > 0);
     CHECK(down.walk.shape_steps() < shapes.size());
   }
 }
 
-TEST_CASE("Inspector: a KdBVH box step carries the float bound Eigen queued it with, just below its entry",
+TEST_CASE("Inspector: a KdBVH box it opened carries the float bound Eigen queued it with, just below its entry",
           "[render][inspect]") {
   const auto shapes = spheres_along_z(6);
   const KdBvh kdbvh(shapes);
   const PixelInspection walk = walk_of(kdbvh, "kdbvh", Ray{Vec3(0.2, 0.1, 10), Vec3(0, 0, -1)}, shapes);
   std::size_t boxes = 0;
   for (const WalkStep& step : walk.walk.steps) {
-    if (!step.is_box || step.outcome == WalkOutcome::kMissed) continue;
+    if (!step.is_box || step.outcome != WalkOutcome::kOpened) continue;  // queued, then taken off
     ++boxes;
     CHECK(step.bound <= step.t);
     CHECK(step.bound == Approx(step.t).margin(1e-5));
@@ -233,7 +235,9 @@ TEST_CASE("Inspector: inspect.json holds the pixel, the ray, each step, the hit 
   CHECK(json["ray"]["origin"] == Json::array({0.0, 0.0, 10.0}));
   REQUIRE(json["hit"].is_object());
   CHECK(json["hit"]["shape"] == 0);
-  CHECK(json["hit"]["t"].get<double>() == Approx(9).margin(0.05));
+  const std::optional<Hit> sphere = scene.shapes[0]->intersect(inspection.ray, Interval{});
+  REQUIRE(sphere);
+  CHECK(json["hit"]["t"].get<double>() == sphere->t);
   CHECK(json["box_tests"] == inspection.walk.counts.box_tests);
   CHECK(json["shape_tests"] == inspection.walk.counts.shape_tests);
   long long boxes = 0, shapes = 0;
