@@ -71,8 +71,8 @@ std::vector<std::vector<KdBvh::Tree::Index>> volume_levels(const KdBvh::Tree& tr
 // to ask (their parent).
 struct TreeMap {
   std::unordered_map<const Eigen::AlignedBox3f*, KdBvh::Tree::Index> volume_at;
-  std::vector<int> level;                               // per volume index
-  std::vector<KdBvh::Tree::Index> parent_of_volume;     // -1 for the root
+  std::vector<int> level;                            // per volume index
+  std::vector<KdBvh::Tree::Index> parent_of_volume;  // -1 for the root
   std::unordered_map<const KdBvhObject*, KdBvh::Tree::Index> parent_of_object;
 };
 
@@ -148,7 +148,7 @@ class WalkingRayMinimizer : public CountingRayMinimizer {
   TreeMap map_;
   WalkRecorder recorder_;
   std::unordered_map<KdBvh::Tree::Index, std::size_t> queued_;  // volume -> its step
-  Scalar minimum_ = std::numeric_limits<Scalar>::max();          // BVMinimize's starting minimum
+  Scalar minimum_ = std::numeric_limits<Scalar>::max();         // BVMinimize's starting minimum
 };
 
 }  // namespace

@@ -30,8 +30,7 @@ class KdBvh final : public Accelerator {
   bool counts_tests() const override { return true; }
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
-  std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval,
-                                             RayWalk& walk) const override;
+  std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const override;
 
   int box_levels() const override;
   std::vector<Box3> boxes_at_level(int level) const override;

@@ -20,8 +20,7 @@ class LinearList final : public Accelerator {
   bool counts_tests() const override { return true; }
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
-  std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval,
-                                             RayWalk& walk) const override;
+  std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const override;
 
  private:
   void count_tests(TraversalCounts& counts) const;  // what one query tests, for the counted and walked ones

@@ -42,12 +42,9 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
 // and direction are o and d in every lane. A watching ShapeObserver (ray_walk's) is told of every
 // slot tested, in slot order, and whether it became the best.
 template <typename ShapeObserver>
-inline __attribute__((always_inline)) void PackedPrimitives::test_block(const LoadedBlock& loaded, std::uint32_t block,
-                                                                        std::uint32_t lanes, const Lanes o[3],
-                                                                        const Lanes d[3], const Ray& ray,
-                                                                        const Vec3& inverse_direction,
-                                                                        ClosestSoFar& best,
-                                                                        ShapeObserver& observer) const {
+inline __attribute__((always_inline)) void PackedPrimitives::test_block(
+    const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const Lanes o[3], const Lanes d[3],
+    const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best, ShapeObserver& observer) const {
   TriangleNumerators<Lanes> n;
   triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
   LaneMask may_hit;
