@@ -172,6 +172,7 @@ add_library(raycast_app STATIC
   app/check_run.cpp
   app/fly.cpp
   app/headless_run.cpp
+  app/inspect_file.cpp
   app/interrupt.cpp
   app/options.cpp
   app/progress_bar.cpp

@@ -102,6 +102,7 @@ add_executable(raycast_tests
   # app
   app/batch_test.cpp
   app/check_report_test.cpp
+  app/inspect_file_test.cpp
   app/options_test.cpp
   app/progress_bar_test.cpp
   app/render_once_test.cpp
@@ -120,6 +121,7 @@ add_executable(raycast_tests
   # e2e: the real binaries
   e2e/check_e2e_test.cpp
   e2e/documented_json_keys_test.cpp
+  e2e/inspect_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/output_folder_e2e_test.cpp
   e2e/raycast_binary_test.cpp

@@ -1,7 +1,9 @@
 #include "app/batch.h"
 
 #include <cstdio>
+#include <optional>
 
+#include "app/inspect_file.h"
 #include "app/interrupt.h"
 #include "app/progress_bar.h"
 #include "app/render_once.h"
@@ -38,8 +40,13 @@ int write_images(const Scene& scene, const Options& options) {
     const RenderedFrame result =
         render_once(scene, scene.camera, options.accel, size.width, size.height, options.threads, options.quiet);
     add_frame_files(folder, result.frame, options.depth_range, result.record);
+    std::optional<PixelInspection> inspection;
+    if (options.inspect)
+      inspection =
+          add_inspect_file(folder, scene, scene.camera, size, *result.built.structure, options.accel, *options.inspect);
     folder.commit();
     report_written(scene, options, size, result);
+    if (inspection) print_walk(scene, *inspection, options.quiet);
   } catch (const FileError& error) {
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

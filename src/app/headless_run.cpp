@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <utility>
 
+#include "app/inspect_file.h"
 #include "app/render_once.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -107,10 +109,14 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
 
     OutputFolder folder(dir);  // before the render: a folder we cannot use is said at once
     double render_ms = 0, cost_pass_ms = 0;
+    std::optional<PixelInspection> inspection;
     {  // --write's files, for the view the keys left; their buffers go before the viewer renders
       const RenderedFrame result = render_once(viewer.scene(), keys_left.camera, keys_left.accel, size.width,
                                                size.height, options.threads, options.quiet);
       add_frame_files(folder, result.frame, options.depth_range, result.record);
+      if (options.inspect)  // the structure and view of the files beside it: the ones the keys left
+        inspection = add_inspect_file(folder, viewer.scene(), keys_left.camera, size, *result.built.structure,
+                                      keys_left.accel, *options.inspect);
       render_ms = result.record.stats.render_ms;
       cost_pass_ms = result.record.cost_pass_ms;
     }
@@ -125,6 +131,7 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
                    context->name().c_str(), reinterpret_cast<const char*>(glGetString(GL_RENDERER)), size.width,
                    size.height, image_mode_name(keys_left.mode).c_str(), accel_name(keys_left.accel).c_str(), render_ms,
                    cost_pass_ms, dir.c_str());
+    if (inspection) print_walk(viewer.scene(), *inspection, options.quiet);
   } catch (const GlError& error) {  // no context, or GLEW could not load it
     std::fprintf(stderr, "raycast: %s\n", error.what());
     return 1;

@@ -82,6 +82,10 @@ int main(int argc, char* argv[]) {
       std::fprintf(stderr, "raycast: %s\n", warnings_summary(options.scene_path, warnings.size()).c_str());
     }
     if (options.camera) scene.camera = *options.camera;
+    if (const std::optional<std::string> outside = inspect_pixel_outside(options, image_size(options, scene))) {
+      std::fprintf(stderr, "raycast: %s\n", outside->c_str());
+      return kExitBadInput;
+    }
     const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
     if (const std::optional<std::string> note = thread_note(options.threads, image_size(options, scene).height, cores))
       std::fprintf(stderr, "raycast: %s\n", note->c_str());

@@ -136,7 +136,15 @@ const std::vector<OptionSpec>& option_table() {
        [](Options& o, const Words& a) { o.keys = a[0]; }},
       {"--overlay", "", "with --headless: draw the text overlay too", 0,
        [](Options& o, const Words&) { o.overlay = true; }},
-      {"--quiet", "", "no progress bar and no summary lines", 0, [](Options& o, const Words&) { o.quiet = true; }},
+      {"--inspect", "X,Y",
+       "with --write or --headless: write the walk of pixel X,Y's ray (0,0 the top left) to inspect.json, print it", 1,
+       [](Options& o, const Words& a) {
+         std::string error;
+         o.inspect = parse_pixel(a[0], error);
+         if (!o.inspect) fail("--inspect: " + error);
+       }},
+      {"--quiet", "", "no progress bar, no summary lines and no --inspect table", 0,
+       [](Options& o, const Words&) { o.quiet = true; }},
       {"--strict", "", "every warning about the scene file is an error (exit 2): for checking your own scenes", 0,
        [](Options& o, const Words&) { o.strict = true; }},
       {"--help", "", "show this help and exit", 0, [](Options& o, const Words&) { o.help = true; }},
@@ -163,10 +171,29 @@ void take_leftovers(const std::vector<std::string>& words, Options& options) {
   }
 }
 
+// The inspection goes into the folder that --write or --headless writes; a run that takes over
+// from them (main's order: --time, --fly, --headless, --check, --write) writes no such folder.
+void check_inspect_goes_with(const Options& options) {
+  const char* instead = options.time_passes                      ? "--time P"
+                        : options.fly_frames                     ? "--fly N"
+                        : options.check_dir && !options.headless ? "--check DIR"
+                                                                 : nullptr;
+  if (instead)
+    throw UsageError(std::string("--inspect: only goes with --write DIR or --headless, not with ") + instead);
+  if (!options.write_dir && !options.headless)
+    throw UsageError("--inspect: only goes with --write DIR or --headless (it writes inspect.json into that folder)");
+}
+
 }  // namespace
 
 ImageSize image_size(const Options& options, const Scene& scene) {
   return ImageSize{options.width.value_or(scene.width), options.height.value_or(scene.height)};
+}
+
+std::optional<std::string> inspect_pixel_outside(const Options& options, ImageSize size) {
+  std::string error;
+  if (!options.inspect || pixel_inside(*options.inspect, size.width, size.height, error)) return std::nullopt;
+  return "--inspect: " + error + (options.width ? "; the size is --size's" : "; the size is the scene's screen line");
 }
 
 Options parse_options(int argc, char* argv[], const std::string& default_scene) {
@@ -189,6 +216,7 @@ Options parse_options(int argc, char* argv[], const std::string& default_scene) 
   if (options.accel_list.size() == 1) options.accel = options.accel_list.front();
   if ((!options.keys.empty() || options.overlay) && !options.headless)
     throw UsageError(std::string(options.overlay ? "--overlay" : "--keys") + ": only goes with --headless");
+  if (options.inspect) check_inspect_goes_with(options);
   return options;
 }
 

@@ -287,6 +287,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
       "--headless[=osmesa|egl]",
       "--keys SEQUENCE",
       "--overlay",
+      "--inspect X,Y",
       "--quiet",
       "--strict",
       "--help"};
@@ -304,6 +305,7 @@ TEST_CASE("Options: usage_text lists every option of the table, one per line", "
                      "0",        "1",      "--camera",   "0 0 1 0.5", "--write",   "d",         "--time",
                      "1",        "--json", "--headless", "--keys",    "k",         "--overlay", "--quiet",
                      "--strict", "--help"}) == "(accepted)");
+  CHECK(usage_error({"--inspect", "0,0", "--write", "d"}) == "(accepted)");  // not with --time, above
 }
 
 TEST_CASE("Options: --scale takes a whole factor from 1 to 16, --no-watch turns the watch off", "[options][window]") {
@@ -372,4 +374,72 @@ TEST_CASE("Options: a list of structures anywhere but --time, a repeated or unkn
 #ifdef RAYCAST_HAVE_EMBREE
   CHECK(usage_error({"--time", "1", "--accel", ""}) == "--accel: expected one of linear, kdbvh, bvh, embree, found ''");
 #endif
+}
+
+TEST_CASE("Options: --inspect takes the pixel X,Y, counted from the top left, with --write or --headless",
+          "[options][inspect]") {
+  CHECK_FALSE(parse({}).inspect);
+  const Options written = parse({"--inspect", "12,7", "--write", "out"});
+  REQUIRE(written.inspect);
+  CHECK(written.inspect->x == 12);
+  CHECK(written.inspect->y == 7);
+  const Options headless = parse({"--headless", "--inspect=0,0"});
+  REQUIRE(headless.inspect);
+  CHECK((headless.inspect->x == 0 && headless.inspect->y == 0));
+  CHECK(parse({"--inspect", "1,2", "--headless", "--check", "mine"}).inspect);  // --headless runs, not --check
+  CHECK(parse({"--inspect", "1,2", "--inspect", "3,4", "--write", "out"}).inspect->x == 3);  // the last one counts
+}
+
+TEST_CASE("Options: a malformed --inspect pixel names the option and what a pixel looks like",
+          "[options][inspect][errors]") {
+  const std::string expected =
+      "--inspect: expected the pixel as X,Y, two whole numbers counted from the top left "
+      "(such as 200,150), not '";
+  for (const char* bad : {"", "12", "12,", ",7", "12;7", "12x7", "1.5,2", "-1,2", "2,-1", "a,b", "12,7,3", "12, 7"}) {
+    INFO(bad);
+    CHECK(usage_error({"--inspect", bad, "--write", "out"}) == expected + bad + "'");
+  }
+  CHECK(usage_error({"--write", "out", "--inspect"}) == "--inspect: expected X,Y after it");
+}
+
+TEST_CASE("Options: --inspect alone, or with a run that writes no folder, says what it goes with",
+          "[options][inspect][errors]") {
+  const std::string goes_with = "--inspect: only goes with --write DIR or --headless";
+  CHECK(usage_error({"--inspect", "1,2"}) == goes_with + " (it writes inspect.json into that folder)");
+  CHECK(usage_error({"--inspect", "1,2", "--keys", "b"}) == "--keys: only goes with --headless");
+  CHECK(usage_error({"--inspect", "1,2", "--time", "2", "--write", "out"}) == goes_with + ", not with --time P");
+  CHECK(usage_error({"--inspect", "1,2", "--time", "2", "--headless"}) == goes_with + ", not with --time P");
+  CHECK(usage_error({"--inspect", "1,2", "--fly", "3", "--write", "out"}) == goes_with + ", not with --fly N");
+  CHECK(usage_error({"--inspect", "1,2", "--check", "mine"}) == goes_with + ", not with --check DIR");
+  CHECK(usage_error({"--inspect", "1,2", "--check", "mine", "--write", "out"}) == goes_with + ", not with --check DIR");
+}
+
+TEST_CASE("Options: --inspect's pixel lies inside the image rendered, the scene's screen or --size",
+          "[options][inspect][errors]") {
+  Scene scene;
+  scene.width = 40;
+  scene.height = 30;
+  const auto outside = [&](const std::vector<std::string>& words) {
+    const Options options = parse(words);
+    return inspect_pixel_outside(options, image_size(options, scene));
+  };
+  CHECK_FALSE(outside({"--write", "out"}));  // no pixel asked for
+  CHECK_FALSE(outside({"--inspect", "0,0", "--write", "out"}));
+  CHECK_FALSE(outside({"--inspect", "39,29", "--write", "out"}));
+  CHECK(outside({"--inspect", "40,0", "--write", "out"}) ==
+        std::string("--inspect: pixel 40,0 is outside the 40x30 image (x from 0 to 39, y from 0 to 29); the size is "
+                    "the scene's screen line"));
+  CHECK(outside({"--inspect", "0,30", "--headless"}) ==
+        std::string("--inspect: pixel 0,30 is outside the 40x30 image (x from 0 to 39, y from 0 to 29); the size is "
+                    "the scene's screen line"));
+  CHECK(outside({"--size", "20x10", "--inspect", "25,5", "--write", "out"}) ==
+        std::string("--inspect: pixel 25,5 is outside the 20x10 image (x from 0 to 19, y from 0 to 9); the size is "
+                    "--size's"));
+  CHECK(outside({"--size", "20x10", "--inspect", "19,10", "--write", "out"}) ==
+        std::string("--inspect: pixel 19,10 is outside the 20x10 image (x from 0 to 19, y from 0 to 9); the size is "
+                    "--size's"));
+  CHECK_FALSE(outside({"--size", "20x10", "--inspect", "19,9", "--write", "out"}));
+  CHECK_FALSE(
+      outside({"--size", "80x60", "--inspect", "70,50", "--write", "out"}));  // beyond the screen, inside --size
+  CHECK(outside({"--inspect", "1000000000,0", "--write", "out"}));
 }

@@ -265,6 +265,55 @@ TEST_CASE("Documented JSON keys: check.json lists every key raycast --check writ
   fs::remove_all(dir);
 }
 
+TEST_CASE("Documented JSON keys: inspect.json lists every key --inspect writes, its ray's, steps' and hit's too",
+          "[e2e][json][docs][inspect]") {
+  // A step's keys depend on its kind: each kind has a table of its own. A KdBVH box step the ray
+  // enters carries the bound Eigen queued it with, and only such a step: the one key that may be
+  // absent, which the KdBVH's walk must then write somewhere.
+  const std::string doc = "src/app/README.md";
+  const std::vector<std::string> top = first_column(key_table_of(doc, "### `inspect.json`"));
+  const std::vector<std::string> ray = first_column(key_table_of(doc, "### `inspect.json`: `ray`"));
+  const std::vector<std::string> box = first_column(key_table_of(doc, "### `inspect.json`: box steps of `steps[]`"));
+  const std::vector<std::string> shape =
+      first_column(key_table_of(doc, "### `inspect.json`: shape steps of `steps[]`"));
+  const std::vector<std::string> hit = first_column(key_table_of(doc, "### `inspect.json`: `hit`"));
+  const fs::path dir = scratch_with_scene("inspect");
+  for (const raycast::AccelInfo& info : raycast::accel_table()) {
+    INFO(info.name);
+    const fs::path out = dir / info.name;
+    // Pixel 9,9 is on the first sphere.
+    run_ok(RAYCAST_BINARY,
+           "'" + (dir / "small.scn").string() + "' --quiet --accel " + info.name + " --inspect 9,9 --write '" +
+               out.string() + "'",
+           dir);
+    const std::string text = read_file(out / "inspect.json");
+    std::map<std::string, std::vector<std::string>> objects = objects_of(text);
+    check_keys("inspect.json", top, objects.at(""));
+    check_keys("inspect.json ray", ray, objects.at("ray"));
+    REQUIRE(objects.count("hit") == 1);
+    check_keys("inspect.json hit", hit, objects.at("hit"));
+    for (const char* path : {"", "ray", "hit", "steps[]"}) objects.erase(path);
+    CHECK(objects.empty());  // no object without a table
+    bool bound_written = false;
+    for (const ordered_json& step : ordered_json::parse(text).at("steps")) {
+      std::vector<std::string> keys;
+      for (const auto& item : step.items()) keys.push_back(item.key());
+      const bool is_box = step.at("kind") == "box";
+      std::vector<std::string> documented = is_box ? box : shape;
+      const bool has_bound = step.contains("bound");
+      bound_written = bound_written || has_bound;
+      if (is_box && !has_bound) {
+        const auto bound = std::find(documented.begin(), documented.end(), "bound");
+        REQUIRE(bound != documented.end());
+        documented.erase(bound);
+      }
+      check_keys(std::string("inspect.json ") + (is_box ? "box" : "shape") + " step", documented, keys);
+    }
+    CHECK(bound_written == (info.kind == raycast::AccelKind::kKdBvh));
+  }
+  fs::remove_all(dir);
+}
+
 TEST_CASE("Documented JSON keys: --time --json lists every key, per accelerator of the table", "[e2e][json][docs]") {
   const fs::path dir = scratch_with_scene("time");
   const std::string out = run_ok(RAYCAST_BINARY, "'" + (dir / "small.scn").string() + "' --time 1 --json --quiet", dir);

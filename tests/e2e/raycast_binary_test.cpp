@@ -303,7 +303,7 @@ TEST_CASE("raycast --help lists every option", "[e2e][options]") {
   const RunResult help = run_raycast("--help", dir);
   CHECK(help.status == 0);
   for (const char* option : {"--accel", "--size", "--threads", "--depth-range", "--write", "--time", "--fly", "--json",
-                             "--headless", "--keys", "--overlay", "--quiet", "--help"})
+                             "--headless", "--keys", "--overlay", "--inspect", "--quiet", "--help"})
     CHECK(help.out.find("  " + std::string(option)) != std::string::npos);
   fs::remove_all(dir);
 }
