@@ -295,7 +295,8 @@ TEST_CASE("Documented JSON keys: inspect.json lists every key --inspect writes, 
     for (const char* path : {"", "ray", "hit", "steps[]"}) objects.erase(path);
     CHECK(objects.empty());  // no object without a table
     bool bound_written = false;
-    for (const ordered_json& step : ordered_json::parse(text).at("steps")) {
+    const ordered_json inspection = ordered_json::parse(text);
+    for (const ordered_json& step : inspection.at("steps")) {
       std::vector<std::string> keys;
       for (const auto& item : step.items()) keys.push_back(item.key());
       const bool is_box = step.at("kind") == "box";
