@@ -20,6 +20,11 @@ std::string grouped(std::size_t value) {
   return digits;
 }
 
+// "1 box", "40,121 shapes".
+std::string counted(std::size_t count, const char* one, const char* many) {
+  return grouped(count) + " " + (count == 1 ? one : many);
+}
+
 std::string t_text(double t) {
   if (std::isnan(t)) return "-";
   if (std::isinf(t)) return "none";
@@ -143,10 +148,11 @@ std::string walk_summary(const Scene& scene, const PixelInspection& inspection) 
   if (is_linear(inspection)) {
     std::size_t hits = 0;
     for (const WalkStep& step : walk.steps) hits += !step.is_box && step.outcome != WalkOutcome::kMiss;
-    return line + ": " + grouped(walk.shape_steps()) + " shapes tested, " + grouped(hits) + " hit" +
+    return line + ": " + counted(walk.shape_steps(), "shape", "shapes") + " tested, " + grouped(hits) + " hit" +
            (inspection.hit ? ", the nearest is " + hit : "");
   }
-  return line + ": " + grouped(walk.box_steps()) + " boxes and " + grouped(walk.shape_steps()) + " shapes tested, " +
+  return line + ": " + counted(walk.box_steps(), "box", "boxes") + " and " +
+         counted(walk.shape_steps(), "shape", "shapes") + " tested, " +
          (inspection.hit ? "hit " + hit : "hit nothing");
 }
 
