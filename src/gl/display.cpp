@@ -248,7 +248,7 @@ void Display::set_image(int width, int height, const std::vector<std::uint8_t>& 
 }
 
 void Display::draw(int viewport_width, int viewport_height, int picture_height, const OverlayLayout& overlay,
-                   const LineSet* lines) {
+                   const std::vector<const LineSet*>& lines, float picture_brightness) {
   glViewport(0, 0, viewport_width, viewport_height);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
@@ -263,9 +263,19 @@ void Display::draw(int viewport_width, int viewport_height, int picture_height, 
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, impl_->texture);
     glBindVertexArray(impl_->empty_vao);
+    // Dimmed by blending with a constant factor rather than in the shader: at 1, blending is off
+    // and the image reaches the screen exactly as the CPU made it.
+    const float brightness = std::clamp(picture_brightness, 0.0f, 1.0f);
+    if (brightness < 1) {
+      glEnable(GL_BLEND);
+      glBlendColor(brightness, brightness, brightness, 1);
+      glBlendFunc(GL_CONSTANT_COLOR, GL_ZERO);
+    }
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
   }
-  if (lines && !lines->world_xyz.empty()) impl_->draw_lines(*lines);
+  for (const LineSet* set : lines)
+    if (set && !set->world_xyz.empty()) impl_->draw_lines(*set);
   glViewport(0, 0, viewport_width, viewport_height);
   if (!overlay.boxes.empty() || !overlay.texts.empty()) impl_->draw_overlay(viewport_width, viewport_height, overlay);
   glBindVertexArray(0);

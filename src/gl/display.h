@@ -41,10 +41,11 @@ class Display {
   void set_image(int width, int height, const std::vector<std::uint8_t>& rgb);
 
   // Clears the viewport and draws the image over its top picture_height rows (a strip under
-  // them, if any, is left to the overlay), lines (if given) over the image, then the overlay as
-  // laid out (core/overlay_layout.h) over both.
+  // them, if any, is left to the overlay), its colours times picture_brightness (1: exactly the
+  // image; less dims it under lines drawn over it), then each line set in order, each in its
+  // own colour, over the image, then the overlay as laid out (core/overlay_layout.h) over all.
   void draw(int viewport_width, int viewport_height, int picture_height, const OverlayLayout& overlay,
-            const LineSet* lines = nullptr);
+            const std::vector<const LineSet*>& lines = {}, float picture_brightness = 1);
 
   // The current framebuffer as 8-bit RGB, top row first (for headless output and tests).
   static std::vector<std::uint8_t> read_pixels(int width, int height);

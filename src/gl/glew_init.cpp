@@ -12,7 +12,7 @@ void init_glew(const std::string& who) {
   if (result != GLEW_OK && !glx_only) throw GlError(who + ": glewInit failed: " + message);
   const bool loaded = glCreateShader && glShaderSource && glCreateProgram && glGenVertexArrays && glBindVertexArray &&
                       glGenBuffers && glBufferData && glVertexAttribPointer && glUniform1f && glGenFramebuffers &&
-                      glRenderbufferStorage;
+                      glRenderbufferStorage && glBlendColor;
   if (!loaded) throw GlError(who + ": glewInit (" + message + ") left OpenGL 3.3 entry points unloaded");
   glGetError();  // glewInit's core-profile probe leaves GL_INVALID_ENUM behind
 }

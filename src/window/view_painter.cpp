@@ -1,5 +1,7 @@
 #include "window/view_painter.h"
 
+#include <vector>
+
 namespace raycast {
 
 void ViewPainter::paint(const ViewerView& view) {
@@ -9,7 +11,9 @@ void ViewPainter::paint(const ViewerView& view) {
     uploaded_version_ = view.image_version;
     uploaded_ = true;
   }
-  display_.draw(view.width, view.height, view.picture_height, view.layout, view.boxes);
+  std::vector<const LineSet*> lines;
+  if (view.boxes) lines.push_back(view.boxes);
+  display_.draw(view.width, view.height, view.picture_height, view.layout, lines);
 }
 
 }  // namespace raycast

@@ -94,6 +94,46 @@ TEST_CASE("Display: a synthetic image comes back pixel for pixel, top row first"
   }
 }
 
+TEST_CASE("Display: a brightness dims the picture, and each line set is drawn in its own colour, undimmed",
+          "[display][inspect]") {
+  const int width = 37, height = 23;
+  const std::vector<std::uint8_t> image = [&] {
+    std::vector<std::uint8_t> rgb;
+    for (int i = 0; i < width * height; ++i) rgb.insert(rgb.end(), {200, 100, 50});
+    return rgb;
+  }();
+  // Lines given in clip space (the identity projection): a red one across at y = 0.1, which
+  // lands in window row (1 - 0.1) / 2 * 23 = 10.35 from the top, and a green one down at
+  // x = 0.1, in column (1 + 0.1) / 2 * 37 = 20.35.
+  LineSet across, down;
+  across.world_xyz = {-1, 0.1f, 0, 1, 0.1f, 0};
+  down.world_xyz = {0.1f, -1, 0, 0.1f, 1, 0};
+  for (LineSet* set : {&across, &down}) set->clip_from_world = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  across.colour = {1, 0, 0};
+  down.colour = {0, 1, 0};
+  for (const std::string& backend : headless_backends()) {
+    INFO("backend " << backend);
+    const std::unique_ptr<HeadlessContext> context = make_headless_context(backend, width, height);
+    Display display(RAYCAST_SHADER_DIR);
+    display.set_image(width, height, image);
+    display.draw(width, height, height, {}, {&across, &down}, 0.4f);
+    const std::vector<std::uint8_t> drawn = Display::read_pixels(width, height);
+    const auto at = [&](int x, int y) { return &drawn[(std::size_t(y) * width + x) * 3]; };
+    const std::uint8_t* corner = at(2, 2);  // far from both lines: the picture at 40%
+    CHECK(std::abs(corner[0] - 80) <= 1);
+    CHECK(std::abs(corner[1] - 40) <= 1);
+    CHECK(std::abs(corner[2] - 20) <= 1);
+    int red = 0, green = 0;
+    for (int x = 0; x < width; ++x) red += at(x, 10)[0] == 255 && at(x, 10)[1] == 0 && at(x, 10)[2] == 0;
+    for (int y = 0; y < height; ++y) green += at(20, y)[0] == 0 && at(20, y)[1] == 255 && at(20, y)[2] == 0;
+    CHECK(red >= width - 2);     // all along the row but where the green line crosses it
+    CHECK(green >= height - 1);  // drawn after the red one: over it where they cross
+    // Brightness 1 draws the picture exactly, as before.
+    display.draw(width, height, height, {});
+    CHECK(Display::read_pixels(width, height) == image);
+  }
+}
+
 TEST_CASE("Display: each image mode drawn through the shaders equals the CPU image within 1", "[display]") {
   const fs::path dir = fresh_dir("modes");
   const Frame frame = render_tiny_scene(dir);
