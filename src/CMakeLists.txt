@@ -133,6 +133,8 @@ add_library(raycast_viewer STATIC
   viewer/box_lines.cpp
   viewer/camera_turn.cpp
   viewer/file_watch.cpp
+  viewer/inspection_drawing.cpp
+  viewer/inspector.cpp
   viewer/key_table.cpp
   viewer/move_step.cpp
   viewer/overlay_layout.cpp
@@ -144,6 +146,7 @@ add_library(raycast_viewer STATIC
   viewer/timing_job.cpp
   viewer/viewer.cpp
   viewer/viewer_actions.cpp
+  viewer/viewer_inspect.cpp
   viewer/viewer_jobs.cpp
   viewer/viewer_view.cpp
   viewer/window_scale.cpp

@@ -82,6 +82,7 @@ add_executable(raycast_tests
   viewer/box_lines_test.cpp
   viewer/camera_turn_test.cpp
   viewer/file_watch_test.cpp
+  viewer/inspection_drawing_test.cpp
   viewer/key_table_test.cpp
   viewer/move_step_test.cpp
   viewer/overlay_layout_test.cpp
@@ -93,6 +94,7 @@ add_executable(raycast_tests
   viewer/scene_job_test.cpp
   viewer/schedule_test.cpp
   viewer/timing_job_test.cpp
+  viewer/viewer_inspect_test.cpp
   viewer/viewer_monkey_test.cpp
   viewer/viewer_test.cpp
   viewer/viewer_view_test.cpp

@@ -20,7 +20,8 @@ struct KeyRule {
   // a row binds the upper case itself (T, apart from t).
   const char* codes;
   KeyBinding binding;
-  ViewerAction (*apply)(ViewerState& state, unsigned char key, bool busy);
+  ViewerAction (*apply)(ViewerState& state, KeyCode key, bool busy);
+  std::vector<KeyCode> special_codes = {};  // kKeyHome, kKeyEnd: keys that are no character
 };
 
 // Moves the eye by move_step along direction (normalised, since orientations are used
@@ -32,42 +33,42 @@ ViewerAction move_eye(ViewerState& state, const Vec3& direction) {
   return ViewerAction::kMoveRender;
 }
 
-ViewerAction set_mode(ViewerState& state, unsigned char key, bool) {
+ViewerAction set_mode(ViewerState& state, KeyCode key, bool) {
   state.mode = kImageModes[std::size_t(key - '1')];
   return ViewerAction::kRedraw;
 }
 
 // 4 shows the cost image; pressed again there, it switches between tests and time per ray.
-ViewerAction cost_mode(ViewerState& state, unsigned char, bool) {
+ViewerAction cost_mode(ViewerState& state, KeyCode, bool) {
   if (state.mode == ImageMode::kCost)
     state.cost_view = state.cost_view == CostView::kTests ? CostView::kTime : CostView::kTests;
   state.mode = ImageMode::kCost;
   return ViewerAction::kRedraw;
 }
 
-ViewerAction id_mode(ViewerState& state, unsigned char, bool) {
+ViewerAction id_mode(ViewerState& state, KeyCode, bool) {
   state.mode = ImageMode::kId;
   return ViewerAction::kRedraw;
 }
 
-ViewerAction toggle_cost_scale(ViewerState& state, unsigned char, bool) {
+ViewerAction toggle_cost_scale(ViewerState& state, KeyCode, bool) {
   state.cost_scale = state.cost_scale == CostScaleKind::kFixed ? CostScaleKind::kFrame : CostScaleKind::kFixed;
   return ViewerAction::kRedraw;
 }
 
-ViewerAction next_mode(ViewerState& state, unsigned char, bool) {
+ViewerAction next_mode(ViewerState& state, KeyCode, bool) {
   const std::size_t current = std::size_t(state.mode);
   state.mode = kViewModes[(current + 1) % kViewModes.size()];
   return ViewerAction::kRedraw;
 }
 
-ViewerAction next_accelerator(ViewerState& state, unsigned char, bool) {
+ViewerAction next_accelerator(ViewerState& state, KeyCode, bool) {
   state.accel = next_accel(state.accel);
   return ViewerAction::kRender;
 }
 
 // The course framework's keys: w/s along the view, a/d sideways, e/c along the camera's up.
-ViewerAction move(ViewerState& state, unsigned char key, bool) {
+ViewerAction move(ViewerState& state, KeyCode key, bool) {
   const Quat& q = state.camera.orientation;
   const Vec3 forward = -(q * Vec3::UnitZ());
   const Vec3 right = q * Vec3::UnitX();
@@ -84,36 +85,36 @@ ViewerAction move(ViewerState& state, unsigned char key, bool) {
 }
 
 // + doubles the step, - halves it: a few presses reach any scale from a molecule to a city.
-ViewerAction change_step(ViewerState& state, unsigned char key, bool) {
+ViewerAction change_step(ViewerState& state, KeyCode key, bool) {
   state.move_step = std::clamp(key == '+' ? state.move_step * 2 : state.move_step / 2, kMinMoveStep, kMaxMoveStep);
   return ViewerAction::kRedraw;
 }
 
-ViewerAction return_home(ViewerState& state, unsigned char, bool) {
+ViewerAction return_home(ViewerState& state, KeyCode, bool) {
   state.camera = state.home_camera;
   return ViewerAction::kMoveRender;
 }
 
-ViewerAction toggle_boxes(ViewerState& state, unsigned char, bool) {
+ViewerAction toggle_boxes(ViewerState& state, KeyCode, bool) {
   state.show_boxes = !state.show_boxes;
   return ViewerAction::kRedraw;
 }
 
 // , goes up the tree (towards the root), . down (towards the leaves); the window clamps the level
 // to the tree's depth, which the key table does not know.
-ViewerAction change_box_level(ViewerState& state, unsigned char key, bool) {
+ViewerAction change_box_level(ViewerState& state, KeyCode key, bool) {
   state.show_boxes = true;
   state.box_level = std::max(0, state.box_level + (key == '.' ? 1 : -1));
   return ViewerAction::kRedraw;
 }
 
-ViewerAction toggle_overlay(ViewerState& state, unsigned char, bool) {
+ViewerAction toggle_overlay(ViewerState& state, KeyCode, bool) {
   state.overlay = !state.overlay;
   return ViewerAction::kRedraw;
 }
 
 // h shows the key list; again, its next page while there is one, then hides it.
-ViewerAction toggle_help(ViewerState& state, unsigned char, bool) {
+ViewerAction toggle_help(ViewerState& state, KeyCode, bool) {
   if (state.help && state.help_page + 1 < state.help_pages) {
     ++state.help_page;
   } else {
@@ -123,8 +124,39 @@ ViewerAction toggle_help(ViewerState& state, unsigned char, bool) {
   return ViewerAction::kRedraw;
 }
 
-ViewerAction quit(ViewerState&, unsigned char key, bool busy) {
-  return key == kEsc && busy ? ViewerAction::kCancel : ViewerAction::kQuit;
+// i shows the inspector; a click then picks the pixel whose ray it walks. Again: hides it,
+// keeping the pixel for the next i.
+ViewerAction toggle_inspector(ViewerState& state, KeyCode, bool) {
+  state.inspecting = !state.inspecting;
+  return ViewerAction::kInspect;
+}
+
+// [ the step before, ] the step after; the window clamps the step to the walk's, which the key
+// table does not know. Either shows the inspector if i hid it.
+ViewerAction step_inspection(ViewerState& state, KeyCode key, bool) {
+  state.inspecting = true;
+  if (key == '[')
+    state.inspect_step = std::max(0, state.inspect_step - 1);
+  else if (state.inspect_step < kLastInspectStep)
+    ++state.inspect_step;
+  return ViewerAction::kInspect;
+}
+
+ViewerAction jump_inspection(ViewerState& state, KeyCode key, bool) {
+  state.inspecting = true;
+  state.inspect_step = key == kKeyHome ? 0 : kLastInspectStep;
+  return ViewerAction::kInspect;
+}
+
+// Esc stops what runs first, then leaves the inspector, and only then quits.
+ViewerAction quit(ViewerState& state, KeyCode key, bool busy) {
+  if (key != kEsc) return ViewerAction::kQuit;
+  if (busy) return ViewerAction::kCancel;
+  if (state.inspecting) {
+    state.inspecting = false;
+    return ViewerAction::kInspect;
+  }
+  return ViewerAction::kQuit;
 }
 
 const std::vector<KeyRule>& key_rules() {
@@ -149,32 +181,45 @@ const std::vector<KeyRule>& key_rules() {
       {",.",
        {KeyTopic::kBoxes, ", .", "boxes one level up (towards the root) or down (towards the leaves, the last)"},
        change_box_level},
+      {"i",
+       {KeyTopic::kInspect, "i",
+        "the ray inspector on/off: click a pixel to see its ray walk the structure, step by step"},
+       toggle_inspector},
+      {"[]",
+       {KeyTopic::kInspect, "[ ]", "the inspected ray's step before or after (either shows the inspector)"},
+       step_inspection},
+      {"",
+       {KeyTopic::kInspect, "Home End", "the inspected ray's first or last step"},
+       jump_inspection,
+       {kKeyHome, kKeyEnd}},
       {"t",
        {KeyTopic::kTiming, "t",
         "time every accelerator, " + std::to_string(kTimingPasses) +
             " passes each, at the scene's size (table); the linear list only if expected under " +
             duration_text(kLinearSkipS)},
-       [](ViewerState&, unsigned char, bool) { return ViewerAction::kTime; }},
+       [](ViewerState&, KeyCode, bool) { return ViewerAction::kTime; }},
       {"T",
        {KeyTopic::kTiming, "T", "as t, and the linear list however long it takes"},
-       [](ViewerState&, unsigned char, bool) { return ViewerAction::kTimeAll; }},
+       [](ViewerState&, KeyCode, bool) { return ViewerAction::kTimeAll; }},
       {"wasdec", {KeyTopic::kCamera, "w a s d e c", "move forward, left, back, right, up, down"}, move},
       {"+-", {KeyTopic::kStep, "+ -", "double or halve the step of w a s d e c (the overlay shows it)"}, change_step},
       {"l",
        {KeyTopic::kView, "l", "print the view as scene file lines (camera, screen): for the .scn or --camera"},
-       [](ViewerState&, unsigned char, bool) { return ViewerAction::kPrintCamera; }},
+       [](ViewerState&, KeyCode, bool) { return ViewerAction::kPrintCamera; }},
       {"\b", {KeyTopic::kView, "Backspace", "back to the file's camera (or --camera's)"}, return_home},
       {"p",
        {KeyTopic::kWrite, "p", "write the images into a new numbered folder, out/0001/, out/0002/..."},
-       [](ViewerState&, unsigned char, bool) { return ViewerAction::kWrite; }},
+       [](ViewerState&, KeyCode, bool) { return ViewerAction::kWrite; }},
       {"r",
        {KeyTopic::kReload, "r", "read the scene file again, in the background (an error keeps the old scene)"},
-       [](ViewerState&, unsigned char, bool) { return ViewerAction::kReload; }},
+       [](ViewerState&, KeyCode, bool) { return ViewerAction::kReload; }},
       {"o", {KeyTopic::kOverlay, "o", "overlay on/off"}, toggle_overlay},
       {"h",
        {KeyTopic::kHelp, "h", "list the keys (here and in the overlay); again: the next page, if any, or hide them"},
        toggle_help},
-      {"q\x1b", {KeyTopic::kQuit, "q Esc", "quit; Esc first cancels a render or timing"}, quit},
+      {"q\x1b",
+       {KeyTopic::kQuit, "q Esc", "quit; Esc first cancels a render or timing, then leaves the inspector"},
+       quit},
   };
   return rules;
 }
@@ -205,26 +250,31 @@ std::string keys_for(KeyTopic topic) {
 
 namespace {
 
-const KeyRule* rule_binding(unsigned char code) {
-  for (const KeyRule& rule : key_rules())
-    if (std::strchr(rule.codes, code)) return &rule;
+bool is_byte(KeyCode key) { return key > 0 && key <= 255; }  // 0 too is not one: strchr would match the terminator
+
+const KeyRule* rule_binding(KeyCode code) {
+  for (const KeyRule& rule : key_rules()) {
+    if (is_byte(code) && std::strchr(rule.codes, code)) return &rule;
+    if (std::find(rule.special_codes.begin(), rule.special_codes.end(), code) != rule.special_codes.end()) return &rule;
+  }
   return nullptr;
 }
 
 // The row key belongs to: the one binding it, else for an upper case letter the one binding its
 // lower case; null for a key that is not bound.
-const KeyRule* rule_of(unsigned char key, unsigned char& code) {
-  if (key == 0) return nullptr;  // strchr would match the terminator
+const KeyRule* rule_of(KeyCode key, KeyCode& code) {
   code = key;
   if (const KeyRule* rule = rule_binding(code)) return rule;
-  if (!std::isupper(key)) return nullptr;
-  code = static_cast<unsigned char>(std::tolower(key));
+  if (!is_byte(key) || !std::isupper(key)) return nullptr;
+  code = std::tolower(key);
   return rule_binding(code);
 }
 
 }  // namespace
 
-std::string key_name(unsigned char key) {
+std::string key_name(KeyCode key) {
+  if (key == kKeyHome) return "Home";
+  if (key == kKeyEnd) return "End";
   if (key == '\t') return "Tab";
   if (key == kEsc) return "Esc";
   if (key == '\b') return "Backspace";
@@ -232,9 +282,12 @@ std::string key_name(unsigned char key) {
   return std::string(1, char(key));
 }
 
-std::string bound_key_codes() {
-  std::string codes;
-  for (const KeyRule& rule : key_rules()) codes += rule.codes;
+std::vector<KeyCode> bound_key_codes() {
+  std::vector<KeyCode> codes;
+  for (const KeyRule& rule : key_rules()) {
+    for (const char* code = rule.codes; *code; ++code) codes.push_back(static_cast<unsigned char>(*code));
+    codes.insert(codes.end(), rule.special_codes.begin(), rule.special_codes.end());
+  }
   return codes;
 }
 
@@ -244,15 +297,15 @@ unsigned char mode_key(ImageMode mode) {
   return 0;
 }
 
-std::optional<KeyTopic> key_topic(unsigned char key) {
-  unsigned char code = 0;
+std::optional<KeyTopic> key_topic(KeyCode key) {
+  KeyCode code = 0;
   const KeyRule* rule = rule_of(key, code);
   if (!rule) return std::nullopt;
   return rule->binding.topic;
 }
 
-ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
-  unsigned char code = 0;
+ViewerAction handle_key(ViewerState& state, KeyCode key, bool busy) {
+  KeyCode code = 0;
   const KeyRule* rule = rule_of(key, code);
   return rule ? rule->apply(state, code, busy) : ViewerAction::kNone;
 }
@@ -260,6 +313,7 @@ ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy) {
 const std::vector<MouseBinding>& mouse_table() {
   static const std::vector<MouseBinding> table = {
       {"left drag", "turn the view"},
+      {"left click", "with the inspector on (i): walk the ray of the pixel under the cursor"},
       {"right drag", "orbit around the point under the cursor (the scene's centre on the background)"},
       {"wheel", "move towards or away from the point under the cursor"},
   };

@@ -2,6 +2,7 @@
 // the README's key section (a test checks the README against it). No GLUT here.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,16 @@
 namespace raycast {
 
 constexpr int kTimingPasses = 5;  // the `t` key's passes per accelerator
+
+// A key as the viewer takes it: a byte as GLUT's keyboard callback gives it (8 Backspace, 9 Tab,
+// 27 Esc), or one of the special keys below, which GLUT reports apart (glutSpecialFunc). Those
+// lie above every byte, so that no character a keyboard sends can be taken for one.
+using KeyCode = int;
+constexpr KeyCode kKeyHome = 256;
+constexpr KeyCode kKeyEnd = 257;
+
+// The inspector's step that End asks for: the last, whichever that is (the window clamps it).
+constexpr int kLastInspectStep = std::numeric_limits<int>::max();
 
 // What the caller must do after a key changed the state.
 enum class ViewerAction {
@@ -24,6 +35,7 @@ enum class ViewerAction {
   kReload,       // read the scene file again
   kPrintCamera,  // print the view as scene file lines
   kCancel,       // Esc while busy: cancel the timing or render in progress
+  kInspect,      // the inspector turned on or off, or its step moved: walk or draw again
   kQuit,         // leave the program
 };
 
@@ -33,6 +45,7 @@ enum class KeyTopic {
   kCostScale,
   kAccel,
   kBoxes,
+  kInspect,
   kTiming,
   kCamera,
   kStep,
@@ -59,21 +72,21 @@ const std::vector<KeyBinding>& key_table();
 // The keys of the rows about topic, joined as help shows them ("1 2 3, m Tab").
 std::string keys_for(KeyTopic topic);
 
-// The key as a person reads it: "Tab", "Esc", "Backspace", "w", or "code 200".
-std::string key_name(unsigned char key);
+// The key as a person reads it: "Tab", "Esc", "Backspace", "Home", "w", or "code 200".
+std::string key_name(KeyCode key);
 // The topic of the row key belongs to; none for a key that is not bound.
-std::optional<KeyTopic> key_topic(unsigned char key);
+std::optional<KeyTopic> key_topic(KeyCode key);
 
-// Every code the key table binds (an upper case letter no row binds matches its lower case): for
-// the monkey.
-std::string bound_key_codes();
+// Every code the key table binds, special keys too (an upper case letter no row binds matches
+// its lower case): for the monkey.
+std::vector<KeyCode> bound_key_codes();
 
 // The key that shows mode: 1 2 3 4, in kViewModes' order.
 unsigned char mode_key(ImageMode mode);
 
 // Applies key to state and says what follows. busy: a render or timing is running (Esc then
-// cancels instead of quitting). Keys are GLUT's ASCII codes: 8 is Backspace, 9 Tab, 27 Esc.
-ViewerAction handle_key(ViewerState& state, unsigned char key, bool busy);
+// cancels; else, while inspecting, it leaves the inspector; else it quits).
+ViewerAction handle_key(ViewerState& state, KeyCode key, bool busy);
 
 // What the mouse does, as help lists it after the keys (not keys, so not in the key table).
 struct MouseBinding {

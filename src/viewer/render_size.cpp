@@ -42,4 +42,13 @@ RenderSize fitted_render_size(ImageSize window, int max_texture_side, std::uint6
   return RenderSize{size, note};
 }
 
+ImagePixel image_pixel_under(int x, int y, ImageSize window, ImageSize image) {
+  // Window pixel x's centre, x + 0.5, lies at (x + 0.5) / window.width of the picture's width.
+  const auto texel_of = [](int at, int window_side, int image_side) {
+    const std::int64_t texel = (2 * std::int64_t(at) + 1) * image_side / (2 * std::int64_t(std::max(1, window_side)));
+    return int(std::clamp<std::int64_t>(texel, 0, std::max(0, image_side - 1)));
+  };
+  return {texel_of(x, window.width, image.width), texel_of(y, window.height, image.height)};
+}
+
 }  // namespace raycast

@@ -21,4 +21,12 @@ struct RenderSize {
 RenderSize fitted_render_size(ImageSize window, int max_texture_side, std::uint64_t budget_bytes,
                               std::uint64_t bytes_per_pixel);
 
+// The pixel of an image stretched over a window (by --scale, or a render smaller than the
+// window) that shows at window pixel (x, y), both counted from the top left: the texel the
+// display's nearest sampling reads at that pixel's centre. (x, y) must lie inside the window.
+struct ImagePixel {
+  int x = 0, y = 0;
+};
+ImagePixel image_pixel_under(int x, int y, ImageSize window, ImageSize image);
+
 }  // namespace raycast

@@ -133,7 +133,7 @@ bool Viewer::stop(double wait_s) {
 
 // ---- input ----
 
-void Viewer::key(unsigned char key) {
+void Viewer::key(KeyCode key) {
   guarded("handling a key", [&] {
     if (schedule_.quitting()) return;
     if (results_.warnings_to_show > 0) {  // the first key after a load acknowledges its warnings
@@ -143,12 +143,13 @@ void Viewer::key(unsigned char key) {
     // --keys are pressed before anything has run: Esc quits there, as it does in an idle window.
     act(handle_key(state_, key, busy() && !settings_.headless), key);
     advance();  // a pass the key asked for starts now rather than at the next tick
+    walk_inspected_pixel();
     results_.redraw = true;
   });
 }
 
 // The one place a key's action is carried out, for the window and for --headless --keys.
-void Viewer::act(ViewerAction action, unsigned char key) {
+void Viewer::act(ViewerAction action, KeyCode key) {
   const bool headless = settings_.headless;
   switch (action) {
     case ViewerAction::kNone:
@@ -163,8 +164,11 @@ void Viewer::act(ViewerAction action, unsigned char key) {
       return;
     case ViewerAction::kRender:
       results_.print_next_time = !headless;
+      // b walks the inspected pixel again with the new structure: worth its table.
+      results_.print_walk = state_.inspecting && inspector_.pixel().has_value();
       schedule_.want_pass(1);
       return;
+    case ViewerAction::kInspect: clamp_inspect_step(); return;
     case ViewerAction::kMoveRender: camera_moved(); return;
     case ViewerAction::kTime:
     case ViewerAction::kTimeAll:
@@ -209,9 +213,15 @@ void Viewer::button(MouseButton button, bool down, int x, int y) {
       else
         input_.orbiting = false;
     } else if (button == MouseButton::kLeft && !input_.orbiting) {
+      // While inspecting, a press is a click until it moves beyond kClickRadius.
+      const bool clicked = !down && input_.click_pending && within_click(x, y);
+      input_.click_pending = down && state_.inspecting;
+      input_.press_x = x;
+      input_.press_y = y;
       input_.dragging = down;
       input_.drag_x = x;
       input_.drag_y = y;
+      if (clicked) click(x, y);
     }
     // A drag that ends is where the camera comes to rest: a preview is refined kMoveSettle later.
     schedule_.mouse_pressed_or_released(now_);
@@ -221,12 +231,15 @@ void Viewer::button(MouseButton button, bool down, int x, int y) {
 void Viewer::motion(int x, int y) {
   guarded("handling a mouse drag", [&] {
     if (schedule_.quitting()) return;
-    if (input_.orbiting)
+    if (input_.orbiting) {
       orbit_to(x, y);
-    else if (input_.dragging)
+    } else if (input_.dragging) {
+      if (input_.click_pending && within_click(x, y)) return;  // still a click: the view stays
+      input_.click_pending = false;                            // a drag, turning from where the press began
       turn_to(x, y);
-    else
+    } else {
       return;
+    }
     advance();
   });
 }
@@ -291,6 +304,7 @@ void Viewer::tick(Clock::time_point now) {
     }
     poll_jobs();
     advance();
+    walk_inspected_pixel();              // in the pass that just ended, or with the structure just built
     if (busy()) results_.redraw = true;  // progress in the overlay
   });
 }

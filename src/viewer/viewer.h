@@ -24,6 +24,7 @@
 #include "scene/scene.h"
 #include "viewer/box_lines.h"
 #include "viewer/file_watch.h"
+#include "viewer/inspector.h"
 #include "viewer/key_table.h"
 #include "viewer/overlay_layout.h"
 #include "viewer/render_job.h"
@@ -43,6 +44,7 @@ constexpr double kWheelFactor = 0.8;      // one wheel notch towards a point lea
 constexpr int kIdlePollMs = 30;           // how often the window ticks while nothing runs
 constexpr double kWriteWaitS = 10;        // how long stopping waits for `p`'s files at least
 constexpr int kBusyPollMs = 2;            // ... and while something does: a finished frame shows at once
+constexpr int kClickRadius = 4;  // window pixels: a left press released within this of where it began is a click
 // What a window pixel costs apart from the render's buffers (kWindowBytesPerPixel counts those):
 // Mesa's back buffer and the image it is sent to the X server in, 4 bytes each (an estimate).
 constexpr std::uint64_t kDrawableBytesPerPixel = 8;
@@ -61,6 +63,10 @@ struct ViewerView {
   std::optional<ScaleBar> bar;       // the cost image's colour scale, in the strip under the picture
   OverlayLayout layout;              // the overlay laid out in the window's pixels, what is drawn
   const LineSet* boxes = nullptr;    // v's boxes, projected by the camera; null with v off
+  // The inspector's lines (inspection_drawing.h), one set per colour, projected as boxes are;
+  // null with the inspector off or before its first walk.
+  const std::vector<LineSet>* inspection = nullptr;
+  float picture_brightness = 1;  // the picture's colours times this: dimmed while the inspector is on
   std::string title;
 };
 
@@ -80,8 +86,9 @@ class Viewer {
   Viewer& operator=(const Viewer&) = delete;
 
   // ---- input ----
-  void key(unsigned char key);  // GLUT's ASCII codes: 8 Backspace, 9 Tab, 27 Esc
-  // Positions are window pixels, y = 0 the top row (as GLUT counts).
+  void key(KeyCode key);  // GLUT's ASCII codes (8 Backspace, 9 Tab, 27 Esc), or kKeyHome, kKeyEnd
+  // Positions are window pixels, y = 0 the top row (as GLUT counts). While inspecting, a left
+  // press released within kClickRadius is a click: it inspects the pixel under it.
   void button(MouseButton button, bool down, int x, int y);
   void motion(int x, int y);              // with a button down (GLUT's motion callback)
   void wheel(int notches, int x, int y);  // positive: towards the point under the cursor
@@ -90,6 +97,10 @@ class Viewer {
   std::optional<ImageSize> resize(int width, int height);
   void close(const std::string& why);  // the window is gone (closed, destroyed): quit
   void tick(Clock::time_point now);
+  // Turns the inspector on and picks pixel (image_x, image_y) of the picture's image (top-left
+  // origin, as in the PNG): its ray is walked (now, or once the picture's pass or the structure
+  // in use is ready) and its last step shown; stdout gets walk_table's table unless --quiet.
+  void inspect(int image_x, int image_y);
   // GL_MAX_TEXTURE_SIZE, once the front-end has a context (0: no limit).
   void set_max_texture_side(int side) { max_texture_side_ = side; }
 
@@ -120,6 +131,9 @@ class Viewer {
   ImageSize picture_size() const { return {input_.window_width, input_.window_height}; }
   const std::string& render_size_note() const { return input_.render_size_note; }
   const BuiltAccelerator* built(AccelKind kind) const;  // null until built
+  // The inspector: its pixel and walk; the step shown is state().inspect_step, an index into
+  // its shown_steps().
+  const Inspector& inspector() const { return inspector_; }
   Frame frame() const { return jobs_.render.frame(); }  // a copy of the shown frame
   std::string status() const;                           // the overlay's status line
   std::string title() const;
@@ -143,6 +157,8 @@ class Viewer {
     bool dragging = false;                    // the left button is down: a drag turns the view
     bool orbiting = false;                    // the right button is down: a drag orbits
     int drag_x = 0, drag_y = 0;               // the dragging button's last position
+    bool click_pending = false;               // inspecting, the left button went down and has not left kClickRadius
+    int press_x = 0, press_y = 0;             // where it went down
     Vec3 orbit_centre = Vec3::Zero();         // world space: what a right drag orbits around
   };
   // The background work and what the schedule waits for.
@@ -183,6 +199,12 @@ class Viewer {
     const Accelerator* boxes_of = nullptr;
     ShownBoxes boxes;
     LineSet box_line_set;
+    // The inspector's lines, made again when its walk or step changes.
+    std::vector<LineSet> inspection_line_sets;
+    std::uint64_t lines_of_walk = 0;
+    int lines_of_step = -1;
+    std::optional<Box3> scene_box;  // the box around every shape, which the marks are sized by
+    bool print_walk = false;        // a pick or b: print the next walk's table (unless quiet)
   };
 
   // Runs fn; an exception escaping it is reported with what was being done, not thrown.
@@ -205,7 +227,7 @@ class Viewer {
   void cut_short(const std::string& why);  // the pass `p` waits for will not end
 
   // What the keys start.
-  void act(ViewerAction action, unsigned char key);
+  void act(ViewerAction action, KeyCode key);
   void camera_moved();
   void mode_changed();
   void write_when_ready();
@@ -221,9 +243,19 @@ class Viewer {
   void turn_to(int x, int y);
   void orbit_to(int x, int y);
 
+  // The inspector (viewer_inspect.cpp).
+  void pick_pixel(ImagePixel pixel);
+  void click(int x, int y);
+  bool within_click(int x, int y) const;
+  void walk_inspected_pixel();  // walks the picked pixel if its walk is due and can be made now
+  void clamp_inspect_step();
+  void inspector_replaced_scene();
+  const std::vector<LineSet>* inspection_to_draw(std::vector<std::string>& lines);
+  std::vector<std::string> inspector_waiting_lines() const;
+
   const LineSet* boxes_to_draw(std::string& line);
   int strip_height() const;  // the window's rows under the picture: the cost view's strip, or none
-  void add_overlay(ViewerView& view, const std::string& boxes_line);
+  void add_overlay(ViewerView& view, const std::string& boxes_line, const std::vector<std::string>& inspect_lines);
   CostView shown_cost_view() const;
   CostColours shown_cost_colours() const;
   const PassResult* current_cost_pass() const;  // the last full pass, if a cost pass of the shown accelerator
@@ -241,6 +273,7 @@ class Viewer {
   Schedule schedule_;
   Jobs jobs_;
   Results results_;
+  Inspector inspector_;
   std::unique_ptr<FileWatch> watch_;  // the scene's files, reloaded when saved; null with --no-watch
   Clock::time_point now_{};           // the last tick's time: when input that came since happened
   int max_texture_side_ = 0;

@@ -209,9 +209,8 @@ std::optional<Vec3> Viewer::point_under(int x, int y) const {
     return std::nullopt;
   // The image pixel under the window pixel: the picture is stretched over the whole window.
   const int width = input_.render_width, height = input_.render_height;
-  const int image_x = int(std::int64_t(x) * width / input_.window_width);
-  const int image_y = int(std::int64_t(y) * height / input_.window_height);
-  const Ray ray = state_.camera.primary_ray(image_x, height - 1 - image_y, width, height);
+  const ImagePixel pixel = image_pixel_under(x, y, {input_.window_width, input_.window_height}, {width, height});
+  const Ray ray = state_.camera.primary_ray(pixel.x, height - 1 - pixel.y, width, height);
   const std::optional<SceneHit> hit = built->second.structure->closest_hit(ray, Interval{});
   if (!hit) return std::nullopt;
   return ray.at(hit->hit.t);

@@ -216,6 +216,7 @@ void Viewer::take_in_new_scene(PreparedScene& prepared) {
       Jobs::Retired{std::move(scene_), std::move(accelerators_), jobs_.last_pass, jobs_.timing.running()});
   accelerators_.clear();
   results_.boxes_of = nullptr;  // a new structure may come to lie where the old one was
+  inspector_replaced_scene();
   scene_ = std::move(prepared.scene);
   accelerators_.emplace(prepared.kind, std::move(prepared.built));
   keep_or_take_camera();

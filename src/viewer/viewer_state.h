@@ -20,8 +20,10 @@ struct ViewerState {
   int help_pages = 1;                                // how many the window's size makes: the window sets it
   bool show_boxes = false;                           // v: the tree's boxes drawn over the picture
   int box_level = 0;                                 // their level (, and . move it); the leaves past the last
-  Camera camera;                                     // the view; starts as the scene's camera
-  Camera home_camera;                                // what Backspace returns to: the file's camera, or --camera's
+  bool inspecting = false;                           // i: a click walks the pixel's ray, drawn over the picture
+  int inspect_step = 0;    // the step shown, an index into the walk's steps_to_show ([ ] Home End move it)
+  Camera camera;           // the view; starts as the scene's camera
+  Camera home_camera;      // what Backspace returns to: the file's camera, or --camera's
   double move_step = 0.1;  // world units one w/a/s/d/e/c press moves the eye (+ and - double, halve)
 };
 

@@ -1,11 +1,13 @@
 // What the controller shows: the picture in the shown mode, the overlay's lines, the cost
-// image's scale, v's boxes and the title, made from its state for the front-ends to draw.
+// image's scale, v's boxes, the inspector's lines and the title, made from its state for the
+// front-ends to draw.
 #include <algorithm>
 #include <cstdio>
 #include <set>
 
 #include "core/time_left.h"
 #include "scene/scene_file.h"
+#include "viewer/inspection_drawing.h"
 #include "viewer/key_table.h"
 #include "viewer/overlay_text.h"
 #include "viewer/viewer.h"
@@ -35,14 +37,18 @@ ViewerView Viewer::view() {
     view.image_version = results_.image_version;
     std::string boxes_line;
     view.boxes = boxes_to_draw(boxes_line);
-    if (state_.overlay) add_overlay(view, boxes_line);
+    std::vector<std::string> inspect_lines;
+    view.inspection = inspection_to_draw(inspect_lines);
+    if (state_.inspecting) view.picture_brightness = kInspectedPictureBrightness;
+    if (state_.overlay) add_overlay(view, boxes_line, inspect_lines);
   });
   return view;
 }
 
 // The overlay's lines, laid out for the window: the settings top left, the key list under them
 // (or alone, in pages), the cost view's bar and lines in the strip under the picture.
-void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line) {
+void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line,
+                         const std::vector<std::string>& inspect_lines) {
   // The plain render's time, not the cost pass's, which measures every ray and is slower;
   // after `b`, no time until the new accelerator's frame ends.
   const PassResult* plain =
@@ -61,6 +67,7 @@ void Viewer::add_overlay(ViewerView& view, const std::string& boxes_line) {
     if (!note->empty()) content.lines.insert(content.lines.begin() + 1, *note);
   if (const std::string line = watch_line(); !line.empty()) content.lines.push_back(line);
   if (!boxes_line.empty()) content.lines.push_back(boxes_line);
+  content.lines.insert(content.lines.end(), inspect_lines.begin(), inspect_lines.end());
   if (state_.mode == ImageMode::kCost) {
     content.strip_lines = cost_lines();
     if (cost_pass) content.strip_lines.push_back(cost_pass_line(cost_pass->stats.render_ms));

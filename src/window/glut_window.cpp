@@ -78,6 +78,13 @@ void on_key(unsigned char key, int, int) {
   after_event();
 }
 
+// The keys GLUT reports apart from characters; those the key table binds reach the viewer.
+void on_special_key(int key, int, int) {
+  const KeyCode code = key == GLUT_KEY_HOME ? kKeyHome : key == GLUT_KEY_END ? kKeyEnd : 0;
+  if (Viewer* viewer = live_viewer(); viewer && code != 0) viewer->key(code);
+  after_event();
+}
+
 void on_mouse(int button, int state, int x, int y) {
   const MouseButton which = button == GLUT_LEFT_BUTTON    ? MouseButton::kLeft
                             : button == GLUT_RIGHT_BUTTON ? MouseButton::kRight
@@ -174,6 +181,7 @@ int run_window(Scene scene, const ViewerSettings& settings, const std::string& e
   glutDisplayFunc(on_display);
   glutReshapeFunc(on_reshape);
   glutKeyboardFunc(on_key);
+  glutSpecialFunc(on_special_key);
   glutMouseFunc(on_mouse);
   glutMotionFunc(on_motion);
   glutMouseWheelFunc(on_wheel);

@@ -11,9 +11,12 @@ void ViewPainter::paint(const ViewerView& view) {
     uploaded_version_ = view.image_version;
     uploaded_ = true;
   }
+  // v's boxes under the inspector's lines, which are about one ray and drawn last.
   std::vector<const LineSet*> lines;
   if (view.boxes) lines.push_back(view.boxes);
-  display_.draw(view.width, view.height, view.picture_height, view.layout, lines);
+  if (view.inspection)
+    for (const LineSet& set : *view.inspection) lines.push_back(&set);
+  display_.draw(view.width, view.height, view.picture_height, view.layout, lines, view.picture_brightness);
 }
 
 }  // namespace raycast

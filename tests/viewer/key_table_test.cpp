@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "test_values.h"
 #include "viewer/key_table.h"
@@ -40,11 +41,14 @@ void require_eye(const ViewerState& state, const Vec3& expected) {
   REQUIRE((state.camera.eye - expected).norm() < 1e-12);
 }
 
-// The GLUT codes of one KeyBinding::keys word: a single character, "Tab" or "Esc".
-unsigned char code_of(const std::string& word) {
+// The code of one KeyBinding::keys word: a single character, "Tab", "Esc", "Backspace", or one
+// of the special keys, "Home" and "End".
+KeyCode code_of(const std::string& word) {
   if (word == "Tab") return kTab;
   if (word == "Esc") return kEsc;
   if (word == "Backspace") return kBackspace;
+  if (word == "Home") return kKeyHome;
+  if (word == "End") return kKeyEnd;
   REQUIRE(word.size() == 1);
   return static_cast<unsigned char>(word[0]);
 }
@@ -229,7 +233,8 @@ TEST_CASE("Keys: T is a row of its own, timing every structure, where t may leav
   CHECK(key_topic('T') == KeyTopic::kTiming);
   CHECK(keys_for(KeyTopic::kTiming) == "t, T");
   CHECK(key_name('T') == "T");
-  CHECK(bound_key_codes().find('T') != std::string::npos);
+  const std::vector<KeyCode> codes = bound_key_codes();
+  CHECK(std::count(codes.begin(), codes.end(), KeyCode('T')) == 1);
   // Every other upper-case letter is still its lower case's: only a row naming it takes it.
   CHECK(handle_key(state, 'B', false) == ViewerAction::kRender);
   CHECK(handle_key(state, 'Z', false) == ViewerAction::kNone);
@@ -321,8 +326,9 @@ TEST_CASE("Keys: every key the table lists is bound, and help shows every row", 
       begin = end + 1;
     }
   }
-  // 1 2 3, 4, 5, m Tab, f, b, v, , ., t, T, w a s d e c, + -, l, Backspace, p, r, o, h, q Esc.
-  REQUIRE(keys_checked == 3 + 1 + 1 + 2 + 1 + 1 + 1 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
+  // 1 2 3, 4, 5, m Tab, f, b, v, , ., i, [ ], Home End, t, T, w a s d e c, + -, l, Backspace, p, r, o,
+  // h, q Esc.
+  REQUIRE(keys_checked == 3 + 1 + 1 + 2 + 1 + 1 + 1 + 2 + 1 + 2 + 2 + 1 + 1 + 6 + 2 + 1 + 1 + 1 + 1 + 1 + 1 + 2);
   // The mouse after the keys, in the same column.
   REQUIRE(help.size() == key_table().size() + mouse_table().size());
   for (std::size_t row = 0; row < mouse_table().size(); ++row) {
@@ -358,4 +364,72 @@ TEST_CASE("Keys: the README's key table lists the key table's rows, in order", "
   std::vector<std::string> expected;
   for (const KeyBinding& binding : key_table()) expected.push_back(binding.keys);
   REQUIRE(rows == expected);
+}
+
+// ---- the inspector ----
+
+TEST_CASE("Keys: i turns the inspector on and off, and Esc leaves it when nothing runs", "[viewer][keys][inspect]") {
+  ViewerState state = looking_along_y();
+  REQUIRE_FALSE(state.inspecting);
+  REQUIRE(handle_key(state, 'i', false) == ViewerAction::kInspect);
+  REQUIRE(state.inspecting);
+  REQUIRE(handle_key(state, 'I', false) == ViewerAction::kInspect);  // upper case as lower
+  REQUIRE_FALSE(state.inspecting);
+  handle_key(state, 'i', false);
+  // Esc cancels what runs first, leaving the inspector on; then it leaves the inspector; then it quits.
+  REQUIRE(handle_key(state, kEsc, true) == ViewerAction::kCancel);
+  REQUIRE(state.inspecting);
+  REQUIRE(handle_key(state, kEsc, false) == ViewerAction::kInspect);
+  REQUIRE_FALSE(state.inspecting);
+  REQUIRE(handle_key(state, kEsc, false) == ViewerAction::kQuit);
+  // q quits, inspecting or not.
+  handle_key(state, 'i', false);
+  REQUIRE(handle_key(state, 'q', false) == ViewerAction::kQuit);
+  CHECK(key_topic('i') == KeyTopic::kInspect);
+  CHECK(keys_for(KeyTopic::kInspect) == "i, [ ], Home End");
+}
+
+TEST_CASE("Keys: [ and ] step back and forth, never below the first step, and show the inspector",
+          "[viewer][keys][inspect]") {
+  ViewerState state;
+  REQUIRE(handle_key(state, ']', false) == ViewerAction::kInspect);
+  REQUIRE(state.inspecting);  // stepping shows the inspector if i hid it
+  REQUIRE(state.inspect_step == 1);
+  handle_key(state, ']', false);
+  REQUIRE(state.inspect_step == 2);
+  handle_key(state, '[', false);
+  REQUIRE(state.inspect_step == 1);
+  for (int i = 0; i < 5; ++i) handle_key(state, '[', false);
+  REQUIRE(state.inspect_step == 0);
+  // End asks for the last step, whichever the walk's is; ] there does not overflow.
+  state.inspecting = false;
+  REQUIRE(handle_key(state, kKeyEnd, false) == ViewerAction::kInspect);
+  REQUIRE(state.inspecting);
+  REQUIRE(state.inspect_step == kLastInspectStep);
+  handle_key(state, ']', false);
+  REQUIRE(state.inspect_step == kLastInspectStep);
+  REQUIRE(handle_key(state, kKeyHome, false) == ViewerAction::kInspect);
+  REQUIRE(state.inspect_step == 0);
+}
+
+TEST_CASE("Keys: Home and End are special keys, apart from every byte a keyboard sends", "[viewer][keys][inspect]") {
+  CHECK(kKeyHome > 255);
+  CHECK(kKeyEnd > 255);
+  CHECK(key_name(kKeyHome) == "Home");
+  CHECK(key_name(kKeyEnd) == "End");
+  CHECK(key_topic(kKeyHome) == KeyTopic::kInspect);
+  const std::vector<KeyCode> codes = bound_key_codes();
+  CHECK(std::count(codes.begin(), codes.end(), kKeyHome) == 1);
+  CHECK(std::count(codes.begin(), codes.end(), kKeyEnd) == 1);
+  // Every byte, and codes beyond the special keys, leave Home's row alone.
+  for (int code = 0; code <= 255; ++code) {
+    INFO("code " << code);
+    ViewerState state;
+    state.inspect_step = 3;
+    handle_key(state, code, false);
+    CHECK(state.inspect_step != 0);
+  }
+  ViewerState state;
+  CHECK(handle_key(state, kKeyEnd + 1, false) == ViewerAction::kNone);
+  CHECK(handle_key(state, -1, false) == ViewerAction::kNone);
 }

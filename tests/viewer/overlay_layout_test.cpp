@@ -228,7 +228,7 @@ TEST_CASE("Overlay layout: the window's own overlay fits it at every size, mode 
     for (ImageMode mode : kViewModes) {
       v.key(mode_key(mode));
       tick_until_idle(v, session.now);
-      for (int press = 0; press < 12 && (press == 0 || v.state().help); ++press) {
+      for (int press = 0; press < 20 && (press == 0 || v.state().help); ++press) {
         const ViewerView view = v.view();
         INFO(size.width << "x" << size.height << ", " << image_mode_name(mode) << ", page " << v.state().help_page);
         CHECK(view.width == size.width);
@@ -254,6 +254,16 @@ TEST_CASE("Overlay layout: the window's own overlay fits it at every size, mode 
       v.key(mode_key(mode));
       const ViewerView view = v.view();
       INFO(size.width << "x" << size.height << ", " << image_mode_name(mode) << ", status " << error);
+      check_inside(view.layout, view.width, view.picture_height, view.height);
+    }
+    // The inspector's lines too: the walk's summary and its step's line are long.
+    v.inspect(size.width / 2, size.height / 2);
+    for (ImageMode mode : kViewModes) {
+      v.key(mode_key(mode));
+      tick_until_idle(v, session.now);
+      const ViewerView view = v.view();
+      INFO(size.width << "x" << size.height << ", " << image_mode_name(mode) << ", inspecting");
+      REQUIRE(view.inspection);
       check_inside(view.layout, view.width, view.picture_height, view.height);
     }
   }

@@ -88,3 +88,23 @@ TEST_CASE("Render size: fitted to memory, the buffers fit, keep the window's asp
         }
       }
 }
+
+TEST_CASE("Render size: a window pixel shows the image pixel under its centre, at any stretch",
+          "[viewer][render_size][inspect]") {
+  // --scale 3: window pixels 3x .. 3x + 2 show image pixel x, each way.
+  for (int x = 0; x < 12; ++x) {
+    const ImagePixel pixel = image_pixel_under(x, 11 - x, ImageSize{12, 12}, ImageSize{4, 4});
+    CHECK(pixel.x == x / 3);
+    CHECK(pixel.y == (11 - x) / 3);
+  }
+  // A 30-pixel image over 100 window pixels: pixel x's centre x + 0.5 lies over image pixel
+  // floor((x + 0.5) * 30 / 100); the edges stay inside the image.
+  CHECK(image_pixel_under(0, 0, ImageSize{100, 10}, ImageSize{30, 10}).x == 0);
+  CHECK(image_pixel_under(49, 0, ImageSize{100, 10}, ImageSize{30, 10}).x == 14);  // 49.5 * 0.3 = 14.85
+  CHECK(image_pixel_under(50, 0, ImageSize{100, 10}, ImageSize{30, 10}).x == 15);  // 50.5 * 0.3 = 15.15
+  CHECK(image_pixel_under(99, 9, ImageSize{100, 10}, ImageSize{30, 10}).x == 29);
+  CHECK(image_pixel_under(99, 9, ImageSize{100, 10}, ImageSize{30, 10}).y == 9);
+  // At the image's own size, each window pixel is its own.
+  CHECK(image_pixel_under(17, 5, ImageSize{64, 48}, ImageSize{64, 48}).x == 17);
+  CHECK(image_pixel_under(17, 5, ImageSize{64, 48}, ImageSize{64, 48}).y == 5);
+}

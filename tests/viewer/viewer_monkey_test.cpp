@@ -1,5 +1,6 @@
 // The monkey: a seeded random stream of 20,000 events (8,000 under TSan) into the window's
-// controller, without GL: every key of the key table, drags with both buttons, the wheel, resizes from 1x1 to
+// controller, without GL: every key of the key table (Home and End too), drags with both
+// buttons, clicks and inspect(x, y) with the inspector on, the wheel, resizes from 1x1 to
 // 4000x3000, the scene file rewritten (valid, broken, cut short, deleted) and read again, p,
 // t then Esc, b in the middle of passes and builds, and quitting (a new viewer then takes over).
 // It must show no escaped exception, no call that blocks longer than 50 ms, no growth of the
@@ -21,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <fcntl.h>
 #include <malloc.h>
@@ -114,8 +116,12 @@ class Monkey {
       press('t');
     else if (pick < 37)
       press('b');
-    else if (pick < 50)
+    else if (pick < 46)
       drag();
+    else if (pick < 49)
+      click();
+    else if (pick < 50)
+      call("inspect", [&] { viewer_->inspect(uniform(-5, width_ + 5), uniform(-5, height_ + 5)); });
     else if (pick < 56)
       call("wheel", [&] { viewer_->wheel(uniform(-3, 3), uniform(-5, width_ + 5), uniform(-5, height_ + 5)); });
     else if (pick < 61)
@@ -145,6 +151,7 @@ class Monkey {
     if (viewer_->state().mode != ImageMode::kDiffuse) press('1');
     if (viewer_->state().show_boxes) press('v');
     if (viewer_->state().help) press('h');
+    if (viewer_->state().inspecting) press('i');
     for (std::size_t kind = 0; kind <= accel_table().size(); ++kind) {
       if (kind > 0) press('b');
       settle();
@@ -244,18 +251,32 @@ class Monkey {
       FAIL("an exception escaped into the viewer at " << event.str() << recent());
   }
 
-  void press(unsigned char key) {
+  void press(KeyCode key) {
     call("key " + key_name(key), [&] { viewer_->key(key); });
   }
 
   void press_random_key() {
-    static const std::string codes = bound_key_codes();
-    unsigned char key = static_cast<unsigned char>(codes[std::size_t(uniform(0, int(codes.size()) - 1))]);
+    static const std::vector<KeyCode> codes = bound_key_codes();
+    KeyCode key = codes[std::size_t(uniform(0, int(codes.size()) - 1))];
     if ((key == 'q' || key == 27) && uniform(0, 30) != 0) key = 'v';  // quitting now and then, not a third of the time
     if (key == 't') esc_in_ = uniform(1, 20);
-    if (std::isalpha(key) && uniform(0, 4) == 0) key = static_cast<unsigned char>(std::toupper(key));
-    if (uniform(0, 40) == 0) key = static_cast<unsigned char>(uniform(0, 255));  // anything a keyboard sends
+    if (key < 128 && std::isalpha(key) && uniform(0, 4) == 0) key = std::toupper(key);
+    if (uniform(0, 40) == 0) key = uniform(0, 255);  // anything a keyboard sends
     press(key);
+  }
+
+  // A left press and release within kClickRadius, which picks a pixel with the inspector on
+  // (turned on first, half the time it is off).
+  void click() {
+    if (!viewer_->state().inspecting && uniform(0, 1) == 0) press('i');
+    int x = uniform(-5, width_ + 5), y = uniform(-5, height_ + 5);
+    call("left down", [&] { viewer_->button(MouseButton::kLeft, true, x, y); });
+    if (uniform(0, 1) == 0) {
+      x += uniform(-kClickRadius, kClickRadius) / 2;
+      y += uniform(-kClickRadius, kClickRadius) / 2;
+      call("motion", [&] { viewer_->motion(x, y); });
+    }
+    call("left up", [&] { viewer_->button(MouseButton::kLeft, false, x, y); });
   }
 
   void drag() {
