@@ -204,6 +204,9 @@ set_tests_properties(window_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90
 add_test(NAME window_views_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/window_views_test.sh $<TARGET_FILE:raycast>
                                               ${PROJECT_SOURCE_DIR}/scenes/testscene.scn)
 set_tests_properties(window_views_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
+# The ray inspector in the window: a click walks a pixel's ray, and ] draws it step by step.
+add_test(NAME window_inspector_under_xvfb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/window_inspect_test.sh $<TARGET_FILE:raycast>)
+set_tests_properties(window_inspector_under_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS window)
 
 # The fuzz targets' replay of their seeds (tests/fuzz; the libFuzzer runs are a build of their own).
 add_subdirectory(fuzz)
