@@ -148,7 +148,7 @@ std::vector<std::string> inspection_overlay_lines(const Scene& scene, const Pixe
     lines.push_back(step_count_text(at, shown.size()) + ": " + describe_step(scene, inspection, shown[at]));
   }
   lines.push_back("inspector  [" + keys_for(KeyTopic::kInspect) +
-                  "]: off, a step back or on, the first or last; a click walks another pixel");
+                  "]: on/off, a step back or on, the first or last step; a click walks another pixel");
   return lines;
 }
 

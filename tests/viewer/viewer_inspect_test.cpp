@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/image_memory.h"
 #include "scene/camera_line.h"
 #include "session_support.h"
 #include "viewer/inspection_drawing.h"
@@ -163,6 +164,30 @@ TEST_CASE("Viewer inspector: under --scale a click picks the image pixel the win
   // The ray is the renderer's for that image pixel.
   const Ray expected = v.state().camera.primary_ray(kSphereX + 1, 48 - 1 - (kSphereY + 1), 64, 48);
   CHECK((v.inspector().inspection()->ray.direction - expected.direction).norm() < 1e-15);
+}
+
+TEST_CASE("Viewer inspector: in a window larger than the render memory allows, a click picks the stretched pixel",
+          "[viewer][inspect]") {
+  ViewerHooks hooks;  // memory for the window's own buffers and a render of about a quarter of its pixels
+  hooks.memory = [] {
+    return std::optional<MemoryAvailable>(MemoryAvailable{8 * 400 * 300 + kWindowBytesPerPixel * 200 * 150, "a test"});
+  };
+  SmallViewer session("inspect_stretched", {}, hooks);
+  Viewer& v = session.v;
+  v.set_max_texture_side(16384);
+  CHECK_FALSE(v.resize(400, 300));
+  tick_until_idle(v, session.now);
+  const ImageSize render = v.render_size();
+  REQUIRE(render.width < 400);
+  REQUIRE(v.last_full_pass()->width == render.width);
+  v.key('i');
+  click_at(v, 399, 123);
+  const std::optional<PixelInspection>& inspection = v.inspector().inspection();
+  REQUIRE(inspection);
+  CHECK(inspection->width == render.width);
+  // Window pixel x's centre, x + 0.5, over a render of width w stretched over 400 pixels.
+  CHECK(inspection->x == render.width - 1);
+  CHECK(inspection->y == int(std::floor(123.5 * render.height / 300)));
 }
 
 TEST_CASE(
