@@ -121,6 +121,8 @@ int run_headless(Scene scene, const Options& options, const std::string& executa
       cost_pass_ms = result.record.cost_pass_ms;
     }
     tick_until_idle(viewer);
+    // The window's inspector on the same pixel, at its last step, in every window-*.png.
+    if (options.inspect) viewer.inspect(options.inspect->x, options.inspect->y);
     add_window_images(viewer, painter, folder);
     folder.write("window.json", window_json(keys_left, context->name(), size.width, size.height));
     folder.commit();

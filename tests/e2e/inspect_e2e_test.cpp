@@ -4,6 +4,7 @@
 // it prints; the output folder's rules for it; and its usage errors, before anything is written.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -184,6 +185,39 @@ TEST_CASE("raycast --headless --inspect: the walk of the view and structure the 
   CHECK(check_inspection_against_files(out, "bvh", 3, 2));
   CHECK(fs::exists(out / "window-diffuse.png"));
   CHECK(run.out.find("bvh, pixel 3, 2: ") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("raycast --headless --inspect: window-*.png show the walk over the picture dimmed to 40%",
+          "[e2e][inspect][headless]") {
+  const fs::path dir = fresh_temp_dir("raycast_inspect", "headless_drawn");
+  const fs::path scene = inspect_scene(dir);
+  const RunResult plain =
+      run_raycast(quoted_path(scene) + " --headless --accel bvh --write " + quoted_path(dir / "plain"), dir);
+  const RunResult drawn = run_raycast(
+      quoted_path(scene) + " --headless --accel bvh --inspect 20,15 --write " + quoted_path(dir / "drawn"), dir);
+  INFO(plain.err << drawn.err);
+  REQUIRE(plain.status == 0);
+  REQUIRE(drawn.status == 0);
+  for (const char* mode : {"diffuse", "depth"}) {
+    INFO(mode);
+    const ByteImage before = read_png((dir / "plain" / ("window-" + std::string(mode) + ".png")).string());
+    const ByteImage after = read_png((dir / "drawn" / ("window-" + std::string(mode) + ".png")).string());
+    REQUIRE(before.width == after.width);
+    REQUIRE(before.height == after.height);
+    REQUIRE(before.channels == after.channels);
+    // Away from the walk's lines each lit channel is 0.4 of the plain window's (within a
+    // rounding); the lines are where it is not. (Black stays black either way: not counted.)
+    std::size_t lit = 0, dimmed = 0, drawn_over = 0;
+    for (std::size_t i = 0; i < before.values.size(); ++i) {
+      if (before.values[i] < 10) continue;
+      ++lit;
+      (std::abs(after.values[i] - 0.4 * before.values[i]) <= 1.0 ? dimmed : drawn_over) += 1;
+    }
+    CHECK(lit > before.values.size() / 4);
+    CHECK(dimmed > lit * 7 / 10);
+    CHECK(drawn_over > 0);
+  }
   fs::remove_all(dir);
 }
 
