@@ -152,8 +152,7 @@ std::string walk_summary(const Scene& scene, const PixelInspection& inspection) 
            (inspection.hit ? ", the nearest is " + hit : "");
   }
   return line + ": " + counted(walk.box_steps(), "box", "boxes") + " and " +
-         counted(walk.shape_steps(), "shape", "shapes") + " tested, " +
-         (inspection.hit ? "hit " + hit : "hit nothing");
+         counted(walk.shape_steps(), "shape", "shapes") + " tested, " + (inspection.hit ? "hit " + hit : "hit nothing");
 }
 
 std::vector<std::size_t> steps_to_show(const PixelInspection& inspection) {
