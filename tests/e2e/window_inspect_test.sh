@@ -11,14 +11,7 @@ source "$(dirname "$0")/window_support.sh"
 
 # The sphere's centre (-1.5, 0.6, 0) seen from z = 10 (ry 0.4, rx 0.4 * 160 / 120): image pixel
 # 80 - 0.15 / 0.533 * 80 = 57.5 across and 60 - 0.06 / 0.4 * 60 = 51 down, window pixel (115, 103).
-cat >"$TMP/inspect.scn" <<'SCENE'
-screen 160 120
-camera 0 0 10 0.4
-brdf 0.9 0.1 0.1 0 0 0 1
-sphere -1.5 0.6 0 1
-brdf 0.2 0.3 0.9 0 0 0 1
-box -3 -2.5 -1 6 1.2 1
-SCENE
+write_sphere_scene "$TMP/inspect.scn"
 
 ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
   "$RAYCAST" "$TMP/inspect.scn" --threads 2 --scale 2 --no-watch >"$TMP/stdout.txt" 2>"$TMP/stderr.txt" &

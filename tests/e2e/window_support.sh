@@ -58,6 +58,19 @@ start_xvfb() {
 start_xvfb
 
 # differing_pixels A B: how many pixels differ by more than a little (the shaders may round).
+# A red sphere above a blue slab at 160x120, seen from z = 10 (ry 0.4): small enough to render at
+# once, with a shape, a background and an edge between them.
+write_sphere_scene() {
+  cat >"$1" <<'SCENE'
+screen 160 120
+camera 0 0 10 0.4
+brdf 0.9 0.1 0.1 0 0 0 1
+sphere -1.5 0.6 0 1
+brdf 0.2 0.3 0.9 0 0 0 1
+box -3 -2.5 -1 6 1.2 1
+SCENE
+}
+
 differing_pixels() { compare -metric AE -fuzz 1% "$1" "$2" null: 2>&1 | cut -d' ' -f1; }
 
 title() { xdotool getwindowname "$WID"; }

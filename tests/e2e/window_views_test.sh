@@ -71,14 +71,7 @@ pass "p in the scaled window writes --write's files, 400x300 images equal to --w
 quit
 
 # ---- --headless draws what the window shows, after the same keys ----
-cat >"$TMP/small.scn" <<'EOF'
-screen 160 120
-camera 0 0 10 0.4
-brdf 0.9 0.1 0.1 0 0 0 1
-sphere -1.5 0.6 0 1
-brdf 0.2 0.3 0.9 0 0 0 1
-box -3 -2.5 -1 6 1.2 1
-EOF
+write_sphere_scene "$TMP/small.scn"
 keys="v.2"  # the boxes one level down, over the depth image (the overlay is off in both)
 "$RAYCAST" "$TMP/small.scn" --threads 2 --quiet --scale 2 --headless --keys "$keys" --write "$TMP/headless" ||
   fail "raycast --headless failed"
