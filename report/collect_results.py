@@ -3,7 +3,7 @@
 
 Called by report/generate; reads bench.json (the sweeps), compare.json (the accelerator
 comparison), timing_one.json, timing_all.json, fly/KIND.json, shapes_SCENE/render.json and
-images/render.json and walk_KIND/inspect.json from --work. Python 3 standard library only.
+images/render.json from --work. Python 3 standard library only.
 """
 import argparse
 import datetime
@@ -196,15 +196,6 @@ def compare_results(compare, scenes, work):
     return compare
 
 
-def walk_results(work, scene, pixel, kinds):
-    """One pixel's walk through each tree (inspect.json of raycast --headless --inspect), with the
-    size it was rendered at."""
-    walks = {kind: {"inspect": json.loads((work / ("walk_%s" % kind) / "inspect.json").read_text())} for kind in kinds}
-    render = json.loads((work / ("walk_%s" % kinds[0]) / "render.json").read_text())
-    return {"scene": scene, "pixel": [int(v) for v in pixel.split(",")], "size": [render["width"], render["height"]],
-            "walks": walks}
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--work", required=True)
@@ -221,9 +212,6 @@ def main():
     parser.add_argument("--fly-kinds", nargs="+", required=True)
     parser.add_argument("--cost-kinds", nargs="+", required=True)
     parser.add_argument("--box-levels", type=int, nargs="+", required=True)
-    parser.add_argument("--walk-scene", required=True)
-    parser.add_argument("--walk-pixel", required=True, help="X,Y from the top left")
-    parser.add_argument("--walk-kinds", nargs="+", required=True)
     args = parser.parse_args()
 
     work = pathlib.Path(args.work)
@@ -257,7 +245,6 @@ def main():
         # trees' box levels drawn (window.json and the boxes' count are in the images).
         "cost": {kind: load("cost_%s/render.json" % kind) for kind in args.cost_kinds},
         "box_levels": args.box_levels,
-        "walk": walk_results(work, args.walk_scene, args.walk_pixel, args.walk_kinds),
         "course": COURSE,
         "targets": TARGETS,
         "development": DEVELOPMENT,

@@ -25,7 +25,6 @@ sys.dont_write_bytecode = True  # no __pycache__ in report/ from the import belo
 import page_template  # noqa: E402
 from page_tables import (KINDS, NAMES, accel_ms, boxes_table, compare_rows, cost_rows, count, factor,  # noqa: E402
                          fly_rows, kind_of, ms, ns, plural, size, sweep_rows, timing_table)
-from walk_section import walk_values  # noqa: E402
 
 BLOCK_NAMES = """
     made.banner_tiny made.banner_full made.src_committed made.src_uncommitted made.other_files_changed
@@ -40,8 +39,7 @@ BLOCK_NAMES = """
     discussion.growth_unknown discussion.growth_faster discussion.growth_proportional discussion.growth_well_below
     discussion.growth_far_below discussion.caches discussion.caches_known discussion.caches_none
     discussion.small_favour_list discussion.small_noise discussion.kdbvh_fixed_cost discussion.crossover_at
-    discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly
-    walk.kdbvh_more walk.bvh_not_fewer""".split()
+    discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly""".split()
 TEMPLATES = page_template.Templates(pathlib.Path(__file__).resolve().parent, BLOCK_NAMES)
 block, fail = TEMPLATES.block, page_template.fail
 
@@ -343,7 +341,6 @@ def values(r):
                                                                              middle_level(r["box_levels"]))
                                     for kind in ("kdbvh", "bvh")) if r["box_levels"] else "",
     })
-    v.update(walk_values(r["walk"], block))
     return v
 
 
