@@ -67,9 +67,6 @@ class WalkRecorder {
   // recorded as a miss; label_beyond_best tells the farther ones apart afterwards.
   void add_shape(std::size_t scene_index, bool took, double t, double best);
 
-  const WalkStep& step(std::size_t index) const { return walk_.steps[index]; }
-  TraversalCounts& counts() { return walk_.counts; }
-
  private:
   RayWalk& walk_;
 };

@@ -173,14 +173,15 @@ std::string walk_table(const Scene& scene, const PixelInspection& inspection, st
                 "outcome", "best");
   table += row;
   const std::vector<std::size_t> shown = steps_to_show(inspection);
-  std::size_t rows = 0;
+  std::size_t rows = 0, boxes_before = 0, counted_to = 0;  // box steps before shown's current one
   for (const std::size_t index : shown) {
+    for (; counted_to < index; ++counted_to) boxes_before += inspection.walk.steps[counted_to].is_box;
     if (rows++ == max_rows) {
       table += "... " + grouped(shown.size() - max_rows) + " more steps (inspect.json of --inspect holds them all)\n";
       break;
     }
     const WalkStep& step = inspection.walk.steps[index];
-    const std::string id = step.is_box ? grouped(ordinal_of_kind(inspection.walk, index)) : grouped(step.shape);
+    const std::string id = step.is_box ? grouped(boxes_before + 1) : grouped(step.shape);
     const std::string level = step.is_box ? std::to_string(step.level) : "";
     const double best = step.outcome == WalkOutcome::kSkipped ? step.best_when_skipped : step.best;
     std::snprintf(row, sizeof row, "%8zu  %-5s  %9s  %5s  %10s  %-8s  %10s\n", index + 1, step_kind(step), id.c_str(),
