@@ -2,8 +2,8 @@
 """Merges one run's raw outputs and the machine's description into results.json (stdout).
 
 Called by report/generate; reads bench.json (the sweeps), compare.json (the accelerator
-comparison), timing_one.json, timing_all.json, fly/KIND.json, shapes_SCENE/render.json and
-images/render.json from --work. Python 3 standard library only.
+comparison), timing_one.json, timing_all.json, fly/KIND.json, shapes_SCENE/render.json,
+images/render.json and walk_KIND/inspect.json from --work. Python 3 standard library only.
 """
 import argparse
 import datetime
@@ -53,6 +53,37 @@ def mesh_memory(work, kinds):
         runs[kind]["bytes_per_triangle"] = runs[kind]["max_resident_bytes"] / triangles if triangles else None
     return {"triangles": triangles, "scene": "scripts/make_sphere_ply, raycast --write at 64x48 (linear 4x3)",
             "runs": runs}
+
+
+def walk_results(work, scene, kinds):
+    """One ray's walk through each tree (inspect.json of --headless --inspect), with what the page
+    counts in it: the boxes by outcome, the shapes by outcome, the boxes tested before the first
+    hit, the boxes opened although the ray enters them beyond the final hit, and the final hit's step."""
+    walks = {}
+    for kind in kinds:
+        walk = json.loads((work / ("walk_%s" % kind) / "inspect.json").read_text())
+        render = json.loads((work / ("walk_%s" % kind) / "render.json").read_text())
+        steps, hit = walk["steps"], walk["hit"]
+        boxes = [s for s in steps if s["kind"] == "box"]
+        outcomes = lambda items, outcome: sum(1 for s in items if s["outcome"] == outcome)
+        first_hit = next((i for i, s in enumerate(steps) if s["kind"] == "shape" and s["outcome"] == "hit"), len(steps))
+        hit_step = max((i + 1 for i, s in enumerate(steps) if s["kind"] == "shape" and s["outcome"] == "hit"),
+                       default=None)
+        walk.update({
+            "width": render["width"], "height": render["height"],
+            "boxes_opened": outcomes(boxes, "opened"), "boxes_skipped": outcomes(boxes, "skipped"),
+            "boxes_missed": outcomes(boxes, "missed"), "shapes_hit": outcomes(steps, "hit"),
+            "shapes_farther": outcomes(steps, "farther"), "shapes_missed": outcomes(steps, "miss"),
+            "boxes_before_first_hit": sum(1 for s in steps[:first_hit] if s["kind"] == "box"),
+            "boxes_opened_beyond_hit": sum(1 for s in boxes if s["outcome"] == "opened" and hit is not None
+                                           and s["t_enter"] > hit["t"]),
+            "hit_step": hit_step, "step_count": len(steps), "tests": walk["box_tests"] + walk["shape_tests"],
+        })
+        walks[kind] = walk
+    result = {"scene": scene, "kinds": walks}
+    if "kdbvh" in walks and "bvh" in walks and walks["bvh"]["tests"]:
+        result["kdbvh_vs_bvh_tests"] = walks["kdbvh"]["tests"] / walks["bvh"]["tests"]
+    return result
 
 
 def run(args, cwd=None):
@@ -212,6 +243,8 @@ def main():
     parser.add_argument("--fly-kinds", nargs="+", required=True)
     parser.add_argument("--cost-kinds", nargs="+", required=True)
     parser.add_argument("--box-levels", type=int, nargs="+", required=True)
+    parser.add_argument("--walk-scene", required=True, help="the walk's scene as the repository names it")
+    parser.add_argument("--walk-kinds", nargs="+", required=True)
     args = parser.parse_args()
 
     work = pathlib.Path(args.work)
@@ -245,6 +278,7 @@ def main():
         # trees' box levels drawn (window.json and the boxes' count are in the images).
         "cost": {kind: load("cost_%s/render.json" % kind) for kind in args.cost_kinds},
         "box_levels": args.box_levels,
+        "walk": walk_results(work, args.walk_scene, args.walk_kinds),
         "course": COURSE,
         "targets": TARGETS,
         "development": DEVELOPMENT,

@@ -23,6 +23,7 @@ import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in report/ from the import below
 import page_template  # noqa: E402
+import walk_section  # noqa: E402
 from page_tables import (KINDS, NAMES, accel_ms, boxes_table, compare_rows, cost_rows, count, factor,  # noqa: E402
                          fly_rows, kind_of, ms, ns, plural, size, sweep_rows, timing_table)
 
@@ -39,7 +40,8 @@ BLOCK_NAMES = """
     discussion.growth_unknown discussion.growth_faster discussion.growth_proportional discussion.growth_well_below
     discussion.growth_far_below discussion.caches discussion.caches_known discussion.caches_none
     discussion.small_favour_list discussion.small_noise discussion.kdbvh_fixed_cost discussion.crossover_at
-    discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly""".split()
+    discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly""".split() + \
+    walk_section.BLOCK_NAMES
 TEMPLATES = page_template.Templates(pathlib.Path(__file__).resolve().parent, BLOCK_NAMES)
 block, fail = TEMPLATES.block, page_template.fail
 
@@ -337,6 +339,7 @@ def values(r):
         "boxes_table": boxes_table(r["box_levels"]), "box_levels": ", ".join(str(n) for n in r["box_levels"]),
         "discussion": discussion(r),
         "beyond_rows": beyond_rows(r),
+        "walk_section": walk_section.section(block, r["walk"]), "walk_steps": walk_section.steps(block, r["walk"]),
         "beyond_pictures": " ".join("![%s boxes, level %d](boxes_%s_%d.png)" % (kind, middle_level(r["box_levels"]), kind,
                                                                              middle_level(r["box_levels"]))
                                     for kind in ("kdbvh", "bvh")) if r["box_levels"] else "",

@@ -46,10 +46,11 @@ check_outline() {  # check_outline PAGE HEADING...
 # The lab report follows the course report's outline; the engineering record holds the rest.
 check_outline "$page" "# Ray casting — Project 1: the lab report" "## Libraries" "## Ray casting" \
   "## Intersection detection" "## BVH tree" "### The timing table" "### Where the tree starts to pay" \
-  "## Image processing" "## Beyond the course" "## How it was made"
+  "## Image processing" "## Beyond the course" "## One ray's walk" "## How it was made"
 check_outline "$record" "# Ray casting: the engineering record" "## Our BVH and Embree" "## Timing on every core" \
   "## The accelerator comparison" "## The crossover sweep" "## Memory" "## The window's frame rate" \
-  "## Where the work goes: the cost image and the tree's boxes" "## Discussion"
+  "## Where the work goes: the cost image and the tree's boxes" "## One ray's walk, step by step" \
+  "## Discussion"
 lines=$(wc -l <"$page")
 [[ $lines -le 250 ]] || fail "README.md has $lines lines, more than 250"
 grep -qF "A tiny run" "$page" || fail "a tiny run's page does not say it is one"
@@ -76,7 +77,7 @@ if grep -nE '[{}$]' "$page" "$record"; then fail "a page has template leftovers 
 if grep -niwE 'nan|none|null|todo|inf' "$page" "$record"; then fail "a page has a missing number or a TODO"; fi
 
 # The figures and images exist, are non-empty and are what their names say.
-for image in crossover.png diffuse.png depth.png normal.png; do
+for image in crossover.png diffuse.png depth.png normal.png walk_kdbvh.png walk_bvh.png; do
   if [[ ! -s "$out/$image" ]]; then fail "$image is missing or empty"; continue; fi
   [[ "$(head -c 8 "$out/$image" | od -An -tx1 | tr -d ' \n')" == 89504e470d0a1a0a ]] || fail "$image is not a PNG"
 done
@@ -155,7 +156,22 @@ for entry in r["compare"]["accelerators"]:
         assert k["vs_embree"] > 0 and k["cpu_vs_embree"] > 0 and "scaling" in k, k
     assert kinds["linear"]["ns_per_shape_test"] > 0
 assert sorted(r["fly"]) == ["bvh", "embree", "kdbvh", "linear"], sorted(r["fly"])
+# One ray's walk: both trees walked the same pixel and reached the same hit, on the bunny (the
+# close-up's first shapes), and the counts the page quotes are those of the steps.
+walks = need(r, "walk", "kinds")
+assert list(walks) == ["kdbvh", "bvh"], list(walks)
+assert walks["kdbvh"]["pixel"] == walks["bvh"]["pixel"], [w["pixel"] for w in walks.values()]
+bunny = [e for e in r["compare"]["accelerators"] if e["scene"] == "scenes/bunny_closeup.scn"][0]["triangles"]
+for kind, w in walks.items():
+    boxes = [s for s in w["steps"] if s["kind"] == "box"]
+    assert w["steps_known"] and w["box_tests"] == len(boxes), kind
+    assert w["shape_tests"] == len(w["steps"]) - len(boxes) == w["shapes_hit"] + w["shapes_farther"] + w["shapes_missed"], kind
+    assert w["box_tests"] == w["boxes_opened"] + w["boxes_skipped"] + w["boxes_missed"], kind
+    assert w["hit"] is not None and 0 <= w["hit"]["shape"] < bunny, (kind, w["hit"])
+    assert w["steps"][w["hit_step"] - 1]["shape"] == w["hit"]["shape"], kind
+assert walks["kdbvh"]["hit"]["shape"] == walks["bvh"]["hit"]["shape"] and walks["kdbvh"]["hit"]["t"] == walks["bvh"]["hit"]["t"]
 PY
+cmp -s "$out/walk_kdbvh.png" "$out/walk_bvh.png" && fail "the two trees' walks drew the same picture"
 
 after=$(checksums)
 [[ "$before" == "$after" ]] || fail "the committed report/ changed"
