@@ -72,7 +72,7 @@ target_link_libraries(raycast_accel PUBLIC raycast_shapes Threads::Threads)
 # Embree is optional: without Debian's libembree-dev, --accel embree says it is not built in.
 find_package(embree 3 CONFIG QUIET)
 if(embree_FOUND)
-  target_sources(raycast_accel PRIVATE accel/embree_accelerator.cpp)
+  target_sources(raycast_accel PRIVATE accel/embree_accelerator.cpp accel/embree_scene.cpp)
   target_compile_definitions(raycast_accel PUBLIC RAYCAST_HAVE_EMBREE)
   target_link_libraries(raycast_accel PRIVATE embree)
   message(STATUS "raycast: Embree ${embree_VERSION} found: --accel embree is built in")
@@ -199,11 +199,17 @@ add_library(raycast_bench_lib STATIC
   bench/measured_build.cpp
   bench/memory_meter.cpp
   bench/memory_report.cpp
+  bench/scene_folder.cpp
   bench/sweep.cpp
   bench/sweep_report.cpp
   bench/sweep_scene.cpp
   bench/thread_scaling.cpp)
 target_link_libraries(raycast_bench_lib PUBLIC raycast_render PRIVATE raycast_command_line)
+# The yardstick measures Embree through its own API, so it exists only where Embree does.
+if(embree_FOUND)
+  target_sources(raycast_bench_lib PRIVATE bench/embree_frames.cpp bench/yardstick.cpp)
+  target_link_libraries(raycast_bench_lib PRIVATE embree)
+endif()
 
 add_executable(raycast_bench bench/bench_main.cpp)
 target_link_libraries(raycast_bench PRIVATE raycast_bench_lib)

@@ -32,6 +32,7 @@ add_executable(raycast_tests
   # accel
   accel/accel_kinds_test.cpp
   accel/accelerator_test.cpp
+  accel/embree_scene_test.cpp
   accel/bvh_build_test.cpp
   accel/bvh_test.cpp
   accel/kdbvh_test.cpp
@@ -117,9 +118,11 @@ add_executable(raycast_tests
   bench/crossover_test.cpp
   bench/measured_build_test.cpp
   bench/memory_meter_test.cpp
+  bench/scene_folder_test.cpp
   bench/sweep_report_test.cpp
   bench/sweep_test.cpp
   bench/thread_scaling_test.cpp
+  bench/yardstick_test.cpp
   # e2e: the real binaries
   e2e/check_e2e_test.cpp
   e2e/documented_json_keys_test.cpp
@@ -129,6 +132,9 @@ add_executable(raycast_tests
   e2e/raycast_binary_test.cpp
   e2e/scene_errors_e2e_test.cpp)
 target_link_libraries(raycast_tests PRIVATE raycast_app raycast_bench_lib nlohmann_json::nlohmann_json Catch2::Catch2)
+if(TARGET embree)  # the Embree scene's and the yardstick's tests call Embree's API themselves
+  target_link_libraries(raycast_tests PRIVATE embree)
+endif()
 target_include_directories(raycast_tests PRIVATE support)
 target_compile_definitions(raycast_tests PRIVATE
   RAYCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

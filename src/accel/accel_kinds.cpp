@@ -28,8 +28,8 @@ const std::vector<AccelInfo>& accel_table() {
       {AccelKind::kKdBvh, "kdbvh", "Eigen's KdBVH, median split (the course's tree)", true, make<KdBvh>},
       {AccelKind::kBvh, "bvh", "our own BVH: binned SAH build, up to 8 shapes per leaf", true, make<Bvh>},
 #ifdef RAYCAST_HAVE_EMBREE
-      {AccelKind::kEmbree, "embree", "Intel Embree 3 (float triangles; our code for the other shapes)", false,
-       make<EmbreeAccelerator>},
+      {AccelKind::kEmbree, "embree", "Intel Embree 3 (float; boxes as triangles, our code for spheres, cylinders)",
+       false, make<EmbreeAccelerator>},
 #endif
   };
   return table;

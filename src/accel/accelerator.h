@@ -1,6 +1,7 @@
 // The closest-hit query every acceleration structure answers (accel_kinds.h lists and builds them).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -16,6 +17,14 @@ struct RayWalk;  // ray_walk.h
 struct SceneHit {
   Hit hit;
   std::size_t shape_index = 0;
+};
+
+// The closest hit's shape and t alone, without the hit record (point, normal) that shading needs:
+// what a benchmark's query frame stores per pixel.
+struct ClosestShape {
+  double t = 0;
+  std::uint32_t shape_index = 0;
+  bool found = false;
 };
 
 // The work one query did: boxes tested (a tree's bounding volumes) and shapes tested.
@@ -38,6 +47,13 @@ class Accelerator {
   virtual void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                             std::optional<SceneHit>* out) const {
     for (std::size_t i = 0; i < count; ++i) out[i] = closest_hit(rays[i], interval);
+  }
+
+  // closest_hit's shape and t, without its hit record. The structures that find the shape before
+  // they make its hit record override it and skip the record.
+  virtual ClosestShape closest_shape(const Ray& ray, const Interval& interval) const {
+    const std::optional<SceneHit> hit = closest_hit(ray, interval);
+    return hit ? ClosestShape{hit->hit.t, std::uint32_t(hit->shape_index), true} : ClosestShape{};
   }
 
   // True for the structures we wrote, which can count their work (Embree cannot tell).

@@ -322,6 +322,13 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   return primitives_.resolve(ray, best);
 }
 
+ClosestShape Bvh::closest_shape(const Ray& ray, const Interval& interval) const {
+  if (nodes_.empty()) return {};
+  ClosestSoFar best(interval);
+  find_closest(ray, best);
+  return best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
+}
+
 std::optional<SceneHit> Bvh::closest_hit_counted(const Ray& ray, const Interval& interval,
                                                  TraversalCounts& counts) const {
   if (nodes_.empty()) return std::nullopt;

@@ -21,6 +21,7 @@ class Bvh final : public Accelerator {
   explicit Bvh(const std::vector<std::unique_ptr<Shape>>& shapes);
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+  ClosestShape closest_shape(const Ray& ray, const Interval& interval) const override;
   bool counts_tests() const override { return true; }
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;

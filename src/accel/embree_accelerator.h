@@ -1,8 +1,9 @@
 // Intel Embree 3 (Debian's libembree-dev) as one more accelerator: what a user would pick
-// instead of writing a tree, in the same binary, timing table and benchmark. Triangles become
-// Embree triangle geometry (float); spheres, boxes and cylinders user geometry that calls our
-// own intersection code. Embree traces in float and knows nothing of scene order, so it agrees
-// with the others on the shape of (nearly) every pixel and on t to about 1e-6, not bit for bit.
+// instead of writing a tree, in the same binary, timing table and benchmark, integrated as its
+// users do (embree_scene.h): triangles, and boxes as 12 triangles, in float; spheres and
+// cylinders as user geometry that calls our own intersection code. Embree traces in float and
+// knows nothing of scene order, so it agrees with the others on the shape of (nearly) every
+// pixel; each hit is then settled by its shape's own code on the exact ray, near Embree's t.
 #pragma once
 
 #include <memory>

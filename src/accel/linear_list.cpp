@@ -22,11 +22,20 @@ std::vector<std::uint32_t> scene_order(std::size_t count) {
 LinearList::LinearList(const std::vector<std::unique_ptr<Shape>>& shapes)
     : primitives_(shapes, scene_order(shapes.size())), shape_count_(shapes.size()) {}
 
-std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& interval) const {
+ClosestSoFar LinearList::find_closest(const Ray& ray, const Interval& interval) const {
   ClosestSoFar best(interval);
   const Vec3 inverse_direction = inverse(ray.direction);
   primitives_.closest_in_range(&ray, &inverse_direction, 1, 0, std::uint32_t(primitives_.size()), &best);
-  return primitives_.resolve(ray, best);
+  return best;
+}
+
+std::optional<SceneHit> LinearList::closest_hit(const Ray& ray, const Interval& interval) const {
+  return primitives_.resolve(ray, find_closest(ray, interval));
+}
+
+ClosestShape LinearList::closest_shape(const Ray& ray, const Interval& interval) const {
+  const ClosestSoFar best = find_closest(ray, interval);
+  return best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
 }
 
 void LinearList::count_tests(TraversalCounts& counts) const {

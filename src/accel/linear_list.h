@@ -15,6 +15,7 @@ class LinearList final : public Accelerator {
   explicit LinearList(const std::vector<std::unique_ptr<Shape>>& shapes);
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+  ClosestShape closest_shape(const Ray& ray, const Interval& interval) const override;
   void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                     std::optional<SceneHit>* out) const override;
   bool counts_tests() const override { return true; }
@@ -23,6 +24,7 @@ class LinearList final : public Accelerator {
   std::optional<SceneHit> closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const override;
 
  private:
+  ClosestSoFar find_closest(const Ray& ray, const Interval& interval) const;  // every shape, one ray
   void count_tests(TraversalCounts& counts) const;  // what one query tests, for the counted and walked ones
 
   PackedPrimitives primitives_;  // every shape, slot i holding scene shape i

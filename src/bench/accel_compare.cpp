@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "bench/agreement.h"
-#include "bench/cpu_clock.h"
 #include "bench/frame_trace.h"
+#include "core/cpu_clock.h"
 #include "core/statistics.h"
 #include "core/stopwatch.h"
 #include "render/renderer.h"

@@ -9,7 +9,11 @@
 #include "bench/bvh_stats.h"
 #include "bench/crossover.h"
 #include "bench/memory_report.h"
+#include "bench/scene_folder.h"
 #include "bench/sweep_report.h"
+#ifdef RAYCAST_HAVE_EMBREE
+#include "bench/yardstick.h"
+#endif
 #include "core/atomic_file.h"
 #include "scene/scene_file.h"
 
@@ -74,8 +78,20 @@ int main(int argc, char* argv[]) {
     }
   }
 
+  // A folder stands for each of its scene files.
+  std::vector<std::string> compare_scenes, yardstick_scenes;
+  try {
+    for (const std::string& path : options.compare_scenes)
+      for (const std::string& file : scene_files(path)) compare_scenes.push_back(file);
+    for (const std::string& path : options.yardstick_scenes)
+      for (const std::string& file : scene_files(path)) yardstick_scenes.push_back(file);
+  } catch (const std::runtime_error& error) {
+    std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+    return kExitBadInput;
+  }
+
   Json comparisons_json = Json::array();
-  for (const std::string& scene : options.compare_scenes) {
+  for (const std::string& scene : compare_scenes) {
     try {
       const AccelComparison comparison = compare_accelerators(scene, options.sweep.passes);
       std::fputs(comparison_table(comparison).c_str(), stdout);
@@ -89,6 +105,32 @@ int main(int argc, char* argv[]) {
     }
   }
 
+  Json yardstick_json_all = nullptr;  // no --yardstick
+  if (!yardstick_scenes.empty()) {
+#ifdef RAYCAST_HAVE_EMBREE
+    std::vector<YardstickResult> results;
+    Json scenes = Json::array();
+    for (const std::string& scene : yardstick_scenes) {
+      try {
+        results.push_back(measure_yardstick(scene, options.sweep.passes));
+      } catch (const SceneError& error) {
+        std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
+        return kExitBadInput;
+      } catch (const ValidationError& error) {
+        std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+        return kExitDisagreement;
+      }
+      std::fputs(yardstick_table(results.back()).c_str(), stdout);
+      std::fflush(stdout);
+      scenes.push_back(yardstick_json(results.back()));
+    }
+    yardstick_json_all = {{"scenes", scenes}, {"worst", yardstick_worst_json(results)}};
+#else
+    std::fputs("raycast_bench: --yardstick measures Embree, which this build lacks (install libembree-dev)\n", stderr);
+    return kExitBadInput;
+#endif
+  }
+
   if (options.json_path) {
     Json json;
     json["program"] = "raycast_bench";
@@ -96,6 +138,7 @@ int main(int argc, char* argv[]) {
     json["sweeps"] = sweeps_json;
     json["bvh_stats"] = bvh_json;
     json["accelerators"] = comparisons_json;
+    json["yardstick"] = yardstick_json_all;
     try {
       write_file_atomically(*options.json_path, json_text(json) + "\n");
     } catch (const FileError& error) {

@@ -86,8 +86,12 @@ const std::vector<OptionSpec>& option_table() {
        })},
       {"--bvh-stats", "SCENE", "also report the KdBVH of SCENE: boxes, depth, build time", 1,
        value_option([](BenchOptions& o, const std::string& v) { o.bvh_stats_scene = v; })},
-      {"--compare", "SCENE", "time every accelerator on SCENE at its own size, validated first; repeatable", 1,
+      {"--compare", "SCENE|DIR",
+       "time every accelerator on SCENE (or each .scn of DIR) at its own size, validated first; repeatable", 1,
        value_option([](BenchOptions& o, const std::string& v) { o.compare_scenes.push_back(v); })},
+      {"--yardstick", "SCENE|DIR",
+       "our BVH against Embree used as its users use it, on SCENE (or each .scn of DIR), one thread; repeatable", 1,
+       value_option([](BenchOptions& o, const std::string& v) { o.yardstick_scenes.push_back(v); })},
       {"--builds", "B", "KdBVH builds timed for --bvh-stats; the median is reported (default 5)", 1,
        value_option(
            [](BenchOptions& o, const std::string& v) { o.builds = int(whole_number("--builds", v, 1, 1000)); })},

@@ -22,7 +22,8 @@ struct BenchOptions {
   int points_per_decade = 5;                   // --points-per-decade
   SweepSettings sweep;                         // --size, --passes, --min-pass-ms, --linear-max-n, --seed
   std::optional<std::string> bvh_stats_scene;  // --bvh-stats SCENE
-  std::vector<std::string> compare_scenes;     // --compare SCENE (repeatable): every accelerator on it
+  std::vector<std::string> compare_scenes;     // --compare SCENE|DIR (repeatable): every accelerator on it
+  std::vector<std::string> yardstick_scenes;   // --yardstick SCENE|DIR (repeatable): our BVH against Embree
   int builds = 5;                              // --builds: KdBVH builds timed for --bvh-stats
   std::optional<std::string> json_path;        // --json FILE
   bool help = false;                           // --help

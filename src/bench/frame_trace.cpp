@@ -1,6 +1,6 @@
 #include "bench/frame_trace.h"
 
-#include "bench/cpu_clock.h"
+#include "core/cpu_clock.h"
 #include "core/stopwatch.h"
 
 namespace raycast {

@@ -113,7 +113,8 @@ TEST_CASE("Bench options: bench_usage_text lists every option of the table, one 
                                              "--linear-max-n N",
                                              "--seed S",
                                              "--bvh-stats SCENE",
-                                             "--compare SCENE",
+                                             "--compare SCENE|DIR",
+                                             "--yardstick SCENE|DIR",
                                              "--builds B",
                                              "--json FILE",
                                              "--help"};

@@ -352,14 +352,27 @@ TEST_CASE("Documented JSON keys: raycast_bench --json has a table for every obje
       {"### `accelerators[].kinds[]`", {"accelerators[].kinds[]"}},
       {"### `accelerators[].kinds[].scaling`", {"accelerators[].kinds[].scaling"}},
       {"### `accelerators[].load`", {"accelerators[].load"}},
+#ifdef RAYCAST_HAVE_EMBREE
+      {"### `yardstick`", {"yardstick"}},
+      {"### `yardstick.scenes[]`", {"yardstick.scenes[]"}},
+      {"### `yardstick.scenes[].frames[]` and `yardstick.scenes[].builds[]`",
+       {"yardstick.scenes[].frames[]", "yardstick.scenes[].builds[]"}},
+      {"### `yardstick.scenes[].ratios`", {"yardstick.scenes[].ratios"}},
+      {"### `yardstick.worst[]`", {"yardstick.worst[]"}},
+#endif
   };
-  // Every part of the output at once: both sweeps, --bvh-stats and --compare, each as small as it goes.
+#ifdef RAYCAST_HAVE_EMBREE
+  const std::string yardstick = " --yardstick ";
+#else
+  const std::string yardstick = " --compare ";  // the same scene once more, where there is no Embree to measure
+#endif
+  // Every part of the output at once: both sweeps, --bvh-stats, --compare and --yardstick, each as small as it goes.
   const fs::path dir = scratch_with_scene("bench");
   const std::string scene = "'" + (dir / "small.scn").string() + "'";
   run_ok(RAYCAST_BENCH_BINARY,
          "--sweep both --max-n 10 --points-per-decade 1 --size 8x6 --passes 1 --min-pass-ms 0.01 --builds 1 "
          "--bvh-stats " +
-             scene + " --compare " + scene + " --json '" + (dir / "bench.json").string() + "'",
+             scene + " --compare " + scene + yardstick + scene + " --json '" + (dir / "bench.json").string() + "'",
          dir);
   std::map<std::string, std::vector<std::string>> objects = objects_of(read_file(dir / "bench.json"));
   for (const auto& [heading, paths] : tables) {

@@ -1,0 +1,58 @@
+// A scene's shapes in Intel Embree 3, the way Embree's own users integrate it: triangles, and
+// boxes as the 12 triangles of their faces (Embree has no box primitive), in one triangle
+// geometry; spheres and cylinders as user geometry whose callbacks run our own intersection code
+// on any packet width. Shared by --accel embree and the benchmark's yardstick, so that both
+// measure the same Embree scene.
+#pragma once
+
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "shapes/shape.h"
+
+namespace raycast {
+
+struct EmbreeSceneOptions {
+  RTCBuildQuality quality = RTC_BUILD_QUALITY_MEDIUM;  // Embree's default
+  // rtcNewDevice's configuration: null for Embree's defaults (a build on every core).
+  const char* device_config = nullptr;
+};
+
+class EmbreeScene {
+ public:
+  // Throws std::runtime_error when Embree cannot make its device.
+  EmbreeScene(const std::vector<std::unique_ptr<Shape>>& shapes, const EmbreeSceneOptions& options = {});
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  RTCScene scene() const { return scene_; }
+  RTCDevice device() const { return device_; }
+  // The scene index of the shape an Embree hit names (a box's face names its box).
+  std::uint32_t scene_index(unsigned geom_id, unsigned prim_id) const {
+    return geom_id == triangle_geometry_ ? triangle_owner_[prim_id] : user_.scene_index[prim_id];
+  }
+  bool is_triangle_geometry(unsigned geom_id) const { return geom_id == triangle_geometry_; }
+  double build_ms() const { return build_ms_; }          // rtcCommitScene's wall time
+  double build_cpu_ms() const { return build_cpu_ms_; }  // and the CPU time of all the process's threads in it
+
+  // What the user-geometry callbacks read: the shapes, and the scene index per user primitive.
+  struct UserShapes {
+    const std::vector<std::unique_ptr<Shape>>* shapes = nullptr;
+    std::vector<std::uint32_t> scene_index;
+  };
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  unsigned triangle_geometry_ = RTC_INVALID_GEOMETRY_ID;
+  std::vector<std::uint32_t> triangle_owner_;  // scene index per Embree triangle
+  UserShapes user_;
+  double build_ms_ = 0;
+  double build_cpu_ms_ = 0;
+};
+
+}  // namespace raycast
