@@ -256,7 +256,9 @@ Json yardstick_worst_json(const std::vector<YardstickResult>& results) {
   Json worst = Json::array();
   for (const YardstickResult& r : results) {
     const Json ratios = yardstick_ratios(r);
-    for (const auto& [name, value] : ratios.items()) {
+    for (const auto& item : ratios.items()) {
+      const std::string name = item.key();
+      const Json& value = item.value();
       if (value.is_null()) continue;
       auto found = std::find_if(worst.begin(), worst.end(), [&](const Json& w) { return w.at("ratio") == name; });
       if (found == worst.end())
