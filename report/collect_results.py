@@ -2,8 +2,9 @@
 """Merges one run's raw outputs and the machine's description into results.json (stdout).
 
 Called by report/generate; reads bench.json (the sweeps), compare.json (the accelerator
-comparison), timing_one.json, timing_all.json, fly/KIND.json, shapes_SCENE/render.json,
-images/render.json and walk_KIND/inspect.json from --work. Python 3 standard library only.
+comparison), yardstick.json (--yardstick), timing_one.json, timing_all.json, fly/KIND.json,
+shapes_SCENE/render.json, images/render.json and walk_KIND/inspect.json from --work. Python 3
+standard library only.
 """
 import argparse
 import datetime
@@ -32,6 +33,11 @@ TARGETS = {
     "fly_bvh_median_fps_min": 60,           # 400x300, 2 threads, default scene
     "bytes_per_triangle_max": 300,          # the scene with its structure
     "scaling_one_to_two_threads_min": 1.85,  # on an idle machine
+    # --yardstick, one thread, the worst scene: Embree as its users use it.
+    "query_vs_embree_intersect1_max": 1.0,  # our query frame against rtcIntersect1 at quality HIGH
+    "renderer_vs_query_max": 1.05,           # the renderer's whole frame against the query frame
+    "query_vs_embree_intersect8_max": 1.0,  # against rtcIntersect8 on 4x2 tiles
+    "build_vs_embree_medium_max": 1.0,      # our build against Embree's default one, every core
 }
 
 # Measured during development, not by the run: a mesh triangle's share of the scene's memory
@@ -265,6 +271,7 @@ def main():
         "ray_epsilon": ray_epsilon(args.root),
         "bench": load("bench.json"),
         "compare": compare_results(load("compare.json"), args.compare_scenes, work),
+        "yardstick": load("yardstick.json")["yardstick"],
         "fly": {kind: load("fly/%s.json" % kind) for kind in args.fly_kinds},
         "mesh_memory": mesh_memory(work, args.fly_kinds),
         "timing_one_thread": load("timing_one.json"),

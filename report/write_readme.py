@@ -24,6 +24,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in report/ from the import below
 import page_template  # noqa: E402
 import walk_section  # noqa: E402
+import yardstick_section  # noqa: E402
 from page_tables import (KINDS, NAMES, accel_ms, boxes_table, compare_rows, cost_rows, count, factor,  # noqa: E402
                          fly_rows, kind_of, ms, ns, plural, size, sweep_rows, timing_table)
 
@@ -31,7 +32,8 @@ BLOCK_NAMES = """
     made.banner_tiny made.banner_full made.src_committed made.src_uncommitted made.other_files_changed
     made.no_other_files timing.ours_row comparison.scene comparison.counting_item targets.bvh_vs_embree
     targets.linear_ns targets.bvh_build targets.fly targets.mesh_bytes targets.scaling targets.met targets.missed
-    targets.too_loaded memory.runs memory.parts memory.no_parts crossover.linear_uncapped crossover.linear_capped
+    targets.too_loaded targets.yardstick_query targets.yardstick_renderer targets.yardstick_packets
+    targets.yardstick_build memory.runs memory.parts memory.no_parts crossover.linear_uncapped crossover.linear_capped
     crossover.between crossover.at_first crossover.not_reached crossover.course_none crossover.course_found
     crossover.course_within crossover.course_earlier crossover.course_later crossover.sweep_table
     crossover.sweep_note discussion.time discussion.builds discussion.payback_first_frame discussion.payback_later
@@ -41,7 +43,7 @@ BLOCK_NAMES = """
     discussion.growth_far_below discussion.caches discussion.caches_known discussion.caches_none
     discussion.small_favour_list discussion.small_noise discussion.kdbvh_fixed_cost discussion.crossover_at
     discussion.crossover_unknown discussion.course beyond.timing beyond.cost beyond.boxes beyond.fly""".split() + \
-    walk_section.BLOCK_NAMES
+    walk_section.BLOCK_NAMES + yardstick_section.BLOCK_NAMES
 TEMPLATES = page_template.Templates(pathlib.Path(__file__).resolve().parent, BLOCK_NAMES)
 block, fail = TEMPLATES.block, page_template.fail
 
@@ -82,6 +84,7 @@ def target_rows(r):
     rows = [block("targets.bvh_vs_embree", max_ratio="%.2f" % max_ratio, scene=e["scene"],
                   ratio="%.2f" % kind_of(e, "bvh")["vs_embree"], cpu_ratio="%.2f" % kind_of(e, "bvh")["cpu_vs_embree"],
                   verdict=verdict(kind_of(e, "bvh")["vs_embree"], max_ratio)) for e in compare]
+    rows += yardstick_section.target_rows(block, verdict, r["yardstick"], targets)
     default = compare[0]
     linear, bvh, embree = (kind_of(default, k) for k in ("linear", "bvh", "embree"))
     rows.append(block("targets.linear_ns", max_ns="%.1f" % targets["linear_ns_per_test_max"], scene=default["scene"],
@@ -339,6 +342,7 @@ def values(r):
         "boxes_table": boxes_table(r["box_levels"]), "box_levels": ", ".join(str(n) for n in r["box_levels"]),
         "discussion": discussion(r),
         "beyond_rows": beyond_rows(r),
+        "yardstick_section": yardstick_section.section(block, r["yardstick"]),
         "walk_section": walk_section.section(block, r["walk"]), "walk_steps": walk_section.steps(block, r["walk"]),
         "beyond_pictures": " ".join("![%s boxes, level %d](boxes_%s_%d.png)" % (kind, middle_level(r["box_levels"]), kind,
                                                                              middle_level(r["box_levels"]))

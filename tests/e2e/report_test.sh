@@ -48,7 +48,7 @@ check_outline "$page" "# Ray casting — Project 1: the lab report" "## Librarie
   "## Intersection detection" "## BVH tree" "### The timing table" "### Where the tree starts to pay" \
   "## Image processing" "## Beyond the course" "## One ray's walk" "## How it was made"
 check_outline "$record" "# Ray casting: the engineering record" "## Our BVH and Embree" "## Timing on every core" \
-  "## The accelerator comparison" "## The crossover sweep" "## Memory" "## The window's frame rate" \
+  "## The accelerator comparison" "## Against Embree as its users use it" "## The crossover sweep" "## Memory" "## The window's frame rate" \
   "## Where the work goes: the cost image and the tree's boxes" "## One ray's walk, step by step" \
   "## Discussion"
 lines=$(wc -l <"$page")
@@ -60,7 +60,9 @@ if grep -nwiE "theirs|their scene|their machine" "$page" "$record"; then
 fi
 grep -qE "KdBVH is faster|no crossover" "$page" || fail "no crossover sentence"
 grep -qE "BVH is faster|no crossover\*\* for the BVH" "$page" || fail "no crossover sentence for the BVH"
-for target in "1.25× Embree" "2.5 ns per ray–shape test" "60 fps" "300 bytes per triangle"; do
+for target in "1.25× \`--accel embree\`" "1.00× Embree's \`rtcIntersect1\` (HIGH)" "1.05× the BVH query frame" \
+  "1.00× Embree's \`rtcIntersect8\`" "1.00× Embree's default (MEDIUM) build" "2.5 ns per ray–shape test" "60 fps" \
+  "300 bytes per triangle"; do
   grep -qF "$target" "$record" || fail "the targets table does not state '$target'"
 done
 # Every number of the lab report is fixed text or a value of results.json; the check itself
@@ -170,6 +172,16 @@ for kind, w in walks.items():
     assert w["hit"] is not None and 0 <= w["hit"]["shape"] < bunny, (kind, w["hit"])
     assert w["steps"][w["hit_step"] - 1]["shape"] == w["hit"]["shape"], kind
 assert walks["kdbvh"]["hit"]["shape"] == walks["bvh"]["hit"]["shape"] and walks["kdbvh"]["hit"]["t"] == walks["bvh"]["hit"]["t"]
+# The yardstick: every comparison scene measured, each Embree frame within the 0.1 % rule, and
+# each worst ratio the largest of the scenes' own.
+yardstick = need(r, "yardstick", "scenes")
+assert len(yardstick) >= len(r["compare"]["accelerators"]), len(yardstick)
+for scene in yardstick:
+    for frame in scene["frames"]:
+        assert frame["other_shape_pixels"] * 1000 <= scene["hit_pixels"], (scene["scene"], frame)
+        assert len(frame["wall_ms"]) >= 1 and frame["median_ms"] > 0, frame
+for worst in r["yardstick"]["worst"]:
+    assert worst["value"] == max(s["ratios"][worst["ratio"]] for s in yardstick), worst
 PY
 cmp -s "$out/walk_kdbvh.png" "$out/walk_bvh.png" && fail "the two trees' walks drew the same picture"
 
