@@ -44,18 +44,27 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-// The corners of the triangles Embree is given, three per triangle, and whose shape each is.
-struct TriangleSoup {
-  std::vector<Vec3> corners;
-  std::vector<std::uint32_t> owner;
+// Embree's triangle buffers, written in place (a copy in doubles first would cost more than
+// Embree's own memory for a large mesh): three corners of their own and an owner per triangle.
+struct TriangleWriter {
+  float* vertices;
+  unsigned* indices;
+  std::vector<std::uint32_t>& owner;  // scene index per Embree triangle
   void add(const Vec3& a, const Vec3& b, const Vec3& c, std::uint32_t index) {
-    corners.insert(corners.end(), {a, b, c});
+    const std::size_t first = 3 * owner.size();
+    const Vec3* corners[3] = {&a, &b, &c};
+    for (std::size_t k = 0; k < 3; ++k) {
+      for (int axis = 0; axis < 3; ++axis) vertices[3 * (first + k) + std::size_t(axis)] = float((*corners[k])[axis]);
+      indices[first + k] = unsigned(first + k);
+    }
     owner.push_back(index);
   }
 };
 
+constexpr std::size_t kBoxTriangles = 12;
+
 // A box's six faces, two triangles each: on each axis, the face at its minimum and at its maximum.
-void add_box_faces(const Box& box, std::uint32_t index, TriangleSoup& soup) {
+void add_box_faces(const Box& box, std::uint32_t index, TriangleWriter& out) {
   const Vec3 corner[2] = {box.min(), box.max()};
   for (int axis = 0; axis < 3; ++axis) {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -66,8 +75,8 @@ void add_box_faces(const Box& box, std::uint32_t index, TriangleSoup& soup) {
         quad[k][u] = corner[k == 1 || k == 2][u];
         quad[k][v] = corner[k >= 2][v];
       }
-      soup.add(quad[0], quad[1], quad[2], index);
-      soup.add(quad[0], quad[2], quad[3], index);
+      out.add(quad[0], quad[1], quad[2], index);
+      out.add(quad[0], quad[2], quad[3], index);
     }
   }
 }
@@ -82,34 +91,38 @@ EmbreeScene::EmbreeScene(const std::vector<std::unique_ptr<Shape>>& shapes, cons
   rtcSetSceneBuildQuality(scene_, options.quality);
   user_.shapes = &shapes;
 
-  TriangleSoup soup;
+  // Which shapes are Embree triangles (a box, twelve), and how many: the buffers' sizes.
+  std::size_t triangles = 0;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const auto index = std::uint32_t(i);
-    if (const auto* triangle = exactly<Triangle>(shapes[i].get())) {
-      if (triangle->degenerate()) continue;  // never hit, as Triangle::intersect
-      const Vec3& a = triangle->vertex_a();
-      soup.add(a, a + triangle->edge_ab(), a + triangle->edge_ac(), index);
-    } else if (const auto* box = exactly<Box>(shapes[i].get())) {
-      add_box_faces(*box, index, soup);
-    } else {
-      user_.scene_index.push_back(index);
-    }
+    if (const auto* triangle = exactly<Triangle>(shapes[i].get()))
+      triangles += triangle->degenerate() ? 0 : 1;  // never hit, as Triangle::intersect
+    else if (exactly<Box>(shapes[i].get()))
+      triangles += kBoxTriangles;
+    else
+      user_.scene_index.push_back(std::uint32_t(i));
   }
-  if (!soup.owner.empty()) {
+  if (triangles > 0) {
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetGeometryBuildQuality(geometry, options.quality);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), soup.corners.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), soup.owner.size()));
-    for (std::size_t c = 0; c < soup.corners.size(); ++c) {
-      for (int axis = 0; axis < 3; ++axis) vertices[3 * c + std::size_t(axis)] = float(soup.corners[c][axis]);
-      indices[c] = unsigned(c);
+    triangle_owner_.reserve(triangles);
+    TriangleWriter out{static_cast<float*>(rtcSetNewGeometryBuffer(
+                           geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * triangles)),
+                       static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+                           geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles)),
+                       triangle_owner_};
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const auto index = std::uint32_t(i);
+      if (const auto* triangle = exactly<Triangle>(shapes[i].get())) {
+        if (triangle->degenerate()) continue;
+        const Vec3& a = triangle->vertex_a();
+        out.add(a, a + triangle->edge_ab(), a + triangle->edge_ac(), index);
+      } else if (const auto* box = exactly<Box>(shapes[i].get())) {
+        add_box_faces(*box, index, out);
+      }
     }
     rtcCommitGeometry(geometry);
     triangle_geometry_ = rtcAttachGeometry(scene_, geometry);
     rtcReleaseGeometry(geometry);
-    triangle_owner_ = std::move(soup.owner);
   }
   if (!user_.scene_index.empty()) {
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
