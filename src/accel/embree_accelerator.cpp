@@ -36,21 +36,10 @@ std::optional<SceneHit> EmbreeAccelerator::closest_hit(const Ray& ray, const Int
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the renderer's rays are a frame's, pixel by pixel
-  RTCRayHit rayhit;
-  rayhit.ray.org_x = float(ray.origin.x());
-  rayhit.ray.org_y = float(ray.origin.y());
-  rayhit.ray.org_z = float(ray.origin.z());
-  rayhit.ray.dir_x = float(ray.direction.x());
-  rayhit.ray.dir_y = float(ray.direction.y());
-  rayhit.ray.dir_z = float(ray.direction.z());
-  rayhit.ray.tnear = float(interval.min);
-  rayhit.ray.tfar = std::isinf(interval.max) ? std::numeric_limits<float>::infinity() : float(interval.max);
-  rayhit.ray.time = 0;
-  rayhit.ray.mask = ~0u;
-  rayhit.ray.id = 0;
-  rayhit.ray.flags = 0;
-  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  const float direction[3] = {float(ray.direction.x()), float(ray.direction.y()), float(ray.direction.z())};
+  RTCRayHit rayhit =
+      embree_ray(float(ray.origin.x()), float(ray.origin.y()), float(ray.origin.z()), direction, float(interval.min),
+                 std::isinf(interval.max) ? std::numeric_limits<float>::infinity() : float(interval.max));
   rtcIntersect1(e.embree.scene(), &context, &rayhit);
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
 

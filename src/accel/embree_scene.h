@@ -55,4 +55,25 @@ class EmbreeScene {
   double build_cpu_ms_ = 0;
 };
 
+// One ray for rtcIntersect1 as Embree wants it filled in: no hit yet, every mask bit, time 0.
+inline RTCRayHit embree_ray(float origin_x, float origin_y, float origin_z, const float direction[3], float t_near,
+                            float t_far) {
+  RTCRayHit rayhit;
+  rayhit.ray.org_x = origin_x;
+  rayhit.ray.org_y = origin_y;
+  rayhit.ray.org_z = origin_z;
+  rayhit.ray.dir_x = direction[0];
+  rayhit.ray.dir_y = direction[1];
+  rayhit.ray.dir_z = direction[2];
+  rayhit.ray.tnear = t_near;
+  rayhit.ray.tfar = t_far;
+  rayhit.ray.time = 0;
+  rayhit.ray.mask = ~0u;
+  rayhit.ray.id = 0;
+  rayhit.ray.flags = 0;
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rayhit;
+}
+
 }  // namespace raycast

@@ -23,6 +23,23 @@ constexpr int kExitWriteFailed = 1;
 constexpr int kExitBadInput = 2;      // usage errors and unusable scene files
 constexpr int kExitDisagreement = 3;  // an accelerator gave other answers than the linear list
 
+// Runs one scene's measurement: 0, or for a bad scene or a disagreement the message on stderr and
+// the exit status.
+template <typename Measure>
+int measure_scene(const Measure& measure) {
+  using namespace raycast;
+  try {
+    measure();
+    return 0;
+  } catch (const SceneError& error) {
+    std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
+    return kExitBadInput;
+  } catch (const ValidationError& error) {
+    std::fprintf(stderr, "raycast_bench: %s\n", error.what());
+    return kExitDisagreement;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -92,17 +109,12 @@ int main(int argc, char* argv[]) {
 
   Json comparisons_json = Json::array();
   for (const std::string& scene : compare_scenes) {
-    try {
+    const int status = measure_scene([&] {
       const AccelComparison comparison = compare_accelerators(scene, options.sweep.passes);
       std::fputs(comparison_table(comparison).c_str(), stdout);
       comparisons_json.push_back(comparison_json(comparison));
-    } catch (const SceneError& error) {
-      std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
-      return kExitBadInput;
-    } catch (const ValidationError& error) {
-      std::fprintf(stderr, "raycast_bench: %s\n", error.what());
-      return kExitDisagreement;
-    }
+    });
+    if (status != 0) return status;
   }
 
   Json yardstick_json_all = nullptr;  // no --yardstick
@@ -111,15 +123,8 @@ int main(int argc, char* argv[]) {
     std::vector<YardstickResult> results;
     Json scenes = Json::array();
     for (const std::string& scene : yardstick_scenes) {
-      try {
-        results.push_back(measure_yardstick(scene, options.sweep.passes));
-      } catch (const SceneError& error) {
-        std::fputs(error_lines(error, "raycast_bench: ").c_str(), stderr);
-        return kExitBadInput;
-      } catch (const ValidationError& error) {
-        std::fprintf(stderr, "raycast_bench: %s\n", error.what());
-        return kExitDisagreement;
-      }
+      const int status = measure_scene([&] { results.push_back(measure_yardstick(scene, options.sweep.passes)); });
+      if (status != 0) return status;
       std::fputs(yardstick_table(results.back()).c_str(), stdout);
       std::fflush(stdout);
       scenes.push_back(yardstick_json(results.back()));

@@ -42,23 +42,9 @@ void single_frame(const EmbreeScene& scene, const FloatImageRays& camera, int wi
   RTCIntersectContext context = coherent_context();
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      RTCRayHit rayhit;
       float d[3];
       camera.direction(x, y, d);
-      rayhit.ray.org_x = camera.eye[0];
-      rayhit.ray.org_y = camera.eye[1];
-      rayhit.ray.org_z = camera.eye[2];
-      rayhit.ray.dir_x = d[0];
-      rayhit.ray.dir_y = d[1];
-      rayhit.ray.dir_z = d[2];
-      rayhit.ray.tnear = float(kRayEpsilon);
-      rayhit.ray.tfar = kInfinity;
-      rayhit.ray.time = 0;
-      rayhit.ray.mask = ~0u;
-      rayhit.ray.id = 0;
-      rayhit.ray.flags = 0;
-      rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      RTCRayHit rayhit = embree_ray(camera.eye[0], camera.eye[1], camera.eye[2], d, float(kRayEpsilon), kInfinity);
       rtcIntersect1(scene.scene(), &context, &rayhit);
       out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = {rayhit.ray.tfar, rayhit.hit.geomID,
                                                                    rayhit.hit.primID};

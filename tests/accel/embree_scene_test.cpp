@@ -28,18 +28,9 @@ struct EmbreeAnswer {
 EmbreeAnswer trace_one(const EmbreeScene& scene, const Ray& ray) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rayhit{};
-  rayhit.ray.org_x = float(ray.origin.x());
-  rayhit.ray.org_y = float(ray.origin.y());
-  rayhit.ray.org_z = float(ray.origin.z());
-  rayhit.ray.dir_x = float(ray.direction.x());
-  rayhit.ray.dir_y = float(ray.direction.y());
-  rayhit.ray.dir_z = float(ray.direction.z());
-  rayhit.ray.tnear = 0;
-  rayhit.ray.tfar = std::numeric_limits<float>::infinity();
-  rayhit.ray.mask = ~0u;
-  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  const float direction[3] = {float(ray.direction.x()), float(ray.direction.y()), float(ray.direction.z())};
+  RTCRayHit rayhit = embree_ray(float(ray.origin.x()), float(ray.origin.y()), float(ray.origin.z()), direction, 0,
+                                std::numeric_limits<float>::infinity());
   rtcIntersect1(scene.scene(), &context, &rayhit);
   EmbreeAnswer answer;
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return answer;
