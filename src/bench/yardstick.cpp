@@ -42,7 +42,8 @@ void query_frame(const Accelerator& structure, const ImageRays& rays, std::vecto
       out[std::size_t(y) * std::size_t(rays.width) + std::size_t(x)] = structure.closest_shape(rays.ray(x, y), {});
 }
 
-// Rays of the sample where the linear list's answer is not our BVH's, bit for bit.
+// Our BVH's answers against the linear list's on every k-th ray, bit for bit: a ValidationError
+// at the first that differs.
 void check_against_linear(const Scene& scene, const ImageRays& rays, const std::vector<ClosestShape>& answers,
                           YardstickResult& result) {
   const BuiltAccelerator linear = build_accelerator(AccelKind::kLinear, scene.shapes);
