@@ -38,6 +38,7 @@ add_executable(raycast_tests
   accel/kdbvh_test.cpp
   accel/linear_list_test.cpp
   accel/packed_primitives_test.cpp
+  accel/simd_builds_test.cpp
   accel/ray_minimizer_test.cpp
   accel/traversal_counts_test.cpp
   accel/traversal_reference_test.cpp

@@ -1,5 +1,5 @@
 // Four doubles side by side, and the mask their comparisons give (GCC's vector extensions):
-// the compiler uses whatever SIMD the function is built for, AVX2 or SSE2, with lane by lane
+// the compiler uses whatever SIMD the function is built for, AVX-512, AVX2 or SSE2, with lane by lane
 // IEEE arithmetic, so every path computes the same bits.
 #pragma once
 
@@ -21,7 +21,7 @@ inline void load(Lanes& lanes, const double* from) {
 }
 
 // One bit per lane that is set in mask. SSE2's movemask on each half: SSE2 is part of every
-// x86-64, so both builds of a target-cloned function may use it (the lane by lane version is
+// x86-64, so every build of a target-cloned function may use it (the lane by lane version is
 // three times the instructions).
 inline unsigned lane_bits(const LaneMask& mask) {
 #if defined(__SSE2__)

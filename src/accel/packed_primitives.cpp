@@ -91,7 +91,7 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
   return true;
 }
 
-// Built twice, for AVX2 and for plain x86-64, and chosen when the program starts: the same
+// Built for AVX-512, AVX2 and plain x86-64, and chosen when the program starts: the same
 // lane arithmetic either way, so the same answers.
 RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, const Vec3* inverse_directions,
                                                             int ray_count, std::uint32_t first, std::uint32_t count,

@@ -11,6 +11,7 @@
 #include "accel/accelerator.h"
 #include "accel/lanes.h"
 #include "core/next_float.h"
+#include "shapes/triangle_kernel.h"
 
 namespace raycast {
 
@@ -81,9 +82,9 @@ class PackedPrimitives {
   struct LoadedBlock;
   inline LoadedBlock load_block(std::uint32_t block) const;
   template <typename ShapeObserver>
-  inline void test_block(const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const Lanes o[3],
-                         const Lanes d[3], const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best,
-                         ShapeObserver& observer) const;
+  inline void test_block(const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes,
+                         const TriangleNumerators<Lanes>& n, const Ray& ray, const Vec3& inverse_direction,
+                         ClosestSoFar& best, ShapeObserver& observer) const;
   // Tests an analytic shape's slot; true when it became the best.
   bool test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 

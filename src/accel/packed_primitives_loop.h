@@ -1,6 +1,6 @@
 // The packed primitives' hot loop, inline: the linear list calls it through one function built
-// for AVX2 and for plain x86-64, and the BVH inlines it into its own traversal, built the same
-// two ways, so that a leaf's triangles are tested in the traversal's registers.
+// for each SIMD level (simd_clones.h), and the BVH inlines it into its own traversal, built the
+// same ways, so that a leaf's triangles are tested in the traversal's registers.
 #pragma once
 
 #include <algorithm>
@@ -38,15 +38,13 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
   return loaded;
 }
 
-// The `lanes` (1 to 4) slots from slot `block` on against one ray, whose origin
-// and direction are o and d in every lane. A watching ShapeObserver (ray_walk's) is told of every
-// slot tested, in slot order, and whether it became the best.
+// The `lanes` (1 to 4) slots from slot `block` on against one ray, whose numerators against the
+// block's triangles are n. A watching ShapeObserver (ray_walk's) is told of every slot tested, in
+// slot order, and whether it became the best.
 template <typename ShapeObserver>
 inline __attribute__((always_inline)) void PackedPrimitives::test_block(
-    const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const Lanes o[3], const Lanes d[3],
+    const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const TriangleNumerators<Lanes>& n,
     const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best, ShapeObserver& observer) const {
-  TriangleNumerators<Lanes> n;
-  triangle_numerators(o, d, loaded.a, loaded.e1, loaded.e2, n);
   LaneMask may_hit;
   triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
   // Only the first `lanes` lanes are this range's: the others belong to the next slots.
@@ -77,7 +75,9 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
 
 // Each block of four triangles is read once and tested against every ray of the packet while
 // it is in registers: the list is limited by how fast the triangles stream from memory, not by
-// the arithmetic.
+// the arithmetic. When the rays share their origin (a frame's primary rays), the terms of the
+// origin are computed once per block for all of them: the same operations on the same numbers,
+// so the same bits, in little more than half the arithmetic.
 inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(const Ray* rays,
                                                                                      const Vec3* inverse_directions,
                                                                                      int ray_count, std::uint32_t first,
@@ -85,18 +85,30 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
                                                                                      ClosestSoFar* best) const {
   NoShapeObserver no_shape_observer;
   Lanes o[kMaxPacket][3], d[kMaxPacket][3];
+  bool one_origin = true;
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
       o[r][axis] = Lanes{} + rays[r].origin[axis];  // the scalar in every lane
       d[r][axis] = Lanes{} + rays[r].direction[axis];
     }
+    // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
+    one_origin = one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
   }
   const std::uint32_t end = first + count;
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
-    for (int r = 0; r < ray_count; ++r)
-      test_block(loaded, block, lanes, o[r], d[r], rays[r], inverse_directions[r], best[r], no_shape_observer);
+    TriangleOriginTerms<Lanes> shared;
+    if (one_origin) triangle_origin_terms(o[0], loaded.a, loaded.e1, loaded.e2, shared);
+    for (int r = 0; r < ray_count; ++r) {
+      TriangleNumerators<Lanes> n;
+      if (one_origin) {
+        triangle_direction_terms(d[r], loaded.e1, loaded.e2, shared, n);
+      } else {
+        triangle_numerators(o[r], d[r], loaded.a, loaded.e1, loaded.e2, n);
+      }
+      test_block(loaded, block, lanes, n, rays[r], inverse_directions[r], best[r], no_shape_observer);
+    }
   }
 }
 
@@ -105,9 +117,12 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
     const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3], std::uint32_t first,
     std::uint32_t count, ClosestSoFar& best, ShapeObserver& observer) const {
   const std::uint32_t end = first + count;
-  for (std::uint32_t block = first; block < end; block += kLanes)
-    test_block(load_block(block), block, std::min<std::uint32_t>(kLanes, end - block), origin, direction, ray,
-               inverse_direction, best, observer);
+  for (std::uint32_t block = first; block < end; block += kLanes) {
+    const LoadedBlock loaded = load_block(block);
+    TriangleNumerators<Lanes> n;
+    triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
+    test_block(loaded, block, std::min<std::uint32_t>(kLanes, end - block), n, ray, inverse_direction, best, observer);
+  }
 }
 
 }  // namespace raycast

@@ -1,4 +1,5 @@
-// The functions built twice, for AVX2 and for plain x86-64, the one the CPU can run being picked
+// The functions built three times, for AVX-512 (x86-64-v4: its 32 vector registers hold a packet's
+// rays without spilling), for AVX2 and for plain x86-64, the best one the CPU can run being picked
 // when the program is loaded (GCC's target_clones, on the definition only).
 //
 // With clang they are built once, for the build's own target (plain x86-64): Debian 12's clang 14
@@ -10,5 +11,5 @@
 #if defined(__clang__)
 #define RAYCAST_SIMD_CLONES
 #else
-#define RAYCAST_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#define RAYCAST_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #endif

@@ -19,16 +19,40 @@ struct TriangleNumerators {
   T det, u_num, v_num, t_num;
 };
 
+// The numerators' terms that do not depend on the ray's direction: s = o - a, q = s x e1 and
+// t_num = e2 . q. Rays from one eye (a frame's primary rays) share them, so a packet computes
+// them once per triangle.
+template <typename T>
+struct TriangleOriginTerms {
+  T s[3], q[3], t_num;
+};
+
+template <typename T>
+inline void triangle_origin_terms(const T o[3], const T a[3], const T e1[3], const T e2[3], TriangleOriginTerms<T>& k) {
+  for (int axis = 0; axis < 3; ++axis) k.s[axis] = o[axis] - a[axis];
+  k.q[0] = k.s[1] * e1[2] - k.s[2] * e1[1];
+  k.q[1] = k.s[2] * e1[0] - k.s[0] * e1[2];
+  k.q[2] = k.s[0] * e1[1] - k.s[1] * e1[0];
+  k.t_num = e2[0] * k.q[0] + e2[1] * k.q[1] + e2[2] * k.q[2];
+}
+
+// The rest, from the direction: p = d x e2, det, u_num and v_num.
+template <typename T>
+inline void triangle_direction_terms(const T d[3], const T e1[3], const T e2[3], const TriangleOriginTerms<T>& k,
+                                     TriangleNumerators<T>& n) {
+  const T p[3] = {d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2], d[0] * e2[1] - d[1] * e2[0]};
+  n.det = e1[0] * p[0] + e1[1] * p[1] + e1[2] * p[2];
+  n.u_num = k.s[0] * p[0] + k.s[1] * p[1] + k.s[2] * p[2];
+  n.v_num = d[0] * k.q[0] + d[1] * k.q[1] + d[2] * k.q[2];
+  n.t_num = k.t_num;
+}
+
 template <typename T>
 inline void triangle_numerators(const T o[3], const T d[3], const T a[3], const T e1[3], const T e2[3],
                                 TriangleNumerators<T>& n) {
-  const T p[3] = {d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2], d[0] * e2[1] - d[1] * e2[0]};
-  n.det = e1[0] * p[0] + e1[1] * p[1] + e1[2] * p[2];
-  const T s[3] = {o[0] - a[0], o[1] - a[1], o[2] - a[2]};
-  n.u_num = s[0] * p[0] + s[1] * p[1] + s[2] * p[2];
-  const T q[3] = {s[1] * e1[2] - s[2] * e1[1], s[2] * e1[0] - s[0] * e1[2], s[0] * e1[1] - s[1] * e1[0]};
-  n.v_num = d[0] * q[0] + d[1] * q[1] + d[2] * q[2];
-  n.t_num = e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2];
+  TriangleOriginTerms<T> k;
+  triangle_origin_terms(o, a, e1, e2, k);
+  triangle_direction_terms(d, e1, e2, k, n);
 }
 
 // The second stage, the decision: det's sign only says which side the ray comes from, so both

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -213,4 +214,49 @@ TEST_CASE("Packed primitives: a shape of a kind the packing does not know is ref
   shapes.push_back(std::make_unique<Plane>());
   CHECK_THROWS_AS(PackedPrimitives(shapes, {0, 1}), std::logic_error);
   CHECK_NOTHROW(PackedPrimitives(shapes, {0}));  // only the slots given are packed
+}
+
+TEST_CASE("Packed primitives: packets of rays from one eye, and from several, give each ray its own t bit for bit",
+          "[accel][packed_primitives]") {
+  // 300 random triangles near the origin, and packets of random rays: a packet from one eye
+  // computes the eye's terms once per block, a packet from several eyes does not. Both must give
+  // every ray exactly what the triangles' own intersect gives it alone.
+  std::mt19937_64 random(20261224);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  TriangleMesh mesh;
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 a = point();
+    const Vec3 n = Vec3::UnitZ();
+    shapes.push_back(std::make_unique<Triangle>(mesh, mesh.add_face(a, a + 0.3 * point(), a + 0.3 * point(), n, n, n)));
+  }
+  const PackedPrimitives packed(shapes, identity_order(shapes.size()));
+  int hits = 0;
+  for (int packet = 0; packet < 200; ++packet) {
+    const bool one_eye = packet % 2 == 0;
+    const Vec3 eye = 4.0 * point();
+    Ray rays[PackedPrimitives::kMaxPacket];
+    Vec3 inverse_directions[PackedPrimitives::kMaxPacket];
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    const int count = 1 + packet % PackedPrimitives::kMaxPacket;
+    for (int r = 0; r < count; ++r) {
+      const Vec3 origin = one_eye ? eye : Vec3(4.0 * point());
+      rays[r] = Ray{origin, (0.5 * point() - origin).normalized()};
+      inverse_directions[r] = inverse(rays[r].direction);
+      best[r] = ClosestSoFar(Interval{});
+    }
+    packed.closest_in_range(rays, inverse_directions, count, 0, std::uint32_t(shapes.size()), best);
+    for (int r = 0; r < count; ++r) {
+      INFO("packet " << packet << " ray " << r);
+      const std::optional<SceneHit> expected =
+          reference(shapes, identity_order(shapes.size()), 0, std::uint32_t(shapes.size()), rays[r]);
+      REQUIRE(best[r].found == bool(expected));
+      if (!expected) continue;
+      ++hits;
+      CHECK(best[r].index == expected->shape_index);
+      CHECK(best[r].t == expected->hit.t);
+    }
+  }
+  CHECK(hits > 300);  // most rays aim into the cloud: the comparison is not one of misses
 }
