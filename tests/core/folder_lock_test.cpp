@@ -127,8 +127,9 @@ TEST_CASE("Folder lock: a lock file removed by its holder still gives one lock: 
     second_holds = true;
     spin_until(release);
   });
+  // The second may make a new file the moment the old name is gone, so whether the name exists
+  // now is not the first's to tell; the lone writer below checks the removal itself.
   first->remove_lock_file();
-  CHECK_FALSE(fs::exists(scratch / kLockFileName));
   first.reset();
   spin_until(second_holds);
   REQUIRE(fs::exists(scratch / kLockFileName));
@@ -136,6 +137,11 @@ TEST_CASE("Folder lock: a lock file removed by its holder still gives one lock: 
   release = true;
   second.join();
   CHECK_FALSE(lock_is_held(scratch));
+  {
+    FolderLock alone(dir_fd, scratch.string());
+    alone.remove_lock_file();
+    CHECK_FALSE(fs::exists(scratch / kLockFileName));
+  }
   ::close(dir_fd);
   fs::remove_all(scratch);
 }
