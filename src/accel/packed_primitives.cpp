@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "accel/packed_primitives_loop.h"
 #include "accel/simd_clones.h"
@@ -25,12 +26,20 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   is_analytic_.assign(padded, 0);
   kind_.assign(order.size(), Kind::kNothing);
   analytic_.assign(order.size(), 0);
+  mesh_of_slot_.assign(order.size(), kNoMesh);
   scene_index_.assign(order.begin(), order.end());
+  std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
     const Shape* shape = shapes[order[slot]].get();
     if (const auto* triangle = exactly<Triangle>(shape)) {
       kind_[slot] = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
+      const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(meshes_.size()));
+      if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(&triangle->mesh());
+      if (numbered.first->second < kNoMesh) {
+        mesh_of_slot_[slot] = numbered.first->second;
+        analytic_[slot] = triangle->face();
+      }
       const Vec3 a = triangle->vertex_a(), e1 = triangle->edge_ab(), e2 = triangle->edge_ac();
       for (int axis = 0; axis < 3; ++axis) {
         triangle_[axis][slot] = a[axis];
@@ -87,7 +96,7 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     case Kind::kNothing: break;
   }
   if (!hit || !best.improved_by(t, scene_index_[slot])) return false;
-  best.take(t, scene_index_[slot]);
+  best.take(t, scene_index_[slot], slot);
   return true;
 }
 
@@ -101,7 +110,22 @@ RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, con
 
 std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestSoFar& best) const {
   if (!best.found) return std::nullopt;
-  const Interval around{best.t_min, std::nextafter(best.t, std::numeric_limits<double>::infinity())};
+  const std::uint32_t slot = best.slot;
+  if (mesh_of_slot_[slot] != kNoMesh) {
+    // Triangle::intersect's steps on the packed copy of the same numbers.
+    const Vec3 a(triangle_[0][slot], triangle_[1][slot], triangle_[2][slot]);
+    const Vec3 e1(triangle_[3][slot], triangle_[4][slot], triangle_[5][slot]);
+    const Vec3 e2(triangle_[6][slot], triangle_[7][slot], triangle_[8][slot]);
+    TriangleNumerators<double> numerators;
+    triangle_numerators(ray.origin.data(), ray.direction.data(), a.data(), e1.data(), e2.data(), numerators);
+    double t = 0, u = 0, v = 0;
+    if (!triangle_hit(numerators, best.t_min, best.search_limit(), t, u, v)) return std::nullopt;  // cannot happen
+    const TriangleMesh& mesh = *meshes_[mesh_of_slot_[slot]];
+    return SceneHit{
+        Triangle::hit_record(ray, t, u, v, e1, e2, mesh.faces[analytic_[slot]], mesh, shapes_[best.index].get()),
+        best.index};
+  }
+  const Interval around{best.t_min, best.search_limit()};
   std::optional<Hit> hit = shapes_[best.index]->intersect(ray, around);
   if (!hit) return std::nullopt;  // cannot happen: the same code found it a moment ago
   return SceneHit{*hit, best.index};

@@ -12,6 +12,7 @@
 #include "accel/lanes.h"
 #include "core/next_float.h"
 #include "shapes/triangle_kernel.h"
+#include "shapes/triangle_mesh.h"
 
 namespace raycast {
 
@@ -25,6 +26,7 @@ struct ClosestSoFar {
   // seen and settled by scene order. Kept up to date by take(): the loops read it all the time.
   double limit = 0;
   std::uint32_t index = 0;  // scene index of the best shape (when found)
+  std::uint32_t slot = 0;   // its slot in the packed primitives that found it
   bool found = false;
 
   ClosestSoFar() = default;
@@ -32,10 +34,11 @@ struct ClosestSoFar {
   bool improved_by(double candidate_t, std::uint32_t candidate_index) const {
     return candidate_t < t || (found && candidate_t == t && candidate_index < index);
   }
-  void take(double candidate_t, std::uint32_t candidate_index) {
+  void take(double candidate_t, std::uint32_t candidate_index, std::uint32_t candidate_slot) {
     t = candidate_t;
     limit = next_double_up(t);
     index = candidate_index;
+    slot = candidate_slot;
     found = true;
   }
   double search_limit() const { return limit; }
@@ -72,8 +75,10 @@ class PackedPrimitives {
                                       const Lanes direction[3], std::uint32_t first, std::uint32_t count,
                                       ClosestSoFar& best, ShapeObserver& observer) const;
 
-  // The full hit record of best (found) from its shape: t is bit for bit best.t, since the
-  // shape runs the same intersection code.
+  // The full hit record of best (found by these primitives), as its shape's own intersect makes
+  // it: t is bit for bit best.t, since the same intersection code runs. A triangle's record is
+  // made from the packed copy of its edges, which the query has just read, and its mesh's normals:
+  // the shape itself, its vertices and its face's place in the shape list stay untouched.
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
 
  private:
@@ -96,7 +101,13 @@ class PackedPrimitives {
   std::vector<std::uint8_t> is_analytic_;   // per slot (and padding): 1 for a sphere, box or cylinder
   std::vector<std::uint32_t> scene_index_;  // per slot
   std::vector<Kind> kind_;                  // per slot
-  std::vector<std::uint32_t> analytic_;     // per slot: position in that kind's array below
+  // Per slot: an analytic shape's position in its kind's array below; a triangle's face in its mesh.
+  std::vector<std::uint32_t> analytic_;
+  // Per slot: a triangle's mesh, as an index into meshes_; kNoMesh where the slot holds none, or
+  // for a scene of more meshes than the index can tell (resolve then asks the shape).
+  static constexpr std::uint16_t kNoMesh = 0xffff;
+  std::vector<std::uint16_t> mesh_of_slot_;
+  std::vector<const TriangleMesh*> meshes_;
   struct SphereData {
     Vec3 center;
     double radius;

@@ -58,6 +58,22 @@ void Frame::resize(int new_width, int new_height, bool with_cost) {
   cost_counted = false;
 }
 
+void Frame::prepare_for_pass(int new_width, int new_height, bool with_cost) {
+  const std::size_t count = std::size_t(new_width) * new_height;
+  const bool sized = width == new_width && height == new_height && diffuse.size() == count && depth.size() == count &&
+                     normal.size() == count && hit.size() == count && shape.size() == count &&
+                     shape_group.size() == count;
+  if (!sized) {
+    resize(new_width, new_height, with_cost);
+    return;
+  }
+  if (!with_cost)
+    std::vector<RayCost>().swap(cost);
+  else if (cost.size() != count)
+    assign_fitted(cost, count, RayCost{});
+  cost_counted = false;
+}
+
 std::vector<std::uint8_t> to_rgb8(const Frame& frame, ImageMode mode, const DepthRange& requested_range) {
   std::vector<std::uint8_t> rgb(std::size_t(frame.width) * frame.height * 3, 0);
   const DepthRange depth_range = mode == ImageMode::kDepth && requested_range.automatic

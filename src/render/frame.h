@@ -33,6 +33,10 @@ struct Frame {
 
   // Every image zeroed at the new size; cost sized too if with_cost, else emptied.
   void resize(int new_width, int new_height, bool with_cost = false);
+  // For a pass that writes every pixel: the images are kept as they are when they have the size
+  // already (zeroing them would cost a store per pixel and image, every frame), made as resize
+  // makes them otherwise. cost is sized, or emptied, as by resize.
+  void prepare_for_pass(int new_width, int new_height, bool with_cost);
   std::size_t index(int x, int y) const { return std::size_t(y) * width + x; }  // y = 0 is the bottom row
 };
 

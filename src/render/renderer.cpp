@@ -20,27 +20,30 @@ constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerato
 // Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
 // 1 x 1 block for a full-resolution pass).
 void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
-  const ShapeSource* source = closest ? scene.source_of(closest->shape_index) : nullptr;
-  const std::int32_t group = std::int32_t(source ? source->first_shape : closest ? closest->shape_index : 0);
+  // The pixel's values, worked out once for the whole block.
+  Vec3f diffuse = Vec3f::Zero(), normal = Vec3f::Zero();
+  float depth = 0.0f;
+  std::uint8_t hit = 0;
+  std::int32_t shape = -1, group = -1;
+  if (closest) {
+    const ShapeSource* source = scene.source_of(closest->shape_index);
+    diffuse = scene.material_of(closest->shape_index).display_color();
+    normal = closest->hit.normal.cast<float>();
+    depth = float(closest->hit.t);
+    hit = 1;
+    shape = std::int32_t(closest->shape_index);
+    group = std::int32_t(source ? source->first_shape : closest->shape_index);
+  }
   const int x_end = std::min(x + step, frame.width);
   const int y_end = std::min(y + step, frame.height);
   for (int by = y; by < y_end; ++by) {
     for (int bx = x; bx < x_end; ++bx) {
       const std::size_t i = frame.index(bx, by);
-      if (!closest) {
-        frame.diffuse[i] = Vec3f::Zero();
-        frame.depth[i] = 0.0f;
-        frame.normal[i] = Vec3f::Zero();
-        frame.hit[i] = 0;
-        frame.shape[i] = -1;
-        frame.shape_group[i] = -1;
-        continue;
-      }
-      frame.diffuse[i] = scene.material_of(closest->shape_index).display_color();
-      frame.depth[i] = float(closest->hit.t);
-      frame.normal[i] = closest->hit.normal.cast<float>();
-      frame.hit[i] = 1;
-      frame.shape[i] = std::int32_t(closest->shape_index);
+      frame.diffuse[i] = diffuse;
+      frame.depth[i] = depth;
+      frame.normal[i] = normal;
+      frame.hit[i] = hit;
+      frame.shape[i] = shape;
       frame.shape_group[i] = group;
     }
   }
@@ -94,7 +97,7 @@ int pass_threads(int requested, int rows) { return std::min(resolve_thread_count
 RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& accelerator, int width, int height,
                    Frame& frame, const RenderOptions& options) {
   const Stopwatch pass;
-  frame.resize(width, height, options.cost);
+  frame.prepare_for_pass(width, height, options.cost);
   frame.cost_counted = options.cost && accelerator.counts_tests();
   const int step = std::max(1, options.preview_step);
   const int rows_total = (height + step - 1) / step;  // rows of blocks

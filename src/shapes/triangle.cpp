@@ -34,6 +34,11 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, const Interval& interval)
   triangle_numerators(ray.origin.data(), ray.direction.data(), a.data(), edge_ab.data(), edge_ac.data(), numerators);
   double t = 0, u = 0, v = 0;
   if (!triangle_hit(numerators, interval.min, interval.max, t, u, v)) return std::nullopt;
+  return hit_record(ray, t, u, v, edge_ab, edge_ac, mesh_->faces[face_], *mesh_, this);
+}
+
+Hit Triangle::hit_record(const Ray& ray, double t, double u, double v, const Vec3& edge_ab, const Vec3& edge_ac,
+                         const TriangleMesh::Face& face, const TriangleMesh& mesh, const Shape* shape) {
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);
@@ -41,12 +46,12 @@ std::optional<Hit> Triangle::intersect(const Ray& ray, const Interval& interval)
   // for a blend of opposed vertex normals that cancel: it is then the only honest direction.
   const auto face_normal = [&] { return Vec3(edge_ab.cross(edge_ac).normalized()); };
   const auto vertex_normal = [&](int corner) {
-    const Vec3& n = normal(corner);
+    const Vec3& n = mesh.normals[face[std::size_t(corner)]];
     return (n.array() == 0).all() ? face_normal() : n;
   };
   const Vec3 blend = (1 - u - v) * vertex_normal(0) + u * vertex_normal(1) + v * vertex_normal(2);
   hit.normal = blend.squaredNorm() > 0 ? blend.normalized() : face_normal();
-  hit.shape = this;
+  hit.shape = shape;
   return hit;
 }
 

@@ -21,6 +21,12 @@ class Triangle final : public Shape {
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
   Box3 bounds() const override;
 
+  // The hit record intersect makes from the hit's t, u and v on the face with edges edge_ab and
+  // edge_ac and vertex normals n0, n1, n2 (zero where unusable) of mesh: the packed structures
+  // make it from their own copy of the edges, with the same arithmetic, so the same bits.
+  static Hit hit_record(const Ray& ray, double t, double u, double v, const Vec3& edge_ab, const Vec3& edge_ac,
+                        const TriangleMesh::Face& face, const TriangleMesh& mesh, const Shape* shape);
+
   // What the packed accelerators copy: the first vertex and the two edges from it. The edges
   // are worked out on each call, with the very subtraction a stored copy was made with.
   const Vec3& vertex_a() const { return vertex(0); }
@@ -33,7 +39,6 @@ class Triangle final : public Shape {
 
  private:
   const Vec3& vertex(int corner) const { return mesh_->positions[mesh_->faces[face_][corner]]; }
-  const Vec3& normal(int corner) const { return mesh_->normals[mesh_->faces[face_][corner]]; }
 
   // A pointer, an index and a flag: 24 bytes with the vtable pointer, where copies of three
   // vertices, three normals and two edges took 208.

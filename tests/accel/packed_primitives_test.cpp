@@ -3,6 +3,7 @@
 // of rays, against the shapes' own intersect as the reference.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -79,7 +80,7 @@ TEST_CASE("Packed primitives: ClosestSoFar takes a nearer t, or an equal t only 
   CHECK_FALSE(best.found);
   CHECK_FALSE(best.improved_by(10, 0));  // the interval's end is open
   CHECK(best.improved_by(5, 3));
-  best.take(5, 3);
+  best.take(5, 3, 0);
   CHECK(best.found);
   CHECK(best.t == 5);
   CHECK(best.index == 3u);
@@ -259,4 +260,54 @@ TEST_CASE("Packed primitives: packets of rays from one eye, and from several, gi
     }
   }
   CHECK(hits > 300);  // most rays aim into the cloud: the comparison is not one of misses
+}
+
+TEST_CASE("Packed primitives: resolve's hit record is the shape's own intersect, bit for bit, for every kind",
+          "[accel][packed_primitives]") {
+  // Triangles of two meshes, some vertex normals unusable (zero), with spheres and boxes among
+  // them, packed in a shuffled order: each ray's record from resolve against the winning shape's
+  // own intersect over the same interval.
+  std::mt19937_64 random(424242);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  TriangleMesh meshes[2];
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < 240; ++i) {
+    const Vec3 a = point();
+    if (i % 30 == 0) {
+      shapes.push_back(std::make_unique<Sphere>(a, 0.15));
+    } else if (i % 30 == 1) {
+      shapes.push_back(std::make_unique<Box>(a, 0.2 * point()));
+    } else {
+      const auto normal = [&](int corner) { return (i + corner) % 7 == 0 ? Vec3::Zero() : Vec3(point().normalized()); };
+      TriangleMesh& mesh = meshes[i % 2];
+      shapes.push_back(std::make_unique<Triangle>(
+          mesh, mesh.add_face(a, a + 0.4 * point(), a + 0.4 * point(), normal(0), normal(1), normal(2))));
+    }
+  }
+  std::vector<std::uint32_t> order = identity_order(shapes.size());
+  std::shuffle(order.begin(), order.end(), random);
+  const PackedPrimitives packed(shapes, order);
+  int triangle_hits = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 origin = 3.0 * point();
+    const Ray ray{origin, (0.6 * point() - origin).normalized()};
+    const Vec3 inverse_direction = inverse(ray.direction);
+    ClosestSoFar best(Interval{});
+    packed.closest_in_range(&ray, &inverse_direction, 1, 0, std::uint32_t(shapes.size()), &best);
+    const std::optional<SceneHit> hit = packed.resolve(ray, best);
+    REQUIRE(hit.has_value() == best.found);
+    if (!hit) continue;
+    INFO("ray " << i << ", shape " << hit->shape_index);
+    const Shape& shape = *shapes[best.index];
+    const std::optional<Hit> own = shape.intersect(ray, Interval{best.t_min, std::nextafter(best.t, 1e300)});
+    REQUIRE(own);
+    triangle_hits += dynamic_cast<const Triangle*>(&shape) != nullptr;
+    CHECK(hit->shape_index == best.index);
+    CHECK(hit->hit.shape == &shape);
+    CHECK(hit->hit.t == own->t);
+    CHECK((hit->hit.point.array() == own->point.array()).all());
+    CHECK((hit->hit.normal.array() == own->normal.array()).all());
+  }
+  CHECK(triangle_hits > 500);
 }
