@@ -9,7 +9,7 @@ from page_tables import count, ms, plural, size
 BLOCK_NAMES = "yardstick.section yardstick.row yardstick.worst_item".split()
 
 FRAMES = {  # the keys the blocks use, by the benchmark's frame names
-    "bvh query": "query", "embree rtcIntersect1 high": "high", "embree rtcIntersect1 medium": "medium",
+    "bvh query": "query", "bvh packets 4x2": "packets", "embree rtcIntersect1 high": "high", "embree rtcIntersect1 medium": "medium",
     "embree rtcIntersect8 4x2 high": "packet8", "embree rtcIntersect16 4x4 high": "packet16",
     "bvh renderer": "renderer", "embree renderer (--accel embree)": "embree_renderer",
 }
@@ -19,6 +19,8 @@ RATIO_WORDS = {
     "query_vs_embree_intersect1_medium": "query frame / rtcIntersect1 MEDIUM",
     "query_vs_embree_intersect8": "query frame / rtcIntersect8",
     "query_vs_embree_intersect16": "query frame / rtcIntersect16",
+    "packets_vs_embree_intersect8": "packet frame / rtcIntersect8",
+    "packets_vs_query": "packet frame / query frame",
     "renderer_vs_query": "renderer frame / query frame",
     "build_vs_embree_medium": "build / Embree's MEDIUM build",
 }
@@ -42,7 +44,7 @@ def row(block, scene):
                  hit="%.0f %%" % (100.0 * scene["hit_pixels"] / (scene["width"] * scene["height"])),
                  **{key: ms(value) for key, value in frames.items()}, **{key: ms(value) for key, value in builds.items()},
                  vs_high=ratio_text(ratios["query_vs_embree_intersect1_high"]),
-                 vs_packet8=ratio_text(ratios["query_vs_embree_intersect8"]),
+                 vs_packet8=ratio_text(ratios["packets_vs_embree_intersect8"]),
                  renderer_vs_query=ratio_text(ratios["renderer_vs_query"]),
                  build_ratio=ratio_text(ratios["build_vs_embree_medium"]))
 
@@ -66,7 +68,7 @@ def target_rows(block, verdict, yardstick, targets):
     for name, target_key, label in (
             ("query_vs_embree_intersect1_high", "query_vs_embree_intersect1_max", "targets.yardstick_query"),
             ("renderer_vs_query", "renderer_vs_query_max", "targets.yardstick_renderer"),
-            ("query_vs_embree_intersect8", "query_vs_embree_intersect8_max", "targets.yardstick_packets"),
+            ("packets_vs_embree_intersect8", "packets_vs_embree_intersect8_max", "targets.yardstick_packets"),
             ("build_vs_embree_medium", "build_vs_embree_medium_max", "targets.yardstick_build")):
         w = worst(yardstick, name)
         if w:

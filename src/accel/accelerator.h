@@ -56,6 +56,12 @@ class Accelerator {
     return hit ? ClosestShape{hit->hit.t, std::uint32_t(hit->shape_index), true} : ClosestShape{};
   }
 
+  // closest_shape of count neighbouring rays (out[i] for rays[i]); a structure that traces packets
+  // overrides it.
+  virtual void closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const {
+    for (std::size_t i = 0; i < count; ++i) out[i] = closest_shape(rays[i], interval);
+  }
+
   // True for the structures we wrote, which can count their work (Embree cannot tell).
   virtual bool counts_tests() const { return false; }
 

@@ -1,6 +1,7 @@
 #include "accel/bvh.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 #include <utility>
@@ -239,6 +240,152 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
   }
 }
 
+// Eight doubles side by side: one lane per ray of a packet (one AVX-512 register, two AVX2 ones).
+constexpr int kPacketRays = PackedPrimitives::kMaxPacket;
+typedef double PacketLanes __attribute__((vector_size(kPacketRays * sizeof(double))));
+typedef long PacketMask __attribute__((vector_size(kPacketRays * sizeof(long))));
+static_assert(kPacketRays == 2 * kLanes, "a packet's mask is read as two halves of four lanes");
+
+inline unsigned packet_bits(const PacketMask& mask) {
+  LaneMask halves[2];
+  std::memcpy(halves, &mask, sizeof halves);
+  return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
+}
+
+// What the packet traversal knows of its rays, one lane each (lanes past the packet's rays are
+// never active).
+struct PacketRays {
+  PacketLanes origin[3];
+  PacketLanes inverse_direction[3];
+  PacketLanes limit;  // each ray's best.search_limit(), refreshed after every leaf
+};
+
+// Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
+// enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
+// decides every box exactly as its one-ray traversal would for the same limit.
+inline unsigned packet_enters(const PacketRays& r, const double lo[3], const double hi[3], unsigned active,
+                              PacketLanes& t_enter) {
+  PacketLanes t0 = PacketLanes{} + 0.0;
+  PacketLanes t1 =
+      r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
+  for (int axis = 0; axis < 3; ++axis) {
+    const PacketLanes t_lo = (lo[axis] - r.origin[axis]) * r.inverse_direction[axis];
+    const PacketLanes t_hi = (hi[axis] - r.origin[axis]) * r.inverse_direction[axis];
+    const PacketMask swapped = t_lo > t_hi;
+    const PacketLanes t_near = swapped ? t_hi : t_lo;
+    const PacketLanes t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  t_enter = t0;
+  return packet_bits(t0 <= t1) & active;
+}
+
+// A child waiting on the packet's stack, with the rays that entered its box and where each did.
+struct PacketPending {
+  std::uint32_t child;
+  std::uint32_t count;
+  unsigned active;
+  PacketLanes t_enter;
+};
+
+// The traversal of a packet of rays at once (Wald's coherent packets, as Embree's rtcIntersect8
+// runs them): a box is opened when any of the packet's active rays enters it, and carries down
+// the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
+// own best, and sees every leaf its own traversal would have to see (its box tests are its own,
+// and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
+inline __attribute__((always_inline)) void traverse_packet(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                           const PackedPrimitives& primitives, const Ray* rays,
+                                                           int ray_count, ClosestSoFar* best) {
+  PacketRays r;
+  Vec3 inverse[kPacketRays];
+  for (int axis = 0; axis < 3; ++axis) {
+    r.origin[axis] = PacketLanes{} + 0.0;
+    r.inverse_direction[axis] = PacketLanes{} + 0.0;
+  }
+  r.limit = PacketLanes{} + 0.0;
+  for (int i = 0; i < ray_count; ++i) {
+    inverse[i] = Vec3(1.0 / rays[i].direction.x(), 1.0 / rays[i].direction.y(), 1.0 / rays[i].direction.z());
+    for (int axis = 0; axis < 3; ++axis) {
+      r.origin[axis][i] = rays[i].origin[axis];
+      r.inverse_direction[axis][i] = inverse[i][axis];
+    }
+    r.limit[i] = best[i].search_limit();
+  }
+  const unsigned all = (1u << ray_count) - 1;
+  const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
+  const double root_hi[3] = {root_box.max().x(), root_box.max().y(), root_box.max().z()};
+  PacketLanes root_enter;
+  const unsigned enters_root = packet_enters(r, root_lo, root_hi, all, root_enter);
+  if (enters_root == 0) return;
+
+  PacketPending stack[kStackSize];
+  int depth = 0;
+  PacketPending current{0, 0, enters_root, root_enter};
+  for (;;) {
+    if (current.count == 0) {
+      const WideNode& node = nodes[current.child];
+      PacketPending entered[WideNode::kWidth];
+      double order[WideNode::kWidth];
+      int entered_count = 0;
+      for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+        if (node.count[lane] == WideNode::kEmpty) continue;
+        const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
+        const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
+        PacketPending child{node.child[lane], node.count[lane], 0, {}};
+        child.active = packet_enters(r, lo, hi, current.active, child.t_enter);
+        if (child.active == 0) continue;
+        // Nearest first by where the packet's first ray that enters it does: a packet's rays are
+        // neighbours, so one ray's order is nearly all of theirs.
+        const double key = child.t_enter[__builtin_ctz(child.active)];
+        int at = entered_count++;
+        for (; at > 0 && order[at - 1] > key; --at) {
+          order[at] = order[at - 1];
+          entered[at] = entered[at - 1];
+        }
+        order[at] = key;
+        entered[at] = child;
+      }
+      if (entered_count > 0) {
+        for (int i = entered_count - 1; i > 0; --i) stack[depth++] = entered[i];
+        current = entered[0];
+        continue;
+      }
+    } else {
+      // The leaf's shapes against its active rays, gathered into a packet of their own.
+      Ray leaf_rays[kPacketRays];
+      Vec3 leaf_inverse[kPacketRays];
+      ClosestSoFar leaf_best[kPacketRays];
+      int leaf_ray[kPacketRays];
+      int leaf_count = 0;
+      for (unsigned active = current.active; active != 0; active &= active - 1) {
+        const int i = __builtin_ctz(active);
+        leaf_ray[leaf_count] = i;
+        leaf_rays[leaf_count] = rays[i];
+        leaf_inverse[leaf_count] = inverse[i];
+        leaf_best[leaf_count++] = best[i];
+      }
+      primitives.closest_in_range_inline(leaf_rays, leaf_inverse, leaf_count, current.child, current.count, leaf_best);
+      for (int k = 0; k < leaf_count; ++k) {
+        best[leaf_ray[k]] = leaf_best[k];
+        r.limit[leaf_ray[k]] = leaf_best[k].search_limit();
+      }
+    }
+    // Next: the nearest waiting child that one of its rays can still find the answer in.
+    bool found_next = false;
+    while (depth > 0) {
+      PacketPending next = stack[--depth];
+      next.active &= packet_bits(next.t_enter <= r.limit);
+      if (next.active != 0) {
+        current = next;
+        found_next = true;
+        break;
+      }
+    }
+    if (!found_next) return;
+  }
+}
+
 // The wide tree of binary, which is freed as soon as it is gathered: the binary tree, the wide
 // tree and the packed shapes are never all in memory at once.
 std::vector<WideNode> widen_and_free(BinaryNodes& binary) {
@@ -266,6 +413,10 @@ RAYCAST_SIMD_CLONES void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) c
 RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const {
   CountingObserver counting(counts);
   traverse(nodes_, root_box_, primitives_, ray, best, counting);
+}
+
+RAYCAST_SIMD_CLONES void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
+  traverse_packet(nodes_, root_box_, primitives_, rays, count, best);
 }
 
 // Not cloned: the walk is one ray at a time, for a person to read, and both builds of the lane
@@ -320,6 +471,29 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   ClosestSoFar best(interval);
   find_closest(ray, best);
   return primitives_.resolve(ray, best);
+}
+
+void Bvh::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                       std::optional<SceneHit>* out) const {
+  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
+    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
+    if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
+    for (int i = 0; i < packet; ++i)
+      out[start + std::size_t(i)] = primitives_.resolve(rays[start + std::size_t(i)], best[i]);
+  }
+}
+
+void Bvh::closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const {
+  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
+    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
+    if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
+    for (int i = 0; i < packet; ++i)
+      out[start + std::size_t(i)] = best[i].found ? ClosestShape{best[i].t, best[i].index, true} : ClosestShape{};
+  }
 }
 
 ClosestShape Bvh::closest_shape(const Ray& ray, const Interval& interval) const {

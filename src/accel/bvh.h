@@ -22,6 +22,11 @@ class Bvh final : public Accelerator {
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
   ClosestShape closest_shape(const Ray& ray, const Interval& interval) const override;
+  // Packets of up to eight rays traced together (traverse_packet in bvh.cpp), each answer the
+  // one-ray query's.
+  void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                    std::optional<SceneHit>* out) const override;
+  void closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const override;
   bool counts_tests() const override { return true; }
   std::optional<SceneHit> closest_hit_counted(const Ray& ray, const Interval& interval,
                                               TraversalCounts& counts) const override;
@@ -41,6 +46,7 @@ class Bvh final : public Accelerator {
   void find_closest(const Ray& ray, ClosestSoFar& best) const;
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
   void find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const;
+  void find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const;  // count 1 to 8
 
   std::vector<WideNode> nodes_;  // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first

@@ -112,18 +112,13 @@ std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestS
   if (!best.found) return std::nullopt;
   const std::uint32_t slot = best.slot;
   if (mesh_of_slot_[slot] != kNoMesh) {
-    // Triangle::intersect's steps on the packed copy of the same numbers.
-    const Vec3 a(triangle_[0][slot], triangle_[1][slot], triangle_[2][slot]);
+    // best's t, u and v are triangle_hit's, as in Triangle::intersect; the edges its packed copy.
     const Vec3 e1(triangle_[3][slot], triangle_[4][slot], triangle_[5][slot]);
     const Vec3 e2(triangle_[6][slot], triangle_[7][slot], triangle_[8][slot]);
-    TriangleNumerators<double> numerators;
-    triangle_numerators(ray.origin.data(), ray.direction.data(), a.data(), e1.data(), e2.data(), numerators);
-    double t = 0, u = 0, v = 0;
-    if (!triangle_hit(numerators, best.t_min, best.search_limit(), t, u, v)) return std::nullopt;  // cannot happen
     const TriangleMesh& mesh = *meshes_[mesh_of_slot_[slot]];
-    return SceneHit{
-        Triangle::hit_record(ray, t, u, v, e1, e2, mesh.faces[analytic_[slot]], mesh, shapes_[best.index].get()),
-        best.index};
+    return SceneHit{Triangle::hit_record(ray, best.t, best.u, best.v, e1, e2, mesh.faces[analytic_[slot]], mesh,
+                                         shapes_[best.index].get()),
+                    best.index};
   }
   const Interval around{best.t_min, best.search_limit()};
   std::optional<Hit> hit = shapes_[best.index]->intersect(ray, around);

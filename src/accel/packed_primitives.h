@@ -27,6 +27,7 @@ struct ClosestSoFar {
   double limit = 0;
   std::uint32_t index = 0;  // scene index of the best shape (when found)
   std::uint32_t slot = 0;   // its slot in the packed primitives that found it
+  double u = 0, v = 0;      // where on it, when it is a triangle (Triangle::hit_record's u and v)
   bool found = false;
 
   ClosestSoFar() = default;
@@ -34,8 +35,11 @@ struct ClosestSoFar {
   bool improved_by(double candidate_t, std::uint32_t candidate_index) const {
     return candidate_t < t || (found && candidate_t == t && candidate_index < index);
   }
-  void take(double candidate_t, std::uint32_t candidate_index, std::uint32_t candidate_slot) {
+  void take(double candidate_t, std::uint32_t candidate_index, std::uint32_t candidate_slot, double candidate_u = 0,
+            double candidate_v = 0) {
     t = candidate_t;
+    u = candidate_u;
+    v = candidate_v;
     limit = next_double_up(t);
     index = candidate_index;
     slot = candidate_slot;
@@ -77,8 +81,9 @@ class PackedPrimitives {
 
   // The full hit record of best (found by these primitives), as its shape's own intersect makes
   // it: t is bit for bit best.t, since the same intersection code runs. A triangle's record is
-  // made from the packed copy of its edges, which the query has just read, and its mesh's normals:
-  // the shape itself, its vertices and its face's place in the shape list stay untouched.
+  // made from the t, u and v the query found, the packed copy of its edges, which the query has
+  // just read, and its mesh's normals: nothing is intersected again, and the shape itself, its
+  // vertices and its place in the shape list stay untouched.
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
 
  private:

@@ -65,7 +65,7 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
       double t = 0, u = 0, v = 0;
       if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
           best.improved_by(t, scene_index_[slot])) {
-        best.take(t, scene_index_[slot], slot);
+        best.take(t, scene_index_[slot], slot, u, v);
         took = true;
       }
     }

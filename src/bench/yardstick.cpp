@@ -24,6 +24,7 @@ constexpr double kLinearTestBudget = 4e9;
 
 // The frame kinds, in the order of the table and of each pass.
 constexpr const char* kBvhQuery = "bvh query";
+constexpr const char* kBvhPackets = "bvh packets 4x2";
 constexpr const char* kEmbreeHigh = "embree rtcIntersect1 high";
 constexpr const char* kEmbreeMedium = "embree rtcIntersect1 medium";
 constexpr const char* kEmbree8 = "embree rtcIntersect8 4x2 high";
@@ -40,6 +41,28 @@ void query_frame(const Accelerator& structure, const ImageRays& rays, std::vecto
   for (int y = 0; y < rays.height; ++y)
     for (int x = 0; x < rays.width; ++x)
       out[std::size_t(y) * std::size_t(rays.width) + std::size_t(x)] = structure.closest_shape(rays.ray(x, y), {});
+}
+
+// The same through our BVH's packet traversal, on Embree's rtcIntersect8 tiles: 4x2 pixels, row by
+// row (closest_shapes traces each tile's rays as one packet).
+void packet_query_frame(const Accelerator& structure, const ImageRays& rays, std::vector<ClosestShape>& out) {
+  constexpr int kTileWidth = 4, kTileHeight = 2;
+  out.resize(std::size_t(rays.width) * std::size_t(rays.height));
+  for (int tile_y = 0; tile_y < rays.height; tile_y += kTileHeight) {
+    for (int tile_x = 0; tile_x < rays.width; tile_x += kTileWidth) {
+      Ray tile[kTileWidth * kTileHeight];
+      std::size_t pixel[kTileWidth * kTileHeight];
+      std::size_t count = 0;
+      for (int y = tile_y; y < std::min(tile_y + kTileHeight, rays.height); ++y)
+        for (int x = tile_x; x < std::min(tile_x + kTileWidth, rays.width); ++x) {
+          pixel[count] = std::size_t(y) * std::size_t(rays.width) + std::size_t(x);
+          tile[count++] = rays.ray(x, y);
+        }
+      ClosestShape found[kTileWidth * kTileHeight];
+      structure.closest_shapes(tile, count, {}, found);
+      for (std::size_t i = 0; i < count; ++i) out[pixel[i]] = found[i];
+    }
+  }
 }
 
 // Our BVH's answers against the linear list's on every k-th ray, bit for bit: a ValidationError
@@ -129,6 +152,14 @@ YardstickResult measure_yardstick(const std::string& scene_path, int passes) {
   query_frame(*bvh.structure, rays, ours);
   for (const ClosestShape& answer : ours) result.hit_pixels += answer.found;
   check_against_linear(scene, rays, ours, result);
+  std::vector<ClosestShape> packets;
+  packet_query_frame(*bvh.structure, rays, packets);
+  for (std::size_t i = 0; i < ours.size(); ++i)
+    if (packets[i].found != ours[i].found ||
+        (ours[i].found && (packets[i].shape_index != ours[i].shape_index || packets[i].t != ours[i].t)))
+      throw ValidationError(scene_path + ": bvh's packets disagree with its one-ray query at pixel " +
+                            std::to_string(i % std::size_t(rays.width)) + "," +
+                            std::to_string(i / std::size_t(rays.width)));
   struct EmbreeKind {
     const char* name;
     const EmbreeScene* embree;
@@ -138,6 +169,7 @@ YardstickResult measure_yardstick(const std::string& scene_path, int passes) {
       {kEmbreeHigh, &high, 1}, {kEmbreeMedium, &medium, 1}, {kEmbree8, &high, 8}, {kEmbree16, &high, 16}};
   std::vector<EmbreeRawHit> embree_answers;
   kind_named(result.frames, kBvhQuery);
+  kind_named(result.frames, kBvhPackets);
   for (const EmbreeKind& kind : embree_kinds) {
     embree_frame(*kind.embree, rays, kind.packet, embree_answers);
     TimedKind& timed = kind_named(result.frames, kind.name);
@@ -155,6 +187,8 @@ YardstickResult measure_yardstick(const std::string& scene_path, int passes) {
   Frame frame;
   for (int pass = 0; pass < passes; ++pass) {
     time_into(kind_named(result.frames, kBvhQuery), thread_cpu_ms, [&] { query_frame(*bvh.structure, rays, ours); });
+    time_into(kind_named(result.frames, kBvhPackets), thread_cpu_ms,
+              [&] { packet_query_frame(*bvh.structure, rays, packets); });
     for (const EmbreeKind& kind : embree_kinds)
       time_into(kind_named(result.frames, kind.name), thread_cpu_ms,
                 [&] { embree_frame(*kind.embree, rays, kind.packet, embree_answers); });
@@ -186,6 +220,8 @@ Json yardstick_ratios(const YardstickResult& r) {
   json["query_vs_embree_intersect1_medium"] = ratio(query, median_of(r.frames, kEmbreeMedium));
   json["query_vs_embree_intersect8"] = ratio(query, median_of(r.frames, kEmbree8));
   json["query_vs_embree_intersect16"] = ratio(query, median_of(r.frames, kEmbree16));
+  json["packets_vs_embree_intersect8"] = ratio(median_of(r.frames, kBvhPackets), median_of(r.frames, kEmbree8));
+  json["packets_vs_query"] = ratio(median_of(r.frames, kBvhPackets), query);
   json["renderer_vs_query"] = ratio(median_of(r.frames, kBvhRenderer), query);
   json["build_vs_embree_medium"] = ratio(median_of(r.builds, kBvhBuild), median_of(r.builds, kEmbreeMediumBuild));
   return json;

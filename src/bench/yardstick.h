@@ -3,7 +3,8 @@
 // a sample of rays, and every Embree frame against our BVH on every pixel, before any frame is
 // timed. Then, in interleaved passes, each frame kind:
 //   - the query frames: ray generation, the closest-hit query, the raw hit stored, for our BVH
-//     (closest_shape) and for Embree (rtcIntersect1 at quality HIGH and at its default, MEDIUM;
+//     (closest_shape, and closest_shapes on 4x2 tiles, one packet each, checked against it bit
+//     for bit) and for Embree (rtcIntersect1 at quality HIGH and at its default, MEDIUM;
 //     rtcIntersect8 on 4x2 tiles and rtcIntersect16 on 4x4, HIGH);
 //   - the renderer's whole frame on one thread (what the window pays), with our BVH and with
 //     --accel embree;
@@ -41,8 +42,8 @@ struct YardstickResult {
 YardstickResult measure_yardstick(const std::string& scene_path, int passes);
 
 // The ratios the targets are stated in, from the medians: query frame / Embree's rtcIntersect1
-// HIGH (and MEDIUM), renderer frame / query frame, query frame / rtcIntersect8 and 16, build /
-// Embree's MEDIUM build.
+// HIGH (and MEDIUM), renderer frame / query frame, query frame / rtcIntersect8 and 16, our packet
+// frame / rtcIntersect8 and / our query frame, build / Embree's MEDIUM build.
 Json yardstick_ratios(const YardstickResult& result);
 
 std::string yardstick_table(const YardstickResult& result);

@@ -272,3 +272,47 @@ TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they ge
     REQUIRE(hits > 20);
   }
 }
+
+TEST_CASE("Accelerators: a frame's rays from one eye, traced in packets, get their one-ray answers bit for bit",
+          "[accel][packet]") {
+  // Coherent rays, as the renderer sends them: eight neighbours of a row from one eye, which the
+  // BVH traces as one packet through the tree. Some packets straddle silhouettes, so rays leave
+  // the packet at different boxes.
+  TriangleMesh mesh;
+  const auto shapes = random_shapes(mesh, 3000, 5);
+  for (const AccelInfo& info : accel_table()) {
+    INFO(info.name);
+    const auto accel = info.make(shapes);
+    for (const Vec3& eye : {Vec3(0, 0, 30), Vec3(25, -7, 3), Vec3(0.5, 0.25, 0)}) {
+      INFO("eye " << eye.transpose());
+      std::vector<Ray> rays;
+      const int width = 61, height = 13;  // a row of 61: the last packet of each row is short
+      for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+          const Vec3 target(-12 + 24.0 * x / (width - 1), -12 + 24.0 * y / (height - 1), 0.3 * (x % 5));
+          rays.push_back(Ray{eye, (target - eye).normalized()});
+        }
+      }
+      std::vector<std::optional<SceneHit>> packet(rays.size());
+      std::vector<ClosestShape> shapes_found(rays.size());
+      accel->closest_hits(rays.data(), rays.size(), Interval{}, packet.data());
+      accel->closest_shapes(rays.data(), rays.size(), Interval{}, shapes_found.data());
+      int hits = 0;
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        INFO("ray " << i);
+        const std::optional<SceneHit> single = accel->closest_hit(rays[i], Interval{});
+        REQUIRE(single.has_value() == packet[i].has_value());
+        REQUIRE(single.has_value() == shapes_found[i].found);
+        if (!single) continue;
+        ++hits;
+        REQUIRE(single->shape_index == packet[i]->shape_index);
+        REQUIRE(single->hit.t == packet[i]->hit.t);
+        REQUIRE((single->hit.normal.array() == packet[i]->hit.normal.array()).all());
+        REQUIRE(single->shape_index == shapes_found[i].shape_index);
+        REQUIRE(single->hit.t == shapes_found[i].t);
+      }
+      CHECK(hits > 100);
+      CHECK(hits < int(rays.size()));  // some rays miss: packets split
+    }
+  }
+}

@@ -71,6 +71,7 @@ TEST_CASE("Yardstick: every frame is checked and timed in each pass, and the rat
   CHECK(r.linear_rays == 24u * 18u);  // a small scene: the linear list checks every ray
   CHECK(r.hit_pixels > 24 * 18 / 4);
   const std::vector<std::string> frames = {"bvh query",
+                                           "bvh packets 4x2",
                                            "embree rtcIntersect1 high",
                                            "embree rtcIntersect1 medium",
                                            "embree rtcIntersect8 4x2 high",
@@ -95,8 +96,10 @@ TEST_CASE("Yardstick: every frame is checked and timed in each pass, and the rat
     return sorted[1];
   };
   CHECK(ratios.at("query_vs_embree_intersect1_high").get<double>() ==
-        Approx(median_of(r.frames[0]) / median_of(r.frames[1])));
-  CHECK(ratios.at("renderer_vs_query").get<double>() == Approx(median_of(r.frames[5]) / median_of(r.frames[0])));
+        Approx(median_of(r.frames[0]) / median_of(r.frames[2])));
+  CHECK(ratios.at("renderer_vs_query").get<double>() == Approx(median_of(r.frames[6]) / median_of(r.frames[0])));
+  CHECK(ratios.at("packets_vs_embree_intersect8").get<double>() ==
+        Approx(median_of(r.frames[1]) / median_of(r.frames[4])));
   CHECK(ratios.at("build_vs_embree_medium").get<double>() == Approx(median_of(r.builds[0]) / median_of(r.builds[1])));
 
   // The worst over two results is each ratio's larger value, with its scene.
