@@ -318,6 +318,8 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
   PacketLanes root_enter;
   const unsigned enters_root = packet_enters(r, root_lo, root_hi, all, root_enter);
   if (enters_root == 0) return;
+  PackedPrimitives::RayPacket leaf_packet;
+  PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
 
   PacketPending stack[kStackSize];
   int depth = 0;
@@ -352,23 +354,11 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
         continue;
       }
     } else {
-      // The leaf's shapes against its active rays, gathered into a packet of their own.
-      Ray leaf_rays[kPacketRays];
-      Vec3 leaf_inverse[kPacketRays];
-      ClosestSoFar leaf_best[kPacketRays];
-      int leaf_ray[kPacketRays];
-      int leaf_count = 0;
+      // The leaf's shapes against its active rays.
+      primitives.closest_in_range_of_packet(leaf_packet, current.active, current.child, current.count, best);
       for (unsigned active = current.active; active != 0; active &= active - 1) {
         const int i = __builtin_ctz(active);
-        leaf_ray[leaf_count] = i;
-        leaf_rays[leaf_count] = rays[i];
-        leaf_inverse[leaf_count] = inverse[i];
-        leaf_best[leaf_count++] = best[i];
-      }
-      primitives.closest_in_range_inline(leaf_rays, leaf_inverse, leaf_count, current.child, current.count, leaf_best);
-      for (int k = 0; k < leaf_count; ++k) {
-        best[leaf_ray[k]] = leaf_best[k];
-        r.limit[leaf_ray[k]] = leaf_best[k].search_limit();
+        r.limit[i] = best[i].search_limit();
       }
     }
     // Next: the nearest waiting child that one of its rays can still find the answer in.

@@ -24,21 +24,19 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   const std::size_t padded = order.size() + kLanes;
   for (std::vector<double>& component : triangle_) component.assign(padded, kNaN);
   is_analytic_.assign(padded, 0);
-  kind_.assign(order.size(), Kind::kNothing);
-  analytic_.assign(order.size(), 0);
-  mesh_of_slot_.assign(order.size(), kNoMesh);
-  scene_index_.assign(order.begin(), order.end());
+  slots_.resize(order.size());
+  for (std::size_t slot = 0; slot < order.size(); ++slot) slots_[slot] = {order[slot], 0, kNoMesh, Kind::kNothing};
   std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
     const Shape* shape = shapes[order[slot]].get();
     if (const auto* triangle = exactly<Triangle>(shape)) {
-      kind_[slot] = Kind::kTriangle;
+      slots_[slot].kind = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
       const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(meshes_.size()));
       if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(&triangle->mesh());
       if (numbered.first->second < kNoMesh) {
-        mesh_of_slot_[slot] = numbered.first->second;
-        analytic_[slot] = triangle->face();
+        slots_[slot].mesh = numbered.first->second;
+        slots_[slot].analytic = triangle->face();
       }
       const Vec3 a = triangle->vertex_a(), e1 = triangle->edge_ab(), e2 = triangle->edge_ac();
       for (int axis = 0; axis < 3; ++axis) {
@@ -50,16 +48,16 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     }
     is_analytic_[slot] = 1;
     if (const auto* sphere = exactly<Sphere>(shape)) {
-      kind_[slot] = Kind::kSphere;
-      analytic_[slot] = std::uint32_t(spheres_.size());
+      slots_[slot].kind = Kind::kSphere;
+      slots_[slot].analytic = std::uint32_t(spheres_.size());
       spheres_.push_back({sphere->center(), sphere->radius()});
     } else if (const auto* box = exactly<Box>(shape)) {
-      kind_[slot] = Kind::kBox;
-      analytic_[slot] = std::uint32_t(boxes_.size());
+      slots_[slot].kind = Kind::kBox;
+      slots_[slot].analytic = std::uint32_t(boxes_.size());
       boxes_.push_back({box->min(), box->max()});
     } else if (const auto* cylinder = exactly<Cylinder>(shape)) {
-      kind_[slot] = Kind::kCylinder;
-      analytic_[slot] = std::uint32_t(cylinders_.size());
+      slots_[slot].kind = Kind::kCylinder;
+      slots_[slot].analytic = std::uint32_t(cylinders_.size());
       cylinders_.push_back({cylinder->base(), cylinder->axis(), cylinder->radius()});
     } else {
       throw std::logic_error("PackedPrimitives: a shape of a kind it does not know");
@@ -73,21 +71,21 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
   const Interval interval{best.t_min, best.search_limit()};
   double t = 0;
   bool hit = false;
-  switch (kind_[slot]) {
+  switch (slots_[slot].kind) {
     case Kind::kSphere: {
-      const SphereData& s = spheres_[analytic_[slot]];
+      const SphereData& s = spheres_[slots_[slot].analytic];
       hit = sphere_nearest_t(s.center, s.radius, ray, interval, t);
       break;
     }
     case Kind::kBox: {
-      const BoxData& b = boxes_[analytic_[slot]];
+      const BoxData& b = boxes_[slots_[slot].analytic];
       int axis = 0;
       double outward = 0;
       hit = box_nearest_t(b.min, b.max, ray, inverse_direction, interval, t, axis, outward);
       break;
     }
     case Kind::kCylinder: {
-      const CylinderData& c = cylinders_[analytic_[slot]];
+      const CylinderData& c = cylinders_[slots_[slot].analytic];
       Vec3 normal;
       hit = cylinder_nearest_t(c.base, c.axis, c.radius, ray, interval, t, normal);
       break;
@@ -95,8 +93,8 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     case Kind::kTriangle:
     case Kind::kNothing: break;
   }
-  if (!hit || !best.improved_by(t, scene_index_[slot])) return false;
-  best.take(t, scene_index_[slot], slot);
+  if (!hit || !best.improved_by(t, slots_[slot].scene_index)) return false;
+  best.take(t, slots_[slot].scene_index, slot);
   return true;
 }
 
@@ -111,12 +109,12 @@ RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, con
 std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestSoFar& best) const {
   if (!best.found) return std::nullopt;
   const std::uint32_t slot = best.slot;
-  if (mesh_of_slot_[slot] != kNoMesh) {
+  if (slots_[slot].mesh != kNoMesh) {
     // best's t, u and v are triangle_hit's, as in Triangle::intersect; the edges its packed copy.
     const Vec3 e1(triangle_[3][slot], triangle_[4][slot], triangle_[5][slot]);
     const Vec3 e2(triangle_[6][slot], triangle_[7][slot], triangle_[8][slot]);
-    const TriangleMesh& mesh = *meshes_[mesh_of_slot_[slot]];
-    return SceneHit{Triangle::hit_record(ray, best.t, best.u, best.v, e1, e2, mesh.faces[analytic_[slot]], mesh,
+    const TriangleMesh& mesh = *meshes_[slots_[slot].mesh];
+    return SceneHit{Triangle::hit_record(ray, best.t, best.u, best.v, e1, e2, mesh.faces[slots_[slot].analytic], mesh,
                                          shapes_[best.index].get()),
                     best.index};
   }

@@ -60,8 +60,8 @@ class PackedPrimitives {
   // Packs shapes[order[0]], shapes[order[1]], ... into slots 0, 1, ...
   PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& shapes, const std::vector<std::uint32_t>& order);
 
-  std::size_t size() const { return scene_index_.size(); }
-  std::uint32_t scene_index(std::uint32_t slot) const { return scene_index_[slot]; }  // the shape in a slot
+  std::size_t size() const { return slots_.size(); }
+  std::uint32_t scene_index(std::uint32_t slot) const { return slots_[slot].scene_index; }  // the shape in a slot
 
   static constexpr int kMaxPacket = 8;  // rays one call may test together
 
@@ -69,6 +69,20 @@ class PackedPrimitives {
   // and improves its best[r]. inverse_directions[r] is 1 / rays[r].direction per axis.
   void closest_in_range(const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first,
                         std::uint32_t count, ClosestSoFar* best) const;
+  // A packet's rays in the form the loop reads them, made once for the packet: origins and
+  // directions in every lane, and whether they share one origin (bit for bit).
+  struct RayPacket {
+    const Ray* rays;
+    const Vec3* inverse_directions;
+    int count;
+    bool one_origin;
+    Lanes origin[kMaxPacket][3], direction[kMaxPacket][3];
+  };
+  static inline void make_packet(const Ray* rays, const Vec3* inverse_directions, int ray_count, RayPacket& packet);
+  // closest_in_range for the packet's rays whose bit is set in active only, improving best[r] of
+  // each (inline, packed_primitives_loop.h).
+  inline void closest_in_range_of_packet(const RayPacket& packet, unsigned active, std::uint32_t first,
+                                         std::uint32_t count, ClosestSoFar* best) const;
   // The same, inline (packed_primitives_loop.h), for a caller built for its own SIMD.
   inline void closest_in_range_inline(const Ray* rays, const Vec3* inverse_directions, int ray_count,
                                       std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const;
@@ -103,15 +117,20 @@ class PackedPrimitives {
   // from any slot stay inside: ax ay az, e1x e1y e1z, e2x e2y e2z (e1 = b - a, e2 = c - a). A slot
   // that holds no usable triangle holds NaN, which never hits.
   std::vector<double> triangle_[9];
-  std::vector<std::uint8_t> is_analytic_;   // per slot (and padding): 1 for a sphere, box or cylinder
-  std::vector<std::uint32_t> scene_index_;  // per slot
-  std::vector<Kind> kind_;                  // per slot
-  // Per slot: an analytic shape's position in its kind's array below; a triangle's face in its mesh.
-  std::vector<std::uint32_t> analytic_;
-  // Per slot: a triangle's mesh, as an index into meshes_; kNoMesh where the slot holds none, or
-  // for a scene of more meshes than the index can tell (resolve then asks the shape).
+  std::vector<std::uint8_t> is_analytic_;  // per slot (and padding): 1 for a sphere, box or cylinder
+  // What a slot holds besides its triangle's numbers, together in 12 bytes: the query reads the
+  // scene index of each shape it hits, and resolve then finds the rest on the same cache line.
   static constexpr std::uint16_t kNoMesh = 0xffff;
-  std::vector<std::uint16_t> mesh_of_slot_;
+  struct Slot {
+    std::uint32_t scene_index;
+    std::uint32_t analytic;  // an analytic shape's position in its kind's array below; a triangle's face
+    // A triangle's mesh, as an index into meshes_; kNoMesh where the slot holds none, or for a
+    // scene of more meshes than the index can tell (resolve then asks the shape).
+    std::uint16_t mesh;
+    Kind kind;
+  };
+  static_assert(sizeof(Slot) == 12, "one slot's record is read per hit: it stays small");
+  std::vector<Slot> slots_;
   std::vector<const TriangleMesh*> meshes_;
   struct SphereData {
     Vec3 center;

@@ -64,52 +64,67 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
       const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
       double t = 0, u = 0, v = 0;
       if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
-          best.improved_by(t, scene_index_[slot])) {
-        best.take(t, scene_index_[slot], slot, u, v);
+          best.improved_by(t, slots_[slot].scene_index)) {
+        best.take(t, slots_[slot].scene_index, slot, u, v);
         took = true;
       }
     }
-    if constexpr (ShapeObserver::kWatches) observer.tested(scene_index_[slot], took, best.t, best_before);
+    if constexpr (ShapeObserver::kWatches) observer.tested(slots_[slot].scene_index, took, best.t, best_before);
   }
 }
 
-// Each block of four triangles is read once and tested against every ray of the packet while
-// it is in registers: the list is limited by how fast the triangles stream from memory, not by
-// the arithmetic. When the rays share their origin (a frame's primary rays), the terms of the
-// origin are computed once per block for all of them: the same operations on the same numbers,
-// so the same bits, in little more than half the arithmetic.
-inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(const Ray* rays,
-                                                                                     const Vec3* inverse_directions,
-                                                                                     int ray_count, std::uint32_t first,
-                                                                                     std::uint32_t count,
-                                                                                     ClosestSoFar* best) const {
-  NoShapeObserver no_shape_observer;
-  Lanes o[kMaxPacket][3], d[kMaxPacket][3];
-  bool one_origin = true;
+inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const Ray* rays,
+                                                                         const Vec3* inverse_directions, int ray_count,
+                                                                         RayPacket& packet) {
+  packet.rays = rays;
+  packet.inverse_directions = inverse_directions;
+  packet.count = ray_count;
+  packet.one_origin = true;
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
-      o[r][axis] = Lanes{} + rays[r].origin[axis];  // the scalar in every lane
-      d[r][axis] = Lanes{} + rays[r].direction[axis];
+      packet.origin[r][axis] = Lanes{} + rays[r].origin[axis];  // the scalar in every lane
+      packet.direction[r][axis] = Lanes{} + rays[r].direction[axis];
     }
     // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
-    one_origin = one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
+    packet.one_origin = packet.one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
   }
+}
+
+// Each block of four triangles is read once and tested against every active ray of the packet
+// while it is in registers: the list is limited by how fast the triangles stream from memory,
+// not by the arithmetic. When the rays share their origin (a frame's primary rays), the terms of
+// the origin are computed once per block for all of them: the same operations on the same
+// numbers, so the same bits, in little more than half the arithmetic.
+inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_packet(
+    const RayPacket& packet, unsigned active, std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const {
+  NoShapeObserver no_shape_observer;
   const std::uint32_t end = first + count;
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
     TriangleOriginTerms<Lanes> shared;
-    if (one_origin) triangle_origin_terms(o[0], loaded.a, loaded.e1, loaded.e2, shared);
-    for (int r = 0; r < ray_count; ++r) {
+    if (packet.one_origin) triangle_origin_terms(packet.origin[0], loaded.a, loaded.e1, loaded.e2, shared);
+    for (unsigned rays = active; rays != 0; rays &= rays - 1) {
+      const int r = __builtin_ctz(rays);
       TriangleNumerators<Lanes> n;
-      if (one_origin) {
-        triangle_direction_terms(d[r], loaded.e1, loaded.e2, shared, n);
+      if (packet.one_origin) {
+        triangle_direction_terms(packet.direction[r], loaded.e1, loaded.e2, shared, n);
       } else {
-        triangle_numerators(o[r], d[r], loaded.a, loaded.e1, loaded.e2, n);
+        triangle_numerators(packet.origin[r], packet.direction[r], loaded.a, loaded.e1, loaded.e2, n);
       }
-      test_block(loaded, block, lanes, n, rays[r], inverse_directions[r], best[r], no_shape_observer);
+      test_block(loaded, block, lanes, n, packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
     }
   }
+}
+
+inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_inline(const Ray* rays,
+                                                                                     const Vec3* inverse_directions,
+                                                                                     int ray_count, std::uint32_t first,
+                                                                                     std::uint32_t count,
+                                                                                     ClosestSoFar* best) const {
+  RayPacket packet;
+  make_packet(rays, inverse_directions, ray_count, packet);
+  closest_in_range_of_packet(packet, (1u << ray_count) - 1, first, count, best);
 }
 
 template <typename ShapeObserver>

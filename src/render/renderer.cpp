@@ -17,22 +17,48 @@ namespace {
 
 constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerator::closest_hits)
 
+// A hit shape's colour and id group, by the scene file line that made it. The line is looked up
+// once for a run of hits on its shapes (a mesh's triangles), and its colour read from its first
+// shape: one line has one material, and the per-shape table would be a cache miss per pixel on a
+// large mesh.
+class ShapeLooks {
+ public:
+  explicit ShapeLooks(const Scene& scene) : scene_(scene) {}
+
+  void look_up(std::size_t shape_index, Vec3f& diffuse, std::int32_t& group) {
+    if (!source_ || shape_index - source_->first_shape >= source_->shape_count) {
+      source_ = scene_.source_of(shape_index);
+      if (source_) source_diffuse_ = scene_.material_of(source_->first_shape).display_color();
+    }
+    if (source_) {
+      diffuse = source_diffuse_;
+      group = std::int32_t(source_->first_shape);
+    } else {
+      diffuse = scene_.material_of(shape_index).display_color();
+      group = std::int32_t(shape_index);
+    }
+  }
+
+ private:
+  const Scene& scene_;
+  const ShapeSource* source_ = nullptr;  // the line of the last shape looked up, if any
+  Vec3f source_diffuse_ = Vec3f::Zero();
+};
+
 // Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
 // 1 x 1 block for a full-resolution pass).
-void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
+void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
   // The pixel's values, worked out once for the whole block.
   Vec3f diffuse = Vec3f::Zero(), normal = Vec3f::Zero();
   float depth = 0.0f;
   std::uint8_t hit = 0;
   std::int32_t shape = -1, group = -1;
   if (closest) {
-    const ShapeSource* source = scene.source_of(closest->shape_index);
-    diffuse = scene.material_of(closest->shape_index).display_color();
+    looks.look_up(closest->shape_index, diffuse, group);
     normal = closest->hit.normal.cast<float>();
     depth = float(closest->hit.t);
     hit = 1;
     shape = std::int32_t(closest->shape_index);
-    group = std::int32_t(source ? source->first_shape : closest->shape_index);
   }
   const int x_end = std::min(x + step, frame.width);
   const int y_end = std::min(y + step, frame.height);
@@ -50,19 +76,19 @@ void store_block(const Scene& scene, const std::optional<SceneHit>& closest, int
 }
 
 // Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
-void trace_packet(const Scene& scene, const ImageRays& camera, const Accelerator& accelerator, int x, int y, int step,
+void trace_packet(ShapeLooks& looks, const ImageRays& camera, const Accelerator& accelerator, int x, int y, int step,
                   Frame& frame) {
   Ray rays[kPacketPixels];
   std::optional<SceneHit> hits[kPacketPixels];
   int count = 0;
   for (int px = x; px < frame.width && count < kPacketPixels; px += step) rays[count++] = camera.ray(px, y);
   accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
-  for (int i = 0; i < count; ++i) store_block(scene, hits[i], x + i * step, y, step, frame);
+  for (int i = 0; i < count; ++i) store_block(looks, hits[i], x + i * step, y, step, frame);
 }
 
 // The cost pass's packet: each ray alone, counted, then timed (the counted query's bookkeeping
 // would inflate its time).
-void trace_packet_measured(const Scene& scene, const ImageRays& camera, const Accelerator& accelerator, int x, int y,
+void trace_packet_measured(ShapeLooks& looks, const ImageRays& camera, const Accelerator& accelerator, int x, int y,
                            int step, Frame& frame) {
   const double cycle_ns = ns_per_cycle();
   for (int i = 0, px = x; px < frame.width && i < kPacketPixels; ++i, px += step) {
@@ -72,7 +98,7 @@ void trace_packet_measured(const Scene& scene, const ImageRays& camera, const Ac
     const std::uint64_t start = read_cycle_counter();
     accelerator.closest_hit(ray, Interval{});  // virtual: the compiler cannot drop it
     const std::uint64_t cycles = read_cycle_counter() - start;
-    store_block(scene, hit, px, y, step, frame);
+    store_block(looks, hit, px, y, step, frame);
     const RayCost cost{std::uint32_t(std::min<long long>(counts.box_tests, UINT32_MAX)),
                        std::uint32_t(std::min<long long>(counts.shape_tests, UINT32_MAX)),
                        float(double(cycles) * cycle_ns)};
@@ -110,6 +136,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   stats.threads = pass_threads(options.threads, rows_total);
   stats.threads_requested = resolve_thread_count(options.threads);
   const std::function<void()> worker = [&] {
+    ShapeLooks looks(scene);
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
@@ -117,9 +144,9 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
       bool cancelled = false;
       for (int x = 0; x < width && !cancelled; x += step * kPacketPixels) {
         if (options.cost)
-          trace_packet_measured(scene, image_rays, accelerator, x, row * step, step, frame);
+          trace_packet_measured(looks, image_rays, accelerator, x, row * step, step, frame);
         else
-          trace_packet(scene, image_rays, accelerator, x, row * step, step, frame);
+          trace_packet(looks, image_rays, accelerator, x, row * step, step, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

@@ -16,7 +16,7 @@ namespace raycast {
 
 // One shape command of the scene file (sphere, box, cylinder, mesh) and the shapes it made:
 // how a shape is named to the user ("sphere line 12") and how a mesh's triangles are told apart
-// from another mesh's.
+// from another mesh's. All its shapes have the one material that was current on its line.
 struct ShapeSource {
   std::size_t line = 0;         // in the scene file, from 1
   std::size_t first_shape = 0;  // scene index of the first shape it made

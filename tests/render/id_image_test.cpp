@@ -130,3 +130,33 @@ TEST_CASE("Id image: a shape's colour is a function of its key alone, and neighb
   for (std::uint32_t key = 0; key < 64; ++key) colours.insert(shape_colour(key));
   CHECK(colours.size() == 64);
 }
+
+TEST_CASE("Id image: each hit pixel's colour is its own shape's material, and its group its line's first shape",
+          "[render][id]") {
+  // Each shape command under a material of its own, so that a colour taken from the wrong line
+  // shows; rendered twice into one frame, the second pass over the first's buffers.
+  const Scene scene =
+      load_text("id_materials",
+                "screen 48 36\ncamera 0.05 0.03 6.1 0.5 x 3\n"
+                "brdf 0.9 0.1 0.1 0 0 0 1\nsphere -1.07 0.02 0.1 0.93\n"
+                "brdf 0.1 0.9 0.1 0 0 0 1\nsphere 1.11 -0.04 -0.2 1.02\n"
+                "brdf 0.1 0.1 0.9 0 0 0 1\nbox -3.1 -2.9 -2.03 6.3 5.7 0.47\n"
+                "brdf 0.5 0.5 0.1 0 0 0 1\nmesh " RAYCAST_TEST_DATA_DIR
+                "/cube.ply 0.13 1.37 0.21 0.53 z 17\n"
+                "brdf 0.1 0.5 0.5 0 0 0 1\nmesh " RAYCAST_TEST_DATA_DIR "/cube.ply -1.93 -1.71 0.31 0.61 y 23\n");
+  const BuiltAccelerator built = build_accelerator(AccelKind::kBvh, scene.shapes);
+  Frame frame;
+  std::set<std::size_t> materials_seen;
+  for (int pass = 0; pass < 2; ++pass) {
+    render(scene, scene.camera, *built.structure, scene.width, scene.height, frame);
+    for (std::size_t i = 0; i < frame.shape.size(); ++i) {
+      if (!frame.hit[i]) continue;
+      const std::size_t shape = std::size_t(frame.shape[i]);
+      INFO("pass " << pass << " pixel " << i << " shape " << shape);
+      CHECK(frame.diffuse[i] == scene.material_of(shape).display_color());
+      CHECK(frame.shape_group[i] == std::int32_t(scene.source_of(shape)->first_shape));
+      materials_seen.insert(scene.material_of_shape[shape]);
+    }
+  }
+  CHECK(materials_seen.size() == 5);
+}
