@@ -35,7 +35,7 @@ TARGETS = {
     "scaling_one_to_two_threads_min": 1.85,  # on an idle machine
     # --yardstick, one thread, the worst scene: Embree as its users use it.
     "query_vs_embree_intersect1_max": 1.0,  # our query frame against rtcIntersect1 at quality HIGH
-    "renderer_vs_query_max": 1.05,           # the renderer's whole frame against the query frame
+    "renderer_vs_query_max": 1.05,           # the renderer's whole frame against its query (the packet frame)
     "packets_vs_embree_intersect8_max": 1.0,  # our packet frame against rtcIntersect8 on 4x2 tiles
     "build_vs_embree_medium_max": 1.0,      # our build against Embree's default one, every core
 }

@@ -223,6 +223,7 @@ Json yardstick_ratios(const YardstickResult& r) {
   json["packets_vs_embree_intersect8"] = ratio(median_of(r.frames, kBvhPackets), median_of(r.frames, kEmbree8));
   json["packets_vs_query"] = ratio(median_of(r.frames, kBvhPackets), query);
   json["renderer_vs_query"] = ratio(median_of(r.frames, kBvhRenderer), query);
+  json["renderer_vs_packets"] = ratio(median_of(r.frames, kBvhRenderer), median_of(r.frames, kBvhPackets));
   json["build_vs_embree_medium"] = ratio(median_of(r.builds, kBvhBuild), median_of(r.builds, kEmbreeMediumBuild));
   return json;
 }

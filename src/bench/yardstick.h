@@ -42,8 +42,9 @@ struct YardstickResult {
 YardstickResult measure_yardstick(const std::string& scene_path, int passes);
 
 // The ratios the targets are stated in, from the medians: query frame / Embree's rtcIntersect1
-// HIGH (and MEDIUM), renderer frame / query frame, query frame / rtcIntersect8 and 16, our packet
-// frame / rtcIntersect8 and / our query frame, build / Embree's MEDIUM build.
+// HIGH (and MEDIUM), renderer frame / query frame and / packet frame (the renderer traces packets
+// too), query frame / rtcIntersect8 and 16, our packet frame / rtcIntersect8 and / our query
+// frame, build / Embree's MEDIUM build.
 Json yardstick_ratios(const YardstickResult& result);
 
 std::string yardstick_table(const YardstickResult& result);

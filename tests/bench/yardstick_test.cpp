@@ -98,6 +98,7 @@ TEST_CASE("Yardstick: every frame is checked and timed in each pass, and the rat
   CHECK(ratios.at("query_vs_embree_intersect1_high").get<double>() ==
         Approx(median_of(r.frames[0]) / median_of(r.frames[2])));
   CHECK(ratios.at("renderer_vs_query").get<double>() == Approx(median_of(r.frames[6]) / median_of(r.frames[0])));
+  CHECK(ratios.at("renderer_vs_packets").get<double>() == Approx(median_of(r.frames[6]) / median_of(r.frames[1])));
   CHECK(ratios.at("packets_vs_embree_intersect8").get<double>() ==
         Approx(median_of(r.frames[1]) / median_of(r.frames[4])));
   CHECK(ratios.at("build_vs_embree_medium").get<double>() == Approx(median_of(r.builds[0]) / median_of(r.builds[1])));
