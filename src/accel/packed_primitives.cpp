@@ -70,6 +70,8 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
   // Ties must still be seen, so the interval reaches one step past the best t.
   const Interval interval{best.t_min, best.search_limit()};
   double t = 0;
+  int axis = 0;  // a box's: the face's axis and outward sign, which its hit record is made of
+  double outward = 0;
   bool hit = false;
   switch (slots_[slot].kind) {
     case Kind::kSphere: {
@@ -79,8 +81,6 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     }
     case Kind::kBox: {
       const BoxData& b = boxes_[slots_[slot].analytic];
-      int axis = 0;
-      double outward = 0;
       hit = box_nearest_t(b.min, b.max, ray, inverse_direction, interval, t, axis, outward);
       break;
     }
@@ -94,7 +94,7 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     case Kind::kNothing: break;
   }
   if (!hit || !best.improved_by(t, slots_[slot].scene_index)) return false;
-  best.take(t, slots_[slot].scene_index, slot);
+  best.take(t, slots_[slot].scene_index, slot, double(axis), outward);
   return true;
 }
 
@@ -118,8 +118,14 @@ std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestS
                                          shapes_[best.index].get()),
                     best.index};
   }
+  // A box's or a sphere's record from what test_analytic found: a box's face in u and v.
+  const Shape* shape = shapes_[best.index].get();
+  if (slots_[slot].kind == Kind::kBox)
+    return SceneHit{Box::hit_record(ray, best.t, int(best.u), best.v, shape), best.index};
+  if (slots_[slot].kind == Kind::kSphere)
+    return SceneHit{Sphere::hit_record(ray, best.t, spheres_[slots_[slot].analytic].center, shape), best.index};
   const Interval around{best.t_min, best.search_limit()};
-  std::optional<Hit> hit = shapes_[best.index]->intersect(ray, around);
+  std::optional<Hit> hit = shape->intersect(ray, around);
   if (!hit) return std::nullopt;  // cannot happen: the same code found it a moment ago
   return SceneHit{*hit, best.index};
 }

@@ -27,7 +27,9 @@ struct ClosestSoFar {
   double limit = 0;
   std::uint32_t index = 0;  // scene index of the best shape (when found)
   std::uint32_t slot = 0;   // its slot in the packed primitives that found it
-  double u = 0, v = 0;      // where on it, when it is a triangle (Triangle::hit_record's u and v)
+  // Where on it: a triangle's u and v (Triangle::hit_record's), or a box's face, its axis and
+  // outward sign (Box::hit_record's).
+  double u = 0, v = 0;
   bool found = false;
 
   ClosestSoFar() = default;
@@ -94,10 +96,11 @@ class PackedPrimitives {
                                       ClosestSoFar& best, ShapeObserver& observer) const;
 
   // The full hit record of best (found by these primitives), as its shape's own intersect makes
-  // it: t is bit for bit best.t, since the same intersection code runs. A triangle's record is
-  // made from the t, u and v the query found, the packed copy of its edges, which the query has
-  // just read, and its mesh's normals: nothing is intersected again, and the shape itself, its
-  // vertices and its place in the shape list stay untouched.
+  // it: t is bit for bit best.t, since the same intersection code runs. A triangle's, a box's
+  // and a sphere's record is made from what the query found (t, and a triangle's u and v or a
+  // box's face) by the shape's own hit_record, with a triangle's packed edges and its mesh's
+  // normals: nothing is intersected again, and the shape object is not read. A cylinder asks its
+  // shape.
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
 
  private:

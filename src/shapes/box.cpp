@@ -54,15 +54,21 @@ bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3&
 }
 
 std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) const {
-  Hit hit;
+  double t = 0;
   int axis = 0;
   double outward = 0;
   const Vec3 inverse_direction(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
-  if (!box_nearest_t(min_, max_, ray, inverse_direction, interval, hit.t, axis, outward)) return std::nullopt;
-  hit.point = ray.at(hit.t);
+  if (!box_nearest_t(min_, max_, ray, inverse_direction, interval, t, axis, outward)) return std::nullopt;
+  return hit_record(ray, t, axis, outward, this);
+}
+
+Hit Box::hit_record(const Ray& ray, double t, int axis, double outward, const Shape* shape) {
+  Hit hit;
+  hit.t = t;
+  hit.point = ray.at(t);
   hit.normal = Vec3::Zero();
   hit.normal[axis] = outward;
-  hit.shape = this;
+  hit.shape = shape;
   return hit;
 }
 

@@ -18,6 +18,9 @@ class Box final : public Shape {
   Box(const Vec3& corner, const Vec3& diagonal);
 
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
+  // The hit record intersect makes from box_nearest_t's t, axis and outward sign: the packed
+  // structures make it from the values their own query found.
+  static Hit hit_record(const Ray& ray, double t, int axis, double outward, const Shape* shape);
   Box3 bounds() const override;
 
   const Vec3& min() const { return min_; }

@@ -34,11 +34,15 @@ bool sphere_nearest_t(const Vec3& center, double radius, const Ray& ray, const I
 std::optional<Hit> Sphere::intersect(const Ray& ray, const Interval& interval) const {
   double t = 0;
   if (!sphere_nearest_t(center_, radius_, ray, interval, t)) return std::nullopt;
+  return hit_record(ray, t, center_, this);
+}
+
+Hit Sphere::hit_record(const Ray& ray, double t, const Vec3& center, const Shape* shape) {
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);
-  hit.normal = (hit.point - center_).normalized();
-  hit.shape = this;
+  hit.normal = (hit.point - center).normalized();
+  hit.shape = shape;
   return hit;
 }
 

@@ -14,6 +14,9 @@ class Sphere final : public Shape {
   Sphere(const Vec3& center, double radius);  // radius > 0 (the scene reader skips others)
 
   std::optional<Hit> intersect(const Ray& ray, const Interval& interval) const override;
+  // The hit record intersect makes from sphere_nearest_t's t: the packed structures make it from
+  // the t their own query found.
+  static Hit hit_record(const Ray& ray, double t, const Vec3& center, const Shape* shape);
   Box3 bounds() const override;
 
   const Vec3& center() const { return center_; }
