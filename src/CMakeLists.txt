@@ -56,6 +56,9 @@ add_library(raycast_scene STATIC
   scene/scene_file.cpp
   scene/warning_tally.cpp)
 target_link_libraries(raycast_scene PUBLIC raycast_shapes PRIVATE assimp::assimp)
+# A row's square roots vectorise only when sqrt need not set errno (ImageRays::row_rays): the
+# values are IEEE's either way. Without the shared precompiled header, made without the flag.
+set_source_files_properties(scene/camera.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno SKIP_PRECOMPILE_HEADERS ON)
 
 # The acceleration structures behind one interface, and the table that makes them.
 add_library(raycast_accel STATIC

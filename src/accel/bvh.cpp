@@ -9,7 +9,7 @@
 #include "accel/bvh_build.h"
 #include "accel/packed_primitives_loop.h"
 #include "accel/ray_walk.h"
-#include "accel/simd_clones.h"
+#include "core/simd_clones.h"
 
 namespace raycast {
 namespace {

@@ -42,7 +42,7 @@ class Bvh final : public Accelerator {
  private:
   Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build);
 
-  // The traversal, built for each SIMD level (simd_clones.h); the walk only for plain x86-64.
+  // The traversal, built for each SIMD level (core/simd_clones.h); the walk only for plain x86-64.
   void find_closest(const Ray& ray, ClosestSoFar& best) const;
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
   void find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const;

@@ -5,7 +5,7 @@
 #include <unordered_map>
 
 #include "accel/packed_primitives_loop.h"
-#include "accel/simd_clones.h"
+#include "core/simd_clones.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
 #include "shapes/sphere.h"

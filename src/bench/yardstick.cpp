@@ -35,12 +35,18 @@ constexpr const char* kBvhBuild = "bvh";
 constexpr const char* kEmbreeMediumBuild = "embree medium";
 constexpr const char* kEmbreeHighBuild = "embree high";
 
-// Our query frame: each pixel's ray made, queried, and its shape and t stored.
+// Our query frame: each pixel's ray made (a row's rays together, as the renderer makes them),
+// queried, and its shape and t stored.
 void query_frame(const Accelerator& structure, const ImageRays& rays, std::vector<ClosestShape>& out) {
   out.resize(std::size_t(rays.width) * std::size_t(rays.height));
+  Ray made[ImageRays::kRowRays];
   for (int y = 0; y < rays.height; ++y)
-    for (int x = 0; x < rays.width; ++x)
-      out[std::size_t(y) * std::size_t(rays.width) + std::size_t(x)] = structure.closest_shape(rays.ray(x, y), {});
+    for (int x0 = 0; x0 < rays.width; x0 += ImageRays::kRowRays) {
+      const int count = std::min(ImageRays::kRowRays, rays.width - x0);
+      rays.row_rays(x0, y, 1, count, made);
+      for (int k = 0; k < count; ++k)
+        out[std::size_t(y) * std::size_t(rays.width) + std::size_t(x0 + k)] = structure.closest_shape(made[k], {});
+    }
 }
 
 // The same through our BVH's packet traversal, on Embree's rtcIntersect8 tiles: 4x2 pixels, row by
@@ -53,11 +59,12 @@ void packet_query_frame(const Accelerator& structure, const ImageRays& rays, std
       Ray tile[kTileWidth * kTileHeight];
       std::size_t pixel[kTileWidth * kTileHeight];
       std::size_t count = 0;
-      for (int y = tile_y; y < std::min(tile_y + kTileHeight, rays.height); ++y)
-        for (int x = tile_x; x < std::min(tile_x + kTileWidth, rays.width); ++x) {
-          pixel[count] = std::size_t(y) * std::size_t(rays.width) + std::size_t(x);
-          tile[count++] = rays.ray(x, y);
-        }
+      const int width = std::min(kTileWidth, rays.width - tile_x);
+      for (int y = tile_y; y < std::min(tile_y + kTileHeight, rays.height); ++y) {
+        rays.row_rays(tile_x, y, 1, width, tile + count);
+        for (int x = tile_x; x < tile_x + width; ++x)
+          pixel[count++] = std::size_t(y) * std::size_t(rays.width) + std::size_t(x);
+      }
       ClosestShape found[kTileWidth * kTileHeight];
       structure.closest_shapes(tile, count, {}, found);
       for (std::size_t i = 0; i < count; ++i) out[pixel[i]] = found[i];

@@ -16,6 +16,7 @@ namespace raycast {
 namespace {
 
 constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerator::closest_hits)
+static_assert(kPacketPixels <= ImageRays::kRowRays, "a packet's rays are made together");
 
 // A hit shape's colour and id group, by the scene file line that made it. The line is looked up
 // once for a run of hits on its shapes (a mesh's triangles), and its colour read from its first
@@ -80,8 +81,8 @@ void trace_packet(ShapeLooks& looks, const ImageRays& camera, const Accelerator&
                   Frame& frame) {
   Ray rays[kPacketPixels];
   std::optional<SceneHit> hits[kPacketPixels];
-  int count = 0;
-  for (int px = x; px < frame.width && count < kPacketPixels; px += step) rays[count++] = camera.ray(px, y);
+  const int count = std::min(kPacketPixels, (frame.width - x + step - 1) / step);
+  camera.row_rays(x, y, step, count, rays);
   accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
   for (int i = 0; i < count; ++i) store_block(looks, hits[i], x + i * step, y, step, frame);
 }

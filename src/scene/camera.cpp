@@ -1,5 +1,9 @@
 #include "scene/camera.h"
 
+#include <cmath>
+
+#include "core/simd_clones.h"
+
 namespace raycast {
 
 // The course's camera: the image plane sits at distance 1 along the view direction -Z and
@@ -35,6 +39,27 @@ Eigen::Matrix4d Camera::clip_from_world(int width, int height, double near_t, do
   projection(2, 3) = -2 * far_t * near_t / (far_t - near_t);
   projection(3, 2) = 1;
   return projection * view;
+}
+
+// Built for each SIMD level, as the accelerators' loops are: the divisions and square roots of a
+// row then run eight at a time where the CPU can.
+RAYCAST_SIMD_CLONES void ImageRays::row_rays(int x0, int y, int step, int count, Ray* out) const {
+  // ray()'s operations in its order: dx right + dy up + forward, then Eigen's normalized(), which
+  // divides each component by the square root of the squared norm, summed as (x^2 + y^2) + z^2.
+  const double dy = 2.0 * (y + 0.5) / height - 1.0;
+  double d[3][kRowRays], norm[kRowRays];
+  for (int k = 0; k < count; ++k) {
+    const double dx = 2.0 * (x0 + k * step + 0.5) / width - 1.0;
+    for (int axis = 0; axis < 3; ++axis) d[axis][k] = dx * right[axis] + dy * up[axis] + forward[axis];
+  }
+  for (int k = 0; k < count; ++k) norm[k] = d[0][k] * d[0][k] + d[1][k] * d[1][k] + d[2][k] * d[2][k];
+  for (int k = 0; k < count; ++k) {
+    const bool positive = norm[k] > 0;
+    norm[k] = positive ? std::sqrt(norm[k]) : 1.0;  // Eigen leaves a zero vector as it is
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < count; ++k) d[axis][k] = d[axis][k] / norm[k];
+  for (int k = 0; k < count; ++k) out[k] = Ray{eye, Vec3(d[0][k], d[1][k], d[2][k])};
 }
 
 Ray ImageRays::ray(int x, int y) const {

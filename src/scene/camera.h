@@ -14,6 +14,11 @@ struct ImageRays {
   int width, height;  // pixels
 
   Ray ray(int x, int y) const;  // through the centre of pixel (x, y), y = 0 the bottom row
+
+  // The rays of pixels (x0 + k step, y), k < count (at most kRowRays): bit for bit ray(x, y)
+  // each, their arithmetic made side by side, so that the compiler can do it in SIMD.
+  static constexpr int kRowRays = 16;
+  void row_rays(int x0, int y, int step, int count, Ray* out) const;
 };
 
 struct Camera {

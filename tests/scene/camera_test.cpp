@@ -1,6 +1,10 @@
 // The camera against directions worked out by hand from the course's formula.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include <cmath>
 
 #include "scene/camera.h"
@@ -60,4 +64,33 @@ TEST_CASE("Camera: a non-unit quaternion is used as written, not normalised", "[
   const Vec3 expected =
       -(q * Vec3::UnitZ()) + (-2.0 / 3) * 0.5 * (q * Vec3::UnitX()) + (-2.0 / 3) * 0.5 * (q * Vec3::UnitY());
   require_direction(camera.primary_ray(0, 0, 3, 3).direction, expected);
+}
+
+TEST_CASE("Camera: a row's rays made together are each pixel's own ray, bit for bit", "[camera]") {
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> any(-3.0, 3.0);
+  std::uniform_int_distribution<int> size(1, 999);
+  int compared = 0;
+  for (int view = 0; view < 300; ++view) {
+    Camera camera;
+    camera.eye = Vec3(any(random), any(random), any(random));
+    camera.orientation = Quat(any(random), any(random), any(random), any(random));  // not unit, as written
+    camera.ry = std::abs(any(random)) + 0.01;
+    const int width = size(random), height = size(random);
+    const ImageRays rays = camera.image_rays(width, height);
+    const int step = 1 + view % 4;
+    const int y = std::uniform_int_distribution<int>(0, height - 1)(random);
+    const int x0 = std::uniform_int_distribution<int>(0, width - 1)(random);
+    const int count = std::min(ImageRays::kRowRays, 1 + (width - 1 - x0) / step);
+    Ray row[ImageRays::kRowRays];
+    rays.row_rays(x0, y, step, count, row);
+    for (int k = 0; k < count; ++k) {
+      const Ray one = rays.ray(x0 + k * step, y);
+      INFO("view " << view << " pixel " << x0 + k * step << "," << y);
+      REQUIRE((row[k].origin.array() == one.origin.array()).all());
+      REQUIRE((row[k].direction.array() == one.direction.array()).all());
+      ++compared;
+    }
+  }
+  CHECK(compared > 1000);
 }

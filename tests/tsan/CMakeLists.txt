@@ -11,7 +11,7 @@ include(../support/test_target.cmake)
 # function-entry hook in it too: the program dies before main. The files with clones go without
 # those hooks; their memory accesses are still checked, only their frames are missing from the
 # stacks of a report. Found by their text, so that a new file with clones is not missed.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang builds no clones (src/accel/simd_clones.h)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang builds no clones (src/core/simd_clones.h)
   file(GLOB_RECURSE sources ${PROJECT_SOURCE_DIR}/src/*.cpp)
   foreach(source IN LISTS sources)
     file(STRINGS ${source} clones REGEX "target_clones|RAYCAST_SIMD_CLONES")
