@@ -29,8 +29,9 @@ COURSE = {
 TARGETS = {
     "source": "the project's performance targets",
     "bvh_vs_embree_max": 1.25,              # one-thread frame time, default scene and bunny close-up
-    "linear_ns_per_test_max": 2.5,          # one thread, default scene
+    "linear_ns_per_test_max": 2.0,          # one thread, default scene
     "fly_bvh_median_fps_min": 60,           # 400x300, 2 threads, default scene
+    "fly_window_median_fps_min": 60,        # --fly 240 --size 800x600, 2 threads, default scene
     "bytes_per_triangle_max": 300,          # the scene with its structure
     "scaling_one_to_two_threads_min": 1.85,  # on an idle machine
     # --yardstick, one thread, the worst scene: Embree as its users use it.
@@ -273,6 +274,7 @@ def main():
         "compare": compare_results(load("compare.json"), args.compare_scenes, work),
         "yardstick": load("yardstick.json")["yardstick"],
         "fly": {kind: load("fly/%s.json" % kind) for kind in args.fly_kinds},
+        "fly_window": load("fly_window.json"),
         "mesh_memory": mesh_memory(work, args.fly_kinds),
         "timing_one_thread": load("timing_one.json"),
         "timing_all_threads": load("timing_all.json"),

@@ -93,10 +93,11 @@ def target_rows(r):
                       verdict=verdict(linear["ns_per_shape_test"], targets["linear_ns_per_test_max"])))
     rows.append(block("targets.bvh_build", scene=default["scene"], bvh_ms=ms(bvh["build_ms"]),
                       embree_ms=ms(embree["build_ms"]), verdict=verdict(bvh["build_ms"], embree["build_ms"])))
-    if fly:
-        rows.append(block("targets.fly", min_fps=targets["fly_bvh_median_fps_min"], size=size(fly),
-                          threads=plural(fly["threads"], "thread"), fps="%.0f" % fly["median_fps"],
-                          verdict=verdict(fly["median_fps"], targets["fly_bvh_median_fps_min"], at_most=False)))
+    for run, min_fps in ((fly, targets["fly_bvh_median_fps_min"]),
+                         (r.get("fly_window"), targets["fly_window_median_fps_min"])):
+        if run:
+            rows.append(block("targets.fly", min_fps=min_fps, size=size(run), threads=plural(run["threads"], "thread"),
+                              fps="%.0f" % run["median_fps"], verdict=verdict(run["median_fps"], min_fps, at_most=False)))
     if mesh["runs"]:
         per_triangle = {kind: run["bytes_per_triangle"] for kind, run in mesh["runs"].items()}
         rows.append(block("targets.mesh_bytes", max_bytes=targets["bytes_per_triangle_max"],

@@ -61,10 +61,12 @@ fi
 grep -qE "KdBVH is faster|no crossover" "$page" || fail "no crossover sentence"
 grep -qE "BVH is faster|no crossover\*\* for the BVH" "$page" || fail "no crossover sentence for the BVH"
 for target in "1.25× \`--accel embree\`" "1.00× Embree's \`rtcIntersect1\` (HIGH)" "1.05× the BVH query frame" \
-  "1.00× Embree's \`rtcIntersect8\`" "1.00× Embree's default (MEDIUM) build" "2.5 ns per ray–shape test" "60 fps" \
+  "1.00× Embree's \`rtcIntersect8\`" "1.00× Embree's default (MEDIUM) build" "2.0 ns per ray–shape test" "60 fps" \
   "300 bytes per triangle"; do
   grep -qF "$target" "$record" || fail "the targets table does not state '$target'"
 done
+# Two frame-rate rows: the course's window size and the window twice its size.
+[[ $(grep -cF "| \`--fly\` with the BVH ≥" "$record") -eq 2 ]] || fail "the targets table has not two --fly rows"
 # Every number of the lab report is fixed text or a value of results.json; the check itself
 # fails on a number that is neither.
 python3 "$root/tests/e2e/report_numbers.py" "$page" "$out/results.json" "$root/report" >&2 ||
