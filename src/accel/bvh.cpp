@@ -29,9 +29,23 @@ struct TraversalRay {
   Lanes inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
 };
 
-// Which of node's four boxes the ray enters within [0, t_max], and where (pbrt's slab test, in
-// four lanes at once: a NaN from a ray lying in a face plane never wins a comparison, so that
-// slab is not narrowed). The same operations in the same order as a one-box test would make.
+// One axis of pbrt's slab test: [t0, t1] narrowed to where the ray lies between the planes lo and
+// hi of that axis (a NaN from a ray lying in a face plane never wins a comparison, so that slab
+// does not narrow it). For one box (T double) or several side by side (lanes of boxes or of
+// rays): the same operations in the same order, so every lane decides as a one-box test would.
+template <typename T>
+inline void narrow_to_slab(const T& lo, const T& hi, const T& origin, const T& inverse_direction, T& t0, T& t1) {
+  const T t_lo = (lo - origin) * inverse_direction;
+  const T t_hi = (hi - origin) * inverse_direction;
+  const auto swapped = t_lo > t_hi;
+  const T t_near = swapped ? t_hi : t_lo;
+  const T t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
+  t0 = t_near > t0 ? t_near : t0;
+  t1 = t_far < t1 ? t_far : t1;
+}
+
+// Which of node's four boxes the ray enters within [0, t_max], and where: the slab test in four
+// lanes at once.
 inline unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max, Lanes& t_enter) {
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
   // ray parallel to a slab outside it) is missed even while the query is open to +inf.
@@ -40,13 +54,7 @@ inline unsigned enter_children(const TraversalRay& r, const WideNode& node, doub
     Lanes lo, hi;
     load(lo, node.lo[axis]);
     load(hi, node.hi[axis]);
-    const Lanes t_lo = (lo - r.origin[axis]) * r.inverse_direction[axis];
-    const Lanes t_hi = (hi - r.origin[axis]) * r.inverse_direction[axis];
-    const LaneMask swapped = t_lo > t_hi;
-    const Lanes t_near = swapped ? t_hi : t_lo;
-    const Lanes t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
-    t0 = t_near > t0 ? t_near : t0;
-    t1 = t_far < t1 ? t_far : t1;
+    narrow_to_slab(lo, hi, r.origin[axis], r.inverse_direction[axis], t0, t1);
   }
   t_enter = t0;
   return lane_bits(t0 <= t1);
@@ -57,15 +65,8 @@ inline unsigned enter_children(const TraversalRay& r, const WideNode& node, doub
 // ray that one of its children's boxes would take.
 bool enters_box(const Ray& ray, const Vec3& inverse_direction, const Box3& box, double t_max, double& t_enter) {
   double t0 = 0.0, t1 = std::min(t_max, std::numeric_limits<double>::max());
-  for (int axis = 0; axis < 3; ++axis) {
-    const double t_lo = (box.min()[axis] - ray.origin[axis]) * inverse_direction[axis];
-    const double t_hi = (box.max()[axis] - ray.origin[axis]) * inverse_direction[axis];
-    const bool swapped = t_lo > t_hi;
-    const double t_near = swapped ? t_hi : t_lo;
-    const double t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
-    t0 = t_near > t0 ? t_near : t0;
-    t1 = t_far < t1 ? t_far : t1;
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    narrow_to_slab(box.min()[axis], box.max()[axis], ray.origin[axis], inverse_direction[axis], t0, t1);
   t_enter = t0;
   return t0 <= t1;
 }
@@ -268,15 +269,9 @@ inline unsigned packet_enters(const PacketRays& r, const double lo[3], const dou
   PacketLanes t0 = PacketLanes{} + 0.0;
   PacketLanes t1 =
       r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
-  for (int axis = 0; axis < 3; ++axis) {
-    const PacketLanes t_lo = (lo[axis] - r.origin[axis]) * r.inverse_direction[axis];
-    const PacketLanes t_hi = (hi[axis] - r.origin[axis]) * r.inverse_direction[axis];
-    const PacketMask swapped = t_lo > t_hi;
-    const PacketLanes t_near = swapped ? t_hi : t_lo;
-    const PacketLanes t_far = (swapped ? t_lo : t_hi) * kSlabSafety;
-    t0 = t_near > t0 ? t_near : t0;
-    t1 = t_far < t1 ? t_far : t1;
-  }
+  for (int axis = 0; axis < 3; ++axis)
+    narrow_to_slab(PacketLanes{} + lo[axis], PacketLanes{} + hi[axis], r.origin[axis], r.inverse_direction[axis], t0,
+                   t1);
   t_enter = t0;
   return packet_bits(t0 <= t1) & active;
 }
@@ -463,27 +458,27 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   return primitives_.resolve(ray, best);
 }
 
-void Bvh::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
-                       std::optional<SceneHit>* out) const {
+template <typename Emit>
+void Bvh::trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit) const {
   for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
     const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
     ClosestSoFar best[PackedPrimitives::kMaxPacket];
     for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
     if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
-    for (int i = 0; i < packet; ++i)
-      out[start + std::size_t(i)] = primitives_.resolve(rays[start + std::size_t(i)], best[i]);
+    for (int i = 0; i < packet; ++i) emit(start + std::size_t(i), best[i]);
   }
 }
 
+void Bvh::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                       std::optional<SceneHit>* out) const {
+  trace_packets(rays, count, interval,
+                [&](std::size_t i, const ClosestSoFar& best) { out[i] = primitives_.resolve(rays[i], best); });
+}
+
 void Bvh::closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const {
-  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
-    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
-    ClosestSoFar best[PackedPrimitives::kMaxPacket];
-    for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
-    if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
-    for (int i = 0; i < packet; ++i)
-      out[start + std::size_t(i)] = best[i].found ? ClosestShape{best[i].t, best[i].index, true} : ClosestShape{};
-  }
+  trace_packets(rays, count, interval, [&](std::size_t i, const ClosestSoFar& best) {
+    out[i] = best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
+  });
 }
 
 ClosestShape Bvh::closest_shape(const Ray& ray, const Interval& interval) const {
