@@ -31,33 +31,91 @@ EmbreeAccelerator::EmbreeAccelerator(const std::vector<std::unique_ptr<Shape>>& 
 
 EmbreeAccelerator::~EmbreeAccelerator() = default;
 
-std::optional<SceneHit> EmbreeAccelerator::closest_hit(const Ray& ray, const Interval& interval) const {
-  const Impl& e = *impl_;
+namespace {
+
+RTCIntersectContext coherent_context() {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the renderer's rays are a frame's, pixel by pixel
-  const float direction[3] = {float(ray.direction.x()), float(ray.direction.y()), float(ray.direction.z())};
-  RTCRayHit rayhit =
-      embree_ray(float(ray.origin.x()), float(ray.origin.y()), float(ray.origin.z()), direction, float(interval.min),
-                 std::isinf(interval.max) ? std::numeric_limits<float>::infinity() : float(interval.max));
-  rtcIntersect1(e.embree.scene(), &context, &rayhit);
-  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return context;
+}
 
-  const std::uint32_t index = e.embree.scene_index(rayhit.hit.geomID, rayhit.hit.primID);
-  // The hit record from the shape's own code near Embree's float t, on the exact ray; should the
-  // double test disagree at a float-rounded edge, Embree's own t and normal stand. Embree's t
-  // carries the float rounding of the ray's origin and of the vertices, some 1e-7 of their size
-  // each, and more at grazing angles: the search reaches a hundred times that.
-  const double t = double(rayhit.ray.tfar);
+float far_end(const Interval& interval) {
+  return std::isinf(interval.max) ? std::numeric_limits<float>::infinity() : float(interval.max);
+}
+
+// The hit record of Embree's hit (t, the shape, its geometric normal) from the shape's own code
+// near Embree's float t, on the exact ray; should the double test disagree at a float-rounded
+// edge, Embree's own t and normal stand. Embree's t carries the float rounding of the ray's
+// origin and of the vertices, some 1e-7 of their size each, and more at grazing angles: the
+// search reaches a hundred times that.
+SceneHit settled(const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray, const Interval& interval,
+                 float embree_t, std::uint32_t index, const Vec3& embree_normal) {
+  const double t = double(embree_t);
   const double reach = 1e-5 * (std::abs(t) + ray.origin.cwiseAbs().maxCoeff() + 1);
-  if (std::optional<Hit> hit = e.shapes[index]->intersect(ray, Interval{std::max(interval.min, t - reach), t + reach}))
+  if (std::optional<Hit> hit = shapes[index]->intersect(ray, Interval{std::max(interval.min, t - reach), t + reach}))
     return SceneHit{*hit, index};
   Hit hit;
   hit.t = t;
   hit.point = ray.at(t);
-  hit.normal = Vec3(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z).normalized();
-  hit.shape = e.shapes[index].get();
+  hit.normal = embree_normal.normalized();
+  hit.shape = shapes[index].get();
   return SceneHit{hit, index};
+}
+
+}  // namespace
+
+std::optional<SceneHit> EmbreeAccelerator::closest_hit(const Ray& ray, const Interval& interval) const {
+  const Impl& e = *impl_;
+  RTCIntersectContext context = coherent_context();
+  const float direction[3] = {float(ray.direction.x()), float(ray.direction.y()), float(ray.direction.z())};
+  RTCRayHit rayhit = embree_ray(float(ray.origin.x()), float(ray.origin.y()), float(ray.origin.z()), direction,
+                                float(interval.min), far_end(interval));
+  rtcIntersect1(e.embree.scene(), &context, &rayhit);
+  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return settled(e.shapes, ray, interval, rayhit.ray.tfar, e.embree.scene_index(rayhit.hit.geomID, rayhit.hit.primID),
+                 Vec3(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z));
+}
+
+void EmbreeAccelerator::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                                     std::optional<SceneHit>* out) const {
+  constexpr int kPacket = 8;
+  const Impl& e = *impl_;
+  RTCIntersectContext context = coherent_context();
+  for (std::size_t start = 0; start < count; start += kPacket) {
+    alignas(32) RTCRayHit8 rayhit;
+    alignas(32) int valid[kPacket];
+    for (int lane = 0; lane < kPacket; ++lane) {
+      const bool used = start + std::size_t(lane) < count;
+      valid[lane] = used ? -1 : 0;
+      const Ray& ray = rays[used ? start + std::size_t(lane) : start];
+      rayhit.ray.org_x[lane] = float(ray.origin.x());
+      rayhit.ray.org_y[lane] = float(ray.origin.y());
+      rayhit.ray.org_z[lane] = float(ray.origin.z());
+      rayhit.ray.dir_x[lane] = float(ray.direction.x());
+      rayhit.ray.dir_y[lane] = float(ray.direction.y());
+      rayhit.ray.dir_z[lane] = float(ray.direction.z());
+      rayhit.ray.tnear[lane] = float(interval.min);
+      rayhit.ray.tfar[lane] = far_end(interval);
+      rayhit.ray.time[lane] = 0;
+      rayhit.ray.mask[lane] = ~0u;
+      rayhit.ray.id[lane] = 0;
+      rayhit.ray.flags[lane] = 0;
+      rayhit.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      rayhit.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect8(valid, e.embree.scene(), &context, &rayhit);
+    for (int lane = 0; lane < kPacket && start + std::size_t(lane) < count; ++lane) {
+      std::optional<SceneHit>& answer = out[start + std::size_t(lane)];
+      if (rayhit.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+        answer.reset();
+        continue;
+      }
+      answer = settled(e.shapes, rays[start + std::size_t(lane)], interval, rayhit.ray.tfar[lane],
+                       e.embree.scene_index(rayhit.hit.geomID[lane], rayhit.hit.primID[lane]),
+                       Vec3(rayhit.hit.Ng_x[lane], rayhit.hit.Ng_y[lane], rayhit.hit.Ng_z[lane]));
+    }
+  }
 }
 
 }  // namespace raycast

@@ -21,6 +21,10 @@ class EmbreeAccelerator final : public Accelerator {
   EmbreeAccelerator& operator=(const EmbreeAccelerator&) = delete;
 
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
+  // Eight rays at a time through rtcIntersect8, as Embree's users trace coherent rays; each hit
+  // settled as closest_hit settles it.
+  void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
+                    std::optional<SceneHit>* out) const override;
 
  private:
   struct Impl;

@@ -247,6 +247,35 @@ TEST_CASE("Accelerators: every kind finds the linear list's shape on the pixels 
   }
 }
 
+namespace {
+
+// A packet's answers against the same rays' one at a time. The exact structures must give the
+// very same hit, bit for bit; Embree, whose 8-wide kernels may settle a float-rounded edge
+// otherwise than its one-ray kernel, must agree on the shape of 99.9% of the rays that hit, and
+// give the same settled t where it agrees.
+struct PacketAgreement {
+  int other_shape = 0;
+
+  void compare(const AccelInfo& info, const std::optional<SceneHit>& single, const std::optional<SceneHit>& packet) {
+    const bool same_shape =
+        single.has_value() == packet.has_value() && (!single || single->shape_index == packet->shape_index);
+    if (!info.exact && !same_shape) {
+      ++other_shape;
+      return;
+    }
+    REQUIRE(same_shape);
+    if (!single) return;
+    REQUIRE(single->hit.t == packet->hit.t);
+    REQUIRE((single->hit.normal.array() == packet->hit.normal.array()).all());
+  }
+  void check(const AccelInfo& info, int hits) const {
+    INFO(info.name << ": another shape on " << other_shape << " of " << hits << " rays that hit");
+    CHECK(other_shape * 1000 <= std::max(1000, hits));
+  }
+};
+
+}  // namespace
+
 TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they get one at a time", "[accel][packet]") {
   TriangleMesh mesh;
   const auto shapes = random_shapes(mesh, 500, 17);
@@ -261,15 +290,14 @@ TEST_CASE("Accelerators: rays traced as a packet get exactly the answers they ge
     std::vector<std::optional<SceneHit>> packet(rays.size());
     accel->closest_hits(rays.data(), rays.size(), Interval{}, packet.data());
     int hits = 0;
+    PacketAgreement agreement;
     for (std::size_t i = 0; i < rays.size(); ++i) {
       const std::optional<SceneHit> single = accel->closest_hit(rays[i], Interval{});
-      REQUIRE(single.has_value() == packet[i].has_value());
-      if (!single) continue;
-      ++hits;
-      REQUIRE(single->shape_index == packet[i]->shape_index);
-      REQUIRE(single->hit.t == packet[i]->hit.t);
+      hits += single.has_value();
+      agreement.compare(info, single, packet[i]);
     }
     REQUIRE(hits > 20);
+    agreement.check(info, hits);
   }
 }
 
@@ -298,19 +326,18 @@ TEST_CASE("Accelerators: a frame's rays from one eye, traced in packets, get the
       accel->closest_hits(rays.data(), rays.size(), Interval{}, packet.data());
       accel->closest_shapes(rays.data(), rays.size(), Interval{}, shapes_found.data());
       int hits = 0;
+      PacketAgreement agreement;
       for (std::size_t i = 0; i < rays.size(); ++i) {
         INFO("ray " << i);
         const std::optional<SceneHit> single = accel->closest_hit(rays[i], Interval{});
-        REQUIRE(single.has_value() == packet[i].has_value());
+        hits += single.has_value();
+        agreement.compare(info, single, packet[i]);
         REQUIRE(single.has_value() == shapes_found[i].found);
         if (!single) continue;
-        ++hits;
-        REQUIRE(single->shape_index == packet[i]->shape_index);
-        REQUIRE(single->hit.t == packet[i]->hit.t);
-        REQUIRE((single->hit.normal.array() == packet[i]->hit.normal.array()).all());
         REQUIRE(single->shape_index == shapes_found[i].shape_index);
         REQUIRE(single->hit.t == shapes_found[i].t);
       }
+      agreement.check(info, hits);
       CHECK(hits > 100);
       CHECK(hits < int(rays.size()));  // some rays miss: packets split
     }
