@@ -33,13 +33,6 @@ EmbreeAccelerator::~EmbreeAccelerator() = default;
 
 namespace {
 
-RTCIntersectContext coherent_context() {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // the renderer's rays are a frame's, pixel by pixel
-  return context;
-}
-
 float far_end(const Interval& interval) {
   return std::isinf(interval.max) ? std::numeric_limits<float>::infinity() : float(interval.max);
 }
@@ -89,20 +82,9 @@ void EmbreeAccelerator::closest_hits(const Ray* rays, std::size_t count, const I
       const bool used = start + std::size_t(lane) < count;
       valid[lane] = used ? -1 : 0;
       const Ray& ray = rays[used ? start + std::size_t(lane) : start];
-      rayhit.ray.org_x[lane] = float(ray.origin.x());
-      rayhit.ray.org_y[lane] = float(ray.origin.y());
-      rayhit.ray.org_z[lane] = float(ray.origin.z());
-      rayhit.ray.dir_x[lane] = float(ray.direction.x());
-      rayhit.ray.dir_y[lane] = float(ray.direction.y());
-      rayhit.ray.dir_z[lane] = float(ray.direction.z());
-      rayhit.ray.tnear[lane] = float(interval.min);
-      rayhit.ray.tfar[lane] = far_end(interval);
-      rayhit.ray.time[lane] = 0;
-      rayhit.ray.mask[lane] = ~0u;
-      rayhit.ray.id[lane] = 0;
-      rayhit.ray.flags[lane] = 0;
-      rayhit.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-      rayhit.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+      const float direction[3] = {float(ray.direction.x()), float(ray.direction.y()), float(ray.direction.z())};
+      set_embree_lane(rayhit, lane, float(ray.origin.x()), float(ray.origin.y()), float(ray.origin.z()), direction,
+                      float(interval.min), far_end(interval));
     }
     rtcIntersect8(valid, e.embree.scene(), &context, &rayhit);
     for (int lane = 0; lane < kPacket && start + std::size_t(lane) < count; ++lane) {

@@ -76,4 +76,32 @@ inline RTCRayHit embree_ray(float origin_x, float origin_y, float origin_z, cons
   return rayhit;
 }
 
+// Lane `lane` of a packet for rtcIntersect8 or 16, filled in as embree_ray fills one ray.
+template <typename RayHitN>
+inline void set_embree_lane(RayHitN& rayhit, int lane, float origin_x, float origin_y, float origin_z,
+                            const float direction[3], float t_near, float t_far) {
+  rayhit.ray.org_x[lane] = origin_x;
+  rayhit.ray.org_y[lane] = origin_y;
+  rayhit.ray.org_z[lane] = origin_z;
+  rayhit.ray.dir_x[lane] = direction[0];
+  rayhit.ray.dir_y[lane] = direction[1];
+  rayhit.ray.dir_z[lane] = direction[2];
+  rayhit.ray.tnear[lane] = t_near;
+  rayhit.ray.tfar[lane] = t_far;
+  rayhit.ray.time[lane] = 0;
+  rayhit.ray.mask[lane] = ~0u;
+  rayhit.ray.id[lane] = 0;
+  rayhit.ray.flags[lane] = 0;
+  rayhit.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// The intersect context for a frame's primary rays, which Embree may trace as coherent.
+inline RTCIntersectContext coherent_context() {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  return context;
+}
+
 }  // namespace raycast

@@ -30,13 +30,6 @@ struct FloatImageRays {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-RTCIntersectContext coherent_context() {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // a frame's primary rays, tile by tile
-  return context;
-}
-
 void single_frame(const EmbreeScene& scene, const FloatImageRays& camera, int width, int height,
                   std::vector<EmbreeRawHit>& out) {
   RTCIntersectContext context = coherent_context();
@@ -74,20 +67,7 @@ void packet_frame(const EmbreeScene& scene, const FloatImageRays& camera, int wi
         valid[lane] = x < width && y < height ? -1 : 0;
         float d[3];
         camera.direction(x, y, d);
-        rayhit.ray.org_x[lane] = camera.eye[0];
-        rayhit.ray.org_y[lane] = camera.eye[1];
-        rayhit.ray.org_z[lane] = camera.eye[2];
-        rayhit.ray.dir_x[lane] = d[0];
-        rayhit.ray.dir_y[lane] = d[1];
-        rayhit.ray.dir_z[lane] = d[2];
-        rayhit.ray.tnear[lane] = float(kRayEpsilon);
-        rayhit.ray.tfar[lane] = kInfinity;
-        rayhit.ray.time[lane] = 0;
-        rayhit.ray.mask[lane] = ~0u;
-        rayhit.ray.id[lane] = 0;
-        rayhit.ray.flags[lane] = 0;
-        rayhit.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-        rayhit.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+        set_embree_lane(rayhit, lane, camera.eye[0], camera.eye[1], camera.eye[2], d, float(kRayEpsilon), kInfinity);
       }
       intersect(valid, scene.scene(), &context, &rayhit);
       for (int lane = 0; lane < N; ++lane) {
