@@ -76,7 +76,6 @@ class PackedPrimitives {
   struct RayPacket {
     const Ray* rays;
     const Vec3* inverse_directions;
-    int count;
     bool one_origin;
     Lanes origin[kMaxPacket][3], direction[kMaxPacket][3];
   };

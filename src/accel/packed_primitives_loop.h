@@ -78,7 +78,6 @@ inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const R
                                                                          RayPacket& packet) {
   packet.rays = rays;
   packet.inverse_directions = inverse_directions;
-  packet.count = ray_count;
   packet.one_origin = true;
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
