@@ -30,6 +30,7 @@ add_executable(raycast_tests
   shapes/triangle_mesh_test.cpp
   shapes/triangle_test.cpp
   # accel
+  accel/analytic_lanes_test.cpp
   accel/accel_kinds_test.cpp
   accel/accelerator_test.cpp
   accel/embree_scene_test.cpp

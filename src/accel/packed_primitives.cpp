@@ -22,10 +22,10 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
                                    const std::vector<std::uint32_t>& order)
     : shapes_(shapes) {
   const std::size_t padded = order.size() + kLanes;
-  for (std::vector<double>& component : triangle_) component.assign(padded, kNaN);
-  is_analytic_.assign(padded, 0);
+  for (std::vector<double>& component : numbers_) component.assign(padded, kNaN);
+  kinds_.assign(padded, Kind::kTriangle);
   slots_.resize(order.size());
-  for (std::size_t slot = 0; slot < order.size(); ++slot) slots_[slot] = {order[slot], 0, kNoMesh, Kind::kNothing};
+  for (std::size_t slot = 0; slot < order.size(); ++slot) slots_[slot] = {order[slot], 0, kNoMesh, Kind::kTriangle};
   std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
     const Shape* shape = shapes[order[slot]].get();
@@ -40,21 +40,26 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
       }
       const Vec3 a = triangle->vertex_a(), e1 = triangle->edge_ab(), e2 = triangle->edge_ac();
       for (int axis = 0; axis < 3; ++axis) {
-        triangle_[axis][slot] = a[axis];
-        triangle_[3 + axis][slot] = e1[axis];
-        triangle_[6 + axis][slot] = e2[axis];
+        numbers_[axis][slot] = a[axis];
+        numbers_[3 + axis][slot] = e1[axis];
+        numbers_[6 + axis][slot] = e2[axis];
       }
       continue;
     }
-    is_analytic_[slot] = 1;
     if (const auto* sphere = exactly<Sphere>(shape)) {
       slots_[slot].kind = Kind::kSphere;
       slots_[slot].analytic = std::uint32_t(spheres_.size());
       spheres_.push_back({sphere->center(), sphere->radius()});
+      for (int axis = 0; axis < 3; ++axis) numbers_[axis][slot] = sphere->center()[axis];
+      numbers_[3][slot] = sphere->radius() * sphere->radius();  // as sphere_nearest_t squares it
     } else if (const auto* box = exactly<Box>(shape)) {
       slots_[slot].kind = Kind::kBox;
       slots_[slot].analytic = std::uint32_t(boxes_.size());
       boxes_.push_back({box->min(), box->max()});
+      for (int axis = 0; axis < 3; ++axis) {
+        numbers_[axis][slot] = box->min()[axis];
+        numbers_[3 + axis][slot] = box->max()[axis];
+      }
     } else if (const auto* cylinder = exactly<Cylinder>(shape)) {
       slots_[slot].kind = Kind::kCylinder;
       slots_[slot].analytic = std::uint32_t(cylinders_.size());
@@ -62,6 +67,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     } else {
       throw std::logic_error("PackedPrimitives: a shape of a kind it does not know");
     }
+    kinds_[slot] = slots_[slot].kind;
   }
 }
 
@@ -90,8 +96,7 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
       hit = cylinder_nearest_t(c.base, c.axis, c.radius, ray, interval, t, normal);
       break;
     }
-    case Kind::kTriangle:
-    case Kind::kNothing: break;
+    case Kind::kTriangle: break;
   }
   if (!hit || !best.improved_by(t, slots_[slot].scene_index)) return false;
   best.take(t, slots_[slot].scene_index, slot, double(axis), outward);
@@ -111,8 +116,8 @@ std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestS
   const std::uint32_t slot = best.slot;
   if (slots_[slot].mesh != kNoMesh) {
     // best's t, u and v are triangle_hit's, as in Triangle::intersect; the edges its packed copy.
-    const Vec3 e1(triangle_[3][slot], triangle_[4][slot], triangle_[5][slot]);
-    const Vec3 e2(triangle_[6][slot], triangle_[7][slot], triangle_[8][slot]);
+    const Vec3 e1(numbers_[3][slot], numbers_[4][slot], numbers_[5][slot]);
+    const Vec3 e2(numbers_[6][slot], numbers_[7][slot], numbers_[8][slot]);
     const TriangleMesh& mesh = *meshes_[slots_[slot].mesh];
     return SceneHit{Triangle::hit_record(ray, best.t, best.u, best.v, e1, e2, mesh.faces[slots_[slot].analytic], mesh,
                                          shapes_[best.index].get()),

@@ -1,6 +1,8 @@
-// The scene's shapes in the form the hot loops read: triangles as structure-of-arrays doubles
-// (first vertex and two edges), tested four at a time by one Möller–Trumbore kernel, and the
-// few analytic shapes in small arrays by kind. No virtual call, optional or allocation per test.
+// The scene's shapes in the form the hot loops read: structure-of-arrays doubles, four slots to a
+// block. Triangles (first vertex and two edges) are tested four at a time by one Möller–Trumbore
+// kernel; spheres (centre and squared radius) and boxes (corners) are ruled out four at a time by
+// their own kernels, and the few that remain are settled one by one from small arrays by kind, as
+// are cylinders. No virtual call, optional or allocation per test.
 // The linear list packs the shapes in scene order; the BVH packs them in the order of its leaves.
 #pragma once
 
@@ -78,6 +80,7 @@ class PackedPrimitives {
     const Vec3* inverse_directions;
     bool one_origin;
     Lanes origin[kMaxPacket][3], direction[kMaxPacket][3];
+    double direction_squared[kMaxPacket];  // d.d, as the sphere kernel needs it
   };
   static inline void make_packet(const Ray* rays, const Vec3* inverse_directions, int ray_count, RayPacket& packet);
   // closest_in_range for the packet's rays whose bit is set in active only, improving best[r] of
@@ -103,23 +106,30 @@ class PackedPrimitives {
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
 
  private:
-  enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder, kNothing };
+  enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder };
 
   struct LoadedBlock;
   inline LoadedBlock load_block(std::uint32_t block) const;
   template <typename ShapeObserver>
   inline void test_block(const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes,
-                         const TriangleNumerators<Lanes>& n, const Ray& ray, const Vec3& inverse_direction,
-                         ClosestSoFar& best, ShapeObserver& observer) const;
+                         const TriangleNumerators<Lanes>& n, const Lanes origin[3], const Lanes direction[3],
+                         double direction_squared, const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best,
+                         ShapeObserver& observer) const;
+  // The lanes of a block whose sphere or box the ray may hit within best's interval: exactly
+  // those whose shape's own test is not sure to say no (sphere_kernel.h, box_kernel.h).
+  inline unsigned analytic_candidates(const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3],
+                                      double direction_squared, const Vec3& inverse_direction,
+                                      const ClosestSoFar& best) const;
   // Tests an analytic shape's slot; true when it became the best.
   bool test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, for resolve()
-  // Triangle data by component, one entry per slot plus kLanes of padding, so that four slots read
-  // from any slot stay inside: ax ay az, e1x e1y e1z, e2x e2y e2z (e1 = b - a, e2 = c - a). A slot
-  // that holds no usable triangle holds NaN, which never hits.
-  std::vector<double> triangle_[9];
-  std::vector<std::uint8_t> is_analytic_;  // per slot (and padding): 1 for a sphere, box or cylinder
+  // The shapes' numbers by component, one entry per slot plus kLanes of padding, so that four slots
+  // read from any slot stay inside. A triangle's are ax ay az, e1x e1y e1z, e2x e2y e2z (e1 = b - a,
+  // e2 = c - a); a sphere's its centre, then r^2; a box's its min, then its max. Unused entries,
+  // and a triangle that is not usable, hold NaN, which never hits.
+  std::vector<double> numbers_[9];
+  std::vector<Kind> kinds_;  // per slot (and padding, a NaN triangle), read four at a time
   // What a slot holds besides its triangle's numbers, together in 12 bytes: the query reads the
   // scene index of each shape it hits, and resolve then finds the rest on the same cache line.
   static constexpr std::uint16_t kNoMesh = 0xffff;

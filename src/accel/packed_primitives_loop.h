@@ -9,48 +9,86 @@
 
 #include "accel/lanes.h"
 #include "accel/packed_primitives.h"
+#include "shapes/box_kernel.h"
+#include "shapes/sphere_kernel.h"
 #include "shapes/triangle_kernel.h"
 
 namespace raycast {
 
-// Four one-byte flags (0 or 1) read as one little-endian word, as one bit per lane.
-inline unsigned analytic_lanes(std::uint32_t flags) {
-  return (flags & 1u) | ((flags >> 7) & 2u) | ((flags >> 14) & 4u) | ((flags >> 21) & 8u);
-}
-
-// Four slots' triangles, loaded into registers.
+// Four slots' numbers, loaded into registers.
 struct PackedPrimitives::LoadedBlock {
-  Lanes a[3], e1[3], e2[3];
-  unsigned analytic;  // a bit for each lane that holds an analytic shape instead
+  Lanes a[3], e1[3], e2[3];  // a triangle's vertex and edges; a sphere's centre and r^2; a box's corners
+  unsigned analytic = 0;     // a bit for each lane that holds an analytic shape, not a triangle
+  unsigned spheres = 0, boxes = 0;
 };
 
 inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimitives::load_block(
     std::uint32_t block) const {
   LoadedBlock loaded;
   for (int axis = 0; axis < 3; ++axis) {
-    load(loaded.a[axis], &triangle_[axis][block]);
-    load(loaded.e1[axis], &triangle_[3 + axis][block]);
-    load(loaded.e2[axis], &triangle_[6 + axis][block]);
+    load(loaded.a[axis], &numbers_[axis][block]);
+    load(loaded.e1[axis], &numbers_[3 + axis][block]);
+    load(loaded.e2[axis], &numbers_[6 + axis][block]);
   }
-  std::uint32_t analytic;  // four flags at once
-  std::memcpy(&analytic, &is_analytic_[block], sizeof analytic);
-  loaded.analytic = analytic == 0 ? 0 : analytic_lanes(analytic);
+  static_assert(sizeof(Kind) == 1, "four kinds are read as one word");
+  std::uint32_t kinds;
+  std::memcpy(&kinds, &kinds_[block], sizeof kinds);
+  if (kinds == 0) return loaded;  // four triangles: the common case
+  for (int lane = 0; lane < kLanes; ++lane) {
+    const auto kind = Kind((kinds >> (8 * lane)) & 0xff);  // little-endian: slot block + lane
+    loaded.analytic |= unsigned(kind != Kind::kTriangle) << lane;
+    loaded.spheres |= unsigned(kind == Kind::kSphere) << lane;
+    loaded.boxes |= unsigned(kind == Kind::kBox) << lane;
+  }
   return loaded;
 }
 
-// The `lanes` (1 to 4) slots from slot `block` on against one ray, whose numerators against the
-// block's triangles are n. A watching ShapeObserver (ray_walk's) is told of every slot tested, in
-// slot order, and whether it became the best.
+inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candidates(
+    const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3], double direction_squared,
+    const Vec3& inverse_direction, const ClosestSoFar& best) const {
+  unsigned candidates = loaded.analytic & ~(loaded.spheres | loaded.boxes);  // cylinders: each asked
+  if (loaded.spheres != 0) {
+    Lanes to_origin[3];
+    for (int axis = 0; axis < 3; ++axis) to_origin[axis] = origin[axis] - loaded.a[axis];
+    // sphere_nearest_t misses where the discriminant is negative; a NaN one it settles itself.
+    Lanes discriminant;
+    sphere_discriminant(to_origin, direction, direction_squared, loaded.e1[0], discriminant);
+    const LaneMask passes_by = discriminant < 0.0;
+    candidates |= ~lane_bits(passes_by) & loaded.spheres;
+  }
+  if (loaded.boxes != 0) {
+    const Lanes inverse[3] = {Lanes{} + inverse_direction.x(), Lanes{} + inverse_direction.y(),
+                              Lanes{} + inverse_direction.z()};
+    BoxCrossing<Lanes> k;
+    box_crossing(loaded.a, loaded.e1, origin, inverse, k);
+    // box_nearest_t takes t_enter or t_exit only inside (t_min, limit), and only when
+    // t_enter <= t_exit. The limit only shrinks while the block is tested, so this is the widest.
+    const LaneMask may_hit = ~(k.t_enter > k.t_exit) & (k.t_exit > best.t_min) & (k.t_enter < best.search_limit());
+    candidates |= lane_bits(may_hit) & loaded.boxes;
+  }
+  return candidates;
+}
+
+// The `lanes` (1 to 4) slots from slot `block` on against one ray (its origin and direction also
+// in every lane), whose numerators against the block's triangles are n, when it holds any. A
+// watching ShapeObserver (ray_walk's) is told of every slot tested, in slot order, and whether it
+// became the best.
 template <typename ShapeObserver>
 inline __attribute__((always_inline)) void PackedPrimitives::test_block(
     const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const TriangleNumerators<Lanes>& n,
-    const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best, ShapeObserver& observer) const {
-  LaneMask may_hit;
-  triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
+    const Lanes origin[3], const Lanes direction[3], double direction_squared, const Ray& ray,
+    const Vec3& inverse_direction, ClosestSoFar& best, ShapeObserver& observer) const {
   // Only the first `lanes` lanes are this range's: the others belong to the next slots.
   const unsigned in_range = (1u << lanes) - 1;
-  const unsigned candidates = lane_bits(may_hit) & in_range;
-  if (!ShapeObserver::kWatches && (candidates | (loaded.analytic & in_range)) == 0) return;
+  unsigned candidates = 0;
+  if ((~loaded.analytic & in_range) != 0) {
+    LaneMask may_hit;
+    triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
+    candidates = lane_bits(may_hit) & ~loaded.analytic & in_range;
+  }
+  if (loaded.analytic != 0)
+    candidates |= analytic_candidates(loaded, origin, direction, direction_squared, inverse_direction, best) & in_range;
+  if (!ShapeObserver::kWatches && candidates == 0) return;
   // In slot order, so that within a block the earlier scene shape also wins a tie. Each
   // candidate's decision is triangle_hit on its lane's numerators, exactly as Triangle::intersect
   // decides.
@@ -58,9 +96,11 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
     const std::uint32_t slot = block + lane;
     const double best_before = best.found ? best.t : std::numeric_limits<double>::infinity();
     bool took = false;
-    if ((loaded.analytic >> lane) & 1) {
+    if (((candidates >> lane) & 1) == 0) {
+      // Sure to miss: nothing to settle.
+    } else if ((loaded.analytic >> lane) & 1) {
       took = test_analytic(ray, inverse_direction, slot, best);
-    } else if ((candidates >> lane) & 1) {
+    } else {
       const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
       double t = 0, u = 0, v = 0;
       if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
@@ -85,6 +125,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const R
       packet.direction[r][axis] = Lanes{} + rays[r].direction[axis];
     }
     // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
+    const double d[3] = {rays[r].direction.x(), rays[r].direction.y(), rays[r].direction.z()};
+    squared_length(d, packet.direction_squared[r]);
     packet.one_origin = packet.one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
   }
 }
@@ -101,6 +143,15 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
+    if ((~loaded.analytic & ((1u << lanes) - 1)) == 0) {
+      const TriangleNumerators<Lanes> none{};  // no triangle here: test_block reads none
+      for (unsigned rays = active; rays != 0; rays &= rays - 1) {
+        const int r = __builtin_ctz(rays);
+        test_block(loaded, block, lanes, none, packet.origin[r], packet.direction[r], packet.direction_squared[r],
+                   packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+      }
+      continue;
+    }
     TriangleOriginTerms<Lanes> shared;
     if (packet.one_origin) triangle_origin_terms(packet.origin[0], loaded.a, loaded.e1, loaded.e2, shared);
     for (unsigned rays = active; rays != 0; rays &= rays - 1) {
@@ -111,7 +162,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
       } else {
         triangle_numerators(packet.origin[r], packet.direction[r], loaded.a, loaded.e1, loaded.e2, n);
       }
-      test_block(loaded, block, lanes, n, packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+      test_block(loaded, block, lanes, n, packet.origin[r], packet.direction[r], packet.direction_squared[r],
+                 packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
     }
   }
 }
@@ -131,11 +183,16 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
     const Ray& ray, const Vec3& inverse_direction, const Lanes origin[3], const Lanes direction[3], std::uint32_t first,
     std::uint32_t count, ClosestSoFar& best, ShapeObserver& observer) const {
   const std::uint32_t end = first + count;
+  const double d[3] = {ray.direction.x(), ray.direction.y(), ray.direction.z()};
+  double direction_squared = 0;
+  squared_length(d, direction_squared);
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
-    TriangleNumerators<Lanes> n;
-    triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
-    test_block(loaded, block, std::min<std::uint32_t>(kLanes, end - block), n, ray, inverse_direction, best, observer);
+    const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
+    TriangleNumerators<Lanes> n{};
+    if ((~loaded.analytic & ((1u << lanes) - 1)) != 0)
+      triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
+    test_block(loaded, block, lanes, n, origin, direction, direction_squared, ray, inverse_direction, best, observer);
   }
 }
 

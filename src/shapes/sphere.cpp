@@ -3,24 +3,28 @@
 #include <cmath>
 #include <utility>
 
+#include "shapes/sphere_kernel.h"
+
 namespace raycast {
 
 Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(radius) {}
 
 // |o + t d - C|^2 = r^2 is a quadratic a t^2 + 2 h t + c = 0 with a = d.d, h = (o - C).d
-// (the "half b") and c = |o - C|^2 - r^2, so t = (-h +- sqrt(h^2 - a c)) / a. h^2 - a c
-// equals a (r^2 - |f|^2), f being the vector from C to the line's closest point; computing
-// it that way avoids cancelling two large numbers for far rays. The root that adds two
+// (the "half b") and c = |o - C|^2 - r^2, so t = (-h +- sqrt(h^2 - a c)) / a. h^2 - a c is
+// sphere_discriminant's a r^2 - |(o - C) x d|^2, which avoids cancelling two large numbers for
+// far rays, and which the packed loops compute for four spheres at once. The root that adds two
 // same-signed terms, q = -(h + sign(h) sqrt), is exact, and the other is c / q (Vieta).
 // The near root comes first; if it lies outside the interval the ray may start inside.
 bool sphere_nearest_t(const Vec3& center, double radius, const Ray& ray, const Interval& interval, double& t) {
   const Vec3 to_origin = ray.origin - center;
-  const double a = ray.direction.squaredNorm();
+  const double to[3] = {to_origin.x(), to_origin.y(), to_origin.z()};
+  const double d[3] = {ray.direction.x(), ray.direction.y(), ray.direction.z()};
+  double a = 0, discriminant = 0;
+  squared_length(d, a);
+  sphere_discriminant(to, d, a, radius * radius, discriminant);
+  if (discriminant < 0) return false;
   const double half_b = to_origin.dot(ray.direction);
   const double c = to_origin.squaredNorm() - radius * radius;
-  const double closest = (to_origin - (half_b / a) * ray.direction).norm();
-  const double discriminant = a * (radius - closest) * (radius + closest);
-  if (discriminant < 0) return false;
   const double q = -(half_b + std::copysign(std::sqrt(discriminant), half_b));
   double t_near = q / a;
   double t_far = q != 0 ? c / q : t_near;  // q = 0 only when both roots are 0
