@@ -29,7 +29,7 @@ COURSE = {
 TARGETS = {
     "source": "the project's performance targets",
     "bvh_vs_embree_max": 1.25,              # one-thread frame time, default scene and bunny close-up
-    "linear_ns_per_test_max": 2.0,          # one thread, default scene
+    "linear_ns_per_test_max": 2.0,          # one thread, default scene and the sweeps
     "fly_bvh_median_fps_min": 60,           # 400x300, 2 threads, default scene
     "fly_window_median_fps_min": 60,        # --fly 240 --size 800x600, 2 threads, default scene
     "bytes_per_triangle_max": 300,          # the scene with its structure

@@ -31,7 +31,7 @@ from page_tables import (KINDS, NAMES, accel_ms, boxes_table, compare_rows, cost
 BLOCK_NAMES = """
     made.banner_tiny made.banner_full made.src_committed made.src_uncommitted made.other_files_changed
     made.no_other_files timing.ours_row comparison.scene comparison.counting_item targets.bvh_vs_embree
-    targets.linear_ns targets.bvh_build targets.fly targets.mesh_bytes targets.scaling targets.met targets.missed
+    targets.linear_ns targets.linear_ns_sweep targets.bvh_build targets.fly targets.mesh_bytes targets.scaling targets.met targets.missed
     targets.too_loaded targets.yardstick_query targets.yardstick_renderer targets.yardstick_packets
     targets.yardstick_build memory.runs memory.parts memory.no_parts crossover.linear_uncapped crossover.linear_capped
     crossover.between crossover.at_first crossover.not_reached crossover.course_none crossover.course_found
@@ -78,6 +78,20 @@ def compare_sections(compare):
         for e in compare["accelerators"])
 
 
+# Below this many shapes a frame of the list is mostly the per-ray cost, not its tests.
+LINEAR_SWEEP_MIN_N = 1000
+
+
+def worst_linear_sweep_point(bench):
+    """The sweep point (either kind, from LINEAR_SWEEP_MIN_N shapes on) where the linear list took
+    the longest per ray-shape test, or None when the list was timed at none."""
+    rays = bench["settings"]["width"] * bench["settings"]["height"]
+    points = [{"kind": sweep["kind"], "n": p["n"], "ns": p["linear_ms"] * 1e6 / (rays * p["n"])}
+              for sweep in bench["sweeps"] for p in sweep["points"]
+              if p.get("linear_timed") and p["n"] >= LINEAR_SWEEP_MIN_N]
+    return max(points, key=lambda p: p["ns"]) if points else None
+
+
 def target_rows(r):
     targets, compare, fly, mesh = r["targets"], r["compare"]["accelerators"], r["fly"].get("bvh"), r["mesh_memory"]
     max_ratio, min_scaling = targets["bvh_vs_embree_max"], targets["scaling_one_to_two_threads_min"]
@@ -91,6 +105,13 @@ def target_rows(r):
                       measured_ns="%.2f" % linear["ns_per_shape_test"], frame_ms=ms(linear["one_thread_median_ms"]),
                       rays=count(default["width"] * default["height"]), shapes=count(default["shapes"]),
                       verdict=verdict(linear["ns_per_shape_test"], targets["linear_ns_per_test_max"])))
+    worst = worst_linear_sweep_point(r["bench"])
+    if worst:
+        settings = r["bench"]["settings"]
+        rows.append(block("targets.linear_ns_sweep", max_ns="%.1f" % targets["linear_ns_per_test_max"],
+                          min_n=count(LINEAR_SWEEP_MIN_N), size="%dx%d" % (settings["width"], settings["height"]),
+                          measured_ns="%.2f" % worst["ns"], kind=worst["kind"], n=count(worst["n"]),
+                          verdict=verdict(worst["ns"], targets["linear_ns_per_test_max"])))
     rows.append(block("targets.bvh_build", scene=default["scene"], bvh_ms=ms(bvh["build_ms"]),
                       embree_ms=ms(embree["build_ms"]), verdict=verdict(bvh["build_ms"], embree["build_ms"])))
     for run, min_fps in ((fly, targets["fly_bvh_median_fps_min"]),
