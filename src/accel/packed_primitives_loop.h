@@ -10,6 +10,7 @@
 #include "accel/lanes.h"
 #include "accel/packed_primitives.h"
 #include "shapes/box_kernel.h"
+#include "shapes/cylinder_kernel.h"
 #include "shapes/sphere_kernel.h"
 #include "shapes/triangle_kernel.h"
 
@@ -17,9 +18,11 @@ namespace raycast {
 
 // Four slots' numbers, loaded into registers.
 struct PackedPrimitives::LoadedBlock {
-  Lanes a[3], e1[3], e2[3];  // a triangle's vertex and edges; a sphere's centre and r^2; a box's corners
-  unsigned analytic = 0;     // a bit for each lane that holds an analytic shape, not a triangle
-  unsigned spheres = 0, boxes = 0;
+  // A triangle's vertex and edges; a sphere's centre and r^2; a box's corners; a cylinder's base,
+  // unit axis and r^2.
+  Lanes a[3], e1[3], e2[3];
+  unsigned analytic = 0;  // a bit for each lane that holds an analytic shape, not a triangle
+  unsigned spheres = 0, boxes = 0, cylinders = 0;
 };
 
 inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimitives::load_block(
@@ -39,6 +42,7 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
     loaded.analytic |= unsigned(kind != Kind::kTriangle) << lane;
     loaded.spheres |= unsigned(kind == Kind::kSphere) << lane;
     loaded.boxes |= unsigned(kind == Kind::kBox) << lane;
+    loaded.cylinders |= unsigned(kind == Kind::kCylinder) << lane;
   }
   return loaded;
 }
@@ -46,7 +50,7 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
 inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candidates(
     const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3], double direction_squared,
     const Vec3& inverse_direction, const ClosestSoFar& best) const {
-  unsigned candidates = loaded.analytic & ~(loaded.spheres | loaded.boxes);  // cylinders: each asked
+  unsigned candidates = 0;
   if (loaded.spheres != 0) {
     Lanes to_origin[3];
     for (int axis = 0; axis < 3; ++axis) to_origin[axis] = origin[axis] - loaded.a[axis];
@@ -65,6 +69,13 @@ inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candid
     // t_enter <= t_exit. The limit only shrinks while the block is tested, so this is the widest.
     const LaneMask may_hit = ~(k.t_enter > k.t_exit) & (k.t_exit > best.t_min) & (k.t_enter < best.search_limit());
     candidates |= lane_bits(may_hit) & loaded.boxes;
+  }
+  if (loaded.cylinders != 0) {
+    CylinderSide<Lanes> side;
+    cylinder_side(loaded.a, loaded.e1, loaded.e2[0], origin, direction, side);
+    // cylinder_nearest_t's first question: a line not parallel to the axis that passes its side by.
+    const LaneMask passes_by = (side.a > kCylinderParallelTolerance * direction_squared) & (side.discriminant < 0.0);
+    candidates |= ~lane_bits(passes_by) & loaded.cylinders;
   }
   return candidates;
 }

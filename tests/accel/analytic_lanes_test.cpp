@@ -1,5 +1,5 @@
-// The packed loops rule spheres and boxes out four at a time (sphere_kernel.h, box_kernel.h) and
-// settle only the rest with the shape's own code. A shape ruled out that its own intersect would
+// The packed loops rule spheres, boxes and cylinders out four at a time (sphere_kernel.h,
+// box_kernel.h, cylinder_kernel.h) and settle only the rest with the shape's own code. A shape ruled out that its own intersect would
 // have hit changes the answer, so rays that graze the shapes (passing their silhouettes within a
 // few ulps, along their faces, from their faces' planes and from inside) are checked against the
 // shapes' own intersect, one ray at a time and in packets, over any alignment of the blocks.
@@ -23,7 +23,7 @@ using namespace raycast;
 
 namespace {
 
-// Spheres and boxes of every size, some far from the origin, a few cylinders and triangles among
+// Spheres, boxes and cylinders of every size, some far from the origin, a few triangles among
 // them, in a shuffled order so that blocks hold one kind or several.
 struct GrazedScene {
   TriangleMesh mesh;
@@ -36,6 +36,7 @@ struct GrazedScene {
       const Vec3 offset = (i % 8 == 7 ? 1000.0 : 4.0) * Vec3(unit(random), unit(random), unit(random));
       const double size = std::pow(10.0, size_exponent(random));
       switch (i % 12) {
+        case 9:
         case 10:
           shapes.push_back(std::make_unique<Cylinder>(offset, size * Vec3(unit(random), unit(random), 1), size));
           break;
@@ -59,8 +60,8 @@ struct GrazedScene {
   }
 };
 
-// A ray that passes the given sphere or box at its silhouette, within a few ulps either way, or
-// along or from one of a box's faces, or from inside.
+// A ray that passes the given sphere, box or cylinder at its silhouette, within a few ulps either
+// way, or along or from one of a box's faces, or along a cylinder's axis, or from inside.
 Ray grazing_ray(const Shape& shape, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double nudges[] = {0, 0, 1e-16, -1e-16, 1e-15, -1e-15, 1e-12, -1e-12, 1e-9, -1e-9};
@@ -70,6 +71,20 @@ Ray grazing_ray(const Shape& shape, std::mt19937_64& random) {
   if (const auto* sphere = dynamic_cast<const Sphere*>(&shape)) {
     const Vec3 side = d.cross(Vec3(unit(random), unit(random), unit(random))).normalized();
     const Vec3 touch = sphere->center() + side * (sphere->radius() * (1 + nudge));
+    return Ray{touch - back * d, d};
+  }
+  if (const auto* cylinder = dynamic_cast<const Cylinder*>(&shape)) {
+    // Touching the side, or a disc's rim, at an axial position in or just beyond [0, |A|].
+    const Vec3 w = cylinder->axis().normalized();
+    const Vec3 side = w.cross(Vec3(unit(random), unit(random), unit(random))).normalized();
+    const double height = cylinder->axis().norm();
+    const int where = std::uniform_int_distribution<int>(0, 3)(random);
+    const double axial = where == 0 ? 0 : where == 1 ? height : height * (0.55 + 0.6 * unit(random));
+    const Vec3 touch = cylinder->base() + axial * w + side * (cylinder->radius() * (1 + nudge));
+    const int heading = std::uniform_int_distribution<int>(0, 4)(random);
+    if (heading == 0) d = w;                             // along the axis: the side is not asked
+    if (heading == 1) d = w + 1e-11 * side.cross(w);     // nearly so, about the parallel tolerance
+    if (heading >= 2) d -= d.dot(side) * side;           // tangent to the side there
     return Ray{touch - back * d, d};
   }
   const auto* box = dynamic_cast<const Box*>(&shape);
@@ -130,14 +145,15 @@ Interval interval_near(const Shape& target, const Ray& ray, std::mt19937_64& ran
 
 }  // namespace
 
-TEST_CASE("Packed primitives: spheres and boxes ruled out four at a time are only those their own intersect misses",
+TEST_CASE("Packed primitives: spheres, boxes and cylinders ruled out four at a time are only those their own intersect "
+          "misses",
           "[accel][packed_primitives]") {
   std::mt19937_64 random(20261225);
   const GrazedScene scene(random);
   const PackedPrimitives packed(scene.shapes, scene.order);
   std::vector<std::uint32_t> grazed;  // the spheres and boxes
   for (std::uint32_t i = 0; i < scene.shapes.size(); ++i)
-    if (dynamic_cast<const Sphere*>(scene.shapes[i].get()) || dynamic_cast<const Box*>(scene.shapes[i].get()))
+    if (!dynamic_cast<const Triangle*>(scene.shapes[i].get()))
       grazed.push_back(i);
   int target_hit = 0, target_missed = 0, mismatches = 0;
   for (int packet = 0; packet < 1500; ++packet) {
