@@ -8,7 +8,6 @@
 #include "core/simd_clones.h"
 #include "shapes/box.h"
 #include "shapes/cylinder.h"
-#include "shapes/cylinder_kernel.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
 
@@ -65,14 +64,12 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
       slots_[slot].kind = Kind::kCylinder;
       slots_[slot].analytic = std::uint32_t(cylinders_.size());
       cylinders_.push_back({cylinder->base(), cylinder->axis(), cylinder->radius()});
-      const double axis[3] = {cylinder->axis().x(), cylinder->axis().y(), cylinder->axis().z()};
-      double height = 0, axis_unit[3];
-      cylinder_frame(axis, height, axis_unit);  // as cylinder_nearest_t works them out
-      for (int i = 0; i < 3; ++i) {
-        numbers_[i][slot] = cylinder->base()[i];
-        numbers_[3 + i][slot] = axis_unit[i];
+      Vec3 lo, hi;
+      cylinder_test_bounds(cylinder->base(), cylinder->axis(), cylinder->radius(), lo, hi);
+      for (int axis = 0; axis < 3; ++axis) {
+        numbers_[axis][slot] = lo[axis];
+        numbers_[3 + axis][slot] = hi[axis];
       }
-      numbers_[6][slot] = cylinder->radius() * cylinder->radius();
     } else {
       throw std::logic_error("PackedPrimitives: a shape of a kind it does not know");
     }
@@ -102,7 +99,7 @@ bool PackedPrimitives::test_analytic(const Ray& ray, const Vec3& inverse_directi
     case Kind::kCylinder: {
       const CylinderData& c = cylinders_[slots_[slot].analytic];
       Vec3 normal;
-      hit = cylinder_nearest_t(c.base, c.axis, c.radius, ray, interval, t, normal);
+      hit = cylinder_nearest_t(c.base, c.axis, c.radius, ray, inverse_direction, interval, t, normal);
       break;
     }
     case Kind::kTriangle: break;

@@ -1,8 +1,8 @@
 // The scene's shapes in the form the hot loops read: structure-of-arrays doubles, four slots to a
 // block. Triangles (first vertex and two edges) are tested four at a time by one Möller–Trumbore
-// kernel; spheres, boxes and cylinders are ruled out four at a time by their own kernels, and the
-// few that remain are settled one by one from small arrays by kind. No virtual call, optional or
-// allocation per test.
+// kernel; spheres, boxes and cylinders (by their box) are ruled out four at a time by their own
+// kernels, and the few that remain are settled one by one from small arrays by kind. No virtual
+// call, optional or allocation per test.
 // The linear list packs the shapes in scene order; the BVH packs them in the order of its leaves.
 #pragma once
 
@@ -116,8 +116,8 @@ class PackedPrimitives {
                          double direction_squared, const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best,
                          ShapeObserver& observer) const;
   // The lanes of a block whose sphere, box or cylinder the ray may hit within best's interval:
-  // exactly those whose shape's own test is not sure to say no (sphere_kernel.h, box_kernel.h,
-  // cylinder_kernel.h).
+  // exactly those whose shape's own test does not say no at its first question (sphere_kernel.h,
+  // and box_kernel.h for a box and a cylinder's box).
   inline unsigned analytic_candidates(const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3],
                                       double direction_squared, const Vec3& inverse_direction,
                                       const ClosestSoFar& best) const;
@@ -127,8 +127,8 @@ class PackedPrimitives {
   const std::vector<std::unique_ptr<Shape>>& shapes_;  // the scene's shapes, for resolve()
   // The shapes' numbers by component, one entry per slot plus kLanes of padding, so that four slots
   // read from any slot stay inside. A triangle's are ax ay az, e1x e1y e1z, e2x e2y e2z (e1 = b - a,
-  // e2 = c - a); a sphere's its centre, then r^2; a box's its min, then its max; a cylinder's its
-  // base, its unit axis, then r^2. Unused entries,
+  // e2 = c - a); a sphere's its centre, then r^2; a box's its min, then its max, and a cylinder's
+  // those of the box cylinder_nearest_t asks about first. Unused entries,
   // and a triangle that is not usable, hold NaN, which never hits.
   std::vector<double> numbers_[9];
   std::vector<Kind> kinds_;  // per slot (and padding, a NaN triangle), read four at a time

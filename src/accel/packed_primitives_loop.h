@@ -10,7 +10,6 @@
 #include "accel/lanes.h"
 #include "accel/packed_primitives.h"
 #include "shapes/box_kernel.h"
-#include "shapes/cylinder_kernel.h"
 #include "shapes/sphere_kernel.h"
 #include "shapes/triangle_kernel.h"
 
@@ -18,11 +17,12 @@ namespace raycast {
 
 // Four slots' numbers, loaded into registers.
 struct PackedPrimitives::LoadedBlock {
-  // A triangle's vertex and edges; a sphere's centre and r^2; a box's corners; a cylinder's base,
-  // unit axis and r^2.
+  // A triangle's vertex and edges; a sphere's centre and r^2; a box's corners, or those of a
+  // cylinder's box.
   Lanes a[3], e1[3], e2[3];
   unsigned analytic = 0;  // a bit for each lane that holds an analytic shape, not a triangle
-  unsigned spheres = 0, boxes = 0, cylinders = 0;
+  unsigned spheres = 0;
+  unsigned boxes = 0;  // boxes, and cylinders, asked first about their box
 };
 
 inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimitives::load_block(
@@ -41,8 +41,7 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
     const auto kind = Kind((kinds >> (8 * lane)) & 0xff);  // little-endian: slot block + lane
     loaded.analytic |= unsigned(kind != Kind::kTriangle) << lane;
     loaded.spheres |= unsigned(kind == Kind::kSphere) << lane;
-    loaded.boxes |= unsigned(kind == Kind::kBox) << lane;
-    loaded.cylinders |= unsigned(kind == Kind::kCylinder) << lane;
+    loaded.boxes |= unsigned(kind == Kind::kBox || kind == Kind::kCylinder) << lane;
   }
   return loaded;
 }
@@ -66,16 +65,10 @@ inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candid
     BoxCrossing<Lanes> k;
     box_crossing(loaded.a, loaded.e1, origin, inverse, k);
     // box_nearest_t takes t_enter or t_exit only inside (t_min, limit), and only when
-    // t_enter <= t_exit. The limit only shrinks while the block is tested, so this is the widest.
+    // t_enter <= t_exit; cylinder_nearest_t asks the same of its box. The limit only shrinks while
+    // the block is tested, so this is the widest.
     const LaneMask may_hit = ~(k.t_enter > k.t_exit) & (k.t_exit > best.t_min) & (k.t_enter < best.search_limit());
     candidates |= lane_bits(may_hit) & loaded.boxes;
-  }
-  if (loaded.cylinders != 0) {
-    CylinderSide<Lanes> side;
-    cylinder_side(loaded.a, loaded.e1, loaded.e2[0], origin, direction, side);
-    // cylinder_nearest_t's first question: a line not parallel to the axis that passes its side by.
-    const LaneMask passes_by = (side.a > kCylinderParallelTolerance * direction_squared) & (side.discriminant < 0.0);
-    candidates |= ~lane_bits(passes_by) & loaded.cylinders;
   }
   return candidates;
 }

@@ -7,9 +7,12 @@ namespace raycast {
 
 // The nearest t in interval where the ray meets the capped cylinder from base to base + axis
 // of the given radius, with the outward normal there: Cylinder::intersect without the hit
-// record, for the packed accelerators.
-bool cylinder_nearest_t(const Vec3& base, const Vec3& axis, double radius, const Ray& ray, const Interval& interval,
-                        double& t, Vec3& normal);
+// record, for the packed accelerators. inverse_direction is 1 / ray.direction per axis.
+bool cylinder_nearest_t(const Vec3& base, const Vec3& axis, double radius, const Ray& ray,
+                        const Vec3& inverse_direction, const Interval& interval, double& t, Vec3& normal);
+// The box, a little larger than the cylinder's, that cylinder_nearest_t asks about first: the
+// packed loops ask the same of four cylinders at once.
+void cylinder_test_bounds(const Vec3& base, const Vec3& axis, double radius, Vec3& lo, Vec3& hi);
 
 class Cylinder final : public Shape {
  public:

@@ -1,8 +1,8 @@
 // The packed loops rule spheres, boxes and cylinders out four at a time (sphere_kernel.h,
-// box_kernel.h, cylinder_kernel.h) and settle only the rest with the shape's own code. A shape ruled out that its own intersect would
-// have hit changes the answer, so rays that graze the shapes (passing their silhouettes within a
-// few ulps, along their faces, from their faces' planes and from inside) are checked against the
-// shapes' own intersect, one ray at a time and in packets, over any alignment of the blocks.
+// box_kernel.h, cylinder_kernel.h) and settle only the rest with the shape's own code. A shape ruled out that its own
+// intersect would have hit changes the answer, so rays that graze the shapes (passing their silhouettes within a few
+// ulps, along their faces, from their faces' planes and from inside) are checked against the shapes' own intersect, one
+// ray at a time and in packets, over any alignment of the blocks.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -36,7 +36,10 @@ struct GrazedScene {
       const Vec3 offset = (i % 8 == 7 ? 1000.0 : 4.0) * Vec3(unit(random), unit(random), unit(random));
       const double size = std::pow(10.0, size_exponent(random));
       switch (i % 12) {
-        case 9:
+        case 9:  // along a coordinate axis, as the course's scenes have them: its box fits it
+          shapes.push_back(std::make_unique<Cylinder>(
+              offset, size * Vec3::Unit((i / 12) % 3) * (unit(random) < 0 ? -1 : 1), 0.5 * size));
+          break;
         case 10:
           shapes.push_back(std::make_unique<Cylinder>(offset, size * Vec3(unit(random), unit(random), 1), size));
           break;
@@ -76,21 +79,27 @@ Ray grazing_ray(const Shape& shape, std::mt19937_64& random) {
   if (const auto* cylinder = dynamic_cast<const Cylinder*>(&shape)) {
     // Touching the side, or a disc's rim, at an axial position in or just beyond [0, |A|].
     const Vec3 w = cylinder->axis().normalized();
-    const Vec3 side = w.cross(Vec3(unit(random), unit(random), unit(random))).normalized();
+    Vec3 side = w.cross(Vec3(unit(random), unit(random), unit(random))).normalized();
+    if (unit(random) < -0.5) {
+      // Towards a rim's point farthest along an axis, where the cylinder touches its bounding box.
+      Vec3 outward = Vec3::Zero();
+      outward[std::uniform_int_distribution<int>(0, 2)(random)] = unit(random) < 0 ? -1 : 1;
+      side = (outward - outward.dot(w) * w).normalized();
+    }
     const double height = cylinder->axis().norm();
     const int where = std::uniform_int_distribution<int>(0, 3)(random);
     const double axial = where == 0 ? 0 : where == 1 ? height : height * (0.55 + 0.6 * unit(random));
     const Vec3 touch = cylinder->base() + axial * w + side * (cylinder->radius() * (1 + nudge));
     const int heading = std::uniform_int_distribution<int>(0, 4)(random);
-    if (heading == 0) d = w;                             // along the axis: the side is not asked
-    if (heading == 1) d = w + 1e-11 * side.cross(w);     // nearly so, about the parallel tolerance
-    if (heading >= 2) d -= d.dot(side) * side;           // tangent to the side there
+    if (heading == 0) d = w;                          // along the axis: the side is not asked
+    if (heading == 1) d = w + 1e-11 * side.cross(w);  // nearly so, about the parallel tolerance
+    if (heading >= 2) d -= d.dot(side) * side;        // tangent to the side there
     return Ray{touch - back * d, d};
   }
   const auto* box = dynamic_cast<const Box*>(&shape);
   // A point on an edge (two coordinates on the box's planes) or on a face (one), nudged.
-  Vec3 on = box->min() + (box->max() - box->min()).cwiseProduct(Vec3(unit(random), unit(random), unit(random)) * 0.5 +
-                                                                Vec3::Constant(0.5));
+  Vec3 on = box->min() + (box->max() - box->min())
+                             .cwiseProduct(Vec3(unit(random), unit(random), unit(random)) * 0.5 + Vec3::Constant(0.5));
   const int planes = std::uniform_int_distribution<int>(1, 3)(random);
   for (int k = 0; k < planes; ++k) {
     const int axis = std::uniform_int_distribution<int>(0, 2)(random);
@@ -145,16 +154,16 @@ Interval interval_near(const Shape& target, const Ray& ray, std::mt19937_64& ran
 
 }  // namespace
 
-TEST_CASE("Packed primitives: spheres, boxes and cylinders ruled out four at a time are only those their own intersect "
-          "misses",
-          "[accel][packed_primitives]") {
+TEST_CASE(
+    "Packed primitives: spheres, boxes and cylinders ruled out four at a time are only those their own intersect "
+    "misses",
+    "[accel][packed_primitives]") {
   std::mt19937_64 random(20261225);
   const GrazedScene scene(random);
   const PackedPrimitives packed(scene.shapes, scene.order);
   std::vector<std::uint32_t> grazed;  // the spheres and boxes
   for (std::uint32_t i = 0; i < scene.shapes.size(); ++i)
-    if (!dynamic_cast<const Triangle*>(scene.shapes[i].get()))
-      grazed.push_back(i);
+    if (!dynamic_cast<const Triangle*>(scene.shapes[i].get())) grazed.push_back(i);
   int target_hit = 0, target_missed = 0, mismatches = 0;
   for (int packet = 0; packet < 1500; ++packet) {
     Ray rays[PackedPrimitives::kMaxPacket];
