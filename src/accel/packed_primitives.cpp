@@ -27,15 +27,38 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   slots_.resize(order.size());
   for (std::size_t slot = 0; slot < order.size(); ++slot) slots_[slot] = {order[slot], 0, kNoMesh, Kind::kTriangle};
   std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
-  for (std::size_t slot = 0; slot < order.size(); ++slot) {
+  const TriangleMesh* last_mesh = nullptr;  // neighbouring slots mostly share a mesh
+  std::uint16_t last_mesh_number = kNoMesh;
+  // In a BVH's slot order, not the scene's, each slot's shape, face and vertices lie anywhere in
+  // memory, each found through the one before. Asked for ahead of time, a link of that chain per
+  // distance, they arrive together instead of one after another.
+  constexpr std::size_t kAhead = 8;
+  const std::size_t slot_count = order.size();
+  const auto ask_ahead = [&](std::size_t slot) {
+    if (slot + 4 * kAhead < slot_count) __builtin_prefetch(&shapes[order[slot + 4 * kAhead]]);
+    if (slot + 3 * kAhead < slot_count) __builtin_prefetch(shapes[order[slot + 3 * kAhead]].get());
+    if (slot + 2 * kAhead < slot_count)
+      if (const auto* triangle = exactly<Triangle>(shapes[order[slot + 2 * kAhead]].get()))
+        __builtin_prefetch(&triangle->mesh().faces[triangle->face()]);
+    if (slot + kAhead < slot_count)
+      if (const auto* triangle = exactly<Triangle>(shapes[order[slot + kAhead]].get()))
+        for (std::uint32_t vertex : triangle->mesh().faces[triangle->face()])
+          __builtin_prefetch(&triangle->mesh().positions[vertex]);
+  };
+  for (std::size_t slot = 0; slot < slot_count; ++slot) {
+    ask_ahead(slot);
     const Shape* shape = shapes[order[slot]].get();
     if (const auto* triangle = exactly<Triangle>(shape)) {
       slots_[slot].kind = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
-      const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(meshes_.size()));
-      if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(&triangle->mesh());
-      if (numbered.first->second < kNoMesh) {
-        slots_[slot].mesh = numbered.first->second;
+      if (&triangle->mesh() != last_mesh) {
+        const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(meshes_.size()));
+        if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(&triangle->mesh());
+        last_mesh = &triangle->mesh();
+        last_mesh_number = numbered.first->second;
+      }
+      if (last_mesh_number < kNoMesh) {
+        slots_[slot].mesh = last_mesh_number;
         slots_[slot].analytic = triangle->face();
       }
       const Vec3 a = triangle->vertex_a(), e1 = triangle->edge_ab(), e2 = triangle->edge_ac();
