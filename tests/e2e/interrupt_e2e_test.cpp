@@ -22,10 +22,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // A scene whose linear-list frame takes a tenth of a second or more: 300 spheres on a grid.
-fs::path slow_scene(const fs::path& dir) {
+fs::path slow_scene(const fs::path& dir, int spheres = 300) {
   std::ostringstream text;
   text << "screen 160 120\ncamera 0 -12 0 0.5 x 90\nbrdf 0.8 0.4 0.2 0 0 0 1\n";
-  for (int i = 0; i < 300; ++i) text << "sphere " << (i % 20) * 0.5 - 5 << " 0 " << (i / 20) * 0.5 - 4 << " 0.2\n";
+  for (int i = 0; i < spheres; ++i)
+    text << "sphere " << (i % 20) * 0.5 - 5 << " " << (i / 300) * 0.5 << " " << (i / 20 % 15) * 0.5 - 4 << " 0.2\n";
   write_text(dir / "slow.scn", text.str());
   return dir / "slow.scn";
 }
@@ -134,9 +135,9 @@ TEST_CASE("raycast --time: Ctrl-C prints the table of the passes done and exits 
 TEST_CASE("raycast --time: Ctrl-C in the first pass prints the partial table of the builds and the estimate",
           "[e2e][timing][interrupt][estimate]") {
   const fs::path dir = fresh_temp_dir("raycast_interrupt_e2e", "time_first_pass");
-  const fs::path scene = slow_scene(dir);
-  // A hundred times the scene's pixels: the linear list's first pass lasts many seconds, its
-  // sample (a 64th of it) well under one.
+  // A hundred times the scene's pixels and ten times its spheres: the linear list's first pass
+  // lasts many seconds, its sample (a 64th of it) well under one.
+  const fs::path scene = slow_scene(dir, 3000);
   SpawnedProgram timing(RAYCAST_BINARY, {scene.string(), "--time", "5", "--size", "1600x1200"}, dir);
   REQUIRE(timing.started());
   REQUIRE(timing.wait_for_terminal_match("pass 1 linear", 60));
