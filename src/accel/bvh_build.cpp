@@ -6,6 +6,8 @@
 #include <limits>
 #include <thread>
 
+#include "shapes/triangle.h"
+
 namespace raycast {
 namespace {
 
@@ -14,7 +16,8 @@ namespace {
 constexpr int kBins = 16;
 constexpr int kSmallRangeBins = 4;
 constexpr std::uint32_t kSmallRange = 16;        // shapes
-constexpr double kTraversalCost = 0.5;           // a box test, against 1.0 for a shape test
+constexpr double kTraversalCost = 0.5;           // a box test, against 1.0 for a block of shapes
+constexpr int kBlock = 4;                        // shapes the packed loops test at once (kLanes)
 constexpr int kMaxDepth = 60;                    // below this every range becomes a leaf (the stack holds 64)
 constexpr std::uint32_t kParallelShapes = 4096;  // ranges smaller than this are not worth a thread
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
@@ -50,7 +53,14 @@ struct BuildShape {
   Bounds box;           // the shape's bounds
   double centroid[3];   // the box's centre: where the shape is binned
   std::uint32_t index;  // position in the scene
+  bool analytic;        // a sphere, box or cylinder, not a triangle
 };
+
+// What testing a leaf's shapes costs, in units of one shape alone. The packed loops test triangles a
+// block of four at a time, for about what one costs, so four triangles cost what one does. An
+// analytic shape is ruled out a block at a time too, but the rays that may hit it are settled
+// one shape at a time, so each counts in full.
+double leaf_cost(int count, int analytic) { return double((count - analytic + kBlock - 1) / kBlock) + analytic; }
 
 struct Split {
   int axis = -1;        // -1: no split better than a leaf
@@ -72,18 +82,20 @@ class Builder {
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
     Bounds box, centroids;
+    int analytic = 0;
     for (std::uint32_t i = begin; i < end; ++i) {
       box.extend(shapes_[i].box);
       centroids.extend(shapes_[i].centroid);
+      analytic += shapes_[i].analytic;
     }
     set_box(nodes[node], box);
     const std::uint32_t count = end - begin;
     const Split split = count == 2            ? split_pair(begin, box, centroids)
                         : count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids)
                                               : best_split<kBins>(begin, end, box, centroids);
-    const double leaf_cost = double(count);
     const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
-    if (count <= 1 || depth >= kMaxDepth || (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost)))
+    if (count <= 1 || depth >= kMaxDepth ||
+        (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost(int(count), analytic))))
       return make_leaf(node, begin, count);
 
     std::uint32_t middle = begin + count / 2;  // shapes that cannot be told apart: halve the range
@@ -122,6 +134,9 @@ class Builder {
   }
 
   void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t count) {
+    // Triangles first, so that they fill whole blocks of their own.
+    std::partition(shapes_.begin() + begin, shapes_.begin() + begin + count,
+                   [](const BuildShape& s) { return !s.analytic; });
     nodes[node].first = begin;
     nodes[node].count = count;
   }
@@ -164,35 +179,41 @@ class Builder {
       scale[axis] = extent > 0 ? kBins / extent : 0;
     }
     Bounds bin_box[3][kBins];
-    int bin_count[3][kBins] = {};
+    int bin_count[3][kBins] = {}, bin_analytic[3][kBins] = {};
     for (std::uint32_t i = begin; i < end; ++i) {
       const BuildShape& shape = shapes_[i];
       for (int axis = 0; axis < 3; ++axis) {
         const int bin = std::min(kBins - 1, int((shape.centroid[axis] - centroids.lo[axis]) * scale[axis]));
         bin_box[axis][bin].extend(shape.box);
         ++bin_count[axis][bin];
+        bin_analytic[axis][bin] += shape.analytic;
       }
     }
     for (int axis = 0; axis < 3; ++axis) {
       if (scale[axis] == 0) continue;  // every centroid in one plane: nothing to split
       // Areas and counts of everything right of each plane, then a sweep from the left.
       double right_area[kBins];
-      int right_count[kBins];
+      int right_count[kBins], right_analytic[kBins];
       Bounds right;
-      int count = 0;
+      int count = 0, analytic = 0;
       for (int b = kBins - 1; b > 0; --b) {
         right.extend(bin_box[axis][b]);
         count += bin_count[axis][b];
+        analytic += bin_analytic[axis][b];
         right_area[b] = right.area();
         right_count[b] = count;
+        right_analytic[b] = analytic;
       }
       Bounds left;
-      int left_count = 0;
+      int left_count = 0, left_analytic = 0;
       for (int b = 1; b < kBins; ++b) {  // the plane between bin b - 1 and bin b
         left.extend(bin_box[axis][b - 1]);
         left_count += bin_count[axis][b - 1];
+        left_analytic += bin_analytic[axis][b - 1];
         if (left_count == 0 || right_count[b] == 0) continue;
-        const double cost = kTraversalCost + (left_count * left.area() + right_count[b] * right_area[b]) / node_area;
+        const double cost = kTraversalCost + (leaf_cost(left_count, left_analytic) * left.area() +
+                                              leaf_cost(right_count[b], right_analytic[b]) * right_area[b]) /
+                                                 node_area;
         if (best.axis < 0 || cost < best.cost) {
           best.axis = axis;
           best.position = centroids.lo[axis] + b / scale[axis];
@@ -225,6 +246,7 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
       shape.centroid[axis] = (box.min()[axis] + box.max()[axis]) / 2;
     }
     shape.index = std::uint32_t(i);
+    shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
     build_shapes.push_back(shape);
   }
   Builder builder(result.nodes, build_shapes, max_leaf);

@@ -131,6 +131,27 @@ TEST_CASE("BVH build: with max_leaf 1, shapes that can be told apart each get a 
   for (const BinaryNode& node : build.nodes) CHECK(node.count <= 1);
 }
 
+TEST_CASE("BVH build: four triangles side by side share a leaf, being one block, and four spheres do not",
+          "[accel][bvh_build]") {
+  // Unit squares' halves at x = 0, 1.5, 3, 4.5 in the plane z = 0: the root's box is 5.5 x 1 (area
+  // 11), two children's 2.5 x 1 (area 5 each). Split, a ray pays a box test (0.5) and one block
+  // per child it enters, 0.5 + (5 + 5) / 11 = 1.41; as one leaf it pays one block, 1. Spheres of
+  // radius 0.5 there are settled one by one: 0.5 + (2 * 12 + 2 * 12) / 24 = 2.5 split, 4 as a leaf.
+  TriangleMesh mesh;
+  std::vector<std::unique_ptr<Shape>> triangles, spheres;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 a(1.5 * i, 0, 0), up = Vec3::UnitZ();
+    triangles.push_back(std::make_unique<Triangle>(
+        mesh, mesh.add_face(a, a + Vec3::UnitX(), a + Vec3::UnitX() + Vec3::UnitY(), up, up, up)));
+    spheres.push_back(std::make_unique<Sphere>(a + Vec3(0.5, 0.5, 0), 0.5));
+  }
+  const BvhBuild one_block = build_bvh(triangles, Bvh::kMaxLeaf);
+  REQUIRE(one_block.nodes.size() == 1);
+  CHECK(one_block.nodes[0].count == 4);
+  const BvhBuild one_by_one = build_bvh(spheres, Bvh::kMaxLeaf);
+  CHECK(one_by_one.nodes.size() > 1);
+}
+
 TEST_CASE("BVH build: two clusters far apart are split between them at the root", "[accel][bvh_build]") {
   std::vector<std::unique_ptr<Shape>> shapes;
   std::mt19937 rng(2);
