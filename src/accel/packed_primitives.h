@@ -13,6 +13,7 @@
 #include "accel/accelerator.h"
 #include "accel/lanes.h"
 #include "core/next_float.h"
+#include "shapes/box_kernel.h"
 #include "shapes/triangle_kernel.h"
 #include "shapes/triangle_mesh.h"
 
@@ -118,9 +119,11 @@ class PackedPrimitives {
   // The lanes of a block whose sphere, box or cylinder the ray may hit within best's interval:
   // exactly those whose shape's own test does not say no at its first question (sphere_kernel.h,
   // and box_kernel.h for a box and a cylinder's box).
+  // A box's (and a cylinder's box's) crossing is left in crossing, from which a box's answer is
+  // then taken.
   inline unsigned analytic_candidates(const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3],
-                                      double direction_squared, const Vec3& inverse_direction,
-                                      const ClosestSoFar& best) const;
+                                      double direction_squared, const Vec3& inverse_direction, const ClosestSoFar& best,
+                                      BoxCrossing<Lanes>& crossing) const;
   // Tests an analytic shape's slot; true when it became the best.
   bool test_analytic(const Ray& ray, const Vec3& inverse_direction, std::uint32_t slot, ClosestSoFar& best) const;
 

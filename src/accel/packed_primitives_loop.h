@@ -9,6 +9,7 @@
 
 #include "accel/lanes.h"
 #include "accel/packed_primitives.h"
+#include "shapes/box.h"
 #include "shapes/box_kernel.h"
 #include "shapes/sphere_kernel.h"
 #include "shapes/triangle_kernel.h"
@@ -21,8 +22,7 @@ struct PackedPrimitives::LoadedBlock {
   // cylinder's box.
   Lanes a[3], e1[3], e2[3];
   unsigned analytic = 0;  // a bit for each lane that holds an analytic shape, not a triangle
-  unsigned spheres = 0;
-  unsigned boxes = 0;  // boxes, and cylinders, asked first about their box
+  unsigned spheres = 0, boxes = 0, cylinders = 0;
 };
 
 inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimitives::load_block(
@@ -41,14 +41,15 @@ inline __attribute__((always_inline)) PackedPrimitives::LoadedBlock PackedPrimit
     const auto kind = Kind((kinds >> (8 * lane)) & 0xff);  // little-endian: slot block + lane
     loaded.analytic |= unsigned(kind != Kind::kTriangle) << lane;
     loaded.spheres |= unsigned(kind == Kind::kSphere) << lane;
-    loaded.boxes |= unsigned(kind == Kind::kBox || kind == Kind::kCylinder) << lane;
+    loaded.boxes |= unsigned(kind == Kind::kBox) << lane;
+    loaded.cylinders |= unsigned(kind == Kind::kCylinder) << lane;
   }
   return loaded;
 }
 
 inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candidates(
     const LoadedBlock& loaded, const Lanes origin[3], const Lanes direction[3], double direction_squared,
-    const Vec3& inverse_direction, const ClosestSoFar& best) const {
+    const Vec3& inverse_direction, const ClosestSoFar& best, BoxCrossing<Lanes>& crossing) const {
   unsigned candidates = 0;
   if (loaded.spheres != 0) {
     Lanes to_origin[3];
@@ -59,16 +60,16 @@ inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candid
     const LaneMask passes_by = discriminant < 0.0;
     candidates |= ~lane_bits(passes_by) & loaded.spheres;
   }
-  if (loaded.boxes != 0) {
+  if ((loaded.boxes | loaded.cylinders) != 0) {
     const Lanes inverse[3] = {Lanes{} + inverse_direction.x(), Lanes{} + inverse_direction.y(),
                               Lanes{} + inverse_direction.z()};
-    BoxCrossing<Lanes> k;
+    BoxCrossing<Lanes>& k = crossing;
     box_crossing(loaded.a, loaded.e1, origin, inverse, k);
     // box_nearest_t takes t_enter or t_exit only inside (t_min, limit), and only when
     // t_enter <= t_exit; cylinder_nearest_t asks the same of its box. The limit only shrinks while
     // the block is tested, so this is the widest.
     const LaneMask may_hit = ~(k.t_enter > k.t_exit) & (k.t_exit > best.t_min) & (k.t_enter < best.search_limit());
-    candidates |= lane_bits(may_hit) & loaded.boxes;
+    candidates |= lane_bits(may_hit) & (loaded.boxes | loaded.cylinders);
   }
   return candidates;
 }
@@ -85,13 +86,15 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
   // Only the first `lanes` lanes are this range's: the others belong to the next slots.
   const unsigned in_range = (1u << lanes) - 1;
   unsigned candidates = 0;
+  BoxCrossing<Lanes> crossing;  // the block's boxes' and cylinders' boxes', when it holds any
   if ((~loaded.analytic & in_range) != 0) {
     LaneMask may_hit;
     triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
     candidates = lane_bits(may_hit) & ~loaded.analytic & in_range;
   }
   if (loaded.analytic != 0)
-    candidates |= analytic_candidates(loaded, origin, direction, direction_squared, inverse_direction, best) & in_range;
+    candidates |=
+        analytic_candidates(loaded, origin, direction, direction_squared, inverse_direction, best, crossing) & in_range;
   if (!ShapeObserver::kWatches && candidates == 0) return;
   // In slot order, so that within a block the earlier scene shape also wins a tie. Each
   // candidate's decision is triangle_hit on its lane's numerators, exactly as Triangle::intersect
@@ -102,6 +105,17 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
     bool took = false;
     if (((candidates >> lane) & 1) == 0) {
       // Sure to miss: nothing to settle.
+    } else if ((loaded.boxes >> lane) & 1) {
+      // box_nearest_t's answer from the crossing already in the lanes: the same numbers.
+      double t = 0, outward = 0;
+      int axis = 0;
+      if (box_hit_from_crossing(crossing.t_enter[lane], crossing.t_exit[lane], int(crossing.enter_axis[lane]),
+                                int(crossing.exit_axis[lane]), ray.direction, Interval{best.t_min, best.search_limit()},
+                                t, axis, outward) &&
+          best.improved_by(t, slots_[slot].scene_index)) {
+        best.take(t, slots_[slot].scene_index, slot, double(axis), outward);
+        took = true;
+      }
     } else if ((loaded.analytic >> lane) & 1) {
       took = test_analytic(ray, inverse_direction, slot, best);
     } else {

@@ -7,8 +7,7 @@ namespace raycast {
 Box::Box(const Vec3& corner, const Vec3& diagonal)
     : min_(corner.cwiseMin(corner + diagonal)), max_(corner.cwiseMax(corner + diagonal)) {}
 
-// box_crossing's slab test (box_kernel.h), then the face of the winning axis is the one crossed,
-// entering (or leaving, from inside).
+// box_crossing's slab test (box_kernel.h), then box_hit_from_crossing's decision.
 bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3& inverse_direction,
                    const Interval& interval, double& t, int& axis, double& outward) {
   const double lo[3] = {min.x(), min.y(), min.z()}, hi[3] = {max.x(), max.y(), max.z()};
@@ -16,24 +15,8 @@ bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3&
   const double inverse[3] = {inverse_direction.x(), inverse_direction.y(), inverse_direction.z()};
   BoxCrossing<double> k;
   box_crossing(lo, hi, o, inverse, k);
-  const double t_enter = k.t_enter, t_exit = k.t_exit;
-  const int enter_axis = int(k.enter_axis), exit_axis = int(k.exit_axis);
-  if (t_enter > t_exit) return false;
-  // Entering, the ray crosses the face it moves away from (min face if d > 0); leaving,
-  // the face it moves towards.
-  if (enter_axis >= 0 && interval.contains(t_enter)) {
-    t = t_enter;
-    axis = enter_axis;
-    outward = ray.direction[axis] > 0 ? -1.0 : 1.0;
-    return true;
-  }
-  if (exit_axis >= 0 && interval.contains(t_exit)) {
-    t = t_exit;
-    axis = exit_axis;
-    outward = ray.direction[axis] > 0 ? 1.0 : -1.0;
-    return true;
-  }
-  return false;
+  return box_hit_from_crossing(k.t_enter, k.t_exit, int(k.enter_axis), int(k.exit_axis), ray.direction, interval, t,
+                               axis, outward);
 }
 
 std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) const {

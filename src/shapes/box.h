@@ -11,6 +11,28 @@ namespace raycast {
 bool box_nearest_t(const Vec3& min, const Vec3& max, const Ray& ray, const Vec3& inverse_direction,
                    const Interval& interval, double& t, int& axis, double& outward);
 
+// box_nearest_t's decision, from where box_crossing says the ray enters and leaves the box and
+// through which axes' faces: the packed loops take it from the crossing they worked out for four
+// boxes at once. Entering, the ray crosses the face it moves away from (min face if d > 0);
+// leaving, the face it moves towards.
+inline bool box_hit_from_crossing(double t_enter, double t_exit, int enter_axis, int exit_axis, const Vec3& direction,
+                                  const Interval& interval, double& t, int& axis, double& outward) {
+  if (t_enter > t_exit) return false;
+  if (enter_axis >= 0 && interval.contains(t_enter)) {
+    t = t_enter;
+    axis = enter_axis;
+    outward = direction[axis] > 0 ? -1.0 : 1.0;
+    return true;
+  }
+  if (exit_axis >= 0 && interval.contains(t_exit)) {
+    t = t_exit;
+    axis = exit_axis;
+    outward = direction[axis] > 0 ? 1.0 : -1.0;
+    return true;
+  }
+  return false;
+}
+
 class Box final : public Shape {
  public:
   // The box spans corner and corner + diagonal; a negative diagonal component is allowed
