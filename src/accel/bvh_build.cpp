@@ -108,17 +108,21 @@ class Builder {
     const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
     nodes[node].count = 0;
-    // The two halves share nothing (their own shapes, their own nodes), so a large first half is
-    // built on a thread of its own while a core is free: the build then uses every core, as
-    // Embree's does. By size, not depth: a scene's first splits are often lopsided (a mesh on one
-    // side, a few walls on the other), and a thread per level would leave a core idle.
-    if (count >= kParallelShapes && middle - begin >= kParallelShapes / 2 && take_a_core()) {
+    // The two halves share nothing (their own shapes, their own nodes), so when both are large the
+    // first is built on a thread of its own while a core is free: the build then uses every core,
+    // as Embree's does. By the smaller half's size, not by depth: a scene's first splits are often
+    // lopsided (a mesh on one side, a few walls on the other), and a thread given the walls would
+    // wait for the mesh with its core idle. A thread that waits for its helper lends its core to
+    // the helper's own splits meanwhile.
+    if (std::min(middle - begin, end - middle) >= kParallelShapes / 2 && take_a_core()) {
       std::thread left([&] {
         build(children, begin, middle, depth + 1);
         spare_cores_.fetch_add(1);
       });
       build(children + 1, middle, end, depth + 1);
+      spare_cores_.fetch_add(1);
       left.join();
+      spare_cores_.fetch_sub(1);
     } else {
       build(children, begin, middle, depth + 1);
       build(children + 1, middle, end, depth + 1);
