@@ -77,8 +77,9 @@ inline __attribute__((always_inline)) unsigned PackedPrimitives::analytic_candid
 // The `lanes` (1 to 4) slots from slot `block` on against one ray (its origin and direction also
 // in every lane), whose numerators against the block's triangles are n, when it holds any. A
 // watching ShapeObserver (ray_walk's) is told of every slot tested, in slot order, and whether it
-// became the best.
-template <typename ShapeObserver>
+// became the best. kMixed is false where the caller knows the block holds triangles only: the
+// common case then compiles to the triangle test alone.
+template <bool kMixed, typename ShapeObserver>
 inline __attribute__((always_inline)) void PackedPrimitives::test_block(
     const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes, const TriangleNumerators<Lanes>& n,
     const Lanes origin[3], const Lanes direction[3], double direction_squared, const Ray& ray,
@@ -87,14 +88,20 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
   const unsigned in_range = (1u << lanes) - 1;
   unsigned candidates = 0;
   BoxCrossing<Lanes> crossing;  // the block's boxes' and cylinders' boxes', when it holds any
-  if ((~loaded.analytic & in_range) != 0) {
+  if (!kMixed || loaded.analytic == 0) {
+    // Triangles only, the common case, in as few steps as the loop can take.
     LaneMask may_hit;
     triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
-    candidates = lane_bits(may_hit) & ~loaded.analytic & in_range;
+    candidates = lane_bits(may_hit) & in_range;
+  } else {
+    if ((~loaded.analytic & in_range) != 0) {
+      LaneMask may_hit;
+      triangle_may_hit(n, best.t_min, best.search_limit(), may_hit);
+      candidates = lane_bits(may_hit) & ~loaded.analytic;
+    }
+    candidates |= analytic_candidates(loaded, origin, direction, direction_squared, inverse_direction, best, crossing);
+    candidates &= in_range;
   }
-  if (loaded.analytic != 0)
-    candidates |=
-        analytic_candidates(loaded, origin, direction, direction_squared, inverse_direction, best, crossing) & in_range;
   if (!ShapeObserver::kWatches && candidates == 0) return;
   // In slot order, so that within a block the earlier scene shape also wins a tie. Each
   // candidate's decision is triangle_hit on its lane's numerators, exactly as Triangle::intersect
@@ -105,6 +112,14 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
     bool took = false;
     if (((candidates >> lane) & 1) == 0) {
       // Sure to miss: nothing to settle.
+    } else if (!kMixed || ((loaded.analytic >> lane) & 1) == 0) {
+      const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
+      double t = 0, u = 0, v = 0;
+      if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
+          best.improved_by(t, slots_[slot].scene_index)) {
+        best.take(t, slots_[slot].scene_index, slot, u, v);
+        took = true;
+      }
     } else if ((loaded.boxes >> lane) & 1) {
       // box_nearest_t's answer from the crossing already in the lanes: the same numbers.
       double t = 0, outward = 0;
@@ -116,16 +131,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
         best.take(t, slots_[slot].scene_index, slot, double(axis), outward);
         took = true;
       }
-    } else if ((loaded.analytic >> lane) & 1) {
-      took = test_analytic(ray, inverse_direction, slot, best);
     } else {
-      const TriangleNumerators<double> lane_numerators{n.det[lane], n.u_num[lane], n.v_num[lane], n.t_num[lane]};
-      double t = 0, u = 0, v = 0;
-      if (triangle_hit(lane_numerators, best.t_min, best.search_limit(), t, u, v) &&
-          best.improved_by(t, slots_[slot].scene_index)) {
-        best.take(t, slots_[slot].scene_index, slot, u, v);
-        took = true;
-      }
+      took = test_analytic(ray, inverse_direction, slot, best);
     }
     if constexpr (ShapeObserver::kWatches) observer.tested(slots_[slot].scene_index, took, best.t, best_before);
   }
@@ -154,34 +161,44 @@ inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const R
 // not by the arithmetic. When the rays share their origin (a frame's primary rays), the terms of
 // the origin are computed once per block for all of them: the same operations on the same
 // numbers, so the same bits, in little more than half the arithmetic.
+template <bool kMixed>
+inline __attribute__((always_inline)) void PackedPrimitives::test_block_for_packet(
+    const RayPacket& packet, unsigned active, const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes,
+    ClosestSoFar* best) const {
+  NoShapeObserver no_shape_observer;
+  TriangleOriginTerms<Lanes> shared;
+  if (packet.one_origin) triangle_origin_terms(packet.origin[0], loaded.a, loaded.e1, loaded.e2, shared);
+  for (unsigned rays = active; rays != 0; rays &= rays - 1) {
+    const int r = __builtin_ctz(rays);
+    TriangleNumerators<Lanes> n;
+    if (packet.one_origin) {
+      triangle_direction_terms(packet.direction[r], loaded.e1, loaded.e2, shared, n);
+    } else {
+      triangle_numerators(packet.origin[r], packet.direction[r], loaded.a, loaded.e1, loaded.e2, n);
+    }
+    test_block<kMixed>(loaded, block, lanes, n, packet.origin[r], packet.direction[r], packet.direction_squared[r],
+                       packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+  }
+}
+
 inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_packet(
     const RayPacket& packet, unsigned active, std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const {
-  NoShapeObserver no_shape_observer;
   const std::uint32_t end = first + count;
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
-    if ((~loaded.analytic & ((1u << lanes) - 1)) == 0) {
+    if (loaded.analytic == 0) {
+      test_block_for_packet<false>(packet, active, loaded, block, lanes, best);
+    } else if ((~loaded.analytic & ((1u << lanes) - 1)) != 0) {
+      test_block_for_packet<true>(packet, active, loaded, block, lanes, best);
+    } else {
       const TriangleNumerators<Lanes> none{};  // no triangle here: test_block reads none
+      NoShapeObserver no_shape_observer;
       for (unsigned rays = active; rays != 0; rays &= rays - 1) {
         const int r = __builtin_ctz(rays);
-        test_block(loaded, block, lanes, none, packet.origin[r], packet.direction[r], packet.direction_squared[r],
-                   packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+        test_block<true>(loaded, block, lanes, none, packet.origin[r], packet.direction[r], packet.direction_squared[r],
+                         packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
       }
-      continue;
-    }
-    TriangleOriginTerms<Lanes> shared;
-    if (packet.one_origin) triangle_origin_terms(packet.origin[0], loaded.a, loaded.e1, loaded.e2, shared);
-    for (unsigned rays = active; rays != 0; rays &= rays - 1) {
-      const int r = __builtin_ctz(rays);
-      TriangleNumerators<Lanes> n;
-      if (packet.one_origin) {
-        triangle_direction_terms(packet.direction[r], loaded.e1, loaded.e2, shared, n);
-      } else {
-        triangle_numerators(packet.origin[r], packet.direction[r], loaded.a, loaded.e1, loaded.e2, n);
-      }
-      test_block(loaded, block, lanes, n, packet.origin[r], packet.direction[r], packet.direction_squared[r],
-                 packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
     }
   }
 }
@@ -210,7 +227,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
     TriangleNumerators<Lanes> n{};
     if ((~loaded.analytic & ((1u << lanes) - 1)) != 0)
       triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
-    test_block(loaded, block, lanes, n, origin, direction, direction_squared, ray, inverse_direction, best, observer);
+    test_block<true>(loaded, block, lanes, n, origin, direction, direction_squared, ray, inverse_direction, best,
+                     observer);
   }
 }
 
