@@ -172,7 +172,7 @@ template <typename Observer>
 inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, Observer& observer) {
-  const Vec3 inverse(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+  const Vec3 inverse = ray.inverse_direction();
   double root_enter = 0;
   const bool enters_root = enters_box(ray, inverse, root_box, best.search_limit(), root_enter);
   observer.root_tested(root_box, enters_root, root_enter, best);
@@ -300,7 +300,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
   }
   r.limit = PacketLanes{} + 0.0;
   for (int i = 0; i < ray_count; ++i) {
-    inverse[i] = Vec3(1.0 / rays[i].direction.x(), 1.0 / rays[i].direction.y(), 1.0 / rays[i].direction.z());
+    inverse[i] = rays[i].inverse_direction();
     for (int axis = 0; axis < 3; ++axis) {
       r.origin[axis][i] = rays[i].origin[axis];
       r.inverse_direction[axis][i] = inverse[i][axis];

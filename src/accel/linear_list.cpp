@@ -9,8 +9,6 @@
 namespace raycast {
 namespace {
 
-Vec3 inverse(const Vec3& direction) { return Vec3(1.0 / direction.x(), 1.0 / direction.y(), 1.0 / direction.z()); }
-
 std::vector<std::uint32_t> scene_order(std::size_t count) {
   std::vector<std::uint32_t> order(count);
   std::iota(order.begin(), order.end(), 0u);
@@ -24,7 +22,7 @@ LinearList::LinearList(const std::vector<std::unique_ptr<Shape>>& shapes)
 
 ClosestSoFar LinearList::find_closest(const Ray& ray, const Interval& interval) const {
   ClosestSoFar best(interval);
-  const Vec3 inverse_direction = inverse(ray.direction);
+  const Vec3 inverse_direction = ray.inverse_direction();
   primitives_.closest_in_range(&ray, &inverse_direction, 1, 0, std::uint32_t(primitives_.size()), &best);
   return best;
 }
@@ -64,7 +62,7 @@ struct WalkingShapeObserver {
 std::optional<SceneHit> LinearList::closest_hit_walked(const Ray& ray, const Interval& interval, RayWalk& walk) const {
   count_tests(walk.counts);
   ClosestSoFar best(interval);
-  const Vec3 inverse_direction = inverse(ray.direction);
+  const Vec3 inverse_direction = ray.inverse_direction();
   Lanes origin[3], direction[3];
   for (int axis = 0; axis < 3; ++axis) {
     origin[axis] = Lanes{} + ray.origin[axis];
@@ -84,7 +82,7 @@ void LinearList::closest_hits(const Ray* rays, std::size_t count, const Interval
     Vec3 inverse_directions[PackedPrimitives::kMaxPacket];
     for (int r = 0; r < packet; ++r) {
       best[r] = ClosestSoFar(interval);
-      inverse_directions[r] = inverse(rays[start + r].direction);
+      inverse_directions[r] = rays[start + r].inverse_direction();
     }
     primitives_.closest_in_range(rays + start, inverse_directions, packet, 0, std::uint32_t(primitives_.size()), best);
     for (int r = 0; r < packet; ++r) out[start + r] = primitives_.resolve(rays[start + r], best[r]);

@@ -138,7 +138,9 @@ class PackedPrimitives {
   // those of the box cylinder_nearest_t asks about first. Unused entries,
   // and a triangle that is not usable, hold NaN, which never hits.
   std::vector<double> numbers_[9];
-  std::vector<Kind> kinds_;  // per slot (and padding, a NaN triangle), read four at a time
+  // Per slot (and padding, a NaN triangle), read four at a time: the loop's copy of Slot::kind,
+  // which resolve reads beside the rest of a hit's slot.
+  std::vector<Kind> kinds_;
   // What a slot holds besides its triangle's numbers, together in 12 bytes: the query reads the
   // scene index of each shape it hits, and resolve then finds the rest on the same cache line.
   static constexpr std::uint16_t kNoMesh = 0xffff;

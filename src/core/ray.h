@@ -12,6 +12,8 @@ struct Ray {
   Vec3 direction;  // world space, unit length
 
   Vec3 at(double t) const { return origin + t * direction; }
+  // 1 / direction per axis (+-inf for a zero component), as every slab test takes it.
+  Vec3 inverse_direction() const { return Vec3(1.0 / direction.x(), 1.0 / direction.y(), 1.0 / direction.z()); }
 };
 
 // The open interval (min, max) of ray parameters a query accepts. A closest-hit search

@@ -23,8 +23,7 @@ std::optional<Hit> Box::intersect(const Ray& ray, const Interval& interval) cons
   double t = 0;
   int axis = 0;
   double outward = 0;
-  const Vec3 inverse_direction(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
-  if (!box_nearest_t(min_, max_, ray, inverse_direction, interval, t, axis, outward)) return std::nullopt;
+  if (!box_nearest_t(min_, max_, ray, ray.inverse_direction(), interval, t, axis, outward)) return std::nullopt;
   return hit_record(ray, t, axis, outward, this);
 }
 

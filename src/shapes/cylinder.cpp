@@ -105,8 +105,8 @@ bool cylinder_nearest_t(const Vec3& base, const Vec3& axis, double radius, const
 std::optional<Hit> Cylinder::intersect(const Ray& ray, const Interval& interval) const {
   double best_t = 0;
   Vec3 best_normal;
-  const Vec3 inverse_direction(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
-  const bool found = cylinder_nearest_t(base_, axis_, radius_, ray, inverse_direction, interval, best_t, best_normal);
+  const bool found =
+      cylinder_nearest_t(base_, axis_, radius_, ray, ray.inverse_direction(), interval, best_t, best_normal);
   if (!found) return std::nullopt;
   Hit hit;
   hit.t = best_t;
