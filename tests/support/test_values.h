@@ -24,9 +24,10 @@ constexpr bool kSanitizerBuild = true;
 constexpr bool kSanitizerBuild = false;
 #endif
 
-// The rows of a slow frame, 64 wide, of many_spheres_scene with the linear list: some 4e7 sphere
-// tests, or a quarter of them under a sanitizer, which still takes far longer than 16 ms.
-constexpr int kSlowFrameHeight = kSanitizerBuild ? 64 : 256;
+// The rows of a slow frame, 64 wide, of many_spheres_scene with the linear list: some 3e8 sphere
+// tests, or a quarter of them under a sanitizer, at about a nanosecond each (the list rules spheres
+// out four at a time): some 0.4 s, long enough to be running still when a test's next key comes.
+constexpr int kSlowFrameHeight = kSanitizerBuild ? 512 : 2048;
 
 // tests/data: meshes and scenes the tests read.
 inline const std::string kTestData = RAYCAST_TEST_DATA_DIR;
