@@ -225,6 +225,12 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
     TriangleNumerators<Lanes> n{};
+    if (loaded.analytic == 0) {
+      triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
+      test_block<false>(loaded, block, lanes, n, origin, direction, direction_squared, ray, inverse_direction, best,
+                        observer);
+      continue;
+    }
     if ((~loaded.analytic & ((1u << lanes) - 1)) != 0)
       triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
     test_block<true>(loaded, block, lanes, n, origin, direction, direction_squared, ray, inverse_direction, best,
