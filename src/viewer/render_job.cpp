@@ -77,7 +77,6 @@ void RenderJob::serve() {
     pending_.reset();
     cancel_ = false;
     active_ = true;
-    working_whole_ = false;
     lock.unlock();
     const std::size_t pixels = std::size_t(request.width) * request.height;
     bool new_size = false, new_cost = false;
@@ -129,13 +128,14 @@ void RenderJob::run(const Request& request) {
   options.preview_step = request.preview_step;
   options.cost = request.cost;
   options.cancel = &cancel_;
-  // Rows handed over are final and no worker writes them again, so reading them from
-  // working_ while other workers fill other rows is safe.
+  // A finished row is only noted here: it is copied into the shown frame when someone looks at
+  // that (flush_ready_rows), and a pass that ends uncut hands over its whole frame at once. So
+  // the workers neither copy every row nor wait while the window converts the picture.
   options.rows_ready = [this](int first_y, int rows) {
     if (cancel_) return;  // a cancelled pass no longer changes the picture
     {
-      std::lock_guard<std::mutex> lock(frame_mutex_);
-      copy_rows(working_, shown_, first_y, rows);
+      std::lock_guard<std::mutex> lock(ready_mutex_);
+      ready_rows_.push_back({first_y, rows});
     }
     ++rows_done_;
     dirty_ = true;
@@ -150,15 +150,38 @@ void RenderJob::run(const Request& request) {
   result.preview_step = request.preview_step;
   result.camera = request.camera;
   if (request.cost && !result.stats.cancelled) result.cost = summarize_cost(working_);
+  {
+    std::lock_guard<std::mutex> frame_lock(frame_mutex_);
+    if (result.stats.cancelled) {
+      flush_ready_rows();  // the rows it finished before it was cut short
+    } else {
+      // Every pixel is the new pass's: its buffers become the shown frame, and the shown one's
+      // become the next pass's, which writes every pixel of them again.
+      std::lock_guard<std::mutex> ready_lock(ready_mutex_);
+      ready_rows_.clear();
+      std::swap(working_, shown_);
+    }
+  }
   std::lock_guard<std::mutex> lock(mutex_);
-  working_whole_ = !result.stats.cancelled && request.preview_step == 1;
   // A pass that start() cut short is not reported: the one that replaced it will be.
   if (!pending_) finished_ = result;
+}
+
+void RenderJob::flush_ready_rows() const {
+  {
+    std::lock_guard<std::mutex> lock(ready_mutex_);
+    std::swap(ready_rows_, flushing_rows_);  // both keep their capacity: no allocation per look
+  }
+  // Rows handed over are final and no worker writes them again, so reading them from working_
+  // while other workers fill other rows is safe.
+  for (const ReadyRows& ready : flushing_rows_) copy_rows(working_, shown_, ready.first_y, ready.rows);
+  flushing_rows_.clear();
 }
 
 ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, CostView view,
                               const std::optional<CostColours>& colours) const {
   std::lock_guard<std::mutex> lock(frame_mutex_);
+  flush_ready_rows();
   if (mode == ImageMode::kCost) {
     const CostView shown = shown_.cost_counted ? view : CostView::kTime;
     const CostColours fixed = cost_colours(shown, CostScaleKind::kFixed, nullptr);
@@ -170,6 +193,7 @@ ByteImage RenderJob::snapshot(ImageMode mode, const DepthRange& depth_range, Cos
 
 std::optional<DepthSpan> RenderJob::shown_depth_span() const {
   std::lock_guard<std::mutex> lock(frame_mutex_);
+  flush_ready_rows();
   return hit_depth_span(shown_);
 }
 
@@ -180,16 +204,17 @@ bool RenderJob::shows_cost() const {
 
 Frame RenderJob::frame() const {
   std::lock_guard<std::mutex> lock(frame_mutex_);
+  flush_ready_rows();
   return shown_;
 }
 
 Frame RenderJob::take_frame() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!active_ && !pending_ && working_whole_) {  // the job's thread waits: working_ is free
-    working_whole_ = false;
-    return std::move(working_);
-  }
+  // While no pass runs, working_ holds only an older frame that the next pass overwrites: freed,
+  // the window holds two frames at most, the shown one and the copy being written.
+  if (!active_ && !pending_) working_ = Frame();
   std::lock_guard<std::mutex> frame_lock(frame_mutex_);  // always after mutex_, never before
+  flush_ready_rows();
   return shown_;
 }
 

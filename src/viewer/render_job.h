@@ -81,9 +81,9 @@ class RenderJob {
   // Whether the shown frame's cost comes from the latest pass: false once a normal pass begins.
   bool shows_cost() const;
   Frame frame() const;  // a copy of the shown frame
-  // The frame `p` writes, once no pass runs: the last pass's own buffers, moved out, when it was
-  // a full pass that ended uncut (the next pass renders into new ones), else a copy of the shown
-  // frame. Moving saves the window a copy of the largest thing it holds.
+  // The frame `p` writes: a copy of the shown frame. When no pass runs, the job also frees the
+  // buffers the next pass would render into (it makes new ones), so that the window never holds
+  // three frames.
   Frame take_frame();
 
   // The result of the pass that ended since the last call, once. A pass that start() cut
@@ -106,6 +106,12 @@ class RenderJob {
   // (else fresh is null), and cost's zeroed buffer if a cost pass of the same size needs one
   // (else null); both made outside the lock.
   void begin_shown_frame(const Request& request, Frame* fresh, std::vector<RayCost>* cost);
+  // Copies the rows the running pass finished since the last look into shown_ (frame_mutex_ held).
+  void flush_ready_rows() const;
+
+  struct ReadyRows {
+    int first_y, rows;
+  };
 
   const int threads_;                // render threads per pass
   std::atomic<bool> cancel_{false};  // tells the running pass to stop
@@ -124,13 +130,17 @@ class RenderJob {
   bool active_ = false;             // a pass runs on the job's thread
   bool stopping_ = false;           // the job goes: the thread ends
   std::uint64_t next_id_ = 0;
-  Stopwatch started_;                   // when the running (or last) pass began
-  Frame working_;                       // the renderer's frame; the job's thread's while a pass runs
-  bool working_whole_ = false;          // working_ holds a full pass that ended uncut
-  mutable std::mutex frame_mutex_;      // guards shown_
-  Frame shown_;                         // rows copied out of working_ as they finish
-  std::optional<PassResult> finished_;  // the last pass's result, until taken
-  std::thread thread_;                  // last: it starts once everything above exists
+  Stopwatch started_;               // when the running (or last) pass began
+  Frame working_;                   // the renderer's frame; the job's thread's while a pass runs
+  mutable std::mutex frame_mutex_;  // guards shown_ and flushing_rows_
+  // The last uncut pass's frame, with the rows of the running one copied over it when looked at.
+  mutable Frame shown_;
+  mutable std::vector<ReadyRows> flushing_rows_;  // ready_rows_ being copied (kept for its capacity)
+  // Taken alone by the workers, and inside frame_mutex_ by the readers.
+  mutable std::mutex ready_mutex_;
+  mutable std::vector<ReadyRows> ready_rows_;  // rows of working_ finished and not yet in shown_
+  std::optional<PassResult> finished_;         // the last pass's result, until taken
+  std::thread thread_;                         // last: it starts once everything above exists
 };
 
 }  // namespace raycast

@@ -158,3 +158,42 @@ TEST_CASE("Render job: starting a new pass cancels the old one, which is never r
   render(small, small.camera, *fast, 64, 48, direct, RenderOptions{});
   require_same_frame(job.frame(), direct);
 }
+
+TEST_CASE("Render job: mid-pass, the shown frame holds every row reported done", "[viewer][job]") {
+  // A linear pass over many spheres at a new size: the shown frame starts black, and every row
+  // the job counts as done must show its final pixels when the frame is looked at.
+  const Scene scene = load_text("midpass", many_spheres_scene());
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  Frame direct;
+  render(scene, scene.camera, *linear, kManyWidth, kManyHeight, direct, RenderOptions{});
+  const auto row_of = [](const Frame& frame, int y) {
+    const auto first = frame.depth.begin() + std::ptrdiff_t(frame.index(0, y));
+    return std::vector<float>(first, first + frame.width);
+  };
+  int empty_rows = 0;
+  for (int y = 0; y < kManyHeight; ++y) {
+    const std::vector<float> row = row_of(direct, y);
+    empty_rows += std::all_of(row.begin(), row.end(), [](float depth) { return depth == 0.0f; });
+  }
+  REQUIRE(empty_rows < kManyHeight / 4);
+
+  RenderJob job(2);
+  job.start(scene, scene.camera, *linear, kManyWidth, kManyHeight);
+  int done = 0;
+  while (job.running() && (done = job.rows_done()) < kManyHeight / 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const Frame shown = job.frame();
+  const bool ended = !job.running();
+  job.cancel();
+  // Rows not yet done are black; done ones are the direct render's, hit or not.
+  int final_rows = 0;
+  for (int y = 0; y < kManyHeight; ++y) {
+    const std::vector<float> row = row_of(shown, y), want = row_of(direct, y);
+    const bool black = std::all_of(row.begin(), row.end(), [](float depth) { return depth == 0.0f; });
+    REQUIRE((row == want || black));
+    final_rows += row == want && !black;
+  }
+  INFO("rows done when looked at: " << done << (ended ? " (the pass had ended)" : ""));
+  REQUIRE(final_rows >= done - empty_rows);
+  REQUIRE(done - empty_rows > kManyHeight / 4);
+}
