@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <thread>
 
 #include "app/interrupt.h"
 #include "app/progress_bar.h"
@@ -20,7 +19,7 @@
 namespace raycast {
 namespace {
 
-constexpr double kBarIntervalMs = 50;  // how often the progress bar moves within a frame
+constexpr std::chrono::milliseconds kBarInterval{50};  // how often the bar moves within a frame
 
 // The value below which fraction of the sorted values lie (nearest rank).
 double percentile(std::vector<double> values, double fraction) {
@@ -41,19 +40,23 @@ struct Flight {
 PassResult wait_for_frame(RenderJob& job, ProgressBar& bar, int frame, int frames,
                           const std::atomic<bool>& interrupted) {
   const std::string label = "frame " + std::to_string(frame + 1) + " of " + std::to_string(frames);
-  Stopwatch since_drawn;
   for (;;) {
-    if (std::optional<PassResult> pass = job.take_finished()) {
+    // Asleep until the frame ends: a poll would wake this thread thousands of times a second,
+    // taking turns on the cores the frame's workers need.
+    if (std::optional<PassResult> pass = job.wait_finished(kBarInterval)) {
       bar.update(double(frame + 1) / frames, label);
       return *pass;
     }
-    if (interrupted) job.cancel();
-    if (since_drawn.elapsed_ms() >= kBarIntervalMs) {  // a terminal need not be written every 100 us
-      const double rows = double(job.rows_done()) / std::max(1, job.rows_total());
-      bar.update((frame + rows) / frames, label);
-      since_drawn = Stopwatch();
+    if (interrupted) {
+      job.cancel();
+      // A frame cancelled before it began never reports: it ended all the same.
+      if (std::optional<PassResult> pass = job.take_finished()) return *pass;
+      PassResult never_begun;
+      never_begun.stats.cancelled = true;
+      return never_begun;
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    const double rows = double(job.rows_done()) / std::max(1, job.rows_total());
+    bar.update((frame + rows) / frames, label);
   }
 }
 

@@ -164,7 +164,10 @@ void RenderJob::run(const Request& request) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   // A pass that start() cut short is not reported: the one that replaced it will be.
-  if (!pending_) finished_ = result;
+  if (!pending_) {
+    finished_ = result;
+    finished_ready_.notify_all();
+  }
 }
 
 void RenderJob::flush_ready_rows() const {
@@ -226,6 +229,14 @@ bool RenderJob::idle() const {
 
 std::optional<PassResult> RenderJob::take_finished() {
   std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<PassResult> result;
+  result.swap(finished_);
+  return result;
+}
+
+std::optional<PassResult> RenderJob::wait_finished(std::chrono::microseconds at_most) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  finished_ready_.wait_for(lock, at_most, [this] { return finished_.has_value(); });
   std::optional<PassResult> result;
   result.swap(finished_);
   return result;

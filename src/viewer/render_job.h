@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -89,6 +90,9 @@ class RenderJob {
   // The result of the pass that ended since the last call, once. A pass that start() cut
   // short is not reported; one stopped by cancel() or request_cancel() is, with stats.cancelled set.
   std::optional<PassResult> take_finished();
+  // take_finished, once a result is there or at_most has passed: for a caller with nothing else
+  // to do meanwhile, which then neither polls nor wakes between passes.
+  std::optional<PassResult> wait_finished(std::chrono::microseconds at_most);
 
  private:
   struct Request {
@@ -122,13 +126,15 @@ class RenderJob {
   std::atomic<std::uint64_t> last_ended_{0};
   // Two locks, so that starting or taking in a pass never waits for rows being copied into the
   // picture (or the picture being converted for the screen): mutex_ guards the passes' state,
-  // frame_mutex_ the shown frame. Taken in that order when both are.
-  mutable std::mutex mutex_;        // guards everything below but shown_
-  std::condition_variable wake_;    // a request came, or the job goes
-  std::condition_variable rested_;  // no pass runs any more
-  std::optional<Request> pending_;  // the next pass, waiting for the running one to stop
-  bool active_ = false;             // a pass runs on the job's thread
-  bool stopping_ = false;           // the job goes: the thread ends
+  // frame_mutex_ the shown frame. Taken in that order when both are. (ready_mutex_, below, only
+  // guards the list of finished rows.)
+  mutable std::mutex mutex_;                // guards everything below but shown_
+  std::condition_variable wake_;            // a request came, or the job goes
+  std::condition_variable rested_;          // no pass runs any more
+  std::condition_variable finished_ready_;  // finished_ was set
+  std::optional<Request> pending_;          // the next pass, waiting for the running one to stop
+  bool active_ = false;                     // a pass runs on the job's thread
+  bool stopping_ = false;                   // the job goes: the thread ends
   std::uint64_t next_id_ = 0;
   Stopwatch started_;               // when the running (or last) pass began
   Frame working_;                   // the renderer's frame; the job's thread's while a pass runs

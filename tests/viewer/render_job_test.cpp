@@ -197,3 +197,21 @@ TEST_CASE("Render job: mid-pass, the shown frame holds every row reported done",
   REQUIRE(final_rows >= done - empty_rows);
   REQUIRE(done - empty_rows > kManyHeight / 4);
 }
+
+TEST_CASE("Render job: wait_finished sleeps until the pass ends, or gives nothing", "[viewer][job]") {
+  const Scene scene = load_text("waited", many_spheres_scene());
+  const auto linear = make_accelerator(AccelKind::kLinear, scene.shapes);
+  RenderJob job(2);
+  REQUIRE_FALSE(job.wait_finished(std::chrono::milliseconds(5)));  // no pass: nothing comes
+
+  job.start(scene, scene.camera, *linear, kManyWidth, kManyHeight);
+  std::optional<PassResult> result;
+  for (int wait = 0; wait < 600 && !result; ++wait) result = job.wait_finished(std::chrono::milliseconds(100));
+  REQUIRE(result);
+  REQUIRE_FALSE(result->stats.cancelled);
+  REQUIRE(job.rows_done() == job.rows_total());  // it came when the pass had ended, not before
+  REQUIRE_FALSE(job.take_finished());            // handed over once
+  Frame direct;
+  render(scene, scene.camera, *linear, kManyWidth, kManyHeight, direct, RenderOptions{});
+  require_same_frame(job.frame(), direct);
+}
