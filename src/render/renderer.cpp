@@ -16,7 +16,7 @@ namespace raycast {
 namespace {
 
 constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerator::closest_hits)
-static_assert(kPacketPixels <= ImageRays::kRowRays, "a packet's rays are made together");
+static_assert(ImageRays::kRowRays % kPacketPixels == 0, "a span of made rays holds whole packets");
 
 // A hit shape's colour and id group, by the scene file line that made it. The line is looked up
 // once for a run of hits on its shapes (a mesh's triangles), and its colour read from its first
@@ -76,14 +76,38 @@ void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int 
   }
 }
 
+// The rays of a span of a row's blocks, made together: the divisions and square roots of
+// ImageRays::row_rays run at full width only over many rays (64 take half the time a ray of 8
+// do), while the packets are traced 8 at a time.
+class MadeRays {
+ public:
+  MadeRays(const ImageRays& camera, int step) : camera_(camera), step_(step) {}
+
+  // The rays of the blocks of row y from column x on (at most kPacketPixels of them, all in the
+  // row), made with the rest of their span when they are not yet.
+  const Ray* from(int x, int y, int count) {
+    if (y != y_ || x < first_x_ || x + (count - 1) * step_ >= first_x_ + made_ * step_) {
+      made_ = std::min(ImageRays::kRowRays, (camera_.width - x + step_ - 1) / step_);
+      camera_.row_rays(x, y, step_, made_, rays_);
+      first_x_ = x;
+      y_ = y;
+    }
+    return rays_ + (x - first_x_) / step_;
+  }
+
+ private:
+  const ImageRays& camera_;
+  const int step_;
+  int first_x_ = 0, y_ = -1, made_ = 0;  // the span made: made_ blocks of row y_ from first_x_
+  Ray rays_[ImageRays::kRowRays];
+};
+
 // Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
-void trace_packet(ShapeLooks& looks, const ImageRays& camera, const Accelerator& accelerator, int x, int y, int step,
+void trace_packet(ShapeLooks& looks, MadeRays& made, const Accelerator& accelerator, int x, int y, int step,
                   Frame& frame) {
-  Ray rays[kPacketPixels];
   std::optional<SceneHit> hits[kPacketPixels];
   const int count = std::min(kPacketPixels, (frame.width - x + step - 1) / step);
-  camera.row_rays(x, y, step, count, rays);
-  accelerator.closest_hits(rays, std::size_t(count), Interval{}, hits);
+  accelerator.closest_hits(made.from(x, y, count), std::size_t(count), Interval{}, hits);
   for (int i = 0; i < count; ++i) store_block(looks, hits[i], x + i * step, y, step, frame);
 }
 
@@ -138,6 +162,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   stats.threads_requested = resolve_thread_count(options.threads);
   const std::function<void()> worker = [&] {
     ShapeLooks looks(scene);
+    MadeRays made(image_rays, step);
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
@@ -147,7 +172,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
         if (options.cost)
           trace_packet_measured(looks, image_rays, accelerator, x, row * step, step, frame);
         else
-          trace_packet(looks, image_rays, accelerator, x, row * step, step, frame);
+          trace_packet(looks, made, accelerator, x, row * step, step, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

@@ -17,7 +17,7 @@ struct ImageRays {
 
   // The rays of pixels (x0 + k step, y), k < count (at most kRowRays): bit for bit ray(x, y)
   // each, their arithmetic made side by side, so that the compiler can do it in SIMD.
-  static constexpr int kRowRays = 16;
+  static constexpr int kRowRays = 64;
   void row_rays(int x0, int y, int step, int count, Ray* out) const;
 };
 
