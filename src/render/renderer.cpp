@@ -46,6 +46,25 @@ class ShapeLooks {
   Vec3f source_diffuse_ = Vec3f::Zero();
 };
 
+// Stores one pixel's values at index i: a full-resolution pass's store, the renderer's most
+// frequent, written without store_block's loops.
+inline void store_pixel(ShapeLooks& looks, const std::optional<SceneHit>& closest, std::size_t i, Frame& frame) {
+  if (closest) {
+    looks.look_up(closest->shape_index, frame.diffuse[i], frame.shape_group[i]);
+    frame.normal[i] = closest->hit.normal.cast<float>();
+    frame.depth[i] = float(closest->hit.t);
+    frame.hit[i] = 1;
+    frame.shape[i] = std::int32_t(closest->shape_index);
+  } else {
+    frame.diffuse[i] = Vec3f::Zero();
+    frame.shape_group[i] = -1;
+    frame.normal[i] = Vec3f::Zero();
+    frame.depth[i] = 0.0f;
+    frame.hit[i] = 0;
+    frame.shape[i] = -1;
+  }
+}
+
 // Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
 // 1 x 1 block for a full-resolution pass).
 void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
@@ -108,7 +127,12 @@ void trace_packet(ShapeLooks& looks, MadeRays& made, const Accelerator& accelera
   std::optional<SceneHit> hits[kPacketPixels];
   const int count = std::min(kPacketPixels, (frame.width - x + step - 1) / step);
   accelerator.closest_hits(made.from(x, y, count), std::size_t(count), Interval{}, hits);
-  for (int i = 0; i < count; ++i) store_block(looks, hits[i], x + i * step, y, step, frame);
+  if (step == 1) {
+    const std::size_t first = frame.index(x, y);
+    for (int i = 0; i < count; ++i) store_pixel(looks, hits[i], first + std::size_t(i), frame);
+  } else {
+    for (int i = 0; i < count; ++i) store_block(looks, hits[i], x + i * step, y, step, frame);
+  }
 }
 
 // The cost pass's packet: each ray alone, counted, then timed (the counted query's bookkeeping
