@@ -11,6 +11,10 @@
 #include "accel/ray_walk.h"
 #include "core/simd_clones.h"
 
+#if !defined(__clang__)
+#include <immintrin.h>  // declares the AVX-512 compare that packet_ray_bits uses
+#endif
+
 namespace raycast {
 namespace {
 
@@ -33,8 +37,11 @@ struct TraversalRay {
 // hi of that axis (a NaN from a ray lying in a face plane never wins a comparison, so that slab
 // does not narrow it). For one box (T double) or several side by side (lanes of boxes or of
 // rays): the same operations in the same order, so every lane decides as a one-box test would.
-template <typename T>
-inline void narrow_to_slab(const T& lo, const T& hi, const T& origin, const T& inverse_direction, T& t0, T& t1) {
+// The planes may also be plain doubles against lanes of rays (the packet traversal): each lane then
+// takes the same number, as a broadcast, with no arithmetic.
+template <typename T, typename Plane>
+inline void narrow_to_slab(const Plane& lo, const Plane& hi, const T& origin, const T& inverse_direction, T& t0,
+                           T& t1) {
   const T t_lo = (lo - origin) * inverse_direction;
   const T t_hi = (hi - origin) * inverse_direction;
   const auto swapped = t_lo > t_hi;
@@ -253,6 +260,17 @@ inline unsigned packet_bits(const PacketMask& mask) {
   return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
 }
 
+// One bit per lane where a <= b. kMaskRegisters: the AVX-512 traversal (traverse_packet_avx512),
+// where the compare gives the bits in a mask register at once; elsewhere the compare's lanes go
+// through SSE2's movemask, a dozen instructions more. The same IEEE comparison either way.
+template <bool kMaskRegisters>
+inline __attribute__((always_inline)) unsigned packet_ray_bits(const PacketLanes& a, const PacketLanes& b) {
+#if !defined(__clang__)
+  if constexpr (kMaskRegisters) return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
+#endif
+  return packet_bits(a <= b);
+}
+
 // What the packet traversal knows of its rays, one lane each (lanes past the packet's rays are
 // never active).
 struct PacketRays {
@@ -264,16 +282,17 @@ struct PacketRays {
 // Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
 // enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
 // decides every box exactly as its one-ray traversal would for the same limit.
-inline unsigned packet_enters(const PacketRays& r, const double lo[3], const double hi[3], unsigned active,
-                              PacketLanes& t_enter) {
+template <bool kMaskRegisters>
+inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
+                                                             const double hi[3], unsigned active,
+                                                             PacketLanes& t_enter) {
   PacketLanes t0 = PacketLanes{} + 0.0;
   PacketLanes t1 =
       r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
   for (int axis = 0; axis < 3; ++axis)
-    narrow_to_slab(PacketLanes{} + lo[axis], PacketLanes{} + hi[axis], r.origin[axis], r.inverse_direction[axis], t0,
-                   t1);
+    narrow_to_slab(lo[axis], hi[axis], r.origin[axis], r.inverse_direction[axis], t0, t1);
   t_enter = t0;
-  return packet_bits(t0 <= t1) & active;
+  return packet_ray_bits<kMaskRegisters>(t0, t1) & active;
 }
 
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
@@ -289,6 +308,7 @@ struct PacketPending {
 // the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
 // own best, and sees every leaf its own traversal would have to see (its box tests are its own,
 // and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
+template <bool kMaskRegisters>
 inline __attribute__((always_inline)) void traverse_packet(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
@@ -311,7 +331,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
   const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
   const double root_hi[3] = {root_box.max().x(), root_box.max().y(), root_box.max().z()};
   PacketLanes root_enter;
-  const unsigned enters_root = packet_enters(r, root_lo, root_hi, all, root_enter);
+  const unsigned enters_root = packet_enters<kMaskRegisters>(r, root_lo, root_hi, all, root_enter);
   if (enters_root == 0) return;
   PackedPrimitives::RayPacket leaf_packet;
   PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
@@ -330,7 +350,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
         const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
         const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
         PacketPending child{node.child[lane], node.count[lane], 0, {}};
-        child.active = packet_enters(r, lo, hi, current.active, child.t_enter);
+        child.active = packet_enters<kMaskRegisters>(r, lo, hi, current.active, child.t_enter);
         if (child.active == 0) continue;
         // Nearest first by where the packet's first ray that enters it does: a packet's rays are
         // neighbours, so one ray's order is nearly all of theirs.
@@ -360,7 +380,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
     bool found_next = false;
     while (depth > 0) {
       PacketPending next = stack[--depth];
-      next.active &= packet_bits(next.t_enter <= r.limit);
+      next.active &= packet_ray_bits<kMaskRegisters>(next.t_enter, r.limit);
       if (next.active != 0) {
         current = next;
         found_next = true;
@@ -400,9 +420,52 @@ RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar&
   traverse(nodes_, root_box_, primitives_, ray, best, counting);
 }
 
-RAYCAST_SIMD_CLONES void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
-  traverse_packet(nodes_, root_box_, primitives_, rays, count, best);
+// The packet traversal is built three times by hand rather than by target_clones: only a build
+// that knows it is AVX-512's may use the mask-register compare (GCC's clones share one source).
+// The three run the same IEEE operations, so they find the same bits.
+#if defined(__clang__)
+void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
+  traverse_packet<false>(nodes_, root_box_, primitives_, rays, count, best);
 }
+#else
+namespace {
+
+using PacketTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray*, int,
+                                 ClosestSoFar*);
+
+__attribute__((target("arch=x86-64-v4"))) void traverse_packet_avx512(const std::vector<WideNode>& nodes,
+                                                                      const Box3& root_box,
+                                                                      const PackedPrimitives& primitives,
+                                                                      const Ray* rays, int count, ClosestSoFar* best) {
+  traverse_packet<true>(nodes, root_box, primitives, rays, count, best);
+}
+
+__attribute__((target("avx2"))) void traverse_packet_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                          const PackedPrimitives& primitives, const Ray* rays,
+                                                          int count, ClosestSoFar* best) {
+  traverse_packet<false>(nodes, root_box, primitives, rays, count, best);
+}
+
+void traverse_packet_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
+                           const Ray* rays, int count, ClosestSoFar* best) {
+  traverse_packet<false>(nodes, root_box, primitives, rays, count, best);
+}
+
+// The best build this CPU runs, as target_clones would pick it.
+PacketTraversal packet_traversal_for_cpu() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v4")) return traverse_packet_avx512;
+  if (__builtin_cpu_supports("avx2")) return traverse_packet_avx2;
+  return traverse_packet_plain;
+}
+
+}  // namespace
+
+void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
+  static const PacketTraversal traverse = packet_traversal_for_cpu();
+  traverse(nodes_, root_box_, primitives_, rays, count, best);
+}
+#endif
 
 // Not cloned: the walk is one ray at a time, for a person to read, and both builds of the lane
 // code compute the same bits.
