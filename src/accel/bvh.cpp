@@ -12,7 +12,7 @@
 #include "core/simd_clones.h"
 
 #if !defined(__clang__)
-#include <immintrin.h>  // declares the AVX-512 compare that packet_ray_bits uses
+#include <immintrin.h>  // declares the compares and movemasks that the bits functions use
 #endif
 
 namespace raycast {
@@ -51,9 +51,26 @@ inline void narrow_to_slab(const Plane& lo, const Plane& hi, const T& origin, co
   t1 = t_far < t1 ? t_far : t1;
 }
 
+// The builds of the traversals that find_closest and find_closest_packet pick by hand (see
+// there): each turns a comparison of lanes into bits with its own level's instructions.
+enum class SimdBuild { kPlain, kAvx2, kAvx512 };
+
+// One bit per lane where a <= b: AVX-512 compares into a mask register, AVX2 reads the compare's
+// lanes in one movemask, plain x86-64 in one SSE2 movemask per half. The same IEEE comparison.
+template <SimdBuild kBuild>
+inline __attribute__((always_inline)) unsigned less_equal_bits(const Lanes& a, const Lanes& b) {
+#if !defined(__clang__)
+  if constexpr (kBuild == SimdBuild::kAvx512) return __builtin_ia32_cmppd256_mask(a, b, _CMP_LE_OQ, 0xff);
+  if constexpr (kBuild == SimdBuild::kAvx2) return unsigned(__builtin_ia32_movmskpd256(__v4df(a <= b)));
+#endif
+  return lane_bits(a <= b);
+}
+
 // Which of node's four boxes the ray enters within [0, t_max], and where: the slab test in four
 // lanes at once.
-inline unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max, Lanes& t_enter) {
+template <SimdBuild kBuild>
+inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max,
+                                                              Lanes& t_enter) {
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
   // ray parallel to a slab outside it) is missed even while the query is open to +inf.
   Lanes t0 = Lanes{} + 0.0, t1 = Lanes{} + std::min(t_max, std::numeric_limits<double>::max());
@@ -64,7 +81,7 @@ inline unsigned enter_children(const TraversalRay& r, const WideNode& node, doub
     narrow_to_slab(lo, hi, r.origin[axis], r.inverse_direction[axis], t0, t1);
   }
   t_enter = t0;
-  return lane_bits(t0 <= t1);
+  return less_equal_bits<kBuild>(t0, t1);
 }
 
 // Whether the ray enters box within [0, t_max]: enter_children's arithmetic for one box (the
@@ -175,7 +192,7 @@ class WalkingObserver : public CountingObserver {
 // walk's tests are the counted query's.
 // The root's own box is tested first, with the reciprocals the traversal needs anyway, so that
 // a ray that misses the whole scene makes one box test, not one per child of the root.
-template <typename Observer>
+template <SimdBuild kBuild, typename Observer>
 inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, Observer& observer) {
@@ -198,7 +215,7 @@ inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>&
     if (current.count == 0) {
       const WideNode& node = nodes[current.child];
       Lanes t_enter;
-      unsigned entered = enter_children(r, node, best.search_limit(), t_enter);
+      unsigned entered = enter_children<kBuild>(r, node, best.search_limit(), t_enter);
       observer.children_tested(node, entered, t_enter, best);
       if (entered != 0) {
         // The entered children, nearest first (ties in lane order); the nearest is visited next
@@ -260,13 +277,20 @@ inline unsigned packet_bits(const PacketMask& mask) {
   return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
 }
 
-// One bit per lane where a <= b. kMaskRegisters: the AVX-512 traversal (traverse_packet_avx512),
-// where the compare gives the bits in a mask register at once; elsewhere the compare's lanes go
-// through SSE2's movemask, a dozen instructions more. The same IEEE comparison either way.
-template <bool kMaskRegisters>
+// less_equal_bits for a packet's eight rays: on AVX-512 one compare into a mask register, where
+// GCC's generic vectors would spread the mask into a vector and read it back through four
+// movemasks.
+template <SimdBuild kBuild>
 inline __attribute__((always_inline)) unsigned packet_ray_bits(const PacketLanes& a, const PacketLanes& b) {
 #if !defined(__clang__)
-  if constexpr (kMaskRegisters) return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
+  if constexpr (kBuild == SimdBuild::kAvx512)
+    return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
+  if constexpr (kBuild == SimdBuild::kAvx2) {
+    const PacketMask mask = a <= b;
+    __v4df halves[2];
+    std::memcpy(halves, &mask, sizeof halves);
+    return unsigned(__builtin_ia32_movmskpd256(halves[0])) | unsigned(__builtin_ia32_movmskpd256(halves[1])) << kLanes;
+  }
 #endif
   return packet_bits(a <= b);
 }
@@ -282,7 +306,7 @@ struct PacketRays {
 // Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
 // enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
 // decides every box exactly as its one-ray traversal would for the same limit.
-template <bool kMaskRegisters>
+template <SimdBuild kBuild>
 inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
                                                              const double hi[3], unsigned active,
                                                              PacketLanes& t_enter) {
@@ -292,7 +316,7 @@ inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r
   for (int axis = 0; axis < 3; ++axis)
     narrow_to_slab(lo[axis], hi[axis], r.origin[axis], r.inverse_direction[axis], t0, t1);
   t_enter = t0;
-  return packet_ray_bits<kMaskRegisters>(t0, t1) & active;
+  return packet_ray_bits<kBuild>(t0, t1) & active;
 }
 
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
@@ -308,7 +332,7 @@ struct PacketPending {
 // the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
 // own best, and sees every leaf its own traversal would have to see (its box tests are its own,
 // and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
-template <bool kMaskRegisters>
+template <SimdBuild kBuild>
 inline __attribute__((always_inline)) void traverse_packet(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
@@ -331,7 +355,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
   const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
   const double root_hi[3] = {root_box.max().x(), root_box.max().y(), root_box.max().z()};
   PacketLanes root_enter;
-  const unsigned enters_root = packet_enters<kMaskRegisters>(r, root_lo, root_hi, all, root_enter);
+  const unsigned enters_root = packet_enters<kBuild>(r, root_lo, root_hi, all, root_enter);
   if (enters_root == 0) return;
   PackedPrimitives::RayPacket leaf_packet;
   PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
@@ -350,7 +374,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
         const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
         const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
         PacketPending child{node.child[lane], node.count[lane], 0, {}};
-        child.active = packet_enters<kMaskRegisters>(r, lo, hi, current.active, child.t_enter);
+        child.active = packet_enters<kBuild>(r, lo, hi, current.active, child.t_enter);
         if (child.active == 0) continue;
         // Nearest first by where the packet's first ray that enters it does: a packet's rays are
         // neighbours, so one ray's order is nearly all of theirs.
@@ -380,7 +404,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
     bool found_next = false;
     while (depth > 0) {
       PacketPending next = stack[--depth];
-      next.active &= packet_ray_bits<kMaskRegisters>(next.t_enter, r.limit);
+      next.active &= packet_ray_bits<kBuild>(next.t_enter, r.limit);
       if (next.active != 0) {
         current = next;
         found_next = true;
@@ -410,68 +434,101 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
     if (root.count[lane] != WideNode::kEmpty) root_box_.extend(lane_box(root, lane));
 }
 
-RAYCAST_SIMD_CLONES void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
-  NoTraversalObserver nothing;
-  traverse(nodes_, root_box_, primitives_, ray, best, nothing);
-}
-
 RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const {
   CountingObserver counting(counts);
-  traverse(nodes_, root_box_, primitives_, ray, best, counting);
+  traverse<SimdBuild::kPlain>(nodes_, root_box_, primitives_, ray, best, counting);
 }
 
-// The packet traversal is built three times by hand rather than by target_clones: only a build
-// that knows it is AVX-512's may use the mask-register compare (GCC's clones share one source).
-// The three run the same IEEE operations, so they find the same bits.
-#if defined(__clang__)
-void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
-  traverse_packet<false>(nodes_, root_box_, primitives_, rays, count, best);
-}
-#else
+// The query's traversals, one ray's and a packet's, are built three times by hand rather than
+// by target_clones: only a build that knows its own level may use that level's compares and
+// movemasks (GCC's clones share one source). The three run the same IEEE operations, so they
+// find the same bits.
 namespace {
 
+using OneRayTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray&,
+                                 ClosestSoFar&);
 using PacketTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray*, int,
                                  ClosestSoFar*);
 
-__attribute__((target("arch=x86-64-v4"))) void traverse_packet_avx512(const std::vector<WideNode>& nodes,
-                                                                      const Box3& root_box,
-                                                                      const PackedPrimitives& primitives,
-                                                                      const Ray* rays, int count, ClosestSoFar* best) {
-  traverse_packet<true>(nodes, root_box, primitives, rays, count, best);
+template <SimdBuild kBuild>
+inline __attribute__((always_inline)) void traverse_one_ray(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                            const PackedPrimitives& primitives, const Ray& ray,
+                                                            ClosestSoFar& best) {
+  NoTraversalObserver nothing;
+  traverse<kBuild>(nodes, root_box, primitives, ray, best, nothing);
 }
 
-__attribute__((target("avx2"))) void traverse_packet_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
-                                                          const PackedPrimitives& primitives, const Ray* rays,
-                                                          int count, ClosestSoFar* best) {
-  traverse_packet<false>(nodes, root_box, primitives, rays, count, best);
+void one_ray_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
+                   const Ray& ray, ClosestSoFar& best) {
+  traverse_one_ray<SimdBuild::kPlain>(nodes, root_box, primitives, ray, best);
 }
 
-void traverse_packet_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
-                           const Ray* rays, int count, ClosestSoFar* best) {
-  traverse_packet<false>(nodes, root_box, primitives, rays, count, best);
+void packet_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
+                  const Ray* rays, int count, ClosestSoFar* best) {
+  traverse_packet<SimdBuild::kPlain>(nodes, root_box, primitives, rays, count, best);
 }
 
-// The best build this CPU runs, as target_clones would pick it.
-PacketTraversal packet_traversal_for_cpu() {
+#if !defined(__clang__)
+__attribute__((target("avx2"))) void one_ray_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                  const PackedPrimitives& primitives, const Ray& ray,
+                                                  ClosestSoFar& best) {
+  traverse_one_ray<SimdBuild::kAvx2>(nodes, root_box, primitives, ray, best);
+}
+
+__attribute__((target("arch=x86-64-v4"))) void one_ray_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                              const PackedPrimitives& primitives, const Ray& ray,
+                                                              ClosestSoFar& best) {
+  traverse_one_ray<SimdBuild::kAvx512>(nodes, root_box, primitives, ray, best);
+}
+
+__attribute__((target("avx2"))) void packet_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                 const PackedPrimitives& primitives, const Ray* rays, int count,
+                                                 ClosestSoFar* best) {
+  traverse_packet<SimdBuild::kAvx2>(nodes, root_box, primitives, rays, count, best);
+}
+
+__attribute__((target("arch=x86-64-v4"))) void packet_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
+                                                             const PackedPrimitives& primitives, const Ray* rays,
+                                                             int count, ClosestSoFar* best) {
+  traverse_packet<SimdBuild::kAvx512>(nodes, root_box, primitives, rays, count, best);
+}
+
+// Of a traversal's three builds, the best this CPU runs, as target_clones would pick it. (Built
+// with clang, the sanitizer builds, there is only the plain one, as simd_clones.h says.)
+template <typename Traversal>
+Traversal for_this_cpu(Traversal avx512, Traversal avx2, Traversal plain) {
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v4")) return traverse_packet_avx512;
-  if (__builtin_cpu_supports("avx2")) return traverse_packet_avx2;
-  return traverse_packet_plain;
+  if (__builtin_cpu_supports("x86-64-v4")) return avx512;
+  if (__builtin_cpu_supports("avx2")) return avx2;
+  return plain;
 }
+#endif
 
 }  // namespace
 
+void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
+#if defined(__clang__)
+  static const OneRayTraversal traverse = one_ray_plain;
+#else
+  static const OneRayTraversal traverse = for_this_cpu<OneRayTraversal>(one_ray_avx512, one_ray_avx2, one_ray_plain);
+#endif
+  traverse(nodes_, root_box_, primitives_, ray, best);
+}
+
 void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
-  static const PacketTraversal traverse = packet_traversal_for_cpu();
+#if defined(__clang__)
+  static const PacketTraversal traverse = packet_plain;
+#else
+  static const PacketTraversal traverse = for_this_cpu<PacketTraversal>(packet_avx512, packet_avx2, packet_plain);
+#endif
   traverse(nodes_, root_box_, primitives_, rays, count, best);
 }
-#endif
 
 // Not cloned: the walk is one ray at a time, for a person to read, and both builds of the lane
 // code compute the same bits.
 void Bvh::find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const {
   WalkingObserver walking(walk);
-  traverse(nodes_, root_box_, primitives_, ray, best, walking);
+  traverse<SimdBuild::kPlain>(nodes_, root_box_, primitives_, ray, best, walking);
 }
 
 namespace {
