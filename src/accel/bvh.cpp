@@ -578,27 +578,34 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   return primitives_.resolve(ray, best);
 }
 
-template <typename Emit>
-void Bvh::trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit) const {
+template <typename Emit, typename BeforeEmit>
+void Bvh::trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
+                        BeforeEmit&& before_emit) const {
   for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
     const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
     ClosestSoFar best[PackedPrimitives::kMaxPacket];
     for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
     if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
+    before_emit(best, packet);
     for (int i = 0; i < packet; ++i) emit(start + std::size_t(i), best[i]);
   }
 }
 
 void Bvh::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                        std::optional<SceneHit>* out) const {
-  trace_packets(rays, count, interval,
-                [&](std::size_t i, const ClosestSoFar& best) { out[i] = primitives_.resolve(rays[i], best); });
+  trace_packets(
+      rays, count, interval,
+      [&](std::size_t i, const ClosestSoFar& best) { out[i] = primitives_.resolve(rays[i], best); },
+      [&](const ClosestSoFar* best, int packet) { primitives_.prefetch_for_resolve(best, packet); });
 }
 
 void Bvh::closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const {
-  trace_packets(rays, count, interval, [&](std::size_t i, const ClosestSoFar& best) {
-    out[i] = best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
-  });
+  trace_packets(
+      rays, count, interval,
+      [&](std::size_t i, const ClosestSoFar& best) {
+        out[i] = best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
+      },
+      [](const ClosestSoFar* /*best*/, int /*packet*/) {});
 }
 
 ClosestShape Bvh::closest_shape(const Ray& ray, const Interval& interval) const {

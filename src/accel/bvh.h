@@ -47,9 +47,11 @@ class Bvh final : public Accelerator {
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
   void find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const;
   void find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const;  // count 1 to 8
-  // rays in packets of up to eight, each ray's best handed to emit(i, best) (bvh.cpp only).
-  template <typename Emit>
-  void trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit) const;
+  // rays in packets of up to eight, each ray's best handed to emit(i, best), after the whole
+  // packet's to before_emit(best, packet size) (bvh.cpp only).
+  template <typename Emit, typename BeforeEmit>
+  void trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
+                     BeforeEmit&& before_emit) const;
 
   std::vector<WideNode> nodes_;  // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first

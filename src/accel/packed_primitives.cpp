@@ -140,6 +140,26 @@ RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, con
   closest_in_range_inline(rays, inverse_directions, ray_count, first, count, best);
 }
 
+void PackedPrimitives::prefetch_for_resolve(const ClosestSoFar* best, int count) const {
+  // Two rounds, as resolve reads a triangle's face and then the face's normals: the first asks
+  // for every hit's face (its slot is in the cache: the query read it to take the hit), the
+  // second for the normals, once the faces have had the first round's time to arrive.
+  for (int i = 0; i < count; ++i) {
+    if (!best[i].found) continue;
+    const Slot& slot = slots_[best[i].slot];
+    __builtin_prefetch(&shapes_[best[i].index]);
+    if (slot.mesh != kNoMesh) __builtin_prefetch(&meshes_[slot.mesh]->faces[slot.analytic]);
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!best[i].found) continue;
+    const Slot& slot = slots_[best[i].slot];
+    if (slot.mesh == kNoMesh) continue;
+    const TriangleMesh& mesh = *meshes_[slot.mesh];
+    if (mesh.normals.empty()) continue;
+    for (const std::uint32_t vertex : mesh.faces[slot.analytic]) __builtin_prefetch(&mesh.normals[vertex]);
+  }
+}
+
 std::optional<SceneHit> PackedPrimitives::resolve(const Ray& ray, const ClosestSoFar& best) const {
   if (!best.found) return std::nullopt;
   const std::uint32_t slot = best.slot;

@@ -105,6 +105,10 @@ class PackedPrimitives {
   // normals: nothing is intersected again, and the shape object is not read. A cylinder asks its
   // shape.
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
+  // Asks the memory for what resolve will read of each found best[0 .. count): a large mesh's
+  // faces, normals and shapes are a cache miss each, and one after another per hit, so a packet's
+  // hits are better fetched side by side before any is resolved. Changes nothing but the caches.
+  void prefetch_for_resolve(const ClosestSoFar* best, int count) const;
 
  private:
   enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder };
