@@ -96,8 +96,8 @@ void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int 
 }
 
 // The rays of a span of a row's blocks, made together: the divisions and square roots of
-// ImageRays::row_rays run at full width only over many rays (64 take half the time a ray of 8
-// do), while the packets are traced 8 at a time.
+// ImageRays::row_rays run at full width only over many rays (made 64 at a time, a ray takes half
+// the time it takes made 8 at a time), while the packets are traced 8 at a time.
 class MadeRays {
  public:
   MadeRays(const ImageRays& camera, int step) : camera_(camera), step_(step) {}
