@@ -66,31 +66,22 @@ inline void store_pixel(ShapeLooks& looks, const std::optional<SceneHit>& closes
 }
 
 // Stores one pixel's values into the step x step block whose lower-left corner is (x, y) (a
-// 1 x 1 block for a full-resolution pass).
+// 1 x 1 block for a full-resolution pass): worked out once, into the corner, and copied from there.
 void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int x, int y, int step, Frame& frame) {
-  // The pixel's values, worked out once for the whole block.
-  Vec3f diffuse = Vec3f::Zero(), normal = Vec3f::Zero();
-  float depth = 0.0f;
-  std::uint8_t hit = 0;
-  std::int32_t shape = -1, group = -1;
-  if (closest) {
-    looks.look_up(closest->shape_index, diffuse, group);
-    normal = closest->hit.normal.cast<float>();
-    depth = float(closest->hit.t);
-    hit = 1;
-    shape = std::int32_t(closest->shape_index);
-  }
+  const std::size_t corner = frame.index(x, y);
+  store_pixel(looks, closest, corner, frame);
   const int x_end = std::min(x + step, frame.width);
   const int y_end = std::min(y + step, frame.height);
   for (int by = y; by < y_end; ++by) {
     for (int bx = x; bx < x_end; ++bx) {
       const std::size_t i = frame.index(bx, by);
-      frame.diffuse[i] = diffuse;
-      frame.depth[i] = depth;
-      frame.normal[i] = normal;
-      frame.hit[i] = hit;
-      frame.shape[i] = shape;
-      frame.shape_group[i] = group;
+      if (i == corner) continue;
+      frame.diffuse[i] = frame.diffuse[corner];
+      frame.depth[i] = frame.depth[corner];
+      frame.normal[i] = frame.normal[corner];
+      frame.hit[i] = frame.hit[corner];
+      frame.shape[i] = frame.shape[corner];
+      frame.shape_group[i] = frame.shape_group[corner];
     }
   }
 }
