@@ -51,24 +51,20 @@ inline void narrow_to_slab(const Plane& lo, const Plane& hi, const T& origin, co
   t1 = t_far < t1 ? t_far : t1;
 }
 
-// The builds of the traversals that find_closest and find_closest_packet pick by hand (see
-// there): each turns a comparison of lanes into bits with its own level's instructions.
-enum class SimdBuild { kPlain, kAvx2, kAvx512 };
-
 // One bit per lane where a <= b: AVX-512 compares into a mask register, AVX2 reads the compare's
 // lanes in one movemask, plain x86-64 in one SSE2 movemask per half. The same IEEE comparison.
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned less_equal_bits(const Lanes& a, const Lanes& b) {
 #if !defined(__clang__)
-  if constexpr (kBuild == SimdBuild::kAvx512) return __builtin_ia32_cmppd256_mask(a, b, _CMP_LE_OQ, 0xff);
-  if constexpr (kBuild == SimdBuild::kAvx2) return unsigned(__builtin_ia32_movmskpd256(__v4df(a <= b)));
+  if constexpr (kBuild == Bvh::Build::kAvx512) return __builtin_ia32_cmppd256_mask(a, b, _CMP_LE_OQ, 0xff);
+  if constexpr (kBuild == Bvh::Build::kAvx2) return unsigned(__builtin_ia32_movmskpd256(__v4df(a <= b)));
 #endif
   return lane_bits(a <= b);
 }
 
 // Which of node's four boxes the ray enters within [0, t_max], and where: the slab test in four
 // lanes at once.
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max,
                                                               Lanes& t_enter) {
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
@@ -192,7 +188,7 @@ class WalkingObserver : public CountingObserver {
 // walk's tests are the counted query's.
 // The root's own box is tested first, with the reciprocals the traversal needs anyway, so that
 // a ray that misses the whole scene makes one box test, not one per child of the root.
-template <SimdBuild kBuild, typename Observer>
+template <Bvh::Build kBuild, typename Observer>
 inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, Observer& observer) {
@@ -280,12 +276,12 @@ inline unsigned packet_bits(const PacketMask& mask) {
 // less_equal_bits for a packet's eight rays: on AVX-512 one compare into a mask register, where
 // GCC's generic vectors would spread the mask into a vector and read it back through four
 // movemasks.
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned packet_ray_bits(const PacketLanes& a, const PacketLanes& b) {
 #if !defined(__clang__)
-  if constexpr (kBuild == SimdBuild::kAvx512)
+  if constexpr (kBuild == Bvh::Build::kAvx512)
     return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
-  if constexpr (kBuild == SimdBuild::kAvx2) {
+  if constexpr (kBuild == Bvh::Build::kAvx2) {
     const PacketMask mask = a <= b;
     __v4df halves[2];
     std::memcpy(halves, &mask, sizeof halves);
@@ -306,7 +302,7 @@ struct PacketRays {
 // Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
 // enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
 // decides every box exactly as its one-ray traversal would for the same limit.
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
                                                              const double hi[3], unsigned active,
                                                              PacketLanes& t_enter) {
@@ -332,7 +328,7 @@ struct PacketPending {
 // the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
 // own best, and sees every leaf its own traversal would have to see (its box tests are its own,
 // and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) void traverse_packet(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
@@ -436,7 +432,7 @@ Bvh::Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build)
 
 RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const {
   CountingObserver counting(counts);
-  traverse<SimdBuild::kPlain>(nodes_, root_box_, primitives_, ray, best, counting);
+  traverse<Bvh::Build::kPlain>(nodes_, root_box_, primitives_, ray, best, counting);
 }
 
 // The query's traversals, one ray's and a packet's, are built three times by hand rather than
@@ -450,7 +446,7 @@ using OneRayTraversal = void (*)(const std::vector<WideNode>&, const Box3&, cons
 using PacketTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray*, int,
                                  ClosestSoFar*);
 
-template <SimdBuild kBuild>
+template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) void traverse_one_ray(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                             const PackedPrimitives& primitives, const Ray& ray,
                                                             ClosestSoFar& best) {
@@ -460,75 +456,110 @@ inline __attribute__((always_inline)) void traverse_one_ray(const std::vector<Wi
 
 void one_ray_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
                    const Ray& ray, ClosestSoFar& best) {
-  traverse_one_ray<SimdBuild::kPlain>(nodes, root_box, primitives, ray, best);
+  traverse_one_ray<Bvh::Build::kPlain>(nodes, root_box, primitives, ray, best);
 }
 
 void packet_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
                   const Ray* rays, int count, ClosestSoFar* best) {
-  traverse_packet<SimdBuild::kPlain>(nodes, root_box, primitives, rays, count, best);
+  traverse_packet<Bvh::Build::kPlain>(nodes, root_box, primitives, rays, count, best);
 }
 
 #if !defined(__clang__)
 __attribute__((target("avx2"))) void one_ray_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                   const PackedPrimitives& primitives, const Ray& ray,
                                                   ClosestSoFar& best) {
-  traverse_one_ray<SimdBuild::kAvx2>(nodes, root_box, primitives, ray, best);
+  traverse_one_ray<Bvh::Build::kAvx2>(nodes, root_box, primitives, ray, best);
 }
 
 __attribute__((target("arch=x86-64-v4"))) void one_ray_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                               const PackedPrimitives& primitives, const Ray& ray,
                                                               ClosestSoFar& best) {
-  traverse_one_ray<SimdBuild::kAvx512>(nodes, root_box, primitives, ray, best);
+  traverse_one_ray<Bvh::Build::kAvx512>(nodes, root_box, primitives, ray, best);
 }
 
 __attribute__((target("avx2"))) void packet_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                  const PackedPrimitives& primitives, const Ray* rays, int count,
                                                  ClosestSoFar* best) {
-  traverse_packet<SimdBuild::kAvx2>(nodes, root_box, primitives, rays, count, best);
+  traverse_packet<Bvh::Build::kAvx2>(nodes, root_box, primitives, rays, count, best);
 }
 
 __attribute__((target("arch=x86-64-v4"))) void packet_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
                                                              const PackedPrimitives& primitives, const Ray* rays,
                                                              int count, ClosestSoFar* best) {
-  traverse_packet<SimdBuild::kAvx512>(nodes, root_box, primitives, rays, count, best);
+  traverse_packet<Bvh::Build::kAvx512>(nodes, root_box, primitives, rays, count, best);
 }
 
-// Of a traversal's three builds, the best this CPU runs, as target_clones would pick it. (Built
-// with clang, the sanitizer builds, there is only the plain one, as simd_clones.h says.)
-template <typename Traversal>
-Traversal for_this_cpu(Traversal avx512, Traversal avx2, Traversal plain) {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v4")) return avx512;
-  if (__builtin_cpu_supports("avx2")) return avx2;
-  return plain;
-}
 #endif
+
+// A build's two traversals. (Built with clang, the sanitizer builds, there is only the plain
+// one, as simd_clones.h says.)
+struct Traversals {
+  OneRayTraversal one_ray;
+  PacketTraversal packet;
+};
+
+Traversals traversals_of(Bvh::Build build) {
+#if !defined(__clang__)
+  if (build == Bvh::Build::kAvx512) return {one_ray_avx512, packet_avx512};
+  if (build == Bvh::Build::kAvx2) return {one_ray_avx2, packet_avx2};
+#endif
+  (void)build;
+  return {one_ray_plain, packet_plain};
+}
+
+// The best build this CPU runs, as target_clones would pick it.
+const Traversals& traversals_for_this_cpu() {
+  static const Traversals chosen = traversals_of(Bvh::build_runs_here(Bvh::Build::kAvx512) ? Bvh::Build::kAvx512
+                                                 : Bvh::build_runs_here(Bvh::Build::kAvx2) ? Bvh::Build::kAvx2
+                                                                                           : Bvh::Build::kPlain);
+  return chosen;
+}
 
 }  // namespace
 
-void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
+bool Bvh::build_runs_here(Build build) {
+  if (build == Build::kPlain) return true;
 #if defined(__clang__)
-  static const OneRayTraversal traverse = one_ray_plain;
+  return false;
 #else
-  static const OneRayTraversal traverse = for_this_cpu<OneRayTraversal>(one_ray_avx512, one_ray_avx2, one_ray_plain);
+  __builtin_cpu_init();
+  return build == Build::kAvx512 ? __builtin_cpu_supports("x86-64-v4") : __builtin_cpu_supports("avx2");
 #endif
-  traverse(nodes_, root_box_, primitives_, ray, best);
+}
+
+void Bvh::find_closest(const Ray& ray, ClosestSoFar& best) const {
+  traversals_for_this_cpu().one_ray(nodes_, root_box_, primitives_, ray, best);
 }
 
 void Bvh::find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const {
-#if defined(__clang__)
-  static const PacketTraversal traverse = packet_plain;
-#else
-  static const PacketTraversal traverse = for_this_cpu<PacketTraversal>(packet_avx512, packet_avx2, packet_plain);
-#endif
-  traverse(nodes_, root_box_, primitives_, rays, count, best);
+  traversals_for_this_cpu().packet(nodes_, root_box_, primitives_, rays, count, best);
+}
+
+void Bvh::closest_shapes_built_for(Build build, const Ray* rays, std::size_t count, ClosestShape* one_by_one,
+                                   ClosestShape* in_packets) const {
+  const Traversals traversals = traversals_of(build);
+  const auto answer = [](const ClosestSoFar& best) {
+    return best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    ClosestSoFar best{Interval{}};
+    if (!nodes_.empty()) traversals.one_ray(nodes_, root_box_, primitives_, rays[i], best);
+    one_by_one[i] = answer(best);
+  }
+  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
+    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(Interval{});
+    if (!nodes_.empty()) traversals.packet(nodes_, root_box_, primitives_, rays + start, packet, best);
+    for (int i = 0; i < packet; ++i) in_packets[start + std::size_t(i)] = answer(best[i]);
+  }
 }
 
 // Not cloned: the walk is one ray at a time, for a person to read, and both builds of the lane
 // code compute the same bits.
 void Bvh::find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const {
   WalkingObserver walking(walk);
-  traverse<SimdBuild::kPlain>(nodes_, root_box_, primitives_, ray, best, walking);
+  traverse<Bvh::Build::kPlain>(nodes_, root_box_, primitives_, ray, best, walking);
 }
 
 namespace {

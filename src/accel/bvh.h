@@ -39,6 +39,14 @@ class Bvh final : public Accelerator {
   const std::vector<WideNode>& nodes() const { return nodes_; }
   const PackedPrimitives& primitives() const { return primitives_; }  // the shapes in leaf order
 
+  // The query's traversals are built by hand for each SIMD level (bvh.cpp), and the queries run
+  // the best this CPU has. For the tests, which run every build the CPU can: whether build runs
+  // here, and each ray's answer from that build's one-ray and packet traversals.
+  enum class Build { kPlain, kAvx2, kAvx512 };
+  static bool build_runs_here(Build build);
+  void closest_shapes_built_for(Build build, const Ray* rays, std::size_t count, ClosestShape* one_by_one,
+                                ClosestShape* in_packets) const;
+
  private:
   Bvh(const std::vector<std::unique_ptr<Shape>>& shapes, BvhBuild&& build);
 

@@ -1,7 +1,7 @@
-// The packed loop built for each SIMD level the CPU can run, called directly: the program's
-// target_clones pick one build only (the best this CPU has), so without this the others would go
-// untested on any one machine. Each build must give every ray the plain x86-64 build's answer,
-// bit for bit.
+// The packed loop and the BVH's traversals built for each SIMD level the CPU can run, called
+// directly: the program picks one build only (the best this CPU has), so without this the others
+// would go untested on any one machine. Each build must give every ray the plain x86-64 build's
+// (the packed loop) or the linear list's (the traversals) answer, bit for bit.
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "accel/bvh.h"
+#include "accel/linear_list.h"
 #include "accel/packed_primitives.h"
 #include "accel/packed_primitives_loop.h"
 #include "shapes/box.h"
@@ -46,6 +48,26 @@ struct SimdBuild {
   void (*closest)(const PackedPrimitives&, const PacketQuery&);
 };
 
+// count shapes about the cube -1..1: every every-th a sphere, the next a box, triangles between.
+std::vector<std::unique_ptr<Shape>> mixed_shapes(std::mt19937_64& random, TriangleMesh& mesh, int count, int every) {
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < count; ++i) {
+    const Vec3 a = point();
+    if (i % every == 0) {
+      shapes.push_back(std::make_unique<Sphere>(a, 0.1));
+    } else if (i % every == 1) {
+      shapes.push_back(std::make_unique<Box>(a, 0.2 * point()));
+    } else {
+      const Vec3 n = Vec3::UnitZ();
+      shapes.push_back(
+          std::make_unique<Triangle>(mesh, mesh.add_face(a, a + 0.3 * point(), a + 0.3 * point(), n, n, n)));
+    }
+  }
+  return shapes;
+}
+
 std::vector<SimdBuild> builds_this_cpu_runs() {
   std::vector<SimdBuild> builds;
 #if defined(__x86_64__)
@@ -67,19 +89,7 @@ TEST_CASE("SIMD builds: every build of the packed loop this CPU runs gives the p
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
   const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
   TriangleMesh mesh;
-  std::vector<std::unique_ptr<Shape>> shapes;
-  for (int i = 0; i < 400; ++i) {
-    const Vec3 a = point();
-    if (i % 40 == 0) {
-      shapes.push_back(std::make_unique<Sphere>(a, 0.1));
-    } else if (i % 40 == 1) {
-      shapes.push_back(std::make_unique<Box>(a, 0.2 * point()));
-    } else {
-      const Vec3 n = Vec3::UnitZ();
-      shapes.push_back(
-          std::make_unique<Triangle>(mesh, mesh.add_face(a, a + 0.3 * point(), a + 0.3 * point(), n, n, n)));
-    }
-  }
+  const std::vector<std::unique_ptr<Shape>> shapes = mixed_shapes(random, mesh, 400, 40);
   std::vector<std::uint32_t> order(shapes.size());
   std::iota(order.begin(), order.end(), 0u);
   const PackedPrimitives packed(shapes, order);
@@ -113,4 +123,49 @@ TEST_CASE("SIMD builds: every build of the packed loop this CPU runs gives the p
 #if defined(__x86_64__)
   if (__builtin_cpu_supports("avx2")) CHECK(compared > 200);  // most rays hit: hits were compared
 #endif
+}
+
+TEST_CASE("SIMD builds: every build of the BVH's traversals this CPU runs gives the linear list's answers",
+          "[accel][simd]") {
+  std::mt19937_64 random(78);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  TriangleMesh mesh;
+  const std::vector<std::unique_ptr<Shape>> shapes = mixed_shapes(random, mesh, 600, 30);
+  const LinearList linear(shapes);
+  const Bvh bvh(shapes);
+  // Packets from one eye (a frame's primary rays) and from scattered origins.
+  std::vector<Ray> rays;
+  for (int packet = 0; packet < 120; ++packet) {
+    const Vec3 eye = 4.0 * point();
+    for (int r = 0; r < PackedPrimitives::kMaxPacket; ++r) {
+      const Vec3 origin = packet % 2 == 0 ? eye : Vec3(4.0 * point());
+      rays.push_back(Ray{origin, (0.6 * point() - origin).normalized()});
+    }
+  }
+  std::vector<ClosestShape> expected(rays.size());
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    expected[i] = linear.closest_shape(rays[i], Interval{});
+    hits += expected[i].found;
+  }
+  REQUIRE(hits > 300);  // most rays hit: the answers compared are hits
+
+  int builds = 0;
+  for (const Bvh::Build build : {Bvh::Build::kPlain, Bvh::Build::kAvx2, Bvh::Build::kAvx512}) {
+    if (!Bvh::build_runs_here(build)) continue;
+    ++builds;
+    std::vector<ClosestShape> one_by_one(rays.size()), in_packets(rays.size());
+    bvh.closest_shapes_built_for(build, rays.data(), rays.size(), one_by_one.data(), in_packets.data());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      INFO("build " << int(build) << " ray " << i);
+      REQUIRE(one_by_one[i].found == expected[i].found);
+      REQUIRE(in_packets[i].found == expected[i].found);
+      CHECK(one_by_one[i].shape_index == expected[i].shape_index);
+      CHECK(in_packets[i].shape_index == expected[i].shape_index);
+      CHECK(one_by_one[i].t == expected[i].t);
+      CHECK(in_packets[i].t == expected[i].t);
+    }
+  }
+  CHECK(builds >= 1);
 }
