@@ -6,6 +6,7 @@
 #include <limits>
 #include <thread>
 
+#include "accel/lanes.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -17,7 +18,7 @@ constexpr int kBins = 16;
 constexpr int kSmallRangeBins = 4;
 constexpr std::uint32_t kSmallRange = 16;        // shapes
 constexpr double kTraversalCost = 0.5;           // a box test, against 1.0 for a block of shapes
-constexpr int kBlock = 4;                        // shapes the packed loops test at once (kLanes)
+constexpr int kBlock = kLanes;                   // shapes the packed loops test at once
 constexpr int kMaxDepth = 60;                    // below this every range becomes a leaf (the stack holds 64)
 constexpr std::uint32_t kParallelShapes = 4096;  // ranges smaller than this are not worth a thread
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
