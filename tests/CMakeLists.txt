@@ -36,6 +36,7 @@ add_executable(raycast_tests
   accel/embree_scene_test.cpp
   accel/bvh_build_test.cpp
   accel/bvh_test.cpp
+  accel/bvh_wide_test.cpp
   accel/kdbvh_test.cpp
   accel/linear_list_test.cpp
   accel/packed_primitives_test.cpp

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
 #include <limits>
+#include <mutex>
 #include <thread>
 
+#include "accel/build_threads.h"
 #include "accel/lanes.h"
 #include "shapes/triangle.h"
 
@@ -16,11 +20,12 @@ namespace {
 // of the nodes are near the leaves, and there the bins' set-up, not the shapes, is the cost.
 constexpr int kBins = 16;
 constexpr int kSmallRangeBins = 4;
-constexpr std::uint32_t kSmallRange = 16;        // shapes
-constexpr double kTraversalCost = 0.5;           // a box test, against 1.0 for a block of shapes
-constexpr int kBlock = kLanes;                   // shapes the packed loops test at once
-constexpr int kMaxDepth = 60;                    // below this every range becomes a leaf (the stack holds 64)
-constexpr std::uint32_t kParallelShapes = 4096;  // ranges smaller than this are not worth a thread
+constexpr std::uint32_t kSmallRange = 16;    // shapes
+constexpr double kTraversalCost = 0.5;       // a box test, against 1.0 for a block of shapes
+constexpr int kBlock = kLanes;               // shapes the packed loops test at once
+constexpr int kMaxDepth = 60;                // below this every range becomes a leaf (the stack holds 64)
+constexpr std::uint32_t kTaskShapes = 1024;  // a subtree smaller than this is not worth handing over
+constexpr std::size_t kPieceShapes = 16384;  // shapes whose bounds are not worth a thread of their own
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
 constexpr double kBoxGrowth = 1e-9;
@@ -69,6 +74,51 @@ struct Split {
   double cost = 0;      // SAH cost of the split, in units of shape tests
 };
 
+// A subtree waiting to be built: its node and its shapes.
+struct BuildTask {
+  std::uint32_t node, begin, end;
+  int depth;
+};
+
+// The subtrees that no thread builds yet. Any idle thread takes the oldest, which is the largest:
+// they are queued top down, as the splits make them. Work is handed over wherever a split makes
+// two large halves, so a thread that finishes early takes a share of the rest at once, however
+// lopsided the scene's splits are.
+class BuildTasks {
+ public:
+  void add(const BuildTask& task) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      queued_.push_back(task);
+      ++unfinished_;
+    }
+    changed_.notify_one();
+  }
+  // The next task; false once every task added has been finished.
+  bool take(BuildTask& task) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !queued_.empty() || unfinished_ == 0; });
+    if (queued_.empty()) return false;
+    task = queued_.front();
+    queued_.pop_front();
+    return true;
+  }
+  void finished() {
+    bool all_done;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      all_done = --unfinished_ == 0;
+    }
+    if (all_done) changed_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<BuildTask> queued_;
+  std::size_t unfinished_ = 0;  // added and not yet finished, queued or being built
+};
+
 class Builder {
  public:
   // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
@@ -80,6 +130,23 @@ class Builder {
 
   BinaryNodes& nodes;
   std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
+
+  // The whole tree, on every core: each thread builds tasks until none is left.
+  void build_all() {
+    tasks_.add(BuildTask{0, 0, std::uint32_t(shapes_.size()), 0});
+    const auto work = [this] {
+      BuildTask task;
+      while (tasks_.take(task)) {
+        build(task.node, task.begin, task.end, task.depth);
+        tasks_.finished();
+      }
+    };
+    std::vector<std::thread> helpers;
+    if (shapes_.size() >= 2 * kTaskShapes)
+      for (int helper = 1; helper < threads_; ++helper) helpers.emplace_back(work);
+    work();
+    for (std::thread& helper : helpers) helper.join();
+  }
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
     Bounds box, centroids;
@@ -109,21 +176,11 @@ class Builder {
     const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
     nodes[node].count = 0;
-    // The two halves share nothing (their own shapes, their own nodes), so when both are large the
-    // first is built on a thread of its own while a core is free: the build then uses every core,
-    // as Embree's does. By the smaller half's size, not by depth: a scene's first splits are often
-    // lopsided (a mesh on one side, a few walls on the other), and a thread given the walls would
-    // wait for the mesh with its core idle. A thread that waits for its helper lends its core to
-    // the helper's own splits meanwhile.
-    if (std::min(middle - begin, end - middle) >= kParallelShapes / 2 && take_a_core()) {
-      std::thread left([&] {
-        build(children, begin, middle, depth + 1);
-        spare_cores_.fetch_add(1);
-      });
+    // The two halves share nothing (their own shapes, their own nodes): when both are large, the
+    // first waits for any thread while this one builds the second.
+    if (threads_ > 1 && std::min(middle - begin, end - middle) >= kTaskShapes) {
+      tasks_.add(BuildTask{children, begin, middle, depth + 1});
       build(children + 1, middle, end, depth + 1);
-      spare_cores_.fetch_add(1);
-      left.join();
-      spare_cores_.fetch_sub(1);
     } else {
       build(children, begin, middle, depth + 1);
       build(children + 1, middle, end, depth + 1);
@@ -131,13 +188,6 @@ class Builder {
   }
 
  private:
-  bool take_a_core() {
-    int spare = spare_cores_.load();
-    while (spare > 0)
-      if (spare_cores_.compare_exchange_weak(spare, spare - 1)) return true;
-    return false;
-  }
-
   void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t count) {
     // Triangles first, so that they fill whole blocks of their own.
     std::partition(shapes_.begin() + begin, shapes_.begin() + begin + count,
@@ -231,8 +281,8 @@ class Builder {
 
   std::vector<BuildShape>& shapes_;
   int max_leaf_;
-  // Cores besides the calling thread's that no build thread holds right now.
-  std::atomic<int> spare_cores_{std::max(1, int(std::thread::hardware_concurrency())) - 1};
+  const int threads_ = build_threads();
+  BuildTasks tasks_;
 };
 
 }  // namespace
@@ -240,22 +290,22 @@ class Builder {
 BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_leaf) {
   BvhBuild result;
   if (shapes.empty()) return result;
-  std::vector<BuildShape> build_shapes;
-  build_shapes.reserve(shapes.size());
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const Box3 box = shapes[i]->bounds();
-    BuildShape shape;
-    for (int axis = 0; axis < 3; ++axis) {
-      shape.box.lo[axis] = box.min()[axis];
-      shape.box.hi[axis] = box.max()[axis];
-      shape.centroid[axis] = (box.min()[axis] + box.max()[axis]) / 2;
+  std::vector<BuildShape> build_shapes(shapes.size());
+  in_pieces(shapes.size(), kPieceShapes, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Box3 box = shapes[i]->bounds();
+      BuildShape& shape = build_shapes[i];
+      for (int axis = 0; axis < 3; ++axis) {
+        shape.box.lo[axis] = box.min()[axis];
+        shape.box.hi[axis] = box.max()[axis];
+        shape.centroid[axis] = (box.min()[axis] + box.max()[axis]) / 2;
+      }
+      shape.index = std::uint32_t(i);
+      shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
     }
-    shape.index = std::uint32_t(i);
-    shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
-    build_shapes.push_back(shape);
-  }
+  });
   Builder builder(result.nodes, build_shapes, max_leaf);
-  builder.build(0, 0, std::uint32_t(build_shapes.size()), 0);
+  builder.build_all();
   result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched
   result.order.reserve(build_shapes.size());
   for (const BuildShape& s : build_shapes) result.order.push_back(s.index);

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "accel/build_threads.h"
+
 namespace raycast {
 namespace {
 
@@ -27,33 +29,73 @@ class Widener {
     return wide;
   }
 
-  // The wide node standing for binary node `node` and everything below it; its index.
-  std::uint32_t widen(std::uint32_t node) {
+  // Writes the wide node standing for binary node `node` at index, and everything below it from
+  // next on, each child's nodes straight after it: the order one depth-first walk would give.
+  void widen(std::uint32_t node, std::uint32_t index, std::uint32_t& next) {
     std::uint32_t children[WideNode::kWidth];
     const int count = gather(node, children);
-
-    const std::uint32_t index = std::uint32_t(nodes.size());
-    nodes.emplace_back();
-    for (int lane = 0; lane < WideNode::kWidth; ++lane) {
-      const bool used = lane < count;
-      for (int axis = 0; axis < 3; ++axis) {
-        nodes[index].lo[axis][lane] = used ? binary_[children[lane]].lo[axis] : kNever;
-        nodes[index].hi[axis][lane] = used ? binary_[children[lane]].hi[axis] : kNever;
-      }
-      nodes[index].child[lane] = 0;
-      nodes[index].count[lane] = WideNode::kEmpty;
-    }
+    set_boxes(index, children, count);
     for (int lane = 0; lane < count; ++lane) {
       const BinaryNode& child = binary_[children[lane]];
-      // Indexes, not references: the recursion grows the vector.
-      const std::uint32_t wide_child = child.count > 0 ? child.first : widen(children[lane]);
+      std::uint32_t wide_child = child.first;
+      if (child.count == 0) {
+        wide_child = next++;
+        widen(children[lane], wide_child, next);
+      }
       nodes[index].child[lane] = wide_child;
       nodes[index].count[lane] = child.count;
     }
-    return index;
+  }
+
+  // The whole tree: the root's children's subtrees are widened side by side, each into the
+  // nodes it will take (counted first), so the result is the one-thread walk's.
+  void widen_all() {
+    std::uint32_t children[WideNode::kWidth];
+    const int count = gather(0, children);
+    std::size_t sizes[WideNode::kWidth] = {};
+    // One child a piece, on as many cores, unless the tree is too small to be worth a thread.
+    const std::size_t piece = binary_.size() >= kParallelNodes ? 1 : WideNode::kWidth;
+    in_pieces(std::size_t(count), piece, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t lane = begin; lane < end; ++lane)
+        if (binary_[children[lane]].count == 0) sizes[lane] = count_wide(children[lane]);
+    });
+    std::uint32_t first[WideNode::kWidth];
+    std::size_t total = 1;
+    for (int lane = 0; lane < count; ++lane) {
+      first[lane] = std::uint32_t(total);
+      total += sizes[lane];
+    }
+    nodes.resize(total);
+    set_boxes(0, children, count);
+    for (int lane = 0; lane < count; ++lane) {
+      const BinaryNode& child = binary_[children[lane]];
+      nodes[0].child[lane] = child.count > 0 ? child.first : first[lane];
+      nodes[0].count[lane] = child.count;
+    }
+    in_pieces(std::size_t(count), piece, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t lane = begin; lane < end; ++lane) {
+        if (binary_[children[lane]].count > 0) continue;
+        std::uint32_t next = first[lane] + 1;
+        widen(children[lane], first[lane], next);
+      }
+    });
   }
 
  private:
+  // Node index's lanes: the boxes of its children, and every lane empty until its child is set.
+  void set_boxes(std::uint32_t index, const std::uint32_t children[WideNode::kWidth], int count) {
+    WideNode& wide = nodes[index];
+    for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+      const bool used = lane < count;
+      for (int axis = 0; axis < 3; ++axis) {
+        wide.lo[axis][lane] = used ? binary_[children[lane]].lo[axis] : kNever;
+        wide.hi[axis][lane] = used ? binary_[children[lane]].hi[axis] : kNever;
+      }
+      wide.child[lane] = 0;
+      wide.count[lane] = WideNode::kEmpty;
+    }
+  }
+
   // The children of the wide node for binary node `node`: its own two children (itself when the
   // whole tree is one leaf), then, while fewer than four, the interior child with the largest
   // surface area (the one rays enter most often) opened into its two. Returns how many.
@@ -79,6 +121,7 @@ class Widener {
     return count;
   }
 
+  static constexpr std::size_t kParallelNodes = 16384;  // binary nodes
   static constexpr double kNever = std::numeric_limits<double>::infinity();
   const BinaryNodes& binary_;
 };
@@ -88,8 +131,7 @@ class Widener {
 std::vector<WideNode> widen(const BinaryNodes& binary) {
   if (binary.empty()) return {};
   Widener widener(binary);
-  widener.nodes.reserve(widener.count_wide(0));
-  widener.widen(0);
+  widener.widen_all();
   return std::move(widener.nodes);
 }
 

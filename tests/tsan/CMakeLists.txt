@@ -25,6 +25,7 @@ endif()
 add_executable(raycast_tsan_tests
   ../accel/accelerator_test.cpp
   ../accel/bvh_test.cpp
+  ../accel/bvh_wide_test.cpp
   ../render/worker_pool_test.cpp
   ../viewer/file_watch_test.cpp
   ../viewer/pass_label_test.cpp
