@@ -291,7 +291,7 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   BvhBuild result;
   if (shapes.empty()) return result;
   std::vector<BuildShape> build_shapes(shapes.size());
-  in_pieces(shapes.size(), kPieceShapes, [&](std::size_t begin, std::size_t end) {
+  in_pieces(shapes.size(), kPieceShapes, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       const Box3 box = shapes[i]->bounds();
       BuildShape& shape = build_shapes[i];

@@ -4,6 +4,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "accel/build_threads.h"
 #include "accel/packed_primitives_loop.h"
 #include "core/simd_clones.h"
 #include "shapes/box.h"
@@ -15,17 +16,63 @@ namespace raycast {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kPieceSlots = 16384;  // slots not worth a thread of their own
 
 }  // namespace
+
+// What a piece of the slots holds besides the arrays by slot: its analytic shapes and its meshes,
+// which its slots number from 0, and where those begin once the pieces are joined.
+struct PackedPrimitives::Piece {
+  std::vector<SphereData> spheres;
+  std::vector<BoxData> boxes;
+  std::vector<CylinderData> cylinders;
+  std::vector<const TriangleMesh*> meshes;  // in the order its slots first name them
+  std::uint32_t first_sphere = 0, first_box = 0, first_cylinder = 0;
+  std::vector<std::uint16_t> mesh_numbers;  // each of meshes' number in the whole
+};
 
 PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& shapes,
                                    const std::vector<std::uint32_t>& order)
     : shapes_(shapes) {
-  const std::size_t padded = order.size() + kLanes;
-  for (std::vector<double>& component : numbers_) component.assign(padded, kNaN);
-  kinds_.assign(padded, Kind::kTriangle);
-  slots_.resize(order.size());
-  for (std::size_t slot = 0; slot < order.size(); ++slot) slots_[slot] = {order[slot], 0, kNoMesh, Kind::kTriangle};
+  const std::size_t slot_count = order.size(), padded = slot_count + kLanes;
+  for (auto& component : numbers_) component.resize(padded);  // each piece writes its own slots'
+  kinds_.resize(padded);
+  slots_.resize(slot_count);
+  for (std::size_t slot = slot_count; slot < padded; ++slot) {
+    for (auto& component : numbers_) component[slot] = kNaN;
+    kinds_[slot] = Kind::kTriangle;
+  }
+  // In pieces, side by side: in a BVH's slot order each slot's shape lies anywhere in memory,
+  // so a large scene's packing waits on memory more than it computes.
+  std::vector<Piece> pieces(piece_count(slot_count, kPieceSlots));
+  in_pieces(slot_count, kPieceSlots, [&](std::size_t piece, std::size_t begin, std::size_t end) {
+    pack_slots(order, begin, end, pieces[piece]);
+  });
+  // Joined in slot order, so that a mesh's number is where the slots first name it, as one pass
+  // would number them.
+  std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
+  for (Piece& piece : pieces) {
+    piece.first_sphere = std::uint32_t(spheres_.size());
+    piece.first_box = std::uint32_t(boxes_.size());
+    piece.first_cylinder = std::uint32_t(cylinders_.size());
+    spheres_.insert(spheres_.end(), piece.spheres.begin(), piece.spheres.end());
+    boxes_.insert(boxes_.end(), piece.boxes.begin(), piece.boxes.end());
+    cylinders_.insert(cylinders_.end(), piece.cylinders.begin(), piece.cylinders.end());
+    for (const TriangleMesh* mesh : piece.meshes) {
+      const auto numbered = mesh_numbers.emplace(mesh, std::uint16_t(meshes_.size()));
+      if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(mesh);
+      piece.mesh_numbers.push_back(numbered.first->second);
+    }
+  }
+  // The first piece's numbers are already the whole's.
+  in_pieces(slot_count, kPieceSlots, [&](std::size_t piece, std::size_t begin, std::size_t end) {
+    if (piece > 0) renumber_slots(begin, end, pieces[piece]);
+  });
+}
+
+void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::size_t begin, std::size_t end,
+                                  Piece& piece) {
+  const std::vector<std::unique_ptr<Shape>>& shapes = shapes_;
   std::unordered_map<const TriangleMesh*, std::uint16_t> mesh_numbers;
   const TriangleMesh* last_mesh = nullptr;  // neighbouring slots mostly share a mesh
   std::uint16_t last_mesh_number = kNoMesh;
@@ -33,27 +80,28 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   // memory, each found through the one before. Asked for ahead of time, a link of that chain per
   // distance, they arrive together instead of one after another.
   constexpr std::size_t kAhead = 8;
-  const std::size_t slot_count = order.size();
   const auto ask_ahead = [&](std::size_t slot) {
-    if (slot + 4 * kAhead < slot_count) __builtin_prefetch(&shapes[order[slot + 4 * kAhead]]);
-    if (slot + 3 * kAhead < slot_count) __builtin_prefetch(shapes[order[slot + 3 * kAhead]].get());
-    if (slot + 2 * kAhead < slot_count)
+    if (slot + 4 * kAhead < end) __builtin_prefetch(&shapes[order[slot + 4 * kAhead]]);
+    if (slot + 3 * kAhead < end) __builtin_prefetch(shapes[order[slot + 3 * kAhead]].get());
+    if (slot + 2 * kAhead < end)
       if (const auto* triangle = exactly<Triangle>(shapes[order[slot + 2 * kAhead]].get()))
         __builtin_prefetch(&triangle->mesh().faces[triangle->face()]);
-    if (slot + kAhead < slot_count)
+    if (slot + kAhead < end)
       if (const auto* triangle = exactly<Triangle>(shapes[order[slot + kAhead]].get()))
         for (std::uint32_t vertex : triangle->mesh().faces[triangle->face()])
           __builtin_prefetch(&triangle->mesh().positions[vertex]);
   };
-  for (std::size_t slot = 0; slot < slot_count; ++slot) {
+  for (std::size_t slot = begin; slot < end; ++slot) {
     ask_ahead(slot);
+    for (auto& component : numbers_) component[slot] = kNaN;  // unused entries
+    slots_[slot] = {order[slot], 0, kNoMesh, Kind::kTriangle};
+    kinds_[slot] = Kind::kTriangle;
     const Shape* shape = shapes[order[slot]].get();
     if (const auto* triangle = exactly<Triangle>(shape)) {
-      slots_[slot].kind = Kind::kTriangle;
       if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
       if (&triangle->mesh() != last_mesh) {
-        const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(meshes_.size()));
-        if (numbered.second && meshes_.size() < kNoMesh) meshes_.push_back(&triangle->mesh());
+        const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(piece.meshes.size()));
+        if (numbered.second && piece.meshes.size() < kNoMesh) piece.meshes.push_back(&triangle->mesh());
         last_mesh = &triangle->mesh();
         last_mesh_number = numbered.first->second;
       }
@@ -71,22 +119,22 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     }
     if (const auto* sphere = exactly<Sphere>(shape)) {
       slots_[slot].kind = Kind::kSphere;
-      slots_[slot].analytic = std::uint32_t(spheres_.size());
-      spheres_.push_back({sphere->center(), sphere->radius()});
+      slots_[slot].analytic = std::uint32_t(piece.spheres.size());
+      piece.spheres.push_back({sphere->center(), sphere->radius()});
       for (int axis = 0; axis < 3; ++axis) numbers_[axis][slot] = sphere->center()[axis];
       numbers_[3][slot] = sphere->radius() * sphere->radius();  // as sphere_nearest_t squares it
     } else if (const auto* box = exactly<Box>(shape)) {
       slots_[slot].kind = Kind::kBox;
-      slots_[slot].analytic = std::uint32_t(boxes_.size());
-      boxes_.push_back({box->min(), box->max()});
+      slots_[slot].analytic = std::uint32_t(piece.boxes.size());
+      piece.boxes.push_back({box->min(), box->max()});
       for (int axis = 0; axis < 3; ++axis) {
         numbers_[axis][slot] = box->min()[axis];
         numbers_[3 + axis][slot] = box->max()[axis];
       }
     } else if (const auto* cylinder = exactly<Cylinder>(shape)) {
       slots_[slot].kind = Kind::kCylinder;
-      slots_[slot].analytic = std::uint32_t(cylinders_.size());
-      cylinders_.push_back({cylinder->base(), cylinder->axis(), cylinder->radius()});
+      slots_[slot].analytic = std::uint32_t(piece.cylinders.size());
+      piece.cylinders.push_back({cylinder->base(), cylinder->axis(), cylinder->radius()});
       Vec3 lo, hi;
       cylinder_test_bounds(cylinder->base(), cylinder->axis(), cylinder->radius(), lo, hi);
       for (int axis = 0; axis < 3; ++axis) {
@@ -97,6 +145,23 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
       throw std::logic_error("PackedPrimitives: a shape of a kind it does not know");
     }
     kinds_[slot] = slots_[slot].kind;
+  }
+}
+
+// From a piece's own numbering of its analytic shapes and meshes to the whole's.
+void PackedPrimitives::renumber_slots(std::size_t begin, std::size_t end, const Piece& piece) {
+  for (std::size_t slot = begin; slot < end; ++slot) {
+    Slot& s = slots_[slot];
+    switch (s.kind) {
+      case Kind::kTriangle:
+        if (s.mesh == kNoMesh) break;
+        s.mesh = piece.mesh_numbers[s.mesh];
+        if (s.mesh == kNoMesh) s.analytic = 0;  // past the meshes the index can tell
+        break;
+      case Kind::kSphere: s.analytic += piece.first_sphere; break;
+      case Kind::kBox: s.analytic += piece.first_box; break;
+      case Kind::kCylinder: s.analytic += piece.first_cylinder; break;
+    }
   }
 }
 

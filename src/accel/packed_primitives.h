@@ -12,6 +12,7 @@
 
 #include "accel/accelerator.h"
 #include "accel/lanes.h"
+#include "accel/uninitialised_allocator.h"
 #include "core/next_float.h"
 #include "shapes/box_kernel.h"
 #include "shapes/triangle_kernel.h"
@@ -141,10 +142,10 @@ class PackedPrimitives {
   // e2 = c - a); a sphere's its centre, then r^2; a box's its min, then its max, and a cylinder's
   // those of the box cylinder_nearest_t asks about first. Unused entries,
   // and a triangle that is not usable, hold NaN, which never hits.
-  std::vector<double> numbers_[9];
+  std::vector<double, UninitialisedAllocator<double>> numbers_[9];
   // Per slot (and padding, a NaN triangle), read four at a time: the loop's copy of Slot::kind,
   // which resolve reads beside the rest of a hit's slot.
-  std::vector<Kind> kinds_;
+  std::vector<Kind, UninitialisedAllocator<Kind>> kinds_;
   // What a slot holds besides its triangle's numbers, together in 12 bytes: the query reads the
   // scene index of each shape it hits, and resolve then finds the rest on the same cache line.
   static constexpr std::uint16_t kNoMesh = 0xffff;
@@ -157,7 +158,7 @@ class PackedPrimitives {
     Kind kind;
   };
   static_assert(sizeof(Slot) == 12, "one slot's record is read per hit: it stays small");
-  std::vector<Slot> slots_;
+  std::vector<Slot, UninitialisedAllocator<Slot>> slots_;
   std::vector<const TriangleMesh*> meshes_;
   struct SphereData {
     Vec3 center;
@@ -173,6 +174,12 @@ class PackedPrimitives {
   std::vector<SphereData> spheres_;
   std::vector<BoxData> boxes_;
   std::vector<CylinderData> cylinders_;
+
+  // Slots [begin, end) packed into the arrays by slot, and what else they hold into piece: the
+  // constructor packs pieces side by side, then joins them.
+  struct Piece;
+  void pack_slots(const std::vector<std::uint32_t>& order, std::size_t begin, std::size_t end, Piece& piece);
+  void renumber_slots(std::size_t begin, std::size_t end, const Piece& piece);
 };
 
 }  // namespace raycast

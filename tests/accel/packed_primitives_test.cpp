@@ -311,3 +311,51 @@ TEST_CASE("Packed primitives: resolve's hit record is the shape's own intersect,
   }
   CHECK(triangle_hits > 500);
 }
+
+TEST_CASE("Packed primitives: a packing large enough to be shared among cores resolves every slot to its own shape",
+          "[accel][packed_primitives]") {
+  // 40,000 slots, packed in pieces side by side where the machine has the cores. Each half of the
+  // slots holds spheres, boxes and cylinders, and triangles of two meshes that the second half
+  // names in the other order, so that its pieces number both differently from the whole.
+  std::mt19937_64 random(5150);
+  std::uniform_real_distribution<double> coordinate(-100.0, 100.0), size(0.1, 0.5);
+  const auto point = [&] { return Vec3(coordinate(random), coordinate(random), coordinate(random)); };
+  TriangleMesh meshes[2];
+  std::vector<std::unique_ptr<Shape>> shapes;
+  std::vector<Vec3> aim;  // a point inside each shape
+  constexpr int kHalf = 20000;
+  for (int i = 0; i < 2 * kHalf; ++i) {
+    const Vec3 at = point();
+    const double r = size(random);
+    aim.push_back(at);
+    switch (i % 5) {
+      case 0: shapes.push_back(std::make_unique<Sphere>(at, r)); break;
+      case 1: shapes.push_back(std::make_unique<Box>(at - Vec3(r, r, r), Vec3(2 * r, 2 * r, 2 * r))); break;
+      case 2: shapes.push_back(std::make_unique<Cylinder>(at - Vec3(0, 0, r), Vec3(0, 0, 2 * r), r)); break;
+      default: {
+        const bool first_mesh = (i % 5 == 3) == (i < kHalf);
+        TriangleMesh& mesh = meshes[first_mesh ? 0 : 1];
+        const Vec3 a = at - Vec3(r, r, 0), b = at + Vec3(2 * r, -r, 0), c = at + Vec3(-r, 2 * r, 0);
+        const Vec3 n = (Vec3(0, 0, 2) + point() / 100).normalized();  // each face its own, read from its mesh
+        shapes.push_back(std::make_unique<Triangle>(mesh, mesh.add_face(a, b, c, n, n, n)));
+      }
+    }
+  }
+  const std::vector<std::uint32_t> order = identity_order(shapes.size());
+  const PackedPrimitives packed(shapes, order);
+  int wrong = 0;
+  for (std::uint32_t slot = 0; slot < order.size(); ++slot) {
+    const Vec3 origin = aim[slot] + Vec3(0.01, 0.02, 5);
+    const Ray ray{origin, (aim[slot] - origin).normalized()};
+    const Vec3 inverse_direction = inverse(ray.direction);
+    ClosestSoFar best(Interval{});
+    packed.closest_in_range(&ray, &inverse_direction, 1, slot, 1, &best);
+    const std::optional<SceneHit> hit = packed.resolve(ray, best);
+    const std::optional<Hit> own = shapes[slot]->intersect(ray, Interval{});
+    REQUIRE(own);
+    const bool same = hit && hit->shape_index == slot && hit->hit.shape == shapes[slot].get() && hit->hit.t == own->t &&
+                      (hit->hit.normal.array() == own->normal.array()).all();
+    wrong += !same;
+  }
+  CHECK(wrong == 0);
+}

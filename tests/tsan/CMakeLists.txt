@@ -1,7 +1,7 @@
 # The tests of the code that runs on several threads, in a ThreadSanitizer build of their own
 # (RAYCAST_TSAN, scripts/test's build-tsan/): the worker pool, the window's render and timing
-# jobs, its controller and its file watch, and the accelerators, whose BVH is built on both
-# cores. None of them links GL (Mesa's own races are not ours to find), and nothing else is
+# jobs, its controller and its file watch, and the accelerators, whose BVH is built and packed
+# on every core. None of them links GL (Mesa's own races are not ours to find), and nothing else is
 # built here.
 find_package(Catch2 2 REQUIRED)
 include(../support/test_target.cmake)
@@ -26,6 +26,7 @@ add_executable(raycast_tsan_tests
   ../accel/accelerator_test.cpp
   ../accel/bvh_test.cpp
   ../accel/bvh_wide_test.cpp
+  ../accel/packed_primitives_test.cpp
   ../render/worker_pool_test.cpp
   ../viewer/file_watch_test.cpp
   ../viewer/pass_label_test.cpp
