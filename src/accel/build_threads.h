@@ -17,12 +17,11 @@ inline std::size_t piece_count(std::size_t count, std::size_t min_piece) {
   return std::max<std::size_t>(1, std::min(std::size_t(build_threads()), count / min_piece));
 }
 
-// work(piece, begin, end) for each piece of [0, count), each on a thread of its own; the calling
-// thread takes the first piece. The same count and min_piece always give the same pieces. The
-// pieces must share nothing they write. What a piece throws is thrown here once all have ended.
+// work(piece, begin, end) for each of pieces pieces of [0, count), each on a thread of its own; the
+// calling thread takes the first piece. The same count and pieces always give the same pieces.
+// They must share nothing they write. What a piece throws is thrown here once all have ended.
 template <typename Work>
-void in_pieces(std::size_t count, std::size_t min_piece, const Work& work) {
-  const std::size_t pieces = piece_count(count, min_piece);
+void in_pieces(std::size_t count, std::size_t pieces, const Work& work) {
   std::vector<std::exception_ptr> failed(pieces);
   const auto run = [&](std::size_t piece) {
     try {

@@ -30,36 +30,84 @@ constexpr std::size_t kPieceShapes = 16384;  // shapes whose bounds are not wort
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
 constexpr double kBoxGrowth = 1e-9;
 
-// A box as plain numbers: the builder grows millions of them, and these loops vectorise.
+// Four floats side by side: x, y, z and a lane no box reads, one SSE register (part of every
+// x86-64). The builder sorts by floats, as Embree's does: a shape takes 48 bytes, not 80, and a box
+// grows by one minimum and one maximum. The tree's own boxes are doubles, made from these, and
+// hold every shape as before, since the floats are rounded outwards. A float's step grows with its
+// size, though: shapes finer than about 1e-7 of their distance from the origin are told apart less
+// well, which makes a poorer tree there, never a wrong answer.
+typedef float Quad __attribute__((vector_size(4 * sizeof(float))));
+
+constexpr float kHuge = std::numeric_limits<float>::infinity();
+
 struct Bounds {
-  double lo[3] = {kHuge, kHuge, kHuge};
-  double hi[3] = {-kHuge, -kHuge, -kHuge};  // empty until extended
+  Quad lo = Quad{} + kHuge;
+  Quad hi = Quad{} - kHuge;  // empty until extended
 
-  static constexpr double kHuge = std::numeric_limits<double>::infinity();
-
-  void extend(const Bounds& other) {
-    for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = std::min(lo[axis], other.lo[axis]);
-      hi[axis] = std::max(hi[axis], other.hi[axis]);
-    }
+  void extend(const Quad& other_lo, const Quad& other_hi) {
+    lo = other_lo < lo ? other_lo : lo;  // SSE's minps and maxps
+    hi = other_hi > hi ? other_hi : hi;
   }
-  void extend(const double point[3]) {
-    for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = std::min(lo[axis], point[axis]);
-      hi[axis] = std::max(hi[axis], point[axis]);
-    }
-  }
+  void extend(const Bounds& other) { extend(other.lo, other.hi); }
+  // The surface area of the box of floats, in doubles.
   double area() const {
-    const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+    const double x = double(hi[0]) - lo[0], y = double(hi[1]) - lo[1], z = double(hi[2]) - lo[2];
     return x < 0 ? 0 : 2 * (x * y + y * z + z * x);
   }
 };
 
+// A shape as the builder sorts it: its bounds rounded outwards to floats (so that they still hold
+// the shape), with 0 in the fourth lanes.
 struct BuildShape {
-  Bounds box;           // the shape's bounds
-  double centroid[3];   // the box's centre: where the shape is binned
+  Quad lo, hi;
   std::uint32_t index;  // position in the scene
   bool analytic;        // a sphere, box or cylinder, not a triangle
+
+  // Twice the box's centre, where the shape is binned (the halving would change no comparison).
+  Quad doubled_centroid() const { return lo + hi; }
+};
+
+// The largest float at most value, and the smallest at least it: a box rounded outwards.
+float float_below(double value) {
+  const float rounded = float(value);
+  return double(rounded) > value ? std::nextafter(rounded, -kHuge) : rounded;
+}
+float float_above(double value) {
+  const float rounded = float(value);
+  return double(rounded) < value ? std::nextafter(rounded, kHuge) : rounded;
+}
+
+// Where a range's centroids fall among bins on an axis: the binning and the partition both ask
+// this, so that a shape goes to the side whose bin counted it.
+template <int kBins>
+class BinMap {
+ public:
+  explicit BinMap(const Bounds& centroids) : origin_(centroids.lo) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const float extent = centroids.hi[axis] - centroids.lo[axis];
+      scale_[axis] = extent > 0 ? kBins / extent : 0;
+    }
+    scale_[3] = 0;
+  }
+  bool splits(int axis) const { return scale_[axis] > 0; }  // 0: every centroid in one plane
+  // The bin of each axis, in the first three lanes. A centroid that is not a number (a box that
+  // reaches infinity) goes to bin 0, like one beyond the first bin's edge.
+  Quad bins(const BuildShape& shape) const {
+    Quad at = (shape.doubled_centroid() - origin_) * scale_;
+    at = at > 0 ? at : Quad{};
+    return at < kLast ? at : Quad{} + kLast;
+  }
+  static int bin(const Quad& bins, int axis) { return int(bins[axis]); }
+  // Whether the shape's bin on axis is below bin: the same float operations as bins(), on one lane.
+  bool below(const BuildShape& shape, int axis, int bin) const {
+    const float at = (shape.lo[axis] + shape.hi[axis] - origin_[axis]) * scale_[axis];
+    return !(at >= float(bin));  // a NaN is in bin 0
+  }
+
+ private:
+  static constexpr float kLast = kBins - 1;
+  Quad origin_;
+  Quad scale_;
 };
 
 // What testing a leaf's shapes costs, in units of one shape alone. The packed loops test triangles a
@@ -69,9 +117,9 @@ struct BuildShape {
 double leaf_cost(int count, int analytic) { return double((count - analytic + kBlock - 1) / kBlock) + analytic; }
 
 struct Split {
-  int axis = -1;        // -1: no split better than a leaf
-  double position = 0;  // centroids below go left
-  double cost = 0;      // SAH cost of the split, in units of shape tests
+  int axis = -1;    // -1: no split better than a leaf
+  int bin = 0;      // shapes in the axis's bins below this go left (a pair: the first-sorted)
+  double cost = 0;  // SAH cost of the split, in units of shape tests
 };
 
 // A subtree waiting to be built: its node and its shapes.
@@ -152,8 +200,9 @@ class Builder {
     Bounds box, centroids;
     int analytic = 0;
     for (std::uint32_t i = begin; i < end; ++i) {
-      box.extend(shapes_[i].box);
-      centroids.extend(shapes_[i].centroid);
+      box.extend(shapes_[i].lo, shapes_[i].hi);
+      const Quad centroid = shapes_[i].doubled_centroid();
+      centroids.extend(centroid, centroid);
       analytic += shapes_[i].analytic;
     }
     set_box(nodes[node], box);
@@ -167,11 +216,17 @@ class Builder {
       return make_leaf(node, begin, count);
 
     std::uint32_t middle = begin + count / 2;  // shapes that cannot be told apart: halve the range
-    if (split.axis >= 0) {
-      const auto goes_left = [&](const BuildShape& s) { return s.centroid[split.axis] < split.position; };
-      middle =
-          std::uint32_t(std::partition(shapes_.begin() + begin, shapes_.begin() + end, goes_left) - shapes_.begin());
-      if (middle == begin || middle == end) middle = begin + count / 2;
+    if (split.axis >= 0 && count == 2) {
+      if (shapes_[begin].doubled_centroid()[split.axis] > shapes_[begin + 1].doubled_centroid()[split.axis])
+        std::swap(shapes_[begin], shapes_[begin + 1]);
+    } else if (split.axis >= 0) {
+      const auto by_bins = [&](const auto& map) {
+        const auto goes_left = [&](const BuildShape& s) { return map.below(s, split.axis, split.bin); };
+        return std::uint32_t(std::partition(shapes_.begin() + begin, shapes_.begin() + end, goes_left) -
+                             shapes_.begin());
+      };
+      // As many on each side as the bins counted: neither is empty.
+      middle = count < kSmallRange ? by_bins(BinMap<kSmallRangeBins>(centroids)) : by_bins(BinMap<kBins>(centroids));
     }
     const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
@@ -198,7 +253,7 @@ class Builder {
 
   static void set_box(BinaryNode& node, const Bounds& box) {
     for (int axis = 0; axis < 3; ++axis) {
-      const double lo = box.lo[axis], hi = box.hi[axis];
+      const double lo = box.lo[axis], hi = box.hi[axis];  // exact: every float is a double
       const double growth = kBoxGrowth * (1 + std::max(std::abs(lo), std::abs(hi)));
       node.lo[axis] = lo - growth;
       node.hi[axis] = hi + growth;
@@ -214,8 +269,8 @@ class Builder {
     for (int axis = 0; axis < 3 && split.axis < 0; ++axis) {
       if (!(centroids.hi[axis] > centroids.lo[axis])) continue;
       split.axis = axis;
-      split.position = centroids.hi[axis];  // the first-sorted goes left, the other right
-      split.cost = kTraversalCost + (shapes_[begin].box.area() + shapes_[begin + 1].box.area()) / node_area;
+      const Bounds first{shapes_[begin].lo, shapes_[begin].hi}, second{shapes_[begin + 1].lo, shapes_[begin + 1].hi};
+      split.cost = kTraversalCost + (first.area() + second.area()) / node_area;
     }
     return split;
   }
@@ -228,24 +283,21 @@ class Builder {
     Split best;
     const double node_area = node_box.area();
     if (node_area <= 0) return best;
-    double scale[3];
-    for (int axis = 0; axis < 3; ++axis) {
-      const double extent = centroids.hi[axis] - centroids.lo[axis];
-      scale[axis] = extent > 0 ? kBins / extent : 0;
-    }
+    const BinMap<kBins> map(centroids);
     Bounds bin_box[3][kBins];
     int bin_count[3][kBins] = {}, bin_analytic[3][kBins] = {};
     for (std::uint32_t i = begin; i < end; ++i) {
       const BuildShape& shape = shapes_[i];
+      const Quad bins = map.bins(shape);
       for (int axis = 0; axis < 3; ++axis) {
-        const int bin = std::min(kBins - 1, int((shape.centroid[axis] - centroids.lo[axis]) * scale[axis]));
-        bin_box[axis][bin].extend(shape.box);
+        const int bin = map.bin(bins, axis);
+        bin_box[axis][bin].extend(shape.lo, shape.hi);
         ++bin_count[axis][bin];
         bin_analytic[axis][bin] += shape.analytic;
       }
     }
     for (int axis = 0; axis < 3; ++axis) {
-      if (scale[axis] == 0) continue;  // every centroid in one plane: nothing to split
+      if (!map.splits(axis)) continue;
       // Areas and counts of everything right of each plane, then a sweep from the left.
       double right_area[kBins];
       int right_count[kBins], right_analytic[kBins];
@@ -271,7 +323,7 @@ class Builder {
                                                  node_area;
         if (best.axis < 0 || cost < best.cost) {
           best.axis = axis;
-          best.position = centroids.lo[axis] + b / scale[axis];
+          best.bin = b;
           best.cost = cost;
         }
       }
@@ -291,19 +343,17 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   BvhBuild result;
   if (shapes.empty()) return result;
   std::vector<BuildShape> build_shapes(shapes.size());
-  in_pieces(shapes.size(), kPieceShapes, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const Box3 box = shapes[i]->bounds();
-      BuildShape& shape = build_shapes[i];
-      for (int axis = 0; axis < 3; ++axis) {
-        shape.box.lo[axis] = box.min()[axis];
-        shape.box.hi[axis] = box.max()[axis];
-        shape.centroid[axis] = (box.min()[axis] + box.max()[axis]) / 2;
-      }
-      shape.index = std::uint32_t(i);
-      shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
-    }
-  });
+  in_pieces(shapes.size(), piece_count(shapes.size(), kPieceShapes),
+            [&](std::size_t, std::size_t begin, std::size_t end) {
+              for (std::size_t i = begin; i < end; ++i) {
+                const Box3 box = shapes[i]->bounds();
+                BuildShape& shape = build_shapes[i];
+                shape.lo = Quad{float_below(box.min()[0]), float_below(box.min()[1]), float_below(box.min()[2]), 0};
+                shape.hi = Quad{float_above(box.max()[0]), float_above(box.max()[1]), float_above(box.max()[2]), 0};
+                shape.index = std::uint32_t(i);
+                shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
+              }
+            });
   Builder builder(result.nodes, build_shapes, max_leaf);
   builder.build_all();
   result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched

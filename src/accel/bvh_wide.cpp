@@ -54,8 +54,8 @@ class Widener {
     const int count = gather(0, children);
     std::size_t sizes[WideNode::kWidth] = {};
     // One child a piece, on as many cores, unless the tree is too small to be worth a thread.
-    const std::size_t piece = binary_.size() >= kParallelNodes ? 1 : WideNode::kWidth;
-    in_pieces(std::size_t(count), piece, [&](std::size_t, std::size_t begin, std::size_t end) {
+    const std::size_t pieces = piece_count(std::size_t(count), binary_.size() >= kParallelNodes ? 1 : WideNode::kWidth);
+    in_pieces(std::size_t(count), pieces, [&](std::size_t, std::size_t begin, std::size_t end) {
       for (std::size_t lane = begin; lane < end; ++lane)
         if (binary_[children[lane]].count == 0) sizes[lane] = count_wide(children[lane]);
     });
@@ -72,7 +72,7 @@ class Widener {
       nodes[0].child[lane] = child.count > 0 ? child.first : first[lane];
       nodes[0].count[lane] = child.count;
     }
-    in_pieces(std::size_t(count), piece, [&](std::size_t, std::size_t begin, std::size_t end) {
+    in_pieces(std::size_t(count), pieces, [&](std::size_t, std::size_t begin, std::size_t end) {
       for (std::size_t lane = begin; lane < end; ++lane) {
         if (binary_[children[lane]].count > 0) continue;
         std::uint32_t next = first[lane] + 1;

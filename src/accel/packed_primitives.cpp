@@ -45,7 +45,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   // In pieces, side by side: in a BVH's slot order each slot's shape lies anywhere in memory,
   // so a large scene's packing waits on memory more than it computes.
   std::vector<Piece> pieces(piece_count(slot_count, kPieceSlots));
-  in_pieces(slot_count, kPieceSlots, [&](std::size_t piece, std::size_t begin, std::size_t end) {
+  in_pieces(slot_count, pieces.size(), [&](std::size_t piece, std::size_t begin, std::size_t end) {
     pack_slots(order, begin, end, pieces[piece]);
   });
   // Joined in slot order, so that a mesh's number is where the slots first name it, as one pass
@@ -65,7 +65,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
     }
   }
   // The first piece's numbers are already the whole's.
-  in_pieces(slot_count, kPieceSlots, [&](std::size_t piece, std::size_t begin, std::size_t end) {
+  in_pieces(slot_count, pieces.size(), [&](std::size_t piece, std::size_t begin, std::size_t end) {
     if (piece > 0) renumber_slots(begin, end, pieces[piece]);
   });
 }

@@ -42,9 +42,10 @@ std::vector<std::uint32_t> shapes_below(const BvhBuild& build, std::uint32_t nod
   return out;
 }
 
-// At most this far outside the true bounds lo to hi on an axis: a hair, relative to the larger
-// of their sizes.
-double hair(double lo, double hi) { return 1e-8 * (1 + std::max(std::abs(lo), std::abs(hi))); }
+// At most this far outside the true bounds lo to hi on an axis, relative to the larger of their
+// sizes: a float's rounding (the builder sorts the shapes' bounds rounded outwards to floats) and a
+// hair.
+double hair(double lo, double hi) { return (std::ldexp(1.0, -23) + 1e-8) * (1 + std::max(std::abs(lo), std::abs(hi))); }
 
 // Whether the ray meets the node's box within (0, t_max]: a plain slab test of the reference's own.
 bool ray_meets(const BinaryNode& node, const Ray& ray, double t_max) {
@@ -239,13 +240,19 @@ TEST_CASE("BVH build: the leaves a ray's boxes lead to hold its nearest hit, as 
 
 TEST_CASE("BVH build: a chain too deep to split to the end stops at the depth limit, losing no shape",
           "[accel][bvh_build]") {
-  // Thin boxes at x = 2^-k, each a quarter of its x on either side: the SAH can only peel a few
-  // off the top at each level, so 300 of them would need a tree deeper than its traversal's stack.
+  // Thin boxes at 2^e along x, and as many along y, each a quarter of its distance on either side,
+  // e falling by 4.5 from one to the next: the bins can only peel the largest off at each level,
+  // so the 2 x 56 of them (as far apart as floats, which the builder sorts by, can tell) would
+  // need a tree deeper than its traversal's stack.
   std::vector<std::unique_ptr<Shape>> shapes;
-  constexpr int kCount = 300;
+  constexpr int kChain = 56, kCount = 2 * kChain;
+  const auto distance = [](int k) { return std::ldexp(1.0, 120 - (9 * (k % kChain)) / 2); };
   for (int k = 0; k < kCount; ++k) {
-    const double x = std::ldexp(1.0, -k);
-    shapes.push_back(std::make_unique<Box>(Vec3(0.75 * x, -0.5, -0.5), Vec3(0.5 * x, 1, 1)));
+    const double d = distance(k);
+    if (k < kChain)
+      shapes.push_back(std::make_unique<Box>(Vec3(0.75 * d, -0.5, -0.5), Vec3(0.5 * d, 1, 1)));
+    else
+      shapes.push_back(std::make_unique<Box>(Vec3(-0.5, 0.75 * d, -0.5), Vec3(1, 0.5 * d, 1)));
   }
   const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
   std::vector<std::uint32_t> below;
@@ -256,11 +263,14 @@ TEST_CASE("BVH build: a chain too deep to split to the end stops at the depth li
   REQUIRE(below.size() == std::size_t(kCount));
   for (int k = 0; k < kCount; ++k) CHECK(below[std::size_t(k)] == std::uint32_t(k));
 
-  // The BVH over that tree still finds box k, entered at y = 0.5, on the ray down through x = 2^-k.
+  // The BVH over that tree still finds box k, entered at its top, on the ray down through its middle
+  // (where no other box lies: the two chains' boxes meet only off the axes).
   const Bvh bvh(shapes);
   for (int k = 0; k < kCount; ++k) {
     INFO("box " << k);
-    const std::optional<SceneHit> hit = bvh.closest_hit({Vec3(std::ldexp(1.0, -k), 1, 0), -Vec3::UnitY()}, Interval{});
+    const double d = distance(k);
+    const Ray ray{k < kChain ? Vec3(d, 0, 1) : Vec3(0, d, 1), -Vec3::UnitZ()};
+    const std::optional<SceneHit> hit = bvh.closest_hit(ray, Interval{});
     REQUIRE(hit);
     CHECK(hit->shape_index == std::size_t(k));
     CHECK(hit->hit.t == 0.5);
