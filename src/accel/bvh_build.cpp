@@ -11,6 +11,7 @@
 
 #include "accel/build_threads.h"
 #include "accel/lanes.h"
+#include "core/next_float.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -70,11 +71,11 @@ struct BuildShape {
 // The largest float at most value, and the smallest at least it: a box rounded outwards.
 float float_below(double value) {
   const float rounded = float(value);
-  return double(rounded) > value ? std::nextafter(rounded, -kHuge) : rounded;
+  return double(rounded) > value ? next_float_down(rounded) : rounded;
 }
 float float_above(double value) {
   const float rounded = float(value);
-  return double(rounded) < value ? std::nextafter(rounded, kHuge) : rounded;
+  return double(rounded) < value ? next_float_up(rounded) : rounded;
 }
 
 // Where a range's centroids fall among bins on an axis: the binning and the partition both ask
@@ -109,6 +110,46 @@ class BinMap {
   Quad origin_;
   Quad scale_;
 };
+
+// std::partition's result, without its branch on each shape: which way a shape goes is as likely
+// one as the other near the top of the tree, so that branch is mispredicted half the time. Blocks
+// from both ends are classified first, each shape noting its offset unconditionally (Edelkamp and
+// Weiss's block partition), then the misplaced pairs are swapped. (A run of 64: its offsets fit
+// a byte, and both runs' stay in the first-level cache.)
+template <typename GoesLeft>
+BuildShape* partition_shapes(BuildShape* first, BuildShape* last, const GoesLeft& goes_left) {
+  constexpr int kRun = 64;
+  std::uint8_t wrong_left[kRun], wrong_right[kRun];  // offsets, from first up and from last down
+  int left_count = 0, left_start = 0, right_count = 0, right_start = 0;
+  while (last - first > 2 * kRun) {
+    if (left_count == 0) {
+      left_start = 0;
+      for (int i = 0; i < kRun; ++i) {
+        wrong_left[left_count] = std::uint8_t(i);
+        left_count += !goes_left(first[i]);
+      }
+    }
+    if (right_count == 0) {
+      right_start = 0;
+      for (int i = 0; i < kRun; ++i) {
+        wrong_right[right_count] = std::uint8_t(i);
+        right_count += goes_left(*(last - 1 - i));
+      }
+    }
+    const int swaps = std::min(left_count, right_count);
+    for (int k = 0; k < swaps; ++k)
+      std::swap(first[wrong_left[left_start + k]], *(last - 1 - wrong_right[right_start + k]));
+    left_count -= swaps;
+    right_count -= swaps;
+    left_start += swaps;
+    right_start += swaps;
+    if (left_count == 0) first += kRun;  // a block all in place
+    if (right_count == 0) last -= kRun;
+  }
+  // Everything below first goes left and everything from last on right: the rest, at most two
+  // blocks, the plain way.
+  return std::partition(first, last, goes_left);
+}
 
 // What testing a leaf's shapes costs, in units of one shape alone. The packed loops test triangles a
 // block of four at a time, for about what one costs, so four triangles cost what one does. An
@@ -222,8 +263,7 @@ class Builder {
     } else if (split.axis >= 0) {
       const auto by_bins = [&](const auto& map) {
         const auto goes_left = [&](const BuildShape& s) { return map.below(s, split.axis, split.bin); };
-        return std::uint32_t(std::partition(shapes_.begin() + begin, shapes_.begin() + end, goes_left) -
-                             shapes_.begin());
+        return std::uint32_t(partition_shapes(&shapes_[begin], &shapes_[0] + end, goes_left) - &shapes_[0]);
       };
       // As many on each side as the bins counted: neither is empty.
       middle = count < kSmallRange ? by_bins(BinMap<kSmallRangeBins>(centroids)) : by_bins(BinMap<kBins>(centroids));
