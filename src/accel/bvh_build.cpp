@@ -336,6 +336,8 @@ class Builder {
         bin_analytic[axis][bin] += shape.analytic;
       }
     }
+    // The SAH's sum over both sides, divided by the node's area only for the best plane.
+    double best_sum = 0;
     for (int axis = 0; axis < 3; ++axis) {
       if (!map.splits(axis)) continue;
       // Areas and counts of everything right of each plane, then a sweep from the left.
@@ -358,16 +360,16 @@ class Builder {
         left_count += bin_count[axis][b - 1];
         left_analytic += bin_analytic[axis][b - 1];
         if (left_count == 0 || right_count[b] == 0) continue;
-        const double cost = kTraversalCost + (leaf_cost(left_count, left_analytic) * left.area() +
-                                              leaf_cost(right_count[b], right_analytic[b]) * right_area[b]) /
-                                                 node_area;
-        if (best.axis < 0 || cost < best.cost) {
+        const double sum = leaf_cost(left_count, left_analytic) * left.area() +
+                           leaf_cost(right_count[b], right_analytic[b]) * right_area[b];
+        if (best.axis < 0 || sum < best_sum) {
           best.axis = axis;
           best.bin = b;
-          best.cost = cost;
+          best_sum = sum;
         }
       }
     }
+    best.cost = kTraversalCost + best_sum / node_area;
     return best;
   }
 
