@@ -68,6 +68,10 @@ struct BuildShape {
   Quad doubled_centroid() const { return lo + hi; }
 };
 
+// Allocated, not filled: the pieces of the prologue write every shape, each on its own core, and
+// so also take the page faults of first touching the memory side by side.
+using BuildShapes = std::vector<BuildShape, UninitialisedAllocator<BuildShape>>;
+
 // The largest float at most value, and the smallest at least it: a box rounded outwards.
 float float_below(double value) {
   const float rounded = float(value);
@@ -212,7 +216,7 @@ class Builder {
  public:
   // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
   // uninitialised (BinaryNodes' allocator).
-  Builder(BinaryNodes& tree, std::vector<BuildShape>& shapes, int max_leaf)
+  Builder(BinaryNodes& tree, BuildShapes& shapes, int max_leaf)
       : nodes(tree), shapes_(shapes), max_leaf_(max_leaf) {
     nodes.resize(std::max<std::size_t>(1, 2 * shapes.size()));
   }
@@ -373,7 +377,7 @@ class Builder {
     return best;
   }
 
-  std::vector<BuildShape>& shapes_;
+  BuildShapes& shapes_;
   int max_leaf_;
   const int threads_ = build_threads();
   BuildTasks tasks_;
@@ -384,7 +388,7 @@ class Builder {
 BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_leaf) {
   BvhBuild result;
   if (shapes.empty()) return result;
-  std::vector<BuildShape> build_shapes(shapes.size());
+  BuildShapes build_shapes(shapes.size());
   in_pieces(shapes.size(), piece_count(shapes.size(), kPieceShapes),
             [&](std::size_t, std::size_t begin, std::size_t end) {
               for (std::size_t i = begin; i < end; ++i) {
