@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iterator>
 
 #include "accel/accel_kinds.h"
 #include "accel/embree_scene.h"
@@ -137,6 +138,13 @@ double median_of(const std::vector<TimedKind>& kinds, const std::string& name) {
   return kind && !kind->wall_ms.empty() ? median(kind->wall_ms) : 0;
 }
 
+// One timed Embree build of the scene at quality, into result's builds.
+void embree_build(const Scene& scene, const char* name, RTCBuildQuality quality, YardstickResult& result) {
+  const EmbreeScene embree(scene.shapes, {quality, nullptr});
+  kind_named(result.builds, name).wall_ms.push_back(embree.build_ms());
+  kind_named(result.builds, name).cpu_ms.push_back(embree.build_cpu_ms());
+}
+
 }  // namespace
 
 YardstickResult measure_yardstick(const std::string& scene_path, int passes) {
@@ -206,15 +214,20 @@ YardstickResult measure_yardstick(const std::string& scene_path, int passes) {
       render(scene, scene.camera, *embree_accel.structure, scene.width, scene.height, frame, one_thread);
     });
     // Builds: ours, its whole constructor; Embree's, rtcCommitScene (its device and buffers made before).
-    const double build_cpu_start = process_cpu_ms();
-    kind_named(result.builds, kBvhBuild).wall_ms.push_back(build_accelerator(AccelKind::kBvh, scene.shapes).build_ms);
-    kind_named(result.builds, kBvhBuild).cpu_ms.push_back(process_cpu_ms() - build_cpu_start);
-    for (const auto& [name, quality] : {std::pair{kEmbreeMediumBuild, RTC_BUILD_QUALITY_MEDIUM},
-                                        std::pair{kEmbreeHighBuild, RTC_BUILD_QUALITY_HIGH}}) {
-      const EmbreeScene embree(scene.shapes, {quality, nullptr});
-      kind_named(result.builds, name).wall_ms.push_back(embree.build_ms());
-      kind_named(result.builds, name).cpu_ms.push_back(embree.build_cpu_ms());
-    }
+    // Each pass starts with another: the first build after the one-thread frames finds the other
+    // cores idle for a while (on a virtual machine, their processors descheduled), and the builds
+    // after it find them awake.
+    const std::function<void()> builds[] = {
+        [&] {
+          const double build_cpu_start = process_cpu_ms();
+          kind_named(result.builds, kBvhBuild)
+              .wall_ms.push_back(build_accelerator(AccelKind::kBvh, scene.shapes).build_ms);
+          kind_named(result.builds, kBvhBuild).cpu_ms.push_back(process_cpu_ms() - build_cpu_start);
+        },
+        [&] { embree_build(scene, kEmbreeMediumBuild, RTC_BUILD_QUALITY_MEDIUM, result); },
+        [&] { embree_build(scene, kEmbreeHighBuild, RTC_BUILD_QUALITY_HIGH, result); }};
+    const int build_count = int(std::size(builds));
+    for (int b = 0; b < build_count; ++b) builds[(pass + b) % build_count]();
   }
   return result;
 }
