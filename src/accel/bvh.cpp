@@ -189,7 +189,7 @@ class WalkingObserver : public CountingObserver {
 // The root's own box is tested first, with the reciprocals the traversal needs anyway, so that
 // a ray that misses the whole scene makes one box test, not one per child of the root.
 template <Bvh::Build kBuild, typename Observer>
-inline __attribute__((always_inline)) void traverse(const std::vector<WideNode>& nodes, const Box3& root_box,
+inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, Observer& observer) {
   const Vec3 inverse = ray.inverse_direction();
@@ -329,7 +329,7 @@ struct PacketPending {
 // own best, and sees every leaf its own traversal would have to see (its box tests are its own,
 // and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
 template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) void traverse_packet(const std::vector<WideNode>& nodes, const Box3& root_box,
+inline __attribute__((always_inline)) void traverse_packet(const WideNodes& nodes, const Box3& root_box,
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
   PacketRays r;
@@ -413,7 +413,7 @@ inline __attribute__((always_inline)) void traverse_packet(const std::vector<Wid
 
 // The wide tree of binary, which is freed as soon as it is gathered: the binary tree, the wide
 // tree and the packed shapes are never all in memory at once.
-std::vector<WideNode> widen_and_free(BinaryNodes& binary) {
+WideNodes widen_and_free(BinaryNodes& binary) {
   const BinaryNodes gathered = std::move(binary);
   return widen(gathered);
 }
@@ -441,49 +441,49 @@ RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar&
 // find the same bits.
 namespace {
 
-using OneRayTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray&,
+using OneRayTraversal = void (*)(const WideNodes&, const Box3&, const PackedPrimitives&, const Ray&,
                                  ClosestSoFar&);
-using PacketTraversal = void (*)(const std::vector<WideNode>&, const Box3&, const PackedPrimitives&, const Ray*, int,
+using PacketTraversal = void (*)(const WideNodes&, const Box3&, const PackedPrimitives&, const Ray*, int,
                                  ClosestSoFar*);
 
 template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) void traverse_one_ray(const std::vector<WideNode>& nodes, const Box3& root_box,
+inline __attribute__((always_inline)) void traverse_one_ray(const WideNodes& nodes, const Box3& root_box,
                                                             const PackedPrimitives& primitives, const Ray& ray,
                                                             ClosestSoFar& best) {
   NoTraversalObserver nothing;
   traverse<kBuild>(nodes, root_box, primitives, ray, best, nothing);
 }
 
-void one_ray_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
+void one_ray_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives,
                    const Ray& ray, ClosestSoFar& best) {
   traverse_one_ray<Bvh::Build::kPlain>(nodes, root_box, primitives, ray, best);
 }
 
-void packet_plain(const std::vector<WideNode>& nodes, const Box3& root_box, const PackedPrimitives& primitives,
+void packet_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives,
                   const Ray* rays, int count, ClosestSoFar* best) {
   traverse_packet<Bvh::Build::kPlain>(nodes, root_box, primitives, rays, count, best);
 }
 
 #if !defined(__clang__)
-__attribute__((target("avx2"))) void one_ray_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
+__attribute__((target("avx2"))) void one_ray_avx2(const WideNodes& nodes, const Box3& root_box,
                                                   const PackedPrimitives& primitives, const Ray& ray,
                                                   ClosestSoFar& best) {
   traverse_one_ray<Bvh::Build::kAvx2>(nodes, root_box, primitives, ray, best);
 }
 
-__attribute__((target("arch=x86-64-v4"))) void one_ray_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
+__attribute__((target("arch=x86-64-v4"))) void one_ray_avx512(const WideNodes& nodes, const Box3& root_box,
                                                               const PackedPrimitives& primitives, const Ray& ray,
                                                               ClosestSoFar& best) {
   traverse_one_ray<Bvh::Build::kAvx512>(nodes, root_box, primitives, ray, best);
 }
 
-__attribute__((target("avx2"))) void packet_avx2(const std::vector<WideNode>& nodes, const Box3& root_box,
+__attribute__((target("avx2"))) void packet_avx2(const WideNodes& nodes, const Box3& root_box,
                                                  const PackedPrimitives& primitives, const Ray* rays, int count,
                                                  ClosestSoFar* best) {
   traverse_packet<Bvh::Build::kAvx2>(nodes, root_box, primitives, rays, count, best);
 }
 
-__attribute__((target("arch=x86-64-v4"))) void packet_avx512(const std::vector<WideNode>& nodes, const Box3& root_box,
+__attribute__((target("arch=x86-64-v4"))) void packet_avx512(const WideNodes& nodes, const Box3& root_box,
                                                              const PackedPrimitives& primitives, const Ray* rays,
                                                              int count, ClosestSoFar* best) {
   traverse_packet<Bvh::Build::kAvx512>(nodes, root_box, primitives, rays, count, best);
@@ -565,7 +565,7 @@ void Bvh::find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk)
 namespace {
 
 // The wide nodes level by level: level k holds the nodes whose child boxes are boxes level k + 1.
-std::vector<std::vector<std::uint32_t>> node_levels(const std::vector<WideNode>& nodes) {
+std::vector<std::vector<std::uint32_t>> node_levels(const WideNodes& nodes) {
   std::vector<std::vector<std::uint32_t>> levels;
   if (nodes.empty()) return levels;
   levels.push_back({0});

@@ -36,7 +36,7 @@ class Bvh final : public Accelerator {
   std::vector<Box3> boxes_at_level(int level) const override;
   std::vector<Box3> leaf_boxes() const override;
 
-  const std::vector<WideNode>& nodes() const { return nodes_; }
+  const WideNodes& nodes() const { return nodes_; }
   const PackedPrimitives& primitives() const { return primitives_; }  // the shapes in leaf order
 
   // The query's traversals are built by hand for each SIMD level (bvh.cpp), and the queries run
@@ -61,7 +61,7 @@ class Bvh final : public Accelerator {
   void trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
                      BeforeEmit&& before_emit) const;
 
-  std::vector<WideNode> nodes_;  // nodes_[0] is the root (none for an empty scene)
+  WideNodes nodes_;  // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first
   PackedPrimitives primitives_;  // the shapes in leaf order
 };

@@ -16,7 +16,7 @@ class Widener {
  public:
   explicit Widener(const BinaryNodes& binary) : binary_(binary) {}
 
-  std::vector<WideNode> nodes;
+  WideNodes nodes;
 
   // How many wide nodes widen(node) makes: counted first, so that the array is allocated once at
   // its real size (a guess would leave unused room, growing it would copy it).
@@ -128,7 +128,7 @@ class Widener {
 
 }  // namespace
 
-std::vector<WideNode> widen(const BinaryNodes& binary) {
+WideNodes widen(const BinaryNodes& binary) {
   if (binary.empty()) return {};
   Widener widener(binary);
   widener.widen_all();

@@ -22,7 +22,11 @@ struct alignas(32) WideNode {
   std::uint32_t count[kWidth];  // leaf child: its slots; 0: an interior child; kEmpty: none
 };
 
+// Allocated, not filled: widen() writes every node, its subtrees side by side, and so also takes
+// the page faults of first touching the memory on every core.
+using WideNodes = std::vector<WideNode, UninitialisedAllocator<WideNode>>;
+
 // The wide tree of a binary one: root first. Empty for an empty tree.
-std::vector<WideNode> widen(const BinaryNodes& binary);
+WideNodes widen(const BinaryNodes& binary);
 
 }  // namespace raycast

@@ -26,7 +26,7 @@ class PlainWidening {
   explicit PlainWidening(const BinaryNodes& binary) : binary_(binary) {
     if (!binary.empty()) add(0);
   }
-  std::vector<WideNode> nodes;
+  WideNodes nodes;
 
  private:
   std::uint32_t add(std::uint32_t node) {
@@ -88,8 +88,8 @@ TEST_CASE("BVH widening: a large tree, widened on every core, is the plain one-t
   const BvhBuild build = build_bvh(shapes, 1);
   REQUIRE(build.nodes.size() == 2 * shapes.size() - 1);
 
-  const std::vector<WideNode> wide = widen(build.nodes);
-  const std::vector<WideNode> expected = PlainWidening(build.nodes).nodes;
+  const WideNodes wide = widen(build.nodes);
+  const WideNodes expected = PlainWidening(build.nodes).nodes;
   REQUIRE(wide.size() == expected.size());
   std::size_t differ = 0;
   for (std::size_t i = 0; i < wide.size(); ++i) differ += !same_bits(wide[i], expected[i]);
@@ -101,7 +101,7 @@ TEST_CASE("BVH widening: no tree widens to none, and a lone leaf to one node wit
   std::vector<std::unique_ptr<Shape>> one;
   one.push_back(std::make_unique<Sphere>(Vec3(1, 2, 3), 0.5));
   const BvhBuild build = build_bvh(one, 1);
-  const std::vector<WideNode> wide = widen(build.nodes);
+  const WideNodes wide = widen(build.nodes);
   REQUIRE(wide.size() == 1);
   CHECK(same_bits(wide[0], PlainWidening(build.nodes).nodes[0]));
   CHECK(wide[0].count[0] == 1);

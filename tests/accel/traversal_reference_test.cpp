@@ -109,7 +109,7 @@ bool reference_enters(const Ray& ray, const double lo[3], const double hi[3], do
 }
 
 TraversalCounts bvh_reference(const Bvh& bvh, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray) {
-  const std::vector<WideNode>& nodes = bvh.nodes();
+  const WideNodes& nodes = bvh.nodes();
   TraversalCounts counts;
   double root_lo[3], root_hi[3];
   for (int axis = 0; axis < 3; ++axis) {
