@@ -64,6 +64,7 @@ set_source_files_properties(scene/camera.cpp PROPERTIES COMPILE_OPTIONS -fno-mat
 add_library(raycast_accel STATIC
   accel/accel_kinds.cpp
   accel/bvh.cpp
+  accel/build_pool.cpp
   accel/bvh_build.cpp
   accel/bvh_wide.cpp
   accel/kdbvh.cpp

@@ -34,6 +34,7 @@ add_executable(raycast_tests
   accel/accel_kinds_test.cpp
   accel/accelerator_test.cpp
   accel/embree_scene_test.cpp
+  accel/build_pool_test.cpp
   accel/bvh_build_test.cpp
   accel/bvh_test.cpp
   accel/bvh_wide_test.cpp

@@ -441,8 +441,7 @@ RAYCAST_SIMD_CLONES void Bvh::find_closest_counted(const Ray& ray, ClosestSoFar&
 // find the same bits.
 namespace {
 
-using OneRayTraversal = void (*)(const WideNodes&, const Box3&, const PackedPrimitives&, const Ray&,
-                                 ClosestSoFar&);
+using OneRayTraversal = void (*)(const WideNodes&, const Box3&, const PackedPrimitives&, const Ray&, ClosestSoFar&);
 using PacketTraversal = void (*)(const WideNodes&, const Box3&, const PackedPrimitives&, const Ray*, int,
                                  ClosestSoFar*);
 
@@ -454,13 +453,13 @@ inline __attribute__((always_inline)) void traverse_one_ray(const WideNodes& nod
   traverse<kBuild>(nodes, root_box, primitives, ray, best, nothing);
 }
 
-void one_ray_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives,
-                   const Ray& ray, ClosestSoFar& best) {
+void one_ray_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives, const Ray& ray,
+                   ClosestSoFar& best) {
   traverse_one_ray<Bvh::Build::kPlain>(nodes, root_box, primitives, ray, best);
 }
 
-void packet_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives,
-                  const Ray* rays, int count, ClosestSoFar* best) {
+void packet_plain(const WideNodes& nodes, const Box3& root_box, const PackedPrimitives& primitives, const Ray* rays,
+                  int count, ClosestSoFar* best) {
   traverse_packet<Bvh::Build::kPlain>(nodes, root_box, primitives, rays, count, best);
 }
 

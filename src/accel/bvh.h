@@ -61,7 +61,7 @@ class Bvh final : public Accelerator {
   void trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
                      BeforeEmit&& before_emit) const;
 
-  WideNodes nodes_;  // nodes_[0] is the root (none for an empty scene)
+  WideNodes nodes_;              // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first
   PackedPrimitives primitives_;  // the shapes in leaf order
 };

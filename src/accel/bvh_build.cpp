@@ -216,8 +216,7 @@ class Builder {
  public:
   // Room for every node a binary tree over shapes can have (2n - 1), allocated in pairs, and left
   // uninitialised (BinaryNodes' allocator).
-  Builder(BinaryNodes& tree, BuildShapes& shapes, int max_leaf)
-      : nodes(tree), shapes_(shapes), max_leaf_(max_leaf) {
+  Builder(BinaryNodes& tree, BuildShapes& shapes, int max_leaf) : nodes(tree), shapes_(shapes), max_leaf_(max_leaf) {
     nodes.resize(std::max<std::size_t>(1, 2 * shapes.size()));
   }
 
@@ -234,11 +233,7 @@ class Builder {
         tasks_.finished();
       }
     };
-    std::vector<std::thread> helpers;
-    if (shapes_.size() >= 2 * kTaskShapes)
-      for (int helper = 1; helper < threads_; ++helper) helpers.emplace_back(work);
-    work();
-    for (std::thread& helper : helpers) helper.join();
+    BuildPool::shared().run(shapes_.size() >= 2 * kTaskShapes ? threads_ : 1, [&](int) { work(); });
   }
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {

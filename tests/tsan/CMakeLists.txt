@@ -24,6 +24,7 @@ endif()
 
 add_executable(raycast_tsan_tests
   ../accel/accelerator_test.cpp
+  ../accel/build_pool_test.cpp
   ../accel/bvh_test.cpp
   ../accel/bvh_wide_test.cpp
   ../accel/packed_primitives_test.cpp
