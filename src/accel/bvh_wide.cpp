@@ -1,5 +1,6 @@
 #include "accel/bvh_wide.h"
 
+#include <atomic>
 #include <limits>
 
 #include "accel/build_threads.h"
@@ -47,41 +48,85 @@ class Widener {
     }
   }
 
-  // The whole tree: the root's children's subtrees are widened side by side, each into the
-  // nodes it will take (counted first), so the result is the one-thread walk's.
+  // The whole tree. The subtrees kSharedLevels wide levels down (up to 4^3 = 64) are counted, then
+  // widened, side by side, each taken by the next free thread, so that a lopsided tree is still
+  // shared out evenly; each goes where the one-thread walk puts it, and the levels above them are
+  // written around them.
   void widen_all() {
-    std::uint32_t children[WideNode::kWidth];
-    const int count = gather(0, children);
-    std::size_t sizes[WideNode::kWidth] = {};
-    // One child a piece, on as many cores, unless the tree is too small to be worth a thread.
-    const std::size_t pieces = piece_count(std::size_t(count), binary_.size() >= kParallelNodes ? 1 : WideNode::kWidth);
-    in_pieces(std::size_t(count), pieces, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t lane = begin; lane < end; ++lane)
-        if (binary_[children[lane]].count == 0) sizes[lane] = count_wide(children[lane]);
-    });
-    std::uint32_t first[WideNode::kWidth];
-    std::size_t total = 1;
-    for (int lane = 0; lane < count; ++lane) {
-      first[lane] = std::uint32_t(total);
-      total += sizes[lane];
-    }
-    nodes.resize(total);
-    set_boxes(0, children, count);
-    for (int lane = 0; lane < count; ++lane) {
-      const BinaryNode& child = binary_[children[lane]];
-      nodes[0].child[lane] = child.count > 0 ? child.first : first[lane];
-      nodes[0].count[lane] = child.count;
-    }
-    in_pieces(std::size_t(count), pieces, [&](std::size_t, std::size_t begin, std::size_t end) {
-      for (std::size_t lane = begin; lane < end; ++lane) {
-        if (binary_[children[lane]].count > 0) continue;
-        std::uint32_t next = first[lane] + 1;
-        widen(children[lane], first[lane], next);
-      }
+    std::vector<Subtree> subtrees;
+    collect(0, 0, subtrees);
+    const int threads = binary_.size() >= kParallelNodes ? build_threads() : 1;
+    for_each_subtree(subtrees, threads, [&](Subtree& subtree) { subtree.size = count_wide(subtree.binary); });
+    std::uint32_t next = 1;
+    std::size_t cursor = 0;
+    place(0, 0, 0, next, subtrees, cursor, false);  // counts only
+    nodes.resize(next);
+    next = 1;
+    cursor = 0;
+    place(0, 0, 0, next, subtrees, cursor, true);
+    for_each_subtree(subtrees, threads, [&](Subtree& subtree) {
+      std::uint32_t after = subtree.index + 1;
+      widen(subtree.binary, subtree.index, after);
     });
   }
 
  private:
+  static constexpr int kSharedLevels = 3;
+
+  struct Subtree {
+    std::uint32_t binary;  // the binary node it stands for
+    std::uint32_t index;   // where its wide root goes
+    std::size_t size;      // its wide nodes
+  };
+
+  // The binary nodes of the subtrees kSharedLevels wide levels below node (at level), in the order
+  // of a depth-first walk.
+  void collect(std::uint32_t node, int level, std::vector<Subtree>& out) const {
+    if (level == kSharedLevels) {
+      out.push_back({node, 0, 0});
+      return;
+    }
+    std::uint32_t children[WideNode::kWidth];
+    const int count = gather(node, children);
+    for (int lane = 0; lane < count; ++lane)
+      if (binary_[children[lane]].count == 0) collect(children[lane], level + 1, out);
+  }
+
+  // The levels above the subtrees, as widen() would walk them: each node at index (written when
+  // write), each interior child's at next, a subtree's root where its size says. The subtrees
+  // come in collect()'s order.
+  void place(std::uint32_t node, int level, std::uint32_t index, std::uint32_t& next, std::vector<Subtree>& subtrees,
+             std::size_t& cursor, bool write) {
+    std::uint32_t children[WideNode::kWidth];
+    const int count = gather(node, children);
+    if (write) set_boxes(index, children, count);
+    for (int lane = 0; lane < count; ++lane) {
+      const BinaryNode& child = binary_[children[lane]];
+      std::uint32_t wide_child = child.first;
+      if (child.count == 0 && level + 1 == kSharedLevels) {
+        Subtree& subtree = subtrees[cursor++];
+        subtree.index = wide_child = next;
+        next += std::uint32_t(subtree.size);
+      } else if (child.count == 0) {
+        wide_child = next++;
+        place(children[lane], level + 1, wide_child, next, subtrees, cursor, write);
+      }
+      if (write) {
+        nodes[index].child[lane] = wide_child;
+        nodes[index].count[lane] = child.count;
+      }
+    }
+  }
+
+  // work(subtree) for each, on threads threads, each taking the next one left.
+  template <typename Work>
+  static void for_each_subtree(std::vector<Subtree>& subtrees, int threads, const Work& work) {
+    std::atomic<std::size_t> next{0};
+    BuildPool::shared().run(threads, [&](int) {
+      for (std::size_t k = next++; k < subtrees.size(); k = next++) work(subtrees[k]);
+    });
+  }
+
   // Node index's lanes: the boxes of its children, and every lane empty until its child is set.
   void set_boxes(std::uint32_t index, const std::uint32_t children[WideNode::kWidth], int count) {
     WideNode& wide = nodes[index];
