@@ -57,21 +57,6 @@ struct Bounds {
   }
 };
 
-// A shape as the builder sorts it: its bounds rounded outwards to floats (so that they still hold
-// the shape), with 0 in the fourth lanes.
-struct BuildShape {
-  Quad lo, hi;
-  std::uint32_t index;  // position in the scene
-  bool analytic;        // a sphere, box or cylinder, not a triangle
-
-  // Twice the box's centre, where the shape is binned (the halving would change no comparison).
-  Quad doubled_centroid() const { return lo + hi; }
-};
-
-// Allocated, not filled: the pieces of the prologue write every shape, each on its own core, and
-// so also take the page faults of first touching the memory side by side.
-using BuildShapes = std::vector<BuildShape, UninitialisedAllocator<BuildShape>>;
-
 // The largest float at most value, and the smallest at least it: a box rounded outwards.
 float float_below(double value) {
   const float rounded = float(value);
@@ -81,6 +66,30 @@ float float_above(double value) {
   const float rounded = float(value);
   return double(rounded) < value ? next_float_up(rounded) : rounded;
 }
+
+// A shape as the builder sorts it, in 32 bytes: its bounds rounded outwards to floats (so that
+// they still hold the shape) and, in the fourth lanes, its position in the scene as two whole
+// numbers a float holds exactly: the high 20 bits in lo's, the low 12 in hi's, plus a half there
+// when the shape is analytic (a sphere, box or cylinder, not a triangle). Plain numbers, so that
+// the vector arithmetic that carries them along costs what it costs on the other lanes.
+struct BuildShape {
+  Quad lo, hi;
+
+  void set(const Box3& box, std::uint32_t index, bool is_analytic) {
+    lo = Quad{float_below(box.min()[0]), float_below(box.min()[1]), float_below(box.min()[2]), float(index >> 12)};
+    hi = Quad{float_above(box.max()[0]), float_above(box.max()[1]), float_above(box.max()[2]),
+              float(index & 0xfff) + (is_analytic ? 0.5f : 0.0f)};
+  }
+  std::uint32_t index() const { return std::uint32_t(lo[3]) << 12 | std::uint32_t(hi[3]); }
+  bool analytic() const { return hi[3] != float(std::uint32_t(hi[3])); }
+  // Twice the box's centre, where the shape is binned (the halving would change no comparison).
+  Quad doubled_centroid() const { return lo + hi; }
+};
+static_assert(sizeof(BuildShape) == 32, "a shape's record stays one half of a cache line");
+
+// Allocated, not filled: the pieces of the prologue write every shape, each on its own core, and
+// so also take the page faults of first touching the memory side by side.
+using BuildShapes = std::vector<BuildShape, UninitialisedAllocator<BuildShape>>;
 
 // Where a range's centroids fall among bins on an axis: the binning and the partition both ask
 // this, so that a shape goes to the side whose bin counted it.
@@ -243,7 +252,7 @@ class Builder {
       box.extend(shapes_[i].lo, shapes_[i].hi);
       const Quad centroid = shapes_[i].doubled_centroid();
       centroids.extend(centroid, centroid);
-      analytic += shapes_[i].analytic;
+      analytic += shapes_[i].analytic();
     }
     set_box(nodes[node], box);
     const std::uint32_t count = end - begin;
@@ -285,7 +294,7 @@ class Builder {
   void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t count) {
     // Triangles first, so that they fill whole blocks of their own.
     std::partition(shapes_.begin() + begin, shapes_.begin() + begin + count,
-                   [](const BuildShape& s) { return !s.analytic; });
+                   [](const BuildShape& s) { return !s.analytic(); });
     nodes[node].first = begin;
     nodes[node].count = count;
   }
@@ -332,7 +341,7 @@ class Builder {
         const int bin = map.bin(bins, axis);
         bin_box[axis][bin].extend(shape.lo, shape.hi);
         ++bin_count[axis][bin];
-        bin_analytic[axis][bin] += shape.analytic;
+        bin_analytic[axis][bin] += shape.analytic();
       }
     }
     // The SAH's sum over both sides, divided by the node's area only for the best plane.
@@ -388,18 +397,14 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
             [&](std::size_t, std::size_t begin, std::size_t end) {
               for (std::size_t i = begin; i < end; ++i) {
                 const Box3 box = shapes[i]->bounds();
-                BuildShape& shape = build_shapes[i];
-                shape.lo = Quad{float_below(box.min()[0]), float_below(box.min()[1]), float_below(box.min()[2]), 0};
-                shape.hi = Quad{float_above(box.max()[0]), float_above(box.max()[1]), float_above(box.max()[2]), 0};
-                shape.index = std::uint32_t(i);
-                shape.analytic = exactly<Triangle>(shapes[i].get()) == nullptr;
+                build_shapes[i].set(box, std::uint32_t(i), exactly<Triangle>(shapes[i].get()) == nullptr);
               }
             });
   Builder builder(result.nodes, build_shapes, max_leaf);
   builder.build_all();
   result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched
   result.order.reserve(build_shapes.size());
-  for (const BuildShape& s : build_shapes) result.order.push_back(s.index);
+  for (const BuildShape& s : build_shapes) result.order.push_back(s.index());
   return result;
 }
 
