@@ -1,25 +1,11 @@
 #include "accel/build_pool.h"
 
-#include <chrono>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace raycast {
 namespace {
 
 // How long a pool thread watches for the next job before it sleeps: longer than the gaps between
 // a build's jobs, short enough that an idle program soon leaves its cores alone.
 constexpr std::chrono::milliseconds kSpin{3};
-
-void pause() {
-#if defined(__SSE2__)
-  _mm_pause();
-#else
-  std::this_thread::yield();
-#endif
-}
 
 }  // namespace
 
@@ -65,9 +51,7 @@ void BuildPool::run(int count, const std::function<void(int)>& job) {
 void BuildPool::work(int index) {
   std::uint64_t seen = 0;
   for (;;) {
-    const auto spin_until = std::chrono::steady_clock::now() + kSpin;
-    while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < spin_until)
-      pause();
+    spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; }, kSpin);
     std::unique_lock<std::mutex> lock(mutex_);
     wake_.wait(lock, [&] { return stopping_ || generation_.load(std::memory_order_relaxed) != seen; });
     if (stopping_) return;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -13,7 +14,28 @@
 #include <thread>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace raycast {
+
+// One spin-wait step: the CPU's pause (SSE2's), which lets the core's other thread run.
+inline void pause_core() {
+#if defined(__SSE2__)
+  _mm_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// Pauses the core while keep_waiting() holds, for at most limit: a thread whose wait is this
+// short keeps its core awake rather than sleep and wait for it to come back.
+template <typename KeepWaiting>
+void spin_while(const KeepWaiting& keep_waiting, std::chrono::microseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (keep_waiting() && std::chrono::steady_clock::now() < until) pause_core();
+}
 
 class BuildPool {
  public:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
@@ -32,7 +33,7 @@ constexpr std::size_t kPieceShapes = 16384;  // shapes whose bounds are not wort
 constexpr double kBoxGrowth = 1e-9;
 
 // Four floats side by side: x, y, z and a lane no box reads, one SSE register (part of every
-// x86-64). The builder sorts by floats, as Embree's does: a shape takes 48 bytes, not 80, and a box
+// x86-64). The builder sorts by floats, as Embree's does: a shape takes 32 bytes, not 80, and a box
 // grows by one minimum and one maximum. The tree's own boxes are doubles, made from these, and
 // hold every shape as before, since the floats are rounded outwards. A float's step grows with its
 // size, though: shapes finer than about 1e-7 of their distance from the origin are told apart less
@@ -193,16 +194,20 @@ class BuildTasks {
       const std::lock_guard<std::mutex> lock(mutex_);
       queued_.push_back(task);
       ++unfinished_;
+      update_ready();
     }
     changed_.notify_one();
   }
-  // The next task; false once every task added has been finished.
+  // The next task; false once every task added has been finished. Watched for a while before
+  // sleeping: the first task comes only once the root's split is done, a millisecond or more.
   bool take(BuildTask& task) {
+    spin_while([&] { return !ready_.load(std::memory_order_acquire); }, kSpin);
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return !queued_.empty() || unfinished_ == 0; });
     if (queued_.empty()) return false;
     task = queued_.front();
     queued_.pop_front();
+    update_ready();
     return true;
   }
   void finished() {
@@ -210,15 +215,20 @@ class BuildTasks {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       all_done = --unfinished_ == 0;
+      update_ready();
     }
     if (all_done) changed_.notify_all();
   }
 
  private:
+  static constexpr std::chrono::milliseconds kSpin{3};
+  void update_ready() { ready_.store(!queued_.empty() || unfinished_ == 0, std::memory_order_release); }
+
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<BuildTask> queued_;
-  std::size_t unfinished_ = 0;  // added and not yet finished, queued or being built
+  std::size_t unfinished_ = 0;      // added and not yet finished, queued or being built
+  std::atomic<bool> ready_{false};  // whether take() would return at once: what a spinning thread watches
 };
 
 class Builder {
