@@ -6,6 +6,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <thread>
@@ -198,17 +199,24 @@ class BuildTasks {
     }
     changed_.notify_one();
   }
-  // The next task; false once every task added has been finished. Watched for a while before
+  // The next task; false once every task added has been finished. Meanwhile, the pieces of a
+  // range's pass that its owner shares (share()) are worked on. Watched for a while before
   // sleeping: the first task comes only once the root's split is done, a millisecond or more.
   bool take(BuildTask& task) {
-    spin_while([&] { return !ready_.load(std::memory_order_acquire); }, kSpin);
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return !queued_.empty() || unfinished_ == 0; });
-    if (queued_.empty()) return false;
-    task = queued_.front();
-    queued_.pop_front();
-    update_ready();
-    return true;
+    for (;;) {
+      spin_while([&] { return !ready_.load(std::memory_order_acquire); }, kSpin);
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return piece_left() || !queued_.empty() || unfinished_ == 0; });
+      if (piece_left()) {
+        run_piece(lock);
+        continue;
+      }
+      if (queued_.empty()) return false;
+      task = queued_.front();
+      queued_.pop_front();
+      update_ready();
+      return true;
+    }
   }
   void finished() {
     bool all_done;
@@ -220,14 +228,54 @@ class BuildTasks {
     if (all_done) changed_.notify_all();
   }
 
+  // work(0), ..., work(pieces - 1), by this thread and by any that is waiting for a task: a pass
+  // over a range near the top of the tree, while the other cores have no subtree yet. Returns
+  // once all have returned. One range at a time: another thread's share runs its pieces itself.
+  void share(std::size_t pieces, const std::function<void(std::size_t)>& work) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (pieces <= 1 || shared_.work) {
+      lock.unlock();
+      for (std::size_t piece = 0; piece < pieces; ++piece) work(piece);
+      return;
+    }
+    shared_ = Shared{&work, pieces, 0, 0};
+    update_ready();
+    lock.unlock();
+    changed_.notify_all();
+    lock.lock();
+    while (piece_left()) run_piece(lock);
+    changed_.wait(lock, [&] { return shared_.done == shared_.pieces; });
+    shared_ = Shared{};
+    update_ready();
+  }
+
  private:
   static constexpr std::chrono::milliseconds kSpin{3};
-  void update_ready() { ready_.store(!queued_.empty() || unfinished_ == 0, std::memory_order_release); }
+
+  // The range pass being shared: its pieces, the next one nobody has taken, and those finished.
+  struct Shared {
+    const std::function<void(std::size_t)>* work = nullptr;
+    std::size_t pieces = 0, next = 0, done = 0;
+  };
+
+  bool piece_left() const { return shared_.work && shared_.next < shared_.pieces; }
+  // Takes the next piece, and runs it without the lock.
+  void run_piece(std::unique_lock<std::mutex>& lock) {
+    const std::size_t piece = shared_.next++;
+    const std::function<void(std::size_t)>& work = *shared_.work;
+    update_ready();
+    lock.unlock();
+    work(piece);
+    lock.lock();
+    if (++shared_.done == shared_.pieces) changed_.notify_all();
+  }
+  void update_ready() { ready_.store(piece_left() || !queued_.empty() || unfinished_ == 0, std::memory_order_release); }
 
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<BuildTask> queued_;
-  std::size_t unfinished_ = 0;      // added and not yet finished, queued or being built
+  std::size_t unfinished_ = 0;  // added and not yet finished, queued or being built
+  Shared shared_;
   std::atomic<bool> ready_{false};  // whether take() would return at once: what a spinning thread watches
 };
 
@@ -256,22 +304,19 @@ class Builder {
   }
 
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth) {
-    Bounds box, centroids;
-    int analytic = 0;
-    for (std::uint32_t i = begin; i < end; ++i) {
-      box.extend(shapes_[i].lo, shapes_[i].hi);
-      const Quad centroid = shapes_[i].doubled_centroid();
-      centroids.extend(centroid, centroid);
-      analytic += shapes_[i].analytic();
-    }
-    set_box(nodes[node], box);
     const std::uint32_t count = end - begin;
+    // A range this large is near the top of the tree, where cores may have no subtree yet: its
+    // passes are cut into pieces that they can share.
+    const std::size_t pieces = std::max<std::size_t>(1, std::min<std::size_t>(threads_, count / kPieceShapes));
+    const RangeBounds bounds = bounds_of(begin, end, pieces);
+    const Bounds &box = bounds.box, &centroids = bounds.centroids;
+    set_box(nodes[node], box);
     const Split split = count == 2            ? split_pair(begin, box, centroids)
-                        : count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids)
-                                              : best_split<kBins>(begin, end, box, centroids);
+                        : count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids, pieces)
+                                              : best_split<kBins>(begin, end, box, centroids, pieces);
     const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
     if (count <= 1 || depth >= kMaxDepth ||
-        (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost(int(count), analytic))))
+        (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost(int(count), bounds.analytic))))
       return make_leaf(node, begin, count);
 
     std::uint32_t middle = begin + count / 2;  // shapes that cannot be told apart: halve the range
@@ -281,7 +326,7 @@ class Builder {
     } else if (split.axis >= 0) {
       const auto by_bins = [&](const auto& map) {
         const auto goes_left = [&](const BuildShape& s) { return map.below(s, split.axis, split.bin); };
-        return std::uint32_t(partition_shapes(&shapes_[begin], &shapes_[0] + end, goes_left) - &shapes_[0]);
+        return partition(begin, end, goes_left, pieces);
       };
       // As many on each side as the bins counted: neither is empty.
       middle = count < kSmallRange ? by_bins(BinMap<kSmallRangeBins>(centroids)) : by_bins(BinMap<kBins>(centroids));
@@ -301,6 +346,76 @@ class Builder {
   }
 
  private:
+  // The piece'th of pieces pieces of [begin, end).
+  static std::uint32_t piece_begin(std::uint32_t begin, std::uint32_t end, std::size_t piece, std::size_t pieces) {
+    return begin + std::uint32_t(std::uint64_t(end - begin) * piece / pieces);
+  }
+
+  struct RangeBounds {
+    Bounds box, centroids;
+    int analytic = 0;
+  };
+
+  RangeBounds bounds_of(std::uint32_t begin, std::uint32_t end, std::size_t pieces) {
+    const auto gather = [&](std::uint32_t from, std::uint32_t to, RangeBounds& into) {
+      for (std::uint32_t i = from; i < to; ++i) {
+        into.box.extend(shapes_[i].lo, shapes_[i].hi);
+        const Quad centroid = shapes_[i].doubled_centroid();
+        into.centroids.extend(centroid, centroid);
+        into.analytic += shapes_[i].analytic();
+      }
+    };
+    RangeBounds bounds;
+    if (pieces == 1) {
+      gather(begin, end, bounds);
+      return bounds;
+    }
+    std::vector<RangeBounds> parts(pieces);
+    tasks_.share(pieces, [&](std::size_t piece) {
+      gather(piece_begin(begin, end, piece, pieces), piece_begin(begin, end, piece + 1, pieces), parts[piece]);
+    });
+    for (const RangeBounds& part : parts) {
+      bounds.box.extend(part.box);
+      bounds.centroids.extend(part.centroids);
+      bounds.analytic += part.analytic;
+    }
+    return bounds;
+  }
+
+  // partition_shapes over [begin, end), in pieces side by side: each piece partitions its own
+  // shapes, then the right ones that lie below the middle trade places with the left ones above
+  // it. Returns the middle.
+  template <typename GoesLeft>
+  std::uint32_t partition(std::uint32_t begin, std::uint32_t end, const GoesLeft& goes_left, std::size_t pieces) {
+    BuildShape* const at = &shapes_[0];
+    if (pieces == 1) return std::uint32_t(partition_shapes(at + begin, at + end, goes_left) - at);
+    std::vector<std::uint32_t> middle(pieces);
+    tasks_.share(pieces, [&](std::size_t piece) {
+      middle[piece] = std::uint32_t(partition_shapes(at + piece_begin(begin, end, piece, pieces),
+                                                     at + piece_begin(begin, end, piece + 1, pieces), goes_left) -
+                                    at);
+    });
+    std::uint32_t split = begin;
+    for (std::size_t piece = 0; piece < pieces; ++piece)
+      split += middle[piece] - piece_begin(begin, end, piece, pieces);
+    // The misplaced shapes, as runs: right ones below split, left ones from split on; as many of each.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> right_below, left_above;
+    for (std::size_t piece = 0; piece < pieces; ++piece) {
+      const std::uint32_t first = piece_begin(begin, end, piece, pieces);
+      const std::uint32_t last = piece_begin(begin, end, piece + 1, pieces);
+      if (middle[piece] < std::min(last, split)) right_below.push_back({middle[piece], std::min(last, split)});
+      if (std::max(first, split) < middle[piece]) left_above.push_back({std::max(first, split), middle[piece]});
+    }
+    std::size_t run = 0;
+    std::uint32_t to = left_above.empty() ? 0 : left_above[0].first;
+    for (const auto& [from, past] : right_below)
+      for (std::uint32_t i = from; i < past; ++i) {
+        if (to == left_above[run].second) to = left_above[++run].first;
+        std::swap(shapes_[i], shapes_[to++]);
+      }
+    return split;
+  }
+
   void make_leaf(std::uint32_t node, std::uint32_t begin, std::uint32_t count) {
     // Triangles first, so that they fill whole blocks of their own.
     std::partition(shapes_.begin() + begin, shapes_.begin() + begin + count,
@@ -333,27 +448,60 @@ class Builder {
     return split;
   }
 
+  // A range's shapes by bin, on each axis: each bin's box, shapes and analytic shapes.
+  template <int kBins>
+  struct Bins {
+    Bounds box[3][kBins];
+    int count[3][kBins] = {}, analytic[3][kBins] = {};
+    void add(const Bins& other) {
+      for (int axis = 0; axis < 3; ++axis)
+        for (int b = 0; b < kBins; ++b) {
+          box[axis][b].extend(other.box[axis][b]);
+          count[axis][b] += other.count[axis][b];
+          analytic[axis][b] += other.analytic[axis][b];
+        }
+    }
+  };
+
+  template <int kBins>
+  void fill_bins(std::uint32_t begin, std::uint32_t end, const BinMap<kBins>& map, Bins<kBins>& bins) const {
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const BuildShape& shape = shapes_[i];
+      const Quad at = map.bins(shape);
+      const int analytic = shape.analytic();
+      for (int axis = 0; axis < 3; ++axis) {
+        const int bin = map.bin(at, axis);
+        bins.box[axis][bin].extend(shape.lo, shape.hi);
+        ++bins.count[axis][bin];
+        bins.analytic[axis][bin] += analytic;
+      }
+    }
+  }
+
   // The cheapest of the bins - 1 planes on each axis by the surface area heuristic: a ray that
   // reaches the node tests a child's shapes with probability area(child) / area(node). One pass
   // over the shapes bins them on all three axes.
   template <int kBins>
-  Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const Bounds& centroids) const {
+  Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const Bounds& centroids,
+                   std::size_t pieces) {
     Split best;
     const double node_area = node_box.area();
     if (node_area <= 0) return best;
     const BinMap<kBins> map(centroids);
-    Bounds bin_box[3][kBins];
-    int bin_count[3][kBins] = {}, bin_analytic[3][kBins] = {};
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const BuildShape& shape = shapes_[i];
-      const Quad bins = map.bins(shape);
-      for (int axis = 0; axis < 3; ++axis) {
-        const int bin = map.bin(bins, axis);
-        bin_box[axis][bin].extend(shape.lo, shape.hi);
-        ++bin_count[axis][bin];
-        bin_analytic[axis][bin] += shape.analytic();
-      }
-    }
+    std::vector<Bins<kBins>> parts(pieces - 1);  // the first piece's go straight into bins
+    Bins<kBins> bins;
+    const auto fill = [&](std::size_t piece) {
+      fill_bins(piece_begin(begin, end, piece, pieces), piece_begin(begin, end, piece + 1, pieces), map,
+                piece == 0 ? bins : parts[piece - 1]);
+    };
+    if (pieces == 1)
+      fill(0);
+    else
+      tasks_.share(pieces, fill);
+    for (const Bins<kBins>& part : parts) bins.add(part);
+    const auto& bin_box = bins.box;
+    const auto& bin_count = bins.count;
+    const auto& bin_analytic = bins.analytic;
     // The SAH's sum over both sides, divided by the node's area only for the best plane.
     double best_sum = 0;
     for (int axis = 0; axis < 3; ++axis) {

@@ -43,8 +43,12 @@ Box3 box_of(const BinaryNode& node) {
 }  // namespace
 
 TEST_CASE("BVH: every shape lies in exactly one leaf, inside every box above it", "[accel][bvh]") {
+  // 40,000 shapes: the top ranges' passes (bounds, bins, partition) are cut into pieces for the
+  // cores to share.
+  const int count = GENERATE(5000, 40000);
+  INFO(count << " triangles");
   TriangleMesh mesh;
-  const auto shapes = random_triangles(mesh, 5000, 3);
+  const auto shapes = random_triangles(mesh, count, 3);
   const BvhBuild build = build_bvh(shapes, Bvh::kMaxLeaf);
   REQUIRE(build.order.size() == shapes.size());
   std::vector<int> seen(shapes.size(), 0);
