@@ -106,18 +106,17 @@ class BinMap {
     scale_[3] = 0;
   }
   bool splits(int axis) const { return scale_[axis] > 0; }  // 0: every centroid in one plane
-  // The bin of each axis, in the first three lanes. A centroid that is not a number (a box that
-  // reaches infinity) goes to bin 0, like one beyond the first bin's edge.
+  // The bin of each axis, in the first three lanes. No centroid lies below the origin, the
+  // range's least; one that is not a number (a box that reaches infinity) goes to the last bin.
   Quad bins(const BuildShape& shape) const {
-    Quad at = (shape.doubled_centroid() - origin_) * scale_;
-    at = at > 0 ? at : Quad{};
+    const Quad at = (shape.doubled_centroid() - origin_) * scale_;
     return at < kLast ? at : Quad{} + kLast;
   }
   static int bin(const Quad& bins, int axis) { return int(bins[axis]); }
   // Whether the shape's bin on axis is below bin: the same float operations as bins(), on one lane.
   bool below(const BuildShape& shape, int axis, int bin) const {
     const float at = (shape.lo[axis] + shape.hi[axis] - origin_[axis]) * scale_[axis];
-    return !(at >= float(bin));  // a NaN is in bin 0
+    return at < float(bin);  // a NaN is in the last bin
   }
 
  private:
@@ -452,13 +451,16 @@ class Builder {
   template <int kBins>
   struct Bins {
     Bounds box[3][kBins];
-    int count[3][kBins] = {}, analytic[3][kBins] = {};
+    // Shapes in the low 32 bits, analytic ones in the high: one addition counts both.
+    std::uint64_t counts[3][kBins] = {};
+    static constexpr std::uint64_t kOneAnalytic = std::uint64_t(1) << 32;
+    int count(int axis, int b) const { return int(std::uint32_t(counts[axis][b])); }
+    int analytic(int axis, int b) const { return int(counts[axis][b] >> 32); }
     void add(const Bins& other) {
       for (int axis = 0; axis < 3; ++axis)
         for (int b = 0; b < kBins; ++b) {
           box[axis][b].extend(other.box[axis][b]);
-          count[axis][b] += other.count[axis][b];
-          analytic[axis][b] += other.analytic[axis][b];
+          counts[axis][b] += other.counts[axis][b];
         }
     }
   };
@@ -468,12 +470,11 @@ class Builder {
     for (std::uint32_t i = begin; i < end; ++i) {
       const BuildShape& shape = shapes_[i];
       const Quad at = map.bins(shape);
-      const int analytic = shape.analytic();
+      const std::uint64_t counted = shape.analytic() ? 1 + Bins<kBins>::kOneAnalytic : 1;
       for (int axis = 0; axis < 3; ++axis) {
         const int bin = map.bin(at, axis);
         bins.box[axis][bin].extend(shape.lo, shape.hi);
-        ++bins.count[axis][bin];
-        bins.analytic[axis][bin] += analytic;
+        bins.counts[axis][bin] += counted;
       }
     }
   }
@@ -499,9 +500,6 @@ class Builder {
     else
       tasks_.share(pieces, fill);
     for (const Bins<kBins>& part : parts) bins.add(part);
-    const auto& bin_box = bins.box;
-    const auto& bin_count = bins.count;
-    const auto& bin_analytic = bins.analytic;
     // The SAH's sum over both sides, divided by the node's area only for the best plane.
     double best_sum = 0;
     for (int axis = 0; axis < 3; ++axis) {
@@ -512,9 +510,9 @@ class Builder {
       Bounds right;
       int count = 0, analytic = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        right.extend(bin_box[axis][b]);
-        count += bin_count[axis][b];
-        analytic += bin_analytic[axis][b];
+        right.extend(bins.box[axis][b]);
+        count += bins.count(axis, b);
+        analytic += bins.analytic(axis, b);
         right_area[b] = right.area();
         right_count[b] = count;
         right_analytic[b] = analytic;
@@ -522,9 +520,9 @@ class Builder {
       Bounds left;
       int left_count = 0, left_analytic = 0;
       for (int b = 1; b < kBins; ++b) {  // the plane between bin b - 1 and bin b
-        left.extend(bin_box[axis][b - 1]);
-        left_count += bin_count[axis][b - 1];
-        left_analytic += bin_analytic[axis][b - 1];
+        left.extend(bins.box[axis][b - 1]);
+        left_count += bins.count(axis, b - 1);
+        left_analytic += bins.analytic(axis, b - 1);
         if (left_count == 0 || right_count[b] == 0) continue;
         const double sum = leaf_cost(left_count, left_analytic) * left.area() +
                            leaf_cost(right_count[b], right_analytic[b]) * right_area[b];
