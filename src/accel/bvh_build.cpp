@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -13,7 +14,6 @@
 
 #include "accel/build_threads.h"
 #include "accel/lanes.h"
-#include "core/next_float.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -59,14 +59,32 @@ struct Bounds {
   }
 };
 
-// The largest float at most value, and the smallest at least it: a box rounded outwards.
+// rounded moved one float toward -inf when down, toward +inf when up (not both), without a
+// branch: whether a coordinate's rounding went up or down is a coin toss, and a branch on it is
+// mispredicted half the time. A float's magnitude grows with its bits, so a step away from zero
+// is one more (+0 becomes the least positive, -0 the least negative) and a step toward zero one
+// less (+inf becomes the largest float, -inf the most negative).
+float step_float(float rounded, bool down, bool up) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &rounded, sizeof bits);
+  const bool negative = bits >> 31;
+  const bool away_from_zero = negative ? down : up;
+  const bool toward_zero = negative ? up : down;
+  bits += std::uint32_t(away_from_zero) - std::uint32_t(toward_zero);
+  float stepped;
+  std::memcpy(&stepped, &bits, sizeof stepped);
+  return stepped;
+}
+
+// The largest float at most value, and the smallest at least it: a box rounded outwards. (A NaN
+// compares false and stays one.)
 float float_below(double value) {
   const float rounded = float(value);
-  return double(rounded) > value ? next_float_down(rounded) : rounded;
+  return step_float(rounded, double(rounded) > value, false);
 }
 float float_above(double value) {
   const float rounded = float(value);
-  return double(rounded) < value ? next_float_up(rounded) : rounded;
+  return step_float(rounded, false, double(rounded) < value);
 }
 
 // A shape as the builder sorts it, in 32 bytes: its bounds rounded outwards to floats (so that
