@@ -30,11 +30,21 @@ inline void pause_core() {
 }
 
 // Pauses the core while keep_waiting() holds, for at most limit: a thread whose wait is this
-// short keeps its core awake rather than sleep and wait for it to come back.
+// short keeps its core awake rather than sleep and wait for it to come back. Between rounds of
+// pauses it yields, so that on a core it shares with the thread it waits for (a busy machine)
+// that thread runs meanwhile; on a core of its own, the yield returns at once.
 template <typename KeepWaiting>
 void spin_while(const KeepWaiting& keep_waiting, std::chrono::microseconds limit) {
+  constexpr int kPausesPerYield = 64;
   const auto until = std::chrono::steady_clock::now() + limit;
-  while (keep_waiting() && std::chrono::steady_clock::now() < until) pause_core();
+  for (;;) {
+    for (int pause = 0; pause < kPausesPerYield; ++pause) {
+      if (!keep_waiting()) return;
+      pause_core();
+    }
+    std::this_thread::yield();
+    if (std::chrono::steady_clock::now() >= until) return;
+  }
 }
 
 class BuildPool {
