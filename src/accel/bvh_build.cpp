@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -14,6 +13,7 @@
 
 #include "accel/build_threads.h"
 #include "accel/lanes.h"
+#include "core/next_float.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -59,34 +59,6 @@ struct Bounds {
   }
 };
 
-// rounded moved one float toward -inf when down, toward +inf when up (not both), without a
-// branch: whether a coordinate's rounding went up or down is a coin toss, and a branch on it is
-// mispredicted half the time. A float's magnitude grows with its bits, so a step away from zero
-// is one more (+0 becomes the least positive, -0 the least negative) and a step toward zero one
-// less (+inf becomes the largest float, -inf the most negative).
-float step_float(float rounded, bool down, bool up) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &rounded, sizeof bits);
-  const bool negative = bits >> 31;
-  const bool away_from_zero = negative ? down : up;
-  const bool toward_zero = negative ? up : down;
-  bits += std::uint32_t(away_from_zero) - std::uint32_t(toward_zero);
-  float stepped;
-  std::memcpy(&stepped, &bits, sizeof stepped);
-  return stepped;
-}
-
-// The largest float at most value, and the smallest at least it: a box rounded outwards. (A NaN
-// compares false and stays one.)
-float float_below(double value) {
-  const float rounded = float(value);
-  return step_float(rounded, double(rounded) > value, false);
-}
-float float_above(double value) {
-  const float rounded = float(value);
-  return step_float(rounded, false, double(rounded) < value);
-}
-
 // A shape as the builder sorts it, in 32 bytes: its bounds rounded outwards to floats (so that
 // they still hold the shape) and, in the fourth lanes, its position in the scene as two whole
 // numbers a float holds exactly: the high 20 bits in lo's, the low 12 in hi's, plus a half there
@@ -96,8 +68,9 @@ struct BuildShape {
   Quad lo, hi;
 
   void set(const Box3& box, std::uint32_t index, bool is_analytic) {
-    lo = Quad{float_below(box.min()[0]), float_below(box.min()[1]), float_below(box.min()[2]), float(index >> 12)};
-    hi = Quad{float_above(box.max()[0]), float_above(box.max()[1]), float_above(box.max()[2]),
+    lo =
+        Quad{float_at_most(box.min()[0]), float_at_most(box.min()[1]), float_at_most(box.min()[2]), float(index >> 12)};
+    hi = Quad{float_at_least(box.max()[0]), float_at_least(box.max()[1]), float_at_least(box.max()[2]),
               float(index & 0xfff) + (is_analytic ? 0.5f : 0.0f)};
   }
   std::uint32_t index() const { return std::uint32_t(lo[3]) << 12 | std::uint32_t(hi[3]); }

@@ -37,9 +37,7 @@ RayMinimizer::Scalar RayMinimizer::minimumOnVolume(const Eigen::AlignedBox3f& bo
   if (!entry) return kFloatInfinity;
   // Round down to float, then one more step down, so that a box entered at exactly the best
   // t still counts as "below the minimum" and its tied shapes are examined.
-  float bound = static_cast<float>(*entry);
-  if (double(bound) > *entry) bound = next_float_down(bound);
-  return next_float_down(bound);
+  return next_float_down(float_at_most(*entry));
 }
 
 RayMinimizer::Scalar RayMinimizer::minimumOnObject(const KdBvhObject& object) {
@@ -55,9 +53,7 @@ RayMinimizer::Scalar RayMinimizer::minimumOnObject(const KdBvhObject& object) {
     closest_ = hit;
     closest_index_ = index;
   }
-  float value = static_cast<float>(hit->t);
-  if (double(value) < hit->t) value = next_float_up(value);
-  return value;
+  return float_at_least(hit->t);
 }
 
 }  // namespace raycast

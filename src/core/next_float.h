@@ -1,6 +1,7 @@
 // The neighbouring float or double, by stepping the bit pattern: what std::nextafter gives for
 // finite values and +inf, without its library call in the hot loops (the KdBVH's Minimizer
-// rounds every box's entry distance with it, and the packed loops every closest t).
+// rounds every box's entry distance with it, the packed loops every closest t, and the BVH's
+// builder every shape's bounds).
 #pragma once
 
 #include <cstdint>
@@ -34,6 +35,32 @@ inline float next_float_down(float x) {
 }
 inline double next_double_up(double x) {
   return x == std::numeric_limits<double>::infinity() ? x : detail::step<double, std::uint64_t>(x, true);
+}
+
+// x rounded to a float outwards: the largest float at most x, and the smallest at least x. No
+// branch on which way float() rounded: for a scene's coordinates that is a coin toss, and a
+// branch on it is mispredicted half the time. The step is taken on the bits, where a float's
+// magnitude grows with its pattern: one more away from zero (from -0, the least negative), one
+// less toward it (from +inf, the largest float). x may be infinite; a NaN stays one.
+inline float float_at_most(double x) {
+  const float rounded = static_cast<float>(x);
+  std::uint32_t bits;
+  std::memcpy(&bits, &rounded, sizeof bits);
+  const std::uint32_t negative = bits >> 31, step_down = double(rounded) > x;
+  bits += step_down * (2 * negative - 1);  // +1 for a negative float, -1 (mod 2^32) for a positive one
+  float stepped;
+  std::memcpy(&stepped, &bits, sizeof stepped);
+  return stepped;
+}
+inline float float_at_least(double x) {
+  const float rounded = static_cast<float>(x);
+  std::uint32_t bits;
+  std::memcpy(&bits, &rounded, sizeof bits);
+  const std::uint32_t negative = bits >> 31, step_up = double(rounded) < x;
+  bits += step_up * (1 - 2 * negative);  // +1 for a positive float, -1 (mod 2^32) for a negative one
+  float stepped;
+  std::memcpy(&stepped, &bits, sizeof stepped);
+  return stepped;
 }
 
 }  // namespace raycast

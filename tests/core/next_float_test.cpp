@@ -48,3 +48,38 @@ TEST_CASE("Next float: the next double up is std::nextafter's", "[core][next_flo
   CHECK(next_double_up(-std::numeric_limits<double>::denorm_min()) == -0.0);
   CHECK(next_double_up(kInf) == kInf);
 }
+
+TEST_CASE("Next float: a double rounded to a float outwards is the nearest float on its side", "[core][next_float]") {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr float kFloatInf = std::numeric_limits<float>::infinity();
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                -0.1,
+                                1e-50,
+                                -1e-50,
+                                1e300,
+                                -1e300,
+                                kInf,
+                                -kInf,
+                                double(std::numeric_limits<float>::max()),
+                                double(std::numeric_limits<float>::denorm_min())};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> exponent(-50, 40), mantissa(1, 10);
+  for (int i = 0; i < 4000; ++i) values.push_back((i % 2 ? 1 : -1) * mantissa(rng) * std::pow(10.0, exponent(rng)));
+  for (double x : values) {
+    INFO(x);
+    // The definition, with branches and std::nextafter.
+    const float nearest = static_cast<float>(x);
+    const float at_most = double(nearest) > x ? std::nextafter(nearest, -kFloatInf) : nearest;
+    const float at_least = double(nearest) < x ? std::nextafter(nearest, kFloatInf) : nearest;
+    CHECK(float_at_most(x) == at_most);
+    CHECK(float_at_least(x) == at_least);
+    CHECK(double(float_at_most(x)) <= x);
+    CHECK(double(float_at_least(x)) >= x);
+  }
+  CHECK(std::isnan(float_at_most(std::nan(""))));
+  CHECK(std::isnan(float_at_least(std::nan(""))));
+}
