@@ -1,13 +1,6 @@
 #include "accel/build_pool.h"
 
 namespace raycast {
-namespace {
-
-// How long a pool thread watches for the next job before it sleeps: longer than the gaps between
-// a build's jobs, short enough that an idle program soon leaves its cores alone.
-constexpr std::chrono::milliseconds kSpin{3};
-
-}  // namespace
 
 BuildPool::~BuildPool() {
   {
@@ -51,7 +44,7 @@ void BuildPool::run(int count, const std::function<void(int)>& job) {
 void BuildPool::work(int index) {
   std::uint64_t seen = 0;
   for (;;) {
-    spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; }, kSpin);
+    spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; }, kBuildSpin);
     std::unique_lock<std::mutex> lock(mutex_);
     wake_.wait(lock, [&] { return stopping_ || generation_.load(std::memory_order_relaxed) != seen; });
     if (stopping_) return;

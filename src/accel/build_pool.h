@@ -47,6 +47,11 @@ void spin_while(const KeepWaiting& keep_waiting, std::chrono::microseconds limit
   }
 }
 
+// How long a build's thread watches for more work before it sleeps: longer than the gaps between a
+// build's jobs (and than the root's split, before the first subtree), short enough that an idle
+// program soon leaves its cores alone.
+constexpr std::chrono::milliseconds kBuildSpin{3};
+
 class BuildPool {
  public:
   BuildPool() = default;

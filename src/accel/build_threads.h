@@ -13,10 +13,18 @@ namespace raycast {
 
 inline int build_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
 
-// How many pieces in_pieces cuts count into: one per core, none smaller than min_piece (handing a
-// piece to another thread costs some microseconds).
-inline std::size_t piece_count(std::size_t count, std::size_t min_piece) {
-  return std::max<std::size_t>(1, std::min(std::size_t(build_threads()), count / min_piece));
+// Shapes or slots too few to be worth a core of their own: handing a piece to another thread
+// costs some microseconds, and its first touch of memory more.
+constexpr std::size_t kMinPiece = 16384;
+
+// How many pieces a pass over count items is cut into: one per core, none smaller than kMinPiece.
+inline std::size_t piece_count(std::size_t count) {
+  return std::max<std::size_t>(1, std::min(std::size_t(build_threads()), count / kMinPiece));
+}
+
+// Where piece piece of pieces pieces of [0, count) begins (piece == pieces: count).
+inline std::size_t piece_start(std::size_t count, std::size_t piece, std::size_t pieces) {
+  return count * piece / pieces;
 }
 
 // work(piece, begin, end) for each of pieces pieces of [0, count), side by side on the build
@@ -29,7 +37,7 @@ void in_pieces(std::size_t count, std::size_t pieces, const Work& work) {
   BuildPool::shared().run(int(pieces), [&](int part) {
     const std::size_t piece = std::size_t(part);
     try {
-      work(piece, count * piece / pieces, count * (piece + 1) / pieces);
+      work(piece, piece_start(count, piece, pieces), piece_start(count, piece + 1, pieces));
     } catch (...) {
       failed[piece] = std::current_exception();
     }

@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <limits>
 #include <mutex>
-#include <thread>
 
 #include "accel/build_threads.h"
 #include "accel/lanes.h"
@@ -28,7 +26,6 @@ constexpr double kTraversalCost = 0.5;       // a box test, against 1.0 for a bl
 constexpr int kBlock = kLanes;               // shapes the packed loops test at once
 constexpr int kMaxDepth = 60;                // below this every range becomes a leaf (the stack holds 64)
 constexpr std::uint32_t kTaskShapes = 1024;  // a subtree smaller than this is not worth handing over
-constexpr std::size_t kPieceShapes = 16384;  // shapes whose bounds are not worth a thread of their own
 // Node boxes grow by this much of their largest coordinate (and 1e-9 absolute): a hit the
 // shapes' own code finds just on a box's face, after rounding, must not be pruned away.
 constexpr double kBoxGrowth = 1e-9;
@@ -194,7 +191,7 @@ class BuildTasks {
   // sleeping: the first task comes only once the root's split is done, a millisecond or more.
   bool take(BuildTask& task) {
     for (;;) {
-      spin_while([&] { return !ready_.load(std::memory_order_acquire); }, kSpin);
+      spin_while([&] { return !ready_.load(std::memory_order_acquire); }, kBuildSpin);
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [&] { return piece_left() || !queued_.empty() || unfinished_ == 0; });
       if (piece_left()) {
@@ -240,8 +237,6 @@ class BuildTasks {
   }
 
  private:
-  static constexpr std::chrono::milliseconds kSpin{3};
-
   // The range pass being shared: its pieces, the next one nobody has taken, and those finished.
   struct Shared {
     const std::function<void(std::size_t)>* work = nullptr;
@@ -297,7 +292,7 @@ class Builder {
     const std::uint32_t count = end - begin;
     // A range this large is near the top of the tree, where cores may have no subtree yet: its
     // passes are cut into pieces that they can share.
-    const std::size_t pieces = std::max<std::size_t>(1, std::min<std::size_t>(threads_, count / kPieceShapes));
+    const std::size_t pieces = piece_count(count);
     const RangeBounds bounds = bounds_of(begin, end, pieces);
     const Bounds &box = bounds.box, &centroids = bounds.centroids;
     set_box(nodes[node], box);
@@ -336,9 +331,9 @@ class Builder {
   }
 
  private:
-  // The piece'th of pieces pieces of [begin, end).
+  // Where piece piece of pieces pieces of [begin, end) begins.
   static std::uint32_t piece_begin(std::uint32_t begin, std::uint32_t end, std::size_t piece, std::size_t pieces) {
-    return begin + std::uint32_t(std::uint64_t(end - begin) * piece / pieces);
+    return begin + std::uint32_t(piece_start(end - begin, piece, pieces));
   }
 
   struct RangeBounds {
@@ -540,13 +535,12 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   BvhBuild result;
   if (shapes.empty()) return result;
   BuildShapes build_shapes(shapes.size());
-  in_pieces(shapes.size(), piece_count(shapes.size(), kPieceShapes),
-            [&](std::size_t, std::size_t begin, std::size_t end) {
-              for (std::size_t i = begin; i < end; ++i) {
-                const Box3 box = shapes[i]->bounds();
-                build_shapes[i].set(box, std::uint32_t(i), exactly<Triangle>(shapes[i].get()) == nullptr);
-              }
-            });
+  in_pieces(shapes.size(), piece_count(shapes.size()), [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Box3 box = shapes[i]->bounds();
+      build_shapes[i].set(box, std::uint32_t(i), exactly<Triangle>(shapes[i].get()) == nullptr);
+    }
+  });
   Builder builder(result.nodes, build_shapes, max_leaf);
   builder.build_all();
   result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched

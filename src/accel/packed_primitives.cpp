@@ -16,7 +16,6 @@ namespace raycast {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kPieceSlots = 16384;  // slots not worth a thread of their own
 
 }  // namespace
 
@@ -44,7 +43,7 @@ PackedPrimitives::PackedPrimitives(const std::vector<std::unique_ptr<Shape>>& sh
   }
   // In pieces, side by side: in a BVH's slot order each slot's shape lies anywhere in memory,
   // so a large scene's packing waits on memory more than it computes.
-  std::vector<Piece> pieces(piece_count(slot_count, kPieceSlots));
+  std::vector<Piece> pieces(piece_count(slot_count));
   in_pieces(slot_count, pieces.size(), [&](std::size_t piece, std::size_t begin, std::size_t end) {
     pack_slots(order, begin, end, pieces[piece]);
   });
