@@ -11,7 +11,12 @@
 
 namespace raycast {
 
-inline int build_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
+// Asked once: std::thread::hardware_concurrency reads a file under /sys each time, and the builder
+// asks for every node.
+inline int build_threads() {
+  static const int threads = std::max(1, int(std::thread::hardware_concurrency()));
+  return threads;
+}
 
 // Shapes or slots too few to be worth a core of their own: handing a piece to another thread
 // costs some microseconds, and its first touch of memory more.
