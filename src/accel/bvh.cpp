@@ -1,6 +1,8 @@
 #include "accel/bvh.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <unordered_map>
@@ -31,6 +33,9 @@ struct TraversalRay {
   Lanes origin[3];
   Lanes direction[3];
   Lanes inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
+  // Per axis, where in a node the planes the ray meets first lie (its lo where the ray runs up
+  // the axis, its hi where down, by the sign of 1 / d), and the others.
+  std::size_t near_planes[3], far_planes[3];
 };
 
 // One axis of pbrt's slab test: [t0, t1] narrowed to where the ray lies between the planes lo and
@@ -62,6 +67,25 @@ inline __attribute__((always_inline)) unsigned less_equal_bits(const Lanes& a, c
   return lane_bits(a <= b);
 }
 
+// Four of a node's float planes as doubles, exactly. Built for AVX2 or AVX-512, one conversion
+// from memory: GCC makes the generic conversion two half-width ones and a merge. (Its ABI
+// warning is for a call that passes the vector by value: this one is always inlined.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) void load_planes(Lanes& planes, const float* from) {
+#if !defined(__clang__)
+  if constexpr (kBuild != Bvh::Build::kPlain) {
+    __v4sf floats;
+    std::memcpy(&floats, from, sizeof floats);
+    planes = Lanes(__builtin_ia32_cvtps2pd256(floats));
+    return;
+  }
+#endif
+  load(planes, from);
+}
+#pragma GCC diagnostic pop
+
 // Which of node's four boxes the ray enters within [0, t_max], and where: the slab test in four
 // lanes at once.
 template <Bvh::Build kBuild>
@@ -70,11 +94,15 @@ inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
   // ray parallel to a slab outside it) is missed even while the query is open to +inf.
   Lanes t0 = Lanes{} + 0.0, t1 = Lanes{} + std::min(t_max, std::numeric_limits<double>::max());
+  const char* bytes = reinterpret_cast<const char*>(&node);
   for (int axis = 0; axis < 3; ++axis) {
-    Lanes lo, hi;
-    load(lo, node.lo[axis]);
-    load(hi, node.hi[axis]);
-    narrow_to_slab(lo, hi, r.origin[axis], r.inverse_direction[axis], t0, t1);
+    Lanes near, far;
+    load_planes<kBuild>(near, reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
+    load_planes<kBuild>(far, reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
+    const Lanes t_near = (near - r.origin[axis]) * r.inverse_direction[axis];
+    const Lanes t_far = (far - r.origin[axis]) * r.inverse_direction[axis] * kSlabSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
   }
   t_enter = t0;
   return less_equal_bits<kBuild>(t0, t1);
@@ -202,6 +230,11 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
     r.origin[axis] = Lanes{} + ray.origin[axis];
     r.direction[axis] = Lanes{} + ray.direction[axis];
     r.inverse_direction[axis] = Lanes{} + inverse[axis];
+    const bool down = std::signbit(inverse[axis]);
+    const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
+    const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
+    r.near_planes[axis] = down ? hi : lo;
+    r.far_planes[axis] = down ? lo : hi;
   }
   Pending stack[kStackSize];
   int depth = 0;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "accel/build_threads.h"
+#include "core/next_float.h"
 
 namespace raycast {
 namespace {
@@ -133,8 +134,8 @@ class Widener {
     for (int lane = 0; lane < WideNode::kWidth; ++lane) {
       const bool used = lane < count;
       for (int axis = 0; axis < 3; ++axis) {
-        wide.lo[axis][lane] = used ? binary_[children[lane]].lo[axis] : kNever;
-        wide.hi[axis][lane] = used ? binary_[children[lane]].hi[axis] : kNever;
+        wide.lo[axis][lane] = used ? float_at_most(binary_[children[lane]].lo[axis]) : kNever;
+        wide.hi[axis][lane] = used ? float_at_least(binary_[children[lane]].hi[axis]) : kNever;
       }
       wide.child[lane] = 0;
       wide.count[lane] = WideNode::kEmpty;

@@ -11,13 +11,16 @@
 
 namespace raycast {
 
-struct alignas(32) WideNode {
+struct alignas(64) WideNode {
   static constexpr int kWidth = kLanes;
   static constexpr std::uint32_t kEmpty = ~0u;  // count of a lane that holds no child
 
-  // Child boxes by axis, then child: lo[axis][child]. An empty lane's box is +inf on every side:
-  // a ray enters it at t = +inf, if at all, which the traversal counts as a miss.
-  double lo[3][kWidth], hi[3][kWidth];
+  // Child boxes by axis, then child: lo[axis][child], in floats rounded outwards from the binary
+  // tree's doubles, so each still holds its child's box (Embree's nodes are floats too): a node is
+  // two cache lines, not four, and the traversal tests them in doubles all the same. An empty
+  // lane's box is +inf on every side: a ray enters it at t = +inf, if at all, which the traversal
+  // counts as a miss.
+  float lo[3][kWidth], hi[3][kWidth];
   std::uint32_t child[kWidth];  // interior child: its node index; leaf child: its first slot
   std::uint32_t count[kWidth];  // leaf child: its slots; 0: an interior child; kEmpty: none
 };

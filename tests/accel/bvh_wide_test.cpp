@@ -3,11 +3,15 @@
 // threads. Both must give the same nodes in the same order, bit for bit.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <map>
 #include <random>
 
 #include "accel/bvh_build.h"
 #include "accel/bvh_wide.h"
+#include "core/next_float.h"
 #include "shapes/sphere.h"
 
 using namespace raycast;
@@ -49,12 +53,12 @@ class PlainWidening {
     }
     const std::uint32_t index = std::uint32_t(nodes.size());
     nodes.emplace_back();
-    const double never = std::numeric_limits<double>::infinity();
+    const float never = std::numeric_limits<float>::infinity();
     for (int lane = 0; lane < WideNode::kWidth; ++lane) {
       const bool used = lane < int(children.size());
       for (int axis = 0; axis < 3; ++axis) {
-        nodes[index].lo[axis][lane] = used ? binary_[children[lane]].lo[axis] : never;
-        nodes[index].hi[axis][lane] = used ? binary_[children[lane]].hi[axis] : never;
+        nodes[index].lo[axis][lane] = used ? float_at_most(binary_[children[lane]].lo[axis]) : never;
+        nodes[index].hi[axis][lane] = used ? float_at_least(binary_[children[lane]].hi[axis]) : never;
       }
       nodes[index].child[lane] = 0;
       nodes[index].count[lane] = WideNode::kEmpty;
@@ -106,4 +110,43 @@ TEST_CASE("BVH widening: no tree widens to none, and a lone leaf to one node wit
   CHECK(same_bits(wide[0], PlainWidening(build.nodes).nodes[0]));
   CHECK(wide[0].count[0] == 1);
   CHECK(wide[0].count[1] == WideNode::kEmpty);
+}
+
+TEST_CASE("BVH widening: a leaf's float box holds its binary box and is at most one float step wider", "[accel][bvh]") {
+  // Coordinates of every size, so that most planes fall between two floats.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1), exponent(-3, 4);
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = 0; i < 3000; ++i) {
+    const double scale = std::pow(10.0, exponent(rng));
+    shapes.push_back(std::make_unique<Sphere>(Vec3(unit(rng), unit(rng), unit(rng)) * scale, 0.01 * scale));
+  }
+  const BvhBuild build = build_bvh(shapes, 4);
+  std::map<std::uint32_t, const BinaryNode*> leaf_by_first_slot;
+  for (std::vector<std::uint32_t> waiting{0}; !waiting.empty();) {
+    const BinaryNode& node = build.nodes[waiting.back()];
+    waiting.pop_back();
+    if (node.count > 0) {
+      leaf_by_first_slot[node.first] = &node;
+    } else {
+      waiting.push_back(node.first);
+      waiting.push_back(node.first + 1);
+    }
+  }
+  const WideNodes wide = widen(build.nodes);
+  std::size_t leaves = 0, off = 0;
+  const double up = std::numeric_limits<float>::infinity();
+  for (const WideNode& node : wide)
+    for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+      if (node.count[lane] == 0 || node.count[lane] == WideNode::kEmpty) continue;
+      ++leaves;
+      const BinaryNode& binary = *leaf_by_first_slot.at(node.child[lane]);
+      for (int axis = 0; axis < 3; ++axis) {
+        const float lo = node.lo[axis][lane], hi = node.hi[axis][lane];
+        off += !(lo <= binary.lo[axis] && std::nextafter(lo, float(up)) > binary.lo[axis]);
+        off += !(hi >= binary.hi[axis] && std::nextafter(hi, -float(up)) < binary.hi[axis]);
+      }
+    }
+  CHECK(leaves == leaf_by_first_slot.size());
+  CHECK(off == 0);
 }

@@ -117,8 +117,8 @@ TraversalCounts bvh_reference(const Bvh& bvh, const std::vector<std::unique_ptr<
     root_hi[axis] = -std::numeric_limits<double>::infinity();
     for (int lane = 0; lane < WideNode::kWidth; ++lane) {
       if (nodes[0].count[lane] == WideNode::kEmpty) continue;
-      root_lo[axis] = std::min(root_lo[axis], nodes[0].lo[axis][lane]);
-      root_hi[axis] = std::max(root_hi[axis], nodes[0].hi[axis][lane]);
+      root_lo[axis] = std::min(root_lo[axis], double(nodes[0].lo[axis][lane]));
+      root_hi[axis] = std::max(root_hi[axis], double(nodes[0].hi[axis][lane]));
     }
   }
   Walk best;
