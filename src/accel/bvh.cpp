@@ -21,18 +21,26 @@ namespace raycast {
 namespace {
 
 // A wide tree is no deeper than its binary tree (kMaxDepth 60), and each node visited leaves at
-// most three of its children waiting.
-constexpr int kStackSize = 3 * 64;
+// most all but one of its children waiting.
+constexpr int kStackSize = (WideNode::kWidth - 1) * 64;
 // pbrt's 1 + 2 gamma(3): the slab distances carry at most three roundings each, so growing the
 // far distance by this much never lets a box the ray really crosses look missed.
 constexpr double kSlabSafety =
     1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) / (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
 
+// Eight doubles side by side: a wide node's children, or a packet's rays (one AVX-512 register,
+// two AVX2 ones, four SSE2 ones).
+constexpr int kWideLanes = WideNode::kWidth;
+typedef double WideLanes __attribute__((vector_size(kWideLanes * sizeof(double))));
+typedef long WideMask __attribute__((vector_size(kWideLanes * sizeof(long))));
+typedef float WideFloats __attribute__((vector_size(kWideLanes * sizeof(float))));
+static_assert(kWideLanes == 2 * kLanes, "a wide mask is read as two halves of four lanes");
+
 // What the traversal knows of its ray, computed once, each number in every lane.
 struct TraversalRay {
-  Lanes origin[3];
-  Lanes direction[3];
-  Lanes inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
+  Lanes origin[3], direction[3];   // for the leaves' kernels, four shapes at a time
+  WideLanes box_origin[3];         // for a node's eight boxes
+  WideLanes inverse_direction[3];  // 1 / d per axis: +-inf for a zero component
   // Per axis, where in a node the planes the ray meets first lie (its lo where the ray runs up
   // the axis, its hi where down, by the sign of 1 / d), and the others.
   std::size_t near_planes[3], far_planes[3];
@@ -56,51 +64,73 @@ inline void narrow_to_slab(const Plane& lo, const Plane& hi, const T& origin, co
   t1 = t_far < t1 ? t_far : t1;
 }
 
-// One bit per lane where a <= b: AVX-512 compares into a mask register, AVX2 reads the compare's
-// lanes in one movemask, plain x86-64 in one SSE2 movemask per half. The same IEEE comparison.
-template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) unsigned less_equal_bits(const Lanes& a, const Lanes& b) {
-#if !defined(__clang__)
-  if constexpr (kBuild == Bvh::Build::kAvx512) return __builtin_ia32_cmppd256_mask(a, b, _CMP_LE_OQ, 0xff);
-  if constexpr (kBuild == Bvh::Build::kAvx2) return unsigned(__builtin_ia32_movmskpd256(__v4df(a <= b)));
-#endif
-  return lane_bits(a <= b);
-}
-
-// Four of a node's float planes as doubles, exactly. Built for AVX2 or AVX-512, one conversion
-// from memory: GCC makes the generic conversion two half-width ones and a merge. (Its ABI
-// warning is for a call that passes the vector by value: this one is always inlined.)
+// The ABI warnings below are for calls that pass a wide vector by value: these are all inlined.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
+
+// One bit per lane where a <= b: AVX-512 compares into a mask register (GCC's generic vectors
+// would spread the mask into a vector and read it back through four movemasks), AVX2 reads each
+// half in one movemask, plain x86-64 each quarter in an SSE2 one. The same IEEE comparison.
 template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) void load_planes(Lanes& planes, const float* from) {
+inline __attribute__((always_inline)) unsigned less_equal_bits(const WideLanes& a, const WideLanes& b) {
 #if !defined(__clang__)
-  if constexpr (kBuild != Bvh::Build::kPlain) {
-    __v4sf floats;
+  if constexpr (kBuild == Bvh::Build::kAvx512)
+    return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
+  if constexpr (kBuild == Bvh::Build::kAvx2) {
+    const WideMask mask = a <= b;
+    __v4df halves[2];
+    std::memcpy(halves, &mask, sizeof halves);
+    return unsigned(__builtin_ia32_movmskpd256(halves[0])) | unsigned(__builtin_ia32_movmskpd256(halves[1])) << kLanes;
+  }
+#endif
+  const WideMask mask = a <= b;
+  LaneMask halves[2];
+  std::memcpy(halves, &mask, sizeof halves);
+  return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
+}
+
+// A node's eight float planes of one side and axis as doubles, exactly: one conversion from
+// memory on AVX-512, two on AVX2 (GCC's generic conversion goes through half-width ones and
+// merges them).
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) void load_planes(WideLanes& planes, const float* from) {
+#if !defined(__clang__)
+  if constexpr (kBuild == Bvh::Build::kAvx512) {
+    __v8sf floats;
     std::memcpy(&floats, from, sizeof floats);
-    planes = Lanes(__builtin_ia32_cvtps2pd256(floats));
+    planes = WideLanes(__builtin_ia32_cvtps2pd512_mask(floats, __v8df{}, 0xff, _MM_FROUND_CUR_DIRECTION));
+    return;
+  }
+  if constexpr (kBuild == Bvh::Build::kAvx2) {
+    __v4sf floats[2];
+    std::memcpy(floats, from, sizeof floats);
+    const __v4df halves[2] = {__builtin_ia32_cvtps2pd256(floats[0]), __builtin_ia32_cvtps2pd256(floats[1])};
+    std::memcpy(&planes, halves, sizeof planes);
     return;
   }
 #endif
-  load(planes, from);
+  WideFloats floats;
+  std::memcpy(&floats, from, sizeof floats);
+  planes = __builtin_convertvector(floats, WideLanes);
 }
+
 #pragma GCC diagnostic pop
 
-// Which of node's four boxes the ray enters within [0, t_max], and where: the slab test in four
-// lanes at once.
+// Which of node's eight boxes the ray enters within [0, t_max], and where: the slab test in
+// eight lanes at once, each axis's near planes first.
 template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max,
-                                                              Lanes& t_enter) {
+                                                              WideLanes& t_enter) {
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
   // ray parallel to a slab outside it) is missed even while the query is open to +inf.
-  Lanes t0 = Lanes{} + 0.0, t1 = Lanes{} + std::min(t_max, std::numeric_limits<double>::max());
+  WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(t_max, std::numeric_limits<double>::max());
   const char* bytes = reinterpret_cast<const char*>(&node);
   for (int axis = 0; axis < 3; ++axis) {
-    Lanes near, far;
+    WideLanes near, far;
     load_planes<kBuild>(near, reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
     load_planes<kBuild>(far, reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
-    const Lanes t_near = (near - r.origin[axis]) * r.inverse_direction[axis];
-    const Lanes t_far = (far - r.origin[axis]) * r.inverse_direction[axis] * kSlabSafety;
+    const WideLanes t_near = (near - r.box_origin[axis]) * r.inverse_direction[axis];
+    const WideLanes t_far = (far - r.box_origin[axis]) * r.inverse_direction[axis] * kSlabSafety;
     t0 = t_near > t0 ? t_near : t0;
     t1 = t_far < t1 ? t_far : t1;
   }
@@ -139,7 +169,7 @@ double best_t(const ClosestSoFar& best) { return best.found ? best.t : std::nume
 // same code).
 struct NoTraversalObserver : NoShapeObserver {
   void root_tested(const Box3& /*box*/, bool /*entered*/, double /*t_enter*/, const ClosestSoFar& /*best*/) {}
-  void children_tested(const WideNode& /*node*/, unsigned /*entered*/, const Lanes& /*t_enter*/,
+  void children_tested(const WideNode& /*node*/, unsigned /*entered*/, const WideLanes& /*t_enter*/,
                        const ClosestSoFar& /*best*/) {}
   void visiting(const Pending& /*pending*/) {}
   void passed_over(const Pending& /*pending*/, const ClosestSoFar& /*best*/) {}
@@ -150,7 +180,7 @@ struct CountingObserver : NoTraversalObserver {
   void root_tested(const Box3& /*box*/, bool /*entered*/, double /*t_enter*/, const ClosestSoFar& /*best*/) {
     ++counts.box_tests;
   }
-  void children_tested(const WideNode& node, unsigned /*entered*/, const Lanes& /*t_enter*/,
+  void children_tested(const WideNode& node, unsigned /*entered*/, const WideLanes& /*t_enter*/,
                        const ClosestSoFar& /*best*/) {
     for (int lane = 0; lane < WideNode::kWidth; ++lane) counts.box_tests += node.count[lane] != WideNode::kEmpty;
   }
@@ -170,7 +200,7 @@ class WalkingObserver : public CountingObserver {
     const std::size_t step = recorder_.add_box(box, 0, entered ? t_enter : kNoT, best_t(best));
     if (entered) waiting_[key(Pending{0, 0, t_enter})] = {step, 0};
   }
-  void children_tested(const WideNode& node, unsigned entered, const Lanes& t_enter, const ClosestSoFar& best) {
+  void children_tested(const WideNode& node, unsigned entered, const WideLanes& t_enter, const ClosestSoFar& best) {
     CountingObserver::children_tested(node, entered, t_enter, best);
     for (int lane = 0; lane < WideNode::kWidth; ++lane) {
       if (node.count[lane] == WideNode::kEmpty) continue;
@@ -229,7 +259,8 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
   for (int axis = 0; axis < 3; ++axis) {
     r.origin[axis] = Lanes{} + ray.origin[axis];
     r.direction[axis] = Lanes{} + ray.direction[axis];
-    r.inverse_direction[axis] = Lanes{} + inverse[axis];
+    r.box_origin[axis] = WideLanes{} + ray.origin[axis];
+    r.inverse_direction[axis] = WideLanes{} + inverse[axis];
     const bool down = std::signbit(inverse[axis]);
     const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
     const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
@@ -243,7 +274,7 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
     observer.visiting(current);
     if (current.count == 0) {
       const WideNode& node = nodes[current.child];
-      Lanes t_enter;
+      WideLanes t_enter;
       unsigned entered = enter_children<kBuild>(r, node, best.search_limit(), t_enter);
       observer.children_tested(node, entered, t_enter, best);
       if (entered != 0) {
@@ -294,35 +325,9 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
   }
 }
 
-// Eight doubles side by side: one lane per ray of a packet (one AVX-512 register, two AVX2 ones).
 constexpr int kPacketRays = PackedPrimitives::kMaxPacket;
-typedef double PacketLanes __attribute__((vector_size(kPacketRays * sizeof(double))));
-typedef long PacketMask __attribute__((vector_size(kPacketRays * sizeof(long))));
-static_assert(kPacketRays == 2 * kLanes, "a packet's mask is read as two halves of four lanes");
-
-inline unsigned packet_bits(const PacketMask& mask) {
-  LaneMask halves[2];
-  std::memcpy(halves, &mask, sizeof halves);
-  return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
-}
-
-// less_equal_bits for a packet's eight rays: on AVX-512 one compare into a mask register, where
-// GCC's generic vectors would spread the mask into a vector and read it back through four
-// movemasks.
-template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) unsigned packet_ray_bits(const PacketLanes& a, const PacketLanes& b) {
-#if !defined(__clang__)
-  if constexpr (kBuild == Bvh::Build::kAvx512)
-    return __builtin_ia32_cmppd512_mask(a, b, _CMP_LE_OQ, 0xff, _MM_FROUND_CUR_DIRECTION);
-  if constexpr (kBuild == Bvh::Build::kAvx2) {
-    const PacketMask mask = a <= b;
-    __v4df halves[2];
-    std::memcpy(halves, &mask, sizeof halves);
-    return unsigned(__builtin_ia32_movmskpd256(halves[0])) | unsigned(__builtin_ia32_movmskpd256(halves[1])) << kLanes;
-  }
-#endif
-  return packet_bits(a <= b);
-}
+static_assert(kPacketRays == kWideLanes, "a packet's rays take a wide vector's lanes");
+using PacketLanes = WideLanes;
 
 // What the packet traversal knows of its rays, one lane each (lanes past the packet's rays are
 // never active).
@@ -345,7 +350,7 @@ inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r
   for (int axis = 0; axis < 3; ++axis)
     narrow_to_slab(lo[axis], hi[axis], r.origin[axis], r.inverse_direction[axis], t0, t1);
   t_enter = t0;
-  return packet_ray_bits<kBuild>(t0, t1) & active;
+  return less_equal_bits<kBuild>(t0, t1) & active;
 }
 
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
@@ -433,7 +438,7 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
     bool found_next = false;
     while (depth > 0) {
       PacketPending next = stack[--depth];
-      next.active &= packet_ray_bits<kBuild>(next.t_enter, r.limit);
+      next.active &= less_equal_bits<kBuild>(next.t_enter, r.limit);
       if (next.active != 0) {
         current = next;
         found_next = true;

@@ -1,5 +1,5 @@
 // Our own bounding volume hierarchy: a binned surface-area-heuristic build (pbrt-v4's and
-// madmann91/bvh's builders are the models), gathered into nodes of four children whose boxes
+// madmann91/bvh's builders are the models), gathered into nodes of eight children whose boxes
 // one SIMD pass tests together (bvh_wide.h), and a nearest-child-first traversal with a fixed
 // stack. Leaves hold up to kMaxLeaf shapes, packed in leaf order and tested like the linear list.
 #pragma once

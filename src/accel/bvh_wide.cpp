@@ -49,7 +49,7 @@ class Widener {
     }
   }
 
-  // The whole tree. The subtrees kSharedLevels wide levels down (up to 4^3 = 64) are counted, then
+  // The whole tree. The subtrees kSharedLevels wide levels down (up to 8^2 = 64) are counted, then
   // widened, side by side, each taken by the next free thread, so that a lopsided tree is still
   // shared out evenly; each goes where the one-thread walk puts it, and the levels above them are
   // written around them.
@@ -72,7 +72,7 @@ class Widener {
   }
 
  private:
-  static constexpr int kSharedLevels = 3;
+  static constexpr int kSharedLevels = 2;
 
   struct Subtree {
     std::uint32_t binary;  // the binary node it stands for
@@ -143,7 +143,7 @@ class Widener {
   }
 
   // The children of the wide node for binary node `node`: its own two children (itself when the
-  // whole tree is one leaf), then, while fewer than four, the interior child with the largest
+  // whole tree is one leaf), then, while fewer than eight, the interior child with the largest
   // surface area (the one rays enter most often) opened into its two. Returns how many.
   int gather(std::uint32_t node, std::uint32_t children[WideNode::kWidth]) const {
     int count = 0;

@@ -20,14 +20,6 @@ inline void load(Lanes& lanes, const double* from) {
   std::memcpy(&lanes, from, sizeof lanes);  // unaligned: a leaf may start at any slot
 }
 
-// Four floats into four doubles, each exactly.
-typedef float LaneFloats __attribute__((vector_size(kLanes * sizeof(float))));
-inline void load(Lanes& lanes, const float* from) {
-  LaneFloats floats;
-  std::memcpy(&floats, from, sizeof floats);
-  lanes = __builtin_convertvector(floats, Lanes);
-}
-
 // One bit per lane that is set in mask. SSE2's movemask on each half: SSE2 is part of every
 // x86-64, so every build of a target-cloned function may use it (the lane by lane version is
 // three times the instructions).

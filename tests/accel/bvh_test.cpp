@@ -112,7 +112,7 @@ TEST_CASE("BVH: a ray that misses the root box finds nothing, and an empty scene
 }
 
 TEST_CASE("BVH: a node's empty lanes are never entered, whichever way the ray points", "[accel][bvh]") {
-  // Two spheres make one node with two of its four lanes empty. Every octant of directions,
+  // Two spheres make one node with all but two of its lanes empty. Every octant of directions,
   // the axis directions included, must find what the linear reasoning says: the nearest sphere.
   std::vector<std::unique_ptr<Shape>> shapes;
   shapes.push_back(std::make_unique<Sphere>(Vec3(0, 0, 0), 1.0));
