@@ -1,5 +1,6 @@
 #include "scene/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/simd_clones.h"
@@ -41,25 +42,35 @@ Eigen::Matrix4d Camera::clip_from_world(int width, int height, double near_t, do
   return projection * view;
 }
 
-// Built for each SIMD level, as the accelerators' loops are: the divisions and square roots of a
-// row then run eight at a time where the CPU can.
+namespace {
+
+// Four doubles side by side: row_rays makes a row's rays four at a time in them, the whole way,
+// so that no vector is ever read back from narrower stores (a store-forwarding stall each).
+typedef double RayLanes __attribute__((vector_size(4 * sizeof(double))));
+constexpr int kRayLanes = 4;
+
+}  // namespace
+
+// Built for each SIMD level, as the accelerators' loops are. ray()'s operations in its order:
+// dx right + dy up + forward, then Eigen's normalized(), which divides each component by the
+// square root of the squared norm, summed as (x^2 + y^2) + z^2. A last group of fewer than four
+// rays is made whole and stored in part.
 RAYCAST_SIMD_CLONES void ImageRays::row_rays(int x0, int y, int step, int count, Ray* out) const {
-  // ray()'s operations in its order: dx right + dy up + forward, then Eigen's normalized(), which
-  // divides each component by the square root of the squared norm, summed as (x^2 + y^2) + z^2.
   const double dy = 2.0 * (y + 0.5) / height - 1.0;
-  double d[3][kRowRays], norm[kRowRays];
-  for (int k = 0; k < count; ++k) {
-    const double dx = 2.0 * (x0 + k * step + 0.5) / width - 1.0;
-    for (int axis = 0; axis < 3; ++axis) d[axis][k] = dx * right[axis] + dy * up[axis] + forward[axis];
+  for (int k0 = 0; k0 < count; k0 += kRayLanes) {
+    RayLanes x;
+    for (int lane = 0; lane < kRayLanes; ++lane) x[lane] = x0 + (k0 + lane) * step;
+    const RayLanes dx = 2.0 * (x + 0.5) / width - 1.0;
+    RayLanes d[3];
+    for (int axis = 0; axis < 3; ++axis) d[axis] = dx * right[axis] + dy * up[axis] + forward[axis];
+    const RayLanes squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    RayLanes norm;
+    for (int lane = 0; lane < kRayLanes; ++lane)  // Eigen leaves a zero vector as it is
+      norm[lane] = squared[lane] > 0 ? std::sqrt(squared[lane]) : 1.0;
+    for (int axis = 0; axis < 3; ++axis) d[axis] /= norm;
+    const int lanes = std::min(kRayLanes, count - k0);
+    for (int lane = 0; lane < lanes; ++lane) out[k0 + lane] = Ray{eye, Vec3(d[0][lane], d[1][lane], d[2][lane])};
   }
-  for (int k = 0; k < count; ++k) norm[k] = d[0][k] * d[0][k] + d[1][k] * d[1][k] + d[2][k] * d[2][k];
-  for (int k = 0; k < count; ++k) {
-    const bool positive = norm[k] > 0;
-    norm[k] = positive ? std::sqrt(norm[k]) : 1.0;  // Eigen leaves a zero vector as it is
-  }
-  for (int axis = 0; axis < 3; ++axis)
-    for (int k = 0; k < count; ++k) d[axis][k] = d[axis][k] / norm[k];
-  for (int k = 0; k < count; ++k) out[k] = Ray{eye, Vec3(d[0][k], d[1][k], d[2][k])};
 }
 
 Ray ImageRays::ray(int x, int y) const {
