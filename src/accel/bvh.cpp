@@ -335,11 +335,18 @@ struct PacketRays {
   PacketLanes origin[3];
   PacketLanes inverse_direction[3];
   PacketLanes limit;  // each ray's best.search_limit(), refreshed after every leaf
+  // When the rays share their origin and run the same way on every axis (a tile of primary
+  // rays, nearly always): that origin in every lane, and where in a node the planes they all
+  // meet first lie, and the others (as TraversalRay's).
+  WideLanes shared_origin[3];
+  std::size_t near_planes[3], far_planes[3];
+  WideLanes least_inverse[3], most_inverse[3];  // the smallest and the largest 1 / d per axis
+  double largest_limit;                         // of limit's lanes, kept up to date
 };
 
 // Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
 // enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
-// decides every box exactly as its one-ray traversal would for the same limit.
+// decides every box as its one-ray traversal would for the same limit.
 template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
                                                              const double hi[3], unsigned active,
@@ -353,6 +360,26 @@ inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r
   return less_equal_bits<kBuild>(t0, t1) & active;
 }
 
+// The same for rays of one origin and octant, given each axis's near and far planes of the
+// child box already less that origin (the same subtraction each ray's test makes, made once for
+// the packet): what is left per ray is the one-ray traversal's octant-ordered slab test.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) unsigned packet_enters_from(const PacketRays& r, const double near_gap[3],
+                                                                  const double far_gap[3], unsigned active,
+                                                                  PacketLanes& t_enter) {
+  PacketLanes t0 = PacketLanes{} + 0.0;
+  PacketLanes t1 =
+      r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
+  for (int axis = 0; axis < 3; ++axis) {
+    const PacketLanes t_near = near_gap[axis] * r.inverse_direction[axis];
+    const PacketLanes t_far = far_gap[axis] * r.inverse_direction[axis] * kSlabSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  t_enter = t0;
+  return less_equal_bits<kBuild>(t0, t1) & active;
+}
+
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
 struct PacketPending {
   std::uint32_t child;
@@ -361,69 +388,113 @@ struct PacketPending {
   PacketLanes t_enter;
 };
 
-// The traversal of a packet of rays at once (Wald's coherent packets, as Embree's rtcIntersect8
-// runs them): a box is opened when any of the packet's active rays enters it, and carries down
-// the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
-// own best, and sees every leaf its own traversal would have to see (its box tests are its own,
-// and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
+// The children of node that the packet's active rays enter, each ray tested on its own: a bit
+// per entered lane, each entered[lane] with its rays and where each enters, and key[lane] where
+// the first of them does (a packet's rays are neighbours, so one ray's order is nearly all of
+// theirs). Every lane is tested, with no branch on its answer (an empty lane's box is never
+// entered).
 template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) void traverse_packet(const WideNodes& nodes, const Box3& root_box,
-                                                           const PackedPrimitives& primitives, const Ray* rays,
-                                                           int ray_count, ClosestSoFar* best) {
-  PacketRays r;
-  Vec3 inverse[kPacketRays];
-  for (int axis = 0; axis < 3; ++axis) {
-    r.origin[axis] = PacketLanes{} + 0.0;
-    r.inverse_direction[axis] = PacketLanes{} + 0.0;
+inline __attribute__((always_inline)) unsigned packet_children(const PacketRays& r, const WideNode& node,
+                                                               unsigned active, PacketPending entered[], double key[]) {
+  unsigned entered_lanes = 0;
+  for (int lane = 0; lane < WideNode::kWidth; ++lane) {
+    PacketPending& child = entered[lane];
+    const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
+    const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
+    child.active = packet_enters<kBuild>(r, lo, hi, active, child.t_enter);
+    child.child = node.child[lane];
+    child.count = node.count[lane];
+    entered_lanes |= unsigned(child.active != 0) << lane;
   }
-  r.limit = PacketLanes{} + 0.0;
-  for (int i = 0; i < ray_count; ++i) {
-    inverse[i] = rays[i].inverse_direction();
-    for (int axis = 0; axis < 3; ++axis) {
-      r.origin[axis][i] = rays[i].origin[axis];
-      r.inverse_direction[axis][i] = inverse[i][axis];
-    }
-    r.limit[i] = best[i].search_limit();
+  for (unsigned lanes = entered_lanes; lanes != 0; lanes &= lanes - 1) {
+    const int lane = __builtin_ctz(lanes);
+    key[lane] = entered[lane].t_enter[__builtin_ctz(entered[lane].active)];
   }
-  const unsigned all = (1u << ray_count) - 1;
-  const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
-  const double root_hi[3] = {root_box.max().x(), root_box.max().y(), root_box.max().z()};
-  PacketLanes root_enter;
-  const unsigned enters_root = packet_enters<kBuild>(r, root_lo, root_hi, all, root_enter);
-  if (enters_root == 0) return;
-  PackedPrimitives::RayPacket leaf_packet;
-  PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
+  return entered_lanes;
+}
 
+// The largest limit of the packet's rays.
+inline double largest_of_limits(const PacketRays& r) {
+  double largest = r.limit[0];
+  for (int i = 1; i < kPacketRays; ++i) largest = std::max(largest, r.limit[i]);
+  return largest;
+}
+
+// packet_children for rays of one origin and octant, as their frustum (Embree's coherent
+// traversal): node's eight boxes are tested at once, as for one ray, each axis's distances taken
+// with the smallest and the largest of the rays' 1 / d, whichever makes them least and most. The
+// rounding is monotonic, so the frustum's near distance is the least any ray's test computes and
+// its far the most: it enters every box one of its rays' own tests enters (within the largest
+// limit), and sometimes more. An interior child carries the node's rays down, with the
+// frustum's near distance for each (none of them enters before it); a leaf child's box is then
+// tested by each ray on its own, so its shapes are tested by the rays that enter it, as in the
+// ray by ray walk.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) unsigned frustum_children(const PacketRays& r, const WideNode& node,
+                                                                unsigned active, PacketPending entered[],
+                                                                double key[]) {
+  WideLanes near_gap[3], far_gap[3];
+  WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(r.largest_limit, std::numeric_limits<double>::max());
+  const char* bytes = reinterpret_cast<const char*>(&node);
+  for (int axis = 0; axis < 3; ++axis) {
+    load_planes<kBuild>(near_gap[axis], reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
+    load_planes<kBuild>(far_gap[axis], reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
+    near_gap[axis] -= r.shared_origin[axis];
+    far_gap[axis] -= r.shared_origin[axis];
+    const auto near_ahead = near_gap[axis] >= 0.0, far_ahead = far_gap[axis] >= 0.0;
+    const WideLanes t_near = near_gap[axis] * (near_ahead ? r.least_inverse[axis] : r.most_inverse[axis]);
+    const WideLanes t_far = far_gap[axis] * (far_ahead ? r.most_inverse[axis] : r.least_inverse[axis]) * kSlabSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  unsigned entered_lanes = 0;
+  for (unsigned lanes = less_equal_bits<kBuild>(t0, t1); lanes != 0; lanes &= lanes - 1) {
+    const int lane = __builtin_ctz(lanes);
+    PacketPending& child = entered[lane];
+    child.child = node.child[lane];
+    child.count = node.count[lane];
+    if (child.count == 0) {
+      child.active = active;
+      child.t_enter = PacketLanes{} + t0[lane];
+    } else {
+      const double near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
+      const double far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
+      child.active = packet_enters_from<kBuild>(r, near, far, active, child.t_enter);
+      if (child.active == 0) continue;
+    }
+    key[lane] = t0[lane];
+    entered_lanes |= 1u << lane;
+  }
+  return entered_lanes;
+}
+
+// The packet's walk down the tree from the root (entered by current's rays). kShared: the rays
+// share one origin and octant, and go down as their frustum (frustum_children).
+template <Bvh::Build kBuild, bool kShared>
+inline __attribute__((always_inline)) void walk_packet(const WideNodes& nodes, const PackedPrimitives& primitives,
+                                                       const PackedPrimitives::RayPacket& leaf_packet, PacketRays& r,
+                                                       PacketPending current, ClosestSoFar* best) {
   PacketPending stack[kStackSize];
   int depth = 0;
-  PacketPending current{0, 0, enters_root, root_enter};
   for (;;) {
     if (current.count == 0) {
       const WideNode& node = nodes[current.child];
       PacketPending entered[WideNode::kWidth];
-      double order[WideNode::kWidth];
+      double key[WideNode::kWidth];
+      unsigned entered_lanes = kShared ? frustum_children<kBuild>(r, node, current.active, entered, key)
+                                       : packet_children<kBuild>(r, node, current.active, entered, key);
+      // Nearest first.
+      int order[WideNode::kWidth];
       int entered_count = 0;
-      for (int lane = 0; lane < WideNode::kWidth; ++lane) {
-        if (node.count[lane] == WideNode::kEmpty) continue;
-        const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
-        const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
-        PacketPending child{node.child[lane], node.count[lane], 0, {}};
-        child.active = packet_enters<kBuild>(r, lo, hi, current.active, child.t_enter);
-        if (child.active == 0) continue;
-        // Nearest first by where the packet's first ray that enters it does: a packet's rays are
-        // neighbours, so one ray's order is nearly all of theirs.
-        const double key = child.t_enter[__builtin_ctz(child.active)];
+      for (; entered_lanes != 0; entered_lanes &= entered_lanes - 1) {
+        const int lane = __builtin_ctz(entered_lanes);
         int at = entered_count++;
-        for (; at > 0 && order[at - 1] > key; --at) {
-          order[at] = order[at - 1];
-          entered[at] = entered[at - 1];
-        }
-        order[at] = key;
-        entered[at] = child;
+        for (; at > 0 && key[order[at - 1]] > key[lane]; --at) order[at] = order[at - 1];
+        order[at] = lane;
       }
       if (entered_count > 0) {
-        for (int i = entered_count - 1; i > 0; --i) stack[depth++] = entered[i];
-        current = entered[0];
+        for (int i = entered_count - 1; i > 0; --i) stack[depth++] = entered[order[i]];
+        current = entered[order[0]];
         continue;
       }
     } else {
@@ -433,6 +504,7 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
         const int i = __builtin_ctz(active);
         r.limit[i] = best[i].search_limit();
       }
+      if constexpr (kShared) r.largest_limit = largest_of_limits(r);
     }
     // Next: the nearest waiting child that one of its rays can still find the answer in.
     bool found_next = false;
@@ -446,6 +518,68 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
       }
     }
     if (!found_next) return;
+  }
+}
+
+// The traversal of a packet of rays at once (Wald's coherent packets, as Embree's rtcIntersect8
+// runs them): a box is opened when any of the packet's active rays enters it, and carries down
+// the set of those that did; a leaf tests its shapes against those rays only. Each ray keeps its
+// own best, and sees every leaf its own traversal would have to see (its box tests are its own,
+// and its limit only shrinks), so each ray's answer is its one-ray query's, bit for bit.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) void traverse_packet(const WideNodes& nodes, const Box3& root_box,
+                                                           const PackedPrimitives& primitives, const Ray* rays,
+                                                           int ray_count, ClosestSoFar* best) {
+  PacketRays r;
+  Vec3 inverse[kPacketRays];
+  for (int axis = 0; axis < 3; ++axis) r.origin[axis] = PacketLanes{} + 0.0;
+  r.limit = PacketLanes{} + 0.0;
+  // The reciprocals side by side (Ray::inverse_direction's divisions, lane by lane): one
+  // division per axis for the packet, not one per ray.
+  PacketLanes direction[3];
+  for (int axis = 0; axis < 3; ++axis) direction[axis] = PacketLanes{} + 1.0;
+  for (int i = 0; i < ray_count; ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      r.origin[axis][i] = rays[i].origin[axis];
+      direction[axis][i] = rays[i].direction[axis];
+    }
+    r.limit[i] = best[i].search_limit();
+  }
+  for (int axis = 0; axis < 3; ++axis) r.inverse_direction[axis] = 1.0 / direction[axis];
+  int down[3] = {0, 0, 0};
+  for (int i = 0; i < ray_count; ++i) {
+    inverse[i] = Vec3(r.inverse_direction[0][i], r.inverse_direction[1][i], r.inverse_direction[2][i]);
+    for (int axis = 0; axis < 3; ++axis) down[axis] += std::signbit(inverse[i][axis]);
+  }
+  bool one_octant = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    one_octant = one_octant && (down[axis] == 0 || down[axis] == ray_count);
+    const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
+    const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
+    r.near_planes[axis] = down[axis] != 0 ? hi : lo;
+    r.far_planes[axis] = down[axis] != 0 ? lo : hi;
+    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
+    double least = inverse[0][axis], most = inverse[0][axis];
+    for (int i = 1; i < ray_count; ++i) {
+      least = std::min(least, inverse[i][axis]);
+      most = std::max(most, inverse[i][axis]);
+    }
+    r.least_inverse[axis] = WideLanes{} + least;
+    r.most_inverse[axis] = WideLanes{} + most;
+  }
+  r.largest_limit = largest_of_limits(r);
+  const unsigned all = (1u << ray_count) - 1;
+  const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
+  const double root_hi[3] = {root_box.max().x(), root_box.max().y(), root_box.max().z()};
+  PacketPending root{0, 0, 0, {}};
+  root.active = packet_enters<kBuild>(r, root_lo, root_hi, all, root.t_enter);
+  if (root.active == 0) return;
+  PackedPrimitives::RayPacket leaf_packet;
+  PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
+  if (one_octant && leaf_packet.one_origin) {
+    walk_packet<kBuild, true>(nodes, primitives, leaf_packet, r, root, best);
+  } else {
+    walk_packet<kBuild, false>(nodes, primitives, leaf_packet, r, root, best);
   }
 }
 

@@ -3,10 +3,14 @@
 // accelerator_test.cpp's job, for every kind at once.)
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "accel/bvh.h"
 #include "accel/bvh_build.h"
+#include "accel/linear_list.h"
+#include "shapes/box.h"
 #include "shapes/sphere.h"
 #include "shapes/triangle.h"
 
@@ -136,4 +140,48 @@ TEST_CASE("BVH: a node's empty lanes are never entered, whichever way the ray po
     REQUIRE(hit);
     CHECK(hit->shape_index == 0);
   }
+}
+
+TEST_CASE(
+    "BVH: packets from an eye on the boxes' faces, along the axes and grazing them, get the linear list's answers",
+    "[accel][bvh][packet]") {
+  // Unit boxes two apart on a grid, so that every face lies on a whole coordinate, and eyes on
+  // many of those planes. The directions' components are +-1, +-1/4, and +0 and -0, which make
+  // a slab test's infinities and NaNs; sorted by their signs, so that most packets of eight run
+  // one way on every axis (the frustum's walk) and some do not (the ray by ray one).
+  std::vector<std::unique_ptr<Shape>> shapes;
+  for (int i = -4; i <= 4; i += 2)
+    for (int j = -4; j <= 4; j += 2)
+      for (int k = -4; k <= 4; k += 2) shapes.push_back(std::make_unique<Box>(Vec3(i, j, k), Vec3(1, 1, 1)));
+  const Bvh bvh(shapes);
+  const LinearList linear(shapes);
+  const double parts[] = {-1.0, -0.25, -0.0, 0.0, 0.25, 1.0};
+  std::vector<Vec3> directions;
+  for (const double x : parts)
+    for (const double y : parts)
+      for (const double z : parts)
+        if (x != 0 || y != 0 || z != 0) directions.push_back(Vec3(x, y, z).normalized());
+  const auto signs = [](const Vec3& d) {
+    return int(std::signbit(d.x())) | int(std::signbit(d.y())) << 1 | int(std::signbit(d.z())) << 2;
+  };
+  std::stable_sort(directions.begin(), directions.end(),
+                   [&](const Vec3& a, const Vec3& b) { return signs(a) < signs(b); });
+  int hits = 0;
+  std::size_t differ = 0;
+  for (const Vec3& eye : {Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(0.5, 0, 1), Vec3(-5, 2, 0.5), Vec3(7, -6, 3)}) {
+    std::vector<Ray> rays;
+    for (const Vec3& d : directions) rays.push_back(Ray{eye, d});
+    std::vector<ClosestShape> in_packets(rays.size());
+    bvh.closest_shapes(rays.data(), rays.size(), Interval{}, in_packets.data());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const ClosestShape expected = linear.closest_shape(rays[i], Interval{});
+      const ClosestShape one = bvh.closest_shape(rays[i], Interval{});
+      hits += expected.found;
+      for (const ClosestShape& got : {in_packets[i], one})
+        differ += got.found != expected.found ||
+                  (expected.found && (got.shape_index != expected.shape_index || got.t != expected.t));
+    }
+  }
+  CHECK(hits > 300);
+  CHECK(differ == 0);
 }
