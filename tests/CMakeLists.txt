@@ -62,6 +62,7 @@ add_executable(raycast_tests
   scene/scene_error_test.cpp
   scene/scene_file_errors_test.cpp
   scene/scene_file_test.cpp
+  scene/source_of_test.cpp
   scene/warning_tally_test.cpp
   # render
   render/colour_map_test.cpp

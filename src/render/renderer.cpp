@@ -113,9 +113,10 @@ class MadeRays {
 };
 
 // Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
+// hits is the worker's room for their answers (every one is written before it is read): made
+// once, not once per packet, since an array of empty optionals is zeroed whole.
 void trace_packet(ShapeLooks& looks, MadeRays& made, const Accelerator& accelerator, int x, int y, int step,
-                  Frame& frame) {
-  std::optional<SceneHit> hits[kPacketPixels];
+                  std::optional<SceneHit>* hits, Frame& frame) {
   const int count = std::min(kPacketPixels, (frame.width - x + step - 1) / step);
   accelerator.closest_hits(made.from(x, y, count), std::size_t(count), Interval{}, hits);
   if (step == 1) {
@@ -178,6 +179,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   const std::function<void()> worker = [&] {
     ShapeLooks looks(scene);
     MadeRays made(image_rays, step);
+    std::optional<SceneHit> hits[kPacketPixels];
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
@@ -187,7 +189,7 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
         if (options.cost)
           trace_packet_measured(looks, image_rays, accelerator, x, row * step, step, frame);
         else
-          trace_packet(looks, made, accelerator, x, row * step, step, frame);
+          trace_packet(looks, made, accelerator, x, row * step, step, hits, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out

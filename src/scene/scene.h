@@ -2,7 +2,6 @@
 // their triangles refer to.
 #pragma once
 
-#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,14 +46,19 @@ struct Scene {
 
   const Material& material_of(std::size_t shape_index) const { return materials[material_of_shape[shape_index]]; }
 
-  // The command that made shape shape_index, or null when sources does not cover it.
+  // The command that made shape shape_index, or null when sources does not cover it: the last
+  // source that starts at or before it, found by a binary search whose steps are conditional
+  // moves, not branches (the renderer asks once per run of hits on one command, and a run of
+  // hits on scattered spheres would mispredict every other step of std::upper_bound's).
   const ShapeSource* source_of(std::size_t shape_index) const {
-    const auto after =
-        std::upper_bound(sources.begin(), sources.end(), shape_index,
-                         [](std::size_t index, const ShapeSource& source) { return index < source.first_shape; });
-    if (after == sources.begin()) return nullptr;
-    const ShapeSource& source = *(after - 1);
-    return shape_index - source.first_shape < source.shape_count ? &source : nullptr;
+    if (sources.empty() || shape_index < sources.front().first_shape) return nullptr;
+    const ShapeSource* first = sources.data();
+    for (std::size_t count = sources.size(); count > 1;) {
+      const std::size_t half = count / 2;
+      first = first[half].first_shape <= shape_index ? first + half : first;
+      count -= half;
+    }
+    return shape_index - first->first_shape < first->shape_count ? first : nullptr;
   }
 };
 
