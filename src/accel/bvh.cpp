@@ -250,7 +250,9 @@ template <Bvh::Build kBuild, typename Observer>
 inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, const Box3& root_box,
                                                     const PackedPrimitives& primitives, const Ray& ray,
                                                     ClosestSoFar& best, Observer& observer) {
-  const Vec3 inverse = ray.inverse_direction();
+  // Ray::inverse_direction's three divisions as one of four lanes: the same quotients.
+  const Lanes quotients = 1.0 / Lanes{ray.direction.x(), ray.direction.y(), ray.direction.z(), 1.0};
+  const Vec3 inverse(quotients[0], quotients[1], quotients[2]);
   double root_enter = 0;
   const bool enters_root = enters_box(ray, inverse, root_box, best.search_limit(), root_enter);
   observer.root_tested(root_box, enters_root, root_enter, best);
