@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/simd_clones.h"
 
@@ -64,9 +65,15 @@ RAYCAST_SIMD_CLONES void ImageRays::row_rays(int x0, int y, int step, int count,
     RayLanes d[3];
     for (int axis = 0; axis < 3; ++axis) d[axis] = dx * right[axis] + dy * up[axis] + forward[axis];
     const RayLanes squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    // The roots in a plain array, which GCC takes in one vector square root (a vector type's
+    // lanes, or a root behind a condition, it takes one at a time); then Eigen's rule: a zero
+    // (or NaN) vector is left as it is.
+    double squares[kRayLanes], roots[kRayLanes];
+    std::memcpy(squares, &squared, sizeof squares);
+    for (int lane = 0; lane < kRayLanes; ++lane) roots[lane] = std::sqrt(squares[lane]);
     RayLanes norm;
-    for (int lane = 0; lane < kRayLanes; ++lane)  // Eigen leaves a zero vector as it is
-      norm[lane] = squared[lane] > 0 ? std::sqrt(squared[lane]) : 1.0;
+    std::memcpy(&norm, roots, sizeof norm);
+    norm = squared > 0 ? norm : 1.0;
     for (int axis = 0; axis < 3; ++axis) d[axis] /= norm;
     const int lanes = std::min(kRayLanes, count - k0);
     for (int lane = 0; lane < lanes; ++lane) out[k0 + lane] = Ray{eye, Vec3(d[0][lane], d[1][lane], d[2][lane])};
