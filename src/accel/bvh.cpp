@@ -64,6 +64,16 @@ inline void narrow_to_slab(const Plane& lo, const Plane& hi, const T& origin, co
   t1 = t_far < t1 ? t_far : t1;
 }
 
+// The same for a ray whose octant tells its near and far planes on the axis, given them less its
+// origin: no swap, and nothing else changes but where a NaN slab lands (it enters the box).
+template <typename T, typename Gap>
+inline void narrow_to_ordered_slab(const Gap& near_gap, const Gap& far_gap, const T& inverse_direction, T& t0, T& t1) {
+  const T t_near = near_gap * inverse_direction;
+  const T t_far = far_gap * inverse_direction * kSlabSafety;
+  t0 = t_near > t0 ? t_near : t0;
+  t1 = t_far < t1 ? t_far : t1;
+}
+
 // The ABI warnings below are for calls that pass a wide vector by value: these are all inlined.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -129,10 +139,7 @@ inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay
     WideLanes near, far;
     load_planes<kBuild>(near, reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
     load_planes<kBuild>(far, reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
-    const WideLanes t_near = (near - r.box_origin[axis]) * r.inverse_direction[axis];
-    const WideLanes t_far = (far - r.box_origin[axis]) * r.inverse_direction[axis] * kSlabSafety;
-    t0 = t_near > t0 ? t_near : t0;
-    t1 = t_far < t1 ? t_far : t1;
+    narrow_to_ordered_slab(near - r.box_origin[axis], far - r.box_origin[axis], r.inverse_direction[axis], t0, t1);
   }
   t_enter = t0;
   return less_equal_bits<kBuild>(t0, t1);
@@ -346,40 +353,41 @@ struct PacketRays {
   double largest_limit;                         // of limit's lanes, kept up to date
 };
 
-// Which of the packet's active rays enter the box lo..hi within [0, their limit], and where:
-// enter_children's arithmetic, lane by lane, with a lane per ray instead of per box, so each ray
-// decides every box as its one-ray traversal would for the same limit.
-template <Bvh::Build kBuild>
-inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
-                                                             const double hi[3], unsigned active,
-                                                             PacketLanes& t_enter) {
+// Which of the packet's active rays enter a box within [0, their limit], and where: narrow(axis,
+// t0, t1) narrows each ray's lane to the box's slab on that axis (the far end starts at most the
+// largest finite double, as enter_children's).
+template <Bvh::Build kBuild, typename Narrow>
+inline __attribute__((always_inline)) unsigned packet_enters_by(const PacketRays& r, unsigned active,
+                                                                PacketLanes& t_enter, const Narrow& narrow) {
   PacketLanes t0 = PacketLanes{} + 0.0;
   PacketLanes t1 =
       r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
-  for (int axis = 0; axis < 3; ++axis)
-    narrow_to_slab(lo[axis], hi[axis], r.origin[axis], r.inverse_direction[axis], t0, t1);
+  for (int axis = 0; axis < 3; ++axis) narrow(axis, t0, t1);
   t_enter = t0;
   return less_equal_bits<kBuild>(t0, t1) & active;
 }
 
-// The same for rays of one origin and octant, given each axis's near and far planes of the
-// child box already less that origin (the same subtraction each ray's test makes, made once for
-// the packet): what is left per ray is the one-ray traversal's octant-ordered slab test.
+// For the box lo..hi: enter_children's arithmetic, lane by lane, with a lane per ray instead of
+// per box, so each ray decides every box as its one-ray traversal would for the same limit.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) unsigned packet_enters(const PacketRays& r, const double lo[3],
+                                                             const double hi[3], unsigned active,
+                                                             PacketLanes& t_enter) {
+  return packet_enters_by<kBuild>(r, active, t_enter, [&](int axis, PacketLanes& t0, PacketLanes& t1) {
+    narrow_to_slab(lo[axis], hi[axis], r.origin[axis], r.inverse_direction[axis], t0, t1);
+  });
+}
+
+// For rays of one origin and octant, given each axis's near and far planes of the box already
+// less that origin (the same subtraction each ray's test makes, made once for the packet): what
+// is left per ray is the one-ray traversal's octant-ordered slab test.
 template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned packet_enters_from(const PacketRays& r, const double near_gap[3],
                                                                   const double far_gap[3], unsigned active,
                                                                   PacketLanes& t_enter) {
-  PacketLanes t0 = PacketLanes{} + 0.0;
-  PacketLanes t1 =
-      r.limit < std::numeric_limits<double>::max() ? r.limit : PacketLanes{} + std::numeric_limits<double>::max();
-  for (int axis = 0; axis < 3; ++axis) {
-    const PacketLanes t_near = near_gap[axis] * r.inverse_direction[axis];
-    const PacketLanes t_far = far_gap[axis] * r.inverse_direction[axis] * kSlabSafety;
-    t0 = t_near > t0 ? t_near : t0;
-    t1 = t_far < t1 ? t_far : t1;
-  }
-  t_enter = t0;
-  return less_equal_bits<kBuild>(t0, t1) & active;
+  return packet_enters_by<kBuild>(r, active, t_enter, [&](int axis, PacketLanes& t0, PacketLanes& t1) {
+    narrow_to_ordered_slab(near_gap[axis], far_gap[axis], r.inverse_direction[axis], t0, t1);
+  });
 }
 
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
