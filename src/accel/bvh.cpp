@@ -430,8 +430,8 @@ inline double largest_of_limits(const PacketRays& r) {
   return largest;
 }
 
-// packet_children for rays of one origin and octant, as their frustum (Embree's coherent
-// traversal): node's eight boxes are tested at once, as for one ray, each axis's distances taken
+// packet_children for rays of one origin and octant, every 1 / d finite, as their frustum
+// (Embree's coherent traversal): node's eight boxes are tested at once, as for one ray, each axis's distances taken
 // with the smallest and the largest of the rays' 1 / d, whichever makes them least and most. The
 // rounding is monotonic, so the frustum's near distance is the least any ray's test computes and
 // its far the most: it enters every box one of its rays' own tests enters (within the largest
@@ -556,10 +556,18 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
     r.limit[i] = best[i].search_limit();
   }
   for (int axis = 0; axis < 3; ++axis) r.inverse_direction[axis] = 1.0 / direction[axis];
+  // The frustum's walk takes rays of one origin and octant whose every 1 / d is finite: a ray
+  // along a plane (a zero component, 1 / d infinite) meets a box's face in that plane as 0 x inf,
+  // a NaN, which leaves its slab open, where the frustum's extreme 1 / d of another ray would close
+  // it.
   int down[3] = {0, 0, 0};
+  bool finite = true;
   for (int i = 0; i < ray_count; ++i) {
     inverse[i] = Vec3(r.inverse_direction[0][i], r.inverse_direction[1][i], r.inverse_direction[2][i]);
-    for (int axis = 0; axis < 3; ++axis) down[axis] += std::signbit(inverse[i][axis]);
+    for (int axis = 0; axis < 3; ++axis) {
+      down[axis] += std::signbit(inverse[i][axis]);
+      finite = finite && std::abs(inverse[i][axis]) < std::numeric_limits<double>::infinity();
+    }
   }
   bool one_octant = true;
   for (int axis = 0; axis < 3; ++axis) {
@@ -586,7 +594,7 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   if (root.active == 0) return;
   PackedPrimitives::RayPacket leaf_packet;
   PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
-  if (one_octant && leaf_packet.one_origin) {
+  if (one_octant && finite && leaf_packet.one_origin) {
     walk_packet<kBuild, true>(nodes, primitives, leaf_packet, r, root, best);
   } else {
     walk_packet<kBuild, false>(nodes, primitives, leaf_packet, r, root, best);

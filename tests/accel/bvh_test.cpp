@@ -146,21 +146,24 @@ TEST_CASE(
     "BVH: packets from an eye on the boxes' faces, along the axes and grazing them, get the linear list's answers",
     "[accel][bvh][packet]") {
   // Unit boxes two apart on a grid, so that every face lies on a whole coordinate, and eyes on
-  // many of those planes. The directions' components are +-1, +-1/4, and +0 and -0, which make
-  // a slab test's infinities and NaNs; sorted by their signs, so that most packets of eight run
-  // one way on every axis (the frustum's walk) and some do not (the ray by ray one).
+  // many of those planes. The directions' components are +-1, +-1/4, and either +0 and -0, which
+  // make a slab test's infinities and NaNs (the ray by ray walk), or +-1/1000, which graze the
+  // faces (the frustum's walk); sorted by their signs, so that most packets of eight run one way
+  // on every axis and some do not.
   std::vector<std::unique_ptr<Shape>> shapes;
   for (int i = -4; i <= 4; i += 2)
     for (int j = -4; j <= 4; j += 2)
       for (int k = -4; k <= 4; k += 2) shapes.push_back(std::make_unique<Box>(Vec3(i, j, k), Vec3(1, 1, 1)));
   const Bvh bvh(shapes);
   const LinearList linear(shapes);
-  const double parts[] = {-1.0, -0.25, -0.0, 0.0, 0.25, 1.0};
   std::vector<Vec3> directions;
-  for (const double x : parts)
-    for (const double y : parts)
-      for (const double z : parts)
-        if (x != 0 || y != 0 || z != 0) directions.push_back(Vec3(x, y, z).normalized());
+  for (const double small : {0.0, 1e-3}) {
+    const double parts[] = {-1.0, -0.25, -small, small, 0.25, 1.0};
+    for (const double x : parts)
+      for (const double y : parts)
+        for (const double z : parts)
+          if (x != 0 || y != 0 || z != 0) directions.push_back(Vec3(x, y, z).normalized());
+  }
   const auto signs = [](const Vec3& d) {
     return int(std::signbit(d.x())) | int(std::signbit(d.y())) << 1 | int(std::signbit(d.z())) << 2;
   };
