@@ -86,9 +86,8 @@ void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int 
   }
 }
 
-// The rays of a span of a row's blocks, made together: the divisions and square roots of
-// ImageRays::row_rays run at full width only over many rays (made 64 at a time, a ray takes half
-// the time it takes made 8 at a time), while the packets are traced 8 at a time.
+// The rays of a span of a row's blocks, made together: ImageRays::row_rays makes 64 rays in a
+// tenth less time each than 8 (one call, not eight), while the packets are traced 8 at a time.
 class MadeRays {
  public:
   MadeRays(const ImageRays& camera, int step) : camera_(camera), step_(step) {}
