@@ -1,5 +1,5 @@
 // Building the BVH's binary tree: binned SAH over the shapes' boxes. The BVH then gathers
-// it into nodes of four (bvh_wide.h).
+// it into nodes of eight (bvh_wide.h).
 #pragma once
 
 #include <cstdint>
