@@ -36,6 +36,15 @@ typedef long WideMask __attribute__((vector_size(kWideLanes * sizeof(long))));
 typedef float WideFloats __attribute__((vector_size(kWideLanes * sizeof(float))));
 static_assert(kWideLanes == 2 * kLanes, "a wide mask is read as two halves of four lanes");
 
+// Where in a node an axis's planes lie that a ray meets first (near: its lo planes where the ray
+// runs up the axis, its hi where down) and last (far).
+inline void place_planes(int axis, bool down, std::size_t& near, std::size_t& far) {
+  const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
+  const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
+  near = down ? hi : lo;
+  far = down ? lo : hi;
+}
+
 // What the traversal knows of its ray, computed once, each number in every lane.
 struct TraversalRay {
   Lanes origin[3], direction[3];   // for the leaves' kernels, four shapes at a time
@@ -270,11 +279,7 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
     r.direction[axis] = Lanes{} + ray.direction[axis];
     r.box_origin[axis] = WideLanes{} + ray.origin[axis];
     r.inverse_direction[axis] = WideLanes{} + inverse[axis];
-    const bool down = std::signbit(inverse[axis]);
-    const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
-    const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
-    r.near_planes[axis] = down ? hi : lo;
-    r.far_planes[axis] = down ? lo : hi;
+    place_planes(axis, std::signbit(inverse[axis]), r.near_planes[axis], r.far_planes[axis]);
   }
   Pending stack[kStackSize];
   int depth = 0;
@@ -572,10 +577,7 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   bool one_octant = true;
   for (int axis = 0; axis < 3; ++axis) {
     one_octant = one_octant && (down[axis] == 0 || down[axis] == ray_count);
-    const std::size_t lo = offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
-    const std::size_t hi = offsetof(WideNode, hi) + std::size_t(axis) * sizeof(WideNode::hi[0]);
-    r.near_planes[axis] = down[axis] != 0 ? hi : lo;
-    r.far_planes[axis] = down[axis] != 0 ? lo : hi;
+    place_planes(axis, down[axis] != 0, r.near_planes[axis], r.far_planes[axis]);
     r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
     double least = inverse[0][axis], most = inverse[0][axis];
     for (int i = 1; i < ray_count; ++i) {
