@@ -546,13 +546,13 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
   PacketRays r;
-  Vec3 inverse[kPacketRays];
   for (int axis = 0; axis < 3; ++axis) r.origin[axis] = PacketLanes{} + 0.0;
   r.limit = PacketLanes{} + 0.0;
   // The reciprocals side by side (Ray::inverse_direction's divisions, lane by lane): one
-  // division per axis for the packet, not one per ray.
+  // division per axis for the packet, not one per ray. Lanes past the packet's rays take ray 0's
+  // direction, so that every lane's sign and extreme below are one of the rays'.
   PacketLanes direction[3];
-  for (int axis = 0; axis < 3; ++axis) direction[axis] = PacketLanes{} + 1.0;
+  for (int axis = 0; axis < 3; ++axis) direction[axis] = PacketLanes{} + rays[0].direction[axis];
   for (int i = 0; i < ray_count; ++i) {
     for (int axis = 0; axis < 3; ++axis) {
       r.origin[axis][i] = rays[i].origin[axis];
@@ -565,25 +565,20 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   // along a plane (a zero component, 1 / d infinite) meets a box's face in that plane as 0 x inf,
   // a NaN, which leaves its slab open, where the frustum's extreme 1 / d of another ray would close
   // it.
-  int down[3] = {0, 0, 0};
-  bool finite = true;
-  for (int i = 0; i < ray_count; ++i) {
-    inverse[i] = Vec3(r.inverse_direction[0][i], r.inverse_direction[1][i], r.inverse_direction[2][i]);
-    for (int axis = 0; axis < 3; ++axis) {
-      down[axis] += std::signbit(inverse[i][axis]);
-      finite = finite && std::abs(inverse[i][axis]) < std::numeric_limits<double>::infinity();
-    }
-  }
-  bool one_octant = true;
+  bool finite = true, one_octant = true;
   for (int axis = 0; axis < 3; ++axis) {
-    one_octant = one_octant && (down[axis] == 0 || down[axis] == ray_count);
-    place_planes(axis, down[axis] != 0, r.near_planes[axis], r.far_planes[axis]);
-    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
-    double least = inverse[0][axis], most = inverse[0][axis];
-    for (int i = 1; i < ray_count; ++i) {
-      least = std::min(least, inverse[i][axis]);
-      most = std::max(most, inverse[i][axis]);
+    const PacketLanes& inverse = r.inverse_direction[axis];
+    int down = 0;
+    double least = inverse[0], most = inverse[0];
+    for (int i = 0; i < kPacketRays; ++i) {
+      down += std::signbit(inverse[i]);
+      finite = finite && std::abs(inverse[i]) < std::numeric_limits<double>::infinity();
+      least = std::min(least, inverse[i]);
+      most = std::max(most, inverse[i]);
     }
+    one_octant = one_octant && (down == 0 || down == kPacketRays);
+    place_planes(axis, down != 0, r.near_planes[axis], r.far_planes[axis]);
+    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
     r.least_inverse[axis] = WideLanes{} + least;
     r.most_inverse[axis] = WideLanes{} + most;
   }
@@ -594,6 +589,8 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   PacketPending root{0, 0, 0, {}};
   root.active = packet_enters<kBuild>(r, root_lo, root_hi, all, root.t_enter);
   if (root.active == 0) return;
+  double inverse[3][kPacketRays];
+  std::memcpy(inverse, r.inverse_direction, sizeof inverse);
   PackedPrimitives::RayPacket leaf_packet;
   PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
   if (one_octant && finite && leaf_packet.one_origin) {

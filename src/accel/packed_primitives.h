@@ -75,16 +75,19 @@ class PackedPrimitives {
   // and improves its best[r]. inverse_directions[r] is 1 / rays[r].direction per axis.
   void closest_in_range(const Ray* rays, const Vec3* inverse_directions, int ray_count, std::uint32_t first,
                         std::uint32_t count, ClosestSoFar* best) const;
-  // A packet's rays in the form the loop reads them, made once for the packet: origins and
-  // directions in every lane, and whether they share one origin (bit for bit).
+  // A packet's rays in the form the loop reads them, made once for the packet: by axis, then ray
+  // (as the BVH's packet traversal holds them), and whether they share one origin (bit for bit).
+  // The loop puts a ray's numbers in every lane as it needs them: a packet's leaves test only
+  // some of its rays.
   struct RayPacket {
     const Ray* rays;
-    const Vec3* inverse_directions;
     bool one_origin;
-    Lanes origin[kMaxPacket][3], direction[kMaxPacket][3];
+    double origin[3][kMaxPacket], direction[3][kMaxPacket], inverse_direction[3][kMaxPacket];
     double direction_squared[kMaxPacket];  // d.d, as the sphere kernel needs it
   };
-  static inline void make_packet(const Ray* rays, const Vec3* inverse_directions, int ray_count, RayPacket& packet);
+  // inverse_direction[axis][r] is 1 / rays[r].direction[axis].
+  static inline void make_packet(const Ray* rays, const double inverse_direction[3][kMaxPacket], int ray_count,
+                                 RayPacket& packet);
   // closest_in_range for the packet's rays whose bit is set in active only, improving best[r] of
   // each (inline, packed_primitives_loop.h).
   inline void closest_in_range_of_packet(const RayPacket& packet, unsigned active, std::uint32_t first,

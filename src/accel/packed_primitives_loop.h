@@ -139,21 +139,27 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
 }
 
 inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const Ray* rays,
-                                                                         const Vec3* inverse_directions, int ray_count,
-                                                                         RayPacket& packet) {
+                                                                         const double inverse_direction[3][kMaxPacket],
+                                                                         int ray_count, RayPacket& packet) {
   packet.rays = rays;
-  packet.inverse_directions = inverse_directions;
   packet.one_origin = true;
   for (int r = 0; r < ray_count; ++r) {
     for (int axis = 0; axis < 3; ++axis) {
-      packet.origin[r][axis] = Lanes{} + rays[r].origin[axis];  // the scalar in every lane
-      packet.direction[r][axis] = Lanes{} + rays[r].direction[axis];
+      packet.origin[axis][r] = rays[r].origin[axis];
+      packet.direction[axis][r] = rays[r].direction[axis];
+      packet.inverse_direction[axis][r] = inverse_direction[axis][r];
     }
     // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
     const double d[3] = {rays[r].direction.x(), rays[r].direction.y(), rays[r].direction.z()};
     squared_length(d, packet.direction_squared[r]);
     packet.one_origin = packet.one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
   }
+}
+
+// Ray r's numbers of one kind (origin, direction or 1 / d), each axis's in every lane.
+inline __attribute__((always_inline)) void broadcast_ray(const double by_axis[3][PackedPrimitives::kMaxPacket], int r,
+                                                         Lanes lanes[3]) {
+  for (int axis = 0; axis < 3; ++axis) lanes[axis] = Lanes{} + by_axis[axis][r];
 }
 
 // Each block of four triangles is read once and tested against every active ray of the packet
@@ -167,17 +173,25 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block_for_pack
     ClosestSoFar* best) const {
   NoShapeObserver no_shape_observer;
   TriangleOriginTerms<Lanes> shared;
-  if (packet.one_origin) triangle_origin_terms(packet.origin[0], loaded.a, loaded.e1, loaded.e2, shared);
+  if (packet.one_origin) {
+    Lanes origin[3];
+    broadcast_ray(packet.origin, 0, origin);
+    triangle_origin_terms(origin, loaded.a, loaded.e1, loaded.e2, shared);
+  }
   for (unsigned rays = active; rays != 0; rays &= rays - 1) {
     const int r = __builtin_ctz(rays);
+    Lanes origin[3], direction[3];
+    broadcast_ray(packet.origin, r, origin);
+    broadcast_ray(packet.direction, r, direction);
     TriangleNumerators<Lanes> n;
     if (packet.one_origin) {
-      triangle_direction_terms(packet.direction[r], loaded.e1, loaded.e2, shared, n);
+      triangle_direction_terms(direction, loaded.e1, loaded.e2, shared, n);
     } else {
-      triangle_numerators(packet.origin[r], packet.direction[r], loaded.a, loaded.e1, loaded.e2, n);
+      triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
     }
-    test_block<kMixed>(loaded, block, lanes, n, packet.origin[r], packet.direction[r], packet.direction_squared[r],
-                       packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+    const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r], packet.inverse_direction[2][r]);
+    test_block<kMixed>(loaded, block, lanes, n, origin, direction, packet.direction_squared[r], packet.rays[r], inverse,
+                       best[r], no_shape_observer);
   }
 }
 
@@ -196,8 +210,13 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
       NoShapeObserver no_shape_observer;
       for (unsigned rays = active; rays != 0; rays &= rays - 1) {
         const int r = __builtin_ctz(rays);
-        test_block<true>(loaded, block, lanes, none, packet.origin[r], packet.direction[r], packet.direction_squared[r],
-                         packet.rays[r], packet.inverse_directions[r], best[r], no_shape_observer);
+        Lanes origin[3], direction[3];
+        broadcast_ray(packet.origin, r, origin);
+        broadcast_ray(packet.direction, r, direction);
+        const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r],
+                           packet.inverse_direction[2][r]);
+        test_block<true>(loaded, block, lanes, none, origin, direction, packet.direction_squared[r], packet.rays[r],
+                         inverse, best[r], no_shape_observer);
       }
     }
   }
@@ -208,8 +227,11 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
                                                                                      int ray_count, std::uint32_t first,
                                                                                      std::uint32_t count,
                                                                                      ClosestSoFar* best) const {
+  double inverse[3][kMaxPacket];
+  for (int r = 0; r < ray_count; ++r)
+    for (int axis = 0; axis < 3; ++axis) inverse[axis][r] = inverse_directions[r][axis];
   RayPacket packet;
-  make_packet(rays, inverse_directions, ray_count, packet);
+  make_packet(rays, inverse, ray_count, packet);
   closest_in_range_of_packet(packet, (1u << ray_count) - 1, first, count, best);
 }
 
