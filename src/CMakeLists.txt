@@ -51,6 +51,7 @@ add_library(raycast_scene STATIC
   scene/not_a_scene.cpp
   scene/number_fields.cpp
   scene/orientation.cpp
+  scene/scene.cpp
   scene/scene_commands.cpp
   scene/scene_error.cpp
   scene/scene_file.cpp

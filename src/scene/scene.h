@@ -46,19 +46,19 @@ struct Scene {
 
   const Material& material_of(std::size_t shape_index) const { return materials[material_of_shape[shape_index]]; }
 
-  // The command that made shape shape_index, or null when sources does not cover it: the last
-  // source that starts at or before it, found by a binary search whose steps are conditional
-  // moves, not branches (the renderer asks once per run of hits on one command, and a run of
-  // hits on scattered spheres would mispredict every other step of std::upper_bound's).
+  // Per shape, the index in sources of the command that made it (kNoSource where none did, and
+  // past its end): what source_of reads. The reader fills it beside sources; a scene that sets
+  // sources itself calls index_sources().
+  static constexpr std::uint32_t kNoSource = ~0u;
+  std::vector<std::uint32_t> source_index;
+  void index_sources();
+
+  // The command that made shape shape_index, or null when none did. One look-up in a table of
+  // four bytes a shape: the renderer asks once per run of hits on one command, and on scattered
+  // spheres that is nearly every pixel.
   const ShapeSource* source_of(std::size_t shape_index) const {
-    if (sources.empty() || shape_index < sources.front().first_shape) return nullptr;
-    const ShapeSource* first = sources.data();
-    for (std::size_t count = sources.size(); count > 1;) {
-      const std::size_t half = count / 2;
-      first = first[half].first_shape <= shape_index ? first + half : first;
-      count -= half;
-    }
-    return shape_index - first->first_shape < first->shape_count ? first : nullptr;
+    if (shape_index >= source_index.size() || source_index[shape_index] == kNoSource) return nullptr;
+    return &sources[source_index[shape_index]];
   }
 };
 

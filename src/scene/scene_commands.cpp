@@ -186,6 +186,7 @@ void SceneReader::add_shape(std::unique_ptr<Shape> shape, const LineReader& read
   if (scene_.sources.empty() || scene_.sources.back().line != reader.line())
     scene_.sources.push_back({reader.line(), scene_.shapes.size(), 0, command_of(shape.get())});
   ++scene_.sources.back().shape_count;
+  scene_.source_index.push_back(std::uint32_t(scene_.sources.size() - 1));
   scene_.material_of_shape.push_back(current_material(reader));
   scene_.shapes.push_back(std::move(shape));
 }

@@ -1,4 +1,5 @@
-// Scene::source_of against the plainest answer there is: every source checked in turn.
+// Scene::source_of (its table made by index_sources) against the plainest answer there is: every
+// source checked in turn.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -31,6 +32,7 @@ TEST_CASE("Scene sources: the command of every shape is the one a scan of the co
       scene.sources.push_back(ShapeSource{std::size_t(i + 1), next, shapes, "mesh"});
       next += shapes + std::size_t(gap(rng));
     }
+    scene.index_sources();
     std::size_t differ = 0;
     for (std::size_t shape = 0; shape < next + 3; ++shape)
       differ += scene.source_of(shape) != source_by_scan(scene, shape);
