@@ -797,34 +797,46 @@ std::optional<SceneHit> Bvh::closest_hit(const Ray& ray, const Interval& interva
   return primitives_.resolve(ray, best);
 }
 
-template <typename Emit, typename BeforeEmit>
-void Bvh::trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
-                        BeforeEmit&& before_emit) const {
-  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
-    const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
-    ClosestSoFar best[PackedPrimitives::kMaxPacket];
-    for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
-    if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
-    before_emit(best, packet);
-    for (int i = 0; i < packet; ++i) emit(start + std::size_t(i), best[i]);
-  }
+int Bvh::trace_packet(const Ray* rays, std::size_t count, std::size_t start, const Interval& interval,
+                      ClosestSoFar* best) const {
+  const int packet = int(std::min<std::size_t>(PackedPrimitives::kMaxPacket, count - start));
+  for (int i = 0; i < packet; ++i) best[i] = ClosestSoFar(interval);
+  if (!nodes_.empty()) find_closest_packet(rays + start, packet, best);
+  return packet;
 }
 
 void Bvh::closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                        std::optional<SceneHit>* out) const {
-  trace_packets(
-      rays, count, interval,
-      [&](std::size_t i, const ClosestSoFar& best) { out[i] = primitives_.resolve(rays[i], best); },
-      [&](const ClosestSoFar* best, int packet) { primitives_.prefetch_for_resolve(best, packet); });
+  // Three packets in flight: once a packet is traced its hits' faces are asked for, once the
+  // next is traced their normals (the faces have arrived), and once the one after is traced
+  // their records are made (so have the normals).
+  constexpr std::size_t kInFlight = 3, kPacket = PackedPrimitives::kMaxPacket;
+  ClosestSoFar best[kInFlight][kPacket];
+  int sizes[kInFlight] = {0, 0, 0};
+  const std::size_t packets = (count + kPacket - 1) / kPacket;
+  for (std::size_t p = 0; p < packets + 2; ++p) {
+    if (p < packets) {
+      sizes[p % kInFlight] = trace_packet(rays, count, p * kPacket, interval, best[p % kInFlight]);
+      primitives_.ask_for_faces(best[p % kInFlight], sizes[p % kInFlight]);
+    }
+    if (p >= 1 && p - 1 < packets) primitives_.ask_for_normals(best[(p - 1) % kInFlight], sizes[(p - 1) % kInFlight]);
+    if (p >= 2) {
+      const std::size_t done = p - 2;
+      for (int i = 0; i < sizes[done % kInFlight]; ++i) {
+        const std::size_t ray = done * kPacket + std::size_t(i);
+        out[ray] = primitives_.resolve(rays[ray], best[done % kInFlight][i]);
+      }
+    }
+  }
 }
 
 void Bvh::closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const {
-  trace_packets(
-      rays, count, interval,
-      [&](std::size_t i, const ClosestSoFar& best) {
-        out[i] = best.found ? ClosestShape{best.t, best.index, true} : ClosestShape{};
-      },
-      [](const ClosestSoFar* /*best*/, int /*packet*/) {});
+  for (std::size_t start = 0; start < count; start += PackedPrimitives::kMaxPacket) {
+    ClosestSoFar best[PackedPrimitives::kMaxPacket];
+    const int packet = trace_packet(rays, count, start, interval, best);
+    for (int i = 0; i < packet; ++i)
+      out[start + std::size_t(i)] = best[i].found ? ClosestShape{best[i].t, best[i].index, true} : ClosestShape{};
+  }
 }
 
 ClosestShape Bvh::closest_shape(const Ray& ray, const Interval& interval) const {

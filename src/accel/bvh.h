@@ -23,7 +23,9 @@ class Bvh final : public Accelerator {
   std::optional<SceneHit> closest_hit(const Ray& ray, const Interval& interval) const override;
   ClosestShape closest_shape(const Ray& ray, const Interval& interval) const override;
   // Packets of up to eight rays traced together (traverse_packet in bvh.cpp), each answer the
-  // one-ray query's.
+  // one-ray query's. A packet's hit records are made two packets later, once what they read has
+  // been fetched while the next packets were traced: given more than two packets' rays, the
+  // memory waits of the records overlap the traversals.
   void closest_hits(const Ray* rays, std::size_t count, const Interval& interval,
                     std::optional<SceneHit>* out) const override;
   void closest_shapes(const Ray* rays, std::size_t count, const Interval& interval, ClosestShape* out) const override;
@@ -55,11 +57,9 @@ class Bvh final : public Accelerator {
   void find_closest_counted(const Ray& ray, ClosestSoFar& best, TraversalCounts& counts) const;
   void find_closest_walked(const Ray& ray, ClosestSoFar& best, RayWalk& walk) const;
   void find_closest_packet(const Ray* rays, int count, ClosestSoFar* best) const;  // count 1 to 8
-  // rays in packets of up to eight, each ray's best handed to emit(i, best), after the whole
-  // packet's to before_emit(best, packet size) (bvh.cpp only).
-  template <typename Emit, typename BeforeEmit>
-  void trace_packets(const Ray* rays, std::size_t count, const Interval& interval, Emit&& emit,
-                     BeforeEmit&& before_emit) const;
+  // The packet of rays[start, start + up to 8) into best, each from interval; its ray count.
+  int trace_packet(const Ray* rays, std::size_t count, std::size_t start, const Interval& interval,
+                   ClosestSoFar* best) const;
 
   WideNodes nodes_;              // nodes_[0] is the root (none for an empty scene)
   Box3 root_box_;                // the union of the root's child boxes, world space: tested first

@@ -204,16 +204,17 @@ RAYCAST_SIMD_CLONES void PackedPrimitives::closest_in_range(const Ray* rays, con
   closest_in_range_inline(rays, inverse_directions, ray_count, first, count, best);
 }
 
-void PackedPrimitives::prefetch_for_resolve(const ClosestSoFar* best, int count) const {
-  // Two rounds, as resolve reads a triangle's face and then the face's normals: the first asks
-  // for every hit's face (its slot is in the cache: the query read it to take the hit), the
-  // second for the normals, once the faces have had the first round's time to arrive.
+void PackedPrimitives::ask_for_faces(const ClosestSoFar* best, int count) const {
+  // A hit's slot is in the cache: the query read it to take the hit.
   for (int i = 0; i < count; ++i) {
     if (!best[i].found) continue;
     const Slot& slot = slots_[best[i].slot];
     __builtin_prefetch(&shapes_[best[i].index]);
     if (slot.mesh != kNoMesh) __builtin_prefetch(&meshes_[slot.mesh]->faces[slot.analytic]);
   }
+}
+
+void PackedPrimitives::ask_for_normals(const ClosestSoFar* best, int count) const {
   for (int i = 0; i < count; ++i) {
     if (!best[i].found) continue;
     const Slot& slot = slots_[best[i].slot];

@@ -109,10 +109,13 @@ class PackedPrimitives {
   // normals: nothing is intersected again, and the shape object is not read. A cylinder asks its
   // shape.
   std::optional<SceneHit> resolve(const Ray& ray, const ClosestSoFar& best) const;
-  // Asks the memory for what resolve will read of each found best[0 .. count): a large mesh's
+  // Ask the memory for what resolve will read of each found best[0 .. count): a large mesh's
   // faces, normals and shapes are a cache miss each, and one after another per hit, so a packet's
-  // hits are better fetched side by side before any is resolved. Changes nothing but the caches.
-  void prefetch_for_resolve(const ClosestSoFar* best, int count) const;
+  // hits are better fetched side by side, and early, before any is resolved. First the faces and
+  // shapes, then, once the faces have arrived (ask_for_normals reads them), the normals. They
+  // change nothing but the caches.
+  void ask_for_faces(const ClosestSoFar* best, int count) const;
+  void ask_for_normals(const ClosestSoFar* best, int count) const;
 
  private:
   enum class Kind : std::uint8_t { kTriangle = 0, kSphere, kBox, kCylinder };

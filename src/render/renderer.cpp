@@ -15,8 +15,11 @@
 namespace raycast {
 namespace {
 
-constexpr int kPacketPixels = 8;  // pixels of a row traced together (Accelerator::closest_hits)
-static_assert(ImageRays::kRowRays % kPacketPixels == 0, "a span of made rays holds whole packets");
+// Pixels of a row traced by one Accelerator::closest_hits call: four of the BVH's packets, so that
+// it makes a packet's hit records while what they read has been fetched behind the next
+// packets' traversals. The cancel flag is read between spans.
+constexpr int kSpanPixels = 32;
+static_assert(ImageRays::kRowRays % kSpanPixels == 0, "a row's made rays hold whole spans");
 
 // A hit shape's colour and id group, by the scene file line that made it. The line is looked up
 // once for a run of hits on its shapes (a mesh's triangles), and its colour read from its first
@@ -86,14 +89,14 @@ void store_block(ShapeLooks& looks, const std::optional<SceneHit>& closest, int 
   }
 }
 
-// The rays of a span of a row's blocks, made together: ImageRays::row_rays makes 64 rays in a
-// tenth less time each than 8 (one call, not eight), while the packets are traced 8 at a time.
+// The rays of a run of a row's blocks, made together: ImageRays::row_rays makes 64 rays in a
+// tenth less time each than 8 (one call, not eight), while they are traced a span at a time.
 class MadeRays {
  public:
   MadeRays(const ImageRays& camera, int step) : camera_(camera), step_(step) {}
 
-  // The rays of the blocks of row y from column x on (at most kPacketPixels of them, all in the
-  // row), made with the rest of their span when they are not yet.
+  // The rays of the blocks of row y from column x on (at most kSpanPixels of them, all in the
+  // row), made with the rest of their run when they are not yet.
   const Ray* from(int x, int y, int count) {
     if (y != y_ || x < first_x_ || x + (count - 1) * step_ >= first_x_ + made_ * step_) {
       made_ = std::min(ImageRays::kRowRays, (camera_.width - x + step_ - 1) / step_);
@@ -107,16 +110,16 @@ class MadeRays {
  private:
   const ImageRays& camera_;
   const int step_;
-  int first_x_ = 0, y_ = -1, made_ = 0;  // the span made: made_ blocks of row y_ from first_x_
+  int first_x_ = 0, y_ = -1, made_ = 0;  // the run made: made_ blocks of row y_ from first_x_
   Ray rays_[ImageRays::kRowRays];
 };
 
-// Traces the rays of up to kPacketPixels blocks of row y, starting at column x, and stores them.
-// hits is the worker's room for their answers (every one is written before it is read): made
-// once, not once per packet, since an array of empty optionals is zeroed whole.
-void trace_packet(ShapeLooks& looks, MadeRays& made, const Accelerator& accelerator, int x, int y, int step,
-                  std::optional<SceneHit>* hits, Frame& frame) {
-  const int count = std::min(kPacketPixels, (frame.width - x + step - 1) / step);
+// Traces the rays of a span of up to kSpanPixels blocks of row y, starting at column x, and
+// stores them. hits is the worker's room for their answers (every one is written before it is
+// read): made once, not once per span, since an array of empty optionals is zeroed whole.
+void trace_span(ShapeLooks& looks, MadeRays& made, const Accelerator& accelerator, int x, int y, int step,
+                std::optional<SceneHit>* hits, Frame& frame) {
+  const int count = std::min(kSpanPixels, (frame.width - x + step - 1) / step);
   accelerator.closest_hits(made.from(x, y, count), std::size_t(count), Interval{}, hits);
   if (step == 1) {
     const std::size_t first = frame.index(x, y);
@@ -126,12 +129,12 @@ void trace_packet(ShapeLooks& looks, MadeRays& made, const Accelerator& accelera
   }
 }
 
-// The cost pass's packet: each ray alone, counted, then timed (the counted query's bookkeeping
+// The cost pass's span: each ray alone, counted, then timed (the counted query's bookkeeping
 // would inflate its time).
-void trace_packet_measured(ShapeLooks& looks, const ImageRays& camera, const Accelerator& accelerator, int x, int y,
-                           int step, Frame& frame) {
+void trace_span_measured(ShapeLooks& looks, const ImageRays& camera, const Accelerator& accelerator, int x, int y,
+                         int step, Frame& frame) {
   const double cycle_ns = ns_per_cycle();
-  for (int i = 0, px = x; px < frame.width && i < kPacketPixels; ++i, px += step) {
+  for (int i = 0, px = x; px < frame.width && i < kSpanPixels; ++i, px += step) {
     const Ray ray = camera.ray(px, y);
     TraversalCounts counts;
     const std::optional<SceneHit> hit = accelerator.closest_hit_counted(ray, Interval{}, counts);
@@ -178,17 +181,17 @@ RenderStats render(const Scene& scene, const Camera& camera, const Accelerator& 
   const std::function<void()> worker = [&] {
     ShapeLooks looks(scene);
     MadeRays made(image_rays, step);
-    std::optional<SceneHit> hits[kPacketPixels];
+    std::optional<SceneHit> hits[kSpanPixels];
     long long traced = 0;
     for (int row = next_row++; row < rows_total; row = next_row++) {
       if (options.cancel && options.cancel->load()) break;
-      // Cancel is checked per packet of pixels too: one row of a linear-list pass can take most of a second.
+      // Cancel is checked per span of pixels too: one row of a linear-list pass can take most of a second.
       bool cancelled = false;
-      for (int x = 0; x < width && !cancelled; x += step * kPacketPixels) {
+      for (int x = 0; x < width && !cancelled; x += step * kSpanPixels) {
         if (options.cost)
-          trace_packet_measured(looks, image_rays, accelerator, x, row * step, step, frame);
+          trace_span_measured(looks, image_rays, accelerator, x, row * step, step, frame);
         else
-          trace_packet(looks, made, accelerator, x, row * step, step, hits, frame);
+          trace_span(looks, made, accelerator, x, row * step, step, hits, frame);
         cancelled = options.cancel && options.cancel->load(std::memory_order_relaxed);
       }
       if (cancelled) break;  // an unfinished row is neither counted nor handed out
