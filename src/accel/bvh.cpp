@@ -561,27 +561,6 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
     r.limit[i] = best[i].search_limit();
   }
   for (int axis = 0; axis < 3; ++axis) r.inverse_direction[axis] = 1.0 / direction[axis];
-  // The frustum's walk takes rays of one origin and octant whose every 1 / d is finite: a ray
-  // along a plane (a zero component, 1 / d infinite) meets a box's face in that plane as 0 x inf,
-  // a NaN, which leaves its slab open, where the frustum's extreme 1 / d of another ray would close
-  // it.
-  bool finite = true, one_octant = true;
-  for (int axis = 0; axis < 3; ++axis) {
-    const PacketLanes& inverse = r.inverse_direction[axis];
-    int down = 0;
-    double least = inverse[0], most = inverse[0];
-    for (int i = 0; i < kPacketRays; ++i) {
-      down += std::signbit(inverse[i]);
-      finite = finite && std::abs(inverse[i]) < std::numeric_limits<double>::infinity();
-      least = std::min(least, inverse[i]);
-      most = std::max(most, inverse[i]);
-    }
-    one_octant = one_octant && (down == 0 || down == kPacketRays);
-    place_planes(axis, down != 0, r.near_planes[axis], r.far_planes[axis]);
-    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
-    r.least_inverse[axis] = WideLanes{} + least;
-    r.most_inverse[axis] = WideLanes{} + most;
-  }
   r.largest_limit = largest_of_limits(r);
   const unsigned all = (1u << ray_count) - 1;
   const double root_lo[3] = {root_box.min().x(), root_box.min().y(), root_box.min().z()};
@@ -589,11 +568,36 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   PacketPending root{0, 0, 0, {}};
   root.active = packet_enters<kBuild>(r, root_lo, root_hi, all, root.t_enter);
   if (root.active == 0) return;
+  // The frustum's walk takes rays of one origin and octant whose every 1 / d is finite: a ray
+  // along a plane (a zero component, 1 / d infinite) meets a box's face in that plane as 0 x inf,
+  // a NaN, which leaves its slab open, where the frustum's extreme 1 / d of another ray would close
+  // it. Nor zero, so that a comparison tells its sign. Every lane is one of the rays'.
+  constexpr unsigned kAllLanes = (1u << kPacketRays) - 1;
+  const PacketLanes smallest = PacketLanes{} + std::numeric_limits<double>::denorm_min();
+  const PacketLanes largest = PacketLanes{} + std::numeric_limits<double>::max();
+  bool usable = true, one_octant = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    const PacketLanes& inverse = r.inverse_direction[axis];
+    const PacketLanes magnitude = inverse < 0.0 ? -inverse : inverse;
+    usable = usable &&
+             (less_equal_bits<kBuild>(smallest, magnitude) & less_equal_bits<kBuild>(magnitude, largest)) == kAllLanes;
+    const unsigned down = less_equal_bits<kBuild>(inverse, -smallest);
+    one_octant = one_octant && (down == 0 || down == kAllLanes);
+    place_planes(axis, down != 0, r.near_planes[axis], r.far_planes[axis]);
+    double least = inverse[0], most = inverse[0];
+    for (int i = 1; i < kPacketRays; ++i) {
+      least = std::min(least, inverse[i]);
+      most = std::max(most, inverse[i]);
+    }
+    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
+    r.least_inverse[axis] = WideLanes{} + least;
+    r.most_inverse[axis] = WideLanes{} + most;
+  }
   double inverse[3][kPacketRays];
   std::memcpy(inverse, r.inverse_direction, sizeof inverse);
   PackedPrimitives::RayPacket leaf_packet;
   PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
-  if (one_octant && finite && leaf_packet.one_origin) {
+  if (one_octant && usable && leaf_packet.one_origin) {
     walk_packet<kBuild, true>(nodes, primitives, leaf_packet, r, root, best);
   } else {
     walk_packet<kBuild, false>(nodes, primitives, leaf_packet, r, root, best);

@@ -17,7 +17,7 @@ struct RenderOptions {
   // accelerators that count), then its time through a second, uncounted closest_hit between
   // two reads of the cycle counter. A separate path per packet, so the normal pass pays nothing.
   bool cost = false;
-  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their packet of 8 pixels
+  const std::atomic<bool>* cancel = nullptr;  // when it becomes true, workers stop after their span of pixels
   // Called on the calling thread about every 50 ms with rows finished and rows in all.
   std::function<void(int rows_done, int rows_total)> progress;
   // Called on a worker thread as soon as pixel rows [first_y, first_y + rows) of the frame are
