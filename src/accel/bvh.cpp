@@ -546,13 +546,15 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
                                                            const PackedPrimitives& primitives, const Ray* rays,
                                                            int ray_count, ClosestSoFar* best) {
   PacketRays r;
-  for (int axis = 0; axis < 3; ++axis) r.origin[axis] = PacketLanes{} + 0.0;
   r.limit = PacketLanes{} + 0.0;
   // The reciprocals side by side (Ray::inverse_direction's divisions, lane by lane): one
   // division per axis for the packet, not one per ray. Lanes past the packet's rays take ray 0's
-  // direction, so that every lane's sign and extreme below are one of the rays'.
+  // origin and direction, so that every lane's sign and extreme below are one of the rays'.
   PacketLanes direction[3];
-  for (int axis = 0; axis < 3; ++axis) direction[axis] = PacketLanes{} + rays[0].direction[axis];
+  for (int axis = 0; axis < 3; ++axis) {
+    r.origin[axis] = PacketLanes{} + rays[0].origin[axis];
+    direction[axis] = PacketLanes{} + rays[0].direction[axis];
+  }
   for (int i = 0; i < ray_count; ++i) {
     for (int axis = 0; axis < 3; ++axis) {
       r.origin[axis][i] = rays[i].origin[axis];
@@ -593,10 +595,12 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
     r.least_inverse[axis] = WideLanes{} + least;
     r.most_inverse[axis] = WideLanes{} + most;
   }
-  double inverse[3][kPacketRays];
+  double origin[3][kPacketRays], by_axis[3][kPacketRays], inverse[3][kPacketRays];
+  std::memcpy(origin, r.origin, sizeof origin);
+  std::memcpy(by_axis, direction, sizeof by_axis);
   std::memcpy(inverse, r.inverse_direction, sizeof inverse);
   PackedPrimitives::RayPacket leaf_packet;
-  PackedPrimitives::make_packet(rays, inverse, ray_count, leaf_packet);
+  PackedPrimitives::make_packet(rays, origin, by_axis, inverse, leaf_packet);
   if (one_octant && usable && leaf_packet.one_origin) {
     walk_packet<kBuild, true>(nodes, primitives, leaf_packet, r, root, best);
   } else {

@@ -85,8 +85,10 @@ class PackedPrimitives {
     double origin[3][kMaxPacket], direction[3][kMaxPacket], inverse_direction[3][kMaxPacket];
     double direction_squared[kMaxPacket];  // d.d, as the sphere kernel needs it
   };
-  // inverse_direction[axis][r] is 1 / rays[r].direction[axis].
-  static inline void make_packet(const Ray* rays, const double inverse_direction[3][kMaxPacket], int ray_count,
+  // The packet of rays, whose origins, directions and 1 / d are given by axis, then ray: every
+  // lane one of the rays' (lanes past the packet's rays copy ray 0's).
+  static inline void make_packet(const Ray* rays, const double origin[3][kMaxPacket],
+                                 const double direction[3][kMaxPacket], const double inverse_direction[3][kMaxPacket],
                                  RayPacket& packet);
   // closest_in_range for the packet's rays whose bit is set in active only, improving best[r] of
   // each (inline, packed_primitives_loop.h).

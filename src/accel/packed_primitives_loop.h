@@ -139,21 +139,25 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block(
 }
 
 inline __attribute__((always_inline)) void PackedPrimitives::make_packet(const Ray* rays,
+                                                                         const double origin[3][kMaxPacket],
+                                                                         const double direction[3][kMaxPacket],
                                                                          const double inverse_direction[3][kMaxPacket],
-                                                                         int ray_count, RayPacket& packet) {
+                                                                         RayPacket& packet) {
   packet.rays = rays;
-  packet.one_origin = true;
-  for (int r = 0; r < ray_count; ++r) {
-    for (int axis = 0; axis < 3; ++axis) {
-      packet.origin[axis][r] = rays[r].origin[axis];
-      packet.direction[axis][r] = rays[r].direction[axis];
-      packet.inverse_direction[axis][r] = inverse_direction[axis][r];
-    }
-    // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
-    const double d[3] = {rays[r].direction.x(), rays[r].direction.y(), rays[r].direction.z()};
+  std::memcpy(packet.origin, origin, sizeof packet.origin);
+  std::memcpy(packet.direction, direction, sizeof packet.direction);
+  std::memcpy(packet.inverse_direction, inverse_direction, sizeof packet.inverse_direction);
+  for (int r = 0; r < kMaxPacket; ++r) {
+    const double d[3] = {direction[0][r], direction[1][r], direction[2][r]};
     squared_length(d, packet.direction_squared[r]);
-    packet.one_origin = packet.one_origin && std::memcmp(&rays[r].origin, &rays[0].origin, sizeof rays[0].origin) == 0;
   }
+  // Bit for bit: -0 and 0 give the same numbers but are kept apart, and a NaN never matches.
+  std::uint64_t bits[3][kMaxPacket];
+  std::memcpy(bits, origin, sizeof bits);
+  std::uint64_t differ = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int r = 0; r < kMaxPacket; ++r) differ |= bits[axis][r] ^ bits[axis][0];
+  packet.one_origin = differ == 0;
 }
 
 // Ray r's numbers of one kind (origin, direction or 1 / d), each axis's in every lane.
@@ -227,11 +231,17 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_in
                                                                                      int ray_count, std::uint32_t first,
                                                                                      std::uint32_t count,
                                                                                      ClosestSoFar* best) const {
-  double inverse[3][kMaxPacket];
-  for (int r = 0; r < ray_count; ++r)
-    for (int axis = 0; axis < 3; ++axis) inverse[axis][r] = inverse_directions[r][axis];
+  double origin[3][kMaxPacket], direction[3][kMaxPacket], inverse[3][kMaxPacket];
+  for (int r = 0; r < kMaxPacket; ++r) {
+    const int ray = r < ray_count ? r : 0;  // every lane one of the rays'
+    for (int axis = 0; axis < 3; ++axis) {
+      origin[axis][r] = rays[ray].origin[axis];
+      direction[axis][r] = rays[ray].direction[axis];
+      inverse[axis][r] = inverse_directions[ray][axis];
+    }
+  }
   RayPacket packet;
-  make_packet(rays, inverse, ray_count, packet);
+  make_packet(rays, origin, direction, inverse, packet);
   closest_in_range_of_packet(packet, (1u << ray_count) - 1, first, count, best);
 }
 
