@@ -53,6 +53,12 @@ TEST_CASE("Id image: the scene names each shape command's line and the run of sh
   CHECK(scene.source_of(15)->line == 8);
   CHECK(scene.source_of(26)->line == 8);
   CHECK(scene.source_of(27) == nullptr);  // past the last shape
+  for (std::size_t shape = 0; shape < scene.shapes.size(); ++shape) {
+    std::size_t source = 0;
+    while (shape - firsts[source] >= counts[source]) ++source;
+    INFO("shape " << shape);
+    CHECK(scene.source_of(shape) == &scene.sources[source]);
+  }
 }
 
 TEST_CASE("Id image: each pixel holds the linear list's closest shape, -1 where nothing is hit", "[render][id]") {
