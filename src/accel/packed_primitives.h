@@ -129,10 +129,12 @@ class PackedPrimitives {
                          const TriangleNumerators<Lanes>& n, const Lanes origin[3], const Lanes direction[3],
                          double direction_squared, const Ray& ray, const Vec3& inverse_direction, ClosestSoFar& best,
                          ShapeObserver& observer) const;
-  // One block against each of the packet's active rays (kMixed as for test_block).
+  // One block against each of the packet's active rays, whose directions are in every lane of
+  // directions[r] (kMixed as for test_block).
   template <bool kMixed>
-  inline void test_block_for_packet(const RayPacket& packet, unsigned active, const LoadedBlock& loaded,
-                                    std::uint32_t block, std::uint32_t lanes, ClosestSoFar* best) const;
+  inline void test_block_for_packet(const RayPacket& packet, const Lanes (*directions)[3], unsigned active,
+                                    const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes,
+                                    ClosestSoFar* best) const;
   // The lanes of a block whose sphere, box or cylinder the ray may hit within best's interval:
   // exactly those whose shape's own test does not say no at its first question (sphere_kernel.h,
   // and box_kernel.h for a box and a cylinder's box).

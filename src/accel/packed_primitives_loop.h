@@ -173,8 +173,8 @@ inline __attribute__((always_inline)) void broadcast_ray(const double by_axis[3]
 // numbers, so the same bits, in little more than half the arithmetic.
 template <bool kMixed>
 inline __attribute__((always_inline)) void PackedPrimitives::test_block_for_packet(
-    const RayPacket& packet, unsigned active, const LoadedBlock& loaded, std::uint32_t block, std::uint32_t lanes,
-    ClosestSoFar* best) const {
+    const RayPacket& packet, const Lanes (*directions)[3], unsigned active, const LoadedBlock& loaded,
+    std::uint32_t block, std::uint32_t lanes, ClosestSoFar* best) const {
   NoShapeObserver no_shape_observer;
   TriangleOriginTerms<Lanes> shared;
   if (packet.one_origin) {
@@ -184,42 +184,46 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block_for_pack
   }
   for (unsigned rays = active; rays != 0; rays &= rays - 1) {
     const int r = __builtin_ctz(rays);
-    Lanes origin[3], direction[3];
+    Lanes origin[3];
     broadcast_ray(packet.origin, r, origin);
-    broadcast_ray(packet.direction, r, direction);
     TriangleNumerators<Lanes> n;
     if (packet.one_origin) {
-      triangle_direction_terms(direction, loaded.e1, loaded.e2, shared, n);
+      triangle_direction_terms(directions[r], loaded.e1, loaded.e2, shared, n);
     } else {
-      triangle_numerators(origin, direction, loaded.a, loaded.e1, loaded.e2, n);
+      triangle_numerators(origin, directions[r], loaded.a, loaded.e1, loaded.e2, n);
     }
     const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r], packet.inverse_direction[2][r]);
-    test_block<kMixed>(loaded, block, lanes, n, origin, direction, packet.direction_squared[r], packet.rays[r], inverse,
-                       best[r], no_shape_observer);
+    test_block<kMixed>(loaded, block, lanes, n, origin, directions[r], packet.direction_squared[r], packet.rays[r],
+                       inverse, best[r], no_shape_observer);
   }
 }
 
 inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of_packet(
     const RayPacket& packet, unsigned active, std::uint32_t first, std::uint32_t count, ClosestSoFar* best) const {
   const std::uint32_t end = first + count;
+  // Each active ray's direction in every lane, once for the range: every block reads it (the
+  // linear list's range is the whole scene), and a broadcast from memory folds into an
+  // arithmetic operand only on AVX-512.
+  Lanes directions[kMaxPacket][3];
+  for (unsigned rays = active; rays != 0; rays &= rays - 1)
+    broadcast_ray(packet.direction, __builtin_ctz(rays), directions[__builtin_ctz(rays)]);
   for (std::uint32_t block = first; block < end; block += kLanes) {
     const LoadedBlock loaded = load_block(block);
     const std::uint32_t lanes = std::min<std::uint32_t>(kLanes, end - block);
     if (loaded.analytic == 0) {
-      test_block_for_packet<false>(packet, active, loaded, block, lanes, best);
+      test_block_for_packet<false>(packet, directions, active, loaded, block, lanes, best);
     } else if ((~loaded.analytic & ((1u << lanes) - 1)) != 0) {
-      test_block_for_packet<true>(packet, active, loaded, block, lanes, best);
+      test_block_for_packet<true>(packet, directions, active, loaded, block, lanes, best);
     } else {
       const TriangleNumerators<Lanes> none{};  // no triangle here: test_block reads none
       NoShapeObserver no_shape_observer;
       for (unsigned rays = active; rays != 0; rays &= rays - 1) {
         const int r = __builtin_ctz(rays);
-        Lanes origin[3], direction[3];
+        Lanes origin[3];
         broadcast_ray(packet.origin, r, origin);
-        broadcast_ray(packet.direction, r, direction);
         const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r],
                            packet.inverse_direction[2][r]);
-        test_block<true>(loaded, block, lanes, none, origin, direction, packet.direction_squared[r], packet.rays[r],
+        test_block<true>(loaded, block, lanes, none, origin, directions[r], packet.direction_squared[r], packet.rays[r],
                          inverse, best[r], no_shape_observer);
       }
     }
