@@ -343,16 +343,15 @@ constexpr int kPacketRays = PackedPrimitives::kMaxPacket;
 static_assert(kPacketRays == kWideLanes, "a packet's rays take a wide vector's lanes");
 using PacketLanes = WideLanes;
 
-// What the packet traversal knows of its rays, one lane each (lanes past the packet's rays are
-// never active).
+// What the packet traversal knows of its rays, one lane each (lanes past the packet's rays copy
+// ray 0's and are never active, so when the rays share their origin every lane of origin is it).
 struct PacketRays {
   PacketLanes origin[3];
   PacketLanes inverse_direction[3];
   PacketLanes limit;  // each ray's best.search_limit(), refreshed after every leaf
   // When the rays share their origin and run the same way on every axis (a tile of primary
-  // rays, nearly always): that origin in every lane, and where in a node the planes they all
-  // meet first lie, and the others (as TraversalRay's).
-  WideLanes shared_origin[3];
+  // rays, nearly always): where in a node the planes they all meet first lie, and the others
+  // (as TraversalRay's).
   std::size_t near_planes[3], far_planes[3];
   WideLanes least_inverse[3], most_inverse[3];  // the smallest and the largest 1 / d per axis
   double largest_limit;                         // of limit's lanes, kept up to date
@@ -454,8 +453,8 @@ inline __attribute__((always_inline)) unsigned frustum_children(const PacketRays
   for (int axis = 0; axis < 3; ++axis) {
     load_planes<kBuild>(near_gap[axis], reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
     load_planes<kBuild>(far_gap[axis], reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
-    near_gap[axis] -= r.shared_origin[axis];
-    far_gap[axis] -= r.shared_origin[axis];
+    near_gap[axis] -= r.origin[axis];
+    far_gap[axis] -= r.origin[axis];
     const auto near_ahead = near_gap[axis] >= 0.0, far_ahead = far_gap[axis] >= 0.0;
     const WideLanes t_near = near_gap[axis] * (near_ahead ? r.least_inverse[axis] : r.most_inverse[axis]);
     const WideLanes t_far = far_gap[axis] * (far_ahead ? r.most_inverse[axis] : r.least_inverse[axis]) * kSlabSafety;
@@ -591,7 +590,6 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
       least = std::min(least, inverse[i]);
       most = std::max(most, inverse[i]);
     }
-    r.shared_origin[axis] = WideLanes{} + rays[0].origin[axis];
     r.least_inverse[axis] = WideLanes{} + least;
     r.most_inverse[axis] = WideLanes{} + most;
   }

@@ -166,6 +166,11 @@ inline __attribute__((always_inline)) void broadcast_ray(const double by_axis[3]
   for (int axis = 0; axis < 3; ++axis) lanes[axis] = Lanes{} + by_axis[axis][r];
 }
 
+// Ray r's 1 / d, as the analytic shapes' tests take it.
+inline __attribute__((always_inline)) Vec3 inverse_direction_of(const PackedPrimitives::RayPacket& packet, int r) {
+  return Vec3(packet.inverse_direction[0][r], packet.inverse_direction[1][r], packet.inverse_direction[2][r]);
+}
+
 // Each block of four triangles is read once and tested against every active ray of the packet
 // while it is in registers: the list is limited by how fast the triangles stream from memory,
 // not by the arithmetic. When the rays share their origin (a frame's primary rays), the terms of
@@ -192,9 +197,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::test_block_for_pack
     } else {
       triangle_numerators(origin, directions[r], loaded.a, loaded.e1, loaded.e2, n);
     }
-    const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r], packet.inverse_direction[2][r]);
     test_block<kMixed>(loaded, block, lanes, n, origin, directions[r], packet.direction_squared[r], packet.rays[r],
-                       inverse, best[r], no_shape_observer);
+                       inverse_direction_of(packet, r), best[r], no_shape_observer);
   }
 }
 
@@ -221,10 +225,8 @@ inline __attribute__((always_inline)) void PackedPrimitives::closest_in_range_of
         const int r = __builtin_ctz(rays);
         Lanes origin[3];
         broadcast_ray(packet.origin, r, origin);
-        const Vec3 inverse(packet.inverse_direction[0][r], packet.inverse_direction[1][r],
-                           packet.inverse_direction[2][r]);
         test_block<true>(loaded, block, lanes, none, origin, directions[r], packet.direction_squared[r], packet.rays[r],
-                         inverse, best[r], no_shape_observer);
+                         inverse_direction_of(packet, r), best[r], no_shape_observer);
       }
     }
   }
