@@ -58,9 +58,10 @@ struct Bounds {
 
 // A shape as the builder sorts it, in 32 bytes: its bounds rounded outwards to floats (so that
 // they still hold the shape) and, in the fourth lanes, its position in the scene as two whole
-// numbers a float holds exactly: the high 20 bits in lo's, the low 12 in hi's, plus a half there
-// when the shape is analytic (a sphere, box or cylinder, not a triangle). Plain numbers, so that
-// the vector arithmetic that carries them along costs what it costs on the other lanes.
+// numbers a float holds exactly: the high 20 bits in lo's, the low 12 in hi's, that one plus 1 and
+// negated when the shape is analytic (a sphere, box or cylinder, not a triangle), so that a compare
+// tells. Plain numbers, so that the vector arithmetic that carries them along costs what it costs
+// on the other lanes.
 struct BuildShape {
   Quad lo, hi;
 
@@ -68,10 +69,12 @@ struct BuildShape {
     lo =
         Quad{float_at_most(box.min()[0]), float_at_most(box.min()[1]), float_at_most(box.min()[2]), float(index >> 12)};
     hi = Quad{float_at_least(box.max()[0]), float_at_least(box.max()[1]), float_at_least(box.max()[2]),
-              float(index & 0xfff) + (is_analytic ? 0.5f : 0.0f)};
+              is_analytic ? -float((index & 0xfff) + 1) : float(index & 0xfff)};
   }
-  std::uint32_t index() const { return std::uint32_t(lo[3]) << 12 | std::uint32_t(hi[3]); }
-  bool analytic() const { return hi[3] != float(std::uint32_t(hi[3])); }
+  std::uint32_t index() const {
+    return std::uint32_t(lo[3]) << 12 | (analytic() ? std::uint32_t(-hi[3]) - 1 : std::uint32_t(hi[3]));
+  }
+  bool analytic() const { return hi[3] < 0; }
   // Twice the box's centre, where the shape is binned (the halving would change no comparison).
   Quad doubled_centroid() const { return lo + hi; }
 };
@@ -157,7 +160,10 @@ BuildShape* partition_shapes(BuildShape* first, BuildShape* last, const GoesLeft
 // block of four at a time, for about what one costs, so four triangles cost what one does. An
 // analytic shape is ruled out a block at a time too, but the rays that may hit it are settled
 // one shape at a time, so each counts in full.
-double leaf_cost(int count, int analytic) { return double((count - analytic + kBlock - 1) / kBlock) + analytic; }
+// (Unsigned, so that the division is a shift: the sweeps ask this for every plane.)
+double leaf_cost(int count, int analytic) {
+  return double((unsigned(count - analytic) + kBlock - 1) / kBlock + unsigned(analytic));
+}
 
 struct Split {
   int axis = -1;    // -1: no split better than a leaf
@@ -486,32 +492,36 @@ class Builder {
     else
       tasks_.share(pieces, fill);
     for (const Bins<kBins>& part : parts) bins.add(part);
-    // The SAH's sum over both sides, divided by the node's area only for the best plane.
+    // The SAH's sum over both sides, divided by the node's area only for the best plane. A plane
+    // past an empty bin splits the shapes as the plane before it did, at the same cost, so only
+    // planes past a bin with shapes are weighed (and only those bins' boxes are measured).
+    const int total = int(end - begin);
     double best_sum = 0;
     for (int axis = 0; axis < 3; ++axis) {
       if (!map.splits(axis)) continue;
-      // Areas and counts of everything right of each plane, then a sweep from the left.
-      double right_area[kBins];
-      int right_count[kBins], right_analytic[kBins];
+      // What testing everything right of each plane costs, then a sweep from the left.
+      double right_cost[kBins];
       Bounds right;
       int count = 0, analytic = 0;
+      double cost = 0;
       for (int b = kBins - 1; b > 0; --b) {
-        right.extend(bins.box[axis][b]);
-        count += bins.count(axis, b);
-        analytic += bins.analytic(axis, b);
-        right_area[b] = right.area();
-        right_count[b] = count;
-        right_analytic[b] = analytic;
+        if (bins.count(axis, b) > 0) {
+          right.extend(bins.box[axis][b]);
+          count += bins.count(axis, b);
+          analytic += bins.analytic(axis, b);
+          cost = leaf_cost(count, analytic) * right.area();
+        }
+        right_cost[b] = cost;
       }
       Bounds left;
       int left_count = 0, left_analytic = 0;
       for (int b = 1; b < kBins; ++b) {  // the plane between bin b - 1 and bin b
+        if (bins.count(axis, b - 1) == 0) continue;
         left.extend(bins.box[axis][b - 1]);
         left_count += bins.count(axis, b - 1);
         left_analytic += bins.analytic(axis, b - 1);
-        if (left_count == 0 || right_count[b] == 0) continue;
-        const double sum = leaf_cost(left_count, left_analytic) * left.area() +
-                           leaf_cost(right_count[b], right_analytic[b]) * right_area[b];
+        if (left_count == total) break;  // nothing right of this plane, nor of the next ones
+        const double sum = leaf_cost(left_count, left_analytic) * left.area() + right_cost[b];
         if (best.axis < 0 || sum < best_sum) {
           best.axis = axis;
           best.bin = b;
