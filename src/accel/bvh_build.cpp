@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -17,11 +18,11 @@
 namespace raycast {
 namespace {
 
-// Candidate split planes per axis: bins - 1. Small ranges get fewer, which they hardly miss: most
-// of the nodes are near the leaves, and there the bins' set-up, not the shapes, is the cost.
-constexpr int kBins = 16;
-constexpr int kSmallRangeBins = 4;
-constexpr std::uint32_t kSmallRange = 16;    // shapes
+// Candidate split planes per axis: bins - 1. A range of n shapes gets 4 + n / 8 bins, at most
+// kMaxBins (Embree's builder gives 4 + n / 20): most nodes are near the leaves, and there the bins'
+// set-up and sweep, not the shapes, would be the cost. The trees' SAH costs move by under 0.5%.
+constexpr int kMaxBins = 16;
+inline int bins_for(std::uint32_t count) { return int(std::min<std::uint32_t>(kMaxBins, 4 + count / 8)); }
 constexpr double kTraversalCost = 0.5;       // a box test, against 1.0 for a block of shapes
 constexpr int kBlock = kLanes;               // shapes the packed loops test at once
 constexpr int kMaxDepth = 60;                // below this every range becomes a leaf (the stack holds 64)
@@ -37,6 +38,8 @@ constexpr double kBoxGrowth = 1e-9;
 // size, though: shapes finer than about 1e-7 of their distance from the origin are told apart less
 // well, which makes a poorer tree there, never a wrong answer.
 typedef float Quad __attribute__((vector_size(4 * sizeof(float))));
+typedef int QuadInts __attribute__((vector_size(4 * sizeof(int))));
+typedef unsigned QuadUints __attribute__((vector_size(4 * sizeof(unsigned))));
 
 constexpr float kHuge = std::numeric_limits<float>::infinity();
 
@@ -86,24 +89,23 @@ using BuildShapes = std::vector<BuildShape, UninitialisedAllocator<BuildShape>>;
 
 // Where a range's centroids fall among bins on an axis: the binning and the partition both ask
 // this, so that a shape goes to the side whose bin counted it.
-template <int kBins>
 class BinMap {
  public:
-  explicit BinMap(const Bounds& centroids) : origin_(centroids.lo) {
+  BinMap(const Bounds& centroids, int bins) : origin_(centroids.lo), last_(Quad{} + float(bins - 1)), bins_(bins) {
     for (int axis = 0; axis < 3; ++axis) {
       const float extent = centroids.hi[axis] - centroids.lo[axis];
-      scale_[axis] = extent > 0 ? kBins / extent : 0;
+      scale_[axis] = extent > 0 ? float(bins) / extent : 0;
     }
     scale_[3] = 0;
   }
+  int bin_count() const { return bins_; }
   bool splits(int axis) const { return scale_[axis] > 0; }  // 0: every centroid in one plane
   // The bin of each axis, in the first three lanes. No centroid lies below the origin, the
   // range's least; one that is not a number (a box that reaches infinity) goes to the last bin.
-  Quad bins(const BuildShape& shape) const {
+  QuadInts bins(const BuildShape& shape) const {
     const Quad at = (shape.doubled_centroid() - origin_) * scale_;
-    return at < kLast ? at : Quad{} + kLast;
+    return __builtin_convertvector(at < last_ ? at : last_, QuadInts);
   }
-  static int bin(const Quad& bins, int axis) { return int(bins[axis]); }
   // Whether the shape's bin on axis is below bin: the same float operations as bins(), on one lane.
   bool below(const BuildShape& shape, int axis, int bin) const {
     const float at = (shape.lo[axis] + shape.hi[axis] - origin_[axis]) * scale_[axis];
@@ -111,9 +113,10 @@ class BinMap {
   }
 
  private:
-  static constexpr float kLast = kBins - 1;
   Quad origin_;
+  Quad last_;  // the last bin, in every lane
   Quad scale_;
+  int bins_;
 };
 
 // std::partition's result, without its branch on each shape: which way a shape goes is as likely
@@ -302,9 +305,8 @@ class Builder {
     const RangeBounds bounds = bounds_of(begin, end, pieces);
     const Bounds &box = bounds.box, &centroids = bounds.centroids;
     set_box(nodes[node], box);
-    const Split split = count == 2            ? split_pair(begin, box, centroids)
-                        : count < kSmallRange ? best_split<kSmallRangeBins>(begin, end, box, centroids, pieces)
-                                              : best_split<kBins>(begin, end, box, centroids, pieces);
+    const BinMap map(centroids, bins_for(count));
+    const Split split = count == 2 ? split_pair(begin, box, centroids) : best_split(begin, end, box, map, pieces);
     const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
     if (count <= 1 || depth >= kMaxDepth ||
         (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost(int(count), bounds.analytic))))
@@ -315,12 +317,8 @@ class Builder {
       if (shapes_[begin].doubled_centroid()[split.axis] > shapes_[begin + 1].doubled_centroid()[split.axis])
         std::swap(shapes_[begin], shapes_[begin + 1]);
     } else if (split.axis >= 0) {
-      const auto by_bins = [&](const auto& map) {
-        const auto goes_left = [&](const BuildShape& s) { return map.below(s, split.axis, split.bin); };
-        return partition(begin, end, goes_left, pieces);
-      };
-      // As many on each side as the bins counted: neither is empty.
-      middle = count < kSmallRange ? by_bins(BinMap<kSmallRangeBins>(centroids)) : by_bins(BinMap<kBins>(centroids));
+      const auto goes_left = [&](const BuildShape& s) { return map.below(s, split.axis, split.bin); };
+      middle = partition(begin, end, goes_left, pieces);  // as many on each side as the bins counted
     }
     const std::uint32_t children = used.fetch_add(2);
     nodes[node].first = children;
@@ -439,50 +437,116 @@ class Builder {
     return split;
   }
 
-  // A range's shapes by bin, on each axis: each bin's box, shapes and analytic shapes.
-  template <int kBins>
+  // A range's shapes by bin: on each axis, each bin's box; in each bin, on each axis (lanes), its
+  // shapes and analytic shapes. Only the bins in use are set.
   struct Bins {
-    Bounds box[3][kBins];
-    // Shapes in the low 32 bits, analytic ones in the high: one addition counts both.
-    std::uint64_t counts[3][kBins] = {};
-    static constexpr std::uint64_t kOneAnalytic = std::uint64_t(1) << 32;
-    int count(int axis, int b) const { return int(std::uint32_t(counts[axis][b])); }
-    int analytic(int axis, int b) const { return int(counts[axis][b] >> 32); }
+    struct Box {  // Bounds without their initial values, which only the bins in use need
+      Quad lo, hi;
+      void extend(const Quad& other_lo, const Quad& other_hi) {
+        lo = other_lo < lo ? other_lo : lo;
+        hi = other_hi > hi ? other_hi : hi;
+      }
+    };
+    Box box[3][kMaxBins];
+    // Plain numbers, not vectors, so that counting a shape adds to memory (one instruction).
+    alignas(sizeof(QuadInts)) int counts[kMaxBins][4], analytic_counts[kMaxBins][4];
+    int used;
+
+    explicit Bins(int bins) : used(bins) {
+      const Bounds empty;
+      for (int b = 0; b < used; ++b) {
+        for (int axis = 0; axis < 3; ++axis) box[axis][b] = Box{empty.lo, empty.hi};
+        for (int axis = 0; axis < 4; ++axis) counts[b][axis] = analytic_counts[b][axis] = 0;
+      }
+    }
+    QuadInts count(int b) const { return lanes_of(counts[b]); }
+    QuadInts analytic(int b) const { return lanes_of(analytic_counts[b]); }
+    static QuadInts lanes_of(const int (&numbers)[4]) {
+      QuadInts lanes;
+      std::memcpy(&lanes, numbers, sizeof(lanes));
+      return lanes;
+    }
+    void add(const BuildShape& shape, const QuadInts& at) {
+      // Where the shape's box and count go on each axis, found in lanes, as unsigned numbers (an
+      // address needs no sign extension then).
+      const QuadUints box_at = QuadUints(at) + QuadUints{0, kMaxBins, 2 * kMaxBins, 0};
+      const QuadUints count_at = QuadUints(at) * 4 + QuadUints{0, 1, 2, 3};
+      Box* const boxes = box[0];
+      int* const count_of = counts[0];
+      for (int axis = 0; axis < 3; ++axis) {
+        boxes[box_at[axis]].extend(shape.lo, shape.hi);
+        ++count_of[count_at[axis]];
+      }
+      if (shape.analytic())
+        for (int axis = 0; axis < 3; ++axis) ++analytic_counts[0][count_at[axis]];
+    }
     void add(const Bins& other) {
-      for (int axis = 0; axis < 3; ++axis)
-        for (int b = 0; b < kBins; ++b) {
-          box[axis][b].extend(other.box[axis][b]);
-          counts[axis][b] += other.counts[axis][b];
+      for (int b = 0; b < used; ++b)
+        for (int axis = 0; axis < 3; ++axis) {
+          box[axis][b].extend(other.box[axis][b].lo, other.box[axis][b].hi);
+          counts[b][axis] += other.counts[b][axis];
+          analytic_counts[b][axis] += other.analytic_counts[b][axis];
         }
     }
   };
 
-  template <int kBins>
-  void fill_bins(std::uint32_t begin, std::uint32_t end, const BinMap<kBins>& map, Bins<kBins>& bins) const {
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const BuildShape& shape = shapes_[i];
-      const Quad at = map.bins(shape);
-      const std::uint64_t counted = shape.analytic() ? 1 + Bins<kBins>::kOneAnalytic : 1;
-      for (int axis = 0; axis < 3; ++axis) {
-        const int bin = map.bin(at, axis);
-        bins.box[axis][bin].extend(shape.lo, shape.hi);
-        bins.counts[axis][bin] += counted;
+  // One box for each axis, side by side: lo[c] and hi[c] hold coordinate c of each axis's box in
+  // that axis's lane (the fourth lanes repeat the third), so that the sweeps weigh a plane of
+  // every axis with the same operations.
+  struct AxisBoxes {
+    Quad lo[3] = {Quad{} + kHuge, Quad{} + kHuge, Quad{} + kHuge};
+    Quad hi[3] = {Quad{} - kHuge, Quad{} - kHuge, Quad{} - kHuge};
+
+    // Grown by bin b of each axis.
+    void extend(const Bins& bins, int b) {
+      Quad bin_lo[3], bin_hi[3];
+      turn(bins.box[0][b].lo, bins.box[1][b].lo, bins.box[2][b].lo, bin_lo);
+      turn(bins.box[0][b].hi, bins.box[1][b].hi, bins.box[2][b].hi, bin_hi);
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = bin_lo[c] < lo[c] ? bin_lo[c] : lo[c];
+        hi[c] = bin_hi[c] > hi[c] ? bin_hi[c] : hi[c];
       }
     }
+    // Half of each box's surface area, its extents scaled by scale.
+    Quad half_areas(const Quad& scale) const {
+      const Quad x = (hi[0] - lo[0]) * scale, y = (hi[1] - lo[1]) * scale, z = (hi[2] - lo[2]) * scale;
+      return x * y + y * z + z * x;
+    }
+    // x, y and z of a, b and c (points side by side in lanes) as three lanes each.
+    static void turn(const Quad& a, const Quad& b, const Quad& c, Quad (&out)[3]) {
+      const Quad ab_xy = __builtin_shuffle(a, b, QuadInts{0, 4, 1, 5}),
+                 ab_zw = __builtin_shuffle(a, b, QuadInts{2, 6, 3, 7});
+      out[0] = __builtin_shuffle(ab_xy, c, QuadInts{0, 1, 4, 4});
+      out[1] = __builtin_shuffle(ab_xy, c, QuadInts{2, 3, 5, 5});
+      out[2] = __builtin_shuffle(ab_zw, c, QuadInts{0, 1, 6, 6});
+    }
+  };
+
+  void fill_bins(std::uint32_t begin, std::uint32_t end, const BinMap& map, Bins& bins) const {
+    for (std::uint32_t i = begin; i < end; ++i) bins.add(shapes_[i], map.bins(shapes_[i]));
+  }
+
+  // leaf_cost, lane by lane.
+  static Quad leaf_costs(const QuadInts& count, const QuadInts& analytic) {
+    return __builtin_convertvector(((count - analytic + (kBlock - 1)) >> 2) + analytic, Quad);
   }
 
   // The cheapest of the bins - 1 planes on each axis by the surface area heuristic: a ray that
   // reaches the node tests a child's shapes with probability area(child) / area(node). One pass
-  // over the shapes bins them on all three axes.
-  template <int kBins>
-  Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const Bounds& centroids,
+  // over the shapes bins them on all three axes, and one sweep weighs the planes of all three at
+  // once, in floats, as Embree's builder does. The extents are scaled by the node's largest, so
+  // that no area overflows or vanishes however large or small the scene.
+  Split best_split(std::uint32_t begin, std::uint32_t end, const Bounds& node_box, const BinMap& map,
                    std::size_t pieces) {
+    static_assert(kBlock == 4, "leaf_costs divides by shifting");
     Split best;
-    const double node_area = node_box.area();
-    if (node_area <= 0) return best;
-    const BinMap<kBins> map(centroids);
-    std::vector<Bins<kBins>> parts(pieces - 1);  // the first piece's go straight into bins
-    Bins<kBins> bins;
+    if (!(node_box.area() > 0)) return best;
+    const Quad node_extent = node_box.hi - node_box.lo;
+    const float largest = std::max(node_extent[0], std::max(node_extent[1], node_extent[2]));
+    const Quad scale = Quad{} + (largest < kHuge ? 1 / largest : 1.0f);
+    const int bin_count = map.bin_count();
+    std::vector<Bins> parts(pieces - 1, Bins(bin_count));  // the first piece's go straight into bins
+    Bins bins(bin_count);
     const auto fill = [&](std::size_t piece) {
       fill_bins(piece_begin(begin, end, piece, pieces), piece_begin(begin, end, piece + 1, pieces), map,
                 piece == 0 ? bins : parts[piece - 1]);
@@ -491,45 +555,44 @@ class Builder {
       fill(0);
     else
       tasks_.share(pieces, fill);
-    for (const Bins<kBins>& part : parts) bins.add(part);
-    // The SAH's sum over both sides, divided by the node's area only for the best plane. A plane
-    // past an empty bin splits the shapes as the plane before it did, at the same cost, so only
-    // planes past a bin with shapes are weighed (and only those bins' boxes are measured).
-    const int total = int(end - begin);
-    double best_sum = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!map.splits(axis)) continue;
-      // What testing everything right of each plane costs, then a sweep from the left.
-      double right_cost[kBins];
-      Bounds right;
-      int count = 0, analytic = 0;
-      double cost = 0;
-      for (int b = kBins - 1; b > 0; --b) {
-        if (bins.count(axis, b) > 0) {
-          right.extend(bins.box[axis][b]);
-          count += bins.count(axis, b);
-          analytic += bins.analytic(axis, b);
-          cost = leaf_cost(count, analytic) * right.area();
-        }
-        right_cost[b] = cost;
-      }
-      Bounds left;
-      int left_count = 0, left_analytic = 0;
-      for (int b = 1; b < kBins; ++b) {  // the plane between bin b - 1 and bin b
-        if (bins.count(axis, b - 1) == 0) continue;
-        left.extend(bins.box[axis][b - 1]);
-        left_count += bins.count(axis, b - 1);
-        left_analytic += bins.analytic(axis, b - 1);
-        if (left_count == total) break;  // nothing right of this plane, nor of the next ones
-        const double sum = leaf_cost(left_count, left_analytic) * left.area() + right_cost[b];
-        if (best.axis < 0 || sum < best_sum) {
-          best.axis = axis;
-          best.bin = b;
-          best_sum = sum;
-        }
+    for (const Bins& part : parts) bins.add(part);
+
+    // What testing everything right of each plane costs, on each axis, then a sweep from the left.
+    Quad right_cost[kMaxBins];
+    {
+      AxisBoxes right;
+      QuadInts count{}, analytic{};
+      for (int b = bin_count - 1; b > 0; --b) {
+        right.extend(bins, b);
+        count += bins.count(b);
+        analytic += bins.analytic(b);
+        right_cost[b] = leaf_costs(count, analytic) * right.half_areas(scale);
       }
     }
-    best.cost = kTraversalCost + best_sum / node_area;
+    // A plane is weighed where it leaves shapes on both sides, on an axis the map splits. (An empty
+    // side's box has no area, and its cost is not a number: the masks keep it out.)
+    const QuadInts total = QuadInts{} + int(end - begin);
+    const QuadInts splits{-map.splits(0), -map.splits(1), -map.splits(2), 0};
+    Quad best_sum = Quad{} + kHuge;
+    QuadInts best_bin{};
+    AxisBoxes left;
+    QuadInts count{}, analytic{};
+    for (int b = 1; b < bin_count; ++b) {  // the plane between bin b - 1 and bin b
+      left.extend(bins, b - 1);
+      count += bins.count(b - 1);
+      analytic += bins.analytic(b - 1);
+      const Quad sum = leaf_costs(count, analytic) * left.half_areas(scale) + right_cost[b];
+      const QuadInts better = splits & (count > 0) & (count < total) & (sum < best_sum);
+      best_sum = better ? sum : best_sum;
+      best_bin = better ? QuadInts{} + b : best_bin;
+    }
+    // The cheapest axis; of equal ones, the first.
+    for (int axis = 0; axis < 3; ++axis)
+      if (best_bin[axis] > 0 && (best.axis < 0 || best_sum[axis] < best_sum[best.axis])) best.axis = axis;
+    if (best.axis < 0) return best;
+    best.bin = best_bin[best.axis];
+    const Quad e = node_extent * scale;
+    best.cost = kTraversalCost + double(best_sum[best.axis]) / double(e[0] * e[1] + e[1] * e[2] + e[2] * e[0]);
     return best;
   }
 
