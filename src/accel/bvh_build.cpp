@@ -92,10 +92,8 @@ using BuildShapes = std::vector<BuildShape, UninitialisedAllocator<BuildShape>>;
 class BinMap {
  public:
   BinMap(const Bounds& centroids, int bins) : origin_(centroids.lo), last_(Quad{} + float(bins - 1)), bins_(bins) {
-    for (int axis = 0; axis < 3; ++axis) {
-      const float extent = centroids.hi[axis] - centroids.lo[axis];
-      scale_[axis] = extent > 0 ? float(bins) / extent : 0;
-    }
+    const Quad extent = centroids.hi - centroids.lo;
+    scale_ = extent > 0 ? float(bins) / extent : Quad{};
     scale_[3] = 0;
   }
   int bin_count() const { return bins_; }
@@ -305,11 +303,10 @@ class Builder {
     const RangeBounds bounds = bounds_of(begin, end, pieces);
     const Bounds &box = bounds.box, &centroids = bounds.centroids;
     set_box(nodes[node], box);
+    if (count <= 1 || depth >= kMaxDepth) return make_leaf(node, begin, count);
     const BinMap map(centroids, bins_for(count));
     const Split split = count == 2 ? split_pair(begin, box, centroids) : best_split(begin, end, box, map, pieces);
-    const bool may_be_leaf = int(count) <= max_leaf_ || depth >= kMaxDepth;
-    if (count <= 1 || depth >= kMaxDepth ||
-        (may_be_leaf && (split.axis < 0 || split.cost >= leaf_cost(int(count), bounds.analytic))))
+    if (int(count) <= max_leaf_ && (split.axis < 0 || split.cost >= leaf_cost(int(count), bounds.analytic)))
       return make_leaf(node, begin, count);
 
     std::uint32_t middle = begin + count / 2;  // shapes that cannot be told apart: halve the range
@@ -545,8 +542,9 @@ class Builder {
     const float largest = std::max(node_extent[0], std::max(node_extent[1], node_extent[2]));
     const Quad scale = Quad{} + (largest < kHuge ? 1 / largest : 1.0f);
     const int bin_count = map.bin_count();
-    std::vector<Bins> parts(pieces - 1, Bins(bin_count));  // the first piece's go straight into bins
     Bins bins(bin_count);
+    std::vector<Bins> parts;  // the first piece's go straight into bins
+    if (pieces > 1) parts.assign(pieces - 1, bins);
     const auto fill = [&](std::size_t piece) {
       fill_bins(piece_begin(begin, end, piece, pieces), piece_begin(begin, end, piece + 1, pieces), map,
                 piece == 0 ? bins : parts[piece - 1]);
