@@ -146,23 +146,30 @@ class Widener {
   // whole tree is one leaf), then, while fewer than eight, the interior child with the largest
   // surface area (the one rays enter most often) opened into its two. Returns how many.
   int gather(std::uint32_t node, std::uint32_t children[WideNode::kWidth]) const {
+    // Each interior child's area once, as it is gathered (leaves are never opened).
+    double areas[WideNode::kWidth];
+    bool interior[WideNode::kWidth];
     int count = 0;
+    const auto add = [&](int at, std::uint32_t child) {
+      children[at] = child;
+      interior[at] = binary_[child].count == 0;
+      if (interior[at]) areas[at] = area(binary_[child]);
+    };
     if (binary_[node].count > 0) {
-      children[count++] = node;
+      children[count] = node;
+      interior[count++] = false;
     } else {
-      children[count++] = binary_[node].first;
-      children[count++] = binary_[node].first + 1;
+      add(count++, binary_[node].first);
+      add(count++, binary_[node].first + 1);
     }
     while (count < WideNode::kWidth) {
       int largest = -1;
-      for (int i = 0; i < count; ++i) {
-        const BinaryNode& candidate = binary_[children[i]];
-        if (candidate.count == 0 && (largest < 0 || area(candidate) > area(binary_[children[largest]]))) largest = i;
-      }
+      for (int i = 0; i < count; ++i)
+        if (interior[i] && (largest < 0 || areas[i] > areas[largest])) largest = i;
       if (largest < 0) break;
       const std::uint32_t opened = children[largest];
-      children[largest] = binary_[opened].first;
-      children[count++] = binary_[opened].first + 1;
+      add(largest, binary_[opened].first);
+      add(count++, binary_[opened].first + 1);
     }
     return count;
   }
