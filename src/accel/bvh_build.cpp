@@ -615,8 +615,11 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
   Builder builder(result.nodes, build_shapes, max_leaf);
   builder.build_all();
   result.nodes.resize(builder.used.load());  // smaller: nothing is copied, untouched room stays untouched
-  result.order.reserve(build_shapes.size());
-  for (const BuildShape& s : build_shapes) result.order.push_back(s.index());
+  result.order.resize(build_shapes.size());
+  in_pieces(build_shapes.size(), piece_count(build_shapes.size()),
+            [&](std::size_t, std::size_t begin, std::size_t end) {
+              for (std::size_t i = begin; i < end; ++i) result.order[i] = build_shapes[i].index();
+            });
   return result;
 }
 

@@ -92,12 +92,18 @@ void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::
   };
   for (std::size_t slot = begin; slot < end; ++slot) {
     ask_ahead(slot);
-    for (auto& component : numbers_) component[slot] = kNaN;  // unused entries
     slots_[slot] = {order[slot], 0, kNoMesh, Kind::kTriangle};
     kinds_[slot] = Kind::kTriangle;
     const Shape* shape = shapes[order[slot]].get();
+    // Numbers a slot's kind does not use are NaN, from the first one on.
+    const auto unused_from = [&](int component) {
+      for (; component < 9; ++component) numbers_[component][slot] = kNaN;
+    };
     if (const auto* triangle = exactly<Triangle>(shape)) {
-      if (triangle->degenerate()) continue;  // NaN: never hit, as Triangle::intersect
+      if (triangle->degenerate()) {
+        unused_from(0);  // never hit, as Triangle::intersect
+        continue;
+      }
       if (&triangle->mesh() != last_mesh) {
         const auto numbered = mesh_numbers.emplace(&triangle->mesh(), std::uint16_t(piece.meshes.size()));
         if (numbered.second && piece.meshes.size() < kNoMesh) piece.meshes.push_back(&triangle->mesh());
@@ -122,6 +128,7 @@ void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::
       piece.spheres.push_back({sphere->center(), sphere->radius()});
       for (int axis = 0; axis < 3; ++axis) numbers_[axis][slot] = sphere->center()[axis];
       numbers_[3][slot] = sphere->radius() * sphere->radius();  // as sphere_nearest_t squares it
+      unused_from(4);
     } else if (const auto* box = exactly<Box>(shape)) {
       slots_[slot].kind = Kind::kBox;
       slots_[slot].analytic = std::uint32_t(piece.boxes.size());
@@ -130,6 +137,7 @@ void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::
         numbers_[axis][slot] = box->min()[axis];
         numbers_[3 + axis][slot] = box->max()[axis];
       }
+      unused_from(6);
     } else if (const auto* cylinder = exactly<Cylinder>(shape)) {
       slots_[slot].kind = Kind::kCylinder;
       slots_[slot].analytic = std::uint32_t(piece.cylinders.size());
@@ -140,6 +148,7 @@ void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::
         numbers_[axis][slot] = lo[axis];
         numbers_[3 + axis][slot] = hi[axis];
       }
+      unused_from(6);
     } else {
       throw std::logic_error("PackedPrimitives: a shape of a kind it does not know");
     }
