@@ -153,8 +153,27 @@ BuildShape* partition_shapes(BuildShape* first, BuildShape* last, const GoesLeft
     if (right_count == 0) last -= kRun;
   }
   // Everything below first goes left and everything from last on right: the rest, at most two
-  // blocks, the plain way.
-  return std::partition(first, last, goes_left);
+  // blocks, without a branch on a shape's side either. Each shape's side is noted and the
+  // left-going ones counted, which places the middle; then the right-going ones below it trade
+  // places with the left-going ones from it on (as many of each, and at most kRun).
+  const int rest = int(last - first);
+  bool to_left[2 * kRun];
+  int lefts = 0;
+  for (int i = 0; i < rest; ++i) {
+    to_left[i] = goes_left(first[i]);
+    lefts += to_left[i];
+  }
+  int below = 0, above = 0;
+  for (int i = 0; i < lefts; ++i) {
+    wrong_left[below] = std::uint8_t(i);
+    below += !to_left[i];
+  }
+  for (int i = lefts; i < rest; ++i) {
+    wrong_right[above] = std::uint8_t(i);
+    above += to_left[i];
+  }
+  for (int k = 0; k < below; ++k) std::swap(first[wrong_left[k]], first[wrong_right[k]]);
+  return first + lefts;
 }
 
 // What testing a leaf's shapes costs, in units of one shape alone. The packed loops test triangles a
