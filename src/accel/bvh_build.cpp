@@ -322,7 +322,11 @@ class Builder {
     const RangeBounds bounds = bounds_of(begin, end, pieces);
     const Bounds &box = bounds.box, &centroids = bounds.centroids;
     set_box(nodes[node], box);
-    if (count <= 1 || depth >= kMaxDepth) return make_leaf(node, begin, count);
+    // A range of one block of triangles is a leaf without a split search, as in Embree's builder
+    // (its least leaf is its block): a split could pay only where the two halves' boxes are
+    // together under half the node's area, for a few such ranges in a thousand.
+    if (count <= 1 || depth >= kMaxDepth || (count <= std::uint32_t(kBlock) && bounds.analytic == 0))
+      return make_leaf(node, begin, count);
     const BinMap map(centroids, bins_for(count));
     const Split split = count == 2 ? split_pair(begin, box, centroids) : best_split(begin, end, box, map, pieces);
     if (int(count) <= max_leaf_ && (split.axis < 0 || split.cost >= leaf_cost(int(count), bounds.analytic)))
