@@ -1,5 +1,6 @@
 #include "accel/bvh_wide.h"
 
+#include <algorithm>
 #include <atomic>
 #include <limits>
 
@@ -20,29 +21,40 @@ class Widener {
 
   WideNodes nodes;
 
-  // How many wide nodes widen(node) makes: counted first, so that the array is allocated once at
-  // its real size (a guess would leave unused room, growing it would copy it).
-  std::size_t count_wide(std::uint32_t node) const {
+  // What gather() found for one wide node.
+  struct Gathered {
     std::uint32_t children[WideNode::kWidth];
-    const int count = gather(node, children);
+    int count;
+  };
+
+  // How many wide nodes widen(node) makes: counted first, so that the array is allocated once at
+  // its real size (a guess would leave unused room, growing it would copy it). Each wide node's
+  // children are kept in gathered, in the order widen() then takes them, so that they are gathered
+  // once.
+  std::size_t count_wide(std::uint32_t node, std::vector<Gathered>& gathered) const {
+    const std::size_t at = gathered.size();
+    gathered.emplace_back();
+    gathered[at].count = gather(node, gathered[at].children);
     std::size_t wide = 1;
-    for (int lane = 0; lane < count; ++lane)
-      if (binary_[children[lane]].count == 0) wide += count_wide(children[lane]);
+    for (int lane = 0; lane < gathered[at].count; ++lane) {
+      const std::uint32_t child = gathered[at].children[lane];
+      if (binary_[child].count == 0) wide += count_wide(child, gathered);
+    }
     return wide;
   }
 
-  // Writes the wide node standing for binary node `node` at index, and everything below it from
-  // next on, each child's nodes straight after it: the order one depth-first walk would give.
-  void widen(std::uint32_t node, std::uint32_t index, std::uint32_t& next) {
-    std::uint32_t children[WideNode::kWidth];
-    const int count = gather(node, children);
-    set_boxes(index, children, count);
-    for (int lane = 0; lane < count; ++lane) {
-      const BinaryNode& child = binary_[children[lane]];
+  // Writes the wide node standing for the binary node that gathered[0] was gathered for at index,
+  // and everything below it from next on, each child's nodes straight after it: the order one
+  // depth-first walk would give (count_wide's). Moves gathered past the nodes written.
+  void widen(const Gathered*& gathered, std::uint32_t index, std::uint32_t& next) {
+    const Gathered& node = *gathered++;
+    set_boxes(index, node.children, node.count);
+    for (int lane = 0; lane < node.count; ++lane) {
+      const BinaryNode& child = binary_[node.children[lane]];
       std::uint32_t wide_child = child.first;
       if (child.count == 0) {
         wide_child = next++;
-        widen(children[lane], wide_child, next);
+        widen(gathered, wide_child, next);
       }
       nodes[index].child[lane] = wide_child;
       nodes[index].count[lane] = child.count;
@@ -57,7 +69,14 @@ class Widener {
     std::vector<Subtree> subtrees;
     collect(0, 0, subtrees);
     const int threads = binary_.size() >= kParallelNodes ? build_threads() : 1;
-    for_each_subtree(subtrees, threads, [&](Subtree& subtree) { subtree.size = count_wide(subtree.binary); });
+    // Room for a quarter of a subtree's share of the binary nodes, made at once: more than the wide
+    // nodes it makes (one for seven interior nodes or so), and no growth from nothing, whose
+    // small early blocks would stay in the threads' malloc caches once freed.
+    const std::size_t room = binary_.size() / (4 * std::max<std::size_t>(1, subtrees.size())) + 64;
+    for_each_subtree(subtrees, threads, [&](Subtree& subtree) {
+      subtree.gathered.reserve(room);
+      subtree.size = count_wide(subtree.binary, subtree.gathered);
+    });
     std::uint32_t next = 1;
     std::size_t cursor = 0;
     place(0, 0, 0, next, subtrees, cursor, false);  // counts only
@@ -67,7 +86,9 @@ class Widener {
     place(0, 0, 0, next, subtrees, cursor, true);
     for_each_subtree(subtrees, threads, [&](Subtree& subtree) {
       std::uint32_t after = subtree.index + 1;
-      widen(subtree.binary, subtree.index, after);
+      const Gathered* gathered = subtree.gathered.data();
+      widen(gathered, subtree.index, after);
+      subtree.gathered = {};
     });
   }
 
@@ -75,16 +96,17 @@ class Widener {
   static constexpr int kSharedLevels = 2;
 
   struct Subtree {
-    std::uint32_t binary;  // the binary node it stands for
-    std::uint32_t index;   // where its wide root goes
-    std::size_t size;      // its wide nodes
+    std::uint32_t binary;            // the binary node it stands for
+    std::uint32_t index;             // where its wide root goes
+    std::size_t size;                // its wide nodes
+    std::vector<Gathered> gathered;  // their children, in the order widen() writes them
   };
 
   // The binary nodes of the subtrees kSharedLevels wide levels below node (at level), in the order
   // of a depth-first walk.
   void collect(std::uint32_t node, int level, std::vector<Subtree>& out) const {
     if (level == kSharedLevels) {
-      out.push_back({node, 0, 0});
+      out.push_back({node, 0, 0, {}});
       return;
     }
     std::uint32_t children[WideNode::kWidth];
