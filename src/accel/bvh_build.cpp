@@ -180,7 +180,7 @@ BuildShape* partition_shapes(BuildShape* first, BuildShape* last, const GoesLeft
 // block of four at a time, for about what one costs, so four triangles cost what one does. An
 // analytic shape is ruled out a block at a time too, but the rays that may hit it are settled
 // one shape at a time, so each counts in full.
-// (Unsigned, so that the division is a shift: the sweeps ask this for every plane.)
+// (Unsigned, so that the division is a shift; the sweeps' leaf_costs is the same, lane by lane.)
 double leaf_cost(int count, int analytic) {
   return double((unsigned(count - analytic) + kBlock - 1) / kBlock + unsigned(analytic));
 }
