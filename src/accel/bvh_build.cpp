@@ -534,11 +534,10 @@ class Builder {
     }
     // x, y and z of a, b and c (points side by side in lanes) as three lanes each.
     static void turn(const Quad& a, const Quad& b, const Quad& c, Quad (&out)[3]) {
-      const Quad ab_xy = __builtin_shuffle(a, b, QuadInts{0, 4, 1, 5}),
-                 ab_zw = __builtin_shuffle(a, b, QuadInts{2, 6, 3, 7});
-      out[0] = __builtin_shuffle(ab_xy, c, QuadInts{0, 1, 4, 4});
-      out[1] = __builtin_shuffle(ab_xy, c, QuadInts{2, 3, 5, 5});
-      out[2] = __builtin_shuffle(ab_zw, c, QuadInts{0, 1, 6, 6});
+      const Quad ab_xy = __builtin_shufflevector(a, b, 0, 4, 1, 5), ab_zw = __builtin_shufflevector(a, b, 2, 6, 3, 7);
+      out[0] = __builtin_shufflevector(ab_xy, c, 0, 1, 4, 4);
+      out[1] = __builtin_shufflevector(ab_xy, c, 2, 3, 5, 5);
+      out[2] = __builtin_shufflevector(ab_zw, c, 0, 1, 6, 6);
     }
   };
 
