@@ -467,45 +467,51 @@ class Builder {
         hi = other_hi > hi ? other_hi : hi;
       }
     };
-    Box box[3][kMaxBins];
-    // Plain numbers, not vectors, so that counting a shape adds to memory (one instruction).
-    alignas(sizeof(QuadInts)) int counts[kMaxBins][4], analytic_counts[kMaxBins][4];
+    // Flat arrays, each read by one index a shape computes in lanes: boxes by axis, then bin
+    // (box_index); counts by bin, then axis (count_index), four to a bin so that a bin's counts on
+    // the three axes are one vector. Plain numbers, not vectors, so that counting a shape adds to
+    // memory (one instruction).
+    Box boxes[3 * kMaxBins];
+    alignas(sizeof(QuadInts)) int counts[4 * kMaxBins], analytic_counts[4 * kMaxBins];
     int used;
+
+    static int box_index(int axis, int b) { return axis * kMaxBins + b; }
+    static int count_index(int b, int axis) { return 4 * b + axis; }
 
     explicit Bins(int bins) : used(bins) {
       const Bounds empty;
       for (int b = 0; b < used; ++b) {
-        for (int axis = 0; axis < 3; ++axis) box[axis][b] = Box{empty.lo, empty.hi};
-        for (int axis = 0; axis < 4; ++axis) counts[b][axis] = analytic_counts[b][axis] = 0;
+        for (int axis = 0; axis < 3; ++axis) boxes[box_index(axis, b)] = Box{empty.lo, empty.hi};
+        for (int axis = 0; axis < 4; ++axis) counts[count_index(b, axis)] = analytic_counts[count_index(b, axis)] = 0;
       }
     }
-    QuadInts count(int b) const { return lanes_of(counts[b]); }
-    QuadInts analytic(int b) const { return lanes_of(analytic_counts[b]); }
-    static QuadInts lanes_of(const int (&numbers)[4]) {
+    const Box& box(int axis, int b) const { return boxes[box_index(axis, b)]; }
+    QuadInts count(int b) const { return lanes_at(counts, b); }
+    QuadInts analytic(int b) const { return lanes_at(analytic_counts, b); }
+    static QuadInts lanes_at(const int (&numbers)[4 * kMaxBins], int b) {
       QuadInts lanes;
-      std::memcpy(&lanes, numbers, sizeof(lanes));
+      std::memcpy(&lanes, &numbers[count_index(b, 0)], sizeof(lanes));
       return lanes;
     }
     void add(const BuildShape& shape, const QuadInts& at) {
-      // Where the shape's box and count go on each axis, found in lanes, as unsigned numbers (an
-      // address needs no sign extension then).
+      // box_index and count_index of the shape's bin on each axis, found in lanes, as unsigned
+      // numbers (an address needs no sign extension then).
       const QuadUints box_at = QuadUints(at) + QuadUints{0, kMaxBins, 2 * kMaxBins, 0};
       const QuadUints count_at = QuadUints(at) * 4 + QuadUints{0, 1, 2, 3};
-      Box* const boxes = box[0];
-      int* const count_of = counts[0];
       for (int axis = 0; axis < 3; ++axis) {
         boxes[box_at[axis]].extend(shape.lo, shape.hi);
-        ++count_of[count_at[axis]];
+        ++counts[count_at[axis]];
       }
       if (shape.analytic())
-        for (int axis = 0; axis < 3; ++axis) ++analytic_counts[0][count_at[axis]];
+        for (int axis = 0; axis < 3; ++axis) ++analytic_counts[count_at[axis]];
     }
     void add(const Bins& other) {
       for (int b = 0; b < used; ++b)
         for (int axis = 0; axis < 3; ++axis) {
-          box[axis][b].extend(other.box[axis][b].lo, other.box[axis][b].hi);
-          counts[b][axis] += other.counts[b][axis];
-          analytic_counts[b][axis] += other.analytic_counts[b][axis];
+          const Box& theirs = other.box(axis, b);
+          boxes[box_index(axis, b)].extend(theirs.lo, theirs.hi);
+          counts[count_index(b, axis)] += other.counts[count_index(b, axis)];
+          analytic_counts[count_index(b, axis)] += other.analytic_counts[count_index(b, axis)];
         }
     }
   };
@@ -520,8 +526,8 @@ class Builder {
     // Grown by bin b of each axis.
     void extend(const Bins& bins, int b) {
       Quad bin_lo[3], bin_hi[3];
-      turn(bins.box[0][b].lo, bins.box[1][b].lo, bins.box[2][b].lo, bin_lo);
-      turn(bins.box[0][b].hi, bins.box[1][b].hi, bins.box[2][b].hi, bin_hi);
+      turn(bins.box(0, b).lo, bins.box(1, b).lo, bins.box(2, b).lo, bin_lo);
+      turn(bins.box(0, b).hi, bins.box(1, b).hi, bins.box(2, b).hi, bin_hi);
       for (int c = 0; c < 3; ++c) {
         lo[c] = bin_lo[c] < lo[c] ? bin_lo[c] : lo[c];
         hi[c] = bin_hi[c] > hi[c] ? bin_hi[c] : hi[c];
