@@ -27,25 +27,23 @@ class Widener {
     int count;
   };
 
-  // How many wide nodes widen(node) makes: counted first, so that the array is allocated once at
-  // its real size (a guess would leave unused room, growing it would copy it). Each wide node's
-  // children are kept in gathered, in the order widen() then takes them, so that they are gathered
-  // once.
-  std::size_t count_wide(std::uint32_t node, std::vector<Gathered>& gathered) const {
+  // The children of every wide node that widen(node) makes, appended to gathered in the order
+  // widen() then takes them, so that each node is gathered once. Done first, so that the array is
+  // allocated once at its real size, gathered's (a guess would leave unused room, growing it
+  // would copy it).
+  void gather_all(std::uint32_t node, std::vector<Gathered>& gathered) const {
     const std::size_t at = gathered.size();
     gathered.emplace_back();
     gathered[at].count = gather(node, gathered[at].children);
-    std::size_t wide = 1;
     for (int lane = 0; lane < gathered[at].count; ++lane) {
       const std::uint32_t child = gathered[at].children[lane];
-      if (binary_[child].count == 0) wide += count_wide(child, gathered);
+      if (binary_[child].count == 0) gather_all(child, gathered);
     }
-    return wide;
   }
 
   // Writes the wide node standing for the binary node that gathered[0] was gathered for at index,
   // and everything below it from next on, each child's nodes straight after it: the order one
-  // depth-first walk would give (count_wide's). Moves gathered past the nodes written.
+  // depth-first walk would give (gather_all's). Moves gathered past the nodes written.
   void widen(const Gathered*& gathered, std::uint32_t index, std::uint32_t& next) {
     const Gathered& node = *gathered++;
     set_boxes(index, node.children, node.count);
@@ -75,7 +73,7 @@ class Widener {
     const std::size_t room = binary_.size() / (4 * std::max<std::size_t>(1, subtrees.size())) + 64;
     for_each_subtree(subtrees, threads, [&](Subtree& subtree) {
       subtree.gathered.reserve(room);
-      subtree.size = count_wide(subtree.binary, subtree.gathered);
+      gather_all(subtree.binary, subtree.gathered);
     });
     std::uint32_t next = 1;
     std::size_t cursor = 0;
@@ -98,15 +96,14 @@ class Widener {
   struct Subtree {
     std::uint32_t binary;            // the binary node it stands for
     std::uint32_t index;             // where its wide root goes
-    std::size_t size;                // its wide nodes
-    std::vector<Gathered> gathered;  // their children, in the order widen() writes them
+    std::vector<Gathered> gathered;  // its wide nodes' children, in the order widen() writes them
   };
 
   // The binary nodes of the subtrees kSharedLevels wide levels below node (at level), in the order
   // of a depth-first walk.
   void collect(std::uint32_t node, int level, std::vector<Subtree>& out) const {
     if (level == kSharedLevels) {
-      out.push_back({node, 0, 0, {}});
+      out.push_back({node, 0, {}});
       return;
     }
     std::uint32_t children[WideNode::kWidth];
@@ -116,7 +113,7 @@ class Widener {
   }
 
   // The levels above the subtrees, as widen() would walk them: each node at index (written when
-  // write), each interior child's at next, a subtree's root where its size says. The subtrees
+  // write), each interior child's at next, a subtree's root where its gathered nodes say. The subtrees
   // come in collect()'s order.
   void place(std::uint32_t node, int level, std::uint32_t index, std::uint32_t& next, std::vector<Subtree>& subtrees,
              std::size_t& cursor, bool write) {
@@ -129,7 +126,7 @@ class Widener {
       if (child.count == 0 && level + 1 == kSharedLevels) {
         Subtree& subtree = subtrees[cursor++];
         subtree.index = wide_child = next;
-        next += std::uint32_t(subtree.size);
+        next += std::uint32_t(subtree.gathered.size());
       } else if (child.count == 0) {
         wide_child = next++;
         place(children[lane], level + 1, wide_child, next, subtrees, cursor, write);

@@ -1,6 +1,7 @@
 #include "accel/packed_primitives.h"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 
@@ -97,7 +98,7 @@ void PackedPrimitives::pack_slots(const std::vector<std::uint32_t>& order, std::
     const Shape* shape = shapes[order[slot]].get();
     // Numbers a slot's kind does not use are NaN, from the first one on.
     const auto unused_from = [&](int component) {
-      for (; component < 9; ++component) numbers_[component][slot] = kNaN;
+      for (; component < int(std::size(numbers_)); ++component) numbers_[component][slot] = kNaN;
     };
     if (const auto* triangle = exactly<Triangle>(shape)) {
       if (triangle->degenerate()) {
