@@ -328,7 +328,6 @@ class Builder {
   }
 
   BinaryNodes& nodes;
-  std::atomic<std::uint32_t> used{1};  // nodes handed out; the root is nodes[0]
 
   // The whole tree, on every core: each thread builds tasks until none is left.
   void build_all() {
@@ -655,6 +654,12 @@ class Builder {
   int max_leaf_;
   const int threads_ = build_threads();
   BuildTasks tasks_;
+
+ public:
+  // Nodes handed out; the root is nodes[0]. Last, on a cache line of its own: every split on
+  // either core takes two nodes from it, and the members beside it would be sent back and forth
+  // with it, though they are only ever read.
+  alignas(64) std::atomic<std::uint32_t> used{1};
 };
 
 }  // namespace
