@@ -10,10 +10,9 @@
 #include <limits>
 #include <mutex>
 
-#include <emmintrin.h>
-
 #include "accel/build_threads.h"
 #include "accel/lanes.h"
+#include "core/next_float.h"
 #include "shapes/triangle.h"
 
 namespace raycast {
@@ -60,32 +59,12 @@ struct Bounds {
   }
 };
 
-// A point or a box's corner as SSE2 holds it: x and y in one register, z (and 0) in another.
-struct Corner {
-  __m128d xy, z;
-};
-inline Corner corner_of(const Vec3& point) { return {_mm_loadu_pd(&point[0]), _mm_load_sd(&point[2])}; }
 // The least and the greatest of a and b on each axis, as Eigen's cwiseMin and cwiseMax take them.
-inline Corner least(const Corner& a, const Corner& b) { return {_mm_min_pd(b.xy, a.xy), _mm_min_pd(b.z, a.z)}; }
-inline Corner greatest(const Corner& a, const Corner& b) { return {_mm_max_pd(b.xy, a.xy), _mm_max_pd(b.z, a.z)}; }
-
-// float_at_most (down) and float_at_least (up) of core/next_float.h on x, y and z at once: the
-// same steps on the same bits, a few SSE2 instructions where the six roundings of a shape's box
-// took six scalar sequences.
-inline Quad floats_outwards(const Corner& corner, bool up) {
-  const __m128 rounded = _mm_movelh_ps(_mm_cvtpd_ps(corner.xy), _mm_cvtpd_ps(corner.z));
-  const __m128d back_xy = _mm_cvtps_pd(rounded), back_z = _mm_cvtps_pd(_mm_movehl_ps(rounded, rounded));
-  const __m128d past_xy = up ? _mm_cmplt_pd(back_xy, corner.xy) : _mm_cmpgt_pd(back_xy, corner.xy);
-  const __m128d past_z = up ? _mm_cmplt_pd(back_z, corner.z) : _mm_cmpgt_pd(back_z, corner.z);
-  QuadInts past, bits;
-  const __m128 past_lanes = _mm_shuffle_ps(_mm_castpd_ps(past_xy), _mm_castpd_ps(past_z), _MM_SHUFFLE(2, 0, 2, 0));
-  std::memcpy(&past, &past_lanes, sizeof past);
-  std::memcpy(&bits, &rounded, sizeof bits);
-  const QuadInts away = (bits >> 31) | 1;  // -1 for a negative float, +1 for a positive one
-  bits = up ? bits + (past & away) : bits - (past & away);
-  Quad stepped;
-  std::memcpy(&stepped, &bits, sizeof stepped);
-  return stepped;
+inline DoubleXyz least(const DoubleXyz& a, const DoubleXyz& b) {
+  return {_mm_min_pd(b.xy, a.xy), _mm_min_pd(b.z, a.z)};
+}
+inline DoubleXyz greatest(const DoubleXyz& a, const DoubleXyz& b) {
+  return {_mm_max_pd(b.xy, a.xy), _mm_max_pd(b.z, a.z)};
 }
 
 // A shape as the builder sorts it, in 32 bytes: its bounds rounded outwards to floats (so that
@@ -97,9 +76,9 @@ inline Quad floats_outwards(const Corner& corner, bool up) {
 struct BuildShape {
   Quad lo, hi;
 
-  void set(const Corner& box_lo, const Corner& box_hi, std::uint32_t index, bool is_analytic) {
-    lo = floats_outwards(box_lo, false);
-    hi = floats_outwards(box_hi, true);
+  void set(const DoubleXyz& box_lo, const DoubleXyz& box_hi, std::uint32_t index, bool is_analytic) {
+    lo = Quad(floats_outwards(box_lo, false));
+    hi = Quad(floats_outwards(box_hi, true));
     lo[3] = float(index >> 12);
     hi[3] = is_analytic ? -float((index & 0xfff) + 1) : float(index & 0xfff);
   }
@@ -675,12 +654,12 @@ BvhBuild build_bvh(const std::vector<std::unique_ptr<Shape>>& shapes, int max_le
       if (const auto* triangle = exactly<Triangle>(shapes[i].get())) {
         const TriangleMesh& mesh = triangle->mesh();
         const TriangleMesh::Face& face = mesh.faces[triangle->face()];
-        const Corner a = corner_of(mesh.positions[face[0]]), b = corner_of(mesh.positions[face[1]]),
-                     c = corner_of(mesh.positions[face[2]]);
+        const DoubleXyz a = load_xyz(mesh.positions[face[0]].data()), b = load_xyz(mesh.positions[face[1]].data()),
+                        c = load_xyz(mesh.positions[face[2]].data());
         build_shapes[i].set(least(least(a, b), c), greatest(greatest(a, b), c), std::uint32_t(i), false);
       } else {
         const Box3 box = shapes[i]->bounds();
-        build_shapes[i].set(corner_of(box.min()), corner_of(box.max()), std::uint32_t(i), true);
+        build_shapes[i].set(load_xyz(box.min().data()), load_xyz(box.max().data()), std::uint32_t(i), true);
       }
     }
   });

@@ -151,10 +151,14 @@ class Widener {
   void set_boxes(std::uint32_t index, const std::uint32_t children[WideNode::kWidth], int count) {
     WideNode& wide = nodes[index];
     for (int lane = 0; lane < WideNode::kWidth; ++lane) {
-      const bool used = lane < count;
+      float lo[4] = {kNever, kNever, kNever, 0}, hi[4] = {kNever, kNever, kNever, 0};
+      if (lane < count) {
+        _mm_storeu_ps(lo, floats_outwards(load_xyz(binary_[children[lane]].lo), false));
+        _mm_storeu_ps(hi, floats_outwards(load_xyz(binary_[children[lane]].hi), true));
+      }
       for (int axis = 0; axis < 3; ++axis) {
-        wide.lo[axis][lane] = used ? float_at_most(binary_[children[lane]].lo[axis]) : kNever;
-        wide.hi[axis][lane] = used ? float_at_least(binary_[children[lane]].hi[axis]) : kNever;
+        wide.lo[axis][lane] = lo[axis];
+        wide.hi[axis][lane] = hi[axis];
       }
       wide.child[lane] = 0;
       wide.count[lane] = WideNode::kEmpty;
@@ -194,7 +198,7 @@ class Widener {
   }
 
   static constexpr std::size_t kParallelNodes = 16384;  // binary nodes
-  static constexpr double kNever = std::numeric_limits<double>::infinity();
+  static constexpr float kNever = std::numeric_limits<float>::infinity();
   const BinaryNodes& binary_;
 };
 

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <limits>
 
+#include <emmintrin.h>
+
 namespace raycast {
 
 namespace detail {
@@ -61,6 +63,30 @@ inline float float_at_least(double x) {
   float stepped;
   std::memcpy(&stepped, &bits, sizeof stepped);
   return stepped;
+}
+
+// Three doubles as SSE2 (part of every x86-64) holds them: x and y in one register, z and 0 in
+// another.
+struct DoubleXyz {
+  __m128d xy, z;
+};
+inline DoubleXyz load_xyz(const double* xyz) { return {_mm_loadu_pd(xyz), _mm_load_sd(xyz + 2)}; }
+
+// float_at_most (up false) or float_at_least (up true) of x, y and z at once, in the first three
+// lanes (the fourth 0): the same steps on the same bits, some twenty instructions where one at a
+// time takes some fifty. For the builders' boxes, whose six corners are rounded by the million.
+inline __m128 floats_outwards(const DoubleXyz& x, bool up) {
+  const __m128 rounded = _mm_movelh_ps(_mm_cvtpd_ps(x.xy), _mm_cvtpd_ps(x.z));
+  const __m128d back_xy = _mm_cvtps_pd(rounded), back_z = _mm_cvtps_pd(_mm_movehl_ps(rounded, rounded));
+  const __m128d past_xy = up ? _mm_cmplt_pd(back_xy, x.xy) : _mm_cmpgt_pd(back_xy, x.xy);
+  const __m128d past_z = up ? _mm_cmplt_pd(back_z, x.z) : _mm_cmpgt_pd(back_z, x.z);
+  // The comparisons' 64-bit masks as 32-bit ones, lane by lane.
+  const __m128i past =
+      _mm_castps_si128(_mm_shuffle_ps(_mm_castpd_ps(past_xy), _mm_castpd_ps(past_z), _MM_SHUFFLE(2, 0, 2, 0)));
+  const __m128i bits = _mm_castps_si128(rounded);
+  // -1 for a negative float, +1 for a positive one: the step away from zero, where it is taken.
+  const __m128i away = _mm_and_si128(past, _mm_or_si128(_mm_srai_epi32(bits, 31), _mm_set1_epi32(1)));
+  return _mm_castsi128_ps(up ? _mm_add_epi32(bits, away) : _mm_sub_epi32(bits, away));
 }
 
 }  // namespace raycast
