@@ -29,11 +29,29 @@ constexpr double kSlabSafety =
     1 + 2 * (3 * std::numeric_limits<double>::epsilon() / 2) / (1 - 3 * std::numeric_limits<double>::epsilon() / 2);
 
 // Eight doubles side by side: a wide node's children, or a packet's rays (one AVX-512 register,
-// two AVX2 ones, four SSE2 ones).
+// two AVX2 ones, four SSE2 ones). And eight floats (one AVX2 register, two SSE2 ones).
 constexpr int kWideLanes = WideNode::kWidth;
 typedef double WideLanes __attribute__((vector_size(kWideLanes * sizeof(double))));
 typedef long WideMask __attribute__((vector_size(kWideLanes * sizeof(long))));
 typedef float WideFloats __attribute__((vector_size(kWideLanes * sizeof(float))));
+typedef int WideFloatMask __attribute__((vector_size(kWideLanes * sizeof(int))));
+
+// The one-ray walk tests a node's boxes in float, against a float copy of the ray: each distance
+// then carries at most four roundings relative to the ray's own (the origin's gap to a plane, 1 / d
+// in double and then in float, their product; the origin is rounded outwards, see
+// TraversalRay), and its safety factor one more, so pbrt's argument with gamma(5) bounds them:
+// far distances grown by 1 + 2 gamma(5) and near ones shrunk by 1 - 2 gamma(5) (as floats,
+// 1 + 10 u and 1 - 10 u) bracket the true ones. A box the ray really enters within [0, t_max] is
+// then entered, at a t no later than the truth, so it is skipped only when the best hit is nearer.
+constexpr float kFloatGamma5 =
+    5 * (std::numeric_limits<float>::epsilon() / 2) / (1 - 5 * (std::numeric_limits<float>::epsilon() / 2));
+constexpr float kFloatFarSafety = 1 + 2 * kFloatGamma5;
+constexpr float kFloatNearSafety = 1 - 2 * kFloatGamma5;
+// Where every distance that matters stays in float's range: rays from within it, through trees
+// within it (a ray's hit lies at most 2^102 away), each 1 / d a float (+-inf for a zero component,
+// as in double). Other rays (a direction component under 3e-39 but not 0, a scene beyond 1e30)
+// keep the double test.
+constexpr double kFloatReach = 0x1p100;
 static_assert(kWideLanes == 2 * kLanes, "a wide mask is read as two halves of four lanes");
 
 // Where in a node an axis's planes lie that a ray meets first (near: its lo planes where the ray
@@ -53,6 +71,11 @@ struct TraversalRay {
   // Per axis, where in a node the planes the ray meets first lie (its lo where the ray runs up
   // the axis, its hi where down, by the sign of 1 / d), and the others.
   std::size_t near_planes[3], far_planes[3];
+  // The float test's ray (when in_float): 1 / d, and the origin rounded to floats outwards, the
+  // way that moves each plane's distance toward its side's safe end: nearer for the near planes,
+  // farther for the far ones.
+  bool in_float;
+  WideFloats near_origin[3], far_origin[3], float_inverse[3];
 };
 
 // One axis of pbrt's slab test: [t0, t1] narrowed to where the ray lies between the planes lo and
@@ -108,6 +131,22 @@ inline __attribute__((always_inline)) unsigned less_equal_bits(const WideLanes& 
   return lane_bits(halves[0]) | lane_bits(halves[1]) << kLanes;
 }
 
+// The same for eight floats: one compare into a mask register on AVX-512, one movemask on
+// AVX2, two SSE2 ones on plain x86-64.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) unsigned less_equal_bits(const WideFloats& a, const WideFloats& b) {
+#if !defined(__clang__)
+  if constexpr (kBuild == Bvh::Build::kAvx512)
+    // (The builtin's eight bits, without whatever its register holds above them.)
+    return unsigned(static_cast<__mmask8>(__builtin_ia32_cmpps256_mask(a, b, _CMP_LE_OQ, 0xff)));
+  if constexpr (kBuild == Bvh::Build::kAvx2) return unsigned(__builtin_ia32_movmskps256(__v8sf(a <= b)));
+#endif
+  const WideFloatMask mask = a <= b;
+  __m128 halves[2];
+  std::memcpy(halves, &mask, sizeof halves);
+  return unsigned(_mm_movemask_ps(halves[0])) | unsigned(_mm_movemask_ps(halves[1])) << kLanes;
+}
+
 // A node's eight float planes of one side and axis as doubles, exactly: one conversion from
 // memory on AVX-512, two on AVX2 (GCC's generic conversion goes through half-width ones and
 // merges them).
@@ -142,8 +181,24 @@ inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay
                                                               WideLanes& t_enter) {
   // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
   // ray parallel to a slab outside it) is missed even while the query is open to +inf.
-  WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(t_max, std::numeric_limits<double>::max());
   const char* bytes = reinterpret_cast<const char*>(&node);
+  if (r.in_float) {
+    WideFloats t0 = WideFloats{} + 0.0f,
+               t1 = WideFloats{} + float_at_least(std::min(t_max, double(std::numeric_limits<float>::max())));
+    for (int axis = 0; axis < 3; ++axis) {
+      WideFloats near, far;
+      std::memcpy(&near, bytes + r.near_planes[axis], sizeof near);
+      std::memcpy(&far, bytes + r.far_planes[axis], sizeof far);
+      const WideFloats t_near = (near - r.near_origin[axis]) * r.float_inverse[axis];
+      const WideFloats t_far = (far - r.far_origin[axis]) * r.float_inverse[axis] * kFloatFarSafety;
+      t0 = t_near > t0 ? t_near : t0;  // a NaN (0 x inf: the ray in a plane of the slab) leaves it open
+      t1 = t_far < t1 ? t_far : t1;
+    }
+    const WideFloats t_near = t0 * kFloatNearSafety;
+    t_enter = __builtin_convertvector(t_near, WideLanes);
+    return less_equal_bits<kBuild>(t_near, t1);
+  }
+  WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(t_max, std::numeric_limits<double>::max());
   for (int axis = 0; axis < 3; ++axis) {
     WideLanes near, far;
     load_planes<kBuild>(near, reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
@@ -280,6 +335,17 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
     r.box_origin[axis] = WideLanes{} + ray.origin[axis];
     r.inverse_direction[axis] = WideLanes{} + inverse[axis];
     place_planes(axis, std::signbit(inverse[axis]), r.near_planes[axis], r.far_planes[axis]);
+  }
+  r.in_float = true;
+  for (int axis = 0; axis < 3; ++axis) {
+    const bool down = std::signbit(inverse[axis]);
+    const float lower = float_at_most(ray.origin[axis]), upper = float_at_least(ray.origin[axis]);
+    r.near_origin[axis] = WideFloats{} + (down ? lower : upper);
+    r.far_origin[axis] = WideFloats{} + (down ? upper : lower);
+    r.float_inverse[axis] = WideFloats{} + float(inverse[axis]);
+    r.in_float = r.in_float && std::abs(ray.origin[axis]) <= kFloatReach && root_box.min()[axis] >= -kFloatReach &&
+                 root_box.max()[axis] <= kFloatReach &&
+                 (std::isinf(inverse[axis]) || std::abs(inverse[axis]) <= std::numeric_limits<float>::max());
   }
   Pending stack[kStackSize];
   int depth = 0;

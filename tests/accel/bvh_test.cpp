@@ -188,3 +188,39 @@ TEST_CASE(
   CHECK(hits > 300);
   CHECK(differ == 0);
 }
+
+TEST_CASE("BVH: rays whose box distances leave float's range are tested in double and still hit", "[accel][bvh]") {
+  // The nodes' boxes are tested in float against a float copy of the ray, except where a
+  // distance that matters could leave float's range. Each case hits a face that the float test
+  // alone would miss (both checked against the linear list, which hits them).
+  TriangleMesh mesh;
+  const Vec3 n(-1, 0, 0);
+  std::vector<std::unique_ptr<Shape>> far_face, farther_face;
+  // In the plane x = 1e30, y 0 to 1e-3: a ray from 1.5e-9 below its box's y that rises 2e-39 a
+  // unit (1 / d beyond float's largest) crosses y = 0 at x = 7.5e29 and meets the face.
+  far_face.push_back(std::make_unique<Triangle>(
+      mesh, mesh.add_face(Vec3(1e30, 0, -1), Vec3(1e30, 1e-3, -1), Vec3(1e30, 0, 1), n, n, n)));
+  const Ray rising{Vec3(0, -1.5e-9, 0), Vec3(1, 2e-39, 0)};
+  // In the plane x = 1e38: a ray from x = -3e38 meets it at t = 4e38, past float's largest.
+  farther_face.push_back(std::make_unique<Triangle>(
+      mesh, mesh.add_face(Vec3(1e38, -1, -1), Vec3(1e38, 1, -1), Vec3(1e38, 0, 1), n, n, n)));
+  const Ray long_way{Vec3(-3e38, 0, 0), Vec3(1, 0, 0)};
+  const struct {
+    const std::vector<std::unique_ptr<Shape>>& shapes;
+    Ray ray;
+    double t;
+  } cases[] = {{far_face, rising, 1e30}, {farther_face, long_way, 4e38}};
+  for (const auto& c : cases) {
+    INFO("ray from " << c.ray.origin.transpose() << " along " << c.ray.direction.transpose());
+    const std::optional<SceneHit> truth = LinearList(c.shapes).closest_hit(c.ray, Interval{});
+    REQUIRE(truth.has_value());
+    CHECK(truth->hit.t == Approx(c.t));
+    const Bvh bvh(c.shapes);
+    const std::optional<SceneHit> found = bvh.closest_hit(c.ray, Interval{});
+    REQUIRE(found.has_value());
+    CHECK(found->hit.t == truth->hit.t);
+    ClosestShape shapes_found[1];
+    bvh.closest_shapes(&c.ray, 1, Interval{}, shapes_found);  // the packet traversal, one ray
+    CHECK(shapes_found[0].found);
+  }
+}

@@ -81,8 +81,10 @@ TraversalCounts kdbvh_reference(const KdBvh& kdbvh, const Ray& ray) {
   return counts;
 }
 
-// The BVH's walk, written out from bvh.h's rules: the root's box, then at each node every
-// child's box (in double, the far distance grown by pbrt's 1 + 2 gamma(3)); the entered children
+// The BVH's walk, written out from bvh.h's rules: the root's box (in double, the far distance
+// grown by pbrt's 1 + 2 gamma(3)), then at each node every child's box (in float: the origin
+// rounded outwards, the far distance grown by 1 + 2 gamma(5), the near one shrunk by 1 - 2
+// gamma(5); every ray here is within float's reach); the entered children
 // nearest first, ties in lane order, the rest waiting on a stack; a waiting child is skipped once
 // the best hit lies nearer than where the ray enters it. A leaf tests all its shapes; the best hit
 // is the smallest t, ties to the earlier shape in the scene, and the search reaches one step past it.
@@ -106,6 +108,25 @@ bool reference_enters(const Ray& ray, const double lo[3], const double hi[3], do
   }
   t_enter = t0;
   return t0 <= t1;
+}
+
+bool reference_enters_in_float(const Ray& ray, const float lo[3], const float hi[3], double t_max, double& t_enter) {
+  constexpr float kU = std::numeric_limits<float>::epsilon() / 2;
+  constexpr float kGamma5 = 5 * kU / (1 - 5 * kU);
+  float t0 = 0, t1 = float_at_least(std::min(t_max, double(std::numeric_limits<float>::max())));
+  for (int axis = 0; axis < 3; ++axis) {
+    const double inverse = 1.0 / ray.direction[axis];
+    const bool up = inverse > 0;
+    const float below = float_at_most(ray.origin[axis]), above = float_at_least(ray.origin[axis]);
+    // Each plane's distance moved toward its safe side: the near one nearer, the far one farther.
+    const float near_t = ((up ? lo : hi)[axis] - (up ? above : below)) * float(inverse);
+    const float far_t = ((up ? hi : lo)[axis] - (up ? below : above)) * float(inverse) * (1 + 2 * kGamma5);
+    t0 = std::max(t0, near_t);
+    t1 = std::min(t1, far_t);
+  }
+  const float entry = t0 * (1 - 2 * kGamma5);
+  t_enter = entry;
+  return entry <= t1;
 }
 
 TraversalCounts bvh_reference(const Bvh& bvh, const std::vector<std::unique_ptr<Shape>>& shapes, const Ray& ray) {
@@ -138,10 +159,10 @@ TraversalCounts bvh_reference(const Bvh& bvh, const std::vector<std::unique_ptr<
       for (int lane = 0; lane < WideNode::kWidth; ++lane) {
         if (node.count[lane] == WideNode::kEmpty) continue;
         ++counts.box_tests;
-        const double lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
-        const double hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
+        const float lo[3] = {node.lo[0][lane], node.lo[1][lane], node.lo[2][lane]};
+        const float hi[3] = {node.hi[0][lane], node.hi[1][lane], node.hi[2][lane]};
         double t_enter = 0;
-        if (reference_enters(ray, lo, hi, best.limit, t_enter))
+        if (reference_enters_in_float(ray, lo, hi, best.limit, t_enter))
           entered.push_back({node.child[lane], node.count[lane], t_enter});
       }
       std::stable_sort(entered.begin(), entered.end(),
