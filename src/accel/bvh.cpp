@@ -421,7 +421,27 @@ struct PacketRays {
   std::size_t near_planes[3], far_planes[3];
   WideLanes least_inverse[3], most_inverse[3];  // the smallest and the largest 1 / d per axis
   double largest_limit;                         // of limit's lanes, kept up to date
+  // The frustum's walk in float (when in_float), as the one-ray walk's (TraversalRay): the shared
+  // origin rounded outwards per axis, the extreme 1 / d and each ray's, and each limit rounded up.
+  bool in_float;
+  WideFloats near_origin[3], far_origin[3];
+  WideFloats float_least_inverse[3], float_most_inverse[3], float_inverse[3];
+  WideFloats float_limit;
 };
+
+// Each lane of limits (positive, or +inf) as the least float at least it, at most float's largest.
+inline __attribute__((always_inline)) void float_limits(const WideLanes& limits, WideFloats& rounded) {
+  const WideLanes clamped = limits < double(std::numeric_limits<float>::max())
+                                ? limits
+                                : WideLanes{} + double(std::numeric_limits<float>::max());
+  const WideFloats nearest = __builtin_convertvector(clamped, WideFloats);
+  const WideFloatMask below =
+      __builtin_convertvector(__builtin_convertvector(nearest, WideLanes) < clamped, WideFloatMask);
+  WideFloatMask bits;
+  std::memcpy(&bits, &nearest, sizeof bits);
+  bits -= below;  // one step up where the nearest float lies below (a positive float's next)
+  std::memcpy(&rounded, &bits, sizeof rounded);
+}
 
 // Which of the packet's active rays enter a box within [0, their limit], and where: narrow(axis,
 // t0, t1) narrows each ray's lane to the box's slab on that axis (the far end starts at most the
@@ -458,6 +478,24 @@ inline __attribute__((always_inline)) unsigned packet_enters_from(const PacketRa
   return packet_enters_by<kBuild>(r, active, t_enter, [&](int axis, PacketLanes& t0, PacketLanes& t1) {
     narrow_to_ordered_slab(near_gap[axis], far_gap[axis], r.inverse_direction[axis], t0, t1);
   });
+}
+
+// packet_enters_from in float, for the frustum's float walk: its gaps (the rounded-outwards
+// origin's) against each ray's float 1 / d, with the one-ray walk's float margins.
+template <Bvh::Build kBuild>
+inline __attribute__((always_inline)) unsigned packet_enters_in_float(const PacketRays& r, const float near_gap[3],
+                                                                      const float far_gap[3], unsigned active,
+                                                                      PacketLanes& t_enter) {
+  WideFloats t0 = WideFloats{} + 0.0f, t1 = r.float_limit;
+  for (int axis = 0; axis < 3; ++axis) {
+    const WideFloats t_near = near_gap[axis] * r.float_inverse[axis];
+    const WideFloats t_far = far_gap[axis] * r.float_inverse[axis] * kFloatFarSafety;
+    t0 = t_near > t0 ? t_near : t0;
+    t1 = t_far < t1 ? t_far : t1;
+  }
+  const WideFloats entry = t0 * kFloatNearSafety;
+  t_enter = __builtin_convertvector(entry, PacketLanes);
+  return less_equal_bits<kBuild>(entry, t1) & active;
 }
 
 // A child waiting on the packet's stack, with the rays that entered its box and where each did.
@@ -501,21 +539,60 @@ inline double largest_of_limits(const PacketRays& r) {
 }
 
 // packet_children for rays of one origin and octant, every 1 / d finite, as their frustum
-// (Embree's coherent traversal): node's eight boxes are tested at once, as for one ray, each axis's distances taken
-// with the smallest and the largest of the rays' 1 / d, whichever makes them least and most. The
-// rounding is monotonic, so the frustum's near distance is the least any ray's test computes and
-// its far the most: it enters every box one of its rays' own tests enters (within the largest
-// limit), and sometimes more. An interior child carries the node's rays down, with the
-// frustum's near distance for each (none of them enters before it); a leaf child's box is then
-// tested by each ray on its own, so its shapes are tested by the rays that enter it, as in the
-// ray by ray walk.
+// (Embree's coherent traversal): node's eight boxes are tested at once, as for one ray, each
+// axis's distances taken with the smallest and the largest of the rays' 1 / d, whichever makes
+// them least and most. The rounding is monotonic, so the frustum's near distance is the least any
+// ray's test computes and its far the most: it enters every box one of its rays' own tests enters
+// (within the largest limit), and sometimes more. An interior child carries the node's rays down,
+// with the frustum's near distance for each (none of them enters before it); a leaf child's box is
+// then tested by each ray on its own, so its shapes are tested by every ray that enters it, as in
+// the ray by ray walk. In float with the one-ray walk's margins where the rays allow (in_float),
+// else in double.
 template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned frustum_children(const PacketRays& r, const WideNode& node,
                                                                 unsigned active, PacketPending entered[],
                                                                 double key[]) {
+  const char* bytes = reinterpret_cast<const char*>(&node);
+  if (r.in_float) {
+    WideFloats near_gap[3], far_gap[3];
+    WideFloats t0 = WideFloats{} + 0.0f,
+               t1 = WideFloats{} + float_at_least(std::min(r.largest_limit, double(std::numeric_limits<float>::max())));
+    for (int axis = 0; axis < 3; ++axis) {
+      std::memcpy(&near_gap[axis], bytes + r.near_planes[axis], sizeof near_gap[axis]);
+      std::memcpy(&far_gap[axis], bytes + r.far_planes[axis], sizeof far_gap[axis]);
+      near_gap[axis] -= r.near_origin[axis];
+      far_gap[axis] -= r.far_origin[axis];
+      const auto near_ahead = near_gap[axis] >= 0.0f, far_ahead = far_gap[axis] >= 0.0f;
+      const WideFloats t_near =
+          near_gap[axis] * (near_ahead ? r.float_least_inverse[axis] : r.float_most_inverse[axis]);
+      const WideFloats t_far =
+          far_gap[axis] * (far_ahead ? r.float_most_inverse[axis] : r.float_least_inverse[axis]) * kFloatFarSafety;
+      t0 = t_near > t0 ? t_near : t0;
+      t1 = t_far < t1 ? t_far : t1;
+    }
+    t0 *= kFloatNearSafety;
+    unsigned entered_lanes = 0;
+    for (unsigned lanes = less_equal_bits<kBuild>(t0, t1); lanes != 0; lanes &= lanes - 1) {
+      const int lane = __builtin_ctz(lanes);
+      PacketPending& child = entered[lane];
+      child.child = node.child[lane];
+      child.count = node.count[lane];
+      if (child.count == 0) {
+        child.active = active;
+        child.t_enter = PacketLanes{} + double(t0[lane]);
+      } else {
+        const float near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
+        const float far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
+        child.active = packet_enters_in_float<kBuild>(r, near, far, active, child.t_enter);
+        if (child.active == 0) continue;
+      }
+      key[lane] = t0[lane];
+      entered_lanes |= 1u << lane;
+    }
+    return entered_lanes;
+  }
   WideLanes near_gap[3], far_gap[3];
   WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(r.largest_limit, std::numeric_limits<double>::max());
-  const char* bytes = reinterpret_cast<const char*>(&node);
   for (int axis = 0; axis < 3; ++axis) {
     load_planes<kBuild>(near_gap[axis], reinterpret_cast<const float*>(bytes + r.near_planes[axis]));
     load_planes<kBuild>(far_gap[axis], reinterpret_cast<const float*>(bytes + r.far_planes[axis]));
@@ -584,7 +661,10 @@ inline __attribute__((always_inline)) void walk_packet(const WideNodes& nodes, c
         const int i = __builtin_ctz(active);
         r.limit[i] = best[i].search_limit();
       }
-      if constexpr (kShared) r.largest_limit = largest_of_limits(r);
+      if constexpr (kShared) {
+        r.largest_limit = largest_of_limits(r);
+        if (r.in_float) float_limits(r.limit, r.float_limit);
+      }
     }
     // Next: the nearest waiting child that one of its rays can still find the answer in.
     bool found_next = false;
@@ -659,6 +739,25 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
     r.least_inverse[axis] = WideLanes{} + least;
     r.most_inverse[axis] = WideLanes{} + most;
   }
+  // The frustum's walk in float where every distance that matters stays in float's range (as the
+  // one-ray walk's, kFloatReach): the rays share their origin, and every 1 / d is finite here.
+  r.in_float = usable;
+  for (int axis = 0; axis < 3 && r.in_float; ++axis) {
+    const double origin = rays[0].origin[axis];
+    const bool down = r.near_planes[axis] != offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
+    const float lower = float_at_most(origin), upper = float_at_least(origin);
+    r.near_origin[axis] = WideFloats{} + (down ? lower : upper);
+    r.far_origin[axis] = WideFloats{} + (down ? upper : lower);
+    constexpr double kFloatLargest = std::numeric_limits<float>::max();
+    r.in_float = r.in_float && std::abs(origin) <= kFloatReach && root_box.min()[axis] >= -kFloatReach &&
+                 root_box.max()[axis] <= kFloatReach && -kFloatLargest <= r.least_inverse[axis][0] &&
+                 r.most_inverse[axis][0] <= kFloatLargest;
+    if (!r.in_float) break;  // (and float's conversions below would not be defined)
+    r.float_least_inverse[axis] = WideFloats{} + float(r.least_inverse[axis][0]);
+    r.float_most_inverse[axis] = WideFloats{} + float(r.most_inverse[axis][0]);
+    r.float_inverse[axis] = __builtin_convertvector(r.inverse_direction[axis], WideFloats);
+  }
+  if (r.in_float) float_limits(r.limit, r.float_limit);
   double origin[3][kPacketRays], by_axis[3][kPacketRays], inverse[3][kPacketRays];
   std::memcpy(origin, r.origin, sizeof origin);
   std::memcpy(by_axis, direction, sizeof by_axis);

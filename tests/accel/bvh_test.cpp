@@ -200,16 +200,19 @@ TEST_CASE("BVH: rays whose box distances leave float's range are tested in doubl
   // unit (1 / d beyond float's largest) crosses y = 0 at x = 7.5e29 and meets the face.
   far_face.push_back(std::make_unique<Triangle>(
       mesh, mesh.add_face(Vec3(1e30, 0, -1), Vec3(1e30, 1e-3, -1), Vec3(1e30, 0, 1), n, n, n)));
-  const Ray rising{Vec3(0, -1.5e-9, 0), Vec3(1, 2e-39, 0)};
   // In the plane x = 1e38: a ray from x = -3e38 meets it at t = 4e38, past float's largest.
   farther_face.push_back(std::make_unique<Triangle>(
-      mesh, mesh.add_face(Vec3(1e38, -1, -1), Vec3(1e38, 1, -1), Vec3(1e38, 0, 1), n, n, n)));
-  const Ray long_way{Vec3(-3e38, 0, 0), Vec3(1, 0, 0)};
+      mesh, mesh.add_face(Vec3(1e38, -10, -10), Vec3(1e38, 10, -10), Vec3(1e38, 0, 10), n, n, n)));
+  // Each way with a zero component (a packet of it walks ray by ray) and without (a packet of it
+  // walks as its frustum).
   const struct {
     const std::vector<std::unique_ptr<Shape>>& shapes;
     Ray ray;
     double t;
-  } cases[] = {{far_face, rising, 1e30}, {farther_face, long_way, 4e38}};
+  } cases[] = {{far_face, {Vec3(0, -1.5e-9, 0), Vec3(1, 2e-39, 0)}, 1e30},
+               {far_face, {Vec3(0, -1.5e-9, 0), Vec3(1, 2e-39, 1e-40)}, 1e30},
+               {farther_face, {Vec3(-3e38, 0, 0), Vec3(1, 0, 0)}, 4e38},
+               {farther_face, {Vec3(-3e38, 0, 0), Vec3(1, 1e-38, -1e-38)}, 4e38}};
   for (const auto& c : cases) {
     INFO("ray from " << c.ray.origin.transpose() << " along " << c.ray.direction.transpose());
     const std::optional<SceneHit> truth = LinearList(c.shapes).closest_hit(c.ray, Interval{});
