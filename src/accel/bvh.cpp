@@ -538,6 +538,34 @@ inline double largest_of_limits(const PacketRays& r) {
   return largest;
 }
 
+// The children of node in lanes, the lanes a frustum entered at t0: an interior child takes the
+// node's active rays down, entered where the frustum enters it; a leaf child's box is tested by
+// each ray on its own (leaf_enters(lane, t_enter): those that enter it, and where), and left out
+// when none does. Each entered child's key is t0.
+template <typename Distances, typename LeafEnters>
+inline __attribute__((always_inline)) unsigned frustum_entered(unsigned lanes, const Distances& t0,
+                                                               const WideNode& node, unsigned active,
+                                                               PacketPending entered[], double key[],
+                                                               const LeafEnters& leaf_enters) {
+  unsigned entered_lanes = 0;
+  for (; lanes != 0; lanes &= lanes - 1) {
+    const int lane = __builtin_ctz(lanes);
+    PacketPending& child = entered[lane];
+    child.child = node.child[lane];
+    child.count = node.count[lane];
+    if (child.count == 0) {
+      child.active = active;
+      child.t_enter = PacketLanes{} + double(t0[lane]);
+    } else {
+      child.active = leaf_enters(lane, child.t_enter);
+      if (child.active == 0) continue;
+    }
+    key[lane] = t0[lane];
+    entered_lanes |= 1u << lane;
+  }
+  return entered_lanes;
+}
+
 // packet_children for rays of one origin and octant, every 1 / d finite, as their frustum
 // (Embree's coherent traversal): node's eight boxes are tested at once, as for one ray, each
 // axis's distances taken with the smallest and the largest of the rays' 1 / d, whichever makes
@@ -571,25 +599,12 @@ inline __attribute__((always_inline)) unsigned frustum_children(const PacketRays
       t1 = t_far < t1 ? t_far : t1;
     }
     t0 *= kFloatNearSafety;
-    unsigned entered_lanes = 0;
-    for (unsigned lanes = less_equal_bits<kBuild>(t0, t1); lanes != 0; lanes &= lanes - 1) {
-      const int lane = __builtin_ctz(lanes);
-      PacketPending& child = entered[lane];
-      child.child = node.child[lane];
-      child.count = node.count[lane];
-      if (child.count == 0) {
-        child.active = active;
-        child.t_enter = PacketLanes{} + double(t0[lane]);
-      } else {
-        const float near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
-        const float far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
-        child.active = packet_enters_in_float<kBuild>(r, near, far, active, child.t_enter);
-        if (child.active == 0) continue;
-      }
-      key[lane] = t0[lane];
-      entered_lanes |= 1u << lane;
-    }
-    return entered_lanes;
+    return frustum_entered(less_equal_bits<kBuild>(t0, t1), t0, node, active, entered, key,
+                           [&](int lane, PacketLanes& t_enter) {
+                             const float near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
+                             const float far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
+                             return packet_enters_in_float<kBuild>(r, near, far, active, t_enter);
+                           });
   }
   WideLanes near_gap[3], far_gap[3];
   WideLanes t0 = WideLanes{} + 0.0, t1 = WideLanes{} + std::min(r.largest_limit, std::numeric_limits<double>::max());
@@ -604,25 +619,12 @@ inline __attribute__((always_inline)) unsigned frustum_children(const PacketRays
     t0 = t_near > t0 ? t_near : t0;
     t1 = t_far < t1 ? t_far : t1;
   }
-  unsigned entered_lanes = 0;
-  for (unsigned lanes = less_equal_bits<kBuild>(t0, t1); lanes != 0; lanes &= lanes - 1) {
-    const int lane = __builtin_ctz(lanes);
-    PacketPending& child = entered[lane];
-    child.child = node.child[lane];
-    child.count = node.count[lane];
-    if (child.count == 0) {
-      child.active = active;
-      child.t_enter = PacketLanes{} + t0[lane];
-    } else {
-      const double near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
-      const double far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
-      child.active = packet_enters_from<kBuild>(r, near, far, active, child.t_enter);
-      if (child.active == 0) continue;
-    }
-    key[lane] = t0[lane];
-    entered_lanes |= 1u << lane;
-  }
-  return entered_lanes;
+  return frustum_entered(less_equal_bits<kBuild>(t0, t1), t0, node, active, entered, key,
+                         [&](int lane, PacketLanes& t_enter) {
+                           const double near[3] = {near_gap[0][lane], near_gap[1][lane], near_gap[2][lane]};
+                           const double far[3] = {far_gap[0][lane], far_gap[1][lane], far_gap[2][lane]};
+                           return packet_enters_from<kBuild>(r, near, far, active, t_enter);
+                         });
 }
 
 // The packet's walk down the tree from the root (entered by current's rays). kShared: the rays
