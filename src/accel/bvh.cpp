@@ -36,7 +36,8 @@ typedef long WideMask __attribute__((vector_size(kWideLanes * sizeof(long))));
 typedef float WideFloats __attribute__((vector_size(kWideLanes * sizeof(float))));
 typedef int WideFloatMask __attribute__((vector_size(kWideLanes * sizeof(int))));
 
-// The one-ray walk tests a node's boxes in float, against a float copy of the ray: each distance
+// A ray's walk and a packet's frustum test a node's boxes in float, against a float copy of the
+// ray (TraversalRay's, PacketRays'): each distance
 // then carries at most four roundings relative to the ray's own (the origin's gap to a plane, 1 / d
 // in double and then in float, their product; the origin is rounded outwards, see
 // TraversalRay), and its safety factor one more, so pbrt's argument with gamma(5) bounds them:
@@ -179,8 +180,8 @@ inline __attribute__((always_inline)) void load_planes(WideLanes& planes, const 
 template <Bvh::Build kBuild>
 inline __attribute__((always_inline)) unsigned enter_children(const TraversalRay& r, const WideNode& node, double t_max,
                                                               WideLanes& t_enter) {
-  // The far end at most the largest finite double: a box entered at t = +inf (an empty lane, or a
-  // ray parallel to a slab outside it) is missed even while the query is open to +inf.
+  // The far end at most the largest finite float or double: a box entered at t = +inf (an empty
+  // lane, or a ray parallel to a slab outside it) is missed even while the query is open to +inf.
   const char* bytes = reinterpret_cast<const char*>(&node);
   if (r.in_float) {
     WideFloats t0 = WideFloats{} + 0.0f,
@@ -342,10 +343,10 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
     const float lower = float_at_most(ray.origin[axis]), upper = float_at_least(ray.origin[axis]);
     r.near_origin[axis] = WideFloats{} + (down ? lower : upper);
     r.far_origin[axis] = WideFloats{} + (down ? upper : lower);
-    r.float_inverse[axis] = WideFloats{} + float(inverse[axis]);
-    r.in_float = r.in_float && std::abs(ray.origin[axis]) <= kFloatReach && root_box.min()[axis] >= -kFloatReach &&
-                 root_box.max()[axis] <= kFloatReach &&
-                 (std::isinf(inverse[axis]) || std::abs(inverse[axis]) <= std::numeric_limits<float>::max());
+    const bool fits = std::isinf(inverse[axis]) || std::abs(inverse[axis]) <= std::numeric_limits<float>::max();
+    r.float_inverse[axis] = WideFloats{} + (fits ? float(inverse[axis]) : 0.0f);
+    r.in_float = r.in_float && fits && std::abs(ray.origin[axis]) <= kFloatReach &&
+                 root_box.min()[axis] >= -kFloatReach && root_box.max()[axis] <= kFloatReach;
   }
   Pending stack[kStackSize];
   int depth = 0;

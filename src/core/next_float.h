@@ -73,8 +73,8 @@ struct DoubleXyz {
 inline DoubleXyz load_xyz(const double* xyz) { return {_mm_loadu_pd(xyz), _mm_load_sd(xyz + 2)}; }
 
 // float_at_most (up false) or float_at_least (up true) of x, y and z at once, in the first three
-// lanes (the fourth 0): the same steps on the same bits, some twenty instructions where one at a
-// time takes some fifty. For the builders' boxes, whose six corners are rounded by the million.
+// lanes (the fourth 0): the same steps on the same bits, in one sequence of SSE2 instructions
+// instead of three scalar ones. For the builders' boxes, whose corners are rounded by the million.
 inline __m128 floats_outwards(const DoubleXyz& x, bool up) {
   const __m128 rounded = _mm_movelh_ps(_mm_cvtpd_ps(x.xy), _mm_cvtpd_ps(x.z));
   const __m128d back_xy = _mm_cvtps_pd(rounded), back_z = _mm_cvtps_pd(_mm_movehl_ps(rounded, rounded));
