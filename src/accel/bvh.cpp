@@ -53,6 +53,22 @@ constexpr float kFloatNearSafety = 1 - 2 * kFloatGamma5;
 // as in double). Other rays (a direction component under 3e-39 but not 0, a scene beyond 1e30)
 // keep the double test.
 constexpr double kFloatReach = 0x1p100;
+
+// Whether a float walk may take a ray on axis: its origin and the tree within kFloatReach, and its
+// 1 / d a float (infinite, or at most float's largest).
+inline bool float_walk_takes(double origin, double inverse, const Box3& root_box, int axis) {
+  return (std::isinf(inverse) || std::abs(inverse) <= std::numeric_limits<float>::max()) &&
+         std::abs(origin) <= kFloatReach && root_box.min()[axis] >= -kFloatReach && root_box.max()[axis] <= kFloatReach;
+}
+
+// A float walk's origin on one axis, in every lane: rounded to floats whichever way keeps the
+// near planes' distances no larger and the far planes' no smaller (down: the ray runs down the
+// axis, so its near planes are the boxes' hi).
+inline void float_origins(double origin, bool down, WideFloats& near, WideFloats& far) {
+  const float lower = float_at_most(origin), upper = float_at_least(origin);
+  near = WideFloats{} + (down ? lower : upper);
+  far = WideFloats{} + (down ? upper : lower);
+}
 static_assert(kWideLanes == 2 * kLanes, "a wide mask is read as two halves of four lanes");
 
 // Where in a node an axis's planes lie that a ray meets first (near: its lo planes where the ray
@@ -339,14 +355,10 @@ inline __attribute__((always_inline)) void traverse(const WideNodes& nodes, cons
   }
   r.in_float = true;
   for (int axis = 0; axis < 3; ++axis) {
-    const bool down = std::signbit(inverse[axis]);
-    const float lower = float_at_most(ray.origin[axis]), upper = float_at_least(ray.origin[axis]);
-    r.near_origin[axis] = WideFloats{} + (down ? lower : upper);
-    r.far_origin[axis] = WideFloats{} + (down ? upper : lower);
-    const bool fits = std::isinf(inverse[axis]) || std::abs(inverse[axis]) <= std::numeric_limits<float>::max();
-    r.float_inverse[axis] = WideFloats{} + (fits ? float(inverse[axis]) : 0.0f);
-    r.in_float = r.in_float && fits && std::abs(ray.origin[axis]) <= kFloatReach &&
-                 root_box.min()[axis] >= -kFloatReach && root_box.max()[axis] <= kFloatReach;
+    const bool takes = float_walk_takes(ray.origin[axis], inverse[axis], root_box, axis);
+    float_origins(ray.origin[axis], std::signbit(inverse[axis]), r.near_origin[axis], r.far_origin[axis]);
+    r.float_inverse[axis] = WideFloats{} + (takes ? float(inverse[axis]) : 0.0f);  // defined where it fits
+    r.in_float = r.in_float && takes;
   }
   Pending stack[kStackSize];
   int depth = 0;
@@ -747,14 +759,10 @@ inline __attribute__((always_inline)) void traverse_packet(const WideNodes& node
   r.in_float = usable;
   for (int axis = 0; axis < 3 && r.in_float; ++axis) {
     const double origin = rays[0].origin[axis];
-    const bool down = r.near_planes[axis] != offsetof(WideNode, lo) + std::size_t(axis) * sizeof(WideNode::lo[0]);
-    const float lower = float_at_most(origin), upper = float_at_least(origin);
-    r.near_origin[axis] = WideFloats{} + (down ? lower : upper);
-    r.far_origin[axis] = WideFloats{} + (down ? upper : lower);
-    constexpr double kFloatLargest = std::numeric_limits<float>::max();
-    r.in_float = r.in_float && std::abs(origin) <= kFloatReach && root_box.min()[axis] >= -kFloatReach &&
-                 root_box.max()[axis] <= kFloatReach && -kFloatLargest <= r.least_inverse[axis][0] &&
-                 r.most_inverse[axis][0] <= kFloatLargest;
+    // (The frustum walk takes rays of one octant: the extremes' sign is then every ray's.)
+    float_origins(origin, std::signbit(r.most_inverse[axis][0]), r.near_origin[axis], r.far_origin[axis]);
+    r.in_float = float_walk_takes(origin, r.least_inverse[axis][0], root_box, axis) &&
+                 float_walk_takes(origin, r.most_inverse[axis][0], root_box, axis);
     if (!r.in_float) break;  // (and float's conversions below would not be defined)
     r.float_least_inverse[axis] = WideFloats{} + float(r.least_inverse[axis][0]);
     r.float_most_inverse[axis] = WideFloats{} + float(r.most_inverse[axis][0]);
